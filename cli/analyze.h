@@ -1,0 +1,30 @@
+// harmonid analyze MODEL [--fix A=90] [--set U_N=8.46] [--json OUT|-]
+//
+// The symbolic identifiability analysis, checked numerically, as text for people and
+// as JSON for scripts (interfaces.md section 4).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace harmonid::cli {
+
+struct AnalyzeOptions {
+  std::string model;
+  std::vector<std::string> fix;  ///< NAME=DEG
+  std::vector<std::string> set;  ///< NAME=VALUE
+  std::string json;              ///< output path, "-" for standard output, empty for none
+  unsigned seed = 1;             ///< random points of the grid witnesses and numeric checks
+  bool no_checks = false;
+};
+
+void setup_analyze(CLI::App& app, AnalyzeOptions& options);
+
+/// Runs the command; text goes to `out` (unless the JSON goes to standard output).
+/// Returns the exit status.
+int run_analyze(const AnalyzeOptions& options, std::ostream& out);
+
+}  // namespace harmonid::cli

@@ -1,0 +1,82 @@
+#include "cli/common.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <regex>
+
+#include "symbolic/expression.h"
+#include "symbolic/model_file.h"
+
+#ifndef HARMONID_MODELS_DIR
+#define HARMONID_MODELS_DIR "models"
+#endif
+
+namespace harmonid::cli {
+
+namespace fs = std::filesystem;
+
+std::string models_directory() {
+  if (const char* env = std::getenv("HARMONID_MODELS"); env && *env) return env;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path installed = exe.parent_path().parent_path() / "share" / "harmonid" / "models";
+    if (fs::is_directory(installed, ec)) return installed.string();
+  }
+  return HARMONID_MODELS_DIR;
+}
+
+std::string resolve_model(const std::string& model) {
+  std::error_code ec;
+  if (fs::is_regular_file(model, ec)) return model;
+  static const std::regex name("[A-Za-z0-9_-]+");
+  if (std::regex_match(model, name)) {
+    const fs::path shipped = fs::path(models_directory()) / (model + ".yaml");
+    if (fs::is_regular_file(shipped, ec)) return shipped.string();
+    throw InputError(Place{model, "", 0, 0},
+                     "no such model file, and no shipped model of that name (see 'harmonid models')");
+  }
+  throw InputError(Place{model, "", 0, 0}, "no such model file");
+}
+
+symbolic::Model load_model(const std::string& model) {
+  return symbolic::load_model_file(resolve_model(model));
+}
+
+std::map<std::string, double> parse_assignments(const std::vector<std::string>& items,
+                                                const std::string& option) {
+  std::map<std::string, double> out;
+  for (const std::string& item : items) {
+    const auto eq = item.find('=');
+    const Place place{"", option + " " + item, 0, 0};
+    if (eq == std::string::npos || eq == 0)
+      throw InputError(place, "expected NAME=VALUE");
+    const std::string name = item.substr(0, eq);
+    const std::string text = item.substr(eq + 1);
+    double v = NAN;
+    try {
+      const symbolic::Value val = symbolic::evaluate_expression(text, {});
+      const GiNaC::ex e = GiNaC::evalf(val.entries[0]);
+      if (GiNaC::is_a<GiNaC::numeric>(e) && GiNaC::ex_to<GiNaC::numeric>(e).is_real())
+        v = GiNaC::ex_to<GiNaC::numeric>(e).to_double();
+    } catch (const ExpressionError& e) {
+      throw InputError(place, std::string("the value is not a number: ") + e.what());
+    }
+    if (!std::isfinite(v)) throw InputError(place, "the value is not a finite number");
+    if (out.count(name)) throw InputError(place, "'" + name + "' is given twice");
+    out[name] = v;
+  }
+  return out;
+}
+
+void check_constants(const symbolic::Model& m, const std::map<std::string, double>& set) {
+  for (const auto& [name, v] : set)
+    if (!m.find_constant(name))
+      throw InputError(Place{"", "--set " + name, 0, 0},
+                       "'" + name + "' is not a constant of the model " + m.name);
+}
+
+}  // namespace harmonid::cli

@@ -1,0 +1,32 @@
+// What every subcommand shares: finding a model by path or shipped name, the --fix and
+// --set assignments, and the exit codes of interfaces.md section 3.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "symbolic/model.h"
+
+namespace harmonid::cli {
+
+enum ExitCode { kOk = 0, kNegative = 1, kBadInput = 2, kInternal = 3 };
+
+/// The directory of the shipped models: $HARMONID_MODELS, else models/ beside the
+/// installed program, else the source tree's.
+std::string models_directory();
+
+/// A path to a model file, or the name of a shipped model.
+std::string resolve_model(const std::string& model);
+
+/// Loads the model named by `model` (path or shipped name).
+symbolic::Model load_model(const std::string& model);
+
+/// NAME=VALUE assignments (values are expressions without names, e.g. 7.29e-5, 90, pi/2).
+std::map<std::string, double> parse_assignments(const std::vector<std::string>& items,
+                                                const std::string& option);
+
+/// Checks that every --set names a constant of the model.
+void check_constants(const symbolic::Model& m, const std::map<std::string, double>& set);
+
+}  // namespace harmonid::cli

@@ -1,0 +1,53 @@
+# One channel of a dynamically tuned gyroscope (DTG) of a strapdown INS, calibrated on a
+# two-axis test stand whose outer axis is horizontal and points at azimuth A.
+# The stand turns the instrument by alpha2 about the outer axis and by alpha1 about the
+# inner axis; the channel's input axis lies along the inner axis (vertical at alpha2 = 0).
+# Yu. G. Yegorov, G. Mahmoud Al-Hussein (2005), equation (1).
+name: dtg-horizontal-stand
+title: DTG channel Y on a horizontally oriented two-axis stand
+source: Yegorov & Al-Hussein (2005), eq. (1)
+
+angles:
+  alpha1: {latex: '\alpha_1', description: rotation about the inner axis}
+  alpha2: {latex: '\alpha_2', description: rotation about the outer (horizontal) axis}
+  A:      {latex: 'A', description: azimuth of the outer axis, fixed: true}
+
+constants:
+  Omega: {value: 15.041067, latex: '\Omega', description: 'Earth rate, deg/h'}
+  phi:   {value: 55.75*deg, latex: '\varphi', description: latitude}
+  U_N:   {value: Omega*cos(phi), latex: 'U_N', description: horizontal (north) component of the Earth rate}
+  U_L:   {value: Omega*sin(phi), latex: 'U_L', description: vertical component of the Earth rate}
+
+parameters:
+  w:     [w0, wX, wY, wZ, wYZ]
+  gamma: [er1, er3, gP, PsiX, PsiZ]
+interest: [w]
+
+latex:
+  w0: '\omega_0'
+  wX: '\omega_X'
+  wY: '\omega_Y'
+  wZ: '\omega_Z'
+  wYZ: '\omega_{YZ}'
+  er1: '\varepsilon_{r1}'
+  er3: '\varepsilon_{r3}'
+  gP: '\gamma_P'
+  PsiX: '\Psi_X'
+  PsiZ: '\Psi_Z'
+
+definitions:
+  H:  [[1, sin(alpha1), cos(alpha1)]]
+  Hw: [[1, 0, -cos(alpha2), 0, 0],
+       [0, -sin(alpha2), 0, 0, 0],
+       [0, 0, 0, sin(alpha2), -sin(2*alpha2)/2]]
+  F:  U_L*sin(alpha2) + U_N*cos(alpha2)*sin(A)
+  Hg: [[-F, -U_N*cos(alpha2)*cos(A), -U_N*cos(A), 0, 0],
+       [0, 0, 0, U_N*cos(A), -F],
+       [0, 0, 0, -F, -U_N*cos(A)]]
+  UB: -U_N*sin(alpha2)*sin(A) + U_L*cos(alpha2)
+
+measurements:
+  I_Y: H*hcat(Hw, Hg)*vcat(w, gamma) + UB
+
+noise:
+  I_Y: 0.01

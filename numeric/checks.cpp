@@ -1,0 +1,287 @@
+#include "numeric/checks.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <random>
+
+#include "numeric/evaluator.h"
+#include "numeric/rank.h"
+#include "symbolic/printing.h"
+
+namespace harmonid::numeric {
+
+using GiNaC::ex;
+using symbolic::Analysis;
+using symbolic::Problem;
+
+bool NumericChecks::all_passed() const {
+  for (const auto& c : checks)
+    if (!c.passed) return false;
+  return true;
+}
+
+namespace {
+
+double evaluate(const ex& e, const GiNaC::exmap& values) {
+  const ex v = GiNaC::evalf(e.subs(values));
+  if (!GiNaC::is_a<GiNaC::numeric>(v)) return NAN;
+  return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+}
+
+class Checker {
+ public:
+  Checker(const Analysis& a, const std::map<std::string, double>& constants, unsigned seed)
+      : a_(a), p_(a.problem), constants_(constants), gen_(seed) {
+    out_.constants = constants;
+    out_.seed = seed;
+    std::uniform_real_distribution<double> deg(0.0, 360.0);
+    for (std::size_t j : p_.free_fixed) out_.fixed_angles[a.model->angles[j].name] = deg(gen_);
+    for (const auto& c : a.model->constants) values_[c.symbol] = GiNaC::numeric(constants.at(c.name));
+    for (std::size_t j : p_.free_fixed)
+      values_[a.model->angles[j].symbol] =
+          GiNaC::numeric(radians(out_.fixed_angles.at(a.model->angles[j].name)));
+  }
+
+  NumericChecks run() {
+    const Evaluator ev(p_, constants_, out_.fixed_angles);
+    const Eigen::MatrixXd m = ev.matrix(random_positions(positions_needed()));
+    const RankResult rr = numeric_rank(m);
+    generic_rank(rr);
+    null_space(m);
+    combinations(m, rr);
+    conditions();
+    invariance();
+    grid();
+    gramian(ev);
+    return std::move(out_);
+  }
+
+ private:
+  const Analysis& a_;
+  const Problem& p_;
+  std::map<std::string, double> constants_;
+  std::mt19937 gen_;
+  NumericChecks out_;
+  GiNaC::exmap values_;
+
+  std::size_t positions_needed() const {
+    return std::max<std::size_t>(40, 4 * p_.parameter_count());
+  }
+
+  std::vector<Position> random_positions(std::size_t n) {
+    std::uniform_real_distribution<double> ang(-M_PI, M_PI);
+    std::vector<Position> out(n, Position(p_.program.size()));
+    for (auto& pos : out)
+      for (auto& t : pos) t = ang(gen_);
+    return out;
+  }
+
+  void add(const std::string& name, bool ok, const std::string& detail) {
+    out_.checks.push_back({name, ok, detail});
+  }
+
+  std::string parameter_name(std::size_t q) const { return a_.model->parameters[q].name; }
+
+  void generic_rank(const RankResult& rr) {
+    const std::size_t r = a_.identifiability.rank;
+    add("generic rank", rr.rank == r,
+        fmt::format("SVD rank {} of {} random positions (symbolic {}), sigma_min/sigma_max = {:.3g}",
+                    rr.rank, positions_needed(), r,
+                    rr.rank ? rr.singular_values(rr.rank - 1) / rr.singular_values(0) : 0.0));
+    std::string differ;
+    for (std::size_t q = 0; q < p_.parameter_count(); ++q)
+      if (rr.identifiable[q] != a_.identifiability.identifiable[q])
+        differ += (differ.empty() ? "" : ", ") + parameter_name(q);
+    add("identifiable parameters", differ.empty(),
+        differ.empty() ? "numeric and symbolic agree for every parameter"
+                       : "they disagree for " + differ);
+  }
+
+  void null_space(const Eigen::MatrixXd& m) {
+    double worst = 0;
+    for (const auto& v : a_.identifiability.null_space) {
+      Eigen::VectorXd x = Eigen::VectorXd::Zero(p_.parameter_count());
+      for (const auto& [q, c] : v.terms) x(q) = evaluate(c, values_);
+      const double denom = m.norm() * x.norm();
+      if (denom > 0) worst = std::max(worst, (m * x).norm() / denom);
+    }
+    add("null space", worst < 1e-9,
+        fmt::format("{} directions, max |M v|/(|M||v|) = {:.2g}", a_.identifiability.null_space.size(),
+                    worst));
+  }
+
+  void combinations(const Eigen::MatrixXd& m, const RankResult& r2) {
+    if (a_.identifiability.combinations.empty()) return;
+    // The numeric null directions are D V in the parameters' own units (D the column
+    // scaling); an identifiable combination c is orthogonal to all of them.
+    double worst = 0;
+    Eigen::VectorXd scale(m.cols());
+    for (Eigen::Index j = 0; j < m.cols(); ++j) scale(j) = m.col(j).norm() > 0 ? 1 / m.col(j).norm() : 1;
+    for (const auto& comb : a_.identifiability.combinations) {
+      Eigen::VectorXd c = Eigen::VectorXd::Zero(p_.parameter_count());
+      for (const auto& [q, coef] : comb.terms) c(q) = evaluate(coef, values_);
+      for (Eigen::Index k = 0; k < r2.null_space.cols(); ++k) {
+        Eigen::VectorXd v = scale.asDiagonal() * r2.null_space.col(k);
+        worst = std::max(worst, std::fabs(c.dot(v)) / (c.norm() * v.norm()));
+      }
+    }
+    add("identifiable combinations", worst < 1e-8,
+        fmt::format("{} combinations, max |c.v|/(|c||v|) over numeric null directions = {:.2g}",
+                    a_.identifiability.combinations.size(), worst));
+  }
+
+  void conditions() {
+    for (const auto& cond : a_.identifiability.degenerate_when) {
+      const std::string name = "condition " + symbolic::to_model_syntax(cond.factor);
+      // Solve the factor for a constant it contains linearly; keep the others.
+      GiNaC::exmap vals = values_;
+      std::map<std::string, double> consts = constants_;
+      std::map<std::string, double> fixed = out_.fixed_angles;
+      bool solved = false;
+      for (const auto& c : a_.model->constants) {
+        const ex f = cond.field_factor;
+        if (!f.has(c.symbol) || f.degree(c.symbol) != 1) continue;
+        GiNaC::exmap others = field_values();
+        others.erase(c.symbol);
+        const double x0 = evaluate(-f.coeff(c.symbol, 0) / f.coeff(c.symbol, 1), others);
+        if (!std::isfinite(x0)) continue;
+        consts[c.name] = x0;
+        solved = true;
+        break;
+      }
+      if (!solved) {
+        for (const auto& [j, u] : p_.half_tangent) {
+          const ex f = cond.field_factor;
+          if (!f.has(u) || f.degree(u) != 1) continue;
+          GiNaC::exmap others = field_values();
+          const double u0 = evaluate(-f.coeff(u, 0) / f.coeff(u, 1), others);
+          if (!std::isfinite(u0)) continue;
+          fixed[a_.model->angles[j].name] = 2 * std::atan(u0) * 180 / M_PI;
+          solved = true;
+          break;
+        }
+      }
+      if (!solved && cond.factor.is_equal(cond.field_factor)) {  // 1 + cos(A): A = 180
+        for (std::size_t j : p_.free_fixed)
+          if (cond.factor.has(a_.model->angles[j].symbol)) {
+            fixed[a_.model->angles[j].name] = 180;
+            solved = true;
+          }
+      }
+      if (!solved) {
+        add(name, false, "could not place a numeric point on the condition");
+        continue;
+      }
+      const Evaluator ev(p_, consts, fixed);
+      const RankResult rr = numeric_rank(ev.matrix(random_positions(positions_needed())));
+      add(name, rr.rank == cond.rank_when_zero,
+          fmt::format("rank {} where it vanishes (symbolic {}), generic {}", rr.rank,
+                      cond.rank_when_zero, a_.identifiability.rank));
+    }
+  }
+
+  GiNaC::exmap field_values() const {
+    GiNaC::exmap v;
+    for (const auto& c : a_.model->constants) v[c.symbol] = GiNaC::numeric(constants_.at(c.name));
+    for (const auto& [j, u] : p_.half_tangent)
+      v[u] = GiNaC::numeric(std::tan(radians(out_.fixed_angles.at(a_.model->angles[j].name)) / 2));
+    return v;
+  }
+
+  void invariance() {
+    for (const auto& inv : a_.invariance) {
+      const std::string angle = a_.model->angles[inv.angle].name;
+      for (const auto& v : inv.values) {
+        std::map<std::string, double> fixed = out_.fixed_angles;
+        fixed[angle] = v.degrees;
+        const Evaluator ev(p_, constants_, fixed);
+        const RankResult rr = numeric_rank(ev.matrix(random_positions(positions_needed())));
+        std::string missing;
+        for (std::size_t q = 0; q < p_.parameter_count(); ++q)
+          if (a_.model->parameters[q].interest && !rr.identifiable[q])
+            missing += (missing.empty() ? "" : ", ") + parameter_name(q);
+        add(fmt::format("invariance {} = {:g}", angle, v.degrees), missing.empty(),
+            missing.empty() ? fmt::format("every parameter of interest identifiable (rank {})", rr.rank)
+                            : "not identifiable there: " + missing);
+      }
+    }
+  }
+
+  Eigen::MatrixXd grid_matrix(const Evaluator& ev, const std::vector<std::vector<double>>& values) {
+    std::vector<Position> positions;
+    std::vector<std::size_t> idx(values.size(), 0);
+    for (;;) {
+      Position pos(values.size());
+      for (std::size_t j = 0; j < values.size(); ++j) pos[j] = radians(values[j][idx[j]]);
+      positions.push_back(pos);
+      std::size_t j = 0;
+      while (j < values.size() && ++idx[j] == values[j].size()) idx[j++] = 0;
+      if (j == values.size()) break;
+    }
+    return ev.matrix(positions);
+  }
+
+  void grid() {
+    const auto& g = a_.grid;
+    if (!g.joint || p_.program.empty()) return;
+    const Evaluator ev(p_, constants_, out_.fixed_angles);
+    const RankResult rr = numeric_rank(grid_matrix(ev, g.joint_witness));
+    std::string sizes;
+    for (const auto& v : g.joint_witness) sizes += (sizes.empty() ? "" : "x") + std::to_string(v.size());
+    add("grid witness", rr.rank == a_.identifiability.rank,
+        fmt::format("the {} witness grid has rank {} (symbolic {}), condition {:.3g}", sizes, rr.rank,
+                    a_.identifiability.rank, rr.condition_number));
+    for (std::size_t jj = 0; jj < p_.program.size(); ++jj) {
+      if (!g.per_angle[jj].certified || g.joint_witness[jj].size() < 2) continue;
+      auto fewer = g.joint_witness;
+      fewer[jj].pop_back();
+      const RankResult rf = numeric_rank(grid_matrix(ev, fewer));
+      add("grid minimum " + a_.model->angles[p_.program[jj]].name,
+          rf.rank < a_.identifiability.rank,
+          fmt::format("with {} values instead of {}: rank {} < {}", fewer[jj].size(),
+                      g.joint_witness[jj].size(), rf.rank, a_.identifiability.rank));
+    }
+  }
+
+  void gramian(const Evaluator& ev) {
+    // Equally spaced 2K+1 values per angle integrate products of degree 2K exactly.
+    std::vector<std::vector<double>> values;
+    std::size_t count = 1;
+    for (std::size_t j : p_.program) {
+      const int n = 2 * symbolic::max_harmonic(p_.reg, j) + 1;
+      std::vector<double> v;
+      for (int i = 0; i < n; ++i) v.push_back(360.0 * i / n);
+      count *= v.size();
+      values.push_back(v);
+    }
+    if (count > 200000) return;
+    const std::size_t np = p_.parameter_count();
+    Eigen::MatrixXd g_num = Eigen::MatrixXd::Zero(np, np);
+    if (!p_.program.empty()) {
+      const Eigen::MatrixXd m = grid_matrix(ev, values);
+      g_num = m.transpose() * m / static_cast<double>(count);
+    } else {
+      const Eigen::MatrixXd h = ev.regressors({});
+      g_num = h.transpose() * h;
+    }
+    Eigen::MatrixXd g_sym(np, np);
+    for (std::size_t i = 0; i < np; ++i)
+      for (std::size_t j = 0; j < np; ++j) g_sym(i, j) = evaluate(a_.gramian.matrix[i][j], values_);
+    const double diff = (g_num - g_sym).norm() / std::max(1e-300, g_sym.norm());
+    const RankResult rr = numeric_rank(g_num);
+    add("Gramian", diff < 1e-10 && rr.rank == a_.gramian.rank && a_.gramian.rank == a_.identifiability.rank,
+        fmt::format("quadrature vs exact: relative difference {:.2g}; rank {} (exact {}, frequency separation {})",
+                    diff, rr.rank, a_.gramian.rank, a_.identifiability.rank));
+  }
+};
+
+}  // namespace
+
+NumericChecks check_analysis(const Analysis& a, const std::map<std::string, double>& constants,
+                             unsigned seed) {
+  Checker c(a, constants, seed);
+  return c.run();
+}
+
+}  // namespace harmonid::numeric

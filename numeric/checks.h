@@ -1,0 +1,44 @@
+// Numeric confirmation of the symbolic analysis: every exact conclusion is tested in
+// floating point at the constants' values, with random positions from a seeded
+// generator. A disagreement is a failed check, reported with its figures, never hidden.
+//
+//  - generic rank and identifiability: SVD of the regressor matrix at random positions;
+//  - null space: |M v| / (|M| |v|) is at rounding level for each hidden direction;
+//  - identifiable combinations: orthogonal to the numeric null space;
+//  - conditions: with a factor set to zero (one constant solved from it) the rank drops
+//    to the value the symbolic analysis gives;
+//  - invariance: at each value of the fixed angle every parameter of interest is
+//    identifiable;
+//  - grid conditions: the witness grid has full rank, and dropping one value of an angle
+//    whose minimum is certified loses rank;
+//  - the Gramian: the mean of h h^T over an equally spaced grid of 2K+1 values per angle
+//    (exact for trigonometric polynomials of degree 2K) equals the symbolic Gramian.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "symbolic/analysis.h"
+
+namespace harmonid::numeric {
+
+struct Check {
+  std::string name;    ///< "generic rank", "null space", ...
+  bool passed = false;
+  std::string detail;  ///< the figures
+};
+
+struct NumericChecks {
+  std::vector<Check> checks;
+  std::map<std::string, double> constants;     ///< the values used
+  std::map<std::string, double> fixed_angles;  ///< degrees, for free fixed angles
+  unsigned seed = 1;
+  bool all_passed() const;
+};
+
+/// `constants` as from Model::constant_values (with --set applied).
+NumericChecks check_analysis(const symbolic::Analysis& a,
+                             const std::map<std::string, double>& constants, unsigned seed = 1);
+
+}  // namespace harmonid::numeric

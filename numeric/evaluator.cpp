@@ -1,0 +1,164 @@
+#include "numeric/evaluator.h"
+
+#include <cmath>
+#include <limits>
+
+#include "symbolic/harmonics.h"
+
+namespace harmonid::numeric {
+
+using GiNaC::ex;
+
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+double to_double(const ex& e, const GiNaC::exmap& values) {
+  const ex v = GiNaC::evalf(e.subs(values));
+  if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
+    throw std::runtime_error("a coefficient does not evaluate to a real number");
+  return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+}
+
+// The value of e and its magnitude: the same expression with every sum replaced by the
+// sum of the absolute values of its terms, which bounds the rounding error of the value.
+std::pair<double, double> value_and_magnitude(const ex& e, const GiNaC::exmap& values) {
+  if (GiNaC::is_a<GiNaC::add>(e)) {
+    double v = 0, m = 0;
+    for (std::size_t i = 0; i < e.nops(); ++i) {
+      const auto [vi, mi] = value_and_magnitude(e.op(i), values);
+      v += vi;
+      m += mi;
+    }
+    return {v, m};
+  }
+  if (GiNaC::is_a<GiNaC::mul>(e)) {
+    double v = 1, m = 1;
+    for (std::size_t i = 0; i < e.nops(); ++i) {
+      const auto [vi, mi] = value_and_magnitude(e.op(i), values);
+      v *= vi;
+      m *= mi;
+    }
+    return {v, m};
+  }
+  if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
+      GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_pos_integer()) {
+    const auto [vb, mb] = value_and_magnitude(e.op(0), values);
+    const double n = GiNaC::ex_to<GiNaC::numeric>(e.op(1)).to_double();
+    return {std::pow(vb, n), std::pow(mb, n)};
+  }
+  const double v = to_double(e, values);
+  return {v, std::fabs(v)};
+}
+
+}  // namespace
+
+Evaluator::Evaluator(const symbolic::Problem& problem, const std::map<std::string, double>& constants,
+                     const std::map<std::string, double>& free_fixed_deg)
+    : channels_(problem.reg.channels.size()), parameters_(problem.parameter_count()) {
+  // A fixed angle's value enters exactly (cos 90 deg is 0, not 6e-17), as in the symbolic
+  // analysis, so that a regressor that vanishes there is exactly zero.
+  symbolic::Problem p = problem;
+  for (std::size_t j : problem.free_fixed) {
+    const auto& a = p.model->angles[j];
+    auto it = free_fixed_deg.find(a.name);
+    if (it == free_fixed_deg.end())
+      throw std::invalid_argument("no value for the fixed angle " + a.name);
+    p = symbolic::with_fixed_value(
+        p, j, symbolic::angle_value_degrees(it->second, symbolic::max_harmonic(p.reg, j)));
+  }
+  GiNaC::exmap values;
+  for (const auto& c : p.model->constants) {
+    auto it = constants.find(c.name);
+    if (it == constants.end())
+      throw std::invalid_argument("no value for the constant " + c.name);
+    values[c.symbol] = GiNaC::numeric(it->second);
+  }
+  for (std::size_t j : p.program) {
+    kmax_.push_back(symbolic::max_harmonic(p.reg, j));
+    kmax_total_ += kmax_.back();
+  }
+  for (std::size_t c = 0; c < channels_; ++c) {
+    const auto& ch = p.reg.channels[c];
+    for (std::size_t q = 0; q <= parameters_; ++q) {
+      const symbolic::TrigPoly& form = q < parameters_ ? ch.form[q] : ch.known_form;
+      for (const auto& [key, coef] : symbolic::fold(form, p.program, p.free_fixed, p.reg.angles)) {
+        // A coefficient that cancels to rounding level (5*k - 1 at k = 0.2) is zero.
+        const auto [v, mag] = value_and_magnitude(coef, values);
+        if (std::fabs(v) > 64 * kEps * mag) terms_.push_back({key, c, q, v});
+      }
+    }
+  }
+}
+
+void Evaluator::tables(const Position& t, std::vector<std::vector<double>>& tab) const {
+  // tab[j][2k] = cos(k t_j), tab[j][2k+1] = sin(k t_j), by the angle-addition recurrence.
+  tab.resize(kmax_.size());
+  for (std::size_t j = 0; j < kmax_.size(); ++j) {
+    auto& row = tab[j];
+    row.assign(2 * (kmax_[j] + 1), 0.0);
+    const double c1 = std::cos(t[j]), s1 = std::sin(t[j]);
+    row[0] = 1;
+    row[1] = 0;
+    for (int k = 1; k <= kmax_[j]; ++k) {
+      row[2 * k] = row[2 * k - 2] * c1 - row[2 * k - 1] * s1;
+      row[2 * k + 1] = row[2 * k - 1] * c1 + row[2 * k - 2] * s1;
+    }
+  }
+}
+
+void Evaluator::accumulate(const Position& t, Eigen::Ref<Eigen::MatrixXd> h,
+                           Eigen::Ref<Eigen::VectorXd> u) const {
+  if (t.size() != kmax_.size()) throw std::invalid_argument("position has the wrong number of angles");
+  std::vector<std::vector<double>> tab;
+  tables(t, tab);
+  // Each entry with its magnitude sum |c_K prod phi|: an entry below its rounding bound
+  // is zero (sin 180 deg is 1.2e-16 in floating point, not a regressor).
+  Eigen::MatrixXd mh = Eigen::MatrixXd::Zero(h.rows(), h.cols());
+  Eigen::VectorXd mu = Eigen::VectorXd::Zero(u.size());
+  for (const Term& term : terms_) {
+    double v = term.coefficient;
+    for (std::size_t j = 0; j < term.key.size(); ++j) {
+      const int k = term.key[j];
+      if (k > 0)
+        v *= tab[j][2 * k];
+      else if (k < 0)
+        v *= tab[j][2 * (-k) + 1];
+    }
+    if (term.parameter < parameters_) {
+      h(term.channel, term.parameter) += v;
+      mh(term.channel, term.parameter) += std::fabs(term.coefficient);
+    } else {
+      u(term.channel) += v;
+      mu(term.channel) += std::fabs(term.coefficient);
+    }
+  }
+  const double bound = (16.0 + 8.0 * kmax_total_) * kEps;
+  for (Eigen::Index c = 0; c < h.rows(); ++c)
+    for (Eigen::Index q = 0; q < h.cols(); ++q)
+      if (std::fabs(h(c, q)) <= bound * mh(c, q)) h(c, q) = 0;
+}
+
+Eigen::MatrixXd Evaluator::regressors(const Position& t) const {
+  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(channels_, parameters_);
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(channels_);
+  accumulate(t, h, u);
+  return h;
+}
+
+Eigen::VectorXd Evaluator::known(const Position& t) const {
+  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(channels_, parameters_);
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(channels_);
+  accumulate(t, h, u);
+  return u;
+}
+
+Eigen::MatrixXd Evaluator::matrix(const std::vector<Position>& positions) const {
+  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(positions.size() * channels_, parameters_);
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(channels_);
+  for (std::size_t i = 0; i < positions.size(); ++i)
+    accumulate(positions[i], m.block(i * channels_, 0, channels_, parameters_), u);
+  return m;
+}
+
+}  // namespace harmonid::numeric

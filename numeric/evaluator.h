@@ -1,0 +1,58 @@
+// Fast numeric evaluation of the regressors from the harmonic normal form:
+//     h_{c,p}(t) = sum_K c_K prod_j phi_{K_j}(t_j)
+// with the coefficients c_K evaluated once at the constants' values, and per position one
+// table of cos(k t_j), sin(k t_j) per program angle (a recurrence, no GiNaC in the loop).
+// This is the one bridge from the symbolic layer to numbers.
+#pragma once
+
+#include <Eigen/Dense>
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "symbolic/problem.h"
+
+namespace harmonid::numeric {
+
+/// Program angles of one position, in radians, in Problem::program order.
+using Position = std::vector<double>;
+
+class Evaluator {
+ public:
+  /// `constants` gives every constant's value; `free_fixed_deg` a value (degrees) for each
+  /// fixed angle the problem leaves symbolic.
+  Evaluator(const symbolic::Problem& p, const std::map<std::string, double>& constants,
+            const std::map<std::string, double>& free_fixed_deg = {});
+
+  std::size_t channels() const { return channels_; }
+  std::size_t parameters() const { return parameters_; }
+  std::size_t angles() const { return kmax_.size(); }
+
+  /// h_{c,p} at one position: a channels x parameters matrix.
+  Eigen::MatrixXd regressors(const Position& t) const;
+  /// The known terms u_c at one position.
+  Eigen::VectorXd known(const Position& t) const;
+  /// The stacked regressor matrix of a program: rows (position, channel).
+  Eigen::MatrixXd matrix(const std::vector<Position>& positions) const;
+
+ private:
+  struct Term {
+    std::vector<int> key;
+    std::size_t channel;
+    std::size_t parameter;  // == parameters_ for a known term
+    double coefficient;
+  };
+  std::size_t channels_ = 0, parameters_ = 0;
+  std::vector<int> kmax_;
+  int kmax_total_ = 0;
+  std::vector<Term> terms_;
+
+  void tables(const Position& t, std::vector<std::vector<double>>& tab) const;
+  void accumulate(const Position& t, Eigen::Ref<Eigen::MatrixXd> h, Eigen::Ref<Eigen::VectorXd> u) const;
+};
+
+/// Degrees to radians.
+inline double radians(double deg) { return deg * 3.14159265358979323846 / 180.0; }
+
+}  // namespace harmonid::numeric

@@ -1,0 +1,175 @@
+#include "reports/json.h"
+
+#include "reports/format.h"
+#include "symbolic/printing.h"
+
+namespace harmonid::reports {
+
+using symbolic::harmonic_name;
+using symbolic::harmonic_term;
+using symbolic::to_model_syntax;
+
+namespace {
+
+Json combination_json(const symbolic::Model& m, const symbolic::Combination& c) {
+  Json j = Json::object();
+  for (const auto& [q, coef] : c.terms) j[m.parameters[q].name] = to_model_syntax(coef);
+  return j;
+}
+
+Json degrees_json(double d) {
+  const double c = clean_degrees(d);
+  if (c == std::floor(c) && std::fabs(c) < 1e15) return static_cast<long long>(c);
+  return c;
+}
+
+}  // namespace
+
+Json analysis_json(const symbolic::Analysis& a, const numeric::NumericChecks* checks) {
+  const symbolic::Model& m = *a.model;
+  const auto& p = a.problem;
+  const std::vector<std::string> names = program_angle_names(a);
+  Json j;
+  j["model"] = m.name;
+  Json fixed = Json::object();
+  for (const auto& [angle, v] : p.fixed) fixed[m.angles[angle].name] = degrees_json(v.degrees);
+  j["fixed"] = fixed;
+  j["program_angles"] = names;
+
+  Json params = Json::array();
+  for (std::size_t q = 0; q < m.parameters.size(); ++q) {
+    const auto& pa = a.parameters[q];
+    Json e;
+    e["name"] = m.parameters[q].name;
+    e["group"] = m.parameters[q].group;
+    e["interest"] = m.parameters[q].interest;
+    Json mod = Json::array();
+    for (std::size_t angle : pa.modulated_by) mod.push_back(m.angles[angle].name);
+    e["modulated_by"] = mod;
+    Json hs = Json::array();
+    for (const auto& t : pa.harmonics) {
+      Json h;
+      h["term"] = harmonic_term(t.key, names);
+      h["coefficient"] = to_model_syntax(t.coefficient);
+      h["channel"] = m.channels[t.channel].name;
+      hs.push_back(h);
+    }
+    e["harmonics"] = hs;
+    e["identifiable"] = pa.identifiable;
+    e["block"] = pa.block ? Json(*pa.block) : Json(nullptr);
+    params.push_back(e);
+  }
+  j["parameters"] = params;
+
+  Json blocks = Json::array();
+  for (const auto& b : a.blocks) {
+    Json e;
+    e["angle"] = b.angle ? Json(m.angles[*b.angle].name) : Json(nullptr);
+    Json hs = Json::array();
+    for (int h : b.harmonics) hs.push_back(harmonic_name(h, b.angle ? m.angles[*b.angle].name : ""));
+    e["harmonics"] = hs;
+    Json ps = Json::array();
+    for (std::size_t q : b.parameters) ps.push_back(m.parameters[q].name);
+    e["parameters"] = ps;
+    blocks.push_back(e);
+  }
+  j["blocks"] = blocks;
+
+  const auto& id = a.identifiability;
+  j["rank"] = id.rank;
+  Json ns = Json::array();
+  for (const auto& v : id.null_space) ns.push_back(combination_json(m, v));
+  j["null_space"] = ns;
+  Json combos = Json::array();
+  for (const auto& c : id.combinations) combos.push_back(combination_json(m, c));
+  j["identifiable_combinations"] = combos;
+  Json deg = Json::array();
+  Json conds = Json::array();
+  for (const auto& c : id.degenerate_when) {
+    deg.push_back(to_model_syntax(c.factor));
+    conds.push_back({{"factor", to_model_syntax(c.factor)}, {"rank_when_zero", c.rank_when_zero}});
+  }
+  j["degenerate_when"] = deg;
+  j["interest_identifiable"] = a.interest_identifiable;
+
+  Json inv = Json::array();
+  for (const auto& v : a.invariance) {
+    Json e;
+    e["angle"] = m.angles[v.angle].name;
+    Json vals = Json::array();
+    bool approx = false;
+    for (const auto& x : v.values) {
+      vals.push_back(degrees_json(x.degrees));
+      approx = approx || x.approximated;
+    }
+    e["values"] = vals;
+    e["generic"] = v.generic;
+    if (!v.notes.empty()) e["notes"] = v.notes;
+    inv.push_back(e);
+  }
+  j["invariance"] = inv;
+
+  Json mins = Json::object();
+  Json grid = Json::object();
+  for (const auto& mv : a.grid.per_angle) {
+    const std::string angle = m.angles[mv.angle].name;
+    mins[angle] = mv.minimum;
+    Json e;
+    e["minimum"] = mv.minimum;
+    e["lower_bound"] = mv.lower_bound;
+    e["certified"] = mv.certified;
+    Json w = Json::array();
+    for (double d : mv.witness_degrees) w.push_back(degrees_json(d));
+    e["witness_degrees"] = w;
+    Json reason;
+    reason["channel"] = m.channels.empty() ? "" : m.channels[mv.witness_channel].name;
+    Json other = Json::array();
+    std::size_t k = 0;
+    for (std::size_t jj = 0; jj < p.program.size(); ++jj) {
+      if (p.program[jj] == mv.angle) continue;
+      if (k < mv.witness_other.size()) other.push_back(harmonic_name(mv.witness_other[k++], names[jj]));
+    }
+    reason["through"] = other;
+    Json wp = Json::array();
+    for (std::size_t q : mv.witness_parameters) wp.push_back(m.parameters[q].name);
+    reason["parameters"] = wp;
+    Json wh = Json::array();
+    for (int h : mv.witness_harmonics) wh.push_back(harmonic_name(h, angle));
+    reason["functions"] = wh;
+    e["reason"] = reason;
+    grid[angle] = e;
+  }
+  j["min_distinct_values"] = mins;
+
+  // Beyond the fixed interface.
+  j["conditions"] = conds;
+  if (!id.notes.empty()) j["condition_notes"] = id.notes;
+  Json g;
+  g["per_angle"] = grid;
+  g["joint"] = a.grid.joint;
+  Json jw = Json::object();
+  for (std::size_t jj = 0; jj < a.grid.joint_witness.size(); ++jj) {
+    Json w = Json::array();
+    for (double d : a.grid.joint_witness[jj]) w.push_back(degrees_json(d));
+    jw[names[jj]] = w;
+  }
+  g["joint_witness"] = jw;
+  j["grid_conditions"] = g;
+  j["gramian_rank"] = a.gramian.rank;
+  if (checks) {
+    Json cs = Json::array();
+    for (const auto& c : checks->checks)
+      cs.push_back({{"name", c.name}, {"passed", c.passed}, {"detail", c.detail}});
+    Json e;
+    e["seed"] = checks->seed;
+    Json fa = Json::object();
+    for (const auto& [n, v] : checks->fixed_angles) fa[n] = v;
+    e["fixed_angles"] = fa;
+    e["all_passed"] = checks->all_passed();
+    e["checks"] = cs;
+    j["numeric_checks"] = e;
+  }
+  return j;
+}
+
+}  // namespace harmonid::reports

@@ -1,0 +1,17 @@
+// The JSON that scripts read (interfaces.md section 4), built from the result structs.
+// Keys keep the order of the interface; output is deterministic (no timings).
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "numeric/checks.h"
+#include "symbolic/analysis.h"
+
+namespace harmonid::reports {
+
+using Json = nlohmann::ordered_json;
+
+/// `harmonid analyze --json`; `checks` may be null.
+Json analysis_json(const symbolic::Analysis& a, const numeric::NumericChecks* checks);
+
+}  // namespace harmonid::reports

@@ -1,0 +1,239 @@
+#include "reports/text.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "reports/format.h"
+#include "symbolic/printing.h"
+
+namespace harmonid::reports {
+
+using symbolic::harmonic_name;
+using symbolic::harmonic_term;
+using symbolic::to_model_syntax;
+
+namespace {
+
+std::string regressor_text(const symbolic::Analysis& a, std::size_t q, std::size_t channel) {
+  const std::vector<std::string> names = program_angle_names(a);
+  std::string s;
+  for (const auto& t : a.parameters[q].harmonics) {
+    if (t.channel != channel) continue;
+    const std::string term = harmonic_term(t.key, names);
+    std::string c = to_model_syntax(t.coefficient);
+    std::string piece;
+    if (term == "1")
+      piece = c;
+    else if (c == "1")
+      piece = term;
+    else if (c == "-1")
+      piece = "-" + term;
+    else if (GiNaC::is_a<GiNaC::add>(t.coefficient))
+      piece = "(" + c + ")*" + term;
+    else
+      piece = c + "*" + term;
+    if (s.empty())
+      s = piece;
+    else if (piece[0] == '-')
+      s += " - " + piece.substr(1);
+    else
+      s += " + " + piece;
+  }
+  return s.empty() ? "0" : s;
+}
+
+std::string list_text(const std::vector<std::string>& v, const std::string& last = " and ") {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (i > 0) s += i + 1 == v.size() ? last : ", ";
+    s += v[i];
+  }
+  return s;
+}
+
+}  // namespace
+
+std::string analysis_text(const symbolic::Analysis& a, const numeric::NumericChecks* checks) {
+  const symbolic::Model& m = *a.model;
+  const auto& p = a.problem;
+  const auto& id = a.identifiability;
+  const std::vector<std::string> names = program_angle_names(a);
+  std::string o;
+  auto line = [&](const std::string& s) { o += s + "\n"; };
+
+  line(fmt::format("Model {}{}", m.name, m.title.empty() ? "" : ": " + m.title));
+  if (!m.source.empty()) line("Source: " + m.source);
+  std::vector<std::string> fixed;
+  for (const auto& [j, v] : p.fixed)
+    fixed.push_back(fmt::format("{} = {} deg{}", m.angles[j].name, degrees_text(v.degrees),
+                                v.approximated ? " (to 1e-12 rad)" : ""));
+  for (std::size_t j : p.free_fixed) fixed.push_back(m.angles[j].name + " left symbolic");
+  line(fmt::format("Program angles: {}{}", names.empty() ? "none" : list_text(names, ", "),
+                   fixed.empty() ? "" : "; fixed: " + list_text(fixed, ", ")));
+  std::vector<std::string> interest;
+  for (const auto& q : m.parameters)
+    if (q.interest) interest.push_back(q.name);
+  line(fmt::format("Parameters: {} ({} of interest: {})", m.parameters.size(), interest.size(),
+                   list_text(interest, ", ")));
+
+  // Regressors.
+  std::size_t width = 4;
+  for (const auto& q : m.parameters) width = std::max(width, q.name.size());
+  for (std::size_t ch = 0; ch < m.channels.size(); ++ch) {
+    line("");
+    line(fmt::format("Regressors of {} in harmonic normal form", m.channels[ch].name));
+    for (std::size_t q = 0; q < m.parameters.size(); ++q)
+      line(fmt::format("  {:<{}}  {}", m.parameters[q].name, width, regressor_text(a, q, ch)));
+  }
+
+  // Modulation table and statements.
+  line("");
+  line("Modulation (x: the angle's harmonics occur in the regressor)");
+  std::vector<std::size_t> cols = p.program;
+  cols.insert(cols.end(), p.free_fixed.begin(), p.free_fixed.end());
+  std::sort(cols.begin(), cols.end());
+  std::string head = fmt::format("  {:<{}}", "", width);
+  for (std::size_t j : cols) head += fmt::format("  {:^{}}", m.angles[j].name, std::max<std::size_t>(3, m.angles[j].name.size()));
+  line(head);
+  for (std::size_t q = 0; q < m.parameters.size(); ++q) {
+    std::string row = fmt::format("  {:<{}}", m.parameters[q].name, width);
+    for (std::size_t j : cols) {
+      const auto& mod = a.parameters[q].modulated_by;
+      const bool x = std::find(mod.begin(), mod.end(), j) != mod.end();
+      row += fmt::format("  {:^{}}", x ? "x" : ".", std::max<std::size_t>(3, m.angles[j].name.size()));
+    }
+    line(row);
+  }
+  for (std::size_t q = 0; q < m.parameters.size(); ++q) {
+    std::vector<std::string> by;
+    for (std::size_t j : a.parameters[q].modulated_by) by.push_back(m.angles[j].name);
+    const bool zero = a.parameters[q].harmonics.empty();
+    if (zero)
+      line(fmt::format("  {} does not enter the measurements", m.parameters[q].name));
+    else if (by.empty())
+      line(fmt::format("  {} is not modulated", m.parameters[q].name));
+    else
+      line(fmt::format("  {} is modulated {}by {}", m.parameters[q].name, by.size() == 1 ? "only " : "",
+                       list_text(by)));
+  }
+
+  // Blocks.
+  line("");
+  if (!a.blocks.empty() && a.blocks[0].angle) {
+    const std::string angle = m.angles[*a.blocks[0].angle].name;
+    line(fmt::format("Blocks by frequency separation in {} ({} block{})", angle, a.blocks.size(),
+                     a.blocks.size() == 1 ? "" : "s"));
+    for (std::size_t b = 0; b < a.blocks.size(); ++b)
+      line(fmt::format("  block {}: [{}]  through {}", b, names_text(m, a.blocks[b].parameters),
+                       harmonics_text(a.blocks[b].harmonics, angle)));
+  } else {
+    line("Blocks: none (no program angle separates the parameters)");
+  }
+
+  // Identifiability.
+  line("");
+  line("Identifiability over the continuum of positions");
+  line(fmt::format("  rank {} of {}; the integral (Gramian) criterion gives rank {}{}", id.rank,
+                   m.parameters.size(), a.gramian.rank,
+                   a.gramian.rank == id.rank ? " (agrees)" : " (DISAGREES)"));
+  std::vector<std::size_t> yes, no;
+  for (std::size_t q = 0; q < m.parameters.size(); ++q) (id.identifiable[q] ? yes : no).push_back(q);
+  line("  identifiable: " + (yes.empty() ? std::string("none") : names_text(m, yes)));
+  line("  not identifiable: " + (no.empty() ? std::string("none") : names_text(m, no)));
+  if (!id.null_space.empty()) {
+    line("  hidden directions (a basis of the null space):");
+    for (const auto& v : id.null_space) line("    " + combination_text(m, v));
+  }
+  if (!id.combinations.empty()) {
+    line("  identifiable combinations of the unidentifiable parameters:");
+    for (const auto& c : id.combinations) line("    " + combination_text(m, c));
+  }
+  if (id.degenerate_when.empty()) {
+    line("  no factor of the constants lowers the rank");
+  } else {
+    line("  the rank holds unless one of these vanishes:");
+    for (const auto& c : id.degenerate_when) {
+      std::string meaning;
+      if (auto k = m.find_constant(to_model_syntax(c.factor)))
+        if (!m.constants[*k].description.empty()) meaning = " (" + m.constants[*k].description + ")";
+      line(fmt::format("    {}{}: rank {}", to_model_syntax(c.factor), meaning, c.rank_when_zero));
+    }
+  }
+  for (const auto& n : id.notes) line("  note: " + n);
+  line(std::string("  parameters of interest: ") +
+       (a.interest_identifiable ? "all identifiable" : "NOT all identifiable"));
+
+  // Invariance.
+  for (const auto& v : a.invariance) {
+    const std::string angle = m.angles[v.angle].name;
+    if (v.generic) {
+      line(fmt::format("  {}: the parameters of interest are identifiable for generic {}", angle, angle));
+      continue;
+    }
+    std::vector<std::string> vals;
+    for (const auto& x : v.values) vals.push_back(degrees_text(x.degrees));
+    line("");
+    line("Invariance");
+    if (vals.empty())
+      line(fmt::format("  no value of {} makes every parameter of interest identifiable", angle));
+    else
+      line(fmt::format("  every parameter of interest is identifiable at {} = {} deg", angle,
+                       list_text(vals)));
+    for (const auto& n : v.notes) line("  note: " + n);
+  }
+
+  // Grid programs.
+  if (!a.grid.per_angle.empty()) {
+    line("");
+    line("Grid programs: fewest distinct values of each program angle");
+    for (std::size_t jj = 0; jj < a.grid.per_angle.size(); ++jj) {
+      const auto& mv = a.grid.per_angle[jj];
+      const std::string angle = m.angles[mv.angle].name;
+      std::vector<std::string> through;
+      std::size_t k = 0;
+      for (std::size_t i = 0; i < p.program.size(); ++i) {
+        if (i == jj) continue;
+        if (k < mv.witness_other.size()) {
+          const int h = mv.witness_other[k++];
+          through.push_back(h == 0 ? "constant in " + names[i] : "in " + harmonic_name(h, names[i]));
+        }
+      }
+      line(fmt::format("  {}: {}{}", angle, mv.minimum, mv.certified ? " (proved minimal)" : ""));
+      if (mv.lower_bound > 1 && !mv.witness_parameters.empty()) {
+        std::vector<std::string> fs;
+        for (int h : mv.witness_harmonics) fs.push_back(harmonic_name(h, angle));
+        line(fmt::format("    at least {}: the terms of {} {} carry {} functions of {} alone "
+                         "(through {}; parameters {}); fewer values cannot separate them",
+                         mv.lower_bound, m.channels[mv.witness_channel].name,
+                         through.empty() ? std::string("") : list_text(through), mv.lower_bound, angle,
+                         list_text(fs, ", "), names_text(m, mv.witness_parameters)));
+      }
+      std::vector<std::string> w;
+      for (double d : mv.witness_degrees) w.push_back(fmt::format("{:.2f}", d));
+      if (!w.empty())
+        line(fmt::format("    {} values suffice: exact rank {} with {} = {} deg", mv.minimum, id.rank,
+                         angle, list_text(w, ", ")));
+    }
+    line(std::string("  the grid of these counts together: ") +
+         (a.grid.joint ? "full rank (exact, at a witness grid)" : "NOT shown to have full rank"));
+  }
+
+  if (checks) {
+    line("");
+    std::vector<std::string> vals;
+    for (const auto& [n, v] : checks->fixed_angles) vals.push_back(fmt::format("{} = {:.4f} deg", n, v));
+    line(fmt::format("Checked numerically (seed {}{})", checks->seed,
+                     vals.empty() ? "" : "; " + list_text(vals, ", ")));
+    for (const auto& c : checks->checks)
+      line(fmt::format("  [{}] {}: {}", c.passed ? "ok" : "FAILED", c.name, c.detail));
+    if (!checks->all_passed()) line("  THE SYMBOLIC AND NUMERIC RESULTS DISAGREE");
+  }
+
+  line("");
+  line(fmt::format("Verdict: {} of {} parameters identifiable; parameters of interest {}.", yes.size(),
+                   m.parameters.size(), a.interest_identifiable ? "identifiable" : "NOT identifiable"));
+  return o;
+}
+
+}  // namespace harmonid::reports

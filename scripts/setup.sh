@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs what harmonid needs from Debian's packages, builds it, and runs the main job:
+# the analysis of the shipped seed model, with its report, into out/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(build-essential cmake pkg-config
+          libginac-dev libcln-dev libeigen3-dev libyaml-cpp-dev libcli11-dev libfmt-dev
+          nlohmann-json3-dev catch2 libbenchmark-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "Installing: ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -q
+  apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo ${HARMONID_CMAKE_ARGS:-}
+cmake --build build -j"$(nproc)"
+
+mkdir -p out
+./build/cli/harmonid analyze dtg-horizontal-stand --json out/dtg-horizontal-stand.json | tee out/dtg-horizontal-stand.txt
+./build/cli/harmonid analyze dtg-horizontal-stand --fix A=90 --json out/dtg-horizontal-stand-A90.json > out/dtg-horizontal-stand-A90.txt
+echo "Wrote out/dtg-horizontal-stand.{txt,json} and out/dtg-horizontal-stand-A90.{txt,json}"

@@ -1,0 +1,389 @@
+#include "symbolic/expression.h"
+
+#include <cctype>
+#include <set>
+#include <sstream>
+#include <vector>
+
+namespace harmonid::symbolic {
+
+namespace {
+
+const std::set<std::string>& reserved() {
+  static const std::set<std::string> names = {"sin",  "cos",  "tan",  "sqrt", "exp",
+                                              "hcat", "vcat", "pi",   "deg"};
+  return names;
+}
+
+enum class Tok { Number, Name, Op, LParen, RParen, Comma, End };
+
+struct Token {
+  Tok kind;
+  std::string text;
+  int column;  // 1-based
+};
+
+std::vector<Token> tokenize(const std::string& s) {
+  std::vector<Token> out;
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const char c = s[i];
+    const int col = static_cast<int>(i) + 1;
+    if (std::isspace(static_cast<unsigned char>(c))) {
+      ++i;
+    } else if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') {
+      std::size_t j = i;
+      while (j < s.size() && std::isdigit(static_cast<unsigned char>(s[j]))) ++j;
+      if (j < s.size() && s[j] == '.') {
+        ++j;
+        while (j < s.size() && std::isdigit(static_cast<unsigned char>(s[j]))) ++j;
+      }
+      if (j < s.size() && (s[j] == 'e' || s[j] == 'E')) {
+        std::size_t k = j + 1;
+        if (k < s.size() && (s[k] == '+' || s[k] == '-')) ++k;
+        if (k < s.size() && std::isdigit(static_cast<unsigned char>(s[k]))) {
+          while (k < s.size() && std::isdigit(static_cast<unsigned char>(s[k]))) ++k;
+          j = k;
+        }
+      }
+      std::string text = s.substr(i, j - i);
+      if (text == ".") throw ExpressionError(col, "unexpected '.'");
+      out.push_back({Tok::Number, text, col});
+      i = j;
+    } else if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
+      std::size_t j = i;
+      while (j < s.size() &&
+             (std::isalnum(static_cast<unsigned char>(s[j])) || s[j] == '_'))
+        ++j;
+      out.push_back({Tok::Name, s.substr(i, j - i), col});
+      i = j;
+    } else if (c == '+' || c == '-' || c == '*' || c == '/' || c == '^') {
+      out.push_back({Tok::Op, std::string(1, c), col});
+      ++i;
+    } else if (c == '(') {
+      out.push_back({Tok::LParen, "(", col});
+      ++i;
+    } else if (c == ')') {
+      out.push_back({Tok::RParen, ")", col});
+      ++i;
+    } else if (c == ',') {
+      out.push_back({Tok::Comma, ",", col});
+      ++i;
+    } else {
+      std::string shown = (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f)
+                              ? "a non-ASCII or control character"
+                              : std::string("'") + c + "'";
+      throw ExpressionError(col, "unexpected " + shown);
+    }
+  }
+  out.push_back({Tok::End, "", static_cast<int>(s.size()) + 1});
+  return out;
+}
+
+// An exact rational from a decimal literal such as 7.29e-5.
+GiNaC::ex parse_number(const Token& t) {
+  const std::string& s = t.text;
+  std::string digits;
+  long exp10 = 0;
+  std::size_t i = 0;
+  for (; i < s.size() && std::isdigit(static_cast<unsigned char>(s[i])); ++i) digits += s[i];
+  if (i < s.size() && s[i] == '.') {
+    ++i;
+    for (; i < s.size() && std::isdigit(static_cast<unsigned char>(s[i])); ++i) {
+      digits += s[i];
+      --exp10;
+    }
+  }
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    bool neg = false;
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) neg = s[i++] == '-';
+    long e = 0;
+    for (; i < s.size(); ++i) {
+      e = e * 10 + (s[i] - '0');
+      if (e > 1000) throw ExpressionError(t.column, "number out of range: " + s);
+    }
+    exp10 += neg ? -e : e;
+  }
+  if (digits.size() > 400) throw ExpressionError(t.column, "number too long: " + s);
+  std::size_t first = digits.find_first_not_of('0');
+  GiNaC::numeric mant = first == std::string::npos ? GiNaC::numeric(0)
+                                                   : GiNaC::numeric(digits.substr(first).c_str());
+  if (exp10 < -1000 || exp10 > 1000) throw ExpressionError(t.column, "number out of range: " + s);
+  return mant * GiNaC::pow(GiNaC::numeric(10), GiNaC::numeric(exp10));
+}
+
+class Parser {
+ public:
+  Parser(const std::string& text, const Scope& scope, const Limits& limits)
+      : toks_(tokenize(text)), scope_(scope), limits_(limits) {}
+
+  Value parse() {
+    Value v = expr();
+    if (peek().kind != Tok::End) fail(peek(), "unexpected '" + peek().text + "'");
+    return v;
+  }
+
+ private:
+  std::vector<Token> toks_;
+  std::size_t pos_ = 0;
+  const Scope& scope_;
+  const Limits& limits_;
+  int depth_ = 0;
+
+  const Token& peek() const { return toks_[pos_]; }
+  const Token& next() { return toks_[pos_++]; }
+  [[noreturn]] static void fail(const Token& t, const std::string& msg) {
+    throw ExpressionError(t.column, msg);
+  }
+
+  struct DepthGuard {
+    Parser& p;
+    DepthGuard(Parser& parser, const Token& t) : p(parser) {
+      if (++p.depth_ > p.limits_.max_depth)
+        fail(t, "expression nested too deeply (more than " + std::to_string(p.limits_.max_depth) +
+                    " levels)");
+    }
+    ~DepthGuard() { --p.depth_; }
+  };
+
+  Value expr() {
+    DepthGuard g(*this, peek());
+    Value v = term();
+    while (peek().kind == Tok::Op && (peek().text == "+" || peek().text == "-")) {
+      const Token op = next();
+      Value r = term();
+      v = add(v, r, op.text == "-", op);
+    }
+    return v;
+  }
+
+  Value term() {
+    Value v = unary();
+    while (peek().kind == Tok::Op && (peek().text == "*" || peek().text == "/")) {
+      const Token op = next();
+      Value r = unary();
+      v = op.text == "*" ? multiply(v, r, op) : divide(v, r, op);
+    }
+    return v;
+  }
+
+  Value unary() {
+    DepthGuard g(*this, peek());
+    if (peek().kind == Tok::Op && (peek().text == "-" || peek().text == "+")) {
+      const Token op = next();
+      Value v = unary();
+      if (op.text == "-")
+        for (auto& e : v.entries) e = -e;
+      return v;
+    }
+    return power();
+  }
+
+  Value power() {
+    const Token start = peek();
+    Value base = primary();
+    if (peek().kind == Tok::Op && peek().text == "^") {
+      const Token op = next();
+      Value e = unary();
+      if (!base.is_scalar()) fail(op, "cannot raise a " + base.shape() + " matrix to a power");
+      if (!e.is_scalar()) fail(op, "an exponent must be a scalar, not a " + e.shape() + " matrix");
+      const GiNaC::ex& ex = e.entries[0];
+      if (GiNaC::is_a<GiNaC::numeric>(ex)) {
+        const auto& n = GiNaC::ex_to<GiNaC::numeric>(ex);
+        if (!n.is_rational()) fail(op, "the exponent must be rational");
+        if (GiNaC::abs(n.numer()) > limits_.max_exponent || n.denom() > limits_.max_exponent)
+          fail(op, "exponent " + str(ex) + " exceeds the limit of " +
+                       std::to_string(limits_.max_exponent));
+      }
+      return Value::scalar(checked(op, [&] { return GiNaC::pow(base.entries[0], ex); }));
+    }
+    (void)start;
+    return base;
+  }
+
+  static std::string str(const GiNaC::ex& e) {
+    std::ostringstream os;
+    os << e;
+    return os.str();
+  }
+
+  template <class F>
+  GiNaC::ex checked(const Token& at, F&& f) {
+    try {
+      GiNaC::ex r = f();
+      return r;
+    } catch (const std::exception& err) {
+      std::string what = err.what();
+      if (what.find("division by zero") != std::string::npos)
+        fail(at, "division by zero");
+      if (what.find("pow(0,0)") != std::string::npos || what.find("0^0") != std::string::npos)
+        fail(at, "0^0 is undefined");
+      fail(at, "cannot evaluate: " + what);
+    }
+  }
+
+  Value primary() {
+    const Token t = next();
+    switch (t.kind) {
+      case Tok::Number:
+        return Value::scalar(parse_number(t));
+      case Tok::LParen: {
+        Value v = expr();
+        if (peek().kind != Tok::RParen) fail(peek(), "expected ')'");
+        next();
+        return v;
+      }
+      case Tok::Name:
+        if (peek().kind == Tok::LParen) return call(t);
+        return lookup(t);
+      case Tok::End:
+        fail(t, "unexpected end of expression");
+      default:
+        fail(t, "unexpected '" + t.text + "'");
+    }
+  }
+
+  Value lookup(const Token& t) {
+    if (t.text == "pi") return Value::scalar(GiNaC::Pi);
+    if (t.text == "deg") return Value::scalar(GiNaC::Pi / 180);
+    if (reserved().count(t.text)) fail(t, "'" + t.text + "' is a function: write " + t.text + "(...)");
+    auto it = scope_.find(t.text);
+    if (it == scope_.end()) fail(t, "unknown name '" + t.text + "'");
+    return it->second;
+  }
+
+  Value call(const Token& name) {
+    DepthGuard g(*this, name);
+    next();  // '('
+    std::vector<Value> args;
+    std::vector<Token> arg_tokens;
+    if (peek().kind == Tok::RParen) fail(peek(), name.text + "() needs an argument");
+    for (;;) {
+      arg_tokens.push_back(peek());
+      args.push_back(expr());
+      if (peek().kind == Tok::Comma) {
+        next();
+        continue;
+      }
+      if (peek().kind != Tok::RParen) fail(peek(), "expected ',' or ')'");
+      next();
+      break;
+    }
+    const std::string& f = name.text;
+    if (f == "hcat" || f == "vcat") return concatenate(f == "hcat", args, name);
+    if (f == "sin" || f == "cos" || f == "tan" || f == "sqrt" || f == "exp") {
+      if (args.size() != 1) fail(name, f + "() takes one argument");
+      if (!args[0].is_scalar()) fail(arg_tokens[0], f + "() of a " + args[0].shape() + " matrix");
+      const GiNaC::ex& a = args[0].entries[0];
+      return Value::scalar(checked(name, [&]() -> GiNaC::ex {
+        if (f == "sin") return GiNaC::sin(a);
+        if (f == "cos") return GiNaC::cos(a);
+        if (f == "tan") return GiNaC::tan(a);
+        if (f == "sqrt") return GiNaC::sqrt(a);
+        return GiNaC::exp(a);
+      }));
+    }
+    if (scope_.count(f)) fail(name, "'" + f + "' is not a function");
+    fail(name, "unknown function '" + f + "'");
+  }
+
+  Value concatenate(bool horizontal, const std::vector<Value>& args, const Token& at) {
+    std::size_t rows = 0, cols = 0;
+    for (const Value& a : args) {
+      if (horizontal) {
+        if (rows == 0) rows = a.rows;
+        if (a.rows != rows)
+          fail(at, "hcat: blocks have " + std::to_string(rows) + " and " + std::to_string(a.rows) +
+                       " rows");
+        cols += a.cols;
+      } else {
+        if (cols == 0) cols = a.cols;
+        if (a.cols != cols)
+          fail(at, "vcat: blocks have " + std::to_string(cols) + " and " + std::to_string(a.cols) +
+                       " columns");
+        rows += a.rows;
+      }
+    }
+    if (rows * cols > limits_.max_entries) fail(at, "matrix too large");
+    Value out{rows, cols, std::vector<GiNaC::ex>(rows * cols)};
+    std::size_t offset = 0;
+    for (const Value& a : args) {
+      for (std::size_t i = 0; i < a.rows; ++i)
+        for (std::size_t j = 0; j < a.cols; ++j) {
+          if (horizontal)
+            out.at(i, offset + j) = a.at(i, j);
+          else
+            out.at(offset + i, j) = a.at(i, j);
+        }
+      offset += horizontal ? a.cols : a.rows;
+    }
+    return out;
+  }
+
+  Value add(const Value& a, const Value& b, bool subtract, const Token& op) {
+    if (a.rows != b.rows || a.cols != b.cols)
+      fail(op, std::string("cannot ") + (subtract ? "subtract" : "add") + " a " + a.shape() +
+                   " and a " + b.shape() + " value");
+    Value out = a;
+    for (std::size_t i = 0; i < out.entries.size(); ++i)
+      out.entries[i] = subtract ? a.entries[i] - b.entries[i] : a.entries[i] + b.entries[i];
+    return out;
+  }
+
+  Value multiply(const Value& a, const Value& b, const Token& op) {
+    if (a.is_scalar() || b.is_scalar()) {
+      const Value& m = a.is_scalar() ? b : a;
+      const GiNaC::ex& s = a.is_scalar() ? a.entries[0] : b.entries[0];
+      Value out = m;
+      for (auto& e : out.entries) e = a.is_scalar() ? s * e : e * s;
+      return out;
+    }
+    if (a.cols != b.rows)
+      fail(op, "cannot multiply a " + a.shape() + " by a " + b.shape() + " matrix");
+    if (a.rows * b.cols > limits_.max_entries) fail(op, "matrix too large");
+    Value out{a.rows, b.cols, std::vector<GiNaC::ex>(a.rows * b.cols)};
+    for (std::size_t i = 0; i < a.rows; ++i)
+      for (std::size_t j = 0; j < b.cols; ++j) {
+        GiNaC::exvector terms;
+        for (std::size_t k = 0; k < a.cols; ++k) {
+          if (a.at(i, k).is_zero() || b.at(k, j).is_zero()) continue;
+          terms.push_back(a.at(i, k) * b.at(k, j));
+        }
+        out.at(i, j) = GiNaC::add(terms);
+      }
+    return out;
+  }
+
+  Value divide(const Value& a, const Value& b, const Token& op) {
+    if (!b.is_scalar()) fail(op, "cannot divide by a " + b.shape() + " matrix");
+    if (b.entries[0].is_zero()) fail(op, "division by zero");
+    Value out = a;
+    for (auto& e : out.entries) e = checked(op, [&] { return e / b.entries[0]; });
+    return out;
+  }
+};
+
+}  // namespace
+
+bool is_reserved_name(const std::string& name) { return reserved().count(name) > 0; }
+
+bool is_identifier(const std::string& name) {
+  if (name.empty()) return false;
+  if (!(std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_')) return false;
+  for (char c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+  return true;
+}
+
+Value evaluate_expression(const std::string& text, const Scope& scope, const Limits& limits) {
+  if (text.size() > limits.max_length)
+    throw ExpressionError(1, "expression longer than " + std::to_string(limits.max_length) +
+                                 " characters");
+  if (text.find_first_not_of(" \t") == std::string::npos)
+    throw ExpressionError(1, "empty expression");
+  Parser p(text, scope, limits);
+  return p.parse();
+}
+
+}  // namespace harmonid::symbolic

@@ -1,0 +1,60 @@
+// Exact identifiability over the field of the constants (and free fixed angles):
+//   rank C, a basis of ker C (the hidden directions), which x_p are identifiable
+//   (e_p in the row space of C, i.e. v_p = 0 for every v in ker C), the identifiable
+//   combinations of the unidentifiable parameters U (a basis of rowspace(C) restricted to
+//   span{e_p : p in U}), and the conditions on the constants: the irreducible factors f
+//   whose vanishing lowers the rank.
+//
+// Work is split into the connected components of C (parameters that share a row), so
+// that rank, kernels and minors are computed block by block.
+//
+// Conditions: on a hypersurface f = 0 the rank drops only if every maximal minor
+// vanishes there, in particular the minor on the pivots found by elimination; so the
+// candidates are the irreducible factors of that minor, and each candidate is confirmed
+// exactly by substituting a point of f = 0 (solving f for a variable it contains
+// linearly) and recomputing the rank.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <string>
+#include <vector>
+
+#include "symbolic/problem.h"
+
+namespace harmonid::symbolic {
+
+/// A linear form sum_p c_p x_p (or a direction in parameter space).
+struct Combination {
+  std::vector<std::pair<std::size_t, GiNaC::ex>> terms;  ///< parameter index, coefficient
+};
+
+struct Condition {
+  GiNaC::ex factor;        ///< in the constants and fixed angles
+  GiNaC::ex field_factor;  ///< the same in the constants and half-angle tangents
+  std::size_t rank_when_zero = 0;
+};
+
+struct Identifiability {
+  std::size_t rank = 0;
+  std::vector<bool> identifiable;             ///< per parameter
+  std::vector<Combination> null_space;
+  std::vector<Combination> combinations;
+  std::vector<Condition> degenerate_when;
+  std::vector<std::string> notes;             ///< candidates that could not be decided
+  std::vector<std::vector<std::size_t>> components;  ///< parameter sets of C's blocks
+};
+
+/// The parameter sets of the connected components of C (zero columns left out).
+std::vector<std::vector<std::size_t>> components(const CoefficientMatrix& c, std::size_t np);
+
+/// The rows of `c.field` restricted to the columns `cols` (rows that vanish dropped).
+ExMatrix restrict_columns(const ExMatrix& m, const std::vector<std::size_t>& cols);
+
+Identifiability identify(const Problem& p, const CoefficientMatrix& c, bool conditions = true);
+
+/// The irreducible non-constant factors of a polynomial, without multiplicity and without
+/// 1 + u^2 (never zero for a real angle).
+std::vector<GiNaC::ex> irreducible_factors(const GiNaC::ex& poly, const Problem& p);
+
+}  // namespace harmonid::symbolic

@@ -1,0 +1,77 @@
+#include "symbolic/model.h"
+
+#include <cmath>
+
+namespace harmonid::symbolic {
+
+namespace {
+template <class T>
+std::optional<std::size_t> find_by_name(const std::vector<T>& v, const std::string& name) {
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (v[i].name == name) return i;
+  return std::nullopt;
+}
+}  // namespace
+
+std::optional<std::size_t> Model::find_angle(const std::string& n) const {
+  return find_by_name(angles, n);
+}
+std::optional<std::size_t> Model::find_constant(const std::string& n) const {
+  return find_by_name(constants, n);
+}
+std::optional<std::size_t> Model::find_parameter(const std::string& n) const {
+  return find_by_name(parameters, n);
+}
+
+std::vector<std::size_t> Model::program_angles() const {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < angles.size(); ++i)
+    if (!angles[i].fixed) out.push_back(i);
+  return out;
+}
+
+std::map<std::string, double> Model::constant_values(
+    const std::map<std::string, double>& overrides) const {
+  // Substitute until no constant symbol is left; the loader rejected cycles, so at most
+  // constants.size() rounds are needed.
+  GiNaC::exmap known;
+  for (const auto& c : constants) {
+    auto o = overrides.find(c.name);
+    if (o != overrides.end()) known[c.symbol] = GiNaC::numeric(o->second);
+  }
+  std::map<std::string, double> out;
+  for (const auto& c : constants) {
+    if (known.count(c.symbol)) continue;
+    if (c.value_text.empty())
+      throw InputError(Place{file, "constants." + c.name, 0, 0},
+                       "the constant '" + c.name + "' has no value (give one, or --set " + c.name +
+                           "=...)");
+  }
+  for (const auto& c : constants) {
+    GiNaC::ex v = known.count(c.symbol) ? known[c.symbol] : c.value;
+    for (std::size_t round = 0; round <= constants.size(); ++round) {
+      GiNaC::ex next = v;
+      for (const auto& d : constants)
+        if (next.has(d.symbol)) next = next.subs(d.symbol == (known.count(d.symbol) ? known[d.symbol] : d.value));
+      if (next.is_equal(v)) break;
+      v = next;
+    }
+    GiNaC::ex num;
+    try {
+      num = GiNaC::evalf(v);
+    } catch (const std::exception& e) {
+      throw InputError(Place{file, "constants." + c.name, 0, 0},
+                       std::string("cannot evaluate the value: ") + e.what());
+    }
+    double d = NAN;
+    if (GiNaC::is_a<GiNaC::numeric>(num) && GiNaC::ex_to<GiNaC::numeric>(num).is_real())
+      d = GiNaC::ex_to<GiNaC::numeric>(num).to_double();
+    if (!std::isfinite(d))
+      throw InputError(Place{file, "constants." + c.name, 0, 0},
+                       "the value of '" + c.name + "' is not a finite real number");
+    out[c.name] = d;
+  }
+  return out;
+}
+
+}  // namespace harmonid::symbolic

@@ -1,0 +1,109 @@
+// The measurement model of a test stand, as loaded from a model file.
+//
+// Each channel c is a scalar measurement that is affine in the parameters x:
+//     I_c(t; k, x) = sum_p  h_{c,p}(t; k) x_p  +  u_c(t; k)
+// where t are the angles (program angles vary between positions, fixed angles keep one
+// value for a program) and k the known constants. The regressors h_{c,p} are
+// trigonometric polynomials in the program angles (seed paper, eq. (1)).
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "symbolic/errors.h"
+
+namespace harmonid::symbolic {
+
+struct Angle {
+  std::string name;
+  std::string latex;
+  std::string description;
+  bool fixed = false;       ///< keeps one value for a whole program
+  double min_deg = 0.0;     ///< range of the stand, degrees
+  double max_deg = 360.0;
+  GiNaC::realsymbol symbol;
+};
+
+struct Constant {
+  std::string name;
+  std::string latex;
+  std::string description;
+  std::string value_text;   ///< as written; empty when no value is given
+  GiNaC::ex value;          ///< expression in other constants, pi, deg; empty when none
+  GiNaC::realsymbol symbol;
+};
+
+struct Parameter {
+  std::string name;
+  std::string group;
+  std::string latex;
+  bool interest = true;
+  GiNaC::realsymbol symbol;
+};
+
+struct Group {
+  std::string name;
+  std::vector<std::size_t> members;  ///< indices into Model::parameters
+};
+
+/// A scalar or a matrix (row-major); a 1x1 matrix is a scalar.
+struct Value {
+  std::size_t rows = 1;
+  std::size_t cols = 1;
+  std::vector<GiNaC::ex> entries;
+
+  static Value scalar(const GiNaC::ex& e) { return Value{1, 1, {e}}; }
+  bool is_scalar() const { return rows == 1 && cols == 1; }
+  const GiNaC::ex& at(std::size_t i, std::size_t j) const { return entries[i * cols + j]; }
+  GiNaC::ex& at(std::size_t i, std::size_t j) { return entries[i * cols + j]; }
+  std::string shape() const { return std::to_string(rows) + "x" + std::to_string(cols); }
+};
+
+struct Definition {
+  std::string name;
+  std::string text;  ///< as written (a scalar) or empty for a matrix written as rows
+  Value value;
+};
+
+struct Channel {
+  std::string name;
+  std::string text;          ///< the expression as written
+  GiNaC::ex expression;      ///< built from the expression, definitions substituted
+  std::optional<double> noise;  ///< standard deviation
+  int line = 0;              ///< where the expression is written (1-based; 0 unknown)
+  int column = 0;
+};
+
+struct Model {
+  std::string name;
+  std::string title;
+  std::string source;
+  std::string file;  ///< where it was loaded from
+
+  std::vector<Angle> angles;
+  std::vector<Constant> constants;
+  std::vector<Parameter> parameters;
+  std::vector<Group> groups;
+  std::vector<Definition> definitions;
+  std::vector<Channel> channels;
+
+  std::optional<std::size_t> find_angle(const std::string& name) const;
+  std::optional<std::size_t> find_constant(const std::string& name) const;
+  std::optional<std::size_t> find_parameter(const std::string& name) const;
+
+  /// Indices of the program (non-fixed) angles, in declaration order.
+  std::vector<std::size_t> program_angles() const;
+
+  /// Numeric values of the constants (radians for angles inside expressions), with
+  /// `overrides` (name -> value) replacing written values. Throws InputError when a
+  /// constant has no value, its value is not finite, or the values refer to each other
+  /// in a cycle.
+  std::map<std::string, double> constant_values(
+      const std::map<std::string, double>& overrides = {}) const;
+};
+
+}  // namespace harmonid::symbolic

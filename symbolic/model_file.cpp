@@ -1,0 +1,458 @@
+#include "symbolic/model_file.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "symbolic/regressors.h"
+
+namespace harmonid::symbolic {
+
+namespace {
+
+constexpr std::size_t kMaxFileBytes = 16u << 20;
+
+class Loader {
+ public:
+  Loader(std::string file, const Limits& limits) : file_(std::move(file)), limits_(limits) {}
+
+  Model load(const std::string& text) {
+    YAML::Node root;
+    try {
+      root = YAML::Load(text);
+    } catch (const YAML::ParserException& e) {
+      throw InputError(Place{file_, "", e.mark.line + 1, e.mark.column + 1},
+                       "YAML syntax error: " + e.msg);
+    } catch (const YAML::Exception& e) {
+      throw InputError(Place{file_, "", 0, 0}, std::string("cannot read YAML: ") + e.what());
+    }
+    if (!root.IsMap()) fail(root, "", "a model file must be a YAML mapping of keys");
+    check_keys(root, "",
+               {"name", "title", "source", "angles", "constants", "parameters", "interest",
+                "latex", "definitions", "measurements", "noise"});
+    m_.file = file_;
+    load_header(root);
+    load_angles(require(root, "angles", ""));
+    if (root["constants"]) load_constants(root["constants"]);
+    load_parameters(require(root, "parameters", ""));
+    if (root["interest"]) load_interest(root["interest"]);
+    if (root["latex"]) load_latex(root["latex"]);
+    load_constant_values();
+    if (root["definitions"]) load_definitions(root["definitions"]);
+    load_measurements(require(root, "measurements", ""));
+    if (root["noise"]) load_noise(root["noise"]);
+    extract_regressors(m_, limits_);  // affine and trigonometric, or an InputError
+    return std::move(m_);
+  }
+
+ private:
+  std::string file_;
+  const Limits& limits_;
+  Model m_;
+  Scope scope_;
+  std::map<std::string, std::string> taken_;  // name -> key path where it was defined
+
+  Place at(const YAML::Node& n, const std::string& path) const {
+    const YAML::Mark mk = n.Mark();
+    const bool known = mk.line >= 0 && !mk.is_null();
+    return Place{file_, path, known ? mk.line + 1 : 0, known ? mk.column + 1 : 0};
+  }
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& path,
+                         const std::string& msg) const {
+    throw InputError(at(n, path), msg);
+  }
+  static std::string join(const std::string& a, const std::string& b) {
+    return a.empty() ? b : a + "." + b;
+  }
+
+  YAML::Node require(const YAML::Node& map, const std::string& key, const std::string& path) {
+    YAML::Node n = map[key];
+    if (!n) fail(map, path, "missing required key '" + join(path, key) + "'");
+    return n;
+  }
+
+  // Rejects unknown and duplicate keys of a mapping.
+  void check_keys(const YAML::Node& map, const std::string& path,
+                  const std::set<std::string>& allowed) {
+    std::set<std::string> seen;
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      const std::string key = scalar_key(it->first, path);
+      if (!seen.insert(key).second) fail(it->first, join(path, key), "duplicate key '" + key + "'");
+      if (!allowed.empty() && !allowed.count(key)) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        fail(it->first, join(path, key), "unknown key '" + key + "' (expected one of: " + list + ")");
+      }
+    }
+  }
+
+  std::string scalar_key(const YAML::Node& key, const std::string& path) const {
+    if (!key.IsScalar()) fail(key, path, "a key must be a plain name");
+    return key.Scalar();
+  }
+
+  std::string scalar(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsScalar()) fail(n, path, "expected a single value, not a list or mapping");
+    return n.Scalar();
+  }
+
+  bool boolean(const YAML::Node& n, const std::string& path) const {
+    const std::string s = scalar(n, path);
+    if (s == "true" || s == "True" || s == "yes") return true;
+    if (s == "false" || s == "False" || s == "no") return false;
+    fail(n, path, "expected true or false, not '" + s + "'");
+  }
+
+  double number(const YAML::Node& n, const std::string& path) const {
+    const std::string s = scalar(n, path);
+    try {
+      Value v = evaluate_expression(s, {}, limits_);
+      const GiNaC::ex e = GiNaC::evalf(v.entries[0]);
+      if (GiNaC::is_a<GiNaC::numeric>(e) && GiNaC::ex_to<GiNaC::numeric>(e).is_real()) {
+        const double d = GiNaC::ex_to<GiNaC::numeric>(e).to_double();
+        if (std::isfinite(d)) return d;
+      }
+    } catch (const ExpressionError&) {
+    }
+    fail(n, path, "expected a number, not '" + s + "'");
+  }
+
+  void claim(const std::string& name, const YAML::Node& n, const std::string& path) {
+    if (!is_identifier(name))
+      fail(n, path, "'" + name + "' is not a valid name (letters, digits and '_', not starting with a digit)");
+    if (is_reserved_name(name))
+      fail(n, path, "'" + name + "' is reserved: it names a function or a built-in constant");
+    auto it = taken_.find(name);
+    if (it != taken_.end()) fail(n, path, "'" + name + "' is already defined at " + it->second);
+    taken_[name] = path;
+  }
+
+  void load_header(const YAML::Node& root) {
+    const YAML::Node name = require(root, "name", "");
+    m_.name = scalar(name, "name");
+    static const std::regex ok("[A-Za-z0-9_-]+");
+    if (!std::regex_match(m_.name, ok))
+      fail(name, "name", "a model name may hold only letters, digits, '-' and '_'");
+    if (root["title"]) m_.title = scalar(root["title"], "title");
+    if (root["source"]) m_.source = scalar(root["source"], "source");
+  }
+
+  void load_angles(const YAML::Node& node) {
+    if (!node.IsMap() || node.size() == 0)
+      fail(node, "angles", "'angles' must map at least one angle name to its description");
+    check_keys(node, "angles", {});
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      Angle a;
+      a.name = it->first.Scalar();
+      const std::string path = "angles." + a.name;
+      claim(a.name, it->first, path);
+      a.symbol = GiNaC::realsymbol(a.name);
+      a.latex = a.name;
+      const YAML::Node& v = it->second;
+      if (v && !v.IsNull()) {
+        if (!v.IsMap()) fail(v, path, "expected a mapping such as {latex: '\\alpha_1'}");
+        check_keys(v, path, {"latex", "description", "fixed", "range"});
+        if (v["latex"]) a.latex = scalar(v["latex"], path + ".latex");
+        if (v["description"]) a.description = scalar(v["description"], path + ".description");
+        if (v["fixed"]) a.fixed = boolean(v["fixed"], path + ".fixed");
+        if (v["range"]) {
+          const YAML::Node r = v["range"];
+          if (!r.IsSequence() || r.size() != 2)
+            fail(r, path + ".range", "a range is [min, max] in degrees");
+          a.min_deg = number(r[0], path + ".range[0]");
+          a.max_deg = number(r[1], path + ".range[1]");
+          if (!(a.min_deg < a.max_deg))
+            fail(r, path + ".range", "the range's minimum must be below its maximum");
+        }
+      }
+      scope_[a.name] = Value::scalar(a.symbol);
+      m_.angles.push_back(std::move(a));
+    }
+  }
+
+  std::map<std::string, YAML::Node> constant_nodes_;
+
+  void load_constants(const YAML::Node& node) {
+    if (node.IsNull()) return;
+    if (!node.IsMap()) fail(node, "constants", "'constants' must be a mapping of names");
+    check_keys(node, "constants", {});
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      Constant c;
+      c.name = it->first.Scalar();
+      const std::string path = "constants." + c.name;
+      claim(c.name, it->first, path);
+      c.symbol = GiNaC::realsymbol(c.name);
+      c.latex = c.name;
+      const YAML::Node& v = it->second;
+      if (v.IsScalar()) {
+        c.value_text = v.Scalar();
+        constant_nodes_[c.name] = v;
+      } else if (v.IsMap()) {
+        check_keys(v, path, {"value", "latex", "description"});
+        if (v["value"]) {
+          c.value_text = scalar(v["value"], path + ".value");
+          constant_nodes_[c.name] = v["value"];
+        }
+        if (v["latex"]) c.latex = scalar(v["latex"], path + ".latex");
+        if (v["description"]) c.description = scalar(v["description"], path + ".description");
+      } else if (!v.IsNull()) {
+        fail(v, path, "expected a value or a mapping such as {value: 15.04, latex: '\\Omega'}");
+      }
+      scope_[c.name] = Value::scalar(c.symbol);
+      m_.constants.push_back(std::move(c));
+    }
+  }
+
+  void load_parameters(const YAML::Node& node) {
+    if (!node.IsMap() || node.size() == 0)
+      fail(node, "parameters", "'parameters' must map group names to lists of parameter names");
+    check_keys(node, "parameters", {});
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      Group g;
+      g.name = it->first.Scalar();
+      const std::string path = "parameters." + g.name;
+      claim(g.name, it->first, path);
+      const YAML::Node& list = it->second;
+      if (!list.IsSequence()) fail(list, path, "a group is a list of parameter names, e.g. [w0, wX]");
+      if (list.size() == 0) fail(list, path, "a group needs at least one parameter");
+      Value column{list.size(), 1, {}};
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        const std::string ppath = path + "[" + std::to_string(i) + "]";
+        Parameter p;
+        p.name = scalar(list[i], ppath);
+        claim(p.name, list[i], ppath);
+        p.group = g.name;
+        p.latex = p.name;
+        p.symbol = GiNaC::realsymbol(p.name);
+        scope_[p.name] = Value::scalar(p.symbol);
+        column.entries.push_back(p.symbol);
+        g.members.push_back(m_.parameters.size());
+        m_.parameters.push_back(std::move(p));
+      }
+      scope_[g.name] = column;
+      m_.groups.push_back(std::move(g));
+    }
+  }
+
+  void load_interest(const YAML::Node& node) {
+    if (!node.IsSequence() || node.size() == 0)
+      fail(node, "interest", "'interest' is a list of groups or parameters, e.g. [w]");
+    for (auto& p : m_.parameters) p.interest = false;
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const std::string path = "interest[" + std::to_string(i) + "]";
+      const std::string name = scalar(node[i], path);
+      bool found = false;
+      for (const auto& g : m_.groups)
+        if (g.name == name) {
+          for (std::size_t k : g.members) m_.parameters[k].interest = true;
+          found = true;
+        }
+      if (auto k = m_.find_parameter(name)) {
+        m_.parameters[*k].interest = true;
+        found = true;
+      }
+      if (!found) fail(node[i], path, "'" + name + "' is neither a parameter group nor a parameter");
+    }
+  }
+
+  void load_latex(const YAML::Node& node) {
+    if (!node.IsMap()) fail(node, "latex", "'latex' maps names to their LaTeX form");
+    check_keys(node, "latex", {});
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const std::string name = it->first.Scalar();
+      const std::string path = "latex." + name;
+      const std::string tex = scalar(it->second, path);
+      if (auto k = m_.find_parameter(name))
+        m_.parameters[*k].latex = tex;
+      else if (auto a = m_.find_angle(name))
+        m_.angles[*a].latex = tex;
+      else if (auto c = m_.find_constant(name))
+        m_.constants[*c].latex = tex;
+      else
+        fail(it->first, path, "'" + name + "' is not a parameter, angle or constant of this model");
+    }
+  }
+
+  // Translates an expression error into the file's line and column.
+  [[noreturn]] void expression_failed(const YAML::Node& n, const std::string& path,
+                                      const std::string& text, const ExpressionError& e) const {
+    Place p = at(n, path);
+    const bool one_line = text.find('\n') == std::string::npos;
+    const bool quoted = n.Tag() == "!";
+    if (one_line && p.column > 0)
+      p.column += e.column() - 1 + (quoted ? 1 : 0);
+    throw InputError(p, std::string(e.what()) +
+                            (one_line ? "" : " (character " + std::to_string(e.column()) + ")"));
+  }
+
+  Value expression(const YAML::Node& n, const std::string& path, const Scope& scope) const {
+    const std::string text = scalar(n, path);
+    try {
+      return evaluate_expression(text, scope, limits_);
+    } catch (const ExpressionError& e) {
+      expression_failed(n, path, text, e);
+    }
+  }
+
+  void load_constant_values() {
+    Scope cscope;
+    for (const auto& c : m_.constants) cscope[c.name] = Value::scalar(c.symbol);
+    for (auto& c : m_.constants) {
+      if (c.value_text.empty()) continue;
+      const YAML::Node& n = constant_nodes_.at(c.name);
+      const std::string path = "constants." + c.name + (n.IsScalar() && n.Mark().line >= 0 ? "" : "");
+      Scope limited = cscope;
+      Value v;
+      try {
+        v = evaluate_expression(c.value_text, limited, limits_);
+      } catch (const ExpressionError& e) {
+        // Name an angle or parameter plainly: a constant's value may use only constants.
+        expression_failed(n, "constants." + c.name + ".value", c.value_text, e);
+      }
+      if (!v.is_scalar()) fail(n, "constants." + c.name + ".value", "a constant's value must be a scalar");
+      c.value = v.entries[0];
+    }
+    // Cycles: a constant may use others written anywhere, but not itself through them.
+    std::map<std::string, int> state;
+    std::function<void(std::size_t)> visit = [&](std::size_t i) {
+      const Constant& c = m_.constants[i];
+      int& s = state[c.name];
+      if (s == 2) return;
+      if (s == 1)
+        fail(constant_nodes_.at(c.name), "constants." + c.name + ".value",
+             "the value of '" + c.name + "' depends on itself");
+      s = 1;
+      for (std::size_t j = 0; j < m_.constants.size(); ++j)
+        if (!c.value_text.empty() && c.value.has(m_.constants[j].symbol)) visit(j);
+      s = 2;
+    };
+    for (std::size_t i = 0; i < m_.constants.size(); ++i) visit(i);
+  }
+
+  void load_definitions(const YAML::Node& node) {
+    if (node.IsNull()) return;
+    if (!node.IsMap()) fail(node, "definitions", "'definitions' is a mapping of names to values");
+    check_keys(node, "definitions", {});
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      Definition d;
+      d.name = it->first.Scalar();
+      const std::string path = "definitions." + d.name;
+      claim(d.name, it->first, path);
+      const YAML::Node& v = it->second;
+      if (v.IsScalar()) {
+        d.text = v.Scalar();
+        d.value = expression(v, path, scope_);
+      } else if (v.IsSequence()) {
+        d.value = matrix(v, path);
+      } else {
+        fail(v, path, "a definition is an expression, a list of rows, or a flat list (a column)");
+      }
+      scope_[d.name] = d.value;
+      m_.definitions.push_back(std::move(d));
+    }
+  }
+
+  GiNaC::ex entry(const YAML::Node& n, const std::string& path) const {
+    Value v = expression(n, path, scope_);
+    if (!v.is_scalar()) fail(n, path, "a matrix entry must be a scalar, not a " + v.shape() + " value");
+    return v.entries[0];
+  }
+
+  Value matrix(const YAML::Node& v, const std::string& path) const {
+    if (v.size() == 0) fail(v, path, "an empty list is not a matrix");
+    const bool rows = v[0].IsSequence();
+    if (v.size() > limits_.max_entries) fail(v, path, "matrix too large");
+    Value out;
+    if (!rows) {  // a column vector
+      out.rows = v.size();
+      out.cols = 1;
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        const std::string p = path + "[" + std::to_string(i) + "]";
+        if (v[i].IsSequence())
+          fail(v[i], p, "mixes rows and single entries: write every row as a list");
+        out.entries.push_back(entry(v[i], p));
+      }
+      return out;
+    }
+    out.rows = v.size();
+    out.cols = v[0].size();
+    if (out.cols == 0) fail(v[0], path + "[0]", "an empty row");
+    if (out.rows * out.cols > limits_.max_entries) fail(v, path, "matrix too large");
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const std::string p = path + "[" + std::to_string(i) + "]";
+      if (!v[i].IsSequence()) fail(v[i], p, "mixes rows and single entries: write every row as a list");
+      if (v[i].size() != out.cols)
+        fail(v[i], p, "row " + std::to_string(i) + " has " + std::to_string(v[i].size()) +
+                          " entries, row 0 has " + std::to_string(out.cols));
+      for (std::size_t j = 0; j < v[i].size(); ++j)
+        out.entries.push_back(entry(v[i][j], p + "[" + std::to_string(j) + "]"));
+    }
+    return out;
+  }
+
+  void load_measurements(const YAML::Node& node) {
+    if (!node.IsMap() || node.size() == 0)
+      fail(node, "measurements", "'measurements' must map at least one channel name to its expression");
+    check_keys(node, "measurements", {});
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      Channel ch;
+      ch.name = it->first.Scalar();
+      const std::string path = "measurements." + ch.name;
+      claim(ch.name, it->first, path);
+      const YAML::Node& v = it->second;
+      ch.text = scalar(v, path);
+      Value val = expression(v, path, scope_);
+      if (!val.is_scalar())
+        fail(v, path, "a measurement must be a scalar, but this is a " + val.shape() + " matrix");
+      ch.expression = val.entries[0];
+      const Place p = at(v, path);
+      ch.line = p.line;
+      ch.column = p.column;
+      m_.channels.push_back(std::move(ch));
+    }
+  }
+
+  void load_noise(const YAML::Node& node) {
+    if (!node.IsMap()) fail(node, "noise", "'noise' maps channel names to standard deviations");
+    check_keys(node, "noise", {});
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const std::string name = it->first.Scalar();
+      const std::string path = "noise." + name;
+      Channel* ch = nullptr;
+      for (auto& c : m_.channels)
+        if (c.name == name) ch = &c;
+      if (!ch) fail(it->first, path, "'" + name + "' is not a measurement channel");
+      const double s = number(it->second, path);
+      if (!(s > 0)) fail(it->second, path, "a standard deviation must be positive");
+      ch->noise = s;
+    }
+  }
+};
+
+}  // namespace
+
+Model load_model_text(const std::string& text, const std::string& file, const Limits& limits) {
+  Loader loader(file, limits);
+  return loader.load(text);
+}
+
+Model load_model_file(const std::string& path, const Limits& limits) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(Place{path, "", 0, 0}, "cannot open the model file");
+  std::string text;
+  char buf[65536];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    text.append(buf, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxFileBytes)
+      throw InputError(Place{path, "", 0, 0}, "the model file is larger than 16 MiB");
+  }
+  if (in.bad()) throw InputError(Place{path, "", 0, 0}, "cannot read the model file");
+  return load_model_text(text, path, limits);
+}
+
+}  // namespace harmonid::symbolic

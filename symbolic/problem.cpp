@@ -1,0 +1,304 @@
+#include "symbolic/problem.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace harmonid::symbolic {
+
+using GiNaC::ex;
+
+namespace {
+
+bool has_trig(const ex& e) {
+  return e.has(GiNaC::sin(GiNaC::wild())) || e.has(GiNaC::cos(GiNaC::wild())) ||
+         e.has(GiNaC::tan(GiNaC::wild()));
+}
+
+// The continued-fraction approximation of x to within tol.
+GiNaC::numeric rationalize(double x, double tol) {
+  long long h0 = 0, h1 = 1, k0 = 1, k1 = 0;
+  double v = x;
+  for (int i = 0; i < 60; ++i) {
+    const double a = std::floor(v);
+    const long long ai = static_cast<long long>(a);
+    const long long h2 = ai * h1 + h0, k2 = ai * k1 + k0;
+    h0 = h1;
+    h1 = h2;
+    k0 = k1;
+    k1 = k2;
+    if (std::fabs(static_cast<double>(h1) / static_cast<double>(k1) - x) < tol) break;
+    const double frac = v - a;
+    if (frac < 1e-18) break;
+    v = 1.0 / frac;
+    if (std::fabs(v) > 1e15) break;
+  }
+  return GiNaC::numeric(static_cast<long>(h1)) / GiNaC::numeric(static_cast<long>(k1));
+}
+
+}  // namespace
+
+int max_harmonic(const Regressors& reg, std::size_t j) {
+  int m = 1;
+  for (const auto& ch : reg.channels) {
+    for (const auto& f : ch.form)
+      for (const auto& [k, c] : f.terms) m = std::max(m, std::abs(k[j]));
+    for (const auto& [k, c] : ch.known_form.terms) m = std::max(m, std::abs(k[j]));
+  }
+  return m;
+}
+
+namespace {
+
+void substitute(TrigPoly& p, std::size_t j, const AngleValue& v) {
+  TrigPoly out;
+  for (const auto& [k, c] : p.terms) {
+    const int h = k[j];
+    ex f = h == 0 ? ex(1) : (h > 0 ? v.cos_k[h] : v.sin_k[-h]);
+    HarmonicKey key = k;
+    key[j] = 0;
+    auto it = out.terms.find(key);
+    if (it == out.terms.end())
+      out.terms.emplace(key, c * f);
+    else
+      it->second += c * f;
+  }
+  canonicalize(out);
+  p = std::move(out);
+}
+
+}  // namespace
+
+AngleValue angle_value_half_tangent(const GiNaC::numeric& u0, int max_k) {
+  AngleValue v;
+  v.degrees = std::fmod(2 * std::atan(u0.to_double()) * 180 / M_PI + 360.0, 360.0);
+  const GiNaC::numeric d = 1 + u0 * u0;
+  const GiNaC::numeric c1 = (1 - u0 * u0) / d, s1 = 2 * u0 / d;
+  GiNaC::numeric c = 1, s = 0;
+  for (int k = 0; k <= max_k; ++k) {
+    v.cos_k.push_back(c);
+    v.sin_k.push_back(s);
+    const GiNaC::numeric cn = c * c1 - s * s1, sn = s * c1 + c * s1;
+    c = cn;
+    s = sn;
+  }
+  return v;
+}
+
+AngleValue angle_value_degrees(double degrees, int max_k) {
+  const GiNaC::numeric r = rationalize(degrees, 1e-9);
+  const ex a = r * GiNaC::Pi / 180;
+  AngleValue v;
+  v.degrees = degrees;
+  bool exact = true;
+  for (int k = 0; k <= max_k && exact; ++k) {
+    const ex c = GiNaC::cos(k * a), s = GiNaC::sin(k * a);
+    if (has_trig(c) || has_trig(s)) exact = false;
+    v.cos_k.push_back(c);
+    v.sin_k.push_back(s);
+  }
+  if (exact) return v;
+  const double half = std::fmod(degrees, 360.0) * M_PI / 360.0;
+  AngleValue approx = angle_value_half_tangent(rationalize(std::tan(half), 1e-13), max_k);
+  approx.degrees = degrees;
+  approx.approximated = true;
+  return approx;
+}
+
+std::vector<ex> Problem::field_symbols() const {
+  std::vector<ex> out;
+  for (const auto& c : model->constants) out.push_back(c.symbol);
+  for (const auto& [j, u] : half_tangent) out.push_back(u);
+  return out;
+}
+
+Problem prepare(const Model& model, const Regressors& reg,
+                const std::map<std::string, double>& fix_degrees) {
+  Problem p;
+  p.model = &model;
+  p.reg = reg;
+  for (const auto& [name, deg] : fix_degrees) {
+    auto j = model.find_angle(name);
+    if (!j) throw InputError(Place{"", "--fix " + name, 0, 0}, "'" + name + "' is not an angle of the model");
+    if (!model.angles[*j].fixed)
+      throw InputError(Place{"", "--fix " + name, 0, 0},
+                       "'" + name + "' is a program angle: only fixed angles take --fix");
+    if (!std::isfinite(deg))
+      throw InputError(Place{"", "--fix " + name, 0, 0}, "the value must be a finite number of degrees");
+  }
+  for (std::size_t j = 0; j < model.angles.size(); ++j) {
+    if (!model.angles[j].fixed) {
+      p.program.push_back(j);
+      continue;
+    }
+    auto it = fix_degrees.find(model.angles[j].name);
+    if (it == fix_degrees.end()) {
+      p.free_fixed.push_back(j);
+      p.half_tangent.emplace(j, GiNaC::realsymbol("u_" + model.angles[j].name));
+      continue;
+    }
+    const AngleValue v = angle_value_degrees(it->second, max_harmonic(reg, j));
+    for (auto& ch : p.reg.channels) {
+      for (auto& f : ch.form) substitute(f, j, v);
+      substitute(ch.known_form, j, v);
+    }
+    p.fixed.emplace(j, v);
+  }
+  return p;
+}
+
+Problem with_fixed_value(const Problem& src, std::size_t angle, const AngleValue& v) {
+  Problem p = src;
+  for (auto& ch : p.reg.channels) {
+    for (auto& f : ch.form) substitute(f, angle, v);
+    substitute(ch.known_form, angle, v);
+  }
+  p.free_fixed.erase(std::remove(p.free_fixed.begin(), p.free_fixed.end(), angle), p.free_fixed.end());
+  p.half_tangent.erase(angle);
+  p.fixed[angle] = v;
+  return p;
+}
+
+ex half_tangent_basis(int h, const ex& u) {
+  if (h == 0) return 1;
+  const int k = std::abs(h);
+  const ex d = 1 + u * u;
+  const ex c1 = (1 - u * u) / d, s1 = 2 * u / d;
+  ex c = 1, s = 0;
+  for (int i = 0; i < k; ++i) {
+    const ex cn = (c * c1 - s * s1).normal(), sn = (s * c1 + c * s1).normal();
+    c = cn;
+    s = sn;
+  }
+  return h > 0 ? c : s;
+}
+
+CoefficientMatrix coefficient_matrix(const Problem& p) {
+  CoefficientMatrix m;
+  const std::size_t np = p.parameter_count();
+  const auto& angles = p.reg.angles;
+  std::map<std::pair<std::size_t, HarmonicKey>, std::size_t> index;
+  struct Acc {
+    std::vector<GiNaC::exvector> trig, field;
+  };
+  std::vector<std::pair<std::size_t, HarmonicKey>> keys;
+  std::vector<Acc> acc;
+  for (std::size_t c = 0; c < p.reg.channels.size(); ++c) {
+    for (std::size_t q = 0; q < np; ++q) {
+      for (const auto& [k, coef] : p.reg.channels[c].form[q].terms) {
+        HarmonicKey kp;
+        for (std::size_t j : p.program) kp.push_back(k[j]);
+        ex t = coef, f = coef;
+        for (std::size_t j : p.free_fixed) {
+          t *= basis_function(k[j], angles[j]);
+          f *= half_tangent_basis(k[j], p.half_tangent.at(j));
+        }
+        auto key = std::make_pair(c, kp);
+        auto it = index.find(key);
+        std::size_t row;
+        if (it == index.end()) {
+          row = keys.size();
+          index.emplace(key, row);
+          keys.push_back(key);
+          acc.push_back(Acc{std::vector<GiNaC::exvector>(np), std::vector<GiNaC::exvector>(np)});
+        } else {
+          row = it->second;
+        }
+        acc[row].trig[q].push_back(t);
+        acc[row].field[q].push_back(f);
+      }
+    }
+  }
+  // Rows in channel order, then by harmonic.
+  std::vector<std::size_t> order(keys.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  HarmonicKeyLess less;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    if (keys[a].first != keys[b].first) return keys[a].first < keys[b].first;
+    return less(keys[a].second, keys[b].second);
+  });
+  for (std::size_t i : order) {
+    std::vector<ex> trow(np), frow(np);
+    ex denominator = 1;
+    bool nonzero = false;
+    for (std::size_t q = 0; q < np; ++q) {
+      trow[q] = GiNaC::ex(GiNaC::add(acc[i].trig[q])).expand();
+      frow[q] = GiNaC::normal(GiNaC::ex(GiNaC::add(acc[i].field[q])));
+      if (!frow[q].is_zero()) nonzero = true;
+      denominator = GiNaC::lcm(denominator, frow[q].denom());
+    }
+    if (!nonzero) continue;  // e.g. cos^2 A + sin^2 A - 1 folded to zero
+    for (auto& x : frow) x = GiNaC::normal(x * denominator);
+    m.row_channel.push_back(keys[i].first);
+    m.row_key.push_back(keys[i].second);
+    m.trig.push_back(std::move(trow));
+    m.field.push_back(std::move(frow));
+    m.row_scale.push_back(denominator);
+  }
+  return m;
+}
+
+namespace {
+
+// p(u) of degree <= D as sum_k a_k sin(B)^k cos(B)^(D-k) with B = A/2, D even, written in
+// integer harmonics of A.
+ex homogenize(const ex& poly, const GiNaC::realsymbol& u, int D, const ex& A) {
+  static const GiNaC::realsymbol B("B_half");
+  ex h = 0;
+  for (int k = 0; k <= D; ++k)
+    h += poly.coeff(u, k) * GiNaC::pow(GiNaC::sin(B), k) * GiNaC::pow(GiNaC::cos(B), D - k);
+  const TrigPoly t = to_trig_poly(h, {B}, {"B"});
+  ex out = 0;
+  for (const auto& [key, c] : t.terms) out += c * basis_function(key[0] / 2, A);
+  return out;
+}
+
+}  // namespace
+
+ex field_to_trig(const ex& e, const Problem& p) {
+  ex cur = GiNaC::normal(e);
+  for (const auto& [j, u] : p.half_tangent) {
+    if (!cur.has(u)) continue;
+    const ex nd = GiNaC::normal(cur).numer_denom();
+    const ex n = nd.op(0).expand(), d = nd.op(1).expand();
+    int D = std::max(n.degree(u), d.degree(u));
+    if (D % 2) ++D;
+    const ex A = p.reg.angles[j];
+    const ex tn = homogenize(n, u, D, A), td = homogenize(d, u, D, A);
+    cur = td.is_equal(1) ? tn : tn / td;
+    if (GiNaC::is_a<GiNaC::numeric>(td)) cur = (tn / td).expand();
+  }
+  return cur;
+}
+
+std::vector<ex> vector_to_trig(const std::vector<ex>& v, const Problem& p) {
+  ex den = 1;
+  for (const ex& x : v) den = GiNaC::lcm(den, GiNaC::normal(x).denom());
+  std::vector<ex> out;
+  for (const ex& x : v) out.push_back(GiNaC::normal(x * den).expand());
+  for (const auto& [j, u] : p.half_tangent) {
+    int D = 0;
+    for (const ex& x : out) D = std::max(D, x.degree(u));
+    if (D == 0) continue;
+    if (D % 2) ++D;
+    for (ex& x : out) x = homogenize(x, u, D, p.reg.angles[j]);
+  }
+  // A common numeric factor is arbitrary: make the integer content 1.
+  GiNaC::numeric g = 0;
+  auto coefficient = [](const ex& term) -> GiNaC::numeric {
+    if (GiNaC::is_a<GiNaC::numeric>(term)) return GiNaC::ex_to<GiNaC::numeric>(term);
+    if (GiNaC::is_a<GiNaC::mul>(term) && GiNaC::is_a<GiNaC::numeric>(term.op(term.nops() - 1)))
+      return GiNaC::ex_to<GiNaC::numeric>(term.op(term.nops() - 1));
+    return 1;
+  };
+  for (const ex& x : out) {
+    if (GiNaC::is_a<GiNaC::add>(x))
+      for (std::size_t i = 0; i < x.nops(); ++i) g = GiNaC::gcd(g, GiNaC::abs(coefficient(x.op(i))));
+    else if (!x.is_zero())
+      g = GiNaC::gcd(g, GiNaC::abs(coefficient(x)));
+  }
+  if (g.is_rational() && !g.is_zero() && g != 1)
+    for (ex& x : out) x = (x / g).expand();
+  return out;
+}
+
+}  // namespace harmonid::symbolic

@@ -1,0 +1,16 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+# One test file per source file, mirroring the tree: tests/symbolic/harmonics.test.cpp
+# tests symbolic/harmonics.cpp.
+file(GLOB_RECURSE HARMONID_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.test.cpp)
+add_executable(harmonid_tests main.cpp fixtures/models.cpp ${HARMONID_TEST_SOURCES})
+target_include_directories(harmonid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(harmonid_tests PRIVATE harmonid::cli_lib Catch2::Catch2)
+target_compile_definitions(harmonid_tests PRIVATE
+  HARMONID_TEST_MODELS="${PROJECT_SOURCE_DIR}/models"
+  HARMONID_TEST_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
+  HARMONID_EXECUTABLE="$<TARGET_FILE:harmonid>")
+add_dependencies(harmonid_tests harmonid)
+harmonid_warnings(harmonid_tests)
+catch_discover_tests(harmonid_tests)

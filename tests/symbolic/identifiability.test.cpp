@@ -1,0 +1,142 @@
+// Fixed examples, and properties on random trigonometric models: the exact results are
+// confirmed in floating point (rank, null space, combinations, conditions, invariance,
+// grid witnesses, Gramian).
+#include "symbolic/identifiability.h"
+
+#include <catch2/catch.hpp>
+
+#include "fixtures/models.h"
+#include "numeric/checks.h"
+#include "numeric/evaluator.h"
+#include "numeric/rank.h"
+#include "symbolic/analysis.h"
+#include "symbolic/model_file.h"
+#include "symbolic/printing.h"
+
+using namespace harmonid::symbolic;
+using GiNaC::ex;
+
+TEST_CASE("a hidden combination and a condition, by hand", "[symbolic][identifiability]") {
+  // y = p0 + k*p1 + cos(t)*p2 + (k - 1)*sin(t)*p3: p0, p1 share the constant regressor.
+  const Model m = load_model_text(R"(name: tiny
+angles: {t: {}}
+constants: {k: {value: 2}}
+parameters: {p: [p0, p1, p2, p3]}
+measurements: {y: p0 + k*p1 + cos(t)*p2 + (k - 1)*sin(t)*p3}
+)", "tiny.yaml");
+  const Analysis a = analyze(m);
+  const auto& id = a.identifiability;
+  CHECK(id.rank == 3);
+  CHECK(id.identifiable == std::vector<bool>{false, false, true, true});
+  REQUIRE(id.null_space.size() == 1);
+  REQUIRE(id.combinations.size() == 1);
+  // p0 + k*p1 is what the measurements see.
+  const auto& c = id.combinations[0].terms;
+  REQUIRE(c.size() == 2);
+  CHECK(GiNaC::normal(c[1].second / c[0].second - m.constants[0].symbol).is_zero());
+  // k - 1 = 0 hides p3; k = 0 makes p0 alone identifiable but does not lower the rank.
+  REQUIRE(id.degenerate_when.size() == 1);
+  CHECK(GiNaC::normal(id.degenerate_when[0].factor / (m.constants[0].symbol - 1)).is_equal(1));
+  CHECK(id.degenerate_when[0].rank_when_zero == 2);
+  CHECK(a.gramian.rank == 3);
+}
+
+TEST_CASE("a parameter in no measurement is hidden", "[symbolic][identifiability]") {
+  const Model m = load_model_text(R"(name: unused
+angles: {t: {}}
+parameters: {p: [p0, p1]}
+measurements: {y: p0*sin(t)}
+)", "unused.yaml");
+  const Analysis a = analyze(m);
+  CHECK(a.identifiability.rank == 1);
+  CHECK(a.identifiability.identifiable == std::vector<bool>{true, false});
+  CHECK(a.identifiability.null_space.size() == 1);
+  CHECK(a.parameters[1].harmonics.empty());
+  CHECK_FALSE(a.parameters[1].block);
+}
+
+TEST_CASE("random models: symbolic results hold numerically", "[symbolic][identifiability][property]") {
+  std::mt19937 gen(2024);
+  harmonid::testing::RandomModelOptions opts;
+  int models = 0;
+  for (int trial = 0; trial < 24; ++trial) {
+    opts.program_angles = 1 + trial % 3;
+    opts.fixed_angle = trial % 2 == 1;
+    opts.parameters = 3 + trial % 5;
+    opts.channels = 1 + (trial % 4 == 3);
+    const std::string text = harmonid::testing::random_model_text(gen, opts);
+    INFO(text);
+    const Model m = load_model_text(text, "random.yaml");
+    const Analysis a = analyze(m);
+    // The integral criterion agrees with frequency separation on every model.
+    CHECK(a.gramian.rank == a.identifiability.rank);
+    const auto checks = harmonid::numeric::check_analysis(a, m.constant_values(), 1 + trial);
+    for (const auto& c : checks.checks) {
+      INFO(c.name << ": " << c.detail);
+      CHECK(c.passed);
+    }
+    // The null space annihilates the regressors at fresh random positions.
+    std::map<std::string, double> fixed;
+    if (opts.fixed_angle) fixed["A"] = 33.3;
+    const harmonid::numeric::Evaluator ev(a.problem, m.constant_values(), fixed);
+    std::uniform_real_distribution<double> ang(-3, 3);
+    std::vector<harmonid::numeric::Position> pos(30, harmonid::numeric::Position(opts.program_angles));
+    for (auto& p : pos)
+      for (auto& t : p) t = ang(gen);
+    const Eigen::MatrixXd M = ev.matrix(pos);
+    GiNaC::exmap values;
+    for (const auto& c : m.constants) values[c.symbol] = GiNaC::numeric(m.constant_values().at(c.name));
+    if (opts.fixed_angle) values[m.angles.back().symbol] = GiNaC::numeric(33.3 * M_PI / 180);
+    for (const auto& v : a.identifiability.null_space) {
+      Eigen::VectorXd x = Eigen::VectorXd::Zero(m.parameters.size());
+      for (const auto& [q, coef] : v.terms)
+        x(q) = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(coef.subs(values))).to_double();
+      CHECK((M * x).norm() <= 1e-9 * M.norm() * x.norm());
+    }
+    // Symbolic rank equals the numeric rank at random positions.
+    CHECK(harmonid::numeric::numeric_rank(M).rank == a.identifiability.rank);
+    ++models;
+  }
+  CHECK(models == 24);
+}
+
+TEST_CASE("invariance values restore identifiability", "[symbolic][invariance][property]") {
+  // p1 shares p0's regressor unless cos(A) = 0; p2 shares p3's unless sin(A) = 0.
+  const Model m = load_model_text(R"(name: inv
+angles: {t: {}, A: {fixed: true}}
+constants: {k: {value: 3}}
+parameters: {p: [p0, p1, p2, p3]}
+interest: [p0]
+measurements: {y: p0*sin(t) + k*cos(A)*sin(t)*p1 + cos(2*t)*p2 + sin(A)*cos(2*t)*p3}
+)", "inv.yaml");
+  const Analysis a = analyze(m);
+  REQUIRE(a.invariance.size() == 1);
+  REQUIRE(a.invariance[0].values.size() == 2);
+  CHECK(a.invariance[0].values[0].degrees == Approx(90));
+  CHECK(a.invariance[0].values[1].degrees == Approx(270));
+  for (const auto& v : a.invariance[0].values) {
+    AnalysisOptions o;
+    o.fix["A"] = v.degrees;
+    CHECK(analyze(m, o).interest_identifiable);
+  }
+  AnalysisOptions other;
+  other.fix["A"] = 0;
+  CHECK_FALSE(analyze(m, other).interest_identifiable);
+  // p0 and p2 keep their own rows at every A: nothing lowers the rank.
+  CHECK(a.identifiability.rank == 2);
+  CHECK(a.identifiability.degenerate_when.empty());
+}
+
+TEST_CASE("a condition on a fixed angle", "[symbolic][identifiability]") {
+  // cos(A) = 0 merges p1 into nothing: its regressor vanishes at A = 90 and 270.
+  const Model m = load_model_text(R"(name: cond
+angles: {t: {}, A: {fixed: true}}
+parameters: {p: [p0, p1]}
+measurements: {y: p0*sin(t) + cos(A)*cos(t)*p1}
+)", "cond.yaml");
+  const Analysis a = analyze(m);
+  CHECK(a.identifiability.rank == 2);
+  REQUIRE(a.identifiability.degenerate_when.size() == 1);
+  CHECK(to_model_syntax(a.identifiability.degenerate_when[0].factor) == "cos(A)");
+  CHECK(a.identifiability.degenerate_when[0].rank_when_zero == 1);
+}
