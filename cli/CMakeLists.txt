@@ -1,8 +1,7 @@
-add_library(harmonid_cli_lib
-  analyze.cpp
-  common.cpp
-  models.cpp
-)
+# One file per subcommand; main.cpp is the executable's alone.
+file(GLOB HARMONID_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM HARMONID_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+add_library(harmonid_cli_lib ${HARMONID_CLI_SOURCES})
 add_library(harmonid::cli_lib ALIAS harmonid_cli_lib)
 target_link_libraries(harmonid_cli_lib PUBLIC harmonid::reports CLI11::CLI11)
 target_compile_definitions(harmonid_cli_lib PRIVATE HARMONID_MODELS_DIR="${HARMONID_MODELS_DIR}")

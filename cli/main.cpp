@@ -2,22 +2,28 @@
 // run_ function; errors are caught once here and mapped to exit codes.
 #include <CLI/CLI.hpp>
 
+#include <functional>
 #include <iostream>
 
 #include "cli/analyze.h"
 #include "cli/common.h"
 #include "cli/models.h"
 #include "symbolic/errors.h"
+// [subcommand headers]
 
 int main(int argc, char** argv) {
   using namespace harmonid::cli;
   CLI::App app{"harmonid: symbolic identifiability analysis for the calibration of inertial "
                "instruments on test stands"};
   app.require_subcommand(1);
+  std::vector<std::pair<std::string, std::function<int()>>> commands;
   AnalyzeOptions analyze;
-  ModelsOptions models;
   setup_analyze(app, analyze);
+  commands.emplace_back("analyze", [&] { return run_analyze(analyze, std::cout); });
+  // [subcommand setup]
+  ModelsOptions models;
   setup_models(app, models);
+  commands.emplace_back("models", [&] { return run_models(models, std::cout); });
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -29,8 +35,8 @@ int main(int argc, char** argv) {
     return kBadInput;
   }
   try {
-    if (app.got_subcommand("analyze")) return run_analyze(analyze, std::cout);
-    if (app.got_subcommand("models")) return run_models(models, std::cout);
+    for (const auto& [name, run] : commands)
+      if (app.got_subcommand(name)) return run();
   } catch (const harmonid::InputError& e) {
     std::cerr << "harmonid: " << e.what() << "\n";
     return kBadInput;
