@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <iostream>
+#include <map>
 
 #include "cli/analyze.h"
 #include "cli/common.h"
@@ -16,14 +17,14 @@ int main(int argc, char** argv) {
   CLI::App app{"harmonid: symbolic identifiability analysis for the calibration of inertial "
                "instruments on test stands"};
   app.require_subcommand(1);
-  std::vector<std::pair<std::string, std::function<int()>>> commands;
+  std::map<std::string, std::function<int()>> commands;
   AnalyzeOptions analyze;
   setup_analyze(app, analyze);
-  commands.emplace_back("analyze", [&] { return run_analyze(analyze, std::cout); });
+  commands["analyze"] = [&] { return run_analyze(analyze, std::cout); };
   // [subcommand setup]
   ModelsOptions models;
   setup_models(app, models);
-  commands.emplace_back("models", [&] { return run_models(models, std::cout); });
+  commands["models"] = [&] { return run_models(models, std::cout); };
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,6 +1,9 @@
 #include "symbolic/expression.h"
 
+#include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <new>
 #include <set>
 #include <sstream>
 #include <vector>
@@ -70,9 +73,10 @@ std::vector<Token> tokenize(const std::string& s) {
       out.push_back({Tok::Comma, ",", col});
       ++i;
     } else {
-      std::string shown = (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f)
-                              ? "a non-ASCII or control character"
-                              : std::string("'") + c + "'";
+      const auto u = static_cast<unsigned char>(c);
+      const std::string shown = u >= 0x80   ? "non-ASCII character"
+                                : u < 0x20 || u == 0x7f ? "control character"
+                                                        : std::string("character '") + c + "'";
       throw ExpressionError(col, "unexpected " + shown);
     }
   }
@@ -113,6 +117,17 @@ GiNaC::ex parse_number(const Token& t) {
   return mant * GiNaC::pow(GiNaC::numeric(10), GiNaC::numeric(exp10));
 }
 
+// Bits of the numerator and denominator of a rational; 0 for anything else.
+double rational_bits(const GiNaC::ex& e) {
+  if (!GiNaC::is_a<GiNaC::numeric>(e)) return 0;
+  const auto& n = GiNaC::ex_to<GiNaC::numeric>(e);
+  if (!n.is_rational()) return 0;
+  return static_cast<double>(n.numer().int_length()) + static_cast<double>(n.denom().int_length());
+}
+
+// Exact numbers grow without bound under repeated powers and products; this caps them.
+constexpr double kMaxNumberBits = 1 << 16;
+
 class Parser {
  public:
   Parser(const std::string& text, const Scope& scope, const Limits& limits)
@@ -148,7 +163,6 @@ class Parser {
   };
 
   Value expr() {
-    DepthGuard g(*this, peek());
     Value v = term();
     while (peek().kind == Tok::Op && (peek().text == "+" || peek().text == "-")) {
       const Token op = next();
@@ -169,9 +183,9 @@ class Parser {
   }
 
   Value unary() {
-    DepthGuard g(*this, peek());
     if (peek().kind == Tok::Op && (peek().text == "-" || peek().text == "+")) {
       const Token op = next();
+      DepthGuard g(*this, op);
       Value v = unary();
       if (op.text == "-")
         for (auto& e : v.entries) e = -e;
@@ -181,25 +195,50 @@ class Parser {
   }
 
   Value power() {
-    const Token start = peek();
     Value base = primary();
     if (peek().kind == Tok::Op && peek().text == "^") {
       const Token op = next();
       Value e = unary();
       if (!base.is_scalar()) fail(op, "cannot raise a " + base.shape() + " matrix to a power");
       if (!e.is_scalar()) fail(op, "an exponent must be a scalar, not a " + e.shape() + " matrix");
+      const GiNaC::ex& b = base.entries[0];
       const GiNaC::ex& ex = e.entries[0];
       if (GiNaC::is_a<GiNaC::numeric>(ex)) {
         const auto& n = GiNaC::ex_to<GiNaC::numeric>(ex);
         if (!n.is_rational()) fail(op, "the exponent must be rational");
-        if (GiNaC::abs(n.numer()) > limits_.max_exponent || n.denom() > limits_.max_exponent)
-          fail(op, "exponent " + str(ex) + " exceeds the limit of " +
-                       std::to_string(limits_.max_exponent));
+        check_exponent(op, n);
+        if (GiNaC::is_a<GiNaC::numeric>(b)) {
+          const auto& nb = GiNaC::ex_to<GiNaC::numeric>(b);
+          if (!n.is_integer() && nb.is_real() && nb.is_negative())
+            fail(op, "a negative number to a non-integer power is not real");
+          if (rational_bits(b) * GiNaC::abs(n).to_double() > kMaxNumberBits)
+            fail(op, "the number " + str(b) + "^" + str(ex) + " is too large");
+        }
       }
-      return Value::scalar(checked(op, [&] { return GiNaC::pow(base.entries[0], ex); }));
+      return Value::scalar(guard(op, checked(op, [&] { return GiNaC::pow(b, ex); })));
     }
-    (void)start;
     return base;
+  }
+
+  void check_exponent(const Token& at, const GiNaC::numeric& n) const {
+    if (GiNaC::abs(n.numer()) > limits_.max_exponent || n.denom() > limits_.max_exponent)
+      fail(at, "exponent " + str(n) + " exceeds the limit of " +
+                   std::to_string(limits_.max_exponent));
+  }
+
+  // Rejects results that merge into powers above the limit (x^200*x^200, (x^200)^2) or
+  // numbers too large, looking at the top levels of the expression only.
+  GiNaC::ex guard(const Token& at, const GiNaC::ex& e, int levels = 3) const {
+    if (GiNaC::is_a<GiNaC::numeric>(e)) {
+      if (rational_bits(e) > kMaxNumberBits) fail(at, "the result is too large a number");
+    } else if (GiNaC::is_a<GiNaC::power>(e)) {
+      if (GiNaC::is_a<GiNaC::numeric>(e.op(1)))
+        check_exponent(at, GiNaC::ex_to<GiNaC::numeric>(e.op(1)));
+      if (levels > 1) guard(at, e.op(0), levels - 1);
+    } else if (levels > 1 && (GiNaC::is_a<GiNaC::mul>(e) || GiNaC::is_a<GiNaC::add>(e))) {
+      for (std::size_t i = 0; i < e.nops(); ++i) guard(at, e.op(i), levels - 1);
+    }
+    return e;
   }
 
   static std::string str(const GiNaC::ex& e) {
@@ -213,6 +252,8 @@ class Parser {
     try {
       GiNaC::ex r = f();
       return r;
+    } catch (const std::bad_alloc&) {
+      throw;
     } catch (const std::exception& err) {
       std::string what = err.what();
       if (what.find("division by zero") != std::string::npos)
@@ -229,6 +270,7 @@ class Parser {
       case Tok::Number:
         return Value::scalar(parse_number(t));
       case Tok::LParen: {
+        DepthGuard g(*this, t);
         Value v = expr();
         if (peek().kind != Tok::RParen) fail(peek(), "expected ')'");
         next();
@@ -253,12 +295,22 @@ class Parser {
     return it->second;
   }
 
+  static bool is_function(const std::string& f) {
+    return f == "sin" || f == "cos" || f == "tan" || f == "sqrt" || f == "exp" || f == "hcat" ||
+           f == "vcat";
+  }
+
   Value call(const Token& name) {
+    const std::string& f = name.text;
+    if (!is_function(f)) {
+      if (scope_.count(f) || reserved().count(f)) fail(name, "'" + f + "' is not a function");
+      fail(name, "unknown function '" + f + "'");
+    }
     DepthGuard g(*this, name);
     next();  // '('
     std::vector<Value> args;
     std::vector<Token> arg_tokens;
-    if (peek().kind == Tok::RParen) fail(peek(), name.text + "() needs an argument");
+    if (peek().kind == Tok::RParen) fail(peek(), f + "() needs an argument");
     for (;;) {
       arg_tokens.push_back(peek());
       args.push_back(expr());
@@ -270,38 +322,40 @@ class Parser {
       next();
       break;
     }
-    const std::string& f = name.text;
-    if (f == "hcat" || f == "vcat") return concatenate(f == "hcat", args, name);
-    if (f == "sin" || f == "cos" || f == "tan" || f == "sqrt" || f == "exp") {
-      if (args.size() != 1) fail(name, f + "() takes one argument");
-      if (!args[0].is_scalar()) fail(arg_tokens[0], f + "() of a " + args[0].shape() + " matrix");
-      const GiNaC::ex& a = args[0].entries[0];
-      return Value::scalar(checked(name, [&]() -> GiNaC::ex {
-        if (f == "sin") return GiNaC::sin(a);
-        if (f == "cos") return GiNaC::cos(a);
-        if (f == "tan") return GiNaC::tan(a);
-        if (f == "sqrt") return GiNaC::sqrt(a);
-        return GiNaC::exp(a);
-      }));
-    }
-    if (scope_.count(f)) fail(name, "'" + f + "' is not a function");
-    fail(name, "unknown function '" + f + "'");
+    if (f == "hcat" || f == "vcat") return concatenate(f == "hcat", args, name, arg_tokens);
+    if (args.size() != 1) fail(name, f + "() takes one argument");
+    if (!args[0].is_scalar()) fail(arg_tokens[0], f + "() of a " + args[0].shape() + " matrix");
+    const GiNaC::ex& a = args[0].entries[0];
+    if (f == "sqrt" && GiNaC::is_a<GiNaC::numeric>(a) &&
+        GiNaC::ex_to<GiNaC::numeric>(a).is_real() && GiNaC::ex_to<GiNaC::numeric>(a).is_negative())
+      fail(arg_tokens[0], "sqrt() of a negative number is not real");
+    return Value::scalar(checked(name, [&]() -> GiNaC::ex {
+      if (f == "sin") return GiNaC::sin(a);
+      if (f == "cos") return GiNaC::cos(a);
+      if (f == "tan") return GiNaC::tan(a);
+      if (f == "sqrt") return GiNaC::sqrt(a);
+      return GiNaC::exp(a);
+    }));
   }
 
-  Value concatenate(bool horizontal, const std::vector<Value>& args, const Token& at) {
+  Value concatenate(bool horizontal, const std::vector<Value>& args, const Token& at,
+                    const std::vector<Token>& arg_tokens) {
     std::size_t rows = 0, cols = 0;
-    for (const Value& a : args) {
+    for (std::size_t k = 0; k < args.size(); ++k) {
+      const Value& a = args[k];
       if (horizontal) {
-        if (rows == 0) rows = a.rows;
+        if (k == 0) rows = a.rows;
         if (a.rows != rows)
-          fail(at, "hcat: blocks have " + std::to_string(rows) + " and " + std::to_string(a.rows) +
-                       " rows");
+          fail(arg_tokens[k], "hcat: block " + std::to_string(k + 1) + " has " +
+                                  std::to_string(a.rows) + " rows, the first has " +
+                                  std::to_string(rows));
         cols += a.cols;
       } else {
-        if (cols == 0) cols = a.cols;
+        if (k == 0) cols = a.cols;
         if (a.cols != cols)
-          fail(at, "vcat: blocks have " + std::to_string(cols) + " and " + std::to_string(a.cols) +
-                       " columns");
+          fail(arg_tokens[k], "vcat: block " + std::to_string(k + 1) + " has " +
+                                  std::to_string(a.cols) + " columns, the first has " +
+                                  std::to_string(cols));
         rows += a.rows;
       }
     }
@@ -335,8 +389,10 @@ class Parser {
     if (a.is_scalar() || b.is_scalar()) {
       const Value& m = a.is_scalar() ? b : a;
       const GiNaC::ex& s = a.is_scalar() ? a.entries[0] : b.entries[0];
+      if (rational_bits(s) + max_rational_bits(m) > kMaxNumberBits)
+        fail(op, "the result is too large a number");
       Value out = m;
-      for (auto& e : out.entries) e = a.is_scalar() ? s * e : e * s;
+      for (auto& e : out.entries) e = guard(op, a.is_scalar() ? s * e : e * s);
       return out;
     }
     if (a.cols != b.rows)
@@ -350,16 +406,22 @@ class Parser {
           if (a.at(i, k).is_zero() || b.at(k, j).is_zero()) continue;
           terms.push_back(a.at(i, k) * b.at(k, j));
         }
-        out.at(i, j) = GiNaC::add(terms);
+        out.at(i, j) = guard(op, GiNaC::add(terms));
       }
     return out;
+  }
+
+  static double max_rational_bits(const Value& v) {
+    double m = 0;
+    for (const auto& e : v.entries) m = std::max(m, rational_bits(e));
+    return m;
   }
 
   Value divide(const Value& a, const Value& b, const Token& op) {
     if (!b.is_scalar()) fail(op, "cannot divide by a " + b.shape() + " matrix");
     if (b.entries[0].is_zero()) fail(op, "division by zero");
     Value out = a;
-    for (auto& e : out.entries) e = checked(op, [&] { return e / b.entries[0]; });
+    for (auto& e : out.entries) e = guard(op, checked(op, [&] { return e / b.entries[0]; }));
     return out;
   }
 };
@@ -380,8 +442,10 @@ Value evaluate_expression(const std::string& text, const Scope& scope, const Lim
   if (text.size() > limits.max_length)
     throw ExpressionError(1, "expression longer than " + std::to_string(limits.max_length) +
                                  " characters");
-  if (text.find_first_not_of(" \t") == std::string::npos)
-    throw ExpressionError(1, "empty expression");
+  bool blank = true;
+  for (char c : text)
+    if (!std::isspace(static_cast<unsigned char>(c))) blank = false;
+  if (blank) throw ExpressionError(1, "empty expression");
   Parser p(text, scope, limits);
   return p.parse();
 }

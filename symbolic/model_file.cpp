@@ -2,9 +2,11 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
-#include <functional>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -22,15 +24,25 @@ class Loader {
   Loader(std::string file, const Limits& limits) : file_(std::move(file)), limits_(limits) {}
 
   Model load(const std::string& text) {
-    YAML::Node root;
+    text_ = text;
+    line_starts_.assign(1, 0);
+    for (std::size_t i = 0; i < text.size(); ++i)
+      if (text[i] == '\n') line_starts_.push_back(i + 1);
+    std::vector<YAML::Node> docs;
     try {
-      root = YAML::Load(text);
+      docs = YAML::LoadAll(text);
     } catch (const YAML::ParserException& e) {
-      throw InputError(Place{file_, "", e.mark.line + 1, e.mark.column + 1},
+      const bool known = !e.mark.is_null();
+      throw InputError(Place{file_, "", known ? e.mark.line + 1 : 0, known ? e.mark.column + 1 : 0},
                        "YAML syntax error: " + e.msg);
     } catch (const YAML::Exception& e) {
       throw InputError(Place{file_, "", 0, 0}, std::string("cannot read YAML: ") + e.what());
     }
+    if (docs.empty()) throw InputError(Place{file_, "", 0, 0}, "the model file is empty");
+    if (docs.size() > 1)
+      fail(docs[1], "", "a model file holds one YAML document, this one holds " +
+                            std::to_string(docs.size()));
+    YAML::Node root = docs[0];
     if (!root.IsMap()) fail(root, "", "a model file must be a YAML mapping of keys");
     check_keys(root, "",
                {"name", "title", "source", "angles", "constants", "parameters", "interest",
@@ -53,6 +65,8 @@ class Loader {
  private:
   std::string file_;
   const Limits& limits_;
+  std::string text_;                     // the file's text, to place errors in expressions
+  std::vector<std::size_t> line_starts_;  // offsets of the lines of text_
   Model m_;
   Scope scope_;
   std::map<std::string, std::string> taken_;  // name -> key path where it was defined
@@ -97,6 +111,7 @@ class Loader {
   }
 
   std::string scalar(const YAML::Node& n, const std::string& path) const {
+    if (n.IsNull()) fail(n, path, "expected a value, found none");
     if (!n.IsScalar()) fail(n, path, "expected a single value, not a list or mapping");
     return n.Scalar();
   }
@@ -176,6 +191,7 @@ class Loader {
   }
 
   std::map<std::string, YAML::Node> constant_nodes_;
+  std::map<std::string, std::string> constant_paths_;
 
   void load_constants(const YAML::Node& node) {
     if (node.IsNull()) return;
@@ -192,11 +208,13 @@ class Loader {
       if (v.IsScalar()) {
         c.value_text = v.Scalar();
         constant_nodes_[c.name] = v;
+        constant_paths_[c.name] = path;
       } else if (v.IsMap()) {
         check_keys(v, path, {"value", "latex", "description"});
         if (v["value"]) {
           c.value_text = scalar(v["value"], path + ".value");
           constant_nodes_[c.name] = v["value"];
+          constant_paths_[c.name] = path + ".value";
         }
         if (v["latex"]) c.latex = scalar(v["latex"], path + ".latex");
         if (v["description"]) c.description = scalar(v["description"], path + ".description");
@@ -278,16 +296,71 @@ class Loader {
     }
   }
 
+  // Where the character at `index` of the scalar `text` written at node `n` is in the file:
+  // follows the source from the node's mark, allowing for quotes and for the folding of
+  // line breaks (a plain or quoted scalar written over several lines). False when the
+  // source does not match the text (escape sequences, block scalars, tags).
+  bool locate(const YAML::Node& n, const std::string& text, std::size_t index, int& line,
+              int& column) const {
+    const YAML::Mark mk = n.Mark();
+    if (mk.is_null() || mk.line < 0 || static_cast<std::size_t>(mk.line) >= line_starts_.size())
+      return false;
+    std::size_t j = line_starts_[mk.line] + static_cast<std::size_t>(mk.column);
+    if (j > text_.size()) return false;
+    char quote = 0;
+    if (n.Tag() == "!") {
+      if (j >= text_.size() || (text_[j] != '\'' && text_[j] != '"')) return false;
+      quote = text_[j++];
+    } else if (n.Tag() != "?") {
+      return false;
+    }
+    auto is_blank = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
+    std::size_t i = 0;
+    while (i < index) {
+      if (j >= text_.size()) return false;
+      const char t = text[i];
+      const char c = text_[j];
+      if (t == ' ' || t == '\n') {
+        // A line break in the source folds into one space (or into newlines).
+        std::size_t k = j;
+        while (k < text_.size() && is_blank(text_[k])) ++k;
+        if (k < text_.size() && text_[k] == '\n') {
+          while (k < text_.size() && (is_blank(text_[k]) || text_[k] == '\n')) ++k;
+          j = k;
+          while (i < text.size() && (text[i] == ' ' || text[i] == '\n')) ++i;
+          continue;
+        }
+      }
+      if (quote == '\'' && t == '\'') {
+        if (text_.compare(j, 2, "''") != 0) return false;
+        j += 2;
+        ++i;
+        continue;
+      }
+      if (t != c || (quote && c == quote) || (quote == '"' && c == '\\')) return false;
+      ++i;
+      ++j;
+    }
+    const auto it = std::upper_bound(line_starts_.begin(), line_starts_.end(), j);
+    const std::size_t l = static_cast<std::size_t>(it - line_starts_.begin()) - 1;
+    line = static_cast<int>(l) + 1;
+    column = static_cast<int>(j - line_starts_[l]) + 1;
+    return true;
+  }
+
   // Translates an expression error into the file's line and column.
   [[noreturn]] void expression_failed(const YAML::Node& n, const std::string& path,
                                       const std::string& text, const ExpressionError& e) const {
     Place p = at(n, path);
-    const bool one_line = text.find('\n') == std::string::npos;
-    const bool quoted = n.Tag() == "!";
-    if (one_line && p.column > 0)
-      p.column += e.column() - 1 + (quoted ? 1 : 0);
-    throw InputError(p, std::string(e.what()) +
-                            (one_line ? "" : " (character " + std::to_string(e.column()) + ")"));
+    const std::size_t index = e.column() > 0 ? static_cast<std::size_t>(e.column() - 1) : 0;
+    int line = 0, column = 0;
+    if (index <= text.size() && locate(n, text, index, line, column)) {
+      p.line = line;
+      p.column = column;
+      throw InputError(p, e.what());
+    }
+    throw InputError(p, std::string(e.what()) + " (character " + std::to_string(e.column()) +
+                            " of the expression)");
   }
 
   Value expression(const YAML::Node& n, const std::string& path, const Scope& scope) const {
@@ -299,39 +372,84 @@ class Loader {
     }
   }
 
+  // The name written at the 1-based `column` of `text`, if an identifier starts there.
+  static std::string name_at(const std::string& text, int column) {
+    std::size_t i = column > 0 ? static_cast<std::size_t>(column - 1) : text.size();
+    std::size_t j = i;
+    while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '_'))
+      ++j;
+    return j > i ? text.substr(i, j - i) : std::string();
+  }
+
   void load_constant_values() {
     Scope cscope;
     for (const auto& c : m_.constants) cscope[c.name] = Value::scalar(c.symbol);
     for (auto& c : m_.constants) {
       if (c.value_text.empty()) continue;
       const YAML::Node& n = constant_nodes_.at(c.name);
-      const std::string path = "constants." + c.name + (n.IsScalar() && n.Mark().line >= 0 ? "" : "");
-      Scope limited = cscope;
+      const std::string& path = constant_paths_.at(c.name);
       Value v;
       try {
-        v = evaluate_expression(c.value_text, limited, limits_);
+        v = evaluate_expression(c.value_text, cscope, limits_);
       } catch (const ExpressionError& e) {
-        // Name an angle or parameter plainly: a constant's value may use only constants.
-        expression_failed(n, "constants." + c.name + ".value", c.value_text, e);
+        // A constant's value may use only constants: say so when it names something else.
+        const std::string name = name_at(c.value_text, e.column());
+        const auto it = taken_.find(name);
+        if (!name.empty() && it != taken_.end() && !cscope.count(name)) {
+          const std::string what = it->second.rfind("angles.", 0) == 0 ? "an angle"
+                                   : it->second.find('[') != std::string::npos
+                                       ? "a parameter"
+                                       : "a parameter group";
+          expression_failed(n, path, c.value_text,
+                            ExpressionError(e.column(), "'" + name + "' is " + what +
+                                                            ": a constant's value may use only "
+                                                            "numbers, pi, deg and other constants"));
+        }
+        expression_failed(n, path, c.value_text, e);
       }
-      if (!v.is_scalar()) fail(n, "constants." + c.name + ".value", "a constant's value must be a scalar");
+      if (!v.is_scalar()) fail(n, path, "a constant's value must be a scalar");
       c.value = v.entries[0];
     }
     // Cycles: a constant may use others written anywhere, but not itself through them.
-    std::map<std::string, int> state;
-    std::function<void(std::size_t)> visit = [&](std::size_t i) {
+    const std::size_t count = m_.constants.size();
+    std::vector<std::vector<std::size_t>> uses(count);
+    for (std::size_t i = 0; i < count; ++i) {
       const Constant& c = m_.constants[i];
-      int& s = state[c.name];
-      if (s == 2) return;
-      if (s == 1)
-        fail(constant_nodes_.at(c.name), "constants." + c.name + ".value",
-             "the value of '" + c.name + "' depends on itself");
-      s = 1;
-      for (std::size_t j = 0; j < m_.constants.size(); ++j)
-        if (!c.value_text.empty() && c.value.has(m_.constants[j].symbol)) visit(j);
-      s = 2;
-    };
-    for (std::size_t i = 0; i < m_.constants.size(); ++i) visit(i);
+      if (c.value_text.empty()) continue;
+      for (std::size_t j = 0; j < count; ++j)
+        if (c.value.has(m_.constants[j].symbol)) uses[i].push_back(j);
+    }
+    std::vector<int> state(count, 0);  // 0 unvisited, 1 on the path, 2 done
+    for (std::size_t root = 0; root < count; ++root) {
+      if (state[root] != 0) continue;
+      std::vector<std::pair<std::size_t, std::size_t>> path{{root, 0}};  // constant, next use
+      state[root] = 1;
+      while (!path.empty()) {
+        auto& [i, next] = path.back();
+        if (next == uses[i].size()) {
+          state[i] = 2;
+          path.pop_back();
+          continue;
+        }
+        const std::size_t j = uses[i][next++];
+        if (state[j] == 1) {
+          std::string cycle;
+          bool on = false;
+          for (const auto& step : path) {
+            on = on || step.first == j;
+            if (on) cycle += m_.constants[step.first].name + " -> ";
+          }
+          cycle += m_.constants[j].name;
+          const std::string& name = m_.constants[j].name;
+          fail(constant_nodes_.at(name), constant_paths_.at(name),
+               "the value of '" + name + "' depends on itself: " + cycle);
+        }
+        if (state[j] == 0) {
+          state[j] = 1;
+          path.push_back({j, 0});
+        }
+      }
+    }
   }
 
   void load_definitions(const YAML::Node& node) {
@@ -442,6 +560,9 @@ Model load_model_text(const std::string& text, const std::string& file, const Li
 }
 
 Model load_model_file(const std::string& path, const Limits& limits) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(Place{path, "", 0, 0}, "is a directory, not a model file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(Place{path, "", 0, 0}, "cannot open the model file");
   std::string text;
