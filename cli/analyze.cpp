@@ -5,6 +5,8 @@
 #include "cli/common.h"
 #include "numeric/checks.h"
 #include "reports/json.h"
+#include "reports/latex.h"
+#include "reports/pdf.h"
 #include "reports/output.h"
 #include "reports/text.h"
 #include "symbolic/analysis.h"
@@ -14,14 +16,16 @@ namespace harmonid::cli {
 void setup_analyze(CLI::App& app, AnalyzeOptions& o) {
   CLI::App* cmd = app.add_subcommand("analyze", "Symbolic identifiability analysis of a model");
   cmd->add_option("MODEL", o.model, "Model file, or the name of a shipped model")->required();
-  cmd->add_option("--fix", o.fix, "Give a fixed angle a value in degrees: NAME=DEG")->allow_extra_args(false);
-  cmd->add_option("--set", o.set, "Override a constant's value: NAME=VALUE")->allow_extra_args(false);
+  add_model_options(cmd, o.fix, o.set, o.seed);
   cmd->add_option("--json", o.json, "Write JSON to OUT ('-' for standard output)");
-  cmd->add_option("--seed", o.seed, "Seed of the random witness points and numeric checks");
+  cmd->add_option("--latex", o.latex, "Write the analysis as a LaTeX document");
+  cmd->add_option("--pdf", o.pdf, "Write the analysis as a PDF (through TeX)");
+  cmd->add_option("--lang", o.lang, "Language of --latex and --pdf: en or ru");
   cmd->add_flag("--no-checks", o.no_checks, "Skip the numeric confirmation");
 }
 
 int run_analyze(const AnalyzeOptions& o, std::ostream& out) {
+  const reports::Lang lang = reports::parse_lang(o.lang);
   const symbolic::Model model = load_model(o.model);
   symbolic::AnalysisOptions ao;
   ao.fix = parse_assignments(o.fix, "--fix");
@@ -41,6 +45,13 @@ int run_analyze(const AnalyzeOptions& o, std::ostream& out) {
   }
   const numeric::NumericChecks* c = checks ? &*checks : nullptr;
   if (!o.json.empty()) reports::write_output(o.json, reports::analysis_json(a, c).dump(2) + "\n");
+  if (!o.latex.empty() || !o.pdf.empty()) {
+    reports::LatexOptions lo;
+    lo.lang = lang;
+    const std::string latex = reports::analysis_latex(a, c, lo);
+    if (!o.latex.empty()) reports::write_output(o.latex, latex);
+    if (!o.pdf.empty()) reports::write_output(o.pdf, reports::compile_pdf(latex, o.pdf));
+  }
   if (o.json != "-") {
     out << reports::analysis_text(a, c);
     if (!skipped.empty()) out << skipped << "\n";

@@ -1,4 +1,4 @@
-// harmonid analyze MODEL [--fix A=90] [--set U_N=8.46] [--json OUT|-]
+// harmonid analyze MODEL [--fix A=90] [--set U_N=8.46] [--json OUT|-] [--latex OUT.tex] [--pdf OUT.pdf]
 //
 // The symbolic identifiability analysis, checked numerically, as text for people and
 // as JSON for scripts (interfaces.md section 4).
@@ -17,6 +17,9 @@ struct AnalyzeOptions {
   std::vector<std::string> fix;  ///< NAME=DEG
   std::vector<std::string> set;  ///< NAME=VALUE
   std::string json;              ///< output path, "-" for standard output, empty for none
+  std::string latex;             ///< the analysis as a LaTeX document
+  std::string pdf;               ///< the same through TeX
+  std::string lang = "en";
   unsigned seed = 1;             ///< random points of the grid witnesses and numeric checks
   bool no_checks = false;
 };

@@ -72,6 +72,13 @@ std::map<std::string, double> parse_assignments(const std::vector<std::string>& 
   return out;
 }
 
+void add_model_options(CLI::App* cmd, std::vector<std::string>& fix, std::vector<std::string>& set,
+                       unsigned& seed) {
+  cmd->add_option("--fix", fix, "Give a fixed angle a value in degrees: NAME=DEG")->allow_extra_args(false);
+  cmd->add_option("--set", set, "Override a constant's value: NAME=VALUE")->allow_extra_args(false);
+  cmd->add_option("--seed", seed, "Seed of the random witness points and numeric checks");
+}
+
 void check_constants(const symbolic::Model& m, const std::map<std::string, double>& set) {
   for (const auto& [name, v] : set)
     if (!m.find_constant(name))

@@ -2,6 +2,8 @@
 // --set assignments, and the exit codes of interfaces.md section 3.
 #pragma once
 
+#include <CLI/CLI.hpp>
+
 #include <map>
 #include <string>
 #include <vector>
@@ -25,6 +27,10 @@ symbolic::Model load_model(const std::string& model);
 /// NAME=VALUE assignments (values are expressions without names, e.g. 7.29e-5, 90, pi/2).
 std::map<std::string, double> parse_assignments(const std::vector<std::string>& items,
                                                 const std::string& option);
+
+/// Adds the options every model command takes: --fix NAME=DEG, --set NAME=VALUE, --seed N.
+void add_model_options(CLI::App* cmd, std::vector<std::string>& fix, std::vector<std::string>& set,
+                       unsigned& seed);
 
 /// Checks that every --set names a constant of the model.
 void check_constants(const symbolic::Model& m, const std::map<std::string, double>& set);

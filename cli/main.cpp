@@ -11,6 +11,11 @@
 #include "cli/models.h"
 #include "symbolic/errors.h"
 // [subcommand headers]
+#include "cli/design.h"
+#include "cli/verify.h"
+#include "cli/report.h"
+#include "cli/simulate.h"
+#include "cli/estimate.h"
 
 int main(int argc, char** argv) {
   using namespace harmonid::cli;
@@ -22,6 +27,21 @@ int main(int argc, char** argv) {
   setup_analyze(app, analyze);
   commands["analyze"] = [&] { return run_analyze(analyze, std::cout); };
   // [subcommand setup]
+  DesignOptions design;
+  setup_design(app, design);
+  commands["design"] = [&] { return run_design(design, std::cout); };
+  VerifyOptions verify;
+  setup_verify(app, verify);
+  commands["verify"] = [&] { return run_verify(verify, std::cout); };
+  ReportOptions report;
+  setup_report(app, report);
+  commands["report"] = [&] { return run_report(report, std::cout); };
+  SimulateOptions simulate;
+  setup_simulate(app, simulate);
+  commands["simulate"] = [&] { return run_simulate(simulate, std::cout); };
+  EstimateOptions estimate;
+  setup_estimate(app, estimate);
+  commands["estimate"] = [&] { return run_estimate(estimate, std::cout); };
   ModelsOptions models;
   setup_models(app, models);
   commands["models"] = [&] { return run_models(models, std::cout); };

@@ -161,4 +161,11 @@ Eigen::MatrixXd Evaluator::matrix(const std::vector<Position>& positions) const 
   return m;
 }
 
+std::vector<Evaluator::Coefficient> Evaluator::coefficients() const {
+  std::vector<Coefficient> out;
+  out.reserve(terms_.size());
+  for (const Term& t : terms_) out.push_back({t.key, t.channel, t.parameter, t.coefficient});
+  return out;
+}
+
 }  // namespace harmonid::numeric

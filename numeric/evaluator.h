@@ -36,6 +36,16 @@ class Evaluator {
   /// The stacked regressor matrix of a program: rows (position, channel).
   Eigen::MatrixXd matrix(const std::vector<Position>& positions) const;
 
+  /// One coefficient c_K of h_{c,p} as evaluated (parameter == parameters() for the known
+  /// term u_c), K over the program angles: together, the numeric coefficient matrix C.
+  struct Coefficient {
+    std::vector<int> key;
+    std::size_t channel = 0;
+    std::size_t parameter = 0;
+    double value = 0;
+  };
+  std::vector<Coefficient> coefficients() const;
+
  private:
   struct Term {
     std::vector<int> key;

@@ -69,7 +69,8 @@ std::vector<std::string> split(const std::string& line, std::vector<int>& column
 }
 
 bool parse_double(const std::string& s, double& v) {
-  if (s.empty()) return false;
+  // Decimal numbers only: strtod would also take hexadecimal ("0x1p3"), "nan" and "inf".
+  if (s.empty() || s.find_first_not_of("0123456789+-.eE") != std::string::npos) return false;
   errno = 0;
   char* end = nullptr;
   v = std::strtod(s.c_str(), &end);
@@ -198,9 +199,14 @@ Program parse_program_csv(const std::string& text_in, const std::string& file,
             throw InputError(at, "the header has no column for the channel '" + ch.name + "'");
       continue;
     }
-    if (cells.size() != header.size())
-      throw InputError(at, fmt::format("{} cells, but the header has {} columns", cells.size(),
-                                       header.size()));
+    if (cells.size() != header.size()) {
+      // Point at the first extra cell, or just past the end of a short line.
+      Place p = at;
+      p.column = cells.size() > header.size() ? cols[header.size()]
+                                              : static_cast<int>(line.size()) + 1;
+      throw InputError(p, fmt::format("{} cells, but the header has {} columns", cells.size(),
+                                      header.size()));
+    }
     if (prog.rows.size() >= kMaxRows) throw InputError(at, "more than 1000000 rows");
     ProgramRow row;
     row.line = lineno;
@@ -230,7 +236,11 @@ Program parse_program_csv(const std::string& text_in, const std::string& file,
                                           cells[i], a.min_deg, a.max_deg));
         row.angles_deg[c.index] = v;
       } else if (c.kind == kFixed) {
-        const std::string& name = model.angles[c.index].name;
+        const auto& a = model.angles[c.index];
+        const std::string& name = a.name;
+        if (v < a.min_deg - 1e-9 || v > a.max_deg + 1e-9)
+          throw InputError(p, fmt::format("{} = {} deg is outside the stand's range [{}, {}]", name,
+                                          cells[i], a.min_deg, a.max_deg));
         auto it = fixed_seen.find(name);
         if (it == fixed_seen.end())
           fixed_seen[name] = {v, lineno};
@@ -243,8 +253,11 @@ Program parse_program_csv(const std::string& text_in, const std::string& file,
     }
     prog.rows.push_back(std::move(row));
   }
-  if (!have_header) throw InputError(Place{file, "", 0, 0}, "the program is empty (no header)");
-  if (prog.rows.empty()) throw InputError(Place{file, "", lineno, 0}, "the program has no positions");
+  // An empty file is reported at its line 1; a file without positions at its last line.
+  if (!have_header)
+    throw InputError(Place{file, "", std::max(lineno, 1), 0}, "the program is empty (no header)");
+  if (prog.rows.empty())
+    throw InputError(Place{file, "", std::max(lineno, 1), 0}, "the program has no positions");
   for (const auto& [name, v] : fixed_seen) prog.fixed_deg[name] = v.first;
   (void)header_columns;
   return prog;

@@ -10,28 +10,32 @@ namespace harmonid::reports {
 
 using symbolic::to_model_syntax;
 
+const TermStyle& model_style() {
+  static const TermStyle style{[](const GiNaC::ex& e) { return to_model_syntax(e); }, "*", "(", ")"};
+  return style;
+}
+
+std::string term_text(const GiNaC::ex& coef, const std::string& factor, const TermStyle& style) {
+  if (factor.empty()) return style.print(coef);
+  if (coef.is_equal(1)) return factor;
+  if (coef.is_equal(-1)) return "-" + factor;
+  const std::string c = style.print(coef);
+  if (GiNaC::is_a<GiNaC::add>(coef)) return style.open + c + style.close + style.mul + factor;
+  return c + style.mul + factor;
+}
+
+void append_term(std::string& sum, const std::string& term) {
+  if (sum.empty())
+    sum = term;
+  else if (!term.empty() && term[0] == '-')
+    sum += " - " + term.substr(1);
+  else
+    sum += " + " + term;
+}
+
 std::string combination_text(const symbolic::Model& m, const symbolic::Combination& c) {
   std::string s;
-  for (const auto& [q, coef] : c.terms) {
-    const std::string name = m.parameters[q].name;
-    std::string t;
-    const GiNaC::ex e = coef;
-    if (e.is_equal(1)) {
-      t = name;
-    } else if (e.is_equal(-1)) {
-      t = "-" + name;
-    } else {
-      std::string cs = to_model_syntax(e);
-      const bool sum = GiNaC::is_a<GiNaC::add>(e);
-      t = sum ? "(" + cs + ")*" + name : cs + "*" + name;
-    }
-    if (s.empty())
-      s = t;
-    else if (t[0] == '-')
-      s += " - " + t.substr(1);
-    else
-      s += " + " + t;
-  }
+  for (const auto& [q, coef] : c.terms) append_term(s, term_text(coef, m.parameters[q].name, model_style()));
   return s.empty() ? "0" : s;
 }
 

@@ -1,13 +1,32 @@
 // Small formatting helpers shared by the text, JSON and (later) LaTeX renderers.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
+
+#include <ginac/ginac.h>
 
 #include "numeric/checks.h"
 #include "symbolic/analysis.h"
 
 namespace harmonid::reports {
+
+/// How a term coef*factor is written: the coefficient's printer, the product sign and the
+/// parentheses around a sum.
+struct TermStyle {
+  std::function<std::string(const GiNaC::ex&)> print;
+  std::string mul = "*";
+  std::string open = "(", close = ")";
+};
+/// The model language's style.
+const TermStyle& model_style();
+
+/// coef*factor as a term: 1*x is x, -1*x is -x, a sum is parenthesized; an empty factor
+/// leaves the coefficient alone.
+std::string term_text(const GiNaC::ex& coef, const std::string& factor, const TermStyle& style);
+/// Adds a term to a sum: "s + t", or "s - u" for a term "-u".
+void append_term(std::string& sum, const std::string& term);
 
 /// "w0 - U_N*cos(A)*gP": a combination written in the model language.
 std::string combination_text(const symbolic::Model& m, const symbolic::Combination& c);

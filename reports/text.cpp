@@ -21,24 +21,7 @@ std::string regressor_text(const symbolic::Analysis& a, std::size_t q, std::size
   for (const auto& t : a.parameters[q].harmonics) {
     if (t.channel != channel) continue;
     const std::string term = harmonic_term(t.key, names);
-    std::string c = to_model_syntax(t.coefficient);
-    std::string piece;
-    if (term == "1")
-      piece = c;
-    else if (c == "1")
-      piece = term;
-    else if (c == "-1")
-      piece = "-" + term;
-    else if (GiNaC::is_a<GiNaC::add>(t.coefficient))
-      piece = "(" + c + ")*" + term;
-    else
-      piece = c + "*" + term;
-    if (s.empty())
-      s = piece;
-    else if (piece[0] == '-')
-      s += " - " + piece.substr(1);
-    else
-      s += " + " + piece;
+    append_term(s, term_text(t.coefficient, term == "1" ? "" : term, model_style()));
   }
   return s.empty() ? "0" : s;
 }

@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # Installs what harmonid needs from Debian's packages, builds it, and runs the main job:
-# the analysis of the shipped seed model, with its report, into out/.
+# the analysis of the shipped seed model, with its PDF report, into out/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake pkg-config
           libginac-dev libcln-dev libeigen3-dev libyaml-cpp-dev libcli11-dev libfmt-dev
-          nlohmann-json3-dev catch2 libbenchmark-dev)
+          nlohmann-json3-dev catch2 libbenchmark-dev
+          texlive-latex-base texlive-latex-recommended texlive-pictures texlive-lang-cyrillic
+          texlive-fonts-recommended cm-super latexmk poppler-utils)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -24,4 +26,5 @@ cmake --build build -j"$(nproc)"
 mkdir -p out
 ./build/cli/harmonid analyze dtg-horizontal-stand --json out/dtg-horizontal-stand.json | tee out/dtg-horizontal-stand.txt
 ./build/cli/harmonid analyze dtg-horizontal-stand --fix A=90 --json out/dtg-horizontal-stand-A90.json > out/dtg-horizontal-stand-A90.txt
-echo "Wrote out/dtg-horizontal-stand.{txt,json} and out/dtg-horizontal-stand-A90.{txt,json}"
+./build/cli/harmonid report dtg-horizontal-stand -o out/dtg-horizontal-stand.pdf
+echo "Wrote out/dtg-horizontal-stand.{txt,json,pdf} and out/dtg-horizontal-stand-A90.{txt,json}"

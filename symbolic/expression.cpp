@@ -13,8 +13,8 @@ namespace harmonid::symbolic {
 namespace {
 
 const std::set<std::string>& reserved() {
-  static const std::set<std::string> names = {"sin",  "cos",  "tan",  "sqrt", "exp",
-                                              "hcat", "vcat", "pi",   "deg"};
+  static const std::set<std::string> names = {"sin",  "cos",  "tan", "sqrt", "exp",
+                                              "hcat", "vcat", "pi",  "deg"};
   return names;
 }
 
@@ -55,9 +55,7 @@ std::vector<Token> tokenize(const std::string& s) {
       i = j;
     } else if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
       std::size_t j = i;
-      while (j < s.size() &&
-             (std::isalnum(static_cast<unsigned char>(s[j])) || s[j] == '_'))
-        ++j;
+      while (j < s.size() && (std::isalnum(static_cast<unsigned char>(s[j])) || s[j] == '_')) ++j;
       out.push_back({Tok::Name, s.substr(i, j - i), col});
       i = j;
     } else if (c == '+' || c == '-' || c == '*' || c == '/' || c == '^') {
@@ -74,7 +72,7 @@ std::vector<Token> tokenize(const std::string& s) {
       ++i;
     } else {
       const auto u = static_cast<unsigned char>(c);
-      const std::string shown = u >= 0x80   ? "non-ASCII character"
+      const std::string shown = u >= 0x80               ? "non-ASCII character"
                                 : u < 0x20 || u == 0x7f ? "control character"
                                                         : std::string("character '") + c + "'";
       throw ExpressionError(col, "unexpected " + shown);
@@ -111,8 +109,8 @@ GiNaC::ex parse_number(const Token& t) {
   }
   if (digits.size() > 400) throw ExpressionError(t.column, "number too long: " + s);
   std::size_t first = digits.find_first_not_of('0');
-  GiNaC::numeric mant = first == std::string::npos ? GiNaC::numeric(0)
-                                                   : GiNaC::numeric(digits.substr(first).c_str());
+  GiNaC::numeric mant =
+      first == std::string::npos ? GiNaC::numeric(0) : GiNaC::numeric(digits.substr(first).c_str());
   if (exp10 < -1000 || exp10 > 1000) throw ExpressionError(t.column, "number out of range: " + s);
   return mant * GiNaC::pow(GiNaC::numeric(10), GiNaC::numeric(exp10));
 }
@@ -212,7 +210,7 @@ class Parser {
           if (!n.is_integer() && nb.is_real() && nb.is_negative())
             fail(op, "a negative number to a non-integer power is not real");
           if (rational_bits(b) * GiNaC::abs(n).to_double() > kMaxNumberBits)
-            fail(op, "the number " + str(b) + "^" + str(ex) + " is too large");
+            fail(op, "the power is too large a number to compute exactly");
         }
       }
       return Value::scalar(guard(op, checked(op, [&] { return GiNaC::pow(b, ex); })));
@@ -222,8 +220,8 @@ class Parser {
 
   void check_exponent(const Token& at, const GiNaC::numeric& n) const {
     if (GiNaC::abs(n.numer()) > limits_.max_exponent || n.denom() > limits_.max_exponent)
-      fail(at, "exponent " + str(n) + " exceeds the limit of " +
-                   std::to_string(limits_.max_exponent));
+      fail(at,
+           "exponent " + str(n) + " exceeds the limit of " + std::to_string(limits_.max_exponent));
   }
 
   // Rejects results that merge into powers above the limit (x^200*x^200, (x^200)^2) or
@@ -256,8 +254,7 @@ class Parser {
       throw;
     } catch (const std::exception& err) {
       std::string what = err.what();
-      if (what.find("division by zero") != std::string::npos)
-        fail(at, "division by zero");
+      if (what.find("division by zero") != std::string::npos) fail(at, "division by zero");
       if (what.find("pow(0,0)") != std::string::npos || what.find("0^0") != std::string::npos)
         fail(at, "0^0 is undefined");
       fail(at, "cannot evaluate: " + what);
@@ -289,7 +286,8 @@ class Parser {
   Value lookup(const Token& t) {
     if (t.text == "pi") return Value::scalar(GiNaC::Pi);
     if (t.text == "deg") return Value::scalar(GiNaC::Pi / 180);
-    if (reserved().count(t.text)) fail(t, "'" + t.text + "' is a function: write " + t.text + "(...)");
+    if (reserved().count(t.text))
+      fail(t, "'" + t.text + "' is a function: write " + t.text + "(...)");
     auto it = scope_.find(t.text);
     if (it == scope_.end()) fail(t, "unknown name '" + t.text + "'");
     return it->second;
@@ -440,8 +438,8 @@ bool is_identifier(const std::string& name) {
 
 Value evaluate_expression(const std::string& text, const Scope& scope, const Limits& limits) {
   if (text.size() > limits.max_length)
-    throw ExpressionError(1, "expression longer than " + std::to_string(limits.max_length) +
-                                 " characters");
+    throw ExpressionError(
+        1, "expression longer than " + std::to_string(limits.max_length) + " characters");
   bool blank = true;
   for (char c : text)
     if (!std::isspace(static_cast<unsigned char>(c))) blank = false;

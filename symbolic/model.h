@@ -66,6 +66,7 @@ struct Value {
 struct Definition {
   std::string name;
   std::string text;  ///< as written (a scalar) or empty for a matrix written as rows
+  std::vector<std::string> entry_texts;  ///< a matrix's entries as written, row-major
   Value value;
 };
 

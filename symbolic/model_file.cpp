@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -40,13 +41,13 @@ class Loader {
     }
     if (docs.empty()) throw InputError(Place{file_, "", 0, 0}, "the model file is empty");
     if (docs.size() > 1)
-      fail(docs[1], "", "a model file holds one YAML document, this one holds " +
-                            std::to_string(docs.size()));
+      fail(docs[1], "",
+           "a model file holds one YAML document, this one holds " + std::to_string(docs.size()));
     YAML::Node root = docs[0];
     if (!root.IsMap()) fail(root, "", "a model file must be a YAML mapping of keys");
     check_keys(root, "",
-               {"name", "title", "source", "angles", "constants", "parameters", "interest",
-                "latex", "definitions", "measurements", "noise"});
+               {"name", "title", "source", "angles", "constants", "parameters", "interest", "latex",
+                "definitions", "measurements", "noise"});
     m_.file = file_;
     load_header(root);
     load_angles(require(root, "angles", ""));
@@ -65,7 +66,7 @@ class Loader {
  private:
   std::string file_;
   const Limits& limits_;
-  std::string text_;                     // the file's text, to place errors in expressions
+  std::string text_;                      // the file's text, to place errors in expressions
   std::vector<std::size_t> line_starts_;  // offsets of the lines of text_
   Model m_;
   Scope scope_;
@@ -100,7 +101,8 @@ class Loader {
       if (!allowed.empty() && !allowed.count(key)) {
         std::string list;
         for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        fail(it->first, join(path, key), "unknown key '" + key + "' (expected one of: " + list + ")");
+        fail(it->first, join(path, key),
+             "unknown key '" + key + "' (expected one of: " + list + ")");
       }
     }
   }
@@ -113,6 +115,7 @@ class Loader {
   std::string scalar(const YAML::Node& n, const std::string& path) const {
     if (n.IsNull()) fail(n, path, "expected a value, found none");
     if (!n.IsScalar()) fail(n, path, "expected a single value, not a list or mapping");
+    check_closed(n, path);
     return n.Scalar();
   }
 
@@ -139,7 +142,9 @@ class Loader {
 
   void claim(const std::string& name, const YAML::Node& n, const std::string& path) {
     if (!is_identifier(name))
-      fail(n, path, "'" + name + "' is not a valid name (letters, digits and '_', not starting with a digit)");
+      fail(n, path,
+           "'" + name +
+               "' is not a valid name (letters, digits and '_', not starting with a digit)");
     if (is_reserved_name(name))
       fail(n, path, "'" + name + "' is reserved: it names a function or a built-in constant");
     auto it = taken_.find(name);
@@ -168,7 +173,7 @@ class Loader {
       claim(a.name, it->first, path);
       a.symbol = GiNaC::realsymbol(a.name);
       a.latex = a.name;
-      const YAML::Node& v = it->second;
+      const YAML::Node v = it->second;
       if (v && !v.IsNull()) {
         if (!v.IsMap()) fail(v, path, "expected a mapping such as {latex: '\\alpha_1'}");
         check_keys(v, path, {"latex", "description", "fixed", "range"});
@@ -204,7 +209,7 @@ class Loader {
       claim(c.name, it->first, path);
       c.symbol = GiNaC::realsymbol(c.name);
       c.latex = c.name;
-      const YAML::Node& v = it->second;
+      const YAML::Node v = it->second;
       if (v.IsScalar()) {
         c.value_text = v.Scalar();
         constant_nodes_[c.name] = v;
@@ -235,8 +240,9 @@ class Loader {
       g.name = it->first.Scalar();
       const std::string path = "parameters." + g.name;
       claim(g.name, it->first, path);
-      const YAML::Node& list = it->second;
-      if (!list.IsSequence()) fail(list, path, "a group is a list of parameter names, e.g. [w0, wX]");
+      const YAML::Node list = it->second;
+      if (!list.IsSequence())
+        fail(list, path, "a group is a list of parameter names, e.g. [w0, wX]");
       if (list.size() == 0) fail(list, path, "a group needs at least one parameter");
       Value column{list.size(), 1, {}};
       for (std::size_t i = 0; i < list.size(); ++i) {
@@ -274,7 +280,8 @@ class Loader {
         m_.parameters[*k].interest = true;
         found = true;
       }
-      if (!found) fail(node[i], path, "'" + name + "' is neither a parameter group nor a parameter");
+      if (!found)
+        fail(node[i], path, "'" + name + "' is neither a parameter group nor a parameter");
     }
   }
 
@@ -296,28 +303,29 @@ class Loader {
     }
   }
 
-  // Where the character at `index` of the scalar `text` written at node `n` is in the file:
-  // follows the source from the node's mark, allowing for quotes and for the folding of
-  // line breaks (a plain or quoted scalar written over several lines). False when the
-  // source does not match the text (escape sequences, block scalars, tags).
-  bool locate(const YAML::Node& n, const std::string& text, std::size_t index, int& line,
-              int& column) const {
+  // Where the character at `index` of the scalar `text` written at node `n` is in the
+  // file's text: follows the source from the node's mark, allowing for quotes and for the
+  // folding of line breaks (a plain or quoted scalar written over several lines). Empty
+  // when the source does not match the text (escape sequences, block scalars, tags).
+  // `quote` is set to the quote character of a quoted scalar, else to 0.
+  std::optional<std::size_t> source_offset(const YAML::Node& n, const std::string& text,
+                                           std::size_t index, char& quote) const {
+    quote = 0;
     const YAML::Mark mk = n.Mark();
     if (mk.is_null() || mk.line < 0 || static_cast<std::size_t>(mk.line) >= line_starts_.size())
-      return false;
+      return std::nullopt;
     std::size_t j = line_starts_[mk.line] + static_cast<std::size_t>(mk.column);
-    if (j > text_.size()) return false;
-    char quote = 0;
+    if (j > text_.size()) return std::nullopt;
     if (n.Tag() == "!") {
-      if (j >= text_.size() || (text_[j] != '\'' && text_[j] != '"')) return false;
+      if (j >= text_.size() || (text_[j] != '\'' && text_[j] != '"')) return std::nullopt;
       quote = text_[j++];
     } else if (n.Tag() != "?") {
-      return false;
+      return std::nullopt;
     }
     auto is_blank = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
     std::size_t i = 0;
     while (i < index) {
-      if (j >= text_.size()) return false;
+      if (j >= text_.size()) return std::nullopt;
       const char t = text[i];
       const char c = text_[j];
       if (t == ' ' || t == '\n') {
@@ -332,20 +340,37 @@ class Loader {
         }
       }
       if (quote == '\'' && t == '\'') {
-        if (text_.compare(j, 2, "''") != 0) return false;
+        if (text_.compare(j, 2, "''") != 0) return std::nullopt;
         j += 2;
         ++i;
         continue;
       }
-      if (t != c || (quote && c == quote) || (quote == '"' && c == '\\')) return false;
+      if (t != c || (quote && c == quote) || (quote == '"' && c == '\\')) return std::nullopt;
       ++i;
       ++j;
     }
-    const auto it = std::upper_bound(line_starts_.begin(), line_starts_.end(), j);
+    return j;
+  }
+
+  // The 1-based line and column of the character at `index` of the scalar `text` at `n`.
+  bool locate(const YAML::Node& n, const std::string& text, std::size_t index, int& line,
+              int& column) const {
+    char quote = 0;
+    const auto j = source_offset(n, text, index, quote);
+    if (!j) return false;
+    const auto it = std::upper_bound(line_starts_.begin(), line_starts_.end(), *j);
     const std::size_t l = static_cast<std::size_t>(it - line_starts_.begin()) - 1;
     line = static_cast<int>(l) + 1;
-    column = static_cast<int>(j - line_starts_[l]) + 1;
+    column = static_cast<int>(*j - line_starts_[l]) + 1;
     return true;
+  }
+
+  // yaml-cpp 0.7 accepts a quoted scalar left open at the end of the file.
+  void check_closed(const YAML::Node& n, const std::string& path) const {
+    char quote = 0;
+    const auto j = source_offset(n, n.Scalar(), n.Scalar().size(), quote);
+    if (j && quote && (*j >= text_.size() || text_[*j] != quote))
+      fail(n, path, std::string("the quoted value has no closing ") + quote);
   }
 
   // Translates an expression error into the file's line and column.
@@ -400,10 +425,11 @@ class Loader {
                                    : it->second.find('[') != std::string::npos
                                        ? "a parameter"
                                        : "a parameter group";
-          expression_failed(n, path, c.value_text,
-                            ExpressionError(e.column(), "'" + name + "' is " + what +
-                                                            ": a constant's value may use only "
-                                                            "numbers, pi, deg and other constants"));
+          expression_failed(
+              n, path, c.value_text,
+              ExpressionError(e.column(), "'" + name + "' is " + what +
+                                              ": a constant's value may use only "
+                                              "numbers, pi, deg and other constants"));
         }
         expression_failed(n, path, c.value_text, e);
       }
@@ -461,12 +487,19 @@ class Loader {
       d.name = it->first.Scalar();
       const std::string path = "definitions." + d.name;
       claim(d.name, it->first, path);
-      const YAML::Node& v = it->second;
+      const YAML::Node v = it->second;
       if (v.IsScalar()) {
         d.text = v.Scalar();
         d.value = expression(v, path, scope_);
       } else if (v.IsSequence()) {
         d.value = matrix(v, path);
+        for (std::size_t i = 0; i < v.size(); ++i) {  // the entries as written, for reports
+          if (!v[i].IsSequence()) {
+            d.entry_texts.push_back(v[i].Scalar());
+            continue;
+          }
+          for (std::size_t j = 0; j < v[i].size(); ++j) d.entry_texts.push_back(v[i][j].Scalar());
+        }
       } else {
         fail(v, path, "a definition is an expression, a list of rows, or a flat list (a column)");
       }
@@ -477,7 +510,8 @@ class Loader {
 
   GiNaC::ex entry(const YAML::Node& n, const std::string& path) const {
     Value v = expression(n, path, scope_);
-    if (!v.is_scalar()) fail(n, path, "a matrix entry must be a scalar, not a " + v.shape() + " value");
+    if (!v.is_scalar())
+      fail(n, path, "a matrix entry must be a scalar, not a " + v.shape() + " value");
     return v.entries[0];
   }
 
@@ -503,10 +537,12 @@ class Loader {
     if (out.rows * out.cols > limits_.max_entries) fail(v, path, "matrix too large");
     for (std::size_t i = 0; i < v.size(); ++i) {
       const std::string p = path + "[" + std::to_string(i) + "]";
-      if (!v[i].IsSequence()) fail(v[i], p, "mixes rows and single entries: write every row as a list");
+      if (!v[i].IsSequence())
+        fail(v[i], p, "mixes rows and single entries: write every row as a list");
       if (v[i].size() != out.cols)
-        fail(v[i], p, "row " + std::to_string(i) + " has " + std::to_string(v[i].size()) +
-                          " entries, row 0 has " + std::to_string(out.cols));
+        fail(v[i], p,
+             "row " + std::to_string(i) + " has " + std::to_string(v[i].size()) +
+                 " entries, row 0 has " + std::to_string(out.cols));
       for (std::size_t j = 0; j < v[i].size(); ++j)
         out.entries.push_back(entry(v[i][j], p + "[" + std::to_string(j) + "]"));
     }
@@ -515,14 +551,15 @@ class Loader {
 
   void load_measurements(const YAML::Node& node) {
     if (!node.IsMap() || node.size() == 0)
-      fail(node, "measurements", "'measurements' must map at least one channel name to its expression");
+      fail(node, "measurements",
+           "'measurements' must map at least one channel name to its expression");
     check_keys(node, "measurements", {});
     for (auto it = node.begin(); it != node.end(); ++it) {
       Channel ch;
       ch.name = it->first.Scalar();
       const std::string path = "measurements." + ch.name;
       claim(ch.name, it->first, path);
-      const YAML::Node& v = it->second;
+      const YAML::Node v = it->second;
       ch.text = scalar(v, path);
       Value val = expression(v, path, scope_);
       if (!val.is_scalar())

@@ -10,6 +10,7 @@ target_link_libraries(harmonid_tests PRIVATE harmonid::cli_lib Catch2::Catch2)
 target_compile_definitions(harmonid_tests PRIVATE
   HARMONID_TEST_MODELS="${PROJECT_SOURCE_DIR}/models"
   HARMONID_TEST_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
+  HARMONID_TEST_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   HARMONID_EXECUTABLE="$<TARGET_FILE:harmonid>")
 add_dependencies(harmonid_tests harmonid)
 harmonid_warnings(harmonid_tests)

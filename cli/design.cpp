@@ -1,0 +1,170 @@
+#include "cli/design.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <ostream>
+
+#include "cli/common.h"
+#include "numeric/design.h"
+#include "numeric/program.h"
+#include "reports/design.h"
+#include "reports/output.h"
+#include "symbolic/analysis.h"
+
+namespace harmonid::cli {
+
+namespace {
+
+std::string program_angle_list(const symbolic::Model& m) {
+  std::string s;
+  for (std::size_t j : m.program_angles()) s += (s.empty() ? "" : ", ") + m.angles[j].name;
+  return s;
+}
+
+// --grid NAME=COUNT items: one positive integer per program angle (all of them unless
+// `partial`), in the model's order of program angles; 0 where not given.
+std::vector<std::size_t> parse_grid(const symbolic::Model& m, const std::vector<std::string>& items,
+                                    bool partial) {
+  const auto counts = parse_assignments(items, "--grid");
+  const auto program = m.program_angles();
+  std::vector<std::size_t> out(program.size(), 0);
+  for (const auto& [name, value] : counts) {
+    const Place at{"", fmt::format("--grid {}={}", name, value), 0, 0};
+    const auto j = m.find_angle(name);
+    if (!j)
+      throw InputError(at, fmt::format("'{}' is not an angle of {} (program angles: {})", name, m.name,
+                                       program_angle_list(m)));
+    if (m.angles[*j].fixed)
+      throw InputError(at, fmt::format("'{}' is a fixed angle: it keeps one value (give it with --fix)", name));
+    if (!(value >= 1) || value != std::floor(value) || value > 1e6)
+      throw InputError(at, "a count must be a positive integer");
+    for (std::size_t k = 0; k < program.size(); ++k)
+      if (program[k] == *j) out[k] = static_cast<std::size_t>(value);
+  }
+  if (!partial)
+    for (std::size_t k = 0; k < program.size(); ++k)
+      if (out[k] == 0)
+        throw InputError(Place{"", "--grid", 0, 0},
+                         fmt::format("no count for the program angle '{}'", m.angles[program[k]].name));
+  return out;
+}
+
+// The analysis with every fixed angle given a value: from --fix, or the first invariance
+// value, at which every parameter of interest is identifiable.
+symbolic::Analysis analysis_with_fixed(const symbolic::Model& m, std::map<std::string, double> fix,
+                                       std::vector<std::string>& by_invariance) {
+  symbolic::AnalysisOptions ao;
+  ao.fix = fix;
+  ao.conditions = false;
+  symbolic::Analysis a = symbolic::analyze(m, ao);
+  if (a.problem.free_fixed.empty()) return a;
+  for (std::size_t j : a.problem.free_fixed) {
+    const std::string& name = m.angles[j].name;
+    const symbolic::Invariance* inv = nullptr;
+    for (const auto& v : a.invariance)
+      if (v.angle == j) inv = &v;
+    if (!inv || inv->values.empty())
+      throw InputError(Place{"", "--fix", 0, 0},
+                       fmt::format("a design needs a value of the fixed angle {}: give --fix {}=DEG{}", name,
+                                   name, inv && inv->generic ? "" : " (the analysis finds no value at which every "
+                                                                     "parameter of interest is identifiable)"));
+    fix[name] = inv->values.front().degrees;
+    by_invariance.push_back(name);
+  }
+  ao.fix = fix;
+  return symbolic::analyze(m, ao);
+}
+
+}  // namespace
+
+void setup_design(CLI::App& app, DesignOptions& o) {
+  CLI::App* cmd = app.add_subcommand("design", "Optimal measurement programs for noise suppression, "
+                                               "with a certified efficiency bound");
+  cmd->add_option("MODEL", o.model, "Model file, or the name of a shipped model")->required();
+  cmd->add_option("--fix", o.fix, "Give a fixed angle a value in degrees: NAME=DEG")->allow_extra_args(false);
+  cmd->add_option("--set", o.set, "Override a constant's value: NAME=VALUE")->allow_extra_args(false);
+  cmd->add_option("--grid", o.grid, "Grid programs: the number of values per program angle, "
+                                    "NAME=COUNT,...")
+      ->delimiter(',')
+      ->allow_extra_args(false);
+  cmd->add_option("--positions", o.positions, "Free programs of N positions");
+  cmd->add_option("--criterion", o.criterion, "D, Ds (default), A, E or minimax");
+  cmd->add_option("--step", o.step, "Angular step of the candidate positions, degrees (default 1)");
+  cmd->add_option("--out", o.out, "Write the program CSV");
+  cmd->add_option("--json", o.json, "Write JSON to OUT ('-' for standard output)");
+  cmd->add_option("--seed", o.seed, "Seed of the random starts and exchanges");
+  cmd->add_option("--starts", o.starts, "Random starts of the exchange algorithm (default 8)");
+  cmd->add_flag("--compare", o.compare, "The comparative study of grid, free and equally spaced "
+                                        "programs against the number of positions");
+}
+
+int run_design(const DesignOptions& o, std::ostream& out) {
+  const symbolic::Model model = load_model(o.model);
+  const auto fix = parse_assignments(o.fix, "--fix");
+  const auto set = parse_assignments(o.set, "--set");
+  check_constants(model, set);
+  const numeric::CriterionKind kind = numeric::parse_criterion(o.criterion);
+  const bool grid = !o.grid.empty(), free = o.positions >= 0;
+  if (grid && free)
+    throw InputError(Place{"", "--grid, --positions", 0, 0}, "give either --grid or --positions, not both");
+  if (o.compare && free)
+    throw InputError(Place{"", "--compare", 0, 0},
+                     "the study compares grids with free programs of the same sizes: give --grid, not --positions");
+  if (o.compare && !o.out.empty())
+    throw InputError(Place{"", "--out", 0, 0}, "--out writes one program; --compare makes many");
+  if (!grid && !free && !o.compare)
+    throw InputError(Place{"", "design", 0, 0},
+                     "give the design space: --grid NAME=COUNT,... (a count per program angle) or --positions N");
+  if (free && o.positions == 0)
+    throw InputError(Place{"", "--positions 0", 0, 0}, "a program needs at least one position");
+  if (o.starts < 0 || o.starts > 100000)
+    throw InputError(Place{"", fmt::format("--starts {}", o.starts), 0, 0}, "expected 0 to 100000 random starts");
+  const std::vector<std::size_t> counts = grid ? parse_grid(model, o.grid, o.compare) : std::vector<std::size_t>{};
+
+  std::vector<std::string> by_invariance;
+  const symbolic::Analysis a = analysis_with_fixed(model, fix, by_invariance);
+  numeric::DesignSetup setup = numeric::design_setup(a, model.constant_values(set), kind, o.step);
+  setup.fixed_by_invariance = by_invariance;
+  numeric::ExchangeOptions eo;
+  eo.seed = o.seed;
+  eo.starts = o.starts;
+
+  if (o.compare) {
+    // The minimum count of every angle but the last, and four counts of the last.
+    const auto& per = a.grid.per_angle;
+    std::vector<std::size_t> base(per.size());
+    for (std::size_t j = 0; j < per.size(); ++j) {
+      base[j] = static_cast<std::size_t>(std::max(1, per[j].minimum));
+      if (!counts.empty() && counts[j] > 0 && j + 1 < per.size()) base[j] = counts[j];
+    }
+    if (base.empty()) throw InputError(Place{model.file, "angles", 0, 0}, "the model has no program angle");
+    const std::size_t last = base.size() - 1, first = base[last];
+    const std::size_t top = !counts.empty() && counts[last] > 0 ? counts[last] : first + 3;
+    if (top < first)
+      throw InputError(Place{"", fmt::format("--grid {}={}", setup.candidates.angles[last], top), 0, 0},
+                       fmt::format("a grid needs at least {} values of {}", first, setup.candidates.angles[last]));
+    std::vector<std::vector<std::size_t>> grids;
+    for (std::size_t k = first; k <= top; ++k) {
+      grids.push_back(base);
+      grids.back()[last] = k;
+    }
+    const numeric::Comparison c = numeric::compare_designs(setup, grids, eo);
+    if (!o.json.empty()) reports::write_output(o.json, reports::comparison_json(setup, c).dump(2) + "\n");
+    if (o.json != "-") out << reports::comparison_text(setup, c);
+    return kOk;
+  }
+
+  numeric::DesignRequest request;
+  request.grid = counts;
+  request.positions = free ? static_cast<std::size_t>(o.positions) : 0;
+  request.exchange = eo;
+  const numeric::DesignResult r = numeric::run_design(setup, request);
+  if (!o.out.empty())
+    reports::write_output(o.out, numeric::program_csv(numeric::design_program(setup, r.design)));
+  if (!o.json.empty()) reports::write_output(o.json, reports::design_json(setup, r).dump(2) + "\n");
+  if (o.json != "-") out << reports::design_text(setup, r);
+  return kOk;
+}
+
+}  // namespace harmonid::cli

@@ -1,0 +1,43 @@
+// harmonid design MODEL [--fix ...] [--set ...] --grid alpha1=3,alpha2=6 | --positions N
+//                 [--criterion D|Ds|A|E|minimax] [--step 1] [--out P.csv] [--json OUT|-]
+//                 [--seed S] [--starts K] [--compare]
+//
+// Synthesizes the measurement program that suppresses the measurement noise best by the
+// criterion (numeric/design.h), certified against the approximate optimum. --compare runs
+// the comparative study instead: optimal grids with the minimum number of values of every
+// angle but the last, and 0..3 values more of the last (up to the --grid counts when
+// given), the best free programs of the same sizes, and the equally spaced grids.
+// A fixed angle without --fix takes its first invariance value from the analysis.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace harmonid::cli {
+
+struct DesignOptions {
+  std::string model;
+  std::vector<std::string> fix;   ///< NAME=DEG
+  std::vector<std::string> set;   ///< NAME=VALUE
+  std::vector<std::string> grid;  ///< NAME=COUNT per program angle
+  long positions = -1;            ///< free programs; negative when not given
+  std::string criterion = "Ds";
+  double step = 1;                ///< degrees
+  std::string out;                ///< program CSV, empty for none
+  std::string json;               ///< output path, "-" for standard output, empty for none
+  std::uint64_t seed = 1;
+  int starts = 8;                 ///< random starts of the exchange algorithms
+  bool compare = false;
+};
+
+void setup_design(CLI::App& app, DesignOptions& options);
+
+/// Runs the command; text goes to `out` (unless the JSON goes to standard output).
+/// Returns the exit status.
+int run_design(const DesignOptions& options, std::ostream& out);
+
+}  // namespace harmonid::cli

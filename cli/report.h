@@ -1,0 +1,32 @@
+// harmonid report MODEL [--fix ...] [--set ...] [--lang en|ru] [--explain] -o REPORT.pdf|REPORT.tex
+//
+// The derivation report: the whole chain from the measurement model to the conclusions,
+// typeset, every conclusion checked numerically.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace harmonid::cli {
+
+struct ReportOptions {
+  std::string model;
+  std::vector<std::string> fix;
+  std::vector<std::string> set;
+  std::string lang = "en";
+  bool explain = false;
+  unsigned seed = 1;
+  std::string output;  ///< .pdf or .tex
+};
+
+void setup_report(CLI::App& app, ReportOptions& options);
+int run_report(const ReportOptions& options, std::ostream& out);
+
+/// Writes `latex` to `path`: a .tex file as it is, a .pdf through TeX. Throws InputError
+/// for another extension.
+void write_latex_output(const std::string& path, const std::string& latex);
+
+}  // namespace harmonid::cli

@@ -1,0 +1,744 @@
+#include "numeric/approximate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <functional>
+#include <numeric>
+
+#include "symbolic/errors.h"
+
+namespace harmonid::numeric {
+
+std::size_t Random::below(std::size_t n) {
+  return n == 0 ? 0 : static_cast<std::size_t>(gen_() % static_cast<std::uint64_t>(n));
+}
+
+double Random::uniform() { return static_cast<double>(gen_() >> 11) * 0x1.0p-53; }
+
+std::size_t Candidates::size() const {
+  std::size_t n = 1;
+  for (const auto& v : values_deg) n *= v.size();
+  return n;
+}
+
+std::size_t Candidates::stride(std::size_t j) const {
+  std::size_t s = 1;
+  for (std::size_t k = j + 1; k < values_deg.size(); ++k) s *= values_deg[k].size();
+  return s;
+}
+
+std::size_t Candidates::index(const std::vector<std::size_t>& vi) const {
+  std::size_t x = 0;
+  for (std::size_t j = 0; j < vi.size(); ++j) x = x * values_deg[j].size() + vi[j];
+  return x;
+}
+
+std::vector<std::size_t> Candidates::value_indices(std::size_t x) const {
+  std::vector<std::size_t> vi(values_deg.size());
+  for (std::size_t j = values_deg.size(); j-- > 0;) {
+    vi[j] = x % values_deg[j].size();
+    x /= values_deg[j].size();
+  }
+  return vi;
+}
+
+std::vector<double> Candidates::position_deg(std::size_t x) const {
+  const auto vi = value_indices(x);
+  std::vector<double> out(vi.size());
+  for (std::size_t j = 0; j < vi.size(); ++j) out[j] = values_deg[j][vi[j]];
+  return out;
+}
+
+Eigen::MatrixXd Candidates::outer(std::size_t x) const {
+  const auto rows = z.middleRows(static_cast<Eigen::Index>(x * channels),
+                                 static_cast<Eigen::Index>(channels));
+  return rows.transpose() * rows;
+}
+
+std::vector<std::size_t> Candidates::neighbours(std::size_t x) const {
+  std::vector<std::size_t> out;
+  const auto vi = value_indices(x);
+  for (std::size_t j = 0; j < vi.size(); ++j) {
+    const std::size_t n = values_deg[j].size(), st = stride(j);
+    if (n < 2) continue;
+    const bool circle = j < circular.size() && circular[j];
+    if (vi[j] > 0) out.push_back(x - st);
+    else if (circle) out.push_back(x + (n - 1) * st);
+    if (vi[j] + 1 < n) out.push_back(x + st);
+    else if (circle) out.push_back(x - (n - 1) * st);
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+Eigen::MatrixXd information(const Candidates& c, const std::vector<std::size_t>& xs,
+                            const std::vector<double>& w) {
+  const Eigen::Index r = c.z.cols();
+  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(r, r);
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    const auto rows = c.z.middleRows(static_cast<Eigen::Index>(xs[i] * c.channels),
+                                     static_cast<Eigen::Index>(c.channels));
+    m.noalias() += w[i] * (rows.transpose() * rows);
+  }
+  return (m + m.transpose()) / 2;
+}
+
+Eigen::VectorXd sensitivities(const Candidates& c, const Eigen::MatrixXd& g) {
+  // In blocks that stay in cache, rather than one product as large as the candidates.
+  constexpr Eigen::Index kBlock = 2048;
+  const Eigen::Index rows = c.z.rows(), ch = static_cast<Eigen::Index>(c.channels);
+  Eigen::VectorXd rowwise(rows);
+  RowMatrix y;
+  for (Eigen::Index b = 0; b < rows; b += kBlock) {
+    const Eigen::Index len = std::min(kBlock, rows - b);
+    y.noalias() = c.z.middleRows(b, len) * g;
+    rowwise.segment(b, len) = y.cwiseProduct(c.z.middleRows(b, len)).rowwise().sum();
+  }
+  if (ch == 1) return rowwise;
+  const Eigen::Index n = static_cast<Eigen::Index>(c.size());
+  Eigen::VectorXd d(n);
+  for (Eigen::Index x = 0; x < n; ++x) d(x) = rowwise.segment(x * ch, ch).sum();
+  return d;
+}
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Maximizes a unimodal f on [a, b] (Brent's method: golden section with parabolic steps).
+template <class F>
+double brent_maximize(F f, double a, double b, double tol) {
+  const double golden = 0.3819660112501051;
+  double x = a + golden * (b - a), w = x, v = x;
+  double fx = f(x), fw = fx, fv = fx;
+  double d = 0, e = 0;
+  for (int it = 0; it < 100; ++it) {
+    const double m = (a + b) / 2, t1 = tol * std::fabs(x) + tol, t2 = 2 * t1;
+    if (std::fabs(x - m) <= t2 - (b - a) / 2) break;
+    bool golden_step = true;
+    if (std::fabs(e) > t1) {
+      double r = (x - w) * (fv - fx), q = (x - v) * (fw - fx);
+      double p = (x - v) * q - (x - w) * r;
+      q = 2 * (q - r);
+      if (q > 0) p = -p;
+      q = std::fabs(q);
+      const double etemp = e;
+      e = d;
+      if (std::fabs(p) < std::fabs(q * etemp / 2) && p > q * (a - x) && p < q * (b - x)) {
+        d = p / q;
+        const double u = x + d;
+        if (u - a < t2 || b - u < t2) d = x < m ? t1 : -t1;
+        golden_step = false;
+      }
+    }
+    if (golden_step) {
+      e = (x < m ? b : a) - x;
+      d = golden * e;
+    }
+    const double u = std::fabs(d) >= t1 ? x + d : x + (d > 0 ? t1 : -t1);
+    const double fu = f(u);
+    if (fu >= fx) {
+      (u < x ? b : a) = x;
+      v = w, fv = fw, w = x, fw = fx, x = u, fx = fu;
+    } else {
+      (u < x ? a : b) = u;
+      if (fu >= fw || w == x) {
+        v = w, fv = fw, w = u, fw = fu;
+      } else if (fu >= fv || v == x || v == w) {
+        v = u, fv = fu;
+      }
+    }
+  }
+  return x;
+}
+
+// The matrix game max_beta min_t (P beta)_t over the simplices (P > 0), by the simplex
+// method on  max sum x  s.t.  P^T x <= 1, x >= 0: lambda = x / sum x is the minimizer's
+// strategy over the rows, and the dual prices of the columns give beta.
+void solve_game(const Eigen::MatrixXd& p, Eigen::VectorXd& beta, Eigen::VectorXd& lambda) {
+  const Eigen::Index rows = p.cols(), cols = p.rows();  // of P^T
+  Eigen::MatrixXd tab = Eigen::MatrixXd::Zero(rows + 1, cols + rows + 1);
+  tab.topLeftCorner(rows, cols) = p.transpose();
+  tab.block(0, cols, rows, rows).setIdentity();
+  tab.col(cols + rows).head(rows).setOnes();
+  tab.row(rows).head(cols).setConstant(-1);
+  std::vector<Eigen::Index> basis(static_cast<std::size_t>(rows));
+  for (Eigen::Index i = 0; i < rows; ++i) basis[static_cast<std::size_t>(i)] = cols + i;
+  for (int it = 0; it < 10000; ++it) {
+    // Bland's rule: the first improving column, the first row of least ratio.
+    Eigen::Index enter = -1;
+    for (Eigen::Index j = 0; j < cols + rows; ++j)
+      if (tab(rows, j) < -1e-12) {
+        enter = j;
+        break;
+      }
+    if (enter < 0) break;
+    Eigen::Index leave = -1;
+    double ratio = kInf;
+    for (Eigen::Index i = 0; i < rows; ++i)
+      if (tab(i, enter) > 1e-12) {
+        const double q = tab(i, cols + rows) / tab(i, enter);
+        if (q < ratio - 1e-15 || (q <= ratio + 1e-15 && leave >= 0 &&
+                                   basis[static_cast<std::size_t>(i)] < basis[static_cast<std::size_t>(leave)]))
+          ratio = q, leave = i;
+      }
+    if (leave < 0) break;  // unbounded: cannot happen for P > 0
+    tab.row(leave) /= tab(leave, enter);
+    for (Eigen::Index i = 0; i <= rows; ++i)
+      if (i != leave && tab(i, enter) != 0) tab.row(i) -= tab(i, enter) * tab.row(leave);
+    basis[static_cast<std::size_t>(leave)] = enter;
+  }
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(cols);
+  for (Eigen::Index i = 0; i < rows; ++i)
+    if (basis[static_cast<std::size_t>(i)] < cols) x(basis[static_cast<std::size_t>(i)]) = tab(i, cols + rows);
+  const Eigen::VectorXd y = tab.row(rows).segment(cols, rows).transpose().cwiseMax(0.0);
+  lambda = x / x.sum();
+  beta = y / y.sum();
+}
+
+class Solver {
+ public:
+  Solver(const Candidates& c, const Criterion& crit, const ApproximateOptions& o)
+      : c_(c), crit_(crit), o_(o), rng_(o.seed), n_(c.size()), r_(c.z.cols()), w_(n_, 0.0) {
+    target_ = crit;
+    if (crit.kind == CriterionKind::E || crit.kind == CriterionKind::Minimax) {
+      crit_.kind = CriterionKind::A;
+      crit_.weight.resize(0, 0);
+    }
+    closed_form_ = c.channels == 1 && (crit_.kind == CriterionKind::D ||
+                                       crit_.kind == CriterionKind::Ds || crit_.kind == CriterionKind::A);
+    if (crit_.kind == CriterionKind::Ds) nuisance_ = crit_.nuisance();
+    const Eigen::Index k = static_cast<Eigen::Index>(nuisance_.size());
+    zk_.resize(r_), zl_.resize(r_), pk_.resize(r_), pl_.resize(r_);
+    const Eigen::Index ns = static_cast<Eigen::Index>(crit.s());
+    pki_.resize(ns), pli_.resize(ns), wp_.resize(ns);
+    nk_.resize(k), nl_.resize(k), qk_.resize(k), ql_.resize(k);
+  }
+
+  ApproximateDesign run() {
+    start();
+    rounds(o_.tolerance, o_.max_rounds);
+    if (target_.kind == CriterionKind::E || target_.kind == CriterionKind::Minimax) return dual();
+    return finish();
+  }
+
+ private:
+  const Candidates& c_;
+  Criterion crit_;
+  ApproximateOptions o_;
+  Random rng_;
+  std::size_t n_;
+  Eigen::Index r_;
+  std::vector<double> w_;
+  std::vector<std::size_t> support_;
+  std::vector<std::size_t> work_;
+  Eigen::MatrixXd m_, minv_, mnn_inv_;
+  std::vector<Eigen::Index> nuisance_;
+  bool closed_form_ = false;
+  int rounds_ = 0;
+  long exchanges_ = 0, since_refresh_ = 0;
+  Eigen::VectorXd zk_, zl_, pk_, pl_, nk_, nl_, qk_, ql_, pki_, pli_, wp_;
+  Criterion target_;  // E and minimax: what the A designs approach
+
+  auto rows(std::size_t x) const {
+    return c_.z.middleRows(static_cast<Eigen::Index>(x * c_.channels),
+                           static_cast<Eigen::Index>(c_.channels));
+  }
+
+  double log_u(const Eigen::MatrixXd& m) const { return log_utility(crit_, m); }
+
+  void rebuild() {
+    std::sort(work_.begin(), work_.end());
+    work_.erase(std::unique(work_.begin(), work_.end()), work_.end());
+    support_.clear();
+    double total = 0;
+    for (std::size_t x : work_)
+      if (w_[x] > 0) total += w_[x];
+    for (std::size_t x : work_)
+      if (w_[x] > 0) {
+        w_[x] /= total;
+        support_.push_back(x);
+      }
+    std::vector<double> ws;
+    for (std::size_t x : support_) ws.push_back(w_[x]);
+    m_ = information(c_, support_, ws);
+    refresh_inverses();
+  }
+
+  void refresh_inverses() {
+    since_refresh_ = 0;
+    if (!closed_form_) return;
+    minv_ = m_.llt().solve(Eigen::MatrixXd::Identity(r_, r_));
+    if (!nuisance_.empty()) {
+      const Eigen::Index k = static_cast<Eigen::Index>(nuisance_.size());
+      Eigen::MatrixXd mnn(k, k);
+      for (Eigen::Index i = 0; i < k; ++i)
+        for (Eigen::Index j = 0; j < k; ++j) mnn(i, j) = m_(nuisance_[i], nuisance_[j]);
+      mnn_inv_ = mnn.llt().solve(Eigen::MatrixXd::Identity(k, k));
+    }
+  }
+
+  // A random subset with uniform weights, grown until M is positive definite.
+  void start() {
+    std::size_t size = std::min<std::size_t>(n_, std::max<Eigen::Index>(200, 20 * r_));
+    for (;;) {
+      std::vector<std::size_t> all(n_);
+      std::iota(all.begin(), all.end(), 0);
+      if (size < n_) {
+        for (std::size_t i = 0; i < size; ++i) std::swap(all[i], all[i + rng_.below(n_ - i)]);
+        all.resize(size);
+      }
+      std::fill(w_.begin(), w_.end(), 0.0);
+      for (std::size_t x : all) w_[x] = 1.0;
+      work_ = all;
+      rebuild();
+      if (utility(crit_, m_) > 0) break;
+      if (size == n_)
+        throw InputError(Place{"", "--step", 0, 0},
+                         "no design on the candidate positions makes every identifiable "
+                         "parameter estimable (the angle values alias); try a finer --step");
+      size = std::min(n_, size * 4);
+    }
+    // A few multiplicative steps concentrate the weight before the exchanges.
+    const double lambda = crit_.kind == CriterionKind::D ? 1.0 : 0.5;
+    for (int it = 0; it < 30; ++it) {
+      const Eigen::MatrixXd g = bound_matrix(crit_, m_);
+      const double u = utility(crit_, m_);
+      double total = 0;
+      for (std::size_t x : support_) {
+        const auto h = rows(x);
+        const double d = (h * g).cwiseProduct(h).sum();
+        w_[x] *= std::pow(std::max(d, 0.0) / u, lambda);
+        total += w_[x];
+      }
+      for (std::size_t x : support_) w_[x] /= total;
+      rebuild();
+    }
+    const std::vector<double> saved = w_;
+    const double wmax = *std::max_element(w_.begin(), w_.end());
+    for (std::size_t x : support_)
+      if (w_[x] < 1e-6 * wmax) w_[x] = 0;
+    rebuild();
+    if (!(utility(crit_, m_) > 0)) {
+      w_ = saved;
+      rebuild();
+    }
+  }
+
+  // The line search of one exchange: alpha in [-w_k, w_l] moved from l to k.
+  double step(std::size_t k, std::size_t l) {
+    const double lo = -w_[k], hi = w_[l];
+    if (!(hi - lo > 0)) return 0;
+    if (closed_form_) {
+      zk_ = c_.z.row(static_cast<Eigen::Index>(k)).transpose();
+      zl_ = c_.z.row(static_cast<Eigen::Index>(l)).transpose();
+      pk_.noalias() = minv_ * zk_;
+      pl_.noalias() = minv_ * zl_;
+      const double dk = zk_.dot(pk_), dl = zl_.dot(pl_), dkl = zk_.dot(pl_);
+      // det(M_alpha) / det(M) = q1(alpha) = 1 + a1 alpha - b1 alpha^2.
+      const double a1 = dk - dl, b1 = std::max(0.0, dk * dl - dkl * dkl);
+      const auto q1 = [&](double a) { return 1 + a1 * a - b1 * a * a; };
+      double cand[4] = {lo, hi, lo, lo};
+      int nc = 2;
+      // Real roots of c2 a^2 + c1 a + c0 (stable form) join the candidates.
+      const auto roots = [&](double c2, double c1, double c0) {
+        if (std::fabs(c2) > 1e-300) {
+          const double disc = c1 * c1 - 4 * c2 * c0;
+          if (disc < 0) return;
+          const double qq = -0.5 * (c1 + (c1 >= 0 ? std::sqrt(disc) : -std::sqrt(disc)));
+          if (qq != 0) cand[nc++] = c0 / qq;
+          cand[nc++] = qq / c2;
+        } else if (c1 != 0) {
+          cand[nc++] = -c0 / c1;
+        }
+      };
+      std::function<double(double)> f;
+      if (crit_.kind == CriterionKind::A) {
+        // Woodbury: tr(W M_alpha^-1) = tr(W M^-1) + alpha (e + alpha g) / q1(alpha), with
+        // Y = P^T W P over P = M^-1 [z_k z_l]; stationary where (a1 g + b1 e) a^2 + 2 g a + e = 0.
+        double ykk = 0, ykl = 0, yll = 0, t0 = 0;
+        const std::size_t ns = crit_.s();
+        if (crit_.weight.size() > 0) {
+          for (std::size_t i = 0; i < ns; ++i) {
+            pki_(static_cast<Eigen::Index>(i)) = pk_(crit_.interest[i]);
+            pli_(static_cast<Eigen::Index>(i)) = pl_(crit_.interest[i]);
+          }
+          wp_.noalias() = crit_.weight * pki_;
+          ykk = pki_.dot(wp_);
+          ykl = pli_.dot(wp_);
+          wp_.noalias() = crit_.weight * pli_;
+          yll = pli_.dot(wp_);
+          for (std::size_t i = 0; i < ns; ++i)
+            for (std::size_t j = 0; j < ns; ++j)
+              t0 += crit_.weight(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) *
+                    minv_(crit_.interest[j], crit_.interest[i]);
+        } else {
+          for (std::size_t i = 0; i < ns; ++i) {
+            const Eigen::Index q = crit_.interest[i];
+            const double w = crit_.scale(static_cast<Eigen::Index>(i)) * crit_.scale(static_cast<Eigen::Index>(i));
+            ykk += w * pk_(q) * pk_(q);
+            ykl += w * pk_(q) * pl_(q);
+            yll += w * pl_(q) * pl_(q);
+            t0 += w * minv_(q, q);
+          }
+        }
+        const double e = yll - ykk, g = dl * ykk - 2 * dkl * ykl + dk * yll;
+        f = [=](double a) {
+          const double qa = q1(a);
+          if (!(qa > 1e-12)) return -kInf;
+          const double t = t0 + a * (e + a * g) / qa;
+          return t > 0 ? std::log(t0) - std::log(t) : -kInf;
+        };
+        roots(a1 * g + b1 * e, 2 * g, e);
+      } else {
+        // Ds: log q1 - log q2 with q2 the same ratio for the nuisance block (q2 = 1 for D);
+        // stationary where (a1 b2 - a2 b1) a^2 + 2 (b2 - b1) a + a1 - a2 = 0.
+        double a2 = 0, b2 = 0;
+        if (!nuisance_.empty()) {
+          for (Eigen::Index i = 0; i < nk_.size(); ++i) nk_(i) = zk_(nuisance_[i]), nl_(i) = zl_(nuisance_[i]);
+          qk_.noalias() = mnn_inv_ * nk_;
+          ql_.noalias() = mnn_inv_ * nl_;
+          const double ek = nk_.dot(qk_), el = nl_.dot(ql_), ekl = nk_.dot(ql_);
+          a2 = ek - el;
+          b2 = std::max(0.0, ek * el - ekl * ekl);
+        }
+        f = [=](double a) {
+          const double qa = q1(a), qb = 1 + a2 * a - b2 * a * a;
+          if (!(qa > 1e-12) || !(qb > 0)) return -kInf;
+          return std::log(qa) - std::log(qb);
+        };
+        roots(a1 * b2 - a2 * b1, 2 * (b2 - b1), a1 - a2);
+      }
+      double best = 0, fbest = 0;
+      for (int i = 0; i < nc; ++i) {
+        const double a = cand[i];
+        if (!(a >= lo && a <= hi)) continue;
+        const double fa = f(a);
+        if (fa > fbest) best = a, fbest = fa;
+      }
+      return fbest > 1e-15 ? best : 0;
+    }
+    const Eigen::MatrixXd delta = c_.outer(k) - c_.outer(l);
+    const double f0 = log_u(m_);
+    const auto f = [&](double a) { return log_u(m_ + a * delta); };
+    const double a = brent_maximize(f, lo, hi, 1e-10);
+    // The end points are where a support point leaves; Brent approaches them only to tol.
+    double best = a, fbest = f(a);
+    for (double e : {lo, hi})
+      if (const double fe = f(e); fe >= fbest) best = e, fbest = fe;
+    return fbest > f0 + 1e-15 * std::fabs(f0) ? best : 0;
+  }
+
+  // Sherman-Morrison: inv <- (A + s v v^T)^-1 from inv = A^-1; false when nearly singular.
+  static bool rank_one(Eigen::MatrixXd& inv, const Eigen::VectorXd& v, double s, Eigen::VectorXd& p) {
+    p.noalias() = inv * v;
+    const double den = 1 + s * v.dot(p);
+    if (!(den > 1e-9)) return false;
+    inv.noalias() -= (s / den) * p * p.transpose();
+    return true;
+  }
+
+  void apply(std::size_t k, std::size_t l, double a) {
+    if (a == 0) return;
+    ++exchanges_;
+    w_[k] += a;
+    w_[l] -= a;
+    if (w_[k] < 1e-15) w_[k] = 0;
+    if (w_[l] < 1e-15) w_[l] = 0;
+    if (c_.channels == 1) {
+      const auto zk = c_.z.row(static_cast<Eigen::Index>(k));
+      const auto zl = c_.z.row(static_cast<Eigen::Index>(l));
+      m_.noalias() += a * zk.transpose() * zk;
+      m_.noalias() -= a * zl.transpose() * zl;
+    } else {
+      m_ += a * (c_.outer(k) - c_.outer(l));
+    }
+    if (!closed_form_) return;
+    // The inverses follow by two rank-one updates (the positive one first), and are
+    // recomputed now and then and whenever an update is ill-conditioned.
+    bool ok = ++since_refresh_ < 500;
+    const Eigen::VectorXd& up = a > 0 ? zk_ : zl_;
+    const Eigen::VectorXd& down = a > 0 ? zl_ : zk_;
+    const double s = std::fabs(a);
+    ok = ok && rank_one(minv_, up, s, pk_) && rank_one(minv_, down, -s, pk_);
+    if (ok && !nuisance_.empty()) {
+      const Eigen::VectorXd& nup = a > 0 ? nk_ : nl_;
+      const Eigen::VectorXd& ndown = a > 0 ? nl_ : nk_;
+      ok = rank_one(mnn_inv_, nup, s, qk_) && rank_one(mnn_inv_, ndown, -s, qk_);
+    }
+    if (!ok) refresh_inverses();
+  }
+
+  void exchange(std::size_t k, std::size_t l) {
+    if (k == l || (w_[k] <= 0 && w_[l] <= 0)) return;
+    apply(k, l, step(k, l));
+  }
+
+  Eigen::VectorXd work_sensitivities(const Eigen::MatrixXd& g) const {
+    Eigen::VectorXd d(static_cast<Eigen::Index>(work_.size()));
+    for (std::size_t i = 0; i < work_.size(); ++i) {
+      const auto h = rows(work_[i]);
+      d(static_cast<Eigen::Index>(i)) = (h * g).cwiseProduct(h).sum();
+    }
+    return d;
+  }
+
+  // REX rounds on the working set; one sweep over all candidates between rounds.
+  void rounds(double tol, int max_rounds) {
+    double gap = 1;
+    for (int round = 0; round < max_rounds; ++round) {
+      ++rounds_;
+      // The working set need not be solved much better than the whole problem is.
+      inner(std::max(tol / 4, gap / 20));
+      rebuild();
+      const Eigen::MatrixXd g = bound_matrix(crit_, m_);
+      const double u = utility(crit_, m_);
+      const Eigen::VectorXd d = sensitivities(c_, g);
+      gap = 1 - u / d.maxCoeff();
+      if (gap <= tol) return;
+      // The next working set: the support, and the local maxima of the sensitivity that
+      // violate the equivalence theorem with their neighbours (the optimum of a fine grid
+      // often splits its weight between neighbouring values).
+      const double level = u * (1 + tol / 4);
+      std::vector<std::size_t> peaks;
+      for (std::size_t x = 0; x < n_; ++x) {
+        const double dx = d(static_cast<Eigen::Index>(x));
+        if (dx <= level) continue;
+        bool peak = true;
+        for (std::size_t y : c_.neighbours(x))
+          if (d(static_cast<Eigen::Index>(y)) > dx || (d(static_cast<Eigen::Index>(y)) == dx && y < x)) {
+            peak = false;
+            break;
+          }
+        if (peak) peaks.push_back(x);
+      }
+      const std::size_t keep = std::max<std::size_t>(20, 4 * static_cast<std::size_t>(r_));
+      if (peaks.size() > keep) {
+        std::nth_element(peaks.begin(), peaks.begin() + static_cast<std::ptrdiff_t>(keep), peaks.end(),
+                         [&](std::size_t a, std::size_t b) {
+                           const double da = d(static_cast<Eigen::Index>(a)),
+                                        db = d(static_cast<Eigen::Index>(b));
+                           return da != db ? da > db : a < b;
+                         });
+        peaks.resize(keep);
+      }
+      work_ = support_;
+      for (std::size_t x : peaks) {
+        work_.push_back(x);
+        for (std::size_t y : c_.neighbours(x)) work_.push_back(y);
+      }
+      rebuild();
+    }
+  }
+
+  void inner(double tol) {
+    const std::size_t pair_cap = 2000;
+    for (int it = 0; it < (closed_form_ ? 100 : 400); ++it) {
+      refresh_inverses();
+      const Eigen::MatrixXd g = bound_matrix(crit_, m_);
+      const double u = utility(crit_, m_);
+      const Eigen::VectorXd d = work_sensitivities(g);
+      std::vector<std::size_t> order(work_.size());
+      std::iota(order.begin(), order.end(), 0);
+      std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        const double da = d(static_cast<Eigen::Index>(a)), db = d(static_cast<Eigen::Index>(b));
+        return da != db ? da > db : a < b;
+      });
+      const double dmax = d(static_cast<Eigen::Index>(order.front()));
+      if (dmax / u - 1 <= tol) return;
+      // The leading exchange: from the worst support point to the best candidate.
+      std::size_t worst = work_.size();
+      for (std::size_t i = 0; i < work_.size(); ++i)
+        if (w_[work_[i]] > 0 &&
+            (worst == work_.size() || d(static_cast<Eigen::Index>(i)) < d(static_cast<Eigen::Index>(worst))))
+          worst = i;
+      exchange(work_[order.front()], work_[worst]);
+      if (!closed_form_) {
+        // Without a closed-form line search, multiplicative steps w_x (d_x / u)^(1/2) do
+        // the bulk of the work (monotone for these criteria) between leading exchanges.
+        const Eigen::MatrixXd g2 = bound_matrix(crit_, m_);
+        const double u2 = utility(crit_, m_);
+        const Eigen::VectorXd d2 = work_sensitivities(g2);
+        double total = 0;
+        for (std::size_t i = 0; i < work_.size(); ++i) {
+          double& w = w_[work_[i]];
+          if (i == order.front() && w == 0) w = 1e-3 / static_cast<double>(work_.size());
+          w *= std::sqrt(std::max(0.0, d2(static_cast<Eigen::Index>(i))) / u2);
+          total += w;
+        }
+        for (std::size_t x : work_) {
+          w_[x] /= total;
+          if (w_[x] < 1e-14) w_[x] = 0;
+        }
+        rebuild();
+        continue;
+      }
+      // Then pairs in random order among the support and the leading candidates.
+      std::vector<std::size_t> supp;
+      for (std::size_t x : work_)
+        if (w_[x] > 0) supp.push_back(x);
+      std::vector<std::size_t> lead;
+      const std::size_t nlead = std::min(work_.size(), std::max<std::size_t>(2 * supp.size(), 10));
+      for (std::size_t i = 0; i < nlead; ++i) lead.push_back(work_[order[i]]);
+      for (std::size_t x : supp) lead.push_back(x);
+      std::sort(lead.begin(), lead.end());
+      lead.erase(std::unique(lead.begin(), lead.end()), lead.end());
+      rng_.shuffle(lead);
+      rng_.shuffle(supp);
+      if (lead.size() * supp.size() <= pair_cap) {
+        for (std::size_t k : lead)
+          for (std::size_t l : supp) exchange(k, l);
+      } else {
+        for (std::size_t p = 0; p < pair_cap; ++p)
+          exchange(lead[rng_.below(lead.size())], supp[rng_.below(supp.size())]);
+      }
+    }
+  }
+
+  // The worst scaled variance of a design: max_i rho_i^2 V_ii (minimax) or
+  // lambda_max(R V R) (E), with the direction where it is attained.
+  double worst(const Eigen::MatrixXd& m, Eigen::VectorXd& dir) const {
+    Eigen::MatrixXd v;
+    if (!interest_covariance(target_, m, v)) return kInf;
+    const Eigen::MatrixXd rvr = target_.scale.asDiagonal() * v * target_.scale.asDiagonal();
+    if (target_.kind == CriterionKind::Minimax) {
+      Eigen::Index i = 0;
+      const double w = rvr.diagonal().maxCoeff(&i);
+      dir = Eigen::VectorXd::Unit(rvr.rows(), i);
+      return w;
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(rvr);
+    dir = es.eigenvectors().col(rvr.rows() - 1);
+    return es.eigenvalues()(rvr.rows() - 1);
+  }
+
+  // E and minimax by their duals: the worst scaled variance of the optimum is
+  //     max over E >= 0, tr E = 1 of  g(E) = min_xi tr(E R V(xi) R)
+  // (E diagonal for minimax), an A design for the weight W = R E R. Cutting planes: each
+  // A design xi_t certifies g(E_t) >= 1 / max_x d_t(x) and bounds g(E) <= tr(E S_t),
+  // S_t = R V_t R; the linear program over the directions found gives the next E and the
+  // mixture of the xi_t whose worst variance is the upper bound.
+  ApproximateDesign dual() {
+    const std::size_t s = target_.s();
+    std::vector<Eigen::VectorXd> dirs;
+    for (std::size_t i = 0; i < s; ++i) dirs.push_back(Eigen::VectorXd::Unit(static_cast<Eigen::Index>(s), static_cast<Eigen::Index>(i)));
+    std::vector<Eigen::MatrixXd> ms, ss;
+    std::vector<std::vector<std::pair<std::size_t, double>>> designs;
+    double lower = 0, last_lower = 0;
+    int stalled = 0;
+    Eigen::MatrixXd best_g;
+    Eigen::MatrixXd mix;
+    std::vector<double> lambda;
+    const Eigen::MatrixXd r2 = target_.scale.array().square().matrix().asDiagonal();
+    for (int t = 0; t < 80; ++t) {
+      // This A design: its certificate and its cut.
+      rebuild();
+      // W = R E R with tr E possibly not 1: g(E / tr E) = g(E) / tr E.
+      double tr_e = 0;
+      for (std::size_t i = 0; i < s; ++i) {
+        const Eigen::Index ii = static_cast<Eigen::Index>(i);
+        tr_e += (crit_.weight.size() > 0 ? crit_.weight(ii, ii) : target_.scale(ii) * target_.scale(ii)) /
+                (target_.scale(ii) * target_.scale(ii));
+      }
+      const Eigen::MatrixXd g = tr_e * bound_matrix(crit_, m_);
+      const double l = 1 / sensitivities(c_, g).maxCoeff();
+      if (l > lower) lower = l, best_g = g;
+      Eigen::MatrixXd v;
+      interest_covariance(target_, m_, v);
+      ms.push_back(m_);
+      ss.push_back(target_.scale.asDiagonal() * v * target_.scale.asDiagonal());
+      designs.emplace_back();
+      for (std::size_t x : support_) designs.back().push_back({x, w_[x]});
+      // The master problem over the directions: max_beta min_t sum_k beta_k e_k^T S_t e_k.
+      Eigen::MatrixXd pay(static_cast<Eigen::Index>(ss.size()), static_cast<Eigen::Index>(dirs.size()));
+      for (std::size_t i = 0; i < ss.size(); ++i)
+        for (std::size_t k = 0; k < dirs.size(); ++k)
+          pay(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) = dirs[k].dot(ss[i] * dirs[k]);
+      Eigen::VectorXd beta, lam;
+      solve_game(pay, beta, lam);
+      lambda.assign(lam.data(), lam.data() + lam.size());
+      mix = Eigen::MatrixXd::Zero(r_, r_);
+      for (std::size_t i = 0; i < ms.size(); ++i) mix += lambda[i] * ms[i];
+      Eigen::VectorXd dir;
+      const double upper = worst(mix, dir);
+      if (lower / upper >= 1 - std::max(o_.tolerance, 1e-5)) break;
+      if (target_.kind == CriterionKind::E) {
+        double closest = 0;
+        for (const auto& d : dirs) closest = std::max(closest, std::fabs(d.dot(dir)));
+        if (closest < 1 - 1e-9) dirs.push_back(dir);
+      }
+      Eigen::MatrixXd e = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(s), static_cast<Eigen::Index>(s));
+      for (std::size_t k = 0; k < dirs.size() && k < static_cast<std::size_t>(beta.size()); ++k)
+        e += beta(static_cast<Eigen::Index>(k)) * dirs[k] * dirs[k].transpose();
+      // A little of every direction keeps the A design nonsingular (the cut stays valid);
+      // less as the gap closes, since it also limits the lower bound.
+      Eigen::MatrixXd w = target_.scale.asDiagonal() * e * target_.scale.asDiagonal();
+      const double floor = std::clamp((1 - lower / upper) / 4, 1e-6, 0.03);
+      w = (1 - floor) * w / w.trace() + floor * r2 / r2.trace();
+      if (lower > last_lower * (1 + 1e-7)) last_lower = lower, stalled = 0;
+      if (++stalled > 8) break;
+      crit_.weight = (w + w.transpose()) / 2;
+      rounds(std::max(o_.tolerance, (1 - lower / upper) / 10), o_.max_rounds);
+    }
+    // The mixture is the design.
+    std::fill(w_.begin(), w_.end(), 0.0);
+    work_.clear();
+    for (std::size_t i = 0; i < designs.size(); ++i)
+      for (const auto& [x, wx] : designs[i]) {
+        w_[x] += lambda[i] * wx;
+        work_.push_back(x);
+      }
+    for (std::size_t x : work_)
+      if (w_[x] < 1e-14) w_[x] = 0;
+    rebuild();
+    ApproximateDesign a;
+    a.criterion = target_;
+    a.support = support_;
+    for (std::size_t x : support_) a.weights.push_back(w_[x]);
+    a.information = m_;
+    a.utility = utility(target_, m_);
+    a.rounds = rounds_;
+    a.exchanges = exchanges_;
+    a.bound = best_g;
+    const Eigen::VectorXd d = sensitivities(c_, best_g);
+    Eigen::Index arg = 0;
+    a.max_sensitivity = d.maxCoeff(&arg);
+    a.argmax = static_cast<std::size_t>(arg);
+    a.efficiency_bound = std::min(1.0, a.utility / a.max_sensitivity);
+    return a;
+  }
+
+  ApproximateDesign finish() {
+    rebuild();
+    ApproximateDesign a;
+    a.criterion = target_;
+    a.support = support_;
+    for (std::size_t x : support_) a.weights.push_back(w_[x]);
+    a.information = m_;
+    a.utility = utility(target_, m_);
+    a.rounds = rounds_;
+    a.exchanges = exchanges_;
+    a.bound = bound_matrix(target_, m_);
+    const Eigen::VectorXd d = sensitivities(c_, a.bound);
+    Eigen::Index arg = 0;
+    a.max_sensitivity = d.maxCoeff(&arg);
+    a.argmax = static_cast<std::size_t>(arg);
+    a.efficiency_bound = std::min(1.0, a.utility / a.max_sensitivity);
+    return a;
+  }
+};
+
+}  // namespace
+
+ApproximateDesign approximate_design(const Candidates& c, const Criterion& crit,
+                                     const ApproximateOptions& o) {
+  return Solver(c, crit, o).run();
+}
+
+double efficiency_bound(const ApproximateDesign& a, const Eigen::MatrixXd& m) {
+  return std::min(1.0, utility(a.criterion, m) / a.max_sensitivity);
+}
+
+}  // namespace harmonid::numeric

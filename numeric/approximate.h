@@ -1,0 +1,104 @@
+// Approximate (continuous) designs on a finite candidate set: weights w_x >= 0, sum 1, that
+// maximize an information function u(M(w)), M(w) = sum_x w_x H_x^T H_x (criteria.h), and
+// the equivalence-theorem certificate of how close they are to the optimum:
+//     efficiency(w) >= u(M(w)) / max_x tr(G H_x^T H_x)        (G: bound_matrix at M(w)),
+// for D: r / max_x d(x), d(x) = tr(M^-1 H_x^T H_x) (summed over channels).
+//
+// The solver is a randomized vertex exchange (REX, Harman, Filova & Richtarik 2020): on a
+// working set (the support and the candidates of largest sensitivity d_x = tr(G H_x^T H_x))
+// it moves weight between pairs (k, l) by the exact line search of
+//     max_alpha u(M + alpha (H_k^T H_k - H_l^T H_l)),  -w_k <= alpha <= w_l
+// (closed form for D and Ds with one channel, Brent's method otherwise), and after each
+// round one sweep over all candidates adds the violators (d_x > u) and measures the bound.
+// E and minimax run on their power-mean surrogates with growing q (criteria.h).
+#pragma once
+
+#include <Eigen/Dense>
+
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "numeric/criteria.h"
+
+namespace harmonid::numeric {
+
+/// A seeded generator whose sequence does not depend on the standard library's
+/// distributions, so that a seed gives the same design everywhere.
+class Random {
+ public:
+  explicit Random(std::uint64_t seed) : gen_(seed) {}
+  std::size_t below(std::size_t n);  ///< in [0, n)
+  double uniform();                  ///< in [0, 1)
+  template <class T>
+  void shuffle(std::vector<T>& v) {
+    for (std::size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[below(i)]);
+  }
+
+ private:
+  std::mt19937_64 gen_;
+};
+
+/// The candidate positions: every combination of the candidate values of each program angle
+/// (the last angle varies fastest), with the regressor block of each in the identifiable
+/// coordinates, noise-weighted.
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+struct Candidates {
+  std::vector<std::string> angles;               ///< program angle names
+  std::vector<std::vector<double>> values_deg;   ///< per program angle
+  std::vector<bool> circular;                    ///< the values close a full circle
+  std::size_t channels = 1;
+  RowMatrix z;  ///< (size() * channels) x r; rows x*channels .. x*channels+channels-1
+
+  std::size_t size() const;
+  std::size_t dimension() const { return static_cast<std::size_t>(z.cols()); }
+  /// Mixed-radix index of one value index per angle, and back.
+  std::size_t index(const std::vector<std::size_t>& value_indices) const;
+  std::vector<std::size_t> value_indices(std::size_t x) const;
+  std::vector<double> position_deg(std::size_t x) const;
+  /// The stride of angle j in the index (the product of the later angles' counts).
+  std::size_t stride(std::size_t j) const;
+  /// H_x^T H_x.
+  Eigen::MatrixXd outer(std::size_t x) const;
+  /// The candidates next to x: one value step along one angle (around a full circle).
+  std::vector<std::size_t> neighbours(std::size_t x) const;
+};
+
+/// sum_x w_x H_x^T H_x over the listed candidates.
+Eigen::MatrixXd information(const Candidates& c, const std::vector<std::size_t>& xs,
+                            const std::vector<double>& w);
+
+/// d_x = tr(G H_x^T H_x) for every candidate.
+Eigen::VectorXd sensitivities(const Candidates& c, const Eigen::MatrixXd& g);
+
+struct ApproximateOptions {
+  double tolerance = 1e-6;   ///< stop when the certified efficiency is >= 1 - tolerance
+  int max_rounds = 400;      ///< sweeps over all candidates
+  std::uint64_t seed = 1;    ///< order of the exchanges
+};
+
+struct ApproximateDesign {
+  Criterion criterion;               ///< with the q of the certificate (E, minimax)
+  std::vector<std::size_t> support;  ///< candidate indices, increasing
+  std::vector<double> weights;       ///< on the support, sum 1
+  Eigen::MatrixXd information;       ///< M(w), per measurement
+  double utility = 0;                ///< exact u(M(w))
+  Eigen::MatrixXd bound;             ///< G
+  double max_sensitivity = 0;        ///< max_x tr(G H_x^T H_x)
+  std::size_t argmax = 0;            ///< where
+  double efficiency_bound = 0;       ///< utility / max_sensitivity, at most 1
+  int rounds = 0;
+  long exchanges = 0;
+};
+
+/// Throws InputError when no design on the candidates makes M positive definite.
+ApproximateDesign approximate_design(const Candidates& c, const Criterion& crit,
+                                     const ApproximateOptions& o = {});
+
+/// The certified efficiency of a design with per-measurement information `m` against the
+/// best approximate design: u(m) / a.max_sensitivity, at most 1.
+double efficiency_bound(const ApproximateDesign& a, const Eigen::MatrixXd& m);
+
+}  // namespace harmonid::numeric

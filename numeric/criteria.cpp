@@ -1,0 +1,252 @@
+#include "numeric/criteria.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <limits>
+
+#include "symbolic/errors.h"
+
+namespace harmonid::numeric {
+
+namespace {
+
+// X = M^-1 K (r x s) and V = K^T X; false when M is not numerically positive definite.
+bool solve_interest(const Criterion& c, const Eigen::MatrixXd& m, Eigen::MatrixXd& x,
+                    Eigen::MatrixXd& v, double* log_det = nullptr) {
+  Eigen::LLT<Eigen::MatrixXd> llt(m);
+  if (llt.info() != Eigen::Success) return false;
+  const Eigen::MatrixXd& l = llt.matrixLLT();
+  double ld = 0;
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    const double d = l(i, i);
+    // A pivot at rounding level of the diagonal is a singular matrix, not a tiny variance.
+    if (!(d > 0) || d * d <= 1e-13 * m(i, i)) return false;
+    ld += 2 * std::log(d);
+  }
+  if (log_det) *log_det = ld;
+  Eigen::MatrixXd k = Eigen::MatrixXd::Zero(m.rows(), static_cast<Eigen::Index>(c.s()));
+  for (std::size_t i = 0; i < c.s(); ++i) k(c.interest[i], static_cast<Eigen::Index>(i)) = 1;
+  x = llt.solve(k);
+  v.resize(static_cast<Eigen::Index>(c.s()), static_cast<Eigen::Index>(c.s()));
+  for (std::size_t i = 0; i < c.s(); ++i) v.row(static_cast<Eigen::Index>(i)) = x.row(c.interest[i]);
+  v = (v + v.transpose()).eval() / 2;
+  return true;
+}
+
+double log_det_spd(const Eigen::MatrixXd& m, bool& ok) {
+  if (m.rows() == 0) {
+    ok = true;
+    return 0;
+  }
+  Eigen::LLT<Eigen::MatrixXd> llt(m);
+  ok = llt.info() == Eigen::Success;
+  double ld = 0;
+  for (Eigen::Index i = 0; ok && i < m.rows(); ++i) {
+    const double d = llt.matrixLLT()(i, i);
+    if (!(d > 0)) ok = false;
+    else ld += 2 * std::log(d);
+  }
+  return ld;
+}
+
+// The eigenvalues mu (increasing) and vectors of R V R.
+void scaled_eigen(const Criterion& c, const Eigen::MatrixXd& v, Eigen::VectorXd& mu,
+                  Eigen::MatrixXd& q) {
+  const Eigen::MatrixXd rvr = c.scale.asDiagonal() * v * c.scale.asDiagonal();
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(rvr);
+  mu = es.eigenvalues().cwiseMax(0.0);
+  q = es.eigenvectors();
+}
+
+// log det of M with the singularity test of solve_interest, without the solves.
+bool log_det_checked(const Eigen::MatrixXd& m, double& ld) {
+  Eigen::LLT<Eigen::MatrixXd> llt(m);
+  if (llt.info() != Eigen::Success) return false;
+  ld = 0;
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    const double d = llt.matrixLLT()(i, i);
+    if (!(d > 0) || d * d <= 1e-13 * m(i, i)) return false;
+    ld += 2 * std::log(d);
+  }
+  return true;
+}
+
+bool log_utility_of(const Criterion& c, const Eigen::MatrixXd& m, double& lu) {
+  Eigen::MatrixXd x, v;
+  double ld = 0;
+  // D and Ds need determinants only: the fast path of the exchange algorithms.
+  if (c.kind == CriterionKind::D || c.kind == CriterionKind::Ds) {
+    if (!log_det_checked(m, ld)) return false;
+  } else if (!solve_interest(c, m, x, v, &ld)) {
+    return false;
+  }
+  switch (c.kind) {
+    case CriterionKind::D:
+      lu = ld / static_cast<double>(c.dimension);
+      return true;
+    case CriterionKind::Ds: {
+      const auto nu = c.nuisance();
+      Eigen::MatrixXd mnn(static_cast<Eigen::Index>(nu.size()), static_cast<Eigen::Index>(nu.size()));
+      for (std::size_t i = 0; i < nu.size(); ++i)
+        for (std::size_t j = 0; j < nu.size(); ++j) mnn(i, j) = m(nu[i], nu[j]);
+      bool ok = false;
+      const double ldn = log_det_spd(mnn, ok);
+      if (!ok) return false;
+      lu = (ld - ldn) / static_cast<double>(c.s());
+      return true;
+    }
+    case CriterionKind::A: {
+      double t = 0;
+      if (c.weight.size() > 0) t = (c.weight * v).trace();
+      else
+        for (Eigen::Index i = 0; i < v.rows(); ++i) t += c.scale(i) * c.scale(i) * v(i, i);
+      if (!(t > 0)) return false;
+      lu = -std::log(t);
+      return true;
+    }
+    case CriterionKind::E: {
+      Eigen::VectorXd mu;
+      Eigen::MatrixXd q;
+      scaled_eigen(c, v, mu, q);
+      const double pm = mu.maxCoeff();
+      if (!(pm > 0)) return false;
+      lu = -std::log(pm);
+      return true;
+    }
+    case CriterionKind::Minimax: {
+      Eigen::VectorXd var(v.rows());
+      for (Eigen::Index i = 0; i < v.rows(); ++i) var(i) = c.scale(i) * c.scale(i) * v(i, i);
+      const double pm = var.maxCoeff();
+      if (!(pm > 0)) return false;
+      lu = -std::log(pm);
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+std::string criterion_name(CriterionKind k) {
+  switch (k) {
+    case CriterionKind::D: return "D";
+    case CriterionKind::Ds: return "Ds";
+    case CriterionKind::A: return "A";
+    case CriterionKind::E: return "E";
+    case CriterionKind::Minimax: return "minimax";
+  }
+  return "?";
+}
+
+CriterionKind parse_criterion(const std::string& text) {
+  std::string t;
+  for (char ch : text) t += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  if (t == "d") return CriterionKind::D;
+  if (t == "ds") return CriterionKind::Ds;
+  if (t == "a") return CriterionKind::A;
+  if (t == "e") return CriterionKind::E;
+  if (t == "minimax") return CriterionKind::Minimax;
+  throw InputError(Place{"", "--criterion " + text, 0, 0},
+                   "unknown criterion (expected D, Ds, A, E or minimax)");
+}
+
+bool maximized(CriterionKind k) {
+  return k == CriterionKind::D || k == CriterionKind::Ds || k == CriterionKind::E;
+}
+
+std::vector<Eigen::Index> Criterion::nuisance() const {
+  std::vector<Eigen::Index> out;
+  std::size_t j = 0;
+  for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(dimension); ++i) {
+    if (j < interest.size() && interest[j] == i) {
+      ++j;
+      continue;
+    }
+    out.push_back(i);
+  }
+  return out;
+}
+
+bool interest_covariance(const Criterion& c, const Eigen::MatrixXd& m, Eigen::MatrixXd& v) {
+  Eigen::MatrixXd x;
+  return solve_interest(c, m, x, v);
+}
+
+double utility(const Criterion& c, const Eigen::MatrixXd& m) {
+  double lu = 0;
+  return log_utility_of(c, m, lu) ? std::exp(lu) : 0.0;
+}
+
+double log_utility(const Criterion& c, const Eigen::MatrixXd& m) {
+  double lu = 0;
+  return log_utility_of(c, m, lu) ? lu : -std::numeric_limits<double>::infinity();
+}
+
+double criterion_value(const Criterion& c, const Eigen::MatrixXd& m) {
+  double lu = 0;
+  if (!log_utility_of(c, m, lu)) return std::numeric_limits<double>::quiet_NaN();
+  switch (c.kind) {
+    case CriterionKind::D: return lu * static_cast<double>(c.dimension);
+    case CriterionKind::Ds: return lu * static_cast<double>(c.s());
+    case CriterionKind::A: return std::exp(-lu);
+    case CriterionKind::E: return std::exp(lu);
+    case CriterionKind::Minimax: return std::exp(-lu / 2);
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+double value_from_utility(const Criterion& c, double u) {
+  switch (c.kind) {
+    case CriterionKind::D: return std::log(u) * static_cast<double>(c.dimension);
+    case CriterionKind::Ds: return std::log(u) * static_cast<double>(c.s());
+    case CriterionKind::A: return 1 / u;
+    case CriterionKind::E: return u;
+    case CriterionKind::Minimax: return 1 / std::sqrt(u);
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+Eigen::MatrixXd bound_matrix(const Criterion& c, const Eigen::MatrixXd& m) {
+  Eigen::MatrixXd x, v;
+  if (!solve_interest(c, m, x, v)) throw std::invalid_argument("bound_matrix: M is singular");
+  const double s = static_cast<double>(c.s());
+  switch (c.kind) {
+    case CriterionKind::D: {
+      const double u = utility(c, m);
+      return u / static_cast<double>(c.dimension) *
+             m.llt().solve(Eigen::MatrixXd::Identity(m.rows(), m.cols()));
+    }
+    case CriterionKind::Ds: {
+      const double u = utility(c, m);
+      return u / s * x * v.ldlt().solve(x.transpose());
+    }
+    case CriterionKind::A: {
+      const double u = utility(c, m);
+      if (c.weight.size() > 0) return u * u * x * c.weight * x.transpose();
+      const Eigen::MatrixXd xr = x * c.scale.asDiagonal();
+      return u * u * xr * xr.transpose();
+    }
+    case CriterionKind::E: {
+      // l = M^-1 K V^-1 R^-1 e = lambda X R e for the eigenvector e of the largest mu of
+      // R V R (lambda = 1 / mu), so l l^T = X R e e^T R X^T / mu^2.
+      Eigen::VectorXd mu;
+      Eigen::MatrixXd q;
+      scaled_eigen(c, v, mu, q);
+      const Eigen::Index k = mu.size() - 1;
+      const Eigen::VectorXd y = x * c.scale.asDiagonal() * q.col(k);
+      return y * y.transpose() / (mu(k) * mu(k));
+    }
+    case CriterionKind::Minimax: {
+      Eigen::VectorXd var(v.rows());
+      for (Eigen::Index i = 0; i < v.rows(); ++i) var(i) = c.scale(i) * c.scale(i) * v(i, i);
+      Eigen::Index imax = 0;
+      const double t = var.maxCoeff(&imax);
+      const Eigen::VectorXd y = x.col(imax) * c.scale(imax);
+      return y * y.transpose() / (t * t);
+    }
+  }
+  return Eigen::MatrixXd();
+}
+
+}  // namespace harmonid::numeric

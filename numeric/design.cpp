@@ -1,0 +1,852 @@
+#include "numeric/design.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "symbolic/errors.h"
+
+namespace harmonid::numeric {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+bool full_circle(const symbolic::Angle& a) { return a.max_deg - a.min_deg >= 360 - 1e-9; }
+
+double clean(double deg) {
+  const double r = std::round(deg * 1e9) / 1e9;
+  return r == 0 ? 0.0 : r;
+}
+
+double to_double(const GiNaC::ex& e, const GiNaC::exmap& values) {
+  const GiNaC::ex v = GiNaC::evalf(e.subs(values));
+  if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
+    throw std::runtime_error("a combination coefficient does not evaluate to a real number");
+  return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+}
+
+Criterion with_interest(const DesignSetup& s) {
+  Criterion c = s.criterion;
+  c.kind = CriterionKind::Ds;
+  c.interest = s.interest_coordinates;
+
+  return c;
+}
+
+// Variances of the interest coordinates; a coordinate that the design does not determine
+// (a null direction of M touches it) has none.
+std::vector<std::optional<double>> interest_std(const DesignSetup& s, const Eigen::MatrixXd& m) {
+  std::vector<std::optional<double>> out(s.interest_coordinates.size());
+  Eigen::MatrixXd v;
+  if (interest_covariance(with_interest(s), m, v)) {
+    for (std::size_t i = 0; i < out.size(); ++i)
+      out[i] = std::sqrt(std::max(0.0, v(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i))));
+    return out;
+  }
+  // Singular M: scale to unit diagonal, split off the null space, pseudo-inverse elsewhere.
+  const Eigen::Index r = m.rows();
+  Eigen::VectorXd d(r);
+  for (Eigen::Index i = 0; i < r; ++i) d(i) = m(i, i) > 0 ? 1 / std::sqrt(m(i, i)) : 0.0;
+  const Eigen::MatrixXd ms = d.asDiagonal() * m * d.asDiagonal();
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(ms);
+  const Eigen::VectorXd ev = es.eigenvalues();
+  const double tol = static_cast<double>(r) * 1e-10 * std::max(ev.maxCoeff(), 0.0);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const Eigen::Index q = s.interest_coordinates[i];
+    if (d(q) == 0) continue;
+    double null_part = 0, var = 0;
+    for (Eigen::Index k = 0; k < r; ++k) {
+      const double vk = es.eigenvectors()(q, k);
+      if (ev(k) <= tol) null_part += vk * vk;
+      else var += vk * vk / ev(k);
+    }
+    if (null_part < 1e-12) out[i] = std::sqrt(var) * d(q);
+  }
+  return out;
+}
+
+// Efficient rounding (Pukelsheim & Rieder 1992) of approximate weights to n measurements.
+std::vector<std::size_t> efficient_rounding(std::vector<std::size_t> support, std::vector<double> w,
+                                            std::size_t n) {
+  if (support.size() > n) {
+    std::vector<std::size_t> order(support.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return w[a] > w[b]; });
+    order.resize(n);
+    std::vector<std::size_t> s2;
+    std::vector<double> w2;
+    for (std::size_t i : order) s2.push_back(support[i]), w2.push_back(w[i]);
+    support = s2, w = w2;
+  }
+  const double total = std::accumulate(w.begin(), w.end(), 0.0);
+  for (double& x : w) x /= total;
+  const std::size_t l = support.size();
+  std::vector<long> count(l);
+  long sum = 0;
+  for (std::size_t i = 0; i < l; ++i) {
+    count[i] = std::max(1L, static_cast<long>(std::ceil((static_cast<double>(n) - l / 2.0) * w[i])));
+    sum += count[i];
+  }
+  while (sum < static_cast<long>(n)) {
+    std::size_t j = 0;
+    for (std::size_t i = 1; i < l; ++i)
+      if (count[i] / w[i] < count[j] / w[j]) j = i;
+    ++count[j], ++sum;
+  }
+  while (sum > static_cast<long>(n)) {
+    std::size_t j = l;
+    for (std::size_t i = 0; i < l; ++i)
+      if (count[i] > 0 && (j == l || (count[i] - 1) / w[i] > (count[j] - 1) / w[j])) j = i;
+    --count[j], --sum;
+  }
+  std::vector<std::size_t> pts;
+  for (std::size_t i = 0; i < l; ++i)
+    for (long k = 0; k < count[i]; ++k) pts.push_back(support[i]);
+  return pts;
+}
+
+// Coordinate and point exchange for free programs. Works on M + eps I while the design is
+// singular, so that a random start can leave its singularity.
+class FreeSearch {
+ public:
+  FreeSearch(const DesignSetup& s, const ApproximateDesign& approx, Random& rng)
+      : s_(s), c_(s.candidates), crit_(s.criterion), rng_(rng), r_(c_.z.cols()) {
+
+    fast_ = c_.channels == 1 && (crit_.kind == CriterionKind::D || crit_.kind == CriterionKind::Ds ||
+                                 crit_.kind == CriterionKind::A);
+    nuisance_ = crit_.nuisance();
+    if (crit_.kind != CriterionKind::Ds) nuisance_.clear();
+    const double tr = c_.z.squaredNorm() / static_cast<double>(c_.size());
+    eps_unit_ = 1e-6 * tr / static_cast<double>(r_);
+    const Eigen::Index k = static_cast<Eigen::Index>(nuisance_.size());
+    zo_.resize(r_), po_.resize(r_), zi_.resize(r_), pi_.resize(r_);
+    no_.resize(k), qo_.resize(k), ni_.resize(k), qi_.resize(k);
+    // The pool of the point exchange: the approximate optimum's support and the candidates
+    // of largest sensitivity under it.
+    pool_ = approx.support;
+    const Eigen::VectorXd d = sensitivities(c_, approx.bound);
+    std::vector<std::size_t> order(c_.size());
+    std::iota(order.begin(), order.end(), 0);
+    const std::size_t lead = std::min<std::size_t>(order.size(), std::getenv("HPOOL") ? std::atoi(std::getenv("HPOOL")) : 200);
+    std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(lead), order.end(),
+                      [&](std::size_t a, std::size_t b) {
+                        const double da = d(static_cast<Eigen::Index>(a)), db = d(static_cast<Eigen::Index>(b));
+                        return da != db ? da > db : a < b;
+                      });
+    pool_.insert(pool_.end(), order.begin(), order.begin() + static_cast<std::ptrdiff_t>(lead));
+    std::sort(pool_.begin(), pool_.end());
+    pool_.erase(std::unique(pool_.begin(), pool_.end()), pool_.end());
+  }
+
+  // Runs the exchanges from `start`; returns the exact log utility of the result.
+  double run(std::vector<std::size_t> start) {
+    pts_ = std::move(start);
+    m_ = information(c_, pts_, std::vector<double>(pts_.size(), 1.0));
+    eps_ = log_utility(crit_, m_) > -kInf ? 0.0 : eps_unit_ * static_cast<double>(pts_.size());
+    refresh();
+    for (int stage = 0; stage < 2; ++stage) {
+      for (int pass = 0; pass < 100; ++pass) {
+        const bool a = coordinate_pass();
+        const bool b = point_pass();
+        if (!a && !b) break;
+      }
+      if (eps_ == 0) break;
+      // Leave the regularization once the design is nonsingular, then polish exactly.
+      eps_ = 0;
+      refresh();
+      if (lu_ == -kInf) return -kInf;
+    }
+    return log_utility(crit_, m_);
+  }
+
+  const std::vector<std::size_t>& points() const { return pts_; }
+
+  // Simulated annealing over single-coordinate moves from the current points, then the
+  // local search; returns the exact log utility at the end.
+  double anneal(int moves, double t0, double t1) {
+    const std::size_t m = c_.values_deg.size();
+    const double scale = crit_.kind == CriterionKind::D ? static_cast<double>(r_)
+                         : crit_.kind == CriterionKind::Ds ? static_cast<double>(crit_.s()) : 1.0;
+    std::vector<std::size_t> best = pts_;
+    double best_lu = log_utility(crit_, m_), cur = best_lu;
+    for (int it = 0; it < moves; ++it) {
+      const double temp = t0 * std::pow(t1 / t0, static_cast<double>(it) / moves);
+      const std::size_t i = rng_.below(pts_.size()), j = rng_.below(m);
+      const std::size_t x = pts_[i], stride = c_.stride(j), nj = c_.values_deg[j].size();
+      const std::size_t y = x - ((x / stride) % nj) * stride + rng_.below(nj) * stride;
+      if (y == x) continue;
+      prepare(x);
+      const double score = trial(y);
+      if (!(score > 0)) continue;
+      const double delta = std::log(score) / scale;
+      if (delta >= 0 || rng_.uniform() < std::exp(delta / temp)) {
+        accept(i, y);
+        cur += delta;
+        if (cur > best_lu + 1e-12) best_lu = cur, best = pts_;
+      }
+    }
+    if (std::getenv("HSADBG")) fprintf(stderr, "anneal best %.9f cur %.9f start? \n", best_lu, cur);
+    pts_ = best;
+    return run(pts_);
+  }
+
+ private:
+  const DesignSetup& s_;
+  const Candidates& c_;
+  Criterion crit_;
+  Random& rng_;
+  Eigen::Index r_;
+  bool fast_ = false;
+  std::vector<Eigen::Index> nuisance_;
+  std::vector<std::size_t> pool_;
+  std::vector<std::size_t> pts_;
+  Eigen::MatrixXd m_, minv_, mnn_inv_;
+  double eps_ = 0, eps_unit_ = 0, lu_ = -kInf, trw_ = 0;
+  std::size_t out_ = 0;
+  Eigen::VectorXd zo_, po_, no_, qo_, zi_, pi_, ni_, qi_;
+  double do_ = 0, eo_ = 0;
+
+  Eigen::MatrixXd regularized() const {
+    return eps_ > 0 ? Eigen::MatrixXd(m_ + eps_ * Eigen::MatrixXd::Identity(r_, r_)) : m_;
+  }
+
+  void refresh() {
+    const Eigen::MatrixXd mr = regularized();
+    lu_ = log_utility(crit_, mr);
+    if (!fast_ || lu_ == -kInf) return;
+    minv_ = mr.llt().solve(Eigen::MatrixXd::Identity(r_, r_));
+    if (!nuisance_.empty()) {
+      const Eigen::Index k = static_cast<Eigen::Index>(nuisance_.size());
+      Eigen::MatrixXd mnn(k, k);
+      for (Eigen::Index i = 0; i < k; ++i)
+        for (Eigen::Index j = 0; j < k; ++j) mnn(i, j) = mr(nuisance_[i], nuisance_[j]);
+      mnn_inv_ = mnn.llt().solve(Eigen::MatrixXd::Identity(k, k));
+    }
+    if (crit_.kind == CriterionKind::A) trw_ = std::exp(-lu_);
+  }
+
+  // The terms of the point `out` that every trial replacing it shares.
+  void prepare(std::size_t out) {
+    out_ = out;
+    if (!fast_ || lu_ == -kInf) return;
+    zo_ = c_.z.row(static_cast<Eigen::Index>(out)).transpose();
+    po_.noalias() = minv_ * zo_;
+    do_ = zo_.dot(po_);
+    if (!nuisance_.empty()) {
+      for (Eigen::Index j = 0; j < no_.size(); ++j) no_(j) = zo_(nuisance_[j]);
+      qo_.noalias() = mnn_inv_ * no_;
+      eo_ = no_.dot(qo_);
+    }
+  }
+
+  // A score of replacing the prepared point by the candidate `in`, increasing in the
+  // utility after the exchange and 1 for no change (the determinant ratio for D).
+  double trial(std::size_t in) {
+    if (!fast_ || lu_ == -kInf) {
+      const Eigen::MatrixXd m = regularized() - c_.outer(out_) + c_.outer(in);
+      const double lu = log_utility(crit_, m);
+      return lu == -kInf ? 0.0 : lu_ == -kInf ? kInf : std::exp(lu - lu_);
+    }
+    zi_ = c_.z.row(static_cast<Eigen::Index>(in)).transpose();
+    pi_.noalias() = minv_ * zi_;
+    const double di = zi_.dot(pi_), dio = zi_.dot(po_);
+    const double ratio = (1 + di) * (1 - do_) + dio * dio;
+    if (!(ratio > 1e-12)) return 0;
+    switch (crit_.kind) {
+      case CriterionKind::D:
+        return ratio;
+      case CriterionKind::Ds: {
+        if (nuisance_.empty()) return ratio;
+        for (Eigen::Index j = 0; j < ni_.size(); ++j) ni_(j) = zi_(nuisance_[j]);
+        qi_.noalias() = mnn_inv_ * ni_;
+        const double ei = ni_.dot(qi_), eio = ni_.dot(qo_);
+        const double rn = (1 + ei) * (1 - eo_) + eio * eio;
+        return rn > 0 ? ratio / rn : 0.0;
+      }
+      default: {
+        // Woodbury: tr(W M'^-1) = tr(W M^-1) - tr((S + U^T M^-1 U)^-1 P^T W P).
+        double y00 = 0, y01 = 0, y11 = 0;
+        for (std::size_t j = 0; j < crit_.s(); ++j) {
+          const Eigen::Index q = crit_.interest[j];
+          const double w = crit_.scale(static_cast<Eigen::Index>(j)) * crit_.scale(static_cast<Eigen::Index>(j));
+          y00 += w * pi_(q) * pi_(q);
+          y01 += w * pi_(q) * po_(q);
+          y11 += w * po_(q) * po_(q);
+        }
+        const double t = ((do_ - 1) * y00 - 2 * dio * y01 + (1 + di) * y11) / -ratio;
+        const double trw = trw_ - t;
+        return trw > 0 ? trw_ / trw : 0.0;
+      }
+    }
+  }
+
+  void accept(std::size_t i, std::size_t in) {
+    m_ += c_.outer(in) - c_.outer(pts_[i]);
+    pts_[i] = in;
+    refresh();
+  }
+
+  static bool better(double a, double b) { return a > b * (1 + 1e-12); }
+
+  bool coordinate_pass() {
+    bool improved = false;
+    const std::size_t m = c_.values_deg.size();
+    std::vector<std::pair<std::size_t, std::size_t>> order;
+    for (std::size_t i = 0; i < pts_.size(); ++i)
+      for (std::size_t j = 0; j < m; ++j) order.push_back({i, j});
+    rng_.shuffle(order);
+    for (const auto& [i, j] : order) {
+      const std::size_t x = pts_[i], stride = c_.stride(j), nj = c_.values_deg[j].size();
+      const std::size_t base = x - ((x / stride) % nj) * stride;
+      double best = 1;
+      std::size_t best_x = x;
+      prepare(x);
+      for (std::size_t b = 0; b < nj; ++b) {
+        const std::size_t y = base + b * stride;
+        if (y == x) continue;
+        const double t = trial(y);
+        if (better(t, best)) best = t, best_x = y;
+      }
+      if (best_x != x) {
+        accept(i, best_x);
+        improved = true;
+      }
+    }
+    return improved;
+  }
+
+  bool point_pass() {
+    bool improved = false;
+    std::vector<std::size_t> order(pts_.size());
+    std::iota(order.begin(), order.end(), 0);
+    rng_.shuffle(order);
+    for (std::size_t i : order) {
+      const std::size_t x = pts_[i];
+      double best = 1;
+      std::size_t best_x = x;
+      prepare(x);
+      for (std::size_t y : pool_) {
+        if (y == x) continue;
+        const double t = trial(y);
+        if (better(t, best)) best = t, best_x = y;
+      }
+      if (best_x != x) {
+        accept(i, best_x);
+        improved = true;
+      }
+    }
+    return improved;
+  }
+};
+
+// Exchange of one value of one angle of a grid at a time.
+class GridSearch {
+ public:
+  GridSearch(const DesignSetup& s, const std::vector<std::size_t>& counts, Random& rng)
+      : c_(s.candidates), crit_(s.criterion), counts_(counts), rng_(rng), r_(c_.z.cols()) {
+
+    const double tr = c_.z.squaredNorm() / static_cast<double>(c_.size());
+    std::size_t n = 1;
+    for (std::size_t k : counts) n *= k;
+    eps_ = 1e-6 * tr / static_cast<double>(r_) * static_cast<double>(n);
+  }
+
+  double run(std::vector<std::vector<std::size_t>> sets) {
+    sets_ = std::move(sets);
+    m_ = total();
+    const bool singular = log_utility(crit_, m_) == -kInf;
+    for (int stage = singular ? 0 : 1; stage < 2; ++stage) {
+      reg_ = stage == 0 ? eps_ : 0.0;
+      for (int pass = 0; pass < 100; ++pass)
+        if (!pass_once()) break;
+      if (stage == 0 && log_utility(crit_, m_) == -kInf) return -kInf;
+    }
+    return log_utility(crit_, m_);
+  }
+
+  const std::vector<std::vector<std::size_t>>& sets() const { return sets_; }
+
+ private:
+  const Candidates& c_;
+  Criterion crit_;
+  std::vector<std::size_t> counts_;
+  Random& rng_;
+  Eigen::Index r_;
+  double eps_ = 0, reg_ = 0;
+  std::vector<std::vector<std::size_t>> sets_;
+  Eigen::MatrixXd m_;
+
+  // The candidate offsets of every combination of the other angles' values.
+  std::vector<std::size_t> offsets(std::size_t j) const {
+    std::vector<std::size_t> out = {0};
+    for (std::size_t k = 0; k < sets_.size(); ++k) {
+      if (k == j) continue;
+      std::vector<std::size_t> next;
+      for (std::size_t o : out)
+        for (std::size_t v : sets_[k]) next.push_back(o + v * c_.stride(k));
+      out = std::move(next);
+    }
+    return out;
+  }
+
+  Eigen::MatrixXd slice(std::size_t j, std::size_t v, const std::vector<std::size_t>& offs) const {
+    const Eigen::Index ch = static_cast<Eigen::Index>(c_.channels);
+    Eigen::MatrixXd rows(static_cast<Eigen::Index>(offs.size()) * ch, r_);
+    for (std::size_t i = 0; i < offs.size(); ++i)
+      rows.middleRows(static_cast<Eigen::Index>(i) * ch, ch) =
+          c_.z.middleRows(static_cast<Eigen::Index>((offs[i] + v * c_.stride(j)) * c_.channels), ch);
+    return rows.transpose() * rows;
+  }
+
+  Eigen::MatrixXd total() const {
+    Eigen::MatrixXd m = Eigen::MatrixXd::Zero(r_, r_);
+    const auto offs = offsets(0);
+    for (std::size_t v : sets_[0]) m += slice(0, v, offs);
+    return m;
+  }
+
+  double lu(const Eigen::MatrixXd& m) const {
+    return log_utility(crit_, reg_ > 0 ? Eigen::MatrixXd(m + reg_ * Eigen::MatrixXd::Identity(r_, r_)) : m);
+  }
+
+  bool pass_once() {
+    bool improved = false;
+    std::vector<std::pair<std::size_t, std::size_t>> slots;
+    for (std::size_t j = 0; j < sets_.size(); ++j)
+      for (std::size_t k = 0; k < sets_[j].size(); ++k) slots.push_back({j, k});
+    rng_.shuffle(slots);
+    std::size_t cached = sets_.size();
+    std::vector<Eigen::MatrixXd> slices;
+    for (const auto& [j, k] : slots) {
+      const std::size_t nj = c_.values_deg[j].size();
+      if (sets_[j].size() >= nj) continue;
+      if (cached != j) {
+        // The slices of angle j depend on the other angles only.
+        const auto offs = offsets(j);
+        slices.assign(nj, Eigen::MatrixXd());
+        for (std::size_t b = 0; b < nj; ++b) slices[b] = slice(j, b, offs);
+        cached = j;
+      }
+      const std::size_t v = sets_[j][k];
+      const double current = lu(m_);
+      double best = current;
+      std::size_t best_b = v;
+      const Eigen::MatrixXd base = m_ - slices[v];
+      for (std::size_t b = 0; b < nj; ++b) {
+        if (std::find(sets_[j].begin(), sets_[j].end(), b) != sets_[j].end()) continue;
+        const double t = lu(base + slices[b]);
+        if (t > best + 1e-12 * std::max(1.0, std::fabs(best))) best = t, best_b = b;
+      }
+      if (best_b != v) {
+        m_ = base + slices[best_b];
+        sets_[j][k] = best_b;
+        improved = true;
+        // Other angles' slices change with this value.
+        cached = j;
+      }
+    }
+    return improved;
+  }
+};
+
+std::vector<std::vector<double>> grid_positions(const std::vector<std::vector<double>>& values) {
+  std::vector<std::vector<double>> out = {{}};
+  for (const auto& vals : values) {
+    std::vector<std::vector<double>> next;
+    for (const auto& p : out)
+      for (double v : vals) {
+        auto q = p;
+        q.push_back(v);
+        next.push_back(q);
+      }
+    out = std::move(next);
+  }
+  return out;
+}
+
+// The noise-weighted rows z on the whole candidate grid, term by term from the evaluator's
+// numeric coefficients: each term c_K prod_j phi_{K_j}(t_j) is an outer product of one
+// table per angle, so no work is repeated per position.
+RowMatrix grid_rows(const DesignSetup& s, const Eigen::MatrixXd& t) {
+  const Candidates& c = s.candidates;
+  const std::size_t n = c.size(), np = static_cast<std::size_t>(t.cols());
+  RowMatrix h = RowMatrix::Zero(static_cast<Eigen::Index>(n * c.channels), static_cast<Eigen::Index>(np));
+  std::vector<double> f, next;
+  for (const auto& term : s.evaluator->coefficients()) {
+    if (term.parameter >= np) continue;  // the known term
+    f.assign(1, term.value);
+    for (std::size_t j = 0; j < c.values_deg.size(); ++j) {
+      const int k = term.key[j];
+      const auto& vals = c.values_deg[j];
+      next.resize(f.size() * vals.size());
+      for (std::size_t v = 0; v < vals.size(); ++v) {
+        const double a = radians(vals[v]);
+        const double phi = k == 0 ? 1.0 : k > 0 ? std::cos(k * a) : std::sin(-k * a);
+        for (std::size_t i = 0; i < f.size(); ++i) next[i * vals.size() + v] = f[i] * phi;
+      }
+      f.swap(next);
+    }
+    for (std::size_t x = 0; x < n; ++x)
+      h(static_cast<Eigen::Index>(x * c.channels + term.channel), static_cast<Eigen::Index>(term.parameter)) += f[x];
+  }
+  RowMatrix z = h * s.projector.transpose();
+  for (Eigen::Index i = 0; i < z.rows(); ++i) z.row(i) /= s.noise[static_cast<std::size_t>(i) % c.channels];
+  return z;
+}
+
+void check_counts(const DesignSetup& s, const std::vector<std::size_t>& counts) {
+  const auto& c = s.candidates;
+  if (counts.size() != c.values_deg.size())
+    throw InputError(Place{"", "--grid", 0, 0}, "give a count for every program angle");
+  std::size_t n = 1;
+  for (std::size_t j = 0; j < counts.size(); ++j) {
+    const Place at{"", fmt::format("--grid {}={}", c.angles[j], counts[j]), 0, 0};
+    if (counts[j] == 0) throw InputError(at, "a count must be at least 1");
+    if (counts[j] > c.values_deg[j].size())
+      throw InputError(at, fmt::format("more values than the {} candidate values of {} on the {} deg step",
+                                       c.values_deg[j].size(), c.angles[j], s.step_deg));
+    const auto& g = s.analysis->grid;
+    if (s.analysis->options.grid && j < g.per_angle.size() &&
+        static_cast<int>(counts[j]) < g.per_angle[j].lower_bound)
+      throw InputError(at, fmt::format("a grid needs at least {} distinct values of {} to identify "
+                                       "every identifiable parameter (proved by the analysis)",
+                                       g.per_angle[j].lower_bound, c.angles[j]));
+    n *= counts[j];
+  }
+  if (n < c.dimension())
+    throw InputError(Place{"", "--grid", 0, 0},
+                     fmt::format("{} positions cannot determine {} identifiable coordinates", n,
+                                 c.dimension()));
+}
+
+}  // namespace
+
+std::vector<double> candidate_values(const symbolic::Angle& a, double step) {
+  const Place at{"", fmt::format("--step {}", step), 0, 0};
+  if (!(step > 0) || !std::isfinite(step)) throw InputError(at, "the step must be a positive number of degrees");
+  const bool circle = full_circle(a);
+  const double span = circle ? 360.0 : a.max_deg - a.min_deg;
+  if (span / step > 1e6) throw InputError(at, "more than 1000000 values of " + a.name + " on this step");
+  std::vector<double> v;
+  for (long k = 0;; ++k) {
+    const double x = a.min_deg + static_cast<double>(k) * step;
+    if (circle ? x >= a.min_deg + 360 - 1e-9 : x > a.max_deg + 1e-9) break;
+    v.push_back(clean(x));
+  }
+  return v;
+}
+
+std::vector<double> equally_spaced_values(const symbolic::Angle& a, std::size_t n) {
+  std::vector<double> v;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (full_circle(a))
+      v.push_back(clean(a.min_deg + 360.0 * static_cast<double>(k) / static_cast<double>(n)));
+    else
+      v.push_back(clean(n == 1 ? a.min_deg
+                               : a.min_deg + (a.max_deg - a.min_deg) * static_cast<double>(k) /
+                                                 static_cast<double>(n - 1)));
+  }
+  return v;
+}
+
+Eigen::MatrixXd DesignSetup::rows(const std::vector<std::vector<double>>& positions_deg) const {
+  std::vector<Position> pos;
+  pos.reserve(positions_deg.size());
+  for (const auto& p : positions_deg) {
+    Position t;
+    for (double d : p) t.push_back(radians(d));
+    pos.push_back(t);
+  }
+  Eigen::MatrixXd z = evaluator->matrix(pos) * projector.transpose();
+  const std::size_t ch = noise.size();
+  for (Eigen::Index i = 0; i < z.rows(); ++i) z.row(i) /= noise[static_cast<std::size_t>(i) % ch];
+  return z;
+}
+
+DesignSetup design_setup(const symbolic::Analysis& a, const std::map<std::string, double>& constants,
+                         CriterionKind kind, double step_deg) {
+  const symbolic::Model& m = *a.model;
+  const symbolic::Problem& p = a.problem;
+  if (!p.free_fixed.empty())
+    throw InputError(Place{"", "--fix", 0, 0},
+                     "a design needs a value for every fixed angle: give --fix " +
+                         m.angles[p.free_fixed.front()].name + "=DEG");
+  DesignSetup s;
+  s.analysis = &a;
+  s.step_deg = step_deg;
+  const std::size_t np = m.parameters.size();
+  const auto& id = a.identifiability;
+  for (std::size_t q = 0; q < np; ++q)
+    if (id.identifiable[q]) s.coordinates.push_back({q, std::nullopt, Eigen::VectorXd::Unit(np, q)});
+  GiNaC::exmap values;
+  for (const auto& c : m.constants) values[c.symbol] = GiNaC::numeric(constants.at(c.name));
+  for (std::size_t k = 0; k < id.combinations.size(); ++k) {
+    Coordinate co;
+    co.combination = k;
+    co.t = Eigen::VectorXd::Zero(np);
+    for (const auto& [q, coef] : id.combinations[k].terms) co.t(q) = to_double(coef, values);
+    s.coordinates.push_back(co);
+  }
+  const Eigen::Index r = static_cast<Eigen::Index>(s.coordinates.size());
+  if (r == 0) throw InputError(Place{m.file, "", 0, 0}, "no parameter is identifiable: nothing to design for");
+  for (std::size_t q = 0; q < np; ++q) {
+    if (!m.parameters[q].interest) continue;
+    if (!id.identifiable[q]) {
+      s.hidden_interest.push_back(q);
+      continue;
+    }
+    s.interest_parameters.push_back(q);
+    for (Eigen::Index i = 0; i < r; ++i)
+      if (s.coordinates[static_cast<std::size_t>(i)].parameter == q) s.interest_coordinates.push_back(i);
+  }
+  if (s.interest_coordinates.empty() && kind != CriterionKind::D)
+    throw InputError(Place{m.file, "interest", 0, 0},
+                     "no parameter of interest is identifiable: only the D criterion applies");
+
+  Eigen::MatrixXd t(r, static_cast<Eigen::Index>(np));
+  for (Eigen::Index i = 0; i < r; ++i) t.row(i) = s.coordinates[static_cast<std::size_t>(i)].t.transpose();
+  s.projector = (t * t.transpose()).ldlt().solve(t);
+  s.evaluator = std::make_shared<Evaluator>(p, constants);
+  for (const auto& ch : m.channels) s.noise.push_back(ch.noise && *ch.noise > 0 ? *ch.noise : 1.0);
+
+  auto& c = s.candidates;
+  c.channels = m.channels.size();
+  std::size_t n = 1;
+  for (std::size_t j : p.program) {
+    c.angles.push_back(m.angles[j].name);
+    c.values_deg.push_back(candidate_values(m.angles[j], step_deg));
+    c.circular.push_back(full_circle(m.angles[j]));
+    n *= c.values_deg.back().size();
+    if (n * c.channels * static_cast<std::size_t>(r) > kMaxCandidateEntries)
+      throw InputError(Place{"", fmt::format("--step {}", step_deg), 0, 0},
+                       "too many candidate positions on this step; use a larger --step");
+  }
+  c.z = grid_rows(s, t);
+  // Two checks in one: the exact row space (every regressor row is T^T z) and the grid
+  // evaluation, against the evaluator at a sample of the candidates.
+  std::vector<Position> sample;
+  std::vector<std::size_t> sample_x;
+  for (std::size_t x = 0; x < n; x += std::max<std::size_t>(1, n / 997)) {
+    Position q;
+    for (double d : c.position_deg(x)) q.push_back(radians(d));
+    sample.push_back(q);
+    sample_x.push_back(x);
+  }
+  const Eigen::MatrixXd h = s.evaluator->matrix(sample);
+  for (std::size_t i = 0; i < sample_x.size(); ++i)
+    for (std::size_t ch = 0; ch < c.channels; ++ch) {
+      const Eigen::Index row = static_cast<Eigen::Index>(i * c.channels + ch);
+      const Eigen::RowVectorXd hz =
+          c.z.row(static_cast<Eigen::Index>(sample_x[i] * c.channels + ch)) * s.noise[ch] * t;
+      const double norm = h.row(row).norm();
+      if (norm > 0)
+        s.projection_residual = std::max(s.projection_residual, (h.row(row) - hz).norm() / norm);
+    }
+
+  Criterion& crit = s.criterion;
+  crit.kind = kind;
+  crit.dimension = static_cast<std::size_t>(r);
+  if (kind == CriterionKind::D) {
+    for (Eigen::Index i = 0; i < r; ++i) crit.interest.push_back(i);
+  } else {
+    crit.interest = s.interest_coordinates;
+  }
+  crit.scale.resize(static_cast<Eigen::Index>(crit.interest.size()));
+  for (std::size_t i = 0; i < crit.interest.size(); ++i) {
+    const double ms = c.z.col(crit.interest[i]).squaredNorm() / static_cast<double>(n);
+    crit.scale(static_cast<Eigen::Index>(i)) = ms > 0 ? std::sqrt(ms) : 1.0;
+  }
+  return s;
+}
+
+ApproximateDesign approximate_optimum(const DesignSetup& s, std::uint64_t seed) {
+  ApproximateOptions o;
+  o.seed = seed;
+  return approximate_design(s.candidates, s.criterion, o);
+}
+
+double approximate_value(const DesignSetup& s, const ApproximateDesign& a, std::size_t n) {
+  return criterion_value(s.criterion, static_cast<double>(n) * a.information);
+}
+
+ExactDesign evaluate_design(const DesignSetup& s, const std::vector<std::vector<double>>& positions_deg,
+                            const ApproximateDesign& approx) {
+  ExactDesign e;
+  e.positions_deg = positions_deg;
+  const Eigen::MatrixXd z = s.rows(positions_deg);
+  e.information = z.transpose() * z;
+  e.information = (e.information + e.information.transpose()).eval() / 2;
+  const Criterion& exact = s.criterion;
+  const double n = static_cast<double>(positions_deg.size());
+  e.utility = positions_deg.empty() ? 0.0 : utility(exact, e.information / n);
+  e.estimable = e.utility > 0;
+  e.value = e.estimable ? criterion_value(exact, e.information) : kNaN;
+  e.efficiency_bound = e.estimable ? efficiency_bound(approx, e.information / n) : 0.0;
+  e.std = interest_std(s, e.information);
+  return e;
+}
+
+Program design_program(const DesignSetup& s, const ExactDesign& e) {
+  Program p;
+  p.angles = s.candidates.angles;
+  for (const auto& [j, v] : s.analysis->problem.fixed) p.fixed_deg[s.model().angles[j].name] = v.degrees;
+  std::map<std::vector<double>, int> count;
+  for (const auto& pos : e.positions_deg) ++count[pos];
+  for (const auto& [pos, k] : count) {
+    ProgramRow row;
+    row.angles_deg = pos;
+    row.repeat = k;
+    p.rows.push_back(row);
+  }
+  return p;
+}
+
+ExactDesign free_design(const DesignSetup& s, std::size_t n, const ApproximateDesign& approx,
+                        const ExchangeOptions& o) {
+  const auto& c = s.candidates;
+  if (n < c.dimension())
+    throw InputError(Place{"", fmt::format("--positions {}", n), 0, 0},
+                     fmt::format("fewer positions than the {} identifiable coordinates", c.dimension()));
+  Random rng(o.seed);
+  FreeSearch search(s, approx, rng);
+  double best = -kInf;
+  std::vector<std::size_t> best_pts;
+  const int starts = std::max(0, o.starts) + 1;
+  for (int k = 0; k < starts; ++k) {
+    std::vector<std::size_t> start;
+    if (k == 0) {
+      start = efficient_rounding(approx.support, approx.weights, n);
+    } else {
+      for (std::size_t i = 0; i < n; ++i) start.push_back(rng.below(c.size()));
+    }
+    const double lu = search.run(start);
+    if (lu > best) best = lu, best_pts = search.points();
+  }
+  if (std::getenv("HSA") && best > -kInf) {
+    const int moves = std::atoi(std::getenv("HSA"));
+    const double t0 = std::getenv("HT0") ? std::atof(std::getenv("HT0")) : 1e-3;
+    for (int rep = 0; rep < (std::getenv("HREP") ? std::atoi(std::getenv("HREP")) : 1); ++rep) {
+    search.run(best_pts);
+    const double lu = search.anneal(moves, t0, 1e-7);
+    if (lu > best) best = lu, best_pts = search.points();
+    }
+  }
+  if (best == -kInf)
+    throw InputError(Place{"", fmt::format("--positions {}", n), 0, 0},
+                     "no program of this size was found that determines every identifiable coordinate");
+  std::sort(best_pts.begin(), best_pts.end());
+  std::vector<std::vector<double>> pos;
+  for (std::size_t x : best_pts) pos.push_back(c.position_deg(x));
+  return evaluate_design(s, pos, approx);
+}
+
+ExactDesign grid_design(const DesignSetup& s, const std::vector<std::size_t>& counts,
+                        const ApproximateDesign& approx, const ExchangeOptions& o) {
+  check_counts(s, counts);
+  const auto& c = s.candidates;
+  Random rng(o.seed);
+  GridSearch search(s, counts, rng);
+  double best = -kInf;
+  std::vector<std::vector<std::size_t>> best_sets;
+  const int starts = std::max(0, o.starts) + 1;
+  for (int k = 0; k < starts; ++k) {
+    std::vector<std::vector<std::size_t>> sets(counts.size());
+    for (std::size_t j = 0; j < counts.size(); ++j) {
+      const std::size_t nj = c.values_deg[j].size();
+      if (k == 0) {
+        // Nearly equally spaced on the candidate values.
+        for (std::size_t i = 0; i < counts[j]; ++i) sets[j].push_back(i * nj / counts[j]);
+      } else {
+        std::vector<std::size_t> all(nj);
+        std::iota(all.begin(), all.end(), 0);
+        for (std::size_t i = 0; i < counts[j]; ++i) std::swap(all[i], all[i + rng.below(nj - i)]);
+        sets[j].assign(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(counts[j]));
+      }
+    }
+    const double lu = search.run(sets);
+    if (lu > best) best = lu, best_sets = search.sets();
+  }
+  if (best == -kInf)
+    throw InputError(Place{"", "--grid", 0, 0},
+                     "no grid with these counts was found that determines every identifiable "
+                     "coordinate");
+  std::vector<std::vector<double>> values(counts.size());
+  for (std::size_t j = 0; j < counts.size(); ++j) {
+    std::sort(best_sets[j].begin(), best_sets[j].end());
+    for (std::size_t v : best_sets[j]) values[j].push_back(c.values_deg[j][v]);
+  }
+  ExactDesign e = evaluate_design(s, grid_positions(values), approx);
+  e.grid_deg = values;
+  return e;
+}
+
+ExactDesign equally_spaced_grid(const DesignSetup& s, const std::vector<std::size_t>& counts,
+                                const ApproximateDesign& approx) {
+  const auto& p = s.analysis->problem;
+  std::vector<std::vector<double>> values;
+  for (std::size_t j = 0; j < counts.size(); ++j)
+    values.push_back(equally_spaced_values(s.model().angles[p.program[j]], counts[j]));
+  ExactDesign e = evaluate_design(s, grid_positions(values), approx);
+  e.grid_deg = values;
+  return e;
+}
+
+DesignResult run_design(const DesignSetup& s, const DesignRequest& r) {
+  DesignResult out;
+  out.request = r;
+  if (!r.grid.empty()) check_counts(s, r.grid);
+  else if (r.positions < s.candidates.dimension())
+    throw InputError(Place{"", fmt::format("--positions {}", r.positions), 0, 0},
+                     fmt::format("fewer positions than the {} identifiable coordinates",
+                                 s.candidates.dimension()));
+  auto t0 = std::chrono::steady_clock::now();
+  out.approximate = approximate_optimum(s, r.exchange.seed);
+  out.seconds_approximate = seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  if (!r.grid.empty()) {
+    out.design = grid_design(s, r.grid, out.approximate, r.exchange);
+    out.equally_spaced = equally_spaced_grid(s, r.grid, out.approximate);
+    if (out.equally_spaced->estimable)
+      out.equally_spaced_vs_best = out.equally_spaced->utility / out.design.utility;
+  } else {
+    out.design = free_design(s, r.positions, out.approximate, r.exchange);
+  }
+  out.seconds_exact = seconds_since(t0);
+  out.measurements = out.design.positions_deg.size();
+  out.approximate_value = approximate_value(s, out.approximate, out.measurements);
+  return out;
+}
+
+Comparison compare_designs(const DesignSetup& s, const std::vector<std::vector<std::size_t>>& grids,
+                           const ExchangeOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Comparison out;
+  out.exchange = o;
+  out.approximate = approximate_optimum(s, o.seed);
+  for (const auto& counts : grids) {
+    ComparisonRow row;
+    row.counts = counts;
+    row.grid = grid_design(s, counts, out.approximate, o);
+    row.positions = row.grid.positions_deg.size();
+    row.free = free_design(s, row.positions, out.approximate, o);
+    row.equal = equally_spaced_grid(s, counts, out.approximate);
+    row.grid_vs_free = row.grid.utility / row.free.utility;
+    row.equal_vs_free = row.equal.utility / row.free.utility;
+    row.equal_vs_grid = row.equal.utility / row.grid.utility;
+    out.rows.push_back(std::move(row));
+  }
+  out.seconds = seconds_since(t0);
+  return out;
+}
+
+}  // namespace harmonid::numeric

@@ -1,0 +1,180 @@
+// Optimal measurement programs (exact designs) for the suppression of measurement noise.
+//
+// The design works on the r coordinates eta = T theta that the measurements over the
+// continuum of positions determine (the row space of the coefficient matrix C, as found by
+// the exact analysis): the identifiable parameters themselves (rows e_p of T) and, where
+// only combinations are identifiable, the identifiable combinations (rows c_k); parameters
+// whose regressors vanish (er3 and gP of the seed at A = 90) have no coordinate. Every
+// regressor row lies in that row space, h(x) = T^T z(x) with z(x) = (T T^T)^-1 T h(x),
+// and the information matrix of N measurements is M = sum_i H_i^T H_i over the rows
+// z_c(x_i) / sigma_c (sigma_c the channel's noise, 1 when the model gives none).
+// The parameters of interest that are identifiable are the interest coordinates of the
+// criteria (criteria.h); the other coordinates are nuisance parameters, estimated alongside.
+//
+// Design spaces (candidates on the stand's step within each angle's range; a range of 360
+// degrees is the full circle, where the first and last value coincide):
+//  - free programs of N positions (repeats allowed): coordinate exchange (one angle of one
+//    position at a time over all its candidate values) and point exchange over the
+//    approximate optimum's support and leading candidates, with the determinant lemma
+//        det(M + z z^T - y y^T) / det M = (1 + z^T M^-1 z)(1 - y^T M^-1 y) + (z^T M^-1 y)^2
+//    (and its nuisance-block twin for Ds, Woodbury for A); starts: the efficient rounding
+//    of the approximate optimum and random programs, seeded;
+//  - grid programs with n_j values of program angle j, every combination measured: exchange
+//    of one value of one angle at a time (it moves prod_{k != j} n_k positions at once),
+//    from equally spaced and random value sets.
+// Every exact design is certified against the approximate optimum on the same candidates
+// (approximate.h): efficiency_bound = u(M/N) / max_x tr(G H_x^T H_x) <= the efficiency
+// against every design of N measurements, grids included (a grid cannot beat the free
+// optimum, so its bound also says how much the grid structure costs).
+#pragma once
+
+#include <Eigen/Dense>
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "numeric/approximate.h"
+#include "numeric/criteria.h"
+#include "numeric/evaluator.h"
+#include "numeric/program.h"
+#include "symbolic/analysis.h"
+
+namespace harmonid::numeric {
+
+/// The candidate values of one program angle: min + k step up to max (the full circle
+/// without its end point when max - min is 360 degrees). Throws InputError for a step that
+/// is not positive.
+std::vector<double> candidate_values(const symbolic::Angle& a, double step_deg);
+
+/// Equally spaced values: min + k 360/n on the full circle, else min .. max in n - 1 steps.
+std::vector<double> equally_spaced_values(const symbolic::Angle& a, std::size_t n);
+
+/// One identifiable coordinate eta_i = t^T theta.
+struct Coordinate {
+  std::optional<std::size_t> parameter;    ///< t = e_p
+  std::optional<std::size_t> combination;  ///< else Identifiability::combinations index
+  Eigen::VectorXd t;                       ///< over the model's parameters
+};
+
+struct DesignSetup {
+  const symbolic::Analysis* analysis = nullptr;  ///< every fixed angle has a value
+  double step_deg = 1;
+  std::vector<Coordinate> coordinates;            ///< r
+  std::vector<std::size_t> interest_parameters;   ///< identifiable, of interest (model order)
+  std::vector<Eigen::Index> interest_coordinates; ///< their coordinates
+  std::vector<std::size_t> hidden_interest;       ///< of interest but not identifiable
+  std::vector<double> noise;                      ///< per channel
+  Candidates candidates;
+  Criterion criterion;
+  /// max over a sample of candidates of |h - T^T z| / |h| (h from the evaluator, z from
+  /// the grid evaluation): the exact row space and the grid evaluation, checked.
+  double projection_residual = 0;
+  /// Fixed angles whose value was taken from the invariance analysis (no --fix given).
+  std::vector<std::string> fixed_by_invariance;
+
+  const symbolic::Model& model() const { return *analysis->model; }
+  /// Noise-weighted regressor rows in the coordinates at arbitrary positions (degrees).
+  Eigen::MatrixXd rows(const std::vector<std::vector<double>>& positions_deg) const;
+
+  std::shared_ptr<const Evaluator> evaluator;
+  Eigen::MatrixXd projector;  ///< (T T^T)^-1 T
+};
+
+/// Limits the candidate set to keep memory bounded (candidates x channels x r doubles).
+constexpr std::size_t kMaxCandidateEntries = 24u << 20;
+
+/// Builds the setup. `constants` as from Model::constant_values. Throws InputError when
+/// the analysis leaves a fixed angle symbolic, the step is bad, the candidate set is too
+/// large, or no parameter of interest is identifiable (criteria other than D).
+DesignSetup design_setup(const symbolic::Analysis& a, const std::map<std::string, double>& constants,
+                         CriterionKind criterion, double step_deg);
+
+/// An exact design and its figures.
+struct ExactDesign {
+  std::vector<std::vector<double>> positions_deg;  ///< N measurements, repeats as copies
+  std::vector<std::vector<double>> grid_deg;       ///< grid designs: the values per angle
+  Eigen::MatrixXd information;                     ///< sum over the N measurements
+  bool estimable = false;                          ///< M positive definite
+  double utility = 0;                              ///< u(M / N)
+  double value = 0;                                ///< criterion_value(M); NaN if singular
+  double efficiency_bound = 0;                     ///< against the approximate optimum
+  std::vector<std::optional<double>> std;          ///< per DesignSetup::interest_parameters
+};
+
+/// The program of a design: distinct positions in increasing order with their repeats, and
+/// the fixed angles' values.
+Program design_program(const DesignSetup& s, const ExactDesign& e);
+
+/// The figures of a given program.
+ExactDesign evaluate_design(const DesignSetup& s, const std::vector<std::vector<double>>& positions_deg,
+                            const ApproximateDesign& approx);
+
+struct ExchangeOptions {
+  std::uint64_t seed = 1;
+  int starts = 8;  ///< random starts, besides the deterministic ones
+};
+
+/// The best free program of n positions found.
+ExactDesign free_design(const DesignSetup& s, std::size_t n, const ApproximateDesign& approx,
+                        const ExchangeOptions& o = {});
+
+/// The best grid with counts[j] distinct values of program angle j found. Throws
+/// InputError when a count exceeds the candidate values of its angle.
+ExactDesign grid_design(const DesignSetup& s, const std::vector<std::size_t>& counts,
+                        const ApproximateDesign& approx, const ExchangeOptions& o = {});
+
+/// The grid of equally spaced values (equally_spaced_values) with these counts.
+ExactDesign equally_spaced_grid(const DesignSetup& s, const std::vector<std::size_t>& counts,
+                                const ApproximateDesign& approx);
+
+/// The approximate optimum on the setup's candidates.
+ApproximateDesign approximate_optimum(const DesignSetup& s, std::uint64_t seed);
+
+/// The criterion value of the approximate design scaled to n measurements.
+double approximate_value(const DesignSetup& s, const ApproximateDesign& a, std::size_t n);
+
+struct DesignRequest {
+  std::vector<std::size_t> grid;  ///< counts per program angle; empty for a free program
+  std::size_t positions = 0;      ///< free programs
+  ExchangeOptions exchange;
+};
+
+struct DesignResult {
+  DesignRequest request;
+  std::size_t measurements = 0;
+  ExactDesign design;
+  ApproximateDesign approximate;
+  double approximate_value = 0;               ///< n * M(xi)
+  std::optional<ExactDesign> equally_spaced;  ///< grid requests
+  /// Grid requests: u(equally spaced) / u(best grid found).
+  std::optional<double> equally_spaced_vs_best;
+  double seconds_approximate = 0, seconds_exact = 0;
+};
+
+DesignResult run_design(const DesignSetup& s, const DesignRequest& r);
+
+/// The comparative study: for each grid, the best grid, the best free program of the same
+/// size and the equally spaced grid.
+struct ComparisonRow {
+  std::vector<std::size_t> counts;
+  std::size_t positions = 0;
+  ExactDesign grid, free, equal;
+  double grid_vs_free = 0;   ///< u(grid) / u(free)
+  double equal_vs_free = 0;  ///< 0 when the equally spaced grid is singular
+  double equal_vs_grid = 0;
+};
+
+struct Comparison {
+  std::vector<ComparisonRow> rows;
+  ApproximateDesign approximate;
+  ExchangeOptions exchange;
+  double seconds = 0;
+};
+
+Comparison compare_designs(const DesignSetup& s, const std::vector<std::vector<std::size_t>>& grids,
+                           const ExchangeOptions& o = {});
+
+}  // namespace harmonid::numeric

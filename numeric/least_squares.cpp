@@ -1,0 +1,303 @@
+#include "numeric/least_squares.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include "numeric/rank.h"
+#include "symbolic/errors.h"
+
+namespace harmonid::numeric {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kEstimableTolerance = 1e-6;
+
+Eigen::MatrixXd columns(const Eigen::MatrixXd& m, const std::vector<std::size_t>& cols) {
+  Eigen::MatrixXd out(m.rows(), static_cast<Eigen::Index>(cols.size()));
+  for (std::size_t j = 0; j < cols.size(); ++j)
+    out.col(static_cast<Eigen::Index>(j)) = m.col(static_cast<Eigen::Index>(cols[j]));
+  return out;
+}
+
+Eigen::VectorXd restrict(const Eigen::VectorXd& v, const std::vector<std::size_t>& idx) {
+  Eigen::VectorXd out(static_cast<Eigen::Index>(idx.size()));
+  for (std::size_t j = 0; j < idx.size(); ++j)
+    out(static_cast<Eigen::Index>(j)) = v(static_cast<Eigen::Index>(idx[j]));
+  return out;
+}
+
+bool contains(const std::vector<std::size_t>& v, std::size_t x) {
+  return std::find(v.begin(), v.end(), x) != v.end();
+}
+
+}  // namespace
+
+LeastSquares least_squares(const Eigen::MatrixXd& m, const Eigen::VectorXd& weights) {
+  if (weights.size() != m.rows()) throw std::invalid_argument("one weight per row is needed");
+  LeastSquares ls;
+  ls.rows = static_cast<std::size_t>(m.rows());
+  ls.cols = static_cast<std::size_t>(m.cols());
+  ls.matrix = m;
+  ls.weights = weights;
+  const Eigen::VectorXd root = weights.cwiseSqrt();
+  const Eigen::MatrixXd a = root.asDiagonal() * m;
+  // Rank and identifiability by the project's one rule, so that verify and simulate agree.
+  const RankResult r = numeric_rank(a);
+  ls.rank = r.rank;
+  ls.condition_number = r.condition_number;
+  ls.near_singular = r.near_singular;
+  ls.identifiable = r.identifiable;
+  ls.scale = Eigen::VectorXd::Ones(m.cols());
+  for (Eigen::Index j = 0; j < m.cols(); ++j) {
+    const double n = a.col(j).norm();
+    if (n > 0 && std::isfinite(n)) ls.scale(j) = 1 / n;
+  }
+  const Eigen::MatrixXd scaled = a * ls.scale.asDiagonal();
+  Eigen::BDCSVD<Eigen::MatrixXd> svd(scaled, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const Eigen::Index k =
+      std::min<Eigen::Index>(static_cast<Eigen::Index>(ls.rank), svd.singularValues().size());
+  const Eigen::MatrixXd u = svd.matrixU().leftCols(k);
+  const Eigen::MatrixXd v = svd.matrixV().leftCols(k);
+  const Eigen::VectorXd inv = svd.singularValues().head(k).cwiseInverse();
+  ls.row_basis = v;
+  ls.gain = ls.scale.asDiagonal() * v * inv.asDiagonal() * u.transpose() * root.asDiagonal();
+  ls.covariance = 1.02 * ls.scale.asDiagonal() * v * inv.cwiseAbs2().asDiagonal() * v.transpose() *
+                  ls.scale.asDiagonal();
+  return ls;
+}
+
+bool LeastSquares::estimable(const Eigen::VectorXd& c) const {
+  // c^T x = (D c)^T (D^-1 x): the functional in the scaled coordinates of the SVD.
+  const Eigen::VectorXd z = scale.asDiagonal() * c;
+  const double n = z.norm();
+  if (n == 0) return true;
+  const Eigen::VectorXd off = z - row_basis * (row_basis.transpose() * z);
+  return off.norm() <= kEstimableTolerance * n;
+}
+
+double LeastSquares::weighted_rss(const Eigen::VectorXd& y, const Eigen::VectorXd& x) const {
+  return (weights.array() * (y - matrix * x).array().square()).sum();
+}
+
+double evaluate_constant_expression(const GiNaC::ex& e, const symbolic::Model& model,
+                                    const std::map<std::string, double>& constants) {
+  GiNaC::exmap values;
+  for (const auto& c : model.constants) {
+    auto it = constants.find(c.name);
+    if (it != constants.end()) values[c.symbol] = GiNaC::numeric(it->second);
+  }
+  const GiNaC::ex v = GiNaC::evalf(e.subs(values));
+  if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
+    throw std::runtime_error("an expression does not evaluate to a real number at the constants");
+  return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+}
+
+std::map<std::string, double> fixed_angle_values(const symbolic::Model& model,
+                                                 const Program& program,
+                                                 const std::map<std::string, double>& fix) {
+  for (const auto& [name, v] : fix) {
+    const Place place{"", "--fix " + name, 0, 0};
+    const auto a = model.find_angle(name);
+    if (!a) throw InputError(place, "'" + name + "' is not an angle of the model " + model.name);
+    if (!model.angles[*a].fixed)
+      throw InputError(place,
+                       "'" + name + "' is a program angle: its values come from the program");
+  }
+  std::map<std::string, double> out;
+  for (const auto& a : model.angles) {
+    if (!a.fixed) continue;
+    const auto f = fix.find(a.name);
+    const auto p = program.fixed_deg.find(a.name);
+    if (f != fix.end() && p != program.fixed_deg.end() && std::fabs(f->second - p->second) > 1e-9)
+      throw InputError(Place{"", "--fix " + a.name, 0, 0},
+                       fmt::format("--fix {}={} contradicts the program {}, where {} = {}", a.name,
+                                   f->second, program.file, a.name, p->second));
+    if (f != fix.end())
+      out[a.name] = f->second;
+    else if (p != program.fixed_deg.end())
+      out[a.name] = p->second;
+    else
+      throw InputError(Place{program.file, "", 0, 0},
+                       "the fixed angle " + a.name + " has no value: give --fix " + a.name +
+                           "=DEG, or a column " + a.name + " in the program");
+  }
+  return out;
+}
+
+std::vector<std::size_t> parameter_indices(const symbolic::Model& model,
+                                           const std::vector<std::string>& names,
+                                           const std::string& option) {
+  std::set<std::size_t> out;
+  for (const std::string& name : names) {
+    if (const auto p = model.find_parameter(name)) {
+      out.insert(*p);
+      continue;
+    }
+    bool group = false;
+    for (const auto& g : model.groups)
+      if (g.name == name) {
+        out.insert(g.members.begin(), g.members.end());
+        group = true;
+      }
+    if (!group)
+      throw InputError(Place{"", option + " " + name, 0, 0},
+                       "'" + name + "' is not a parameter or group of the model " + model.name);
+  }
+  return {out.begin(), out.end()};
+}
+
+Estimator make_estimator(const symbolic::Model& model, const std::vector<Position>& positions,
+                         const std::vector<double>& repeat,
+                         const std::map<std::string, double>& fixed_deg,
+                         const EstimatorOptions& options) {
+  if (repeat.size() != positions.size())
+    throw std::invalid_argument("one repeat count per position is needed");
+  for (const auto& [name, v] : options.set)
+    if (!model.find_constant(name))
+      throw InputError(Place{"", "--set " + name, 0, 0},
+                       "'" + name + "' is not a constant of the model " + model.name);
+  Estimator e;
+  e.model = &model;
+  e.fixed_deg = fixed_deg;
+  e.positions = positions;
+  e.repeat = repeat;
+  symbolic::AnalysisOptions ao;
+  ao.fix = fixed_deg;
+  ao.grid = false;
+  ao.conditions = false;
+  e.analysis = symbolic::analyze(model, ao);
+  e.constants = model.constant_values(options.set);
+  const Evaluator ev(e.analysis.problem, e.constants);
+
+  const std::size_t nc = model.channels.size(), np = model.parameters.size();
+  for (const auto& ch : model.channels) {
+    e.noise.push_back(ch.noise.value_or(1.0));
+    e.noise_given.push_back(ch.noise.has_value());
+  }
+  e.full = ev.matrix(positions);
+  const Eigen::Index rows = e.full.rows();
+  e.known = Eigen::VectorXd::Zero(rows);
+  Eigen::VectorXd w(rows);
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    const Eigen::VectorXd u = ev.known(positions[i]);
+    for (std::size_t c = 0; c < nc; ++c) {
+      const auto r = static_cast<Eigen::Index>(i * nc + c);
+      e.known(r) = u(static_cast<Eigen::Index>(c));
+      w(r) = repeat[i] / (e.noise[c] * e.noise[c]);
+    }
+  }
+  e.omitted = parameter_indices(model, options.omit, "--omit");
+  for (std::size_t q = 0; q < np; ++q)
+    if (!contains(e.omitted, q)) e.kept.push_back(q);
+  if (e.kept.empty())
+    throw InputError(Place{"", "--omit", 0, 0}, "every parameter is left out: nothing to estimate");
+  e.all = least_squares(e.full, w);
+  e.reduced = e.omitted.empty() ? e.all : least_squares(columns(e.full, e.kept), w);
+  // The omitted columns lie in the span of the kept ones iff leaving them out keeps the rank.
+  e.omitted_confounded = e.omitted.empty() || e.reduced.rank == e.all.rank;
+
+  const auto& id = e.analysis.identifiability;
+  for (const auto& c : id.combinations) {
+    CombinationEstimate ce;
+    // Scaled so that the first parameter's coefficient is 1: its value then reads in that
+    // parameter's units (w0 - U_N*cos(A)*gP, not 2*w0 - ...).
+    const GiNaC::ex lead = c.terms.empty() ? GiNaC::ex(1) : c.terms.front().second;
+    for (const auto& [q, coef] : c.terms)
+      ce.combination.terms.emplace_back(q, GiNaC::normal(coef / lead));
+    ce.coefficients = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(np));
+    for (const auto& [q, coef] : ce.combination.terms)
+      ce.coefficients(static_cast<Eigen::Index>(q)) =
+          evaluate_constant_expression(coef, model, e.constants);
+    ce.estimable =
+        e.all.estimable(ce.coefficients) && e.reduced.estimable(restrict(ce.coefficients, e.kept));
+    e.combinations.push_back(std::move(ce));
+  }
+
+  e.targets.assign(np, Target{});
+  for (std::size_t j = 0; j < e.kept.size(); ++j) {
+    const std::size_t k = e.kept[j];
+    Target& t = e.targets[k];
+    if (!e.reduced.identifiable[j]) continue;
+    if (!e.omitted_confounded) {
+      t.kind = Target::kProgram;
+      continue;
+    }
+    if (e.all.identifiable[k]) {
+      t.kind = Target::kParameter;
+      t.functional =
+          Eigen::VectorXd::Unit(static_cast<Eigen::Index>(np), static_cast<Eigen::Index>(k));
+      continue;
+    }
+    // x_k is hidden in the full model: its estimate measures the identifiable combination
+    // made of x_k and omitted parameters only.
+    for (const auto& ce : e.combinations) {
+      if (!e.all.estimable(ce.coefficients)) continue;
+      bool fits = false, other = false;
+      GiNaC::ex ck;
+      for (const auto& [q, coef] : ce.combination.terms) {
+        if (q == k) {
+          fits = true;
+          ck = coef;
+        } else if (!contains(e.omitted, q)) {
+          other = true;
+        }
+      }
+      if (!fits || other) continue;
+      symbolic::Combination f;
+      for (const auto& [q, coef] : ce.combination.terms)
+        f.terms.emplace_back(q, q == k ? GiNaC::ex(1) : GiNaC::normal(coef / ck));
+      t.kind = Target::kCombination;
+      t.functional = -ce.coefficients / ce.coefficients(static_cast<Eigen::Index>(k));
+      t.combination = f;
+      break;
+    }
+    if (t.kind == Target::kCombination) continue;
+    // Not one of the basis combinations: solve for it in their span.
+    std::vector<const CombinationEstimate*> usable;
+    for (const auto& ce : e.combinations)
+      if (e.all.estimable(ce.coefficients)) usable.push_back(&ce);
+    if (!usable.empty()) {
+      Eigen::MatrixXd basis(static_cast<Eigen::Index>(np),
+                            static_cast<Eigen::Index>(usable.size()));
+      for (std::size_t i = 0; i < usable.size(); ++i)
+        basis.col(static_cast<Eigen::Index>(i)) = usable[i]->coefficients;
+      const Eigen::MatrixXd on_kept = columns(basis.transpose(), e.kept).transpose();
+      const Eigen::VectorXd rhs = Eigen::VectorXd::Unit(static_cast<Eigen::Index>(e.kept.size()),
+                                                        static_cast<Eigen::Index>(j));
+      const Eigen::VectorXd lambda = on_kept.completeOrthogonalDecomposition().solve(rhs);
+      if ((on_kept * lambda - rhs).norm() <= 1e-9) {
+        t.kind = Target::kCombination;
+        t.functional = basis * lambda;
+        continue;
+      }
+    }
+    t.kind = Target::kProgram;
+  }
+  return e;
+}
+
+Eigen::VectorXd Estimator::estimate(const Eigen::VectorXd& y) const {
+  const Eigen::VectorXd xk = reduced.solve(y - known);
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(parameters()), kNaN);
+  for (std::size_t j = 0; j < kept.size(); ++j)
+    if (reduced.identifiable[j])
+      x(static_cast<Eigen::Index>(kept[j])) = xk(static_cast<Eigen::Index>(j));
+  return x;
+}
+
+Eigen::VectorXd Estimator::program_bias(const Eigen::VectorXd& x) const {
+  const Eigen::VectorXd xk = reduced.solve(full * x);
+  Eigen::VectorXd b = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(parameters()), kNaN);
+  for (std::size_t j = 0; j < kept.size(); ++j) {
+    const auto k = static_cast<Eigen::Index>(kept[j]);
+    if (reduced.identifiable[j]) b(k) = xk(static_cast<Eigen::Index>(j)) - x(k);
+  }
+  return b;
+}
+
+}  // namespace harmonid::numeric

@@ -1,0 +1,381 @@
+#include "reports/design.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "reports/format.h"
+
+namespace harmonid::reports {
+
+using numeric::ComparisonRow;
+using numeric::CriterionKind;
+using numeric::DesignSetup;
+using numeric::ExactDesign;
+
+namespace {
+
+Json degrees_json(double d) {
+  const double c = clean_degrees(d);
+  if (c == std::floor(c) && std::fabs(c) < 1e15) return static_cast<long long>(c);
+  return c;
+}
+
+Json number_or_null(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
+
+std::string list_text(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+std::vector<std::string> interest_names(const DesignSetup& s) {
+  std::vector<std::string> out;
+  for (std::size_t q : s.interest_parameters) out.push_back(s.model().parameters[q].name);
+  return out;
+}
+
+std::vector<std::string> coordinate_names(const DesignSetup& s) {
+  std::vector<std::string> out;
+  for (const auto& c : s.coordinates)
+    out.push_back(c.parameter ? s.model().parameters[*c.parameter].name
+                              : combination_text(s.model(), s.analysis->identifiability.combinations[*c.combination]));
+  return out;
+}
+
+std::string criterion_description(const DesignSetup& s) {
+  const auto& c = s.criterion;
+  const std::string interest = list_text(interest_names(s));
+  switch (c.kind) {
+    case CriterionKind::D: return "maximize log det M over the identifiable coordinates";
+    case CriterionKind::Ds: return "maximize log det of the information on " + interest +
+                                   ", the other coordinates estimated alongside";
+    case CriterionKind::A: return "minimize the sum of the scaled variances of " + interest;
+    case CriterionKind::E: return "maximize the least eigenvalue of the scaled information on " + interest;
+    case CriterionKind::Minimax: return "minimize the largest scaled standard deviation of " + interest;
+  }
+  return "";
+}
+
+Json fixed_json(const DesignSetup& s) {
+  Json f = Json::object();
+  for (const auto& [j, v] : s.analysis->problem.fixed) f[s.model().angles[j].name] = degrees_json(v.degrees);
+  return f;
+}
+
+Json positions_json(const DesignSetup& s, const ExactDesign& e) {
+  Json out = Json::array();
+  for (const auto& row : numeric::design_program(s, e).rows) {
+    Json p;
+    for (std::size_t j = 0; j < row.angles_deg.size(); ++j) p[s.candidates.angles[j]] = degrees_json(row.angles_deg[j]);
+    p["repeat"] = row.repeat;
+    out.push_back(p);
+  }
+  return out;
+}
+
+Json parameters_json(const DesignSetup& s, const ExactDesign& e) {
+  Json out = Json::array();
+  for (std::size_t i = 0; i < s.interest_parameters.size(); ++i) {
+    Json p;
+    p["name"] = s.model().parameters[s.interest_parameters[i]].name;
+    p["std"] = e.std[i] ? Json(*e.std[i]) : Json(nullptr);
+    out.push_back(p);
+  }
+  for (std::size_t q : s.hidden_interest) {
+    Json p;
+    p["name"] = s.model().parameters[q].name;
+    p["std"] = nullptr;
+    out.push_back(p);
+  }
+  return out;
+}
+
+Json grid_values_json(const DesignSetup& s, const std::vector<std::vector<double>>& values) {
+  Json v = Json::object();
+  for (std::size_t j = 0; j < values.size(); ++j) {
+    Json a = Json::array();
+    for (double d : values[j]) a.push_back(degrees_json(d));
+    v[s.candidates.angles[j]] = a;
+  }
+  return v;
+}
+
+// One exact design in brief: for the comparison and the equally spaced reference.
+Json summary_json(const DesignSetup& s, const ExactDesign& e) {
+  Json j;
+  j["measurements"] = e.positions_deg.size();
+  if (!e.grid_deg.empty()) j["values"] = grid_values_json(s, e.grid_deg);
+  else j["positions"] = positions_json(s, e);
+  j["parameters"] = parameters_json(s, e);
+  j["value"] = e.estimable ? number_or_null(e.value) : Json(nullptr);
+  j["efficiency_bound"] = e.efficiency_bound;
+  j["estimable"] = e.estimable;
+  return j;
+}
+
+Json approximate_json(const DesignSetup& s, const numeric::ApproximateDesign& a, std::size_t n) {
+  Json j;
+  j["value"] = number_or_null(numeric::approximate_value(s, a, n));
+  j["efficiency_bound"] = a.efficiency_bound;
+  j["max_sensitivity_at"] = Json::object();
+  const auto at = s.candidates.position_deg(a.argmax);
+  for (std::size_t k = 0; k < at.size(); ++k) j["max_sensitivity_at"][s.candidates.angles[k]] = degrees_json(at[k]);
+  Json support = Json::array();
+  for (std::size_t i = 0; i < a.support.size(); ++i) {
+    Json p;
+    const auto pos = s.candidates.position_deg(a.support[i]);
+    for (std::size_t k = 0; k < pos.size(); ++k) p[s.candidates.angles[k]] = degrees_json(pos[k]);
+    p["weight"] = a.weights[i];
+    support.push_back(p);
+  }
+  j["support"] = support;
+  j["rounds"] = a.rounds;
+  j["exchanges"] = a.exchanges;
+  return j;
+}
+
+void setup_json(const DesignSetup& s, Json& j) {
+  j["model"] = s.model().name;
+  j["fixed"] = fixed_json(s);
+  j["fixed_by_invariance"] = s.fixed_by_invariance;
+  j["coordinates"] = coordinate_names(s);
+  Json hidden = Json::array();
+  for (std::size_t q = 0; q < s.model().parameters.size(); ++q)
+    if (!s.analysis->identifiability.identifiable[q]) hidden.push_back(s.model().parameters[q].name);
+  j["unidentifiable"] = hidden;
+  j["sense"] = numeric::maximized(s.criterion.kind) ? "maximize" : "minimize";
+  if (s.criterion.kind != CriterionKind::D && s.criterion.kind != CriterionKind::Ds) {
+    Json sc = Json::object();
+    for (std::size_t i = 0; i < s.interest_parameters.size(); ++i)
+      sc[s.model().parameters[s.interest_parameters[i]].name] = s.criterion.scale(static_cast<Eigen::Index>(i));
+    j["scaling"] = sc;
+  }
+  j["step"] = s.step_deg;
+  j["candidates"] = s.candidates.size();
+  Json noise = Json::object();
+  for (std::size_t c = 0; c < s.noise.size(); ++c) noise[s.model().channels[c].name] = s.noise[c];
+  j["noise"] = noise;
+  j["projection_residual"] = s.projection_residual;
+}
+
+std::string std_text(const std::optional<double>& x) { return x ? fmt::format("{:.4g}", *x) : "-"; }
+
+std::string value_text(const ExactDesign& e) { return e.estimable ? fmt::format("{:.6g}", e.value) : "singular"; }
+
+std::string program_table(const DesignSetup& s, const ExactDesign& e) {
+  const auto p = numeric::design_program(s, e);
+  bool repeats = false;
+  for (const auto& r : p.rows) repeats = repeats || r.repeat > 1;
+  std::string o = " ";
+  for (const auto& a : s.candidates.angles) o += fmt::format(" {:>9}", a);
+  if (repeats) o += "  repeat";
+  o += "\n";
+  for (const auto& r : p.rows) {
+    o += " ";
+    for (double d : r.angles_deg) o += fmt::format(" {:>9}", degrees_text(d));
+    if (repeats) o += fmt::format("  {:>6}", r.repeat);
+    o += "\n";
+  }
+  return o;
+}
+
+std::string grid_values_text(const DesignSetup& s, const std::vector<std::vector<double>>& values) {
+  std::string o;
+  for (std::size_t j = 0; j < values.size(); ++j) {
+    std::vector<std::string> v;
+    for (double d : values[j]) v.push_back(degrees_text(d));
+    o += (o.empty() ? "" : "; ") + s.candidates.angles[j] + ": " + list_text(v);
+  }
+  return o;
+}
+
+std::string counts_text(const std::vector<std::size_t>& counts) {
+  std::string o;
+  for (std::size_t k : counts) o += (o.empty() ? "" : "x") + std::to_string(k);
+  return o;
+}
+
+std::string header_text(const DesignSetup& s) {
+  const auto& m = s.model();
+  std::string o = fmt::format("Design for {}{}\n", m.name, m.title.empty() ? "" : ": " + m.title);
+  std::vector<std::string> fixed;
+  for (const auto& [j, v] : s.analysis->problem.fixed) {
+    const std::string name = m.angles[j].name;
+    bool inv = false;
+    for (const auto& f : s.fixed_by_invariance) inv = inv || f == name;
+    fixed.push_back(fmt::format("{} = {} deg{}", name, degrees_text(v.degrees),
+                                inv ? " (an invariance value of the analysis)" : ""));
+  }
+  if (!fixed.empty()) o += "Fixed: " + list_text(fixed) + "\n";
+  o += fmt::format("Criterion {}: {}\n", numeric::criterion_name(s.criterion.kind), criterion_description(s));
+  std::vector<std::string> hidden;
+  for (std::size_t q = 0; q < m.parameters.size(); ++q)
+    if (!s.analysis->identifiability.identifiable[q]) hidden.push_back(m.parameters[q].name);
+  o += fmt::format("Identifiable coordinates ({}): {}{}\n", s.coordinates.size(), list_text(coordinate_names(s)),
+                   hidden.empty() ? "" : "; not identifiable: " + list_text(hidden));
+  std::vector<std::string> sizes;
+  for (const auto& v : s.candidates.values_deg) sizes.push_back(std::to_string(v.size()));
+  o += fmt::format("Candidates: every combination of {} values on a {} deg step ({} positions)\n",
+                   fmt::format("{}", fmt::join(sizes, " x ")), degrees_text(s.step_deg), s.candidates.size());
+  if (s.criterion.kind != CriterionKind::D && s.criterion.kind != CriterionKind::Ds) {
+    std::vector<std::string> sc;
+    for (std::size_t i = 0; i < s.interest_parameters.size(); ++i)
+      sc.push_back(fmt::format("{} {:.4g}", m.parameters[s.interest_parameters[i]].name,
+                               s.criterion.scale(static_cast<Eigen::Index>(i))));
+    o += "Scaling (RMS of each regressor over the candidates, noise-weighted): " + list_text(sc) + "\n";
+  }
+  return o;
+}
+
+std::string noise_text(const DesignSetup& s) {
+  std::vector<std::string> n;
+  for (std::size_t c = 0; c < s.noise.size(); ++c) {
+    const auto& ch = s.model().channels[c];
+    n.push_back(fmt::format("{} {}{}", ch.name, fmt::format("{:g}", s.noise[c]), ch.noise ? "" : " (none given)"));
+  }
+  return list_text(n);
+}
+
+}  // namespace
+
+std::string design_text(const DesignSetup& s, const numeric::DesignResult& r) {
+  const auto& e = r.design;
+  std::string o = header_text(s);
+  if (!r.request.grid.empty())
+    o += fmt::format("Design space: grid of {} values of {} ({} positions)\n", counts_text(r.request.grid),
+                     list_text(s.candidates.angles), r.measurements);
+  else
+    o += fmt::format("Design space: free programs of {} positions (repeats allowed)\n", r.measurements);
+  o += "\n";
+  if (!e.grid_deg.empty()) o += "Grid values: " + grid_values_text(s, e.grid_deg) + "\n";
+  o += fmt::format("Program ({} measurements)\n", r.measurements);
+  o += program_table(s, e);
+  o += "\n";
+  o += fmt::format("Standard deviations of the parameters of interest (noise: {})\n", noise_text(s));
+  std::size_t width = 4;
+  for (const auto& n : interest_names(s)) width = std::max(width, n.size());
+  for (std::size_t i = 0; i < s.interest_parameters.size(); ++i)
+    o += fmt::format("  {:<{}}  {}\n", s.model().parameters[s.interest_parameters[i]].name, width, std_text(e.std[i]));
+  for (std::size_t q : s.hidden_interest)
+    o += fmt::format("  {:<{}}  not identifiable\n", s.model().parameters[q].name, width);
+  o += "\n";
+  o += fmt::format("Criterion value ({}): {}\n", numeric::criterion_name(s.criterion.kind), value_text(e));
+  o += fmt::format("Certified efficiency bound: {:.6f} (against the best approximate design on the candidates, "
+                   "so against every program of {} measurements)\n",
+                   e.efficiency_bound, r.measurements);
+  o += fmt::format("Approximate optimum: value {:.6g} for {} measurements, {} support points, certified "
+                   "efficiency {:.8f}\n",
+                   r.approximate_value, r.measurements, r.approximate.support.size(), r.approximate.efficiency_bound);
+  if (r.equally_spaced) {
+    const auto& q = *r.equally_spaced;
+    o += fmt::format("Equally spaced grid ({}): value {}, efficiency bound {:.6f}", grid_values_text(s, q.grid_deg),
+                     value_text(q), q.efficiency_bound);
+    if (r.equally_spaced_vs_best)
+      o += fmt::format(", efficiency against the best grid found {:.6f}", *r.equally_spaced_vs_best);
+    o += "\n";
+  }
+  o += fmt::format("Seed {}, {} random starts; {:.3g} s (approximate {:.3g} s, exchange {:.3g} s)\n",
+                   r.request.exchange.seed, r.request.exchange.starts, r.seconds_approximate + r.seconds_exact,
+                   r.seconds_approximate, r.seconds_exact);
+  return o;
+}
+
+Json design_json(const DesignSetup& s, const numeric::DesignResult& r) {
+  Json j;
+  j["criterion"] = numeric::criterion_name(s.criterion.kind);
+  j["positions"] = positions_json(s, r.design);
+  j["parameters"] = parameters_json(s, r.design);
+  j["value"] = r.design.estimable ? number_or_null(r.design.value) : Json(nullptr);
+  j["efficiency_bound"] = r.design.efficiency_bound;
+  j["seed"] = r.request.exchange.seed;
+  j["starts"] = r.request.exchange.starts;
+  j["measurements"] = r.measurements;
+  Json space;
+  if (!r.request.grid.empty()) {
+    space["kind"] = "grid";
+    Json counts = Json::object();
+    for (std::size_t k = 0; k < r.request.grid.size(); ++k) counts[s.candidates.angles[k]] = r.request.grid[k];
+    space["counts"] = counts;
+    space["values"] = grid_values_json(s, r.design.grid_deg);
+  } else {
+    space["kind"] = "free";
+    space["positions"] = r.request.positions;
+  }
+  j["design_space"] = space;
+  j["approximate_value"] = number_or_null(r.approximate_value);
+  j["approximate"] = approximate_json(s, r.approximate, r.measurements);
+  if (r.equally_spaced) {
+    Json e = summary_json(s, *r.equally_spaced);
+    e["efficiency_vs_best_grid"] = r.equally_spaced_vs_best ? Json(*r.equally_spaced_vs_best) : Json(nullptr);
+    j["equally_spaced"] = e;
+  }
+  setup_json(s, j);
+  return j;
+}
+
+std::string comparison_text(const DesignSetup& s, const numeric::Comparison& c) {
+  std::string o = header_text(s);
+  const auto names = interest_names(s);
+  o += fmt::format("\nComparative study: standard deviations (noise: {}) against the number of positions\n",
+                   noise_text(s));
+  const auto table = [&](const std::string& title, const ExactDesign ComparisonRow::*which) {
+    o += "\n" + title + "\n";
+    std::string head = fmt::format("  {:>4}  {:>7}", "N", "grid");
+    for (const auto& n : names) head += fmt::format("  {:>10}", n);
+    head += fmt::format("  {:>12}  {:>8}", "value", "bound");
+    o += head + "\n";
+    for (const auto& row : c.rows) {
+      const ExactDesign& e = row.*which;
+      std::string line = fmt::format("  {:>4}  {:>7}", e.positions_deg.size(),
+                                     which == &ComparisonRow::free ? "-" : counts_text(row.counts));
+      for (const auto& x : e.std) line += fmt::format("  {:>10}", std_text(x));
+      line += fmt::format("  {:>12}  {:>8.5f}", value_text(e), e.efficiency_bound);
+      o += line + "\n";
+    }
+  };
+  table("Optimal grids", &ComparisonRow::grid);
+  table("Best free programs", &ComparisonRow::free);
+  table("Equally spaced grids", &ComparisonRow::equal);
+  o += "\nEfficiencies (u(M) per measurement; the bound is against the best approximate design)\n";
+  o += fmt::format("  {:>4}  {:>14}  {:>14}  {:>14}\n", "N", "grid / free", "equal / free", "equal / grid");
+  for (const auto& row : c.rows)
+    o += fmt::format("  {:>4}  {:>14.5f}  {:>14.5f}  {:>14.5f}\n", row.positions, row.grid_vs_free,
+                     row.equal_vs_free, row.equal_vs_grid);
+  o += "\nGrid values of the optimal grids\n";
+  for (const auto& row : c.rows)
+    o += fmt::format("  {:>4}  {}\n", row.positions, grid_values_text(s, row.grid.grid_deg));
+  o += fmt::format("\nApproximate optimum: certified efficiency {:.8f}, {} support points\n",
+                   c.approximate.efficiency_bound, c.approximate.support.size());
+  o += fmt::format("Seed {}, {} random starts; {:.3g} s\n", c.exchange.seed, c.exchange.starts, c.seconds);
+  return o;
+}
+
+Json comparison_json(const DesignSetup& s, const numeric::Comparison& c) {
+  Json j;
+  j["criterion"] = numeric::criterion_name(s.criterion.kind);
+  j["parameters"] = interest_names(s);
+  j["seed"] = c.exchange.seed;
+  j["starts"] = c.exchange.starts;
+  Json rows = Json::array();
+  for (const auto& row : c.rows) {
+    Json r;
+    r["positions"] = row.positions;
+    Json counts = Json::object();
+    for (std::size_t k = 0; k < row.counts.size(); ++k) counts[s.candidates.angles[k]] = row.counts[k];
+    r["counts"] = counts;
+    r["grid"] = summary_json(s, row.grid);
+    r["free"] = summary_json(s, row.free);
+    r["equally_spaced"] = summary_json(s, row.equal);
+    r["grid_vs_free"] = row.grid_vs_free;
+    r["equal_vs_free"] = row.equal_vs_free;
+    r["equal_vs_grid"] = row.equal_vs_grid;
+    rows.push_back(r);
+  }
+  j["rows"] = rows;
+  j["approximate"] = approximate_json(s, c.approximate, 1);
+  setup_json(s, j);
+  return j;
+}
+
+}  // namespace harmonid::reports

@@ -1,0 +1,20 @@
+// What `harmonid design` prints: the optimal program (positions and repeats), the standard
+// deviation of each parameter of interest, the criterion value and its certified
+// efficiency bound, and for --compare the side-by-side study of grid, free and equally
+// spaced programs; as text for people and as JSON for scripts (interfaces.md section 4).
+#pragma once
+
+#include <string>
+
+#include "numeric/design.h"
+#include "reports/json.h"
+
+namespace harmonid::reports {
+
+std::string design_text(const numeric::DesignSetup& s, const numeric::DesignResult& r);
+Json design_json(const numeric::DesignSetup& s, const numeric::DesignResult& r);
+
+std::string comparison_text(const numeric::DesignSetup& s, const numeric::Comparison& c);
+Json comparison_json(const numeric::DesignSetup& s, const numeric::Comparison& c);
+
+}  // namespace harmonid::reports

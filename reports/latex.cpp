@@ -1,0 +1,480 @@
+#include "reports/latex.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "reports/format.h"
+#include "reports/latex_math.h"
+#include "reports/latex_source.h"
+#include "symbolic/printing.h"
+
+namespace harmonid::reports {
+
+using GiNaC::ex;
+
+namespace {
+
+template <class... Args>
+std::string say(Lang lang, const std::string& key, Args&&... args) {
+  return fmt::format(fmt::runtime(tr(lang, key)), std::forward<Args>(args)...);
+}
+
+std::string preamble(Lang lang) {
+  std::string s = "\\documentclass[11pt,a4paper]{article}\n";
+  s += lang == Lang::Ru ? "\\usepackage[T1,T2A]{fontenc}\n" : "\\usepackage[T1]{fontenc}\n";
+  s += "\\usepackage[utf8]{inputenc}\n";
+  s += lang == Lang::Ru ? "\\usepackage[english,russian]{babel}\n" : "\\usepackage[english]{babel}\n";
+  s += R"(\usepackage{amsmath,amssymb}
+\usepackage{array,booktabs,longtable}
+\usepackage{graphicx}
+\usepackage[a4paper,margin=24mm]{geometry}
+\usepackage{pgfplots}
+\pgfplotsset{compat=1.18}
+\allowdisplaybreaks
+\setlength{\parindent}{0pt}
+\setlength{\parskip}{0.6em}
+\newsavebox{\fitbox}
+\newcommand{\fitmath}[1]{\sbox{\fitbox}{$\displaystyle #1$}%
+  \ifdim\wd\fitbox>\linewidth\resizebox{\linewidth}{!}{\usebox{\fitbox}}\else\usebox{\fitbox}\fi}
+\newenvironment{fit}{\par\centering}{\par}
+)";
+  return s;
+}
+
+class Writer {
+ public:
+  Writer(const symbolic::Analysis& a, const numeric::NumericChecks* checks, const LatexOptions& o)
+      : a_(a), m_(*a.model), p_(a.problem), checks_(checks), o_(o), L_(o.lang), tex_(tex_names(m_)) {
+    src_.symbols = tex_;
+    for (const auto& g : m_.groups) src_.vectors.insert(g.name);
+    for (const auto& d : m_.definitions) (d.value.is_scalar() ? src_.scalars : src_.matrices).insert(d.name);
+    for (const auto& ch : m_.channels) src_.symbols[ch.name] = channel_tex(ch.name);
+  }
+
+  std::string document() {
+    std::string s = preamble(L_);
+    s += "\\begin{document}\n";
+    s += "\\title{" + tr(L_, "title") + "\\\\[0.4em]\\large " +
+         escape_text(m_.title.empty() ? m_.name : m_.title) + "}\n";
+    s += "\\author{harmonid}\n\\date{}\n\\maketitle\n";
+    s += say(L_, "generated", escape_text(m_.name)) + "\n";
+    if (!m_.source.empty()) s += say(L_, "source", escape_text(m_.source)) + "\n";
+    s += "\n" + summary();
+    s += model_section();
+    s += regressor_section();
+    s += modulation_section();
+    s += block_section();
+    s += identifiability_section();
+    s += invariance_section();
+    s += grid_section();
+    for (const auto& e : o_.extra) s += "\\section{" + e.title + "}\n" + e.body + "\n";
+    s += checks_section();
+    s += "\\end{document}\n";
+    return s;
+  }
+
+ private:
+  const symbolic::Analysis& a_;
+  const symbolic::Model& m_;
+  const symbolic::Problem& p_;
+  const numeric::NumericChecks* checks_;
+  const LatexOptions& o_;
+  Lang L_;
+  TexNames tex_;
+  SourceNames src_;
+
+  // I_Y -> I_{Y}; other names as the symbol table has them.
+  static std::string channel_tex(const std::string& n) {
+    const auto u = n.find('_');
+    if (u != std::string::npos && u > 0 && u + 1 < n.size() && n.find('_', u + 1) == std::string::npos)
+      return (u == 1 ? n.substr(0, 1) : name_math(n.substr(0, u))) + "_{" + name_math(n.substr(u + 1)) + "}";
+    return name_math(n);
+  }
+
+  std::string param(std::size_t q) const { return tex_.at(m_.parameters[q].name); }
+  std::string angle(std::size_t j) const { return tex_.at(m_.angles[j].name); }
+  std::string math(const ex& e) const { return latex_math(e, tex_); }
+
+  std::string param_list(const std::vector<std::size_t>& qs) const {
+    std::string s;
+    for (std::size_t q : qs) s += (s.empty() ? "" : ", ") + ("$" + param(q) + "$");
+    return s.empty() ? tr(L_, "id.none") : s;
+  }
+
+  std::string angle_list(const std::vector<std::size_t>& js) const {
+    std::string s;
+    for (std::size_t i = 0; i < js.size(); ++i) {
+      if (i) s += i + 1 == js.size() ? " " + tr(L_, "and") + " " : ", ";
+      s += "$" + angle(js[i]) + "$";
+    }
+    return s;
+  }
+
+  std::string term(const ex& coef, const std::string& factor) const {
+    const TermStyle style{[this](const ex& e) { return math(e); }, "\\,", "\\left(", "\\right)"};
+    return term_text(coef, factor, style);
+  }
+
+  std::string linear_form(const symbolic::Combination& c) const {
+    std::string s;
+    for (const auto& [q, coef] : c.terms) append_term(s, term(coef, param(q)));
+    return s;
+  }
+
+  std::string summary() const {
+    const auto& id = a_.identifiability;
+    std::size_t yes = 0;
+    for (bool b : id.identifiable) yes += b ? 1 : 0;
+    std::string s = "\\section*{" + tr(L_, "summary") + "}\n\\begin{itemize}\n";
+    s += "\\item " + say(L_, a_.interest_identifiable ? "verdict.yes" : "verdict.no", yes, m_.parameters.size()) + "\n";
+    s += "\\item " + say(L_, "id.rank", id.rank, m_.parameters.size()) + "\n";
+    if (!id.combinations.empty()) {
+      s += "\\item " + tr(L_, "id.combinations") + " ";
+      for (std::size_t i = 0; i < id.combinations.size(); ++i)
+        s += (i ? ", " : "") + ("$" + linear_form(id.combinations[i]) + "$");
+      s += ".\n";
+    }
+    if (!id.degenerate_when.empty()) {
+      std::string f;
+      for (const auto& c : id.degenerate_when) f += (f.empty() ? "" : ", ") + ("$" + math(c.factor) + " \\neq 0$");
+      s += "\\item " + f + ".\n";
+    }
+    for (const auto& v : a_.invariance) {
+      if (v.generic || v.values.empty()) continue;
+      std::string vals;
+      for (const auto& x : v.values) vals += (vals.empty() ? "" : ", ") + degrees_text(x.degrees) + "^\\circ";
+      s += "\\item " + say(L_, "inv.values", angle(v.angle), vals) + "\n";
+    }
+    if (!a_.grid.per_angle.empty()) {
+      std::string g;
+      for (const auto& mv : a_.grid.per_angle) {
+        std::string one = say(L_, "grid.minimum", angle(mv.angle), mv.minimum, "");
+        if (!one.empty() && one.back() == '.') one.pop_back();
+        g += (g.empty() ? "" : "; ") + one;
+      }
+      g += ".";
+      s += "\\item " + g + "\n";
+    }
+    s += "\\end{itemize}\n";
+    return s;
+  }
+
+  std::string model_section() const {
+    std::string s = "\\section{" + tr(L_, "s.model") + "}\n";
+    std::vector<std::size_t> fixed;
+    for (std::size_t j = 0; j < m_.angles.size(); ++j)
+      if (m_.angles[j].fixed) fixed.push_back(j);
+    s += say(L_, "model.intro", angle_list(p_.program),
+             fixed.empty() ? "" : say(L_, "model.fixed", angle_list(fixed))) + "\n";
+    s += "\\begin{center}\\begin{tabular}{>{$}l<{$}l}\\toprule\n\\text{" + tr(L_, "angle") + "} & " +
+         tr(L_, "meaning") + "\\\\\\midrule\n";
+    for (std::size_t j = 0; j < m_.angles.size(); ++j)
+      s += angle(j) + " & " + escape_text(m_.angles[j].description) + "\\\\\n";
+    s += "\\bottomrule\\end{tabular}\\end{center}\n";
+    for (const auto& [j, v] : p_.fixed)
+      s += say(L_, "model.fixed_at", "$" + angle(j) + "$", "$" + degrees_text(v.degrees) + "^\\circ$") + "\n";
+    for (const auto& ch : m_.channels) {
+      s += "\n" + say(L_, "model.equation", "$" + channel_tex(ch.name) + "$") + "\n";
+      s += "\\begin{fit}\\fitmath{" + channel_tex(ch.name) + " = " + latex_source(ch.text, src_) +
+           "}\\end{fit}\n";
+    }
+    if (!m_.definitions.empty()) {
+      s += tr(L_, "model.where") + "\n";
+      for (const auto& d : m_.definitions) {
+        const std::string lhs = source_name(d.name, src_);
+        std::string rhs;
+        if (!d.text.empty()) {
+          rhs = latex_source(d.text, src_);
+        } else {
+          rhs = "\\begin{bmatrix}";
+          for (std::size_t i = 0; i < d.value.rows; ++i) {
+            for (std::size_t k = 0; k < d.value.cols; ++k) rhs += (k ? " & " : "") + entry_tex(d, i, k);
+            rhs += i + 1 < d.value.rows ? " \\\\ " : "";
+          }
+          rhs += "\\end{bmatrix}";
+        }
+        s += "\\begin{fit}\\fitmath{" + lhs + " = " + rhs + "}\\end{fit}\n";
+      }
+    }
+    s += tr(L_, "model.vectors") + "\n";
+    for (const auto& g : m_.groups) {
+      std::string v;
+      for (std::size_t q : g.members) v += (v.empty() ? "" : ", ") + param(q);
+      bool interest = true;
+      for (std::size_t q : g.members) interest = interest && m_.parameters[q].interest;
+      s += "\\[" + source_name(g.name, src_) + " = \\left[" + v + "\\right]^{\\mathsf T}\\quad\\text{(" +
+           tr(L_, interest ? "interest" : "nuisance") + ")}\\]\n";
+    }
+    if (!m_.constants.empty()) {
+      s += tr(L_, "model.constants") + "\n\\begin{center}\\small\\begin{tabular}{>{$}l<{$}ll}\\toprule\n" +
+           "\\text{" + tr(L_, "constant") + "} & " + tr(L_, "value") + " & " + tr(L_, "meaning") + "\\\\\\midrule\n";
+      for (const auto& c : m_.constants)
+        s += tex_.at(c.name) + " & \\texttt{" + escape_text(c.value_text) + "} & " +
+             escape_text(c.description) + "\\\\\n";
+      s += "\\bottomrule\\end{tabular}\\end{center}\n";
+    }
+    return s;
+  }
+
+  std::string entry_tex(const symbolic::Definition& d, std::size_t i, std::size_t k) const {
+    if (i * d.value.cols + k < d.entry_texts.size()) return latex_source(d.entry_texts[i * d.value.cols + k], src_);
+    return math(d.value.at(i, k));
+  }
+
+  std::string form_tex(std::size_t q, std::size_t channel) const {
+    std::string s;
+    for (const auto& t : a_.parameters[q].harmonics) {
+      if (t.channel != channel) continue;
+      std::string bt;  // the basis product in the angles' order: \sin\alpha_1 \sin\alpha_2
+      for (std::size_t jj = 0; jj < t.key.size(); ++jj)
+        if (t.key[jj] != 0)
+          bt += (bt.empty() ? "" : "\\,") + math(symbolic::basis_function(t.key[jj], m_.angles[p_.program[jj]].symbol));
+      append_term(s, term(t.coefficient, bt));
+    }
+    return s.empty() ? "0" : s;
+  }
+
+  std::string regressor_section() const {
+    std::string s = "\\section{" + tr(L_, "s.regressors") + "}\n";
+    s += say(L_, "regressors.intro", p_.free_fixed.empty() ? "" : tr(L_, "regressors.fixed")) + "\n";
+    for (std::size_t ch = 0; ch < m_.channels.size(); ++ch) {
+      if (m_.channels.size() > 1) s += "\\subsection*{$" + channel_tex(m_.channels[ch].name) + "$}\n";
+      s += std::string("\\begin{longtable}{>{$}l<{$} >{\\raggedright\\arraybackslash$}p{0.78\\linewidth}<{$}}\\toprule\n") +
+           "\\text{" + tr(L_, "parameter") + "} & \\text{" + tr(L_, "regressor") + "}\\\\\\midrule\\endhead\n";
+      for (std::size_t q = 0; q < m_.parameters.size(); ++q) s += param(q) + " & " + form_tex(q, ch) + "\\\\\n";
+      s += "\\midrule\n\\text{" + tr(L_, "known_term") + "} & " + known_tex(ch) + "\\\\\n";
+      s += "\\bottomrule\\end{longtable}\n";
+    }
+    if (o_.explain) s += tr(L_, "explain.separation") + "\n";
+    return s;
+  }
+
+  std::string known_tex(std::size_t ch) const {
+    std::vector<ex> angles;
+    for (const auto& a : p_.reg.angles) angles.push_back(a);
+    return math(symbolic::to_expression(p_.reg.channels[ch].known_form, angles));
+  }
+
+  std::string modulation_section() const {
+    std::string s = "\\section{" + tr(L_, "s.modulation") + "}\n" + tr(L_, "modulation.intro") + "\n";
+    std::vector<std::size_t> cols = p_.program;
+    cols.insert(cols.end(), p_.free_fixed.begin(), p_.free_fixed.end());
+    std::sort(cols.begin(), cols.end());
+    s += "\\begin{center}\\begin{tabular}{>{$}l<{$}" + std::string(cols.size(), 'c') + "}\\toprule\n" + "\\text{" +
+         tr(L_, "parameter") + "}";
+    for (std::size_t j : cols) s += " & $" + angle(j) + "$";
+    s += "\\\\\\midrule\n";
+    for (std::size_t q = 0; q < m_.parameters.size(); ++q) {
+      s += param(q);
+      for (std::size_t j : cols) {
+        const auto& mod = a_.parameters[q].modulated_by;
+        s += std::find(mod.begin(), mod.end(), j) != mod.end() ? " & $\\checkmark$" : " & ---";
+      }
+      s += "\\\\\n";
+    }
+    s += "\\bottomrule\\end{tabular}\\end{center}\n\\begin{itemize}\n";
+    for (std::size_t q = 0; q < m_.parameters.size(); ++q) {
+      const auto& mod = a_.parameters[q].modulated_by;
+      std::string line;
+      if (a_.parameters[q].harmonics.empty())
+        line = say(L_, "mod.zero", param(q));
+      else if (mod.empty())
+        line = say(L_, "mod.none", param(q));
+      else if (mod.size() == 1)
+        line = say(L_, "mod.only", param(q), angle(mod[0]));
+      else
+        line = say(L_, "mod.many", param(q), angle_list(mod));
+      s += "\\item " + line + "\n";
+    }
+    return s + "\\end{itemize}\n";
+  }
+
+  std::string block_section() const {
+    std::string s = "\\section{" + tr(L_, "s.blocks") + "}\n";
+    if (a_.blocks.empty() || !a_.blocks[0].angle) return s;
+    const std::size_t first = *a_.blocks[0].angle;
+    s += say(L_, "blocks.intro", angle(first), angle(first), angle(first)) + "\n";
+    s += say(L_, "blocks.count", a_.blocks.size()) + "\n";
+    // The other angles: remaining program angles, then free fixed ones, folded into entries.
+    std::vector<ex> rest;
+    for (std::size_t jj = 1; jj < p_.program.size(); ++jj) rest.push_back(m_.angles[p_.program[jj]].symbol);
+    s += tr(L_, "blocks.table") + "\n";
+    for (std::size_t b = 0; b < a_.blocks.size(); ++b) {
+      const auto& blk = a_.blocks[b];
+      std::string hs;
+      for (std::size_t i = 0; i < blk.harmonics.size(); ++i)
+        hs += (i ? ", " : "") + ("$" + math(symbolic::basis_function(blk.harmonics[i], m_.angles[first].symbol)) + "$");
+      std::string vec;
+      for (std::size_t q : blk.parameters) vec += (vec.empty() ? "" : ", ") + param(q);
+      const std::string X = "\\mathbf{X}_{" + std::to_string(b + 1) + "}";
+      s += "\\par " + say(L_, "blocks.one", b + 1, X + " = \\left[" + vec + "\\right]^{\\mathsf T}", hs) + "\n";
+      // Rows: (channel, harmonic of the first angle); columns: the block's parameters;
+      // entries: functions of the other angles.
+      std::string table = "\\begin{fit}\\fitmath{\\begin{array}{" + std::string(m_.channels.size() > 1 ? "ll" : "l") + "|" +
+                          std::string(blk.parameters.size(), 'c') + "}\n";
+      table += m_.channels.size() > 1 ? " & " : "";
+      for (std::size_t q : blk.parameters) table += " & " + param(q);
+      table += " \\\\ \\hline\n";
+      for (std::size_t ch = 0; ch < m_.channels.size(); ++ch) {
+        for (int h : blk.harmonics) {
+          std::string row;
+          bool any = false;
+          for (std::size_t q : blk.parameters) {
+            ex e = 0;
+            for (const auto& t : a_.parameters[q].harmonics) {
+              if (t.channel != ch || t.key[0] != h) continue;
+              symbolic::HarmonicKey k(t.key.begin() + 1, t.key.end());
+              e += t.coefficient * symbolic::basis_product(k, rest);
+            }
+            e = e.expand();
+            any = any || !e.is_zero();
+            row += " & " + math(e);
+          }
+          if (!any) continue;
+          if (m_.channels.size() > 1) table += channel_tex(m_.channels[ch].name) + " & ";
+          table += math(symbolic::basis_function(h, m_.angles[first].symbol)) + row + " \\\\\n";
+        }
+      }
+      s += table + "\\end{array}}\\end{fit}\n";
+    }
+    return s;
+  }
+
+  std::string identifiability_section() const {
+    const auto& id = a_.identifiability;
+    std::string s = "\\section{" + tr(L_, "s.identifiability") + "}\n";
+    if (o_.explain) s += tr(L_, "explain.identifiability") + "\n\n";
+    s += tr(L_, "id.intro") + "\n\n" + say(L_, "id.rank", id.rank, m_.parameters.size()) + " ";
+    std::vector<std::size_t> yes, no;
+    for (std::size_t q = 0; q < m_.parameters.size(); ++q) (id.identifiable[q] ? yes : no).push_back(q);
+    if (no.empty())
+      s += tr(L_, "id.all") + "\n";
+    else
+      s += say(L_, "id.identifiable", param_list(yes)) + " " + say(L_, "id.unidentifiable", param_list(no)) + "\n";
+    if (!id.null_space.empty()) {
+      s += "\n" + tr(L_, "id.null") + "\n\\begin{itemize}\n";
+      for (const auto& v : id.null_space) {
+        std::string d;
+        for (const auto& [q, c] : v.terms) d += (d.empty() ? "" : ",\\ ") + param(q) + " = " + math(c);
+        s += "\\item $" + d + "$\n";
+      }
+      s += "\\end{itemize}\n";
+    }
+    if (!id.combinations.empty()) {
+      s += tr(L_, "id.combinations") + "\n\\begin{itemize}\n";
+      for (const auto& c : id.combinations) s += "\\item $" + linear_form(c) + "$\n";
+      s += "\\end{itemize}\n";
+    }
+    if (id.degenerate_when.empty()) {
+      s += tr(L_, "id.no_conditions") + "\n";
+    } else {
+      s += tr(L_, "id.conditions") + "\n\\begin{center}\\begin{tabular}{>{$}l<{$}lc}\\toprule\n" +
+           "\\text{" + tr(L_, "id.factor") + "} & " + tr(L_, "meaning") + " & " + tr(L_, "id.rank_when_zero") + "\\\\\\midrule\n";
+      for (const auto& c : id.degenerate_when) {
+        std::string meaning;
+        if (auto k = m_.find_constant(symbolic::to_model_syntax(c.factor))) meaning = m_.constants[*k].description;
+        s += math(c.factor) + " & " + escape_text(meaning) + " & " + std::to_string(c.rank_when_zero) + "\\\\\n";
+      }
+      s += "\\bottomrule\\end{tabular}\\end{center}\n";
+    }
+    for (const auto& n : id.notes) s += "\\textit{" + escape_text(n) + "}\n\n";
+    s += say(L_, "id.gramian", a_.gramian.rank,
+             tr(L_, a_.gramian.rank == id.rank ? "id.agrees" : "id.disagrees")) + "\n";
+    if (m_.parameters.size() <= 6) {
+      std::string g = "\\begin{bmatrix}";
+      for (std::size_t i = 0; i < a_.gramian.matrix.size(); ++i) {
+        for (std::size_t k = 0; k < a_.gramian.matrix[i].size(); ++k) g += (k ? " & " : "") + math(a_.gramian.matrix[i][k]);
+        g += i + 1 < a_.gramian.matrix.size() ? " \\\\ " : "";
+      }
+      s += "\\begin{fit}\\fitmath{\\mathbf{G} = " + g + "\\end{bmatrix}}\\end{fit}\n";
+    }
+    s += "\n\\textbf{" + tr(L_, a_.interest_identifiable ? "id.interest_yes" : "id.interest_no") + "}\n";
+    return s;
+  }
+
+  std::string invariance_section() const {
+    if (a_.invariance.empty()) return "";
+    std::string s = "\\section{" + tr(L_, "s.invariance") + "}\n";
+    for (const auto& v : a_.invariance) {
+      if (v.generic) {
+        s += say(L_, "inv.generic", angle(v.angle)) + "\n";
+        continue;
+      }
+      if (v.values.empty()) {
+        s += say(L_, "inv.none", angle(v.angle)) + "\n";
+      } else {
+        std::string vals;
+        for (const auto& x : v.values) vals += (vals.empty() ? "" : ", ") + degrees_text(x.degrees) + "^\\circ";
+        s += say(L_, "inv.values", angle(v.angle), vals) + "\n\n";
+      }
+      s += say(L_, "inv.method", angle(v.angle)) + "\n";
+      for (const auto& n : v.notes) s += "\n\\textit{" + escape_text(n) + "}\n";
+    }
+    return s;
+  }
+
+  std::string grid_section() const {
+    if (a_.grid.per_angle.empty()) return "";
+    std::string s = "\\section{" + tr(L_, "s.grid") + "}\n" + tr(L_, "grid.intro") + "\n\\begin{itemize}\n";
+    std::vector<std::string> names = program_angle_names(a_);
+    for (std::size_t jj = 0; jj < a_.grid.per_angle.size(); ++jj) {
+      const auto& mv = a_.grid.per_angle[jj];
+      s += "\\item " + say(L_, "grid.minimum", angle(mv.angle), mv.minimum, mv.certified ? tr(L_, "grid.proved") : "");
+      if (mv.lower_bound > 1 && !mv.witness_parameters.empty()) {
+        std::vector<std::string> through;
+        std::size_t k = 0;
+        for (std::size_t i = 0; i < p_.program.size(); ++i) {
+          if (i == jj || k >= mv.witness_other.size()) continue;
+          const int h = mv.witness_other[k++];
+          through.push_back(h == 0 ? say(L_, "grid.constant_in", angle(p_.program[i]))
+                                   : say(L_, "grid.in", math(symbolic::basis_function(h, m_.angles[p_.program[i]].symbol))));
+        }
+        std::string t;
+        for (const auto& x : through) t += (t.empty() ? "" : ", ") + x;
+        std::string fs;
+        for (int h : mv.witness_harmonics) fs += (fs.empty() ? "" : ",\\ ") + math(symbolic::basis_function(h, m_.angles[mv.angle].symbol));
+        s += " " + say(L_, "grid.reason", "$" + channel_tex(m_.channels[mv.witness_channel].name) + "$", t,
+                       mv.lower_bound, angle(mv.angle), fs, param_list(mv.witness_parameters));
+      }
+      if (!mv.witness_degrees.empty()) {
+        std::string w;
+        for (double d : mv.witness_degrees) w += (w.empty() ? "" : ",\\ ") + fmt::format("{:.2f}", d);
+        s += " " + say(L_, "grid.witness", a_.identifiability.rank, angle(mv.angle), w);
+      }
+      s += "\n";
+    }
+    s += "\\end{itemize}\n" + tr(L_, a_.grid.joint ? "grid.joint" : "grid.joint_no") + "\n";
+    if (o_.explain) s += "\n" + tr(L_, "explain.grid") + "\n";
+    return s;
+  }
+
+  std::string checks_section() const {
+    if (!checks_) return "";
+    std::string s = "\\section{" + tr(L_, "s.checks") + "}\n";
+    if (o_.explain) s += tr(L_, "explain.checks") + "\n\n";
+    std::string fixed;
+    for (const auto& [n, v] : checks_->fixed_angles) {
+      auto j = m_.find_angle(n);
+      fixed += (fixed.empty() ? "" : ", ") + ("$" + angle(*j) + fmt::format(" = {:.4f}^\\circ", v) + "$");
+    }
+    s += say(L_, "checks.intro", fixed.empty() ? "" : say(L_, "checks.fixed", fixed), checks_->seed) + "\n";
+    s += "{\\small\\begin{longtable}{p{0.26\\linewidth}lp{0.56\\linewidth}}\\toprule\n" + tr(L_, "check") + " & " +
+         tr(L_, "result") + " & " + tr(L_, "figures") + "\\\\\\midrule\\endhead\n";
+    for (const auto& c : checks_->checks)
+      s += escape_text(check_name(L_, c.name)) + " & " + (c.passed ? tr(L_, "passed") : "\\textbf{" + tr(L_, "failed") + "}") + " & " +
+           escape_text(c.detail) + "\\\\\n";
+    s += "\\bottomrule\\end{longtable}}\n";
+    s += "\\textbf{" + tr(L_, checks_->all_passed() ? "checks.all" : "checks.some") + "}\n";
+    return s;
+  }
+};
+
+}  // namespace
+
+std::string analysis_latex(const symbolic::Analysis& a, const numeric::NumericChecks* checks,
+                           const LatexOptions& options) {
+  return Writer(a, checks, options).document();
+}
+
+}  // namespace harmonid::reports

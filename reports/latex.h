@@ -1,0 +1,33 @@
+// The derivation report as a LaTeX document that reads like the paper: the model as
+// written, the regressors in harmonic normal form, modulation, block decomposition (eq. (3)),
+// identifiability with its conditions and invariance, sufficient conditions for grid
+// programs, optimal programs when given, and the numeric verification. Every string from
+// the model file is escaped; the model's `latex` keys are used only when plainly math.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "numeric/checks.h"
+#include "reports/language.h"
+#include "symbolic/analysis.h"
+
+namespace harmonid::reports {
+
+/// One more section, already typeset (e.g. optimal programs, verified programs), placed
+/// after the grid conditions and before the numeric verification.
+struct LatexSection {
+  std::string title;
+  std::string body;
+};
+
+struct LatexOptions {
+  Lang lang = Lang::En;
+  bool explain = false;  ///< teaching text between the steps
+  std::vector<LatexSection> extra;
+};
+
+std::string analysis_latex(const symbolic::Analysis& a, const numeric::NumericChecks* checks,
+                           const LatexOptions& options = {});
+
+}  // namespace harmonid::reports

@@ -1,0 +1,244 @@
+#include "reports/latex_source.h"
+
+#include <algorithm>
+#include <cctype>
+#include <memory>
+#include <vector>
+
+namespace harmonid::reports {
+
+namespace {
+
+const std::set<std::string>& greek() {
+  static const std::set<std::string> g = {
+      "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota", "kappa",
+      "lambda", "mu", "nu", "xi", "rho", "sigma", "tau", "upsilon", "phi", "chi", "psi",
+      "omega", "Gamma", "Delta", "Theta", "Lambda", "Xi", "Sigma", "Upsilon", "Phi", "Psi",
+      "Omega"};
+  return g;
+}
+
+struct Node {
+  enum Kind { Number, Name, Call, Binary, Negate, Group } kind;
+  std::string text;  // number, name, function or operator
+  std::vector<std::unique_ptr<Node>> args;
+};
+using NodePtr = std::unique_ptr<Node>;
+
+class SourceParser {
+ public:
+  explicit SourceParser(const std::string& s) : s_(s) {}
+  NodePtr parse() {
+    NodePtr n = expr();
+    skip();
+    if (i_ != s_.size()) throw std::runtime_error("trailing text");
+    return n;
+  }
+
+ private:
+  const std::string& s_;
+  std::size_t i_ = 0;
+  int depth_ = 0;
+
+  void skip() {
+    while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_]))) ++i_;
+  }
+  bool eat(char c) {
+    skip();
+    if (i_ < s_.size() && s_[i_] == c) {
+      ++i_;
+      return true;
+    }
+    return false;
+  }
+  static NodePtr binary(const std::string& op, NodePtr a, NodePtr b) {
+    auto n = std::make_unique<Node>();
+    n->kind = Node::Binary;
+    n->text = op;
+    n->args.push_back(std::move(a));
+    n->args.push_back(std::move(b));
+    return n;
+  }
+  NodePtr expr() {
+    if (++depth_ > 200) throw std::runtime_error("too deep");
+    NodePtr a = term();
+    for (;;) {
+      if (eat('+'))
+        a = binary("+", std::move(a), term());
+      else if (eat('-'))
+        a = binary("-", std::move(a), term());
+      else
+        break;
+    }
+    --depth_;
+    return a;
+  }
+  NodePtr term() {
+    NodePtr a = unary();
+    for (;;) {
+      if (eat('*'))
+        a = binary("*", std::move(a), unary());
+      else if (eat('/'))
+        a = binary("/", std::move(a), unary());
+      else
+        break;
+    }
+    return a;
+  }
+  NodePtr unary() {
+    if (eat('-')) {
+      auto n = std::make_unique<Node>();
+      n->kind = Node::Negate;
+      n->args.push_back(unary());
+      return n;
+    }
+    if (eat('+')) return unary();
+    NodePtr b = primary();
+    if (eat('^')) return binary("^", std::move(b), unary());
+    return b;
+  }
+  NodePtr primary() {
+    skip();
+    if (i_ >= s_.size()) throw std::runtime_error("end");
+    auto n = std::make_unique<Node>();
+    const char c = s_[i_];
+    if (c == '(') {
+      ++i_;
+      n->kind = Node::Group;
+      n->args.push_back(expr());
+      if (!eat(')')) throw std::runtime_error("paren");
+      return n;
+    }
+    if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') {
+      std::size_t j = i_;
+      while (j < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[j])) || s_[j] == '.' ||
+                               ((s_[j] == '+' || s_[j] == '-') && (s_[j - 1] == 'e' || s_[j - 1] == 'E'))))
+        ++j;
+      n->kind = Node::Number;
+      n->text = s_.substr(i_, j - i_);
+      i_ = j;
+      return n;
+    }
+    if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
+      std::size_t j = i_;
+      while (j < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[j])) || s_[j] == '_')) ++j;
+      n->text = s_.substr(i_, j - i_);
+      i_ = j;
+      if (eat('(')) {
+        n->kind = Node::Call;
+        do n->args.push_back(expr());
+        while (eat(','));
+        if (!eat(')')) throw std::runtime_error("call");
+      } else {
+        n->kind = Node::Name;
+      }
+      return n;
+    }
+    throw std::runtime_error("char");
+  }
+};
+
+class SourcePrinter {
+ public:
+  explicit SourcePrinter(const SourceNames& names) : names_(names) {}
+
+  std::string print(const Node& n) const {
+    switch (n.kind) {
+      case Node::Number: return n.text;
+      case Node::Name: return source_name(n.text, names_);
+      case Node::Group: return "\\left(" + print(*n.args[0]) + "\\right)";
+      case Node::Negate: return "-" + print(*n.args[0]);
+      case Node::Binary: {
+        const std::string a = print(*n.args[0]), b = print(*n.args[1]);
+        if (n.text == "+") return a + " + " + b;
+        if (n.text == "-") return a + " - " + b;
+        if (n.text == "*") return a + "\\," + b;
+        if (n.text == "/") return "\\frac{" + strip(*n.args[0]) + "}{" + strip(*n.args[1]) + "}";
+        return a + "^{" + strip(*n.args[1]) + "}";
+      }
+      case Node::Call: {
+        const std::string& f = n.text;
+        if (f == "hcat") {
+          std::string s = "\\left[";
+          for (std::size_t i = 0; i < n.args.size(); ++i) s += (i ? " \\;\\middle|\\; " : "") + print(*n.args[i]);
+          return s + "\\right]";
+        }
+        if (f == "vcat") {
+          std::string s = "\\begin{bmatrix}";
+          for (std::size_t i = 0; i < n.args.size(); ++i) s += (i ? " \\\\ " : "") + print(*n.args[i]);
+          return s + "\\end{bmatrix}";
+        }
+        std::string head = (f == "sin" || f == "cos" || f == "tan" || f == "exp")
+                               ? "\\" + f
+                               : (f == "sqrt" ? "\\sqrt" : "\\operatorname{" + escape_text(f) + "}");
+        if (f == "sqrt") return head + "{" + print(*n.args[0]) + "}";
+        // The paper's style: \sin\alpha_1, \sin 2\alpha_2.
+        if (n.args.size() == 1 && f != "exp") {
+          const Node& a = *n.args[0];
+          if (a.kind == Node::Name) return head + " " + print(a);
+          if (a.kind == Node::Binary && a.text == "*" && a.args[0]->kind == Node::Number &&
+              a.args[1]->kind == Node::Name)
+            return head + " " + a.args[0]->text + print(*a.args[1]);
+        }
+        std::string s = head + "\\left(";
+        for (std::size_t i = 0; i < n.args.size(); ++i) s += (i ? ", " : "") + print(*n.args[i]);
+        return s + "\\right)";
+      }
+    }
+    return "";
+  }
+
+ private:
+  const SourceNames& names_;
+  // A fraction's parts need no parentheses of their own.
+  std::string strip(const Node& n) const {
+    return n.kind == Node::Group ? print(*n.args[0]) : print(n);
+  }
+};
+
+std::string greek_name(const std::string& name) {
+  if (greek().count(name)) return "\\" + name;
+  // alpha1 -> \alpha_1
+  std::size_t k = name.size();
+  while (k > 0 && std::isdigit(static_cast<unsigned char>(name[k - 1]))) --k;
+  if (k < name.size() && greek().count(name.substr(0, k)))
+    return "\\" + name.substr(0, k) + "_{" + name.substr(k) + "}";
+  return "";
+}
+
+}  // namespace
+
+std::string source_name(const std::string& name, const SourceNames& names) {
+  auto it = names.symbols.find(name);
+  if (it != names.symbols.end()) return it->second;
+  if (name == "pi") return "\\pi";
+  if (name == "deg") return "^\\circ";
+  const std::string g = greek_name(name);
+  if (names.vectors.count(name))
+    return "\\boldsymbol{" + (g.empty() ? escape_text(name) : g) + "}";
+  if (names.matrices.count(name)) {
+    // Hw -> \mathbf{H}_{w}: a capital head and a lower-case tail read as a subscript.
+    std::size_t k = 1;
+    while (k < name.size() && std::isupper(static_cast<unsigned char>(name[k]))) ++k;
+    if (k < name.size() && std::all_of(name.begin() + k, name.end(), [](char c) { return std::islower(static_cast<unsigned char>(c)); }))
+      return "\\mathbf{" + escape_text(name.substr(0, k)) + "}_{" + escape_text(name.substr(k)) + "}";
+    return "\\mathbf{" + escape_text(name) + "}";
+  }
+  // UB -> U_{B}: a capital and the rest.
+  if (name.size() == 2 && std::isupper(static_cast<unsigned char>(name[0])) &&
+      std::isupper(static_cast<unsigned char>(name[1])))
+    return std::string(1, name[0]) + "_{" + name[1] + "}";
+  return auto_math(name);
+}
+
+std::string latex_source(const std::string& text, const SourceNames& names) {
+  try {
+    SourceParser p(text);
+    const NodePtr n = p.parse();
+    return SourcePrinter(names).print(*n);
+  } catch (const std::exception&) {
+    return "\\text{" + escape_text(text) + "}";
+  }
+}
+
+}  // namespace harmonid::reports

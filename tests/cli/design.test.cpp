@@ -1,0 +1,235 @@
+#include "cli/design.h"
+
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli/common.h"
+#include "fixtures/models.h"
+#include "numeric/design.h"
+#include "numeric/program.h"
+#include "symbolic/errors.h"
+
+using namespace harmonid;
+using nlohmann::json;
+
+namespace {
+
+struct Scratch {
+  std::filesystem::path path;
+  Scratch() {
+    static int counter = 0;
+    path = std::filesystem::temp_directory_path() /
+           ("harmonid-design-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    std::filesystem::create_directories(path);
+  }
+  ~Scratch() {
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+  }
+  std::string file(const std::string& name) const { return (path / name).string(); }
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Run {
+  int status = -1;
+  std::string out, err;
+};
+
+Run run_harmonid(const std::string& args) {
+  Scratch dir;
+  const std::string so = dir.file("out"), se = dir.file("err");
+  const std::string cmd = std::string(HARMONID_EXECUTABLE) + " " + args + " >" + so + " 2>" + se;
+  const int status = std::system(cmd.c_str());
+  Run r;
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(so);
+  r.err = slurp(se);
+  return r;
+}
+
+cli::DesignOptions seed_options() {
+  cli::DesignOptions o;
+  o.model = testing::shipped_model_path("dtg-horizontal-stand");
+  o.fix = {"A=90"};
+  o.step = 5;
+  o.starts = 3;
+  return o;
+}
+
+bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+}  // namespace
+
+TEST_CASE("design: a 3x6 grid as JSON with the keys of the interface", "[cli][design]") {
+  Scratch dir;
+  cli::DesignOptions o = seed_options();
+  o.grid = {"alpha1=3", "alpha2=6"};
+  o.json = dir.file("d.json");
+  o.out = dir.file("p.csv");
+  std::ostringstream text;
+  REQUIRE(cli::run_design(o, text) == cli::kOk);
+  CHECK(has(text.str(), "Certified efficiency bound"));
+  const nlohmann::ordered_json j = nlohmann::ordered_json::parse(slurp(o.json));
+  std::vector<std::string> keys;
+  for (auto it = j.begin(); it != j.end(); ++it) keys.push_back(it.key());
+  const std::vector<std::string> head{"criterion", "positions", "parameters", "value", "efficiency_bound"};
+  REQUIRE(keys.size() > head.size());
+  CHECK(std::vector<std::string>(keys.begin(), keys.begin() + 5) == head);
+  CHECK(j["criterion"] == "Ds");
+  REQUIRE(j["positions"].size() == 18);
+  for (const auto& p : j["positions"]) {
+    CHECK(p["alpha1"].is_number());
+    CHECK(p["alpha2"].is_number());
+    CHECK(p["repeat"] == 1);
+  }
+  REQUIRE(j["parameters"].size() == 5);
+  CHECK(j["parameters"][0]["name"] == "w0");
+  for (const auto& p : j["parameters"]) CHECK(p["std"].get<double>() > 0);
+  const double bound = j["efficiency_bound"].get<double>();
+  CHECK(bound > 0);
+  CHECK(bound <= 1);
+  CHECK(j["seed"] == 1);
+  CHECK(j["design_space"]["kind"] == "grid");
+  CHECK(j["design_space"]["counts"]["alpha2"] == 6);
+  CHECK(j["fixed"]["A"] == 90);
+  CHECK(j["value"].get<double>() <= j["approximate_value"].get<double>());
+  CHECK(j["equally_spaced"]["efficiency_vs_best_grid"].get<double>() < 1);
+
+  // The program file reads back, and gives the same standard deviations.
+  const symbolic::Model& m = testing::seed_model();
+  const numeric::Program p = numeric::read_program_csv(o.out, m);
+  CHECK(p.measurements() == 18);
+  CHECK(p.fixed_deg.at("A") == 90);
+  symbolic::AnalysisOptions ao;
+  ao.fix["A"] = 90;
+  const symbolic::Analysis a = symbolic::analyze(m, ao);
+  const auto s = numeric::design_setup(a, m.constant_values(), numeric::CriterionKind::Ds, 5);
+  const auto approx = numeric::approximate_optimum(s, 1);
+  std::vector<std::vector<double>> pos;
+  for (const auto& row : p.rows) pos.push_back(row.angles_deg);
+  const auto e = numeric::evaluate_design(s, pos, approx);
+  for (std::size_t i = 0; i < 5; ++i)
+    CHECK(*e.std[i] == Approx(j["parameters"][i]["std"].get<double>()).epsilon(1e-9));
+}
+
+TEST_CASE("design: free programs, the same output for the same seed", "[cli][design]") {
+  Scratch dir;
+  cli::DesignOptions o = seed_options();
+  o.positions = 12;
+  o.criterion = "D";
+  o.json = dir.file("a.json");
+  std::ostringstream text;
+  REQUIRE(cli::run_design(o, text) == cli::kOk);
+  const std::string first = slurp(o.json);
+  o.json = dir.file("b.json");
+  REQUIRE(cli::run_design(o, text) == cli::kOk);
+  CHECK(slurp(o.json) == first);
+  const json j = json::parse(first);
+  CHECK(j["criterion"] == "D");
+  CHECK(j["design_space"]["kind"] == "free");
+  CHECK(j["measurements"] == 12);
+  int total = 0;
+  for (const auto& p : j["positions"]) total += p["repeat"].get<int>();
+  CHECK(total == 12);
+  CHECK(j["efficiency_bound"].get<double>() > 0.95);
+}
+
+TEST_CASE("design: a fixed angle without --fix takes its invariance value", "[cli][design]") {
+  cli::DesignOptions o = seed_options();
+  o.fix.clear();
+  o.positions = 9;
+  o.step = 10;
+  o.json = "-";
+  std::ostringstream text;
+  // The JSON goes to standard output; the text stream stays empty.
+  Scratch dir;
+  o.json = dir.file("inv.json");
+  REQUIRE(cli::run_design(o, text) == cli::kOk);
+  const json j = json::parse(slurp(o.json));
+  CHECK(j["fixed"]["A"] == 90);
+  CHECK(j["fixed_by_invariance"] == json::array({"A"}));
+  CHECK(has(text.str(), "an invariance value"));
+}
+
+TEST_CASE("design --compare: grids, free programs and equally spaced grids side by side",
+          "[cli][design]") {
+  Scratch dir;
+  cli::DesignOptions o = seed_options();
+  o.compare = true;
+  o.criterion = "D";
+  o.step = 10;
+  o.starts = 2;
+  o.json = dir.file("c.json");
+  std::ostringstream text;
+  REQUIRE(cli::run_design(o, text) == cli::kOk);
+  CHECK(has(text.str(), "Equally spaced grids"));
+  const json j = json::parse(slurp(o.json));
+  REQUIRE(j["rows"].size() == 4);
+  const std::vector<int> sizes{9, 12, 15, 18};
+  for (std::size_t i = 0; i < 4; ++i) {
+    const auto& r = j["rows"][i];
+    CHECK(r["positions"] == sizes[i]);
+    CHECK(r["counts"]["alpha1"] == 3);
+    CHECK(r["grid"]["parameters"].size() == 5);
+    // A grid is a program: the best free program is at least as good.
+    CHECK(r["grid_vs_free"].get<double>() <= 1 + 1e-12);
+    CHECK(r["free"]["efficiency_bound"].get<double>() >= r["grid"]["efficiency_bound"].get<double>() - 1e-12);
+  }
+  // 3 equal steps of alpha2 alias, and so do 4 from 0 (the seed's checked facts).
+  CHECK(j["rows"][0]["equally_spaced"]["estimable"] == false);
+  CHECK(j["rows"][1]["equally_spaced"]["estimable"] == false);
+  CHECK(j["rows"][3]["equally_spaced"]["estimable"] == true);
+}
+
+TEST_CASE("design: bad input is exit status 2 with a one-line message", "[cli][design]") {
+  const std::string base = "design dtg-horizontal-stand --fix A=90 --step 10 ";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--grid beta=3,alpha2=6", "--grid beta=3"},
+      {"--grid A=3,alpha2=6", "fixed angle"},
+      {"--grid alpha1=0,alpha2=6", "positive integer"},
+      {"--grid alpha1=3", "no count for the program angle 'alpha2'"},
+      {"", "--grid"},
+      {"--grid alpha1=3,alpha2=6 --positions 18", "not both"},
+      {"--positions 5", "fewer positions than the 8 identifiable coordinates"},
+      {"--positions 0", "at least one position"},
+      {"--grid alpha1=3,alpha2=6 --criterion X", "unknown criterion"},
+      {"--grid alpha1=3,alpha2=2", "at least 3 distinct values of alpha2"},
+      {"--positions 18 --step 0", "--step"},
+      {"--positions 18 --compare", "--compare"},
+  };
+  for (const auto& [args, message] : cases) {
+    const Run r = run_harmonid(base + args);
+    INFO(args << "\n" << r.err);
+    CHECK(r.status == cli::kBadInput);
+    CHECK(has(r.err, message));
+    CHECK(r.err.find('\n') == r.err.size() - 1);
+  }
+  const Run missing = run_harmonid("design no-such-model --positions 18");
+  CHECK(missing.status == cli::kBadInput);
+}
+
+TEST_CASE("design: the executable writes the program CSV and JSON to standard output", "[cli][design]") {
+  Scratch dir;
+  const Run r = run_harmonid("design dtg-horizontal-stand --fix A=90 --step 10 --starts 2 --positions 10 --out " +
+                             dir.file("p.csv") + " --json -");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const json j = json::parse(r.out);
+  CHECK(j["measurements"] == 10);
+  const std::string csv = slurp(dir.file("p.csv"));
+  CHECK(csv.rfind("alpha1,alpha2,A", 0) == 0);
+}

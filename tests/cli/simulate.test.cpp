@@ -1,0 +1,219 @@
+#include "cli/simulate.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli/common.h"
+#include "cli/estimate.h"
+#include "symbolic/errors.h"
+
+using namespace harmonid;
+using nlohmann::json;
+
+namespace {
+
+const std::string kModels = HARMONID_TEST_MODELS;
+const std::string kProgram = kModels + "/programs/dtg-3x6.csv";
+const std::string kTruth = kModels + "/truth/dtg-horizontal-stand.yaml";
+
+struct TempDir {
+  std::filesystem::path path;
+  TempDir() {
+    path = std::filesystem::temp_directory_path() /
+           ("harmonid-sim-" + std::to_string(::getpid()) + "-" + std::to_string(counter()++));
+    std::filesystem::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+  }
+  std::string file(const std::string& name) const { return (path / name).string(); }
+  static int& counter() {
+    static int c = 0;
+    return c;
+  }
+};
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+cli::SimulateOptions seed_options() {
+  cli::SimulateOptions o;
+  o.model = "dtg-horizontal-stand";
+  o.program = kProgram;
+  o.truth = kTruth;
+  o.trials = 200;
+  o.fix = {"A=90"};
+  return o;
+}
+
+const json& find(const json& list, const std::string& name) {
+  for (const auto& p : list)
+    if (p["name"] == name) return p;
+  FAIL("no " << name);
+  static json none;
+  return none;
+}
+
+// Runs the installed command line; returns the exit status, stdout in `out`, stderr in `err`.
+int run_command(const std::string& args, std::string& out, std::string& err, const TempDir& dir) {
+  const std::string so = dir.file("stdout"), se = dir.file("stderr");
+  const std::string cmd = std::string(HARMONID_EXECUTABLE) + " " + args + " >" + so + " 2>" + se;
+  const int status = std::system(cmd.c_str());
+  out = read(so);
+  err = read(se);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace
+
+TEST_CASE("simulate writes its JSON and text", "[cli][simulate]") {
+  TempDir dir;
+  cli::SimulateOptions o = seed_options();
+  o.json = dir.file("sim.json");
+  o.seed = 17;
+  std::ostringstream text;
+  CHECK(cli::run_simulate(o, text) == cli::kOk);
+  const json j = json::parse(read(o.json));
+  CHECK(j["model"] == "dtg-horizontal-stand");
+  CHECK(j["fixed"]["A"] == 90);
+  CHECK(j["trials"] == 200);
+  CHECK(j["seed"] == 17);
+  CHECK(j["positions"] == 18);
+  CHECK(j["rank"] == 8);
+  CHECK(j["truth"]["defaulted"].empty());
+  CHECK(j["interest_estimated"] == true);
+  const json& w0 = find(j["parameters"], "w0");
+  CHECK(w0["status"] == "estimated");
+  CHECK(w0["true"] == 0.5);
+  CHECK(w0["predicted_bias"] == 0.0);
+  CHECK(w0["measures"] == "w0");
+  CHECK(std::fabs(w0["mean_error"].get<double>()) <= 4 * w0["standard_error"].get<double>());
+  const json& gp = find(j["parameters"], "gP");
+  CHECK(gp["status"] == "not identifiable");
+  CHECK(gp["mean"].is_null());
+  const std::string t = text.str();
+  CHECK(t.find("200 trials, seed 17") != std::string::npos);
+  CHECK(t.find("Verdict: every parameter of interest is estimated") != std::string::npos);
+}
+
+TEST_CASE("simulate at A = 60: hidden drift is a negative verdict, omission shows the bias",
+          "[cli][simulate]") {
+  TempDir dir;
+  cli::SimulateOptions o = seed_options();
+  o.fix = {"A=60"};
+  std::ostringstream text;
+  CHECK(cli::run_simulate(o, text) == cli::kNegative);
+  o.omit = {"er3", "gP"};
+  o.json = dir.file("sim.json");
+  std::ostringstream text2;
+  CHECK(cli::run_simulate(o, text2) == cli::kOk);
+  const json j = json::parse(read(o.json));
+  const json& w0 = find(j["parameters"], "w0");
+  CHECK(w0["measures"] == "w0 - U_N/2*gP");
+  CHECK(w0["predicted_bias"].get<double>() > 0);  // gP < 0 in the truth
+  CHECK(find(j["parameters"], "gP")["status"] == "omitted");
+  CHECK(j["omitted"] == json::array({"er3", "gP"}));
+  CHECK(text2.str().find("w0 measures w0 - U_N/2*gP: predicted bias -U_N/2*gP = ") !=
+        std::string::npos);
+}
+
+TEST_CASE("simulate --write-data gives data that estimate reads back", "[cli][simulate]") {
+  TempDir dir;
+  cli::SimulateOptions o = seed_options();
+  o.trials = 1;
+  o.seed = 3;
+  o.write_data = dir.file("data.csv");
+  o.json = dir.file("sim.json");
+  std::ostringstream text;
+  CHECK(cli::run_simulate(o, text) == cli::kOk);
+  cli::EstimateOptions e;
+  e.model = "dtg-horizontal-stand";
+  e.data = o.write_data;
+  e.json = dir.file("est.json");
+  std::ostringstream etext;
+  CHECK(cli::run_estimate(e, etext) == cli::kOk);
+  const json sim = json::parse(read(o.json)), est = json::parse(read(e.json));
+  CHECK(est["fixed"]["A"] == 90);  // written into the data file
+  CHECK(est["dof"] == 10);
+  CHECK(est["residuals"].size() == 18);
+  for (const std::string name : {"w0", "wX", "wYZ", "PsiZ"}) {
+    INFO(name);
+    CHECK(find(est["parameters"], name)["estimate"].get<double>() ==
+          Approx(find(sim["parameters"], name)["mean"].get<double>()).epsilon(1e-12));
+  }
+  CHECK(etext.str().find("Verdict: every parameter of interest is estimated.") !=
+        std::string::npos);
+}
+
+TEST_CASE("simulate and estimate reject bad input", "[cli][simulate]") {
+  std::ostringstream out;
+  cli::SimulateOptions o = seed_options();
+  o.truth = "/nonexistent/T.yaml";
+  CHECK_THROWS_WITH(cli::run_simulate(o, out), "/nonexistent/T.yaml: cannot open the truth file");
+  o = seed_options();
+  o.omit = {"bogus"};
+  CHECK_THROWS_WITH(cli::run_simulate(o, out), Catch::Contains("--omit bogus"));
+  o = seed_options();
+  o.fix = {"A=60"};
+  o.program = kModels + "/programs/dtg-3x6-data.csv";  // holds A = 90
+  CHECK_THROWS_WITH(cli::run_simulate(o, out), Catch::Contains("contradicts the program"));
+  cli::EstimateOptions e;
+  e.model = "dtg-horizontal-stand";
+  e.data = kProgram;  // positions without data
+  CHECK_THROWS_WITH(cli::run_estimate(e, out),
+                    kProgram + ":3: the header has no column for the channel 'I_Y'");
+}
+
+TEST_CASE("the command line: exit 2 with one line for bad input, JSON alone on '-'",
+          "[cli][simulate]") {
+  TempDir dir;
+  const std::string bad = dir.file("bad.yaml");
+  std::ofstream(bad) << "w0: 1\nwX: fast\n";
+  std::string out, err;
+  CHECK(run_command("simulate dtg-horizontal-stand --program " + kProgram + " --truth " + bad +
+                        " --fix A=90",
+                    out, err, dir) == 2);
+  CHECK(err == "harmonid: " + bad + ":2:5: wX: 'fast' is not a number: unknown name 'fast'\n");
+  CHECK(run_command("simulate dtg-horizontal-stand --program " + kProgram + " --truth " + kTruth +
+                        " --fix A=90 --trials 20 --json -",
+                    out, err, dir) == 0);
+  CHECK(json::parse(out)["trials"] == 20);
+  CHECK(run_command("estimate dtg-horizontal-stand --program-data " + kModels +
+                        "/programs/dtg-3x6-data.csv --json -",
+                    out, err, dir) == 0);
+  CHECK(json::parse(out)["rank"] == 8);
+  CHECK(run_command("estimate dtg-horizontal-stand --program-data " + kProgram, out, err, dir) ==
+        2);
+}
+
+#if defined(__GLIBCXX__)
+// std::normal_distribution is the standard library's own: the shipped file is libstdc++'s.
+TEST_CASE("the shipped data file is what its documented command writes", "[cli][simulate]") {
+  TempDir dir;
+  cli::SimulateOptions o = seed_options();
+  o.trials = 1;
+  o.write_data = dir.file("data.csv");
+  std::ostringstream text;
+  CHECK(cli::run_simulate(o, text) == cli::kOk);
+  auto body = [](const std::string& s) {  // without the comment lines, which name paths
+    std::istringstream in(s);
+    std::string line, out;
+    while (std::getline(in, line))
+      if (line.empty() || line[0] != '#') out += line + "\n";
+    return out;
+  };
+  CHECK(body(read(o.write_data)) == body(read(kModels + "/programs/dtg-3x6-data.csv")));
+}
+#endif

@@ -1,0 +1,137 @@
+#include "numeric/approximate.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "fixtures/models.h"
+#include "numeric/design.h"
+#include "symbolic/analysis.h"
+#include "symbolic/model_file.h"
+
+using namespace harmonid;
+using numeric::CriterionKind;
+
+namespace {
+
+// y = p0 + p1 cos t + p2 sin t: every design with equally spaced values of t (3 or more)
+// has M = diag(1, 1/2, 1/2) per measurement, the optimum of D, A, E and minimax.
+const char* kTrig = R"(name: trig
+angles:
+  t: {}
+parameters:
+  p: [p0, p1, p2]
+measurements:
+  y: p0 + p1*cos(t) + p2*sin(t)
+)";
+
+const symbolic::Model& trig_model() {
+  static const symbolic::Model m = symbolic::load_model_text(kTrig, "trig.yaml");
+  return m;
+}
+
+struct Setup {
+  symbolic::Analysis analysis;
+  numeric::DesignSetup design;
+};
+
+std::unique_ptr<Setup> make(const symbolic::Model& m, CriterionKind k, double step,
+                            const std::map<std::string, double>& fix = {}) {
+  auto s = std::make_unique<Setup>();
+  symbolic::AnalysisOptions o;
+  o.fix = fix;
+  o.conditions = false;
+  s->analysis = symbolic::analyze(m, o);
+  s->design = numeric::design_setup(s->analysis, m.constant_values(), k, step);
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("approximate optimum of the trigonometric model: M = diag(1, 1/2, 1/2), bound 1",
+          "[numeric][approximate]") {
+  for (CriterionKind k : {CriterionKind::D, CriterionKind::A, CriterionKind::E, CriterionKind::Minimax}) {
+    const auto s = make(trig_model(), k, 1.0);
+    const numeric::ApproximateDesign a = numeric::approximate_optimum(s->design, 3);
+    INFO(numeric::criterion_name(k));
+    CHECK(a.efficiency_bound > 1 - 1e-5);
+    CHECK(a.efficiency_bound <= 1);
+    const Eigen::Matrix3d expect = Eigen::Vector3d(1, 0.5, 0.5).asDiagonal();
+    CHECK((a.information - expect).norm() < 1e-3);
+    double total = 0;
+    for (double w : a.weights) total += w;
+    CHECK(total == Approx(1).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("the equivalence theorem at the D optimum: max d = r, attained on the support",
+          "[numeric][approximate][seed]") {
+  const auto s = make(testing::seed_model(), CriterionKind::D, 2.0, {{"A", 90}});
+  const auto& c = s->design.candidates;
+  const numeric::ApproximateDesign a = numeric::approximate_optimum(s->design, 1);
+  const double r = static_cast<double>(c.dimension());
+  const Eigen::MatrixXd minv = a.information.inverse();
+  const Eigen::VectorXd d = numeric::sensitivities(c, minv);
+  CHECK(r / d.maxCoeff() == Approx(a.efficiency_bound).epsilon(1e-9));
+  CHECK(d.maxCoeff() < r * (1 + 1e-5));
+  for (std::size_t i = 0; i < a.support.size(); ++i)
+    if (a.weights[i] > 1e-3) CHECK(d(static_cast<Eigen::Index>(a.support[i])) == Approx(r).epsilon(1e-4));
+}
+
+TEST_CASE("a certificate never exceeds the true efficiency", "[numeric][approximate][property]") {
+  for (CriterionKind k : {CriterionKind::D, CriterionKind::Ds, CriterionKind::A}) {
+    const auto s = make(testing::seed_model(), k, 5.0, {{"A", 90}});
+    const auto& c = s->design.candidates;
+    const numeric::ApproximateDesign opt = numeric::approximate_optimum(s->design, 1);
+    std::mt19937 gen(11);
+    std::uniform_int_distribution<std::size_t> pick(0, c.size() - 1);
+    std::uniform_real_distribution<double> wt(0.1, 1.0);
+    for (int trial = 0; trial < 5; ++trial) {
+      std::vector<std::size_t> xs;
+      std::vector<double> ws;
+      double total = 0;
+      for (int i = 0; i < 40; ++i) {
+        xs.push_back(pick(gen));
+        ws.push_back(wt(gen));
+        total += ws.back();
+      }
+      for (double& w : ws) w /= total;
+      const Eigen::MatrixXd m = numeric::information(c, xs, ws);
+      const double u = numeric::utility(s->design.criterion, m);
+      const Eigen::VectorXd d = numeric::sensitivities(c, numeric::bound_matrix(s->design.criterion, m));
+      const double bound = u / d.maxCoeff();
+      INFO(numeric::criterion_name(k));
+      CHECK(bound > 0);
+      CHECK(bound <= u / opt.utility * (1 + 1e-9));
+      CHECK(numeric::efficiency_bound(opt, m) <= u / opt.utility * (1 + 1e-9));
+    }
+  }
+}
+
+TEST_CASE("approximate Ds optimum of the seed: certified, and the same for the same seed",
+          "[numeric][approximate][seed]") {
+  const auto s = make(testing::seed_model(), CriterionKind::Ds, 1.0, {{"A", 90}});
+  const numeric::ApproximateDesign a = numeric::approximate_optimum(s->design, 7);
+  const numeric::ApproximateDesign b = numeric::approximate_optimum(s->design, 7);
+  CHECK(a.efficiency_bound > 1 - 1e-5);
+  CHECK(a.support == b.support);
+  CHECK(a.weights == b.weights);
+  // The paper's drift vector needs alpha2 off the axes: the support avoids alpha2 = 0, 90.
+  for (std::size_t x : a.support) {
+    const double a2 = s->design.candidates.position_deg(x)[1];
+    CHECK(std::fmod(a2, 90.0) != 0.0);
+  }
+}
+
+TEST_CASE("candidate neighbours wrap around a full circle only", "[numeric][approximate]") {
+  numeric::Candidates c;
+  c.values_deg = {{0, 120, 240}, {0, 10, 20, 30}};
+  c.circular = {true, false};
+  c.z = numeric::RowMatrix::Zero(12, 1);
+  CHECK(c.size() == 12);
+  CHECK(c.index({2, 3}) == 11);
+  CHECK(c.value_indices(7) == std::vector<std::size_t>{1, 3});
+  CHECK(c.neighbours(c.index({0, 0})) == std::vector<std::size_t>{1, 4, 8});
+  CHECK(c.neighbours(c.index({1, 3})) == std::vector<std::size_t>{3, 6, 11});
+}

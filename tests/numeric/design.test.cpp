@@ -1,0 +1,245 @@
+#include "numeric/design.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "fixtures/models.h"
+#include "symbolic/errors.h"
+#include "symbolic/model_file.h"
+
+using namespace harmonid;
+using numeric::CriterionKind;
+
+namespace {
+
+const char* kTrig = R"(name: trig
+angles:
+  t: {}
+parameters:
+  p: [p0, p1, p2]
+measurements:
+  y: p0 + p1*cos(t) + p2*sin(t)
+noise:
+  y: 0.5
+)";
+
+struct Setup {
+  symbolic::Model model;
+  symbolic::Analysis analysis;
+  numeric::DesignSetup design;
+};
+
+std::unique_ptr<Setup> make(const symbolic::Model& m, CriterionKind k, double step,
+                            const std::map<std::string, double>& fix = {}) {
+  auto s = std::make_unique<Setup>();
+  s->model = m;
+  symbolic::AnalysisOptions o;
+  o.fix = fix;
+  o.conditions = false;
+  s->analysis = symbolic::analyze(s->model, o);
+  s->design = numeric::design_setup(s->analysis, s->model.constant_values(), k, step);
+  return s;
+}
+
+std::unique_ptr<Setup> seed(CriterionKind k, double step = 1.0) {
+  return make(testing::seed_model(), k, step, {{"A", 90}});
+}
+
+double log_det(const Eigen::MatrixXd& m) {
+  Eigen::LLT<Eigen::MatrixXd> llt(m);
+  double s = 0;
+  for (Eigen::Index i = 0; i < m.rows(); ++i) s += 2 * std::log(llt.matrixLLT()(i, i));
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("candidate values on the stand's step", "[numeric][design]") {
+  symbolic::Angle circle;
+  circle.name = "t";
+  CHECK(numeric::candidate_values(circle, 1).size() == 360);
+  CHECK(numeric::candidate_values(circle, 1).back() == 359);
+  const auto seven = numeric::candidate_values(circle, 7);
+  CHECK(seven.size() == 52);
+  CHECK(seven.back() == 357);
+  CHECK(numeric::candidate_values(circle, 0.1)[3] == 0.3);
+  symbolic::Angle part = circle;
+  part.min_deg = -45;
+  part.max_deg = 45;
+  CHECK(numeric::candidate_values(part, 30) == std::vector<double>{-45, -15, 15, 45});
+  CHECK(numeric::equally_spaced_values(circle, 4) == std::vector<double>{0, 90, 180, 270});
+  CHECK(numeric::equally_spaced_values(part, 3) == std::vector<double>{-45, 0, 45});
+  CHECK_THROWS_AS(numeric::candidate_values(circle, 0), InputError);
+  CHECK_THROWS_AS(numeric::candidate_values(circle, -1), InputError);
+  CHECK_THROWS_AS(numeric::candidate_values(circle, 1e-6), InputError);
+}
+
+TEST_CASE("the seed at A = 90: eight coordinates, the symbolic row space confirmed",
+          "[numeric][design][seed]") {
+  const auto s = seed(CriterionKind::Ds);
+  CHECK(s->design.coordinates.size() == s->analysis.identifiability.rank);
+  CHECK(s->design.coordinates.size() == 8);
+  CHECK(s->design.interest_parameters.size() == 5);
+  CHECK(s->design.hidden_interest.empty());
+  CHECK(s->design.candidates.size() == 360 * 360);
+  CHECK(s->design.projection_residual < 1e-12);
+  CHECK(s->design.criterion.interest.size() == 5);
+  CHECK(s->design.criterion.nuisance().size() == 3);
+}
+
+TEST_CASE("generic azimuth: only combinations of w0 and wY are identifiable", "[numeric][design][seed]") {
+  const auto s = make(testing::seed_model(), CriterionKind::Ds, 5.0, {{"A", 30}});
+  const auto& m = s->model;
+  CHECK(s->design.coordinates.size() == 8);
+  std::vector<std::string> hidden;
+  for (std::size_t q : s->design.hidden_interest) hidden.push_back(m.parameters[q].name);
+  CHECK(hidden == std::vector<std::string>{"w0", "wY"});
+  // The combinations are coordinates, and every regressor row lies in their span.
+  std::size_t combos = 0;
+  for (const auto& c : s->design.coordinates) combos += c.combination ? 1 : 0;
+  CHECK(combos == 2);
+  CHECK(s->design.projection_residual < 1e-12);
+  const auto approx = numeric::approximate_optimum(s->design, 1);
+  const auto e = numeric::free_design(s->design, 12, approx, {1, 2});
+  CHECK(e.estimable);
+  CHECK(e.std.size() == 3);
+  CHECK(e.efficiency_bound > 0.9);
+}
+
+TEST_CASE("for y = p0 + p1 cos t + p2 sin t equally spaced designs are D-optimal: bound 1",
+          "[numeric][design]") {
+  const symbolic::Model m = symbolic::load_model_text(kTrig, "trig.yaml");
+  for (CriterionKind k : {CriterionKind::D, CriterionKind::A, CriterionKind::E, CriterionKind::Minimax}) {
+    const auto s = make(m, k, 1.0);
+    const auto approx = numeric::approximate_optimum(s->design, 1);
+    INFO(numeric::criterion_name(k));
+    for (std::size_t n : {3, 4, 5, 7}) {
+      const auto eq = numeric::equally_spaced_grid(s->design, {n}, approx);
+      CHECK(eq.efficiency_bound > 1 - 1e-5);
+      CHECK(eq.efficiency_bound <= 1);
+      // Noise 0.5: var(p0) = 0.25 / n, var(p1) = var(p2) = 0.5 / n.
+      CHECK(*eq.std[0] == Approx(std::sqrt(0.25 / static_cast<double>(n))).epsilon(1e-9));
+      CHECK(*eq.std[1] == Approx(std::sqrt(0.5 / static_cast<double>(n))).epsilon(1e-9));
+    }
+    // A non-equally spaced design is certified below 1.
+    const auto skew = numeric::evaluate_design(s->design, {{0}, {10}, {20}, {200}}, approx);
+    CHECK(skew.efficiency_bound < 0.9);
+    CHECK(skew.efficiency_bound > 0);
+  }
+  const auto s = make(m, CriterionKind::D, 1.0);
+  const auto approx = numeric::approximate_optimum(s->design, 1);
+  const auto best = numeric::free_design(s->design, 6, approx);
+  CHECK(best.efficiency_bound > 1 - 1e-5);
+}
+
+TEST_CASE("the D and Ds values of the equally spaced 3x6 seed grid, computed two ways",
+          "[numeric][design][seed]") {
+  const auto s = seed(CriterionKind::D, 5.0);
+  const auto approx = numeric::approximate_optimum(s->design, 1);
+  const auto eq = numeric::equally_spaced_grid(s->design, {3, 6}, approx);
+  REQUIRE(eq.positions_deg.size() == 18);
+  // Directly: the evaluator's regressors of the identifiable parameters, over the noise.
+  const auto& m = s->model;
+  std::vector<numeric::Position> pos;
+  for (double a1 : {0.0, 120.0, 240.0})
+    for (double a2 : {0.0, 60.0, 120.0, 180.0, 240.0, 300.0})
+      pos.push_back({numeric::radians(a1), numeric::radians(a2)});
+  const numeric::Evaluator ev(s->analysis.problem, m.constant_values());
+  const Eigen::MatrixXd h = ev.matrix(pos);
+  std::vector<Eigen::Index> live;
+  for (std::size_t q = 0; q < m.parameters.size(); ++q)
+    if (m.parameters[q].name != "er3" && m.parameters[q].name != "gP") live.push_back(static_cast<Eigen::Index>(q));
+  Eigen::MatrixXd x(h.rows(), static_cast<Eigen::Index>(live.size()));
+  for (std::size_t i = 0; i < live.size(); ++i) x.col(static_cast<Eigen::Index>(i)) = h.col(live[i]) / 0.01;
+  const Eigen::MatrixXd info = x.transpose() * x;
+  CHECK(eq.value == Approx(log_det(info)).epsilon(1e-10));
+  // Ds: the Schur complement on the drift components (the first five live columns).
+  const Eigen::MatrixXd mii = info.topLeftCorner(5, 5), min = info.topRightCorner(5, 3),
+                        mnn = info.bottomRightCorner(3, 3);
+  const double ds = log_det(mii - min * mnn.inverse() * min.transpose());
+  const auto sd = seed(CriterionKind::Ds, 5.0);
+  const auto approx_s = numeric::approximate_optimum(sd->design, 1);
+  const auto eq_s = numeric::equally_spaced_grid(sd->design, {3, 6}, approx_s);
+  CHECK(eq_s.value == Approx(ds).epsilon(1e-10));
+  // The standard deviations are those of (X^T X)^-1.
+  const Eigen::MatrixXd cov = info.inverse();
+  for (int i = 0; i < 5; ++i) CHECK(*eq_s.std[static_cast<std::size_t>(i)] == Approx(std::sqrt(cov(i, i))).epsilon(1e-9));
+}
+
+TEST_CASE("seed designs of 18 positions: certified, and the grid's price", "[numeric][design][seed]") {
+  const auto s = seed(CriterionKind::D);
+  const auto approx = numeric::approximate_optimum(s->design, 1);
+  const auto free = numeric::free_design(s->design, 18, approx);
+  CHECK(free.positions_deg.size() == 18);
+  CHECK(free.efficiency_bound > 0.995);
+  CHECK(free.efficiency_bound <= 1);
+  // The bound is below the efficiency against the approximate optimum itself.
+  CHECK(free.efficiency_bound <= free.utility / approx.utility * (1 + 1e-12));
+  const auto grid = numeric::grid_design(s->design, {3, 6}, approx);
+  const auto eq = numeric::equally_spaced_grid(s->design, {3, 6}, approx);
+  REQUIRE(grid.grid_deg.size() == 2);
+  CHECK(grid.grid_deg[0].size() == 3);
+  CHECK(grid.grid_deg[1].size() == 6);
+  const double grid_vs_free = grid.utility / free.utility, eq_vs_free = eq.utility / free.utility;
+  CHECK(grid_vs_free > 0.95);
+  CHECK(grid_vs_free < 1);
+  CHECK(eq_vs_free > 0.85);
+  CHECK(eq_vs_free < grid_vs_free);
+  CHECK(grid.efficiency_bound < free.efficiency_bound);
+}
+
+TEST_CASE("the Ds design of 18 free positions", "[numeric][design][seed]") {
+  const auto s = seed(CriterionKind::Ds);
+  const auto approx = numeric::approximate_optimum(s->design, 1);
+  const auto free = numeric::free_design(s->design, 18, approx);
+  CHECK(free.efficiency_bound > 0.99);
+  for (const auto& x : free.std) CHECK(*x > 0);
+}
+
+TEST_CASE("the same seed gives the same design", "[numeric][design][seed]") {
+  const auto s = seed(CriterionKind::Ds, 3.0);
+  numeric::DesignRequest r;
+  r.positions = 12;
+  r.exchange = {42, 3};
+  const auto a = numeric::run_design(s->design, r);
+  const auto b = numeric::run_design(s->design, r);
+  CHECK(a.design.positions_deg == b.design.positions_deg);
+  CHECK(a.design.value == b.design.value);
+  CHECK(a.approximate.weights == b.approximate.weights);
+  r.grid = {3, 4};
+  const auto c = numeric::run_design(s->design, r);
+  const auto d = numeric::run_design(s->design, r);
+  CHECK(c.design.grid_deg == d.design.grid_deg);
+  REQUIRE(c.equally_spaced);
+  // 4 equal steps of alpha2 from 0 make sin(2 alpha2) vanish: wYZ is lost.
+  CHECK_FALSE(c.equally_spaced->estimable);
+  CHECK_FALSE(c.equally_spaced->std[4]);
+  CHECK(c.equally_spaced->std[0]);
+}
+
+TEST_CASE("bad design requests", "[numeric][design][seed]") {
+  const auto s = seed(CriterionKind::D, 10.0);
+  const auto approx = numeric::approximate_optimum(s->design, 1);
+  CHECK_THROWS_AS(numeric::free_design(s->design, 7, approx), InputError);
+  CHECK_THROWS_AS(numeric::grid_design(s->design, {3, 2}, approx), InputError);   // below the proved minimum
+  CHECK_THROWS_AS(numeric::grid_design(s->design, {3, 37}, approx), InputError);  // 36 values on 10 deg
+  CHECK_THROWS_AS(numeric::grid_design(s->design, {0, 6}, approx), InputError);
+  CHECK_THROWS_AS(numeric::grid_design(s->design, {3}, approx), InputError);
+  symbolic::AnalysisOptions o;
+  const symbolic::Analysis free_a = symbolic::analyze(testing::seed_model(), o);
+  CHECK_THROWS_AS(numeric::design_setup(free_a, testing::seed_model().constant_values(), CriterionKind::D, 1),
+                  InputError);
+}
+
+TEST_CASE("design programs merge repeated positions", "[numeric][design]") {
+  const symbolic::Model m = symbolic::load_model_text(kTrig, "trig.yaml");
+  const auto s = make(m, CriterionKind::D, 1.0);
+  const auto approx = numeric::approximate_optimum(s->design, 1);
+  const auto e = numeric::evaluate_design(s->design, {{0}, {120}, {240}, {0}, {120}, {240}}, approx);
+  const numeric::Program p = numeric::design_program(s->design, e);
+  REQUIRE(p.rows.size() == 3);
+  CHECK(p.rows[0].repeat == 2);
+  CHECK(p.measurements() == 6);
+  CHECK(numeric::program_csv(p) == "t,repeat\n0,2\n120,2\n240,2\n");
+}
