@@ -66,7 +66,7 @@ LeastSquares least_squares(const Eigen::MatrixXd& m, const Eigen::VectorXd& weig
   const Eigen::VectorXd inv = svd.singularValues().head(k).cwiseInverse();
   ls.row_basis = v;
   ls.gain = ls.scale.asDiagonal() * v * inv.asDiagonal() * u.transpose() * root.asDiagonal();
-  ls.covariance = 1.02 * ls.scale.asDiagonal() * v * inv.cwiseAbs2().asDiagonal() * v.transpose() *
+  ls.covariance = ls.scale.asDiagonal() * v * inv.cwiseAbs2().asDiagonal() * v.transpose() *
                   ls.scale.asDiagonal();
   return ls;
 }
@@ -252,7 +252,7 @@ Estimator make_estimator(const symbolic::Model& model, const std::vector<Positio
       for (const auto& [q, coef] : ce.combination.terms)
         f.terms.emplace_back(q, q == k ? GiNaC::ex(1) : GiNaC::normal(coef / ck));
       t.kind = Target::kCombination;
-      t.functional = -ce.coefficients / ce.coefficients(static_cast<Eigen::Index>(k));
+      t.functional = ce.coefficients / ce.coefficients(static_cast<Eigen::Index>(k));
       t.combination = f;
       break;
     }
