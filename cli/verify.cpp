@@ -13,12 +13,15 @@
 namespace harmonid::cli {
 
 void setup_verify(CLI::App& app, VerifyOptions& o) {
-  CLI::App* cmd = app.add_subcommand("verify", "Check a measurement program: rank, identifiability, "
-                                               "standard deviations, aliasing");
+  CLI::App* cmd = app.add_subcommand("verify",
+                                     "Check a measurement program: rank, identifiability, "
+                                     "standard deviations, aliasing");
   cmd->add_option("MODEL", o.model, "Model file, or the name of a shipped model")->required();
   cmd->add_option("--program", o.program, "The program CSV (positions, repeat)")->required();
-  cmd->add_option("--fix", o.fix, "Give a fixed angle a value in degrees: NAME=DEG")->allow_extra_args(false);
-  cmd->add_option("--set", o.set, "Override a constant's value: NAME=VALUE")->allow_extra_args(false);
+  cmd->add_option("--fix", o.fix, "Give a fixed angle a value in degrees: NAME=DEG")
+      ->allow_extra_args(false);
+  cmd->add_option("--set", o.set, "Override a constant's value: NAME=VALUE")
+      ->allow_extra_args(false);
   cmd->add_option("--json", o.json, "Write JSON to OUT ('-' for standard output)");
 }
 
@@ -31,8 +34,7 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
   symbolic::AnalysisOptions ao;
   ao.fix = numeric::fixed_angle_values(model, program, fix);
   const symbolic::Analysis a = symbolic::analyze(model, ao);
-  const numeric::Verification v =
-      numeric::verify_program(a, program, model.constant_values(set));
+  const numeric::Verification v = numeric::verify_program(a, program, model.constant_values(set));
   if (!o.json.empty()) reports::write_output(o.json, reports::verify_json(v).dump(2) + "\n");
   if (o.json != "-") out << reports::verify_text(v);
   return v.interest_identifiable ? kOk : kNegative;

@@ -81,7 +81,8 @@ class Explainer {
     std::vector<std::tuple<Index, std::size_t, double>> entries;
     for (const auto& t : ev.coefficients()) {
       if (t.parameter >= ev.parameters()) continue;
-      auto it = index.emplace(std::make_pair(t.channel, t.key), static_cast<Index>(index.size())).first;
+      auto it =
+          index.emplace(std::make_pair(t.channel, t.key), static_cast<Index>(index.size())).first;
       entries.emplace_back(it->second, t.parameter, t.value / noise[t.channel]);
     }
     c_ = MatrixXd::Zero(static_cast<Index>(index.size()), np_);
@@ -108,9 +109,8 @@ class Explainer {
     std::vector<int> hs;
     for (const auto& k : row_key_)
       if (std::find(hs.begin(), hs.end(), k[jj]) == hs.end()) hs.push_back(k[jj]);
-    std::sort(hs.begin(), hs.end(), [](int x, int y) {
-      return symbolic::harmonic_rank(x) < symbolic::harmonic_rank(y);
-    });
+    std::sort(hs.begin(), hs.end(),
+              [](int x, int y) { return symbolic::harmonic_rank(x) < symbolic::harmonic_rank(y); });
     return hs;
   }
 
@@ -276,7 +276,10 @@ Aliasing explain_aliasing(const symbolic::Analysis& a, const Evaluator& ev,
         aa.relations.push_back(std::move(hr));
       }
     }
-    const MatrixXd hidden = null_basis(ex.stack(jj, aa.harmonics, e));
+    // All of the angle's relations: the projection onto the complement of ker E_j (the same
+    // null space as E_j itself, with |H_j| rows per group however many values there are).
+    const MatrixXd qj = MatrixXd::Identity(nh, nh) - rel_null * rel_null.transpose();
+    const MatrixXd hidden = null_basis(ex.stack(jj, aa.harmonics, qj));
     aa.rank = static_cast<std::size_t>(np - hidden.cols());
     aa.hidden_together = ex.beyond(hidden, singly);
     explained = hstack(explained, hidden);

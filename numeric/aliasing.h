@@ -10,7 +10,8 @@
 // Group the rows of C by o = (channel, harmonics of the other angles), G_o[h, p]. With the
 // relation r alone, x is hidden iff G_o x is a multiple of r for every o: the rank is that
 // of the stack of Q_r G_o, Q_r = I - r r^T / |r|^2. With all of t_j's relations it is the
-// rank of the stack of E_j G_o (t_j on V_j, the other angles over their continuum). Every
+// rank of the stack of E_j G_o (t_j on V_j, the other angles over their continuum), computed
+// as that of Q_j G_o with Q_j = I - N N^T, N an orthonormal basis of ker E_j. Every
 // row of the program matrix is a combination of those rows (a position (v, w) gives
 // sum_o phi_o(w) E_j[v,:] G_o), so a direction hidden there is hidden by the program too.
 // What the program hides beyond every angle's own restriction comes from how its positions
@@ -23,7 +24,6 @@
 #pragma once
 
 #include <Eigen/Dense>
-
 #include <optional>
 #include <utility>
 #include <vector>
@@ -47,25 +47,25 @@ struct HarmonicRelation {
 };
 
 struct AngleAliasing {
-  std::size_t angle = 0;            ///< index into Model::angles
-  std::vector<double> values_deg;   ///< distinct values in [0, 360), increasing
-  std::vector<int> harmonics;       ///< H_j, in harmonic_rank order
-  std::optional<double> step_deg;   ///< when the values are equally spaced
-  bool full_circle = false;         ///< equally spaced all round: step * count = 360
-  int lower_bound = 1;              ///< fewest values any program needs (grid conditions)
-  int minimum = 1;                  ///< fewest values of the analysis' witness grid
-  bool certified = false;           ///< minimum == lower_bound
+  std::size_t angle = 0;           ///< index into Model::angles
+  std::vector<double> values_deg;  ///< distinct values in [0, 360), increasing
+  std::vector<int> harmonics;      ///< H_j, in harmonic_rank order
+  std::optional<double> step_deg;  ///< when the values are equally spaced
+  bool full_circle = false;        ///< equally spaced all round: step * count = 360
+  int lower_bound = 1;             ///< fewest values any program needs (grid conditions)
+  int minimum = 1;                 ///< fewest values of the analysis' witness grid
+  bool certified = false;          ///< minimum == lower_bound
   std::vector<HarmonicRelation> relations;
-  std::size_t rank = 0;             ///< with t_j on its values, the others over the continuum
+  std::size_t rank = 0;  ///< with t_j on its values, the others over the continuum
   std::vector<Direction> hidden_together;  ///< hidden by the relations together, not singly
 };
 
 struct Aliasing {
-  std::size_t continuum_rank = 0;   ///< numeric rank of C at the constants' values
+  std::size_t continuum_rank = 0;  ///< numeric rank of C at the constants' values
   std::size_t program_rank = 0;
-  std::vector<AngleAliasing> angles;       ///< one per program angle, Problem::program order
-  std::vector<Direction> hidden;           ///< everything the program hides beyond the continuum
-  std::vector<Direction> hidden_jointly;   ///< not explained by any single angle's values
+  std::vector<AngleAliasing> angles;      ///< one per program angle, Problem::program order
+  std::vector<Direction> hidden;          ///< everything the program hides beyond the continuum
+  std::vector<Direction> hidden_jointly;  ///< not explained by any single angle's values
 };
 
 /// `values_deg[i]` are the program angles (degrees, Problem::program order) of the i-th
@@ -74,9 +74,8 @@ struct Aliasing {
 /// D = diag(program_scale)); `noise` the standard deviation per channel.
 Aliasing explain_aliasing(const symbolic::Analysis& a, const Evaluator& ev,
                           const std::vector<std::vector<double>>& values_deg,
-                          const Eigen::MatrixXd& program_null,
-                          const Eigen::VectorXd& program_scale, const std::vector<double>& noise,
-                          std::size_t program_rank);
+                          const Eigen::MatrixXd& program_null, const Eigen::VectorXd& program_scale,
+                          const std::vector<double>& noise, std::size_t program_rank);
 
 /// An angle in degrees reduced to [0, 360) (within 1e-9 of 0 or 360 is 0).
 double reduce_degrees(double d);

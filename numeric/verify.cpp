@@ -6,7 +6,6 @@
 #include <set>
 #include <stdexcept>
 
-
 namespace harmonid::numeric {
 
 using Eigen::Index;

@@ -53,7 +53,7 @@ struct Verification {
   /// Indices into Identifiability::degenerate_when of the factors that vanish at the
   /// constants' values (they lower the rank even over the continuum).
   std::vector<std::size_t> vanishing_conditions;
-  RankResult svd;                  ///< of the weighted, column-scaled matrix B D
+  RankResult svd;  ///< of the weighted, column-scaled matrix B D
   std::vector<ParameterVerdict> parameters;
   bool interest_identifiable = false;
   Aliasing aliasing;

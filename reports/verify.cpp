@@ -63,7 +63,8 @@ std::string values_list(const std::vector<double>& vs) {
 // "3 equally spaced alpha2 values from 0 deg (0, 120, 240)".
 std::string values_text(const numeric::AngleAliasing& aa, const std::string& angle) {
   const std::size_t n = aa.values_deg.size();
-  if (n == 1) return fmt::format("a single {} value ({} deg)", angle, degrees_text(aa.values_deg[0]));
+  if (n == 1)
+    return fmt::format("a single {} value ({} deg)", angle, degrees_text(aa.values_deg[0]));
   if (aa.step_deg && aa.full_circle)
     return fmt::format("{} equally spaced {} values from {} deg ({})", n, angle,
                        degrees_text(aa.values_deg[0]), values_list(aa.values_deg));
@@ -83,7 +84,8 @@ std::string consequences_text(const symbolic::Model& m, const std::vector<Direct
     if (names.size() == 1)
       alone.push_back(names[0]);
     else
-      parts.push_back(fmt::format("{} merge ({} is hidden)", list_text(names), direction_text(m, d)));
+      parts.push_back(
+          fmt::format("{} merge ({} is hidden)", list_text(names), direction_text(m, d)));
   }
   if (!alone.empty()) parts.insert(parts.begin(), list_text(alone) + " unidentifiable");
   std::string s;
@@ -95,9 +97,17 @@ std::string angle_name(const Verification& v, const numeric::AngleAliasing& aa) 
   return v.analysis->model->angles[aa.angle].name;
 }
 
+// Integral values as integers: {"A": 90}, {"wZ": 1, "wYZ": -2}.
+Json number_json(double x) {
+  if (x == std::floor(x) && std::fabs(x) < 1e15) return static_cast<long long>(x);
+  return x;
+}
+
+Json degrees_json(double d) { return number_json(clean_degrees(d)); }
+
 Json direction_json(const symbolic::Model& m, const Direction& d) {
   Json j = Json::object();
-  for (const auto& [p, c] : d.terms) j[m.parameters[p].name] = snap(c);
+  for (const auto& [p, c] : d.terms) j[m.parameters[p].name] = number_json(snap(c));
   return j;
 }
 
@@ -109,7 +119,8 @@ std::string relation_text(const numeric::HarmonicRelation& r, const std::string&
   const std::string lhs = symbolic::harmonic_name(r.harmonic, angle);
   if (r.equals.empty()) return lhs + " vanishes";
   std::vector<std::string> terms;
-  for (const auto& [h, c] : r.equals) terms.push_back(scaled_term(c, symbolic::harmonic_name(h, angle)));
+  for (const auto& [h, c] : r.equals)
+    terms.push_back(scaled_term(c, symbolic::harmonic_name(h, angle)));
   return lhs + " = " + sum_text(terms);
 }
 
@@ -126,7 +137,8 @@ std::vector<AliasingMessage> aliasing_messages(const Verification& v) {
   if (al.continuum_rank < v.continuum_rank) {
     std::vector<std::string> factors;
     for (std::size_t k : v.vanishing_conditions)
-      factors.push_back(symbolic::to_model_syntax(v.analysis->identifiability.degenerate_when[k].factor));
+      factors.push_back(
+          symbolic::to_model_syntax(v.analysis->identifiability.degenerate_when[k].factor));
     AliasingMessage msg;
     msg.kind = "constants";
     msg.rank_lost = v.continuum_rank - al.continuum_rank;
@@ -147,12 +159,14 @@ std::vector<AliasingMessage> aliasing_messages(const Verification& v) {
       msg.kind = "too few values";
       msg.angle = angle;
       msg.text = n < aa.lower_bound
-                     ? fmt::format("only {} distinct {} value{}: any program needs at least {} "
-                                   "(a proved lower bound; see harmonid analyze)",
-                                   n, angle, n == 1 ? "" : "s", aa.lower_bound)
-                     : fmt::format("{} distinct {} values: fewer than the {} of the analysis' "
-                                   "witness grid (at least {} are needed, proved)",
-                                   n, angle, aa.minimum, aa.lower_bound);
+                     ? fmt::format(
+                           "only {} distinct {} value{}: any program needs at least {} "
+                           "(a proved lower bound; see harmonid analyze)",
+                           n, angle, n == 1 ? "" : "s", aa.lower_bound)
+                     : fmt::format(
+                           "{} distinct {} values: fewer than the {} of the analysis' "
+                           "witness grid (at least {} are needed, proved)",
+                           n, angle, aa.minimum, aa.lower_bound);
       out.push_back(msg);
     }
     for (const auto& r : aa.relations) {
@@ -206,8 +220,9 @@ std::vector<AliasingMessage> aliasing_messages(const Verification& v) {
     AliasingMessage msg;
     msg.kind = "numerical";
     msg.rank_lost = al.continuum_rank - v.rank;
-    msg.text = "no aliasing of the angles' values explains it: the loss is numerical "
-               "(the smallest singular values are at rounding level)";
+    msg.text =
+        "no aliasing of the angles' values explains it: the loss is numerical "
+        "(the smallest singular values are at rounding level)";
     out.push_back(msg);
   }
   return out;
@@ -227,24 +242,30 @@ std::string verify_text(const Verification& v) {
   for (const auto& aa : v.aliasing.angles) counts.push_back(std::to_string(aa.values_deg.size()));
   std::string shape;
   for (std::size_t i = 0; i < counts.size(); ++i) shape += (i ? " x " : "") + counts[i];
-  line(fmt::format("Program {}: {} distinct positions, {} measurements; {}{}", v.program_file,
-                   v.positions, v.measurements,
-                   v.grid ? "a grid of " + shape + " values" : "not a grid", fixed));
+  line(fmt::format("Program {}: {} distinct position{}, {} measurement{}; {}{}", v.program_file,
+                   v.positions, v.positions == 1 ? "" : "s", v.measurements,
+                   v.measurements == 1 ? "" : "s",
+                   counts.empty() ? "no program angles"
+                   : v.grid       ? "a grid of " + shape + " values"
+                                  : "not a grid",
+                   fixed));
   for (const auto& aa : v.aliasing.angles) line("  " + values_text(aa, angle_name(v, aa)));
 
   line("");
   const bool lost = v.rank < v.continuum_rank;
   line(fmt::format("Rank {} of {} parameters; over the continuum of positions {}{}", v.rank,
                    m.parameters.size(), v.continuum_rank, lost ? ": RANK LOST" : ""));
-  line(fmt::format("  singular values of the regressor matrix with rows weighted by "
-                   "sqrt(repeat)/noise and columns scaled to unit norm (unit-invariant), "
-                   "counted above max(rows, cols)*eps*sigma_max = {:.3g}",
-                   v.svd.tolerance));
+  line(
+      fmt::format("  singular values of the regressor matrix with rows weighted by "
+                  "sqrt(repeat)/noise and columns scaled to unit norm (unit-invariant), "
+                  "counted above max(rows, cols)*eps*sigma_max = {:.3g}",
+                  v.svd.tolerance));
   if (v.rank > 0)
-    line(fmt::format("  condition number {:.4g} (sigma_max/sigma_min of that matrix), smallest "
-                     "singular value {:.4g}{}",
-                     v.svd.condition_number, v.svd.singular_values(v.rank - 1),
-                     v.svd.near_singular ? "; NEAR-SINGULAR (sigma_min < 1e-8 sigma_max)" : ""));
+    line(
+        fmt::format("  condition number {:.4g} (sigma_max/sigma_min of that matrix), smallest "
+                    "singular value {:.4g}{}",
+                    v.svd.condition_number, v.svd.singular_values(v.rank - 1),
+                    v.svd.near_singular ? "; NEAR-SINGULAR (sigma_min < 1e-8 sigma_max)" : ""));
 
   line("");
   std::string noise;
@@ -256,14 +277,16 @@ std::string verify_text(const Verification& v) {
        ")");
   std::size_t width = 4;
   for (const auto& q : m.parameters) width = std::max(width, q.name.size());
-  line(fmt::format("  {:<{}}  {:<8}  {:<12}  {}", "name", width, "interest", "identifiable", "std"));
+  line(
+      fmt::format("  {:<{}}  {:<8}  {:<12}  {}", "name", width, "interest", "identifiable", "std"));
   std::vector<std::string> lost_names, unident_interest;
   for (std::size_t q = 0; q < m.parameters.size(); ++q) {
     const auto& pv = v.parameters[q];
     std::string note;
     if (!pv.identifiable && !pv.continuum_identifiable) note = "  (not over the continuum either)";
     if (!pv.identifiable && pv.continuum_identifiable) lost_names.push_back(m.parameters[q].name);
-    if (!pv.identifiable && m.parameters[q].interest) unident_interest.push_back(m.parameters[q].name);
+    if (!pv.identifiable && m.parameters[q].interest)
+      unident_interest.push_back(m.parameters[q].name);
     line(fmt::format("  {:<{}}  {:<8}  {:<12}  {}{}", m.parameters[q].name, width,
                      m.parameters[q].interest ? "yes" : "no", pv.identifiable ? "yes" : "no",
                      pv.std ? fmt::format("{:.4g}", *pv.std) : std::string("-"), note));
@@ -283,8 +306,9 @@ std::string verify_text(const Verification& v) {
                    std::count_if(v.parameters.begin(), v.parameters.end(),
                                  [](const auto& pv) { return pv.identifiable; }),
                    m.parameters.size(),
-                   v.interest_identifiable ? "identifiable"
-                                           : "NOT identifiable (" + list_text(unident_interest) + ")",
+                   v.interest_identifiable
+                       ? "identifiable"
+                       : "NOT identifiable (" + list_text(unident_interest) + ")",
                    v.svd.near_singular ? ", but the program is near-singular" : ""));
   return o;
 }
@@ -313,13 +337,13 @@ Json verify_json(const Verification& v) {
   j["model"] = m.name;
   j["program"] = v.program_file;
   j["fixed"] = Json::object();
-  for (const auto& [name, d] : v.fixed_deg) j["fixed"][name] = clean_degrees(d);
+  for (const auto& [name, d] : v.fixed_deg) j["fixed"][name] = degrees_json(d);
   j["measurements"] = v.measurements;
   j["grid"] = v.grid;
   Json values = Json::object();
   for (const auto& aa : v.aliasing.angles) {
     Json vs = Json::array();
-    for (double d : aa.values_deg) vs.push_back(clean_degrees(d));
+    for (double d : aa.values_deg) vs.push_back(degrees_json(d));
     values[angle_name(v, aa)] = vs;
   }
   j["distinct_values"] = values;
@@ -332,7 +356,8 @@ Json verify_json(const Verification& v) {
       v.rank > 0 ? Json(v.svd.singular_values(v.rank - 1)) : Json(nullptr);
   j["near_singular"] = v.svd.near_singular;
   Json sv = Json::array();
-  for (Eigen::Index i = 0; i < v.svd.singular_values.size(); ++i) sv.push_back(v.svd.singular_values(i));
+  for (Eigen::Index i = 0; i < v.svd.singular_values.size(); ++i)
+    sv.push_back(v.svd.singular_values(i));
   j["singular_values"] = sv;
   j["tolerance"] = v.svd.tolerance;
   j["rank_method"] =

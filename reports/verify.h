@@ -14,8 +14,8 @@ namespace harmonid::reports {
 /// One sentence per cause of lost rank, e.g. "3 equally spaced alpha2 values from 0 deg
 /// (0, 120, 240): sin(2*alpha2) = -sin(alpha2) on these values; wZ and wYZ merge".
 struct AliasingMessage {
-  std::string kind;  ///< "relation", "relations together", "too few values", "joint", ...
-  std::string angle;  ///< empty for "joint" and "constants"
+  std::string kind;      ///< "relation", "relations together", "too few values", "joint", ...
+  std::string angle;     ///< empty for "joint" and "constants"
   std::string relation;  ///< for "relation": "sin(2*alpha2) = -sin(alpha2)"
   std::vector<std::string> conditions;  ///< for "constants": the factors that are 0
   std::size_t rank_lost = 0;

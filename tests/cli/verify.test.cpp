@@ -1,11 +1,10 @@
 #include "cli/verify.h"
 
-#include <catch2/catch.hpp>
-
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -83,7 +82,8 @@ TEST_CASE("verify: the 3x6 program works, as text and JSON", "[cli][verify]") {
   CHECK(has(text.out, "Rank 8 of 10 parameters; over the continuum of positions 8"));
   CHECK(has(text.out, "a grid of 3 x 6 values; A = 90 deg"));
   CHECK(has(text.out, "max(rows, cols)*eps*sigma_max"));
-  CHECK(has(text.out, "Verdict: 8 of 10 parameters identifiable; parameters of interest identifiable."));
+  CHECK(has(text.out,
+            "Verdict: 8 of 10 parameters identifiable; parameters of interest identifiable."));
 
   const Run j = verify(kPrograms + "dtg-3x6.csv", "--fix A=90 --json -");
   REQUIRE(j.status == 0);
@@ -137,8 +137,9 @@ TEST_CASE("verify: 3 equal steps of alpha2 fail and say why", "[cli][verify]") {
   INFO(r.out << r.err);
   CHECK(r.status == 1);
   CHECK(has(r.out, "RANK LOST"));
-  CHECK(has(r.out, "3 equally spaced alpha2 values from 0 deg (0, 120, 240): sin(2*alpha2) = "
-                   "-sin(alpha2) on these values; wZ and wYZ merge (wZ - 2*wYZ is hidden)"));
+  CHECK(has(r.out,
+            "3 equally spaced alpha2 values from 0 deg (0, 120, 240): sin(2*alpha2) = "
+            "-sin(alpha2) on these values; wZ and wYZ merge (wZ - 2*wYZ is hidden)"));
   CHECK(has(r.out, "NOT identifiable (wZ and wYZ)"));
   const Run j = verify(kPrograms + "dtg-3x3.csv", "--fix A=90 --json -");
   CHECK(j.status == 1);
@@ -198,7 +199,8 @@ TEST_CASE("verify: --json OUT writes a file and still prints the text", "[cli][v
   const json v = json::parse(slurp(out));
   CHECK(v["positions"] == 15);
   // An output that cannot be written is bad input, and nothing is left behind.
-  const Run bad = verify(kPrograms + "dtg-3x5.csv", "--fix A=90 --json " + dir.file("no/such/dir/v.json"));
+  const Run bad =
+      verify(kPrograms + "dtg-3x5.csv", "--fix A=90 --json " + dir.file("no/such/dir/v.json"));
   CHECK(bad.status == 2);
 }
 
@@ -251,15 +253,17 @@ TEST_CASE("verify: run_verify without argv", "[cli][verify]") {
   o.set = {"U_L=0"};
   std::ostringstream out4;
   CHECK(cli::run_verify(o, out4) == cli::kNegative);
-  CHECK(has(out4.str(), "at these values of the constants the model has rank 7 even over the "
-                        "continuum of positions (generic rank 8): U_L is 0"));
+  CHECK(has(out4.str(),
+            "at these values of the constants the model has rank 7 even over the "
+            "continuum of positions (generic rank 8): U_L is 0"));
 }
 
 TEST_CASE("verify: relations that hide a parameter only together", "[cli][verify]") {
   Scratch dir;
-  const std::string model = dir.write("together.yaml",
-                                      "name: together\nangles:\n  t: {}\nparameters:\n  p: [a, b, c]\n"
-                                      "measurements:\n  y: a + b*(sin(t) + sin(2*t)) + c*cos(t)\n");
+  const std::string model =
+      dir.write("together.yaml",
+                "name: together\nangles:\n  t: {}\nparameters:\n  p: [a, b, c]\n"
+                "measurements:\n  y: a + b*(sin(t) + sin(2*t)) + c*cos(t)\n");
   const std::string program = dir.write("p.csv", "t\n0\n180\n");
   const Run r = run_harmonid("verify " + model + " --program " + program + " --json -");
   INFO(r.out << r.err);

@@ -1,7 +1,6 @@
 #include "numeric/program.h"
 
 #include <catch2/catch.hpp>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -64,10 +63,14 @@ TEST_CASE("program: columns in any order", "[numeric][program]") {
 }
 
 TEST_CASE("program: a UTF-8 byte-order mark", "[numeric][program]") {
-  const auto p = parse("\xEF\xBB\xBF" "alpha1,alpha2\n0,90\n");
+  const auto p = parse(
+      "\xEF\xBB\xBF"
+      "alpha1,alpha2\n0,90\n");
   REQUIRE(p.rows.size() == 1);
   CHECK(p.rows[0].angles_deg == std::vector<double>{0, 90});
-  check_place(error_of("\xEF\xBB\xBF" "alpha1,alpha2\n0,x\n"), 2, 3, "not a number");
+  check_place(error_of("\xEF\xBB\xBF"
+                       "alpha1,alpha2\n0,x\n"),
+              2, 3, "not a number");
 }
 
 TEST_CASE("program: CRLF line ends", "[numeric][program]") {

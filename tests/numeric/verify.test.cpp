@@ -1,10 +1,9 @@
 #include "numeric/verify.h"
 
 #include <catch2/catch.hpp>
-
 #include <cmath>
-#include <random>
 #include <iomanip>
+#include <random>
 #include <set>
 #include <sstream>
 
@@ -59,8 +58,7 @@ std::string grid_csv(const std::string& a1, const std::vector<double>& v1, const
   std::string s = a1 + "," + a2 + (repeat > 1 ? ",repeat" : "") + "\n";
   for (double y : v2)
     for (double x : v1)
-      s += num(x) + "," + num(y) +
-           (repeat > 1 ? "," + std::to_string(repeat) : "") + "\n";
+      s += num(x) + "," + num(y) + (repeat > 1 ? "," + std::to_string(repeat) : "") + "\n";
   return s;
 }
 
@@ -196,7 +194,8 @@ TEST_CASE("verify: too few values of alpha1", "[numeric][verify][seed]") {
   CHECK(alpha1.lower_bound == 3);
   // On {0, 180}: sin(alpha1) vanishes.
   bool sin_vanishes = false;
-  for (const auto& r : alpha1.relations) sin_vanishes = sin_vanishes || (r.harmonic == -1 && r.equals.empty());
+  for (const auto& r : alpha1.relations)
+    sin_vanishes = sin_vanishes || (r.harmonic == -1 && r.equals.empty());
   CHECK(sin_vanishes);
   CHECK(v.aliasing.hidden.size() == 8 - v.rank);
   CHECK_FALSE(v.parameters[param(m, "wX")].identifiable);
@@ -204,8 +203,8 @@ TEST_CASE("verify: too few values of alpha1", "[numeric][verify][seed]") {
 
 TEST_CASE("verify: positions that combine the values too sparsely", "[numeric][verify][seed]") {
   // 3 values of alpha1 and 6 of alpha2, but only 6 of the 18 combinations: rank <= 6.
-  const auto v = verify_text(seed_at_90(),
-                             "alpha1,alpha2\n0,0\n120,60\n240,120\n0,180\n120,240\n240,300\n");
+  const auto v =
+      verify_text(seed_at_90(), "alpha1,alpha2\n0,0\n120,60\n240,120\n0,180\n120,240\n240,300\n");
   CHECK_FALSE(v.grid);
   CHECK(v.rank <= 6);
   for (const auto& aa : v.aliasing.angles) CHECK(aa.rank == 8);
@@ -222,7 +221,8 @@ TEST_CASE("verify: std in closed form for an orthogonal design", "[numeric][veri
       INFO("N = " << n << ", repeat " << repeat);
       std::string csv = repeat > 1 ? "t,repeat\n" : "t\n";
       for (int i = 0; i < n; ++i)
-        csv += std::to_string(360.0 * i / n) + (repeat > 1 ? "," + std::to_string(repeat) : "") + "\n";
+        csv +=
+            std::to_string(360.0 * i / n) + (repeat > 1 ? "," + std::to_string(repeat) : "") + "\n";
       const auto v = verify_text(a, csv);
       CHECK(v.rank == 3);
       CHECK(v.positions == static_cast<std::size_t>(n));
@@ -290,7 +290,8 @@ TEST_CASE("verify: std is the pseudo-inverse of the information matrix", "[numer
   const symbolic::Model m1 = symbolic::load_model_text(
       std::string("name: merged\nangles:\n  t: {}\n  u: {}\nconstants:\n  k: {value: 1}\n") +
           "parameters:\n  p: [p0, q0, p1, p2, p3]\n"
-          "measurements:\n  y: p0 + q0 + p1*cos(t) + p2*sin(t)*cos(u) + k*p3*(cos(t) + 2*sin(2*u))\n"
+          "measurements:\n  y: p0 + q0 + p1*cos(t) + p2*sin(t)*cos(u) + k*p3*(cos(t) + "
+          "2*sin(2*u))\n"
           "  z: 2*p0 + 2*q0 + p2*sin(u) - p1\n"
           "noise:\n  y: 0.1\n  z: 3\n",
       "merged1.yaml");
@@ -448,12 +449,14 @@ TEST_CASE("verify: dense programs reach the symbolic rank", "[numeric][verify][r
   for (int trial = 0; trial < 20; ++trial) {
     testing::RandomModelOptions ro;
     ro.channels = 1 + trial % 2;
-    const symbolic::Model m = symbolic::load_model_text(testing::random_model_text(gen, ro), "r.yaml");
+    const symbolic::Model m =
+        symbolic::load_model_text(testing::random_model_text(gen, ro), "r.yaml");
     symbolic::AnalysisOptions ao;
     ao.conditions = false;
     const symbolic::Analysis a = symbolic::analyze(m, ao);
     std::string csv = "t1,t2\n";
-    for (int i = 0; i < 60; ++i) csv += std::to_string(ang(gen)) + "," + std::to_string(ang(gen)) + "\n";
+    for (int i = 0; i < 60; ++i)
+      csv += std::to_string(ang(gen)) + "," + std::to_string(ang(gen)) + "\n";
     const auto v = verify_text(a, csv);
     CHECK(v.rank == a.identifiability.rank);
     for (std::size_t q = 0; q < m.parameters.size(); ++q)
@@ -464,8 +467,8 @@ TEST_CASE("verify: dense programs reach the symbolic rank", "[numeric][verify][r
 
 TEST_CASE("verify: nearly aliased values are near-singular", "[numeric][verify][seed]") {
   const symbolic::Model& m = seed_model();
-  const auto v = verify_text(seed_at_90(),
-                             grid_csv("alpha1", {0, 120, 240}, "alpha2", {0, 120.0000001, 240}));
+  const auto v =
+      verify_text(seed_at_90(), grid_csv("alpha1", {0, 120, 240}, "alpha2", {0, 120.0000001, 240}));
   CHECK(v.rank == 8);
   CHECK(v.svd.near_singular);
   CHECK(v.interest_identifiable);
