@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <functional>
 #include <numeric>
 
 #include "symbolic/errors.h"
@@ -354,11 +353,13 @@ class Solver {
           cand[nc++] = -c0 / c1;
         }
       };
-      std::function<double(double)> f;
-      if (crit_.kind == CriterionKind::A) {
+      // A: the trace form below; D and Ds: the determinant ratios.
+      const bool trace = crit_.kind == CriterionKind::A;
+      double t0 = 0, e = 0, g = 0, a2 = 0, b2 = 0;
+      if (trace) {
         // Woodbury: tr(W M_alpha^-1) = tr(W M^-1) + alpha (e + alpha g) / q1(alpha), with
         // Y = P^T W P over P = M^-1 [z_k z_l]; stationary where (a1 g + b1 e) a^2 + 2 g a + e = 0.
-        double ykk = 0, ykl = 0, yll = 0, t0 = 0;
+        double ykk = 0, ykl = 0, yll = 0;
         const std::size_t ns = crit_.s();
         if (crit_.weight.size() > 0) {
           for (std::size_t i = 0; i < ns; ++i) {
@@ -384,18 +385,12 @@ class Solver {
             t0 += w * minv_(q, q);
           }
         }
-        const double e = yll - ykk, g = dl * ykk - 2 * dkl * ykl + dk * yll;
-        f = [=](double a) {
-          const double qa = q1(a);
-          if (!(qa > 1e-12)) return -kInf;
-          const double t = t0 + a * (e + a * g) / qa;
-          return t > 0 ? std::log(t0) - std::log(t) : -kInf;
-        };
+        e = yll - ykk;
+        g = dl * ykk - 2 * dkl * ykl + dk * yll;
         roots(a1 * g + b1 * e, 2 * g, e);
       } else {
         // Ds: log q1 - log q2 with q2 the same ratio for the nuisance block (q2 = 1 for D);
         // stationary where (a1 b2 - a2 b1) a^2 + 2 (b2 - b1) a + a1 - a2 = 0.
-        double a2 = 0, b2 = 0;
         if (!nuisance_.empty()) {
           for (Eigen::Index i = 0; i < nk_.size(); ++i) nk_(i) = zk_(nuisance_[i]), nl_(i) = zl_(nuisance_[i]);
           qk_.noalias() = mnn_inv_ * nk_;
@@ -404,13 +399,18 @@ class Solver {
           a2 = ek - el;
           b2 = std::max(0.0, ek * el - ekl * ekl);
         }
-        f = [=](double a) {
-          const double qa = q1(a), qb = 1 + a2 * a - b2 * a * a;
-          if (!(qa > 1e-12) || !(qb > 0)) return -kInf;
-          return std::log(qa) - std::log(qb);
-        };
         roots(a1 * b2 - a2 * b1, 2 * (b2 - b1), a1 - a2);
       }
+      const auto f = [&](double a) {
+        const double qa = q1(a);
+        if (!(qa > 1e-12)) return -kInf;
+        if (trace) {
+          const double t = t0 + a * (e + a * g) / qa;
+          return t > 0 ? std::log(t0) - std::log(t) : -kInf;
+        }
+        const double qb = 1 + a2 * a - b2 * a * a;
+        return qb > 0 ? std::log(qa) - std::log(qb) : -kInf;
+      };
       double best = 0, fbest = 0;
       for (int i = 0; i < nc; ++i) {
         const double a = cand[i];

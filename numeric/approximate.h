@@ -5,12 +5,18 @@
 // for D: r / max_x d(x), d(x) = tr(M^-1 H_x^T H_x) (summed over channels).
 //
 // The solver is a randomized vertex exchange (REX, Harman, Filova & Richtarik 2020): on a
-// working set (the support and the candidates of largest sensitivity d_x = tr(G H_x^T H_x))
-// it moves weight between pairs (k, l) by the exact line search of
+// working set (the support, and the local maxima of the sensitivity d_x = tr(G H_x^T H_x)
+// that violate the equivalence theorem, with their neighbours) it moves weight between pairs
+// (k, l) by the exact line search of
 //     max_alpha u(M + alpha (H_k^T H_k - H_l^T H_l)),  -w_k <= alpha <= w_l
-// (closed form for D and Ds with one channel, Brent's method otherwise), and after each
-// round one sweep over all candidates adds the violators (d_x > u) and measures the bound.
-// E and minimax run on their power-mean surrogates with growing q (criteria.h).
+// (closed form for D, Ds and A with one channel: the determinant lemma and Woodbury make it
+// a quadratic equation; Brent's method with multiplicative steps otherwise), and after each
+// round one sweep over all candidates measures the bound and renews the working set.
+// E and minimax go through their duals: the worst scaled variance of the optimum is
+//     max over E >= 0, tr E = 1 of  min_xi tr(E R V(xi) R)      (E diagonal for minimax),
+// an A design for the weight R E R; cutting planes on E (a small linear program over the
+// directions found) give the next weight, every A design a certified lower bound, and the
+// mixture of the A designs that the linear program prices is the design.
 #pragma once
 
 #include <Eigen/Dense>

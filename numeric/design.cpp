@@ -120,10 +120,8 @@ std::vector<std::size_t> efficient_rounding(std::vector<std::size_t> support, st
 class FreeSearch {
  public:
   FreeSearch(const DesignSetup& s, const ApproximateDesign& approx, Random& rng)
-      : s_(s), c_(s.candidates), crit_(s.criterion), rng_(rng), r_(c_.z.cols()) {
-
-    fast_ = c_.channels == 1 && (crit_.kind == CriterionKind::D || crit_.kind == CriterionKind::Ds ||
-                                 crit_.kind == CriterionKind::A);
+      : c_(s.candidates), crit_(s.criterion), rng_(rng), r_(c_.z.cols()) {
+    fast_ = c_.channels == 1;
     nuisance_ = crit_.nuisance();
     if (crit_.kind != CriterionKind::Ds) nuisance_.clear();
     const double tr = c_.z.squaredNorm() / static_cast<double>(c_.size());
@@ -131,13 +129,14 @@ class FreeSearch {
     const Eigen::Index k = static_cast<Eigen::Index>(nuisance_.size());
     zo_.resize(r_), po_.resize(r_), zi_.resize(r_), pi_.resize(r_);
     no_.resize(k), qo_.resize(k), ni_.resize(k), qi_.resize(k);
+    ai_.resize(static_cast<Eigen::Index>(crit_.s())), ao_.resize(static_cast<Eigen::Index>(crit_.s()));
     // The pool of the point exchange: the approximate optimum's support and the candidates
     // of largest sensitivity under it.
     pool_ = approx.support;
     const Eigen::VectorXd d = sensitivities(c_, approx.bound);
     std::vector<std::size_t> order(c_.size());
     std::iota(order.begin(), order.end(), 0);
-    const std::size_t lead = std::min<std::size_t>(order.size(), std::getenv("HPOOL") ? std::atoi(std::getenv("HPOOL")) : 200);
+    const std::size_t lead = std::min<std::size_t>(order.size(), 200);
     std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(lead), order.end(),
                       [&](std::size_t a, std::size_t b) {
                         const double da = d(static_cast<Eigen::Index>(a)), db = d(static_cast<Eigen::Index>(b));
@@ -153,55 +152,31 @@ class FreeSearch {
     pts_ = std::move(start);
     m_ = information(c_, pts_, std::vector<double>(pts_.size(), 1.0));
     eps_ = log_utility(crit_, m_) > -kInf ? 0.0 : eps_unit_ * static_cast<double>(pts_.size());
-    refresh();
-    for (int stage = 0; stage < 2; ++stage) {
-      for (int pass = 0; pass < 100; ++pass) {
-        const bool a = coordinate_pass();
-        const bool b = point_pass();
-        if (!a && !b) break;
-      }
-      if (eps_ == 0) break;
-      // Leave the regularization once the design is nonsingular, then polish exactly.
-      eps_ = 0;
+    // E and minimax are not smooth where the worst variances tie, and single exchanges
+    // stall there: the power sums (sum mu^q)^(1/q) lead the way, q = 8, 32, then exact.
+    const bool smooth = fast_ && (crit_.kind == CriterionKind::E || crit_.kind == CriterionKind::Minimax);
+    for (int q : smooth ? std::vector<int>{8, 32, 0} : std::vector<int>{0}) {
+      q_ = q;
       refresh();
-      if (lu_ == -kInf) return -kInf;
+      for (int stage = 0; stage < 2; ++stage) {
+        for (int pass = 0; pass < 100; ++pass) {
+          const bool a = coordinate_pass();
+          const bool b = point_pass();
+          if (!a && !b) break;
+        }
+        if (eps_ == 0) break;
+        // Leave the regularization once the design is nonsingular, then polish exactly.
+        eps_ = 0;
+        refresh();
+        if (lu_ == -kInf) return -kInf;
+      }
     }
     return log_utility(crit_, m_);
   }
 
   const std::vector<std::size_t>& points() const { return pts_; }
 
-  // Simulated annealing over single-coordinate moves from the current points, then the
-  // local search; returns the exact log utility at the end.
-  double anneal(int moves, double t0, double t1) {
-    const std::size_t m = c_.values_deg.size();
-    const double scale = crit_.kind == CriterionKind::D ? static_cast<double>(r_)
-                         : crit_.kind == CriterionKind::Ds ? static_cast<double>(crit_.s()) : 1.0;
-    std::vector<std::size_t> best = pts_;
-    double best_lu = log_utility(crit_, m_), cur = best_lu;
-    for (int it = 0; it < moves; ++it) {
-      const double temp = t0 * std::pow(t1 / t0, static_cast<double>(it) / moves);
-      const std::size_t i = rng_.below(pts_.size()), j = rng_.below(m);
-      const std::size_t x = pts_[i], stride = c_.stride(j), nj = c_.values_deg[j].size();
-      const std::size_t y = x - ((x / stride) % nj) * stride + rng_.below(nj) * stride;
-      if (y == x) continue;
-      prepare(x);
-      const double score = trial(y);
-      if (!(score > 0)) continue;
-      const double delta = std::log(score) / scale;
-      if (delta >= 0 || rng_.uniform() < std::exp(delta / temp)) {
-        accept(i, y);
-        cur += delta;
-        if (cur > best_lu + 1e-12) best_lu = cur, best = pts_;
-      }
-    }
-    if (std::getenv("HSADBG")) fprintf(stderr, "anneal best %.9f cur %.9f start? \n", best_lu, cur);
-    pts_ = best;
-    return run(pts_);
-  }
-
  private:
-  const DesignSetup& s_;
   const Candidates& c_;
   Criterion crit_;
   Random& rng_;
@@ -213,8 +188,30 @@ class FreeSearch {
   Eigen::MatrixXd m_, minv_, mnn_inv_;
   double eps_ = 0, eps_unit_ = 0, lu_ = -kInf, trw_ = 0;
   std::size_t out_ = 0;
-  Eigen::VectorXd zo_, po_, no_, qo_, zi_, pi_, ni_, qi_;
+  Eigen::VectorXd zo_, po_, no_, qo_, zi_, pi_, ni_, qi_, ai_, ao_;
+  Eigen::MatrixXd rvr_, rvr_new_;
+  Eigen::VectorXd etop_;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig_;
+  double worst_ = 0;
+  int q_ = 0;
+  Eigen::MatrixXd pw_[2];
   double do_ = 0, eo_ = 0;
+
+  // The power sum (sum_k mu_k^q)^(1/q) of the eigenvalues of the scaled covariance a (E)
+  // or of its diagonal (minimax), q a power of two, by repeated squaring; `unit` keeps the
+  // powers near 1.
+  double power_worst(const Eigen::MatrixXd& a, double unit) {
+    if (crit_.kind == CriterionKind::Minimax) {
+      double t = 0;
+      for (Eigen::Index i = 0; i < a.rows(); ++i) t += std::pow(std::max(0.0, a(i, i)) / unit, q_);
+      return unit * std::pow(t, 1.0 / q_);
+    }
+    pw_[0] = a / unit;
+    int k = 1;
+    for (; 2 * k < q_; k *= 2) pw_[1].noalias() = pw_[0] * pw_[0], std::swap(pw_[0], pw_[1]);
+    // tr(A^q) = |A^(q/2)|_F^2 for symmetric A.
+    return unit * std::pow(pw_[0].squaredNorm(), 1.0 / q_);
+  }
 
   Eigen::MatrixXd regularized() const {
     return eps_ > 0 ? Eigen::MatrixXd(m_ + eps_ * Eigen::MatrixXd::Identity(r_, r_)) : m_;
@@ -233,6 +230,20 @@ class FreeSearch {
       mnn_inv_ = mnn.llt().solve(Eigen::MatrixXd::Identity(k, k));
     }
     if (crit_.kind == CriterionKind::A) trw_ = std::exp(-lu_);
+    // E and minimax: the scaled interest covariance R V R, and its worst value 1/u.
+    if (crit_.kind == CriterionKind::E || crit_.kind == CriterionKind::Minimax) {
+      const Eigen::Index ns = static_cast<Eigen::Index>(crit_.s());
+      rvr_.resize(ns, ns);
+      for (Eigen::Index i = 0; i < ns; ++i)
+        for (Eigen::Index j = 0; j < ns; ++j)
+          rvr_(i, j) = crit_.scale(i) * crit_.scale(j) * minv_(crit_.interest[static_cast<std::size_t>(i)],
+                                                            crit_.interest[static_cast<std::size_t>(j)]);
+      worst_ = q_ > 0 ? power_worst(rvr_, std::exp(-lu_)) : std::exp(-lu_);
+      if (crit_.kind == CriterionKind::E) {
+        eig_.compute(rvr_);
+        etop_ = eig_.eigenvectors().col(ns - 1);
+      }
+    }
   }
 
   // The terms of the point `out` that every trial replacing it shares.
@@ -251,7 +262,7 @@ class FreeSearch {
 
   // A score of replacing the prepared point by the candidate `in`, increasing in the
   // utility after the exchange and 1 for no change (the determinant ratio for D).
-  double trial(std::size_t in) {
+  double trial(std::size_t in, double bar = 0) {
     if (!fast_ || lu_ == -kInf) {
       const Eigen::MatrixXd m = regularized() - c_.outer(out_) + c_.outer(in);
       const double lu = log_utility(crit_, m);
@@ -272,6 +283,38 @@ class FreeSearch {
         const double ei = ni_.dot(qi_), eio = ni_.dot(qo_);
         const double rn = (1 + ei) * (1 - eo_) + eio * eio;
         return rn > 0 ? ratio / rn : 0.0;
+      }
+      case CriterionKind::E:
+      case CriterionKind::Minimax: {
+        // Woodbury: V' = V - P_I (S + U^T M^-1 U)^-1 P_I^T, scaled by R on both sides.
+        const double i00 = (do_ - 1) / -ratio, i01 = -dio / -ratio, i11 = (1 + di) / -ratio;
+        const Eigen::Index ns = rvr_.rows();
+        for (Eigen::Index j = 0; j < ns; ++j) {
+          const Eigen::Index q = crit_.interest[static_cast<std::size_t>(j)];
+          ai_(j) = crit_.scale(j) * pi_(q);
+          ao_(j) = crit_.scale(j) * po_(q);
+        }
+        double worst = 0;
+        if (q_ > 0) {
+          rvr_new_ = rvr_ - i00 * ai_ * ai_.transpose() - i01 * (ai_ * ao_.transpose() + ao_ * ai_.transpose()) -
+                     i11 * ao_ * ao_.transpose();
+          worst = power_worst(rvr_new_, worst_);
+        } else if (crit_.kind == CriterionKind::Minimax) {
+          for (Eigen::Index j = 0; j < ns; ++j)
+            worst = std::max(worst, rvr_(j, j) - (i00 * ai_(j) * ai_(j) + 2 * i01 * ai_(j) * ao_(j) +
+                                                  i11 * ao_(j) * ao_(j)));
+        } else {
+          // The current top eigenvector bounds the new largest eigenvalue from below, which
+          // bounds the score from above: most candidates need no eigenvalues.
+          const double a = etop_.dot(ai_), b = etop_.dot(ao_);
+          const double lower = worst_ - (i00 * a * a + 2 * i01 * a * b + i11 * b * b);
+          if (lower > 0 && worst_ / lower <= bar) return worst_ / lower;
+          rvr_new_ = rvr_ - i00 * ai_ * ai_.transpose() - i01 * (ai_ * ao_.transpose() + ao_ * ai_.transpose()) -
+                     i11 * ao_ * ao_.transpose();
+          eig_.compute(rvr_new_, Eigen::EigenvaluesOnly);
+          worst = eig_.eigenvalues()(ns - 1);
+        }
+        return worst > 0 ? worst_ / worst : 0.0;
       }
       default: {
         // Woodbury: tr(W M'^-1) = tr(W M^-1) - tr((S + U^T M^-1 U)^-1 P^T W P).
@@ -314,7 +357,7 @@ class FreeSearch {
       for (std::size_t b = 0; b < nj; ++b) {
         const std::size_t y = base + b * stride;
         if (y == x) continue;
-        const double t = trial(y);
+        const double t = trial(y, best);
         if (better(t, best)) best = t, best_x = y;
       }
       if (best_x != x) {
@@ -337,7 +380,7 @@ class FreeSearch {
       prepare(x);
       for (std::size_t y : pool_) {
         if (y == x) continue;
-        const double t = trial(y);
+        const double t = trial(y, best);
         if (better(t, best)) best = t, best_x = y;
       }
       if (best_x != x) {
@@ -353,8 +396,7 @@ class FreeSearch {
 class GridSearch {
  public:
   GridSearch(const DesignSetup& s, const std::vector<std::size_t>& counts, Random& rng)
-      : c_(s.candidates), crit_(s.criterion), counts_(counts), rng_(rng), r_(c_.z.cols()) {
-
+      : c_(s.candidates), crit_(s.criterion), rng_(rng), r_(c_.z.cols()) {
     const double tr = c_.z.squaredNorm() / static_cast<double>(c_.size());
     std::size_t n = 1;
     for (std::size_t k : counts) n *= k;
@@ -379,7 +421,6 @@ class GridSearch {
  private:
   const Candidates& c_;
   Criterion crit_;
-  std::vector<std::size_t> counts_;
   Random& rng_;
   Eigen::Index r_;
   double eps_ = 0, reg_ = 0;
@@ -731,15 +772,6 @@ ExactDesign free_design(const DesignSetup& s, std::size_t n, const ApproximateDe
     }
     const double lu = search.run(start);
     if (lu > best) best = lu, best_pts = search.points();
-  }
-  if (std::getenv("HSA") && best > -kInf) {
-    const int moves = std::atoi(std::getenv("HSA"));
-    const double t0 = std::getenv("HT0") ? std::atof(std::getenv("HT0")) : 1e-3;
-    for (int rep = 0; rep < (std::getenv("HREP") ? std::atoi(std::getenv("HREP")) : 1); ++rep) {
-    search.run(best_pts);
-    const double lu = search.anneal(moves, t0, 1e-7);
-    if (lu > best) best = lu, best_pts = search.points();
-    }
   }
   if (best == -kInf)
     throw InputError(Place{"", fmt::format("--positions {}", n), 0, 0},

@@ -17,8 +17,10 @@
 //    position at a time over all its candidate values) and point exchange over the
 //    approximate optimum's support and leading candidates, with the determinant lemma
 //        det(M + z z^T - y y^T) / det M = (1 + z^T M^-1 z)(1 - y^T M^-1 y) + (z^T M^-1 y)^2
-//    (and its nuisance-block twin for Ds, Woodbury for A); starts: the efficient rounding
-//    of the approximate optimum and random programs, seeded;
+//    (and its nuisance-block twin for Ds, Woodbury for A, E and minimax, whose exchanges
+//    first follow the power sums (sum mu^q)^(1/q), q = 8, 32, past ties of the worst
+//    variances); starts: the efficient rounding of the approximate optimum and random
+//    programs, seeded;
 //  - grid programs with n_j values of program angle j, every combination measured: exchange
 //    of one value of one angle at a time (it moves prod_{k != j} n_k positions at once),
 //    from equally spaced and random value sets.

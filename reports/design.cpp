@@ -161,6 +161,8 @@ void setup_json(const DesignSetup& s, Json& j) {
 
 std::string std_text(const std::optional<double>& x) { return x ? fmt::format("{:.4g}", *x) : "-"; }
 
+std::string ratio_text(bool defined, double x) { return defined ? fmt::format("{:.5f}", x) : "-"; }
+
 std::string value_text(const ExactDesign& e) { return e.estimable ? fmt::format("{:.6g}", e.value) : "singular"; }
 
 std::string program_table(const DesignSetup& s, const ExactDesign& e) {
@@ -330,7 +332,7 @@ std::string comparison_text(const DesignSetup& s, const numeric::Comparison& c) 
       std::string line = fmt::format("  {:>4}  {:>7}", e.positions_deg.size(),
                                      which == &ComparisonRow::free ? "-" : counts_text(row.counts));
       for (const auto& x : e.std) line += fmt::format("  {:>10}", std_text(x));
-      line += fmt::format("  {:>12}  {:>8.5f}", value_text(e), e.efficiency_bound);
+      line += fmt::format("  {:>12}  {:>8}", value_text(e), ratio_text(e.estimable, e.efficiency_bound));
       o += line + "\n";
     }
   };
@@ -340,8 +342,9 @@ std::string comparison_text(const DesignSetup& s, const numeric::Comparison& c) 
   o += "\nEfficiencies (u(M) per measurement; the bound is against the best approximate design)\n";
   o += fmt::format("  {:>4}  {:>14}  {:>14}  {:>14}\n", "N", "grid / free", "equal / free", "equal / grid");
   for (const auto& row : c.rows)
-    o += fmt::format("  {:>4}  {:>14.5f}  {:>14.5f}  {:>14.5f}\n", row.positions, row.grid_vs_free,
-                     row.equal_vs_free, row.equal_vs_grid);
+    o += fmt::format("  {:>4}  {:>14}  {:>14}  {:>14}\n", row.positions, ratio_text(true, row.grid_vs_free),
+                     ratio_text(row.equal.estimable, row.equal_vs_free),
+                     ratio_text(row.equal.estimable, row.equal_vs_grid));
   o += "\nGrid values of the optimal grids\n";
   for (const auto& row : c.rows)
     o += fmt::format("  {:>4}  {}\n", row.positions, grid_values_text(s, row.grid.grid_deg));

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <random>
 
 #include "fixtures/models.h"
 #include "symbolic/errors.h"
@@ -242,4 +243,39 @@ TEST_CASE("design programs merge repeated positions", "[numeric][design]") {
   CHECK(p.rows[0].repeat == 2);
   CHECK(p.measurements() == 6);
   CHECK(numeric::program_csv(p) == "t,repeat\n0,2\n120,2\n240,2\n");
+}
+
+TEST_CASE("random models: row space confirmed, designs certified", "[numeric][design][property]") {
+  std::mt19937 gen(17);
+  int designed = 0;
+  for (int trial = 0; trial < 8; ++trial) {
+    testing::RandomModelOptions o;
+    o.program_angles = 1 + trial % 2;
+    o.parameters = 4 + trial % 3;
+    o.channels = 1 + (trial / 2) % 2;
+    o.fixed_angle = trial % 4 == 3;
+    const symbolic::Model m = symbolic::load_model_text(testing::random_model_text(gen, o), "r.yaml");
+    std::map<std::string, double> fix;
+    if (o.fixed_angle) fix["A"] = 35;
+    std::unique_ptr<Setup> s;
+    try {
+      s = make(m, trial % 3 == 0 ? CriterionKind::D : CriterionKind::Ds, 6.0, fix);
+    } catch (const InputError& e) {
+      // No parameter of interest identifiable: only D applies (the message says so).
+      CHECK(std::string(e.what()).find("only the D criterion") != std::string::npos);
+      continue;
+    }
+    INFO("trial " << trial << " coordinates " << s->design.coordinates.size());
+    CHECK(s->design.coordinates.size() == s->analysis.identifiability.rank);
+    CHECK(s->design.projection_residual < 1e-9);
+    const auto approx = numeric::approximate_optimum(s->design, 1);
+    CHECK(approx.efficiency_bound > 1 - 1e-4);
+    const auto e = numeric::free_design(s->design, s->design.coordinates.size() + 2, approx, {1, 2});
+    CHECK(e.estimable);
+    CHECK(e.efficiency_bound > 0);
+    CHECK(e.efficiency_bound <= 1);
+    CHECK(e.efficiency_bound <= e.utility / approx.utility * (1 + 1e-9));
+    ++designed;
+  }
+  CHECK(designed >= 5);
 }
