@@ -12,6 +12,24 @@ endif()
 option(HARMONID_WERROR "Treat warnings as errors" OFF)
 option(HARMONID_TESTS "Build the test suite" ON)
 option(HARMONID_BENCH "Build the benchmarks" OFF)
+set(HARMONID_SANITIZE "" CACHE STRING
+    "Sanitizers for every target, e.g. address,undefined (errors are fatal)")
+option(HARMONID_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+
+# Sanitizers apply to every target, so the libraries, the tests and the executable run the
+# same instrumented code; no error is recoverable, so undefined behaviour fails the test.
+if(HARMONID_SANITIZE)
+  add_compile_options(-fsanitize=${HARMONID_SANITIZE} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${HARMONID_SANITIZE})
+endif()
+# Fuzzing instruments every library for coverage; the fuzz targets link libFuzzer's main.
+if(HARMONID_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HARMONID_FUZZ needs clang (cmake -DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac>=1.7)
@@ -43,4 +61,7 @@ if(HARMONID_TESTS)
 endif()
 if(HARMONID_BENCH)
   add_subdirectory(bench)
+endif()
+if(HARMONID_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -44,7 +44,11 @@ int run_analyze(const AnalyzeOptions& o, std::ostream& out) {
     }
   }
   const numeric::NumericChecks* c = checks ? &*checks : nullptr;
-  if (!o.json.empty()) reports::write_output(o.json, reports::analysis_json(a, c).dump(2) + "\n");
+  if (!o.json.empty()) {
+    nlohmann::json j = reports::analysis_json(a, c);
+    if (!skipped.empty()) j["numeric_checks_skipped"] = skipped;
+    reports::write_output(o.json, j.dump(2) + "\n");
+  }
   if (!o.latex.empty() || !o.pdf.empty()) {
     reports::LatexOptions lo;
     lo.lang = lang;

@@ -42,8 +42,31 @@ std::string resolve_model(const std::string& model) {
   throw InputError(Place{model, "", 0, 0}, "no such model file");
 }
 
+symbolic::Limits& model_limits() {
+  static symbolic::Limits limits;
+  return limits;
+}
+
+void add_limit_options(CLI::App& app) {
+  symbolic::Limits& l = model_limits();
+  const auto positive = CLI::PositiveNumber;
+  app.fallthrough();
+  app.add_option("--max-exponent", l.max_exponent, "Largest |n| of a power x^n in a model")
+      ->check(positive)->capture_default_str();
+  app.add_option("--max-harmonic", l.max_harmonic, "Largest harmonic k of cos(k t) a regressor may reach")
+      ->check(positive)->capture_default_str();
+  app.add_option("--max-terms", l.max_terms, "Most terms of a measurement multiplied out")
+      ->check(positive)->capture_default_str();
+  app.add_option("--max-parameters", l.max_parameters, "Most parameters of a model")
+      ->check(positive)->capture_default_str();
+  app.add_option("--max-depth", l.max_depth, "Deepest nesting of an expression")
+      ->check(positive)->capture_default_str();
+  app.add_option("--max-length", l.max_length, "Most characters of an expression")
+      ->check(positive)->capture_default_str();
+}
+
 symbolic::Model load_model(const std::string& model) {
-  return symbolic::load_model_file(resolve_model(model));
+  return symbolic::load_model_file(resolve_model(model), model_limits());
 }
 
 std::map<std::string, double> parse_assignments(const std::vector<std::string>& items,
@@ -82,7 +105,7 @@ void add_model_options(CLI::App* cmd, std::vector<std::string>& fix, std::vector
 void check_constants(const symbolic::Model& m, const std::map<std::string, double>& set) {
   for (const auto& [name, v] : set)
     if (!m.find_constant(name))
-      throw InputError(Place{"", "--set " + name, 0, 0},
+      throw InputError(Place{m.file, "--set " + name, 0, 0},
                        "'" + name + "' is not a constant of the model " + m.name);
 }
 

@@ -21,7 +21,14 @@ std::string models_directory();
 /// A path to a model file, or the name of a shipped model.
 std::string resolve_model(const std::string& model);
 
-/// Loads the model named by `model` (path or shipped name).
+/// The bounds on model files for this run (symbolic::Limits), the same for every command.
+symbolic::Limits& model_limits();
+
+/// Adds --max-exponent, --max-harmonic, --max-terms, --max-parameters, --max-depth and
+/// --max-length to `app`, setting model_limits(). They may follow the subcommand.
+void add_limit_options(CLI::App& app);
+
+/// Loads the model named by `model` (path or shipped name) within model_limits().
 symbolic::Model load_model(const std::string& model);
 
 /// NAME=VALUE assignments (values are expressions without names, e.g. 7.29e-5, 90, pi/2).

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   CLI::App app{"harmonid: symbolic identifiability analysis for the calibration of inertial "
                "instruments on test stands"};
   app.require_subcommand(1);
+  add_limit_options(app);
   std::map<std::string, std::function<int()>> commands;
   AnalyzeOptions analyze;
   setup_analyze(app, analyze);

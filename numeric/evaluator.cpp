@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "symbolic/harmonics.h"
 
@@ -13,20 +14,40 @@ namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-double to_double(const ex& e, const GiNaC::exmap& values) {
-  const ex v = GiNaC::evalf(e.subs(values));
+// A coefficient at the constants' values. Symbolically 1/(K - 2) is fine; at K = 2 it is
+// not a number, and that is the user's constants, not a fault of harmonid.
+double to_double(const ex& e, const GiNaC::exmap& values, const std::string& file) {
+  auto undefined = [&](const std::string& why) {
+    std::ostringstream os;
+    os << e;
+    return InputError(Place{file, "constants", 0, 0},
+                      "the coefficient " + os.str() + " is " + why + " at the constants' values");
+  };
+  ex v;
+  try {
+    v = GiNaC::evalf(e.subs(values));
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& err) {
+    const std::string what = err.what();
+    throw undefined(what.find("division by zero") != std::string::npos ? "undefined (division by zero)"
+                                                                       : "undefined (" + what + ")");
+  }
   if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
-    throw std::runtime_error("a coefficient does not evaluate to a real number");
-  return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+    throw undefined("not a real number");
+  const double d = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+  if (!std::isfinite(d)) throw undefined("too large for a double");
+  return d;
 }
 
 // The value of e and its magnitude: the same expression with every sum replaced by the
 // sum of the absolute values of its terms, which bounds the rounding error of the value.
-std::pair<double, double> value_and_magnitude(const ex& e, const GiNaC::exmap& values) {
+std::pair<double, double> value_and_magnitude(const ex& e, const GiNaC::exmap& values,
+                                              const std::string& file) {
   if (GiNaC::is_a<GiNaC::add>(e)) {
     double v = 0, m = 0;
     for (std::size_t i = 0; i < e.nops(); ++i) {
-      const auto [vi, mi] = value_and_magnitude(e.op(i), values);
+      const auto [vi, mi] = value_and_magnitude(e.op(i), values, file);
       v += vi;
       m += mi;
     }
@@ -35,7 +56,7 @@ std::pair<double, double> value_and_magnitude(const ex& e, const GiNaC::exmap& v
   if (GiNaC::is_a<GiNaC::mul>(e)) {
     double v = 1, m = 1;
     for (std::size_t i = 0; i < e.nops(); ++i) {
-      const auto [vi, mi] = value_and_magnitude(e.op(i), values);
+      const auto [vi, mi] = value_and_magnitude(e.op(i), values, file);
       v *= vi;
       m *= mi;
     }
@@ -43,11 +64,11 @@ std::pair<double, double> value_and_magnitude(const ex& e, const GiNaC::exmap& v
   }
   if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
       GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_pos_integer()) {
-    const auto [vb, mb] = value_and_magnitude(e.op(0), values);
+    const auto [vb, mb] = value_and_magnitude(e.op(0), values, file);
     const double n = GiNaC::ex_to<GiNaC::numeric>(e.op(1)).to_double();
     return {std::pow(vb, n), std::pow(mb, n)};
   }
-  const double v = to_double(e, values);
+  const double v = to_double(e, values, file);
   return {v, std::fabs(v)};
 }
 
@@ -84,7 +105,14 @@ Evaluator::Evaluator(const symbolic::Problem& problem, const std::map<std::strin
       const symbolic::TrigPoly& form = q < parameters_ ? ch.form[q] : ch.known_form;
       for (const auto& [key, coef] : symbolic::fold(form, p.program, p.free_fixed, p.reg.angles)) {
         // A coefficient that cancels to rounding level (5*k - 1 at k = 0.2) is zero.
-        const auto [v, mag] = value_and_magnitude(coef, values);
+        const auto [v, mag] = value_and_magnitude(coef, values, p.model->file);
+        if (!std::isfinite(v) || !std::isfinite(mag)) {
+          std::ostringstream os;
+          os << coef;
+          throw InputError(Place{p.model->file, "constants", 0, 0},
+                           "the coefficient " + os.str() +
+                               " is too large for a double at the constants' values");
+        }
         if (std::fabs(v) > 64 * kEps * mag) terms_.push_back({key, c, q, v});
       }
     }

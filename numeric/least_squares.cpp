@@ -114,7 +114,7 @@ std::map<std::string, double> fixed_angle_values(const symbolic::Model& model,
     const auto f = fix.find(a.name);
     const auto p = program.fixed_deg.find(a.name);
     if (f != fix.end() && p != program.fixed_deg.end() && std::fabs(f->second - p->second) > 1e-9)
-      throw InputError(Place{"", "--fix " + a.name, 0, 0},
+      throw InputError(Place{model.file, "--fix " + a.name, 0, 0},
                        fmt::format("--fix {}={} contradicts the program {}, where {} = {}", a.name,
                                    f->second, program.file, a.name, p->second));
     if (f != fix.end())
@@ -145,7 +145,7 @@ std::vector<std::size_t> parameter_indices(const symbolic::Model& model,
         group = true;
       }
     if (!group)
-      throw InputError(Place{"", option + " " + name, 0, 0},
+      throw InputError(Place{model.file, option + " " + name, 0, 0},
                        "'" + name + "' is not a parameter or group of the model " + model.name);
   }
   return {out.begin(), out.end()};
@@ -159,7 +159,7 @@ Estimator make_estimator(const symbolic::Model& model, const std::vector<Positio
     throw std::invalid_argument("one repeat count per position is needed");
   for (const auto& [name, v] : options.set)
     if (!model.find_constant(name))
-      throw InputError(Place{"", "--set " + name, 0, 0},
+      throw InputError(Place{model.file, "--set " + name, 0, 0},
                        "'" + name + "' is not a constant of the model " + model.name);
   Estimator e;
   e.model = &model;

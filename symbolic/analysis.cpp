@@ -9,7 +9,7 @@ Analysis analyze(const Model& model, const AnalysisOptions& options) {
   Analysis a;
   a.model = &model;
   a.options = options;
-  a.problem = prepare(model, extract_regressors(model, options.limits), options.fix);
+  a.problem = prepare(model, extract_regressors(model), options.fix);
   a.matrix = coefficient_matrix(a.problem);
   const Problem& p = a.problem;
 

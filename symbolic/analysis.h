@@ -18,7 +18,6 @@ namespace harmonid::symbolic {
 
 struct AnalysisOptions {
   std::map<std::string, double> fix;  ///< fixed angle -> degrees
-  Limits limits;
   unsigned seed = 1;       ///< for the witness points of the grid conditions
   bool conditions = true;  ///< degenerate_when
   bool grid = true;        ///< minimum distinct values

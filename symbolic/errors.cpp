@@ -12,9 +12,17 @@ std::string Place::str() const {
   return s;
 }
 
+// One line of at most kMaxMessage bytes (a hostile expression quoted whole could be
+// megabytes), not cut inside a UTF-8 character.
 static std::string one_line(std::string s) {
+  constexpr std::size_t kMaxMessage = 1000;
   for (char& c : s)
     if (c == '\n' || c == '\r') c = ' ';
+  if (s.size() > kMaxMessage) {
+    std::size_t cut = kMaxMessage - 4;
+    while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;
+    s = s.substr(0, cut) + " ...";
+  }
   return s;
 }
 

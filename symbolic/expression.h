@@ -20,15 +20,6 @@
 
 namespace harmonid::symbolic {
 
-/// Bounds that keep hostile input from exhausting time or memory.
-struct Limits {
-  int max_exponent = 256;           ///< |n| of an integer power
-  int max_harmonic = 256;           ///< k of cos(k t) after expansion
-  std::size_t max_length = 100000;  ///< characters in one expression
-  int max_depth = 200;              ///< nesting of parentheses and calls
-  std::size_t max_entries = 100000; ///< entries of one matrix
-};
-
 /// Names an expression may use, each bound to its value.
 using Scope = std::map<std::string, Value>;
 

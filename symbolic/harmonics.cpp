@@ -99,7 +99,7 @@ class Builder {
           scalar *= e.op(i);
           continue;
         }
-        prod = multiply(prod, build(e.op(i)));
+        prod = bounded(multiply(prod, build(e.op(i))), e);
       }
       for (auto& [k, c] : prod.terms) c = scalar * c;
       return prod;
@@ -112,10 +112,10 @@ class Builder {
         throw not_trig(e);
       const long n = ex_to<GiNaC::numeric>(expo).to_long();
       if (n > limits_.max_exponent)
-        throw NotTrigonometric("power " + text_of(e) + " exceeds the limit of " +
-                                   std::to_string(limits_.max_exponent),
+        throw NotTrigonometric("has the power " + text_of(e) + ", which exceeds the limit of " +
+                                   std::to_string(limits_.max_exponent) + " (--max-exponent)",
                                e);
-      return power(build(base), n);
+      return bounded(power(build(base), n), e);
     }
     if (is_a<GiNaC::function>(e)) {
       const std::string fname = ex_to<GiNaC::function>(e).get_name();
@@ -145,6 +145,15 @@ class Builder {
                             e);
   }
 
+  // The normal form of one regressor is kept to max_terms harmonics.
+  TrigPoly bounded(TrigPoly p, const ex& e) const {
+    if (p.terms.size() > limits_.max_terms)
+      throw NotTrigonometric("has more than " + std::to_string(limits_.max_terms) +
+                                 " harmonics (--max-terms), in " + text_of(e),
+                             e);
+    return p;
+  }
+
   TrigPoly constant(const ex& c) const {
     TrigPoly p;
     if (!c.is_zero()) p.terms[HarmonicKey(angles_.size(), 0)] = c;
@@ -171,18 +180,18 @@ class Builder {
       const ex d = arg.diff(ex_to<GiNaC::symbol>(angles_[j]));
       if (depends(d))
         throw NotTrigonometric(
-            "the argument of " + text_of(e) + " is not linear in " + names_[j], e);
+            "has sin/cos of an argument not linear in " + names_[j] + ": " + text_of(e), e);
       if (!is_a<GiNaC::numeric>(d))
-        throw NotTrigonometric("the frequency of " + names_[j] + " in " + text_of(e) +
-                                   " is not a fixed integer",
+        throw NotTrigonometric("has a frequency of " + names_[j] + " that is not a fixed integer: " +
+                                   text_of(e),
                                e);
       const auto& n = ex_to<GiNaC::numeric>(d);
       if (!n.is_integer())
-        throw NotTrigonometric("non-integer harmonic of " + names_[j] + ": " + text_of(e), e);
+        throw NotTrigonometric("has a non-integer harmonic of " + names_[j] + ": " + text_of(e), e);
       if (GiNaC::abs(n) > limits_.max_harmonic)
-        throw NotTrigonometric("harmonic " + text_of(n) + " of " + names_[j] + " in " + text_of(e) +
-                                   " exceeds the limit of " +
-                                   std::to_string(limits_.max_harmonic),
+        throw NotTrigonometric("has harmonic " + text_of(n) + " of " + names_[j] + " in " +
+                                   text_of(e) + ", which exceeds the limit of " +
+                                   std::to_string(limits_.max_harmonic) + " (--max-harmonic)",
                                e);
       k[j] = n.to_int();
       rest = rest - n * angles_[j];

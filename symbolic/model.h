@@ -18,6 +18,20 @@
 
 namespace harmonid::symbolic {
 
+/// Bounds that keep hostile input from exhausting time or memory. Each has a command-line
+/// option that raises it (harmonid --max-exponent N, ...); the README lists them.
+struct Limits {
+  int max_exponent = 256;            ///< |n| of an integer power in an expression
+  int max_harmonic = 256;            ///< k of cos(k t) in a regressor, also as reached by
+                                     ///< products and powers (sin(100 t)^3 reaches 300)
+  std::size_t max_length = 100000;   ///< characters in one expression
+  int max_depth = 200;               ///< nesting of parentheses and calls
+  std::size_t max_entries = 100000;  ///< entries of one matrix
+  std::size_t max_terms = 100000;    ///< terms of a measurement multiplied out, and of the
+                                     ///< harmonic normal form of one regressor
+  std::size_t max_parameters = 500;  ///< parameters of a model
+};
+
 struct Angle {
   std::string name;
   std::string latex;
@@ -91,6 +105,7 @@ struct Model {
   std::vector<Group> groups;
   std::vector<Definition> definitions;
   std::vector<Channel> channels;
+  Limits limits;  ///< the bounds it was loaded with, kept for the analyses
 
   std::optional<std::size_t> find_angle(const std::string& name) const;
   std::optional<std::size_t> find_constant(const std::string& name) const;

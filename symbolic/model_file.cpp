@@ -49,6 +49,7 @@ class Loader {
                {"name", "title", "source", "angles", "constants", "parameters", "interest", "latex",
                 "definitions", "measurements", "noise"});
     m_.file = file_;
+    m_.limits = limits_;
     load_header(root);
     load_angles(require(root, "angles", ""));
     if (root["constants"]) load_constants(root["constants"]);
@@ -250,6 +251,10 @@ class Loader {
         Parameter p;
         p.name = scalar(list[i], ppath);
         claim(p.name, list[i], ppath);
+        if (m_.parameters.size() >= limits_.max_parameters)
+          fail(list[i], ppath,
+               "more than " + std::to_string(limits_.max_parameters) +
+                   " parameters (the limit; raise it with --max-parameters)");
         p.group = g.name;
         p.latex = p.name;
         p.symbol = GiNaC::realsymbol(p.name);

@@ -118,12 +118,12 @@ Problem prepare(const Model& model, const Regressors& reg,
   p.reg = reg;
   for (const auto& [name, deg] : fix_degrees) {
     auto j = model.find_angle(name);
-    if (!j) throw InputError(Place{"", "--fix " + name, 0, 0}, "'" + name + "' is not an angle of the model");
+    if (!j) throw InputError(Place{model.file, "--fix " + name, 0, 0}, "'" + name + "' is not an angle of the model");
     if (!model.angles[*j].fixed)
-      throw InputError(Place{"", "--fix " + name, 0, 0},
+      throw InputError(Place{model.file, "--fix " + name, 0, 0},
                        "'" + name + "' is a program angle: only fixed angles take --fix");
     if (!std::isfinite(deg))
-      throw InputError(Place{"", "--fix " + name, 0, 0}, "the value must be a finite number of degrees");
+      throw InputError(Place{model.file, "--fix " + name, 0, 0}, "the value must be a finite number of degrees");
   }
   for (std::size_t j = 0; j < model.angles.size(); ++j) {
     if (!model.angles[j].fixed) {

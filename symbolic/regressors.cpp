@@ -1,5 +1,6 @@
 #include "symbolic/regressors.h"
 
+#include <cmath>
 #include <sstream>
 
 namespace harmonid::symbolic {
@@ -72,7 +73,95 @@ class Splitter {
   }
 };
 
+std::string count_text(double n) {
+  return n < 1e15 ? std::to_string(static_cast<long long>(n)) : std::string("more than 10^15");
+}
+
+// Upper bounds on what multiplying an expression out produces, computed without doing it:
+// the number of terms (a sum of m terms to the n-th power has at most C(n+m-1, n)) and, per
+// angle, the largest harmonic its normal form can reach (degrees add under products and
+// multiply under powers). Memoized, since definitions share subexpressions: the tree of a
+// channel can be exponentially larger than the graph GiNaC stores.
+class SizeBound {
+ public:
+  struct Size {
+    double terms = 1;
+    std::vector<double> degree;  // per angle
+  };
+
+  explicit SizeBound(const std::vector<ex>& angles) : angles_(angles) {}
+
+  const Size& of(const ex& e) {
+    auto it = memo_.find(e);
+    if (it != memo_.end()) return it->second;
+    Size s;
+    s.degree.assign(angles_.size(), 0);
+    if (GiNaC::is_a<GiNaC::add>(e)) {
+      s.terms = 0;
+      for (std::size_t i = 0; i < e.nops(); ++i) {
+        const Size& o = of(e.op(i));
+        s.terms += o.terms;
+        for (std::size_t j = 0; j < angles_.size(); ++j)
+          s.degree[j] = std::max(s.degree[j], o.degree[j]);
+      }
+    } else if (GiNaC::is_a<GiNaC::mul>(e)) {
+      for (std::size_t i = 0; i < e.nops(); ++i) {
+        const Size& o = of(e.op(i));
+        s.terms *= o.terms;
+        for (std::size_t j = 0; j < angles_.size(); ++j) s.degree[j] += o.degree[j];
+      }
+    } else if (GiNaC::is_a<GiNaC::power>(e)) {
+      const Size b = of(e.op(0));
+      const ex& expo = e.op(1);
+      if (GiNaC::is_a<GiNaC::numeric>(expo) &&
+          GiNaC::ex_to<GiNaC::numeric>(expo).is_pos_integer()) {
+        const double n = GiNaC::ex_to<GiNaC::numeric>(expo).to_double();
+        s.terms = b.terms <= 1 ? 1
+                               : std::exp(std::lgamma(n + b.terms) - std::lgamma(n + 1) -
+                                          std::lgamma(b.terms));
+        for (std::size_t j = 0; j < angles_.size(); ++j) s.degree[j] = n * b.degree[j];
+      } else {  // not multiplied out; the normal form rejects it if it depends on an angle
+        inner_ = std::max(inner_, b.terms);
+      }
+    } else if (GiNaC::is_a<GiNaC::function>(e)) {
+      for (std::size_t i = 0; i < e.nops(); ++i) {
+        inner_ = std::max(inner_, of(e.op(i)).terms);
+        for (std::size_t j = 0; j < angles_.size(); ++j)
+          s.degree[j] += frequency(e.op(i), angles_[j]);
+      }
+    }
+    return memo_.emplace(e, std::move(s)).first->second;
+  }
+
+  /// The largest number of terms of an argument multiplied out inside a function or a
+  /// negative power.
+  double inner_terms() const { return inner_; }
+
+ private:
+  const std::vector<ex>& angles_;
+  std::map<ex, Size, GiNaC::ex_is_less> memo_;
+  double inner_ = 0;
+
+  // |k| for an argument k*t + ... (summed over its terms); 0 when it is not of that form.
+  static double frequency(const ex& arg, const ex& angle) {
+    if (arg.is_equal(angle)) return 1;
+    if (GiNaC::is_a<GiNaC::add>(arg)) {
+      double f = 0;
+      for (std::size_t i = 0; i < arg.nops(); ++i) f += frequency(arg.op(i), angle);
+      return f;
+    }
+    if (GiNaC::is_a<GiNaC::mul>(arg) && arg.nops() == 2) {
+      for (std::size_t i = 0; i < 2; ++i)
+        if (arg.op(i).is_equal(angle) && GiNaC::is_a<GiNaC::numeric>(arg.op(1 - i)))
+          return std::abs(GiNaC::ex_to<GiNaC::numeric>(arg.op(1 - i)).to_double());
+    }
+    return 0;
+  }
+};
+
 }  // namespace
+
+Regressors extract_regressors(const Model& model) { return extract_regressors(model, model.limits); }
 
 Regressors extract_regressors(const Model& model, const Limits& limits) {
   Regressors out;
@@ -85,6 +174,22 @@ Regressors extract_regressors(const Model& model, const Limits& limits) {
     ChannelRegressors cr;
     cr.regressor.assign(model.parameters.size(), 0);
     cr.known = 0;
+    {
+      SizeBound bound(out.angles);
+      const SizeBound::Size& size = bound.of(ch.expression);
+      const double terms = std::max(size.terms, bound.inner_terms());
+      if (!(terms <= static_cast<double>(limits.max_terms)))
+        throw InputError(split.place(), "multiplied out, the measurement could have " +
+                                            count_text(terms) + " terms, over the limit of " +
+                                            std::to_string(limits.max_terms) + " (--max-terms)");
+      for (std::size_t j = 0; j < out.angles.size(); ++j)
+        if (!(size.degree[j] <= limits.max_harmonic))
+          throw InputError(split.place(), "multiplied out, the measurement could reach harmonic " +
+                                              count_text(size.degree[j]) + " of " +
+                                              out.angle_names[j] + ", over the limit of " +
+                                              std::to_string(limits.max_harmonic) +
+                                              " (--max-harmonic)");
+    }
     ex e;
     try {
       e = ch.expression.expand();

@@ -29,6 +29,11 @@ struct Regressors {
 /// Splits every channel and builds the normal forms. Throws InputError naming
 /// `measurements.<channel>` when a parameter enters non-linearly or a regressor is not a
 /// trigonometric polynomial in the angles.
-Regressors extract_regressors(const Model& model, const Limits& limits = {});
+/// Before multiplying a channel out, bounds the harmonic each angle can reach and the
+/// number of terms, so that (sin(t1) + cos(t2))^200 is an error and not an hour's work.
+Regressors extract_regressors(const Model& model, const Limits& limits);
+
+/// The same with the limits the model was loaded with.
+Regressors extract_regressors(const Model& model);
 
 }  // namespace harmonid::symbolic

@@ -1,0 +1,7 @@
+name: tiny
+angles:
+  t: {}
+parameters:
+  p: [a]
+measurements:
+  y: a*sin(t)

@@ -1,0 +1,129 @@
+// Numerical honesty end to end: verdicts that do not depend on units, near-singular
+// programs reported with their figures, and output that the same seed reproduces byte
+// for byte.
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <string>
+
+#include "fixtures/command.h"
+
+using namespace harmonid::testing;
+using nlohmann::json;
+
+namespace {
+
+const std::string kSeed = HARMONID_TEST_MODELS "/dtg-horizontal-stand.yaml";
+const std::string kPrograms = HARMONID_TEST_MODELS "/programs/";
+
+// The seed model with the Earth rate in rad/s instead of deg/h.
+std::string seed_in_rad_per_s(const TempDir& dir) {
+  const std::string text = read_file(kSeed);
+  const std::regex omega("Omega: *\\{ *value: *15\\.041067");
+  REQUIRE(std::regex_search(text, omega));
+  return dir.write("seed-rad-s.yaml",
+                   std::regex_replace(text, omega, "Omega: {value: 7.292115e-5"));
+}
+
+json run_json(const std::string& args, int expected_status = 0) {
+  const Run r = run_harmonid(args + " --json -");
+  INFO(args << "\n" << r.err);
+  REQUIRE(r.status == expected_status);
+  return json::parse(r.out);
+}
+
+// The verdicts of an analysis: everything but the coefficients (which carry the units).
+json verdicts(const json& a) {
+  json v;
+  for (const char* k : {"rank", "null_space", "degenerate_when", "interest_identifiable",
+                        "invariance", "min_distinct_values", "blocks", "gramian_rank"})
+    if (a.contains(k)) v[k] = a[k];
+  for (const auto& p : a["parameters"])
+    v["parameters"].push_back({p["name"], p["identifiable"], p["modulated_by"], p["block"]});
+  if (a.contains("numeric_checks")) v["checks_passed"] = a["numeric_checks"]["all_passed"];
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("units: the Earth rate in rad/s and in deg/h give the same verdicts",
+          "[robustness][units]") {
+  const TempDir dir;
+  const std::string rad = seed_in_rad_per_s(dir);
+  for (const std::string fix : {"", " --fix A=90", " --fix A=60"}) {
+    INFO(fix);
+    const json deg_h = run_json("analyze " + quoted(kSeed) + fix);
+    const json rad_s = run_json("analyze " + quoted(rad) + fix);
+    CHECK(verdicts(rad_s) == verdicts(deg_h));
+    CHECK(deg_h["numeric_checks"]["all_passed"] == true);
+    // --set gives the same as the edited file.
+    const json set = run_json("analyze " + quoted(kSeed) + fix + " --set Omega=7.292115e-5");
+    CHECK(verdicts(set) == verdicts(deg_h));
+  }
+  for (const std::string program : {"dtg-3x6.csv", "dtg-3x3.csv", "dtg-3x4-from0.csv"}) {
+    INFO(program);
+    const std::string args = " --program " + quoted(kPrograms + program) + " --fix A=90";
+    const int status = program == "dtg-3x6.csv" ? 0 : 1;
+    const json deg_h = run_json("verify " + quoted(kSeed) + args, status);
+    const json rad_s = run_json("verify " + quoted(rad) + args, status);
+    CHECK(rad_s["rank"] == deg_h["rank"]);
+    CHECK(rad_s["interest_identifiable"] == deg_h["interest_identifiable"]);
+    CHECK(rad_s["near_singular"] == deg_h["near_singular"]);
+    CHECK(rad_s["condition_number"].get<double>() ==
+          Approx(deg_h["condition_number"].get<double>()).epsilon(1e-9));
+    for (std::size_t q = 0; q < deg_h["parameters"].size(); ++q)
+      CHECK(rad_s["parameters"][q]["identifiable"] == deg_h["parameters"][q]["identifiable"]);
+  }
+}
+
+TEST_CASE("near-singular programs are reported with the figures", "[robustness][honesty]") {
+  const TempDir dir;
+  // alpha2 at 0, 120.0000001, 240: a hair from the aliased equal steps.
+  std::string csv = "alpha1,alpha2\n";
+  for (const char* a1 : {"0", "120", "240"})
+    for (const char* a2 : {"0", "120.0000001", "240"}) csv += std::string(a1) + "," + a2 + "\n";
+  const std::string p = dir.write("near.csv", csv);
+  const json j = run_json("verify " + quoted(kSeed) + " --program " + quoted(p) + " --fix A=90");
+  CHECK(j["rank"] == 8);
+  CHECK(j["near_singular"] == true);
+  CHECK(j["smallest_singular_value"].get<double>() < 1e-8);
+  CHECK(j["condition_number"].get<double>() > 1e8);
+  const Run text = run_harmonid("verify " + quoted(kSeed) + " --program " + quoted(p) + " --fix A=90");
+  INFO(text.out);
+  CHECK_THAT(text.out, Catch::Contains("near-singular") || Catch::Contains("near singular"));
+  CHECK_THAT(text.out, Catch::Contains("condition number"));
+}
+
+TEST_CASE("determinism: the same seed gives the same bytes", "[robustness][determinism]") {
+  const TempDir dir;
+  const std::string program = quoted(kPrograms + "dtg-3x6.csv");
+  const std::string truth = quoted(HARMONID_TEST_MODELS "/truth/dtg-horizontal-stand.yaml");
+  const std::vector<std::string> commands = {
+      "analyze " + quoted(kSeed) + " --seed 7",
+      "analyze " + quoted(kSeed) + " --fix A=90 --seed 3",
+      "design " + quoted(kSeed) + " --fix A=90 --positions 9 --step 5 --starts 2 --seed 4",
+      "simulate " + quoted(kSeed) + " --fix A=90 --program " + program + " --truth " + truth +
+          " --trials 200 --seed 5",
+  };
+  for (const std::string& c : commands) {
+    INFO(c);
+    const std::string a = dir.file("a.json"), b = dir.file("b.json");
+    const Run ra = run_harmonid(c + " --json " + quoted(a));
+    const Run rb = run_harmonid(c + " --json " + quoted(b));
+    INFO(ra.err << rb.err);
+    REQUIRE(ra.status == 0);
+    REQUIRE(rb.status == 0);
+    const std::string ja = read_file(a);
+    CHECK(ja == read_file(b));
+    // The seed is recorded in the output.
+    const json j = json::parse(ja);
+    const bool has_seed = j.contains("seed") ||
+                          (j.contains("numeric_checks") && j["numeric_checks"].contains("seed"));
+    CHECK(has_seed);
+  }
+  // Another seed changes the simulation (the noise), so the test above can fail.
+  const std::string c = commands.back();
+  const Run r1 = run_harmonid(c + " --json -");
+  const Run r2 = run_harmonid(std::regex_replace(c, std::regex("--seed 5"), "--seed 6") + " --json -");
+  CHECK(r1.out != r2.out);
+}
