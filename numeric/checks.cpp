@@ -54,6 +54,7 @@ class Checker {
     invariance();
     grid();
     gramian(ev);
+    linearization();
     return std::move(out_);
   }
 
@@ -64,6 +65,18 @@ class Checker {
   std::mt19937 gen_;
   NumericChecks out_;
   GiNaC::exmap values_;
+
+  void linearization() {
+    if (!a_.model->linearize) return;
+    std::map<std::string, double> fixed = a_.options.fix;
+    for (const auto& [n, v] : out_.fixed_angles) fixed[n] = v;
+    out_.linearization = check_linearization(*a_.model, constants_, fixed, out_.seed);
+    const auto& l = *out_.linearization;
+    add("linearization", l.derivatives_agree,
+        fmt::format("regressors against central differences of the exact measurement at {} "
+                    "positions: largest relative difference {:.2e}",
+                    l.points, l.derivative_error));
+  }
 
   std::size_t positions_needed() const {
     return std::max<std::size_t>(40, 4 * p_.parameter_count());

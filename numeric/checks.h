@@ -12,13 +12,16 @@
 //  - grid conditions: the witness grid has full rank, and dropping one value of an angle
 //    whose minimum is certified loses rank;
 //  - the Gramian: the mean of h h^T over an equally spaced grid of 2K+1 values per angle
-//    (exact for trigonometric polynomials of degree 2K) equals the symbolic Gramian.
+//    (exact for trigonometric polynomials of degree 2K) equals the symbolic Gramian;
+//  - linearization (models with `linearize: true`): the regressors are the derivatives
+//    of the exact measurement at zero, and the size of the dropped terms.
 #pragma once
 
 #include <map>
 #include <string>
 #include <vector>
 
+#include "numeric/linearization.h"
 #include "symbolic/analysis.h"
 
 namespace harmonid::numeric {
@@ -34,6 +37,7 @@ struct NumericChecks {
   std::map<std::string, double> constants;     ///< the values used
   std::map<std::string, double> fixed_angles;  ///< degrees, for free fixed angles
   unsigned seed = 1;
+  std::optional<LinearizationCheck> linearization;  ///< models with `linearize: true`
   bool all_passed() const;
 };
 

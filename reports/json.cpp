@@ -168,6 +168,21 @@ Json analysis_json(const symbolic::Analysis& a, const numeric::NumericChecks* ch
     e["all_passed"] = checks->all_passed();
     e["checks"] = cs;
     j["numeric_checks"] = e;
+    if (checks->linearization) {
+      const auto& l = *checks->linearization;
+      Json lin;
+      lin["points"] = l.points;
+      lin["derivative_error"] = l.derivative_error;
+      Json dropped = Json::array();
+      for (const auto& d : l.dropped) {
+        Json x = {{"channel", d.channel}, {"max_dropped", d.max_dropped}, {"max_linear", d.max_linear}};
+        x["noise"] = d.noise ? Json(*d.noise) : Json();
+        dropped.push_back(x);
+      }
+      lin["dropped"] = dropped;
+      lin["untypical"] = l.untypical;
+      j["linearization"] = lin;
+    }
   }
   return j;
 }

@@ -211,6 +211,20 @@ std::string analysis_text(const symbolic::Analysis& a, const numeric::NumericChe
     for (const auto& c : checks->checks)
       line(fmt::format("  [{}] {}: {}", c.passed ? "ok" : "FAILED", c.name, c.detail));
     if (!checks->all_passed()) line("  THE SYMBOLIC AND NUMERIC RESULTS DISAGREE");
+    if (checks->linearization && !checks->linearization->dropped.empty()) {
+      const auto& l = *checks->linearization;
+      line("");
+      line(fmt::format("Terms dropped by the linearization, parameters at +-their typical "
+                       "magnitudes ({} random positions):", l.points));
+      for (const auto& d : l.dropped)
+        line(fmt::format("  {}: largest dropped {:.3g}, largest first-order part {:.3g}{}", d.channel,
+                         d.max_dropped, d.max_linear,
+                         d.noise ? fmt::format(", noise {:.3g} ({:.2g} of it)", *d.noise,
+                                               d.max_dropped / *d.noise)
+                                 : std::string()));
+      if (!l.untypical.empty())
+        line("  without a typical magnitude (taken as 0): " + list_text(l.untypical, ", "));
+    }
   }
 
   line("");

@@ -9,11 +9,13 @@ add_library(harmonid_symbolic
   identifiability.cpp
   invariance.cpp
   linear_algebra.cpp
+  linearize.cpp
   model.cpp
   model_file.cpp
   printing.cpp
   problem.cpp
   regressors.cpp
+  vector_algebra.cpp
 )
 add_library(harmonid::symbolic ALIAS harmonid_symbolic)
 target_include_directories(harmonid_symbolic PUBLIC ${PROJECT_SOURCE_DIR})

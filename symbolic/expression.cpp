@@ -8,17 +8,20 @@
 #include <sstream>
 #include <vector>
 
+#include "symbolic/vector_algebra.h"
+
 namespace harmonid::symbolic {
 
 namespace {
 
 const std::set<std::string>& reserved() {
-  static const std::set<std::string> names = {"sin",  "cos",  "tan", "sqrt", "exp",
-                                              "hcat", "vcat", "pi",  "deg"};
+  static const std::set<std::string> names = {
+      "sin",  "cos",  "tan",   "sqrt", "exp",   "hcat", "vcat", "rot", "cross", "dot",
+      "skew", "transpose", "eye", "col", "row", "entry", "pi", "deg"};
   return names;
 }
 
-enum class Tok { Number, Name, Op, LParen, RParen, Comma, End };
+enum class Tok { Number, Name, Op, LParen, RParen, LBracket, RBracket, Comma, End };
 
 struct Token {
   Tok kind;
@@ -66,6 +69,12 @@ std::vector<Token> tokenize(const std::string& s) {
       ++i;
     } else if (c == ')') {
       out.push_back({Tok::RParen, ")", col});
+      ++i;
+    } else if (c == '[') {
+      out.push_back({Tok::LBracket, "[", col});
+      ++i;
+    } else if (c == ']') {
+      out.push_back({Tok::RBracket, "]", col});
       ++i;
     } else if (c == ',') {
       out.push_back({Tok::Comma, ",", col});
@@ -273,6 +282,10 @@ class Parser {
         next();
         return v;
       }
+      case Tok::LBracket: {
+        DepthGuard g(*this, t);
+        return list(t);
+      }
       case Tok::Name:
         if (peek().kind == Tok::LParen) return call(t);
         return lookup(t);
@@ -294,8 +307,102 @@ class Parser {
   }
 
   static bool is_function(const std::string& f) {
-    return f == "sin" || f == "cos" || f == "tan" || f == "sqrt" || f == "exp" || f == "hcat" ||
-           f == "vcat";
+    return reserved().count(f) > 0 && f != "pi" && f != "deg";
+  }
+
+  // [x, y, z] is a column vector; [[a, b], [c, d]] a matrix written as rows (so
+  // [[x], [y], [z]] is a column too). `open` is the '[' already read.
+  Value list(const Token& open) {
+    if (peek().kind == Tok::RBracket) fail(peek(), "an empty list is not a matrix");
+    std::vector<std::vector<GiNaC::ex>> rows;
+    const bool nested = peek().kind == Tok::LBracket;
+    for (;;) {
+      if (nested) {
+        const Token row_open = next();
+        if (row_open.kind != Tok::LBracket)
+          fail(row_open, "mixes rows and single entries: write every row as a list");
+        DepthGuard g(*this, row_open);
+        if (peek().kind == Tok::RBracket) fail(peek(), "an empty row");
+        rows.push_back(items(row_open));
+        if (rows.size() > 1 && rows.back().size() != rows.front().size())
+          fail(row_open, "row " + std::to_string(rows.size()) + " has " +
+                             std::to_string(rows.back().size()) + " entries, row 1 has " +
+                             std::to_string(rows.front().size()));
+        if (peek().kind == Tok::Comma) {
+          next();
+          continue;
+        }
+        if (peek().kind != Tok::RBracket) fail(peek(), "expected ',' or ']'");
+        next();
+        break;
+      }
+      rows.push_back(items(open));
+      break;
+    }
+    const std::size_t count = nested ? rows.size() * rows.front().size() : rows.front().size();
+    if (count > limits_.max_entries) fail(open, "matrix too large");
+    if (!nested) return column(rows.front());
+    Value out{rows.size(), rows.front().size(), {}};
+    for (auto& r : rows)
+      for (auto& e : r) out.entries.push_back(e);
+    return out;
+  }
+
+  // Scalar entries up to and including the closing ']'.
+  std::vector<GiNaC::ex> items(const Token& open) {
+    std::vector<GiNaC::ex> out;
+    for (;;) {
+      const Token at = peek();
+      if (at.kind == Tok::LBracket)
+        fail(at, "mixes rows and single entries: write every row as a list");
+      Value v = expr();
+      if (!v.is_scalar())
+        fail(at, "an entry of a list must be a scalar, not a " + v.shape() + " matrix");
+      out.push_back(v.entries[0]);
+      if (out.size() > limits_.max_entries) fail(open, "matrix too large");
+      if (peek().kind == Tok::Comma) {
+        next();
+        continue;
+      }
+      if (peek().kind != Tok::RBracket) fail(peek(), "expected ',' or ']'");
+      next();
+      return out;
+    }
+  }
+
+  // The vector and matrix functions of vector_algebra.h, with their arity.
+  Value algebra(const std::string& f, const std::vector<Value>& args, const Token& name,
+                const std::vector<Token>& arg_tokens) {
+    auto arity = [&](std::size_t lo, std::size_t hi, const std::string& usage) {
+      if (args.size() < lo || args.size() > hi) fail(name, f + "() takes " + usage);
+    };
+    try {
+      if (f == "rot") {
+        arity(2, 2, "an axis and an angle: rot(axis, angle)");
+        return rotation(args[0], args[1]);
+      }
+      if (f == "cross" || f == "dot") {
+        arity(2, 2, "two vectors");
+        return f == "cross" ? cross(args[0], args[1]) : dot(args[0], args[1]);
+      }
+      if (f == "skew" || f == "transpose" || f == "eye") {
+        arity(1, 1, "one argument");
+        if (f == "skew") return skew(args[0]);
+        if (f == "transpose") return transpose(args[0]);
+        return eye(args[0], limits_.max_entries);
+      }
+      if (f == "col" || f == "row") {
+        arity(2, 2, std::string("a matrix and a ") + (f == "col" ? "column" : "row") +
+                        " number (1-based)");
+        return f == "col" ? column_of(args[0], args[1]) : row_of(args[0], args[1]);
+      }
+      arity(2, 3, "a matrix, a row and a column (1-based), or a vector and an index");
+      return entry_of(args[0], args[1], args.size() == 3 ? &args[2] : nullptr);
+    } catch (const ShapeError& e) {
+      const int k = e.argument();
+      fail(k >= 0 && static_cast<std::size_t>(k) < arg_tokens.size() ? arg_tokens[k] : name,
+           e.what());
+    }
   }
 
   Value call(const Token& name) {
@@ -321,6 +428,8 @@ class Parser {
       break;
     }
     if (f == "hcat" || f == "vcat") return concatenate(f == "hcat", args, name, arg_tokens);
+    if (f != "sin" && f != "cos" && f != "tan" && f != "sqrt" && f != "exp")
+      return algebra(f, args, name, arg_tokens);
     if (args.size() != 1) fail(name, f + "() takes one argument");
     if (!args[0].is_scalar()) fail(arg_tokens[0], f + "() of a " + args[0].shape() + " matrix");
     const GiNaC::ex& a = args[0].entries[0];

@@ -5,12 +5,15 @@
 //   term    := unary (('*' | '/') unary)*
 //   unary   := ('+' | '-') unary | power
 //   power   := primary ('^' unary)?
-//   primary := number | name | name '(' expr (',' expr)* ')' | '(' expr ')'
+//   primary := number | name | name '(' expr (',' expr)* ')' | '(' expr ')' | list
+//   list    := '[' expr (',' expr)* ']'            (a column vector)
+//            | '[' list (',' list)* ']'            (a matrix written as rows)
 //
 // Numbers are exact: 7.29e-5 is the rational 729/10^7. `pi` is pi, `deg` is pi/180.
 // Functions: sin cos tan sqrt exp (scalar arguments), hcat(...) and vcat(...) (blocks
-// side by side / one above the other). `*` is the matrix product in the order written;
-// a 1x1 result is a scalar.
+// side by side / one above the other), and the vector algebra of vector_algebra.h: rot,
+// cross, dot, skew, transpose, eye, col, row, entry. `*` is the matrix product in the
+// order written; a 1x1 result is a scalar.
 #pragma once
 
 #include <map>

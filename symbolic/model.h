@@ -42,6 +42,7 @@ struct Parameter {
   std::string group;
   std::string latex;
   bool interest = true;
+  std::optional<double> typical;  ///< a typical magnitude (the `typical:` map)
   GiNaC::realsymbol symbol;
 };
 
@@ -74,6 +75,9 @@ struct Channel {
   std::string name;
   std::string text;          ///< the expression as written
   GiNaC::ex expression;      ///< built from the expression, definitions substituted
+                             ///< (with `linearize`, its first-order expansion)
+  GiNaC::ex exact;           ///< with `linearize`: the expression before the expansion;
+                             ///< the dropped part is exact - expression
   std::optional<double> noise;  ///< standard deviation
   int line = 0;              ///< where the expression is written (1-based; 0 unknown)
   int column = 0;
@@ -91,6 +95,7 @@ struct Model {
   std::vector<Group> groups;
   std::vector<Definition> definitions;
   std::vector<Channel> channels;
+  bool linearize = false;  ///< channels replaced by their first-order expansion at x = 0
 
   std::optional<std::size_t> find_angle(const std::string& name) const;
   std::optional<std::size_t> find_constant(const std::string& name) const;

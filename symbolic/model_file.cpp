@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 
+#include "symbolic/linearize.h"
 #include "symbolic/regressors.h"
 
 namespace harmonid::symbolic {
@@ -47,7 +48,7 @@ class Loader {
     if (!root.IsMap()) fail(root, "", "a model file must be a YAML mapping of keys");
     check_keys(root, "",
                {"name", "title", "source", "angles", "constants", "parameters", "interest", "latex",
-                "definitions", "measurements", "noise"});
+                "definitions", "measurements", "noise", "linearize", "typical"});
     m_.file = file_;
     load_header(root);
     load_angles(require(root, "angles", ""));
@@ -55,6 +56,8 @@ class Loader {
     load_parameters(require(root, "parameters", ""));
     if (root["interest"]) load_interest(root["interest"]);
     if (root["latex"]) load_latex(root["latex"]);
+    if (root["linearize"]) m_.linearize = boolean(root["linearize"], "linearize");
+    if (root["typical"]) load_typical(root["typical"]);
     load_constant_values();
     if (root["definitions"]) load_definitions(root["definitions"]);
     load_measurements(require(root, "measurements", ""));
@@ -300,6 +303,28 @@ class Loader {
         m_.constants[*c].latex = tex;
       else
         fail(it->first, path, "'" + name + "' is not a parameter, angle or constant of this model");
+    }
+  }
+
+  void load_typical(const YAML::Node& node) {
+    if (!m_.linearize)
+      fail(node, "typical",
+           "'typical' sizes the terms that linearization drops: it needs 'linearize: true'");
+    if (!node.IsMap())
+      fail(node, "typical", "'typical' maps parameters (or groups) to typical magnitudes");
+    check_keys(node, "typical", {});
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const std::string name = it->first.Scalar();
+      const std::string path = "typical." + name;
+      const double v = number(it->second, path);
+      if (!(v > 0)) fail(it->second, path, "a typical magnitude must be positive");
+      std::vector<std::size_t> members;
+      for (const auto& g : m_.groups)
+        if (g.name == name) members = g.members;
+      if (auto k = m_.find_parameter(name)) members = {*k};
+      if (members.empty())
+        fail(it->first, path, "'" + name + "' is neither a parameter group nor a parameter");
+      for (std::size_t k : members) m_.parameters[k].typical = v;
     }
   }
 
@@ -565,6 +590,16 @@ class Loader {
       if (!val.is_scalar())
         fail(v, path, "a measurement must be a scalar, but this is a " + val.shape() + " matrix");
       ch.expression = val.entries[0];
+      if (m_.linearize) {
+        std::vector<GiNaC::ex> params;
+        for (const auto& prm : m_.parameters) params.push_back(prm.symbol);
+        ch.exact = ch.expression;
+        try {
+          ch.expression = linearize(ch.exact, params).expression(params);
+        } catch (const NotLinearizable& e) {
+          fail(v, path, std::string("cannot linearize: ") + e.what());
+        }
+      }
       const Place p = at(v, path);
       ch.line = p.line;
       ch.column = p.column;

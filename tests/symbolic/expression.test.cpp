@@ -374,7 +374,8 @@ TEST_CASE("stray characters and incomplete expressions", "[symbolic][expression]
   check_error("*x", 1, "unexpected '*'");
   check_error("x*/y", 3, "unexpected '/'");
   check_error("()", 2, "unexpected ')'");
-  check_error("[x]", 1, "unexpected character '['");
+  check_error("{x}", 1, "unexpected character '{'");
+  check_error("]", 1, "unexpected ']'");
 }
 
 TEST_CASE("non-ASCII and control characters", "[symbolic][expression]") {
