@@ -281,7 +281,8 @@ TEST_CASE("harmonid models", "[cli]") {
   INFO("stderr: " << r.err);
   CHECK(r.status == 0);
   CHECK(r.err.empty());
-  CHECK_THAT(r.out, Catch::StartsWith("dtg-horizontal-stand "));
+  CHECK_THAT(r.out, Catch::Contains("dtg-horizontal-stand "));
+  CHECK_THAT(r.out, Catch::Contains("dtg-horizontal-stand-kinematic "));
   CHECK_THAT(r.out, Catch::Contains("DTG channel Y on a horizontally oriented two-axis stand"));
 }
 

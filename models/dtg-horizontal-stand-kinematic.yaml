@@ -1,0 +1,76 @@
+# The seed model (dtg-horizontal-stand.yaml, Yegorov & Al-Hussein (2005), eq. (1)) derived
+# by harmonid from the geometry of the stand instead of written out by hand.
+#
+# Frames. The local frame L is ENU (east, north, up): the Earth rate is
+# Omega_L = [0, U_N, U_L], gravity g_L = [0, 0, -1] in units of g. The outer axis of the
+# stand is horizontal at azimuth A (counted from north towards east): o = [sin(A), cos(A), 0];
+# u = [0, 0, 1] is up and v = o x u completes the triad. (v is the requirement's w; here w
+# names the drift group.) At zero angles the platform axes are P0 = [o | u | v]: X along the
+# outer axis, Y up, Z = X x Y.
+#
+# Orientation. The columns of P are the instrument's axes in L:
+#   P = rot(v, er3) rot(o, er1)        levelling errors of the base (about v and about o)
+#       rot(o, alpha2)                 the outer rotation
+#       rot(v, gP)                     the non-orthogonality of the inner to the outer axis
+#       rot(u, alpha1)                 the inner rotation
+#       P0 rot(X, PsiX) rot(Z, PsiZ)   the instrument's mounting misalignment (body frame)
+# The channel's input axis is the instrument's Y axis, the second column of P; the specific
+# force in the instrument's axes is g_B = P^T g_L, and the drift model is the seed's
+# w0 + wX gX + wY gY + wZ gZ + wYZ gY gZ. `linearize: true` keeps the first order in all
+# parameters (drifts and stand errors alike), which reproduces eq. (1) term by term; the
+# tests check that every regressor and the known term equal the seed's exactly.
+name: dtg-horizontal-stand-kinematic
+title: DTG channel Y on a horizontally oriented two-axis stand, derived from the geometry
+source: Yegorov & Al-Hussein (2005), eq. (1), derived from the stand kinematics
+
+angles:
+  alpha1: {latex: '\alpha_1', description: rotation about the inner axis}
+  alpha2: {latex: '\alpha_2', description: rotation about the outer (horizontal) axis}
+  A:      {latex: 'A', description: azimuth of the outer axis, fixed: true}
+
+constants:
+  Omega: {value: 15.041067, latex: '\Omega', description: 'Earth rate, deg/h'}
+  phi:   {value: 55.75*deg, latex: '\varphi', description: latitude}
+  U_N:   {value: Omega*cos(phi), latex: 'U_N', description: horizontal (north) component of the Earth rate}
+  U_L:   {value: Omega*sin(phi), latex: 'U_L', description: vertical component of the Earth rate}
+
+parameters:
+  w:     [w0, wX, wY, wZ, wYZ]
+  gamma: [er1, er3, gP, PsiX, PsiZ]
+interest: [w]
+
+latex:
+  w0: '\omega_0'
+  wX: '\omega_X'
+  wY: '\omega_Y'
+  wZ: '\omega_Z'
+  wYZ: '\omega_{YZ}'
+  er1: '\varepsilon_{r1}'
+  er3: '\varepsilon_{r3}'
+  gP: '\gamma_P'
+  PsiX: '\Psi_X'
+  PsiZ: '\Psi_Z'
+
+linearize: true
+typical:          # deg/h for the drifts, radians (about 3.4 arcmin) for the stand errors
+  w: 0.5
+  gamma: 0.001
+
+definitions:
+  Omega_L: [0, U_N, U_L]
+  g_L: [0, 0, -1]
+  o: [sin(A), cos(A), 0]
+  u: [0, 0, 1]
+  v: cross(o, u)
+  P0: hcat(o, u, v)
+  P: rot(v, er3) * rot(o, er1) * rot(o, alpha2) * rot(v, gP) * rot(u, alpha1) * P0 * rot([1, 0, 0], PsiX) * rot([0, 0, 1], PsiZ)
+  g_B: transpose(P) * g_L
+  gX: entry(g_B, 1)
+  gY: entry(g_B, 2)
+  gZ: entry(g_B, 3)
+
+measurements:
+  I_Y: dot(col(P, 2), Omega_L) + w0 + wX*gX + wY*gY + wZ*gZ + wYZ*gY*gZ
+
+noise:
+  I_Y: 0.01
