@@ -75,7 +75,7 @@ class Checker {
     add("linearization", l.derivatives_agree,
         fmt::format("regressors against central differences of the exact measurement at {} "
                     "positions: largest relative difference {:.2e}",
-                    l.points, l.derivative_error));
+                    l.derivative_points, l.derivative_error));
   }
 
   std::size_t positions_needed() const {

@@ -1,5 +1,6 @@
 #include "numeric/linearization.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -15,6 +16,7 @@ LinearizationCheck check_linearization(const symbolic::Model& model,
                                        unsigned seed, std::size_t points) {
   LinearizationCheck out;
   out.points = points;
+  out.derivative_points = std::min<std::size_t>(points, 8);
   std::mt19937 gen(seed);
   symbolic::SymbolValues values;
   for (const auto& c : model.constants) values[c.symbol] = constants.at(c.name);
@@ -30,6 +32,8 @@ LinearizationCheck check_linearization(const symbolic::Model& model,
     for (const auto& ch : model.channels) out.dropped.push_back(DroppedTerms{ch.name, 0, 0, ch.noise});
 
   constexpr double h = 1e-5;
+  // Central differences cost two exact evaluations per parameter: a few positions suffice.
+  const std::size_t derivative_points = std::min<std::size_t>(points, 8);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::bernoulli_distribution sign(0.5);
   for (std::size_t k = 0; k < points; ++k) {
@@ -44,6 +48,7 @@ LinearizationCheck check_linearization(const symbolic::Model& model,
       for (const auto& p : model.parameters) values[p.symbol] = 0;
       const double f0 = symbolic::evaluate_double(ch.exact, values);
       for (const auto& p : model.parameters) {
+        if (k >= derivative_points) break;
         values[p.symbol] = h;
         const double plus = symbolic::evaluate_double(ch.exact, values);
         const double lin = symbolic::evaluate_double(ch.expression, values);

@@ -1,7 +1,8 @@
 // Numeric companions of `linearize: true` (symbolic/linearize.h), at random positions of
 // the stand and the constants' values:
 //  - the regressors of the expansion equal the derivatives of the exact measurement at
-//    x = 0, by central differences  (f(h e_p) - f(-h e_p)) / 2h,  h = 1e-5;
+//    x = 0, by central differences  (f(h e_p) - f(-h e_p)) / 2h,  h = 1e-5 (at the first 8
+//    positions);
 //  - the size of what the expansion drops: with every parameter at +-its `typical`
 //    magnitude (random signs), max over the positions of |exact - linear| beside
 //    max |linear - f(0)| (the parameters' own contribution) and the channel's noise.
@@ -24,7 +25,8 @@ struct DroppedTerms {
 };
 
 struct LinearizationCheck {
-  std::size_t points = 0;
+  std::size_t points = 0;             ///< positions for the dropped terms
+  std::size_t derivative_points = 0;  ///< positions for the central differences
   double derivative_error = 0;  ///< max |central difference - regressor| / (1 + scale)
   bool derivatives_agree = false;
   std::vector<DroppedTerms> dropped;   ///< empty when no parameter has a typical value

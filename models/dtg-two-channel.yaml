@@ -1,0 +1,77 @@
+# Both channels of a dynamically tuned gyroscope (DTG) on the seed's stand: outer axis
+# horizontal at azimuth A, inner axis vertical at zero angles (see
+# dtg-horizontal-stand-kinematic.yaml for the frames and the rotations, which are the same).
+#
+# A DTG has two input axes perpendicular to its spin axis. Here the spin axis is the
+# instrument's X axis: channel I_Y senses the rate about Y (the seed's channel, the inner
+# axis), channel I_Z the rate about Z. Each channel has its own drift model of the seed's
+# form (bias, g-sensitive terms, one anisoelastic term in gY*gZ), and both see the same
+# stand errors: levelling er1, er3, non-orthogonality gP, mounting PsiX, PsiZ.
+#
+# What harmonid finds (tests/models/stand_library.test.cpp records it): all 15 parameters
+# are identifiable for every azimuth A (rank 15; the seed's single channel has rank 8 of
+# 10). Channel I_Z sees er3 and gP through sin(alpha1) (U_L*sin(alpha1) and
+# U_L*sin(alpha1)*cos(alpha2)), which channel I_Y lacks: that pins them and separates the
+# seed's pairs w0/gP and wY/er3. The rank holds unless U_L = 0 or U_N = 0; grid programs
+# need 3 distinct values of each angle. By alpha1 the parameters split into two blocks,
+# four at A = 90 deg.
+name: dtg-two-channel
+title: Both channels of a DTG on a horizontally oriented two-axis stand
+source: the seed's stand kinematics (Yegorov & Al-Hussein, 2005), two channels
+
+angles:
+  alpha1: {latex: '\alpha_1', description: rotation about the inner axis}
+  alpha2: {latex: '\alpha_2', description: rotation about the outer (horizontal) axis}
+  A:      {latex: 'A', description: azimuth of the outer axis, fixed: true}
+
+constants:
+  Omega: {value: 15.041067, latex: '\Omega', description: 'Earth rate, deg/h'}
+  phi:   {value: 55.75*deg, latex: '\varphi', description: latitude}
+  U_N:   {value: Omega*cos(phi), latex: 'U_N', description: horizontal (north) component of the Earth rate}
+  U_L:   {value: Omega*sin(phi), latex: 'U_L', description: vertical component of the Earth rate}
+
+parameters:
+  w:     [w0, wX, wY, wZ, wYZ]
+  d:     [d0, dX, dY, dZ, dYZ]
+  gamma: [er1, er3, gP, PsiX, PsiZ]
+interest: [w, d]
+
+latex:
+  w0: '\omega_0'
+  wX: '\omega_X'
+  wY: '\omega_Y'
+  wZ: '\omega_Z'
+  wYZ: '\omega_{YZ}'
+  d0: '\delta_0'
+  dX: '\delta_X'
+  dY: '\delta_Y'
+  dZ: '\delta_Z'
+  dYZ: '\delta_{YZ}'
+  er1: '\varepsilon_{r1}'
+  er3: '\varepsilon_{r3}'
+  gP: '\gamma_P'
+  PsiX: '\Psi_X'
+  PsiZ: '\Psi_Z'
+
+linearize: true
+typical: {w: 0.5, d: 0.5, gamma: 0.001}
+
+definitions:
+  Omega_L: [0, U_N, U_L]
+  g_L: [0, 0, -1]
+  o: [sin(A), cos(A), 0]
+  u: [0, 0, 1]
+  v: cross(o, u)
+  P: rot(v, er3) * rot(o, er1) * rot(o, alpha2) * rot(v, gP) * rot(u, alpha1) * hcat(o, u, v) * rot([1, 0, 0], PsiX) * rot([0, 0, 1], PsiZ)
+  g_B: transpose(P) * g_L
+  gX: entry(g_B, 1)
+  gY: entry(g_B, 2)
+  gZ: entry(g_B, 3)
+
+measurements:
+  I_Y: dot(col(P, 2), Omega_L) + w0 + wX*gX + wY*gY + wZ*gZ + wYZ*gY*gZ
+  I_Z: dot(col(P, 3), Omega_L) + d0 + dX*gX + dY*gY + dZ*gZ + dYZ*gY*gZ
+
+noise:
+  I_Y: 0.01
+  I_Z: 0.01

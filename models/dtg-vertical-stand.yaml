@@ -1,0 +1,77 @@
+# The seed's instrument (one DTG channel, input axis the instrument's Y axis) on a
+# two-axis stand whose outer axis is vertical.
+#
+# Geometry. ENU local frame, Omega_L = [0, U_N, U_L], g_L = [0, 0, -1] in g. The outer axis
+# is vertical: alpha2 turns the stand in azimuth (so a separate azimuth angle would only
+# shift alpha2 and is left out). The inner axis is horizontal, along east at alpha2 = 0;
+# alpha1 turns the instrument about it. At zero angles the instrument's X axis lies along
+# the inner axis, Y is up, Z = X x Y (south): P0 = [e | u | -n].
+#   P = rot(e, e1) rot(n, e2)      levelling errors of the base, about east and north
+#       rot(u, alpha2)             the outer (vertical) rotation
+#       rot(n, gP)                 non-orthogonality: the inner axis tilted out of the
+#                                  horizontal plane (about the stand's own north axis)
+#       rot(e, alpha1)             the inner rotation
+#       P0 rot(X, PsiX) rot(Z, PsiZ)   mounting misalignment
+# The channel is the seed's: I_Y = dot(col(P, 2), Omega_L) + w0 + wX gX + wY gY + wZ gZ
+# + wYZ gY gZ with g_B = P^T g_L, linearized in all parameters.
+#
+# What harmonid finds (tests/models/stand_library.test.cpp records it): rank 9 of 10. The
+# instrument's X axis lies along the inner axis, which stays horizontal, so gX = 0 in
+# every position and wX does not enter the measurement: a stand with a vertical outer axis
+# cannot calibrate it, whatever the program (the seed's horizontal stand can). The other
+# nine parameters, the levelling errors included, are identifiable unless U_L = 0 or
+# U_N = 0. The blocks by alpha1 are [w0, PsiZ] (constant), [wY, wZ, e1, e2, gP, PsiX]
+# (sin, cos alpha1) and [wYZ] alone (through sin(2*alpha1), since gY*gZ =
+# -sin(2*alpha1)/2); grid programs need 4 values of alpha1 (for that second harmonic) and
+# 3 of alpha2.
+name: dtg-vertical-stand
+title: DTG channel Y on a two-axis stand with a vertical outer axis
+source: stand kinematics, the seed's drift model (Yegorov & Al-Hussein, 2005)
+
+angles:
+  alpha1: {latex: '\alpha_1', description: rotation about the inner (horizontal) axis}
+  alpha2: {latex: '\alpha_2', description: rotation about the outer (vertical) axis}
+
+constants:
+  Omega: {value: 15.041067, latex: '\Omega', description: 'Earth rate, deg/h'}
+  phi:   {value: 55.75*deg, latex: '\varphi', description: latitude}
+  U_N:   {value: Omega*cos(phi), latex: 'U_N', description: horizontal (north) component of the Earth rate}
+  U_L:   {value: Omega*sin(phi), latex: 'U_L', description: vertical component of the Earth rate}
+
+parameters:
+  w:     [w0, wX, wY, wZ, wYZ]
+  gamma: [e1, e2, gP, PsiX, PsiZ]
+interest: [w]
+
+latex:
+  w0: '\omega_0'
+  wX: '\omega_X'
+  wY: '\omega_Y'
+  wZ: '\omega_Z'
+  wYZ: '\omega_{YZ}'
+  e1: '\varepsilon_1'
+  e2: '\varepsilon_2'
+  gP: '\gamma_P'
+  PsiX: '\Psi_X'
+  PsiZ: '\Psi_Z'
+
+linearize: true
+typical: {w: 0.5, gamma: 0.001}
+
+definitions:
+  Omega_L: [0, U_N, U_L]
+  g_L: [0, 0, -1]
+  e: [1, 0, 0]
+  n: [0, 1, 0]
+  u: [0, 0, 1]
+  P: rot(e, e1) * rot(n, e2) * rot(u, alpha2) * rot(n, gP) * rot(e, alpha1) * hcat(e, u, -n) * rot([1, 0, 0], PsiX) * rot([0, 0, 1], PsiZ)
+  g_B: transpose(P) * g_L
+  gX: entry(g_B, 1)
+  gY: entry(g_B, 2)
+  gZ: entry(g_B, 3)
+
+measurements:
+  I_Y: dot(col(P, 2), Omega_L) + w0 + wX*gX + wY*gY + wZ*gZ + wYZ*gY*gZ
+
+noise:
+  I_Y: 0.01

@@ -1,0 +1,87 @@
+# A gyro triad on a three-axis stand, calibrated by the Earth rate alone.
+#
+# Geometry. ENU local frame, Omega_L = [0, U_N, U_L]. The stand's outer axis is vertical
+# (alpha3, azimuth), its middle axis horizontal (alpha2, about the stand's x axis, east at
+# alpha3 = 0), its inner axis perpendicular to both (alpha1, about the platform's y axis);
+# at zero angles the triad's axes X, Y, Z are east, north, up:
+#   P = rot(e, e1) rot(n, e2)                  levelling errors of the base
+#       rot(u, alpha3) rot(e, alpha2) rot(n, alpha1)
+# The rate in the triad's axes is w_B = P^T Omega_L.
+#
+# Error model of gyro i (deg/h): W_i = b_i + (e_i + N_i) . w_B, with N = the matrix of
+# scale-factor errors s_i (diagonal) and misalignments m_ij (off-diagonal), so that the six
+# misalignments also absorb a mounting error of the triad on the platform (a small
+# rotation is an antisymmetric N, indistinguishable from it, so it is not a separate
+# parameter). Linearized in all parameters (the products of the levelling errors with the
+# scale factors and misalignments are dropped).
+#
+# What harmonid finds (tests/models/stand_library.test.cpp): over the continuum of the
+# three angles all 14 parameters, the levelling errors included, are identifiable: the
+# entries of P^T v for different fixed vectors v are independent functions of the angles,
+# and the levelling errors turn the Earth rate by a small fixed rotation that the triad's
+# errors, fixed in the body, cannot mimic. The one condition is U_L != 0: at the equator
+# the Earth rate points north, and the levelling error e2 about north does not turn it
+# (rank 13). The block decomposition by alpha1 separates [bX, mXY], [bZ, mZY] and
+# [mYX, mYZ] from the rest.
+name: gyro-triad-three-axis
+title: Gyro triad on a three-axis stand (Earth rate)
+source: stand kinematics
+
+angles:
+  alpha1: {latex: '\alpha_1', description: rotation about the inner axis}
+  alpha2: {latex: '\alpha_2', description: rotation about the middle (horizontal) axis}
+  alpha3: {latex: '\alpha_3', description: rotation about the outer (vertical) axis}
+
+constants:
+  Omega: {value: 15.041067, latex: '\Omega', description: 'Earth rate, deg/h'}
+  phi:   {value: 55.75*deg, latex: '\varphi', description: latitude}
+  U_N:   {value: Omega*cos(phi), latex: 'U_N', description: horizontal (north) component of the Earth rate}
+  U_L:   {value: Omega*sin(phi), latex: 'U_L', description: vertical component of the Earth rate}
+
+parameters:
+  b: [bX, bY, bZ]
+  s: [sX, sY, sZ]
+  m: [mXY, mXZ, mYX, mYZ, mZX, mZY]
+  lev: [e1, e2]
+interest: [b, s, m]
+
+latex:
+  bX: 'b_X'
+  bY: 'b_Y'
+  bZ: 'b_Z'
+  sX: 's_X'
+  sY: 's_Y'
+  sZ: 's_Z'
+  mXY: 'm_{XY}'
+  mXZ: 'm_{XZ}'
+  mYX: 'm_{YX}'
+  mYZ: 'm_{YZ}'
+  mZX: 'm_{ZX}'
+  mZY: 'm_{ZY}'
+  e1: '\varepsilon_1'
+  e2: '\varepsilon_2'
+
+linearize: true
+typical: {b: 0.5, s: 0.001, m: 0.001, lev: 0.001}
+
+definitions:
+  Omega_L: [0, U_N, U_L]
+  e: [1, 0, 0]
+  n: [0, 1, 0]
+  u: [0, 0, 1]
+  P: rot(e, e1) * rot(n, e2) * rot(u, alpha3) * rot(e, alpha2) * rot(n, alpha1)
+  w_B: transpose(P) * Omega_L
+  N: [[1 + sX, mXY, mXZ],
+      [mYX, 1 + sY, mYZ],
+      [mZX, mZY, 1 + sZ]]
+  W: N * w_B + b
+
+measurements:
+  W_X: entry(W, 1)
+  W_Y: entry(W, 2)
+  W_Z: entry(W, 3)
+
+noise:
+  W_X: 0.01
+  W_Y: 0.01
+  W_Z: 0.01

@@ -1,0 +1,89 @@
+# A full strapdown block on the seed's two-axis stand: a gyro triad and an accelerometer
+# triad with their error models and the stand's errors, as one model with six channels.
+#
+# Geometry (as in dtg-horizontal-stand-kinematic.yaml). ENU local frame; Earth rate
+# Omega_L = [0, U_N, U_L] (deg/h); specific force at rest f_L = [0, 0, 1] (g, up). The
+# outer axis is horizontal at azimuth A: o = [sin(A), cos(A), 0], u = up, v = o x u;
+#   P = rot(v, er3) rot(o, er1)    levelling errors of the base
+#       rot(o, alpha2) rot(v, gP) rot(u, alpha1) [o | u | v]
+# (outer rotation, non-orthogonality of the axes, inner rotation). w_B = P^T Omega_L and
+# f_B = P^T f_L are the rate and the specific force in the block's axes.
+#
+# Error models (both triads referenced to the block's axes, so that a mounting error of
+# the block on the stand is part of the misalignments and not a separate parameter):
+#   gyros          W_i = bg_i + (e_i + Ng_i) . w_B   (bias, scale factors, misalignments)
+#   accelerometers F_i = ba_i + (e_i + Na_i) . f_B   (the same for the accelerometers)
+# Linearized in all 27 parameters.
+#
+# What harmonid finds (tests/models/stand_library.test.cpp records it): all 27 parameters
+# are identifiable for every azimuth A and, unlike the single DTG channel, for all values
+# of the constants (no single factor such as U_L lowers the rank; only the Earth rate
+# vanishing altogether, U_N = U_L = 0, would hide the gyros' scale factors and
+# misalignments, a condition of codimension two): the accelerometers see the levelling
+# errors er1, er3 and the non-orthogonality gP through gravity, so the gyros' Earth-rate
+# terms no longer have to separate them. By alpha1 the parameters fall into 8 blocks;
+# grid programs need only 2 distinct values of each angle over the continuum of the
+# other (the per-angle bound of harmonid analyze). At typical magnitudes (1e-3 for the
+# errors, 0.5 deg/h for the gyro biases) the linearization drops less than 1e-4 deg/h and
+# 1e-5 g, well below the noise.
+name: strapdown-two-axis
+title: Strapdown block (gyro and accelerometer triads) on a two-axis stand
+source: stand kinematics
+
+angles:
+  alpha1: {latex: '\alpha_1', description: rotation about the inner axis}
+  alpha2: {latex: '\alpha_2', description: rotation about the outer (horizontal) axis}
+  A:      {latex: 'A', description: azimuth of the outer axis, fixed: true}
+
+constants:
+  Omega: {value: 15.041067, latex: '\Omega', description: 'Earth rate, deg/h'}
+  phi:   {value: 55.75*deg, latex: '\varphi', description: latitude}
+  U_N:   {value: Omega*cos(phi), latex: 'U_N', description: horizontal (north) component of the Earth rate}
+  U_L:   {value: Omega*sin(phi), latex: 'U_L', description: vertical component of the Earth rate}
+
+parameters:
+  bg: [bgX, bgY, bgZ]
+  sg: [sgX, sgY, sgZ]
+  mg: [mgXY, mgXZ, mgYX, mgYZ, mgZX, mgZY]
+  ba: [baX, baY, baZ]
+  sa: [saX, saY, saZ]
+  ma: [maXY, maXZ, maYX, maYZ, maZX, maZY]
+  stand: [er1, er3, gP]
+interest: [bg, sg, mg, ba, sa, ma]
+
+linearize: true
+typical: {bg: 0.5, sg: 0.001, mg: 0.001, ba: 0.001, sa: 0.001, ma: 0.001, stand: 0.001}
+
+definitions:
+  Omega_L: [0, U_N, U_L]
+  f_L: [0, 0, 1]
+  o: [sin(A), cos(A), 0]
+  u: [0, 0, 1]
+  v: cross(o, u)
+  P: rot(v, er3) * rot(o, er1) * rot(o, alpha2) * rot(v, gP) * rot(u, alpha1) * hcat(o, u, v)
+  w_B: transpose(P) * Omega_L
+  f_B: transpose(P) * f_L
+  Ng: [[1 + sgX, mgXY, mgXZ],
+       [mgYX, 1 + sgY, mgYZ],
+       [mgZX, mgZY, 1 + sgZ]]
+  Na: [[1 + saX, maXY, maXZ],
+       [maYX, 1 + saY, maYZ],
+       [maZX, maZY, 1 + saZ]]
+  W: Ng * w_B + bg
+  F: Na * f_B + ba
+
+measurements:
+  W_X: entry(W, 1)
+  W_Y: entry(W, 2)
+  W_Z: entry(W, 3)
+  F_X: entry(F, 1)
+  F_Y: entry(F, 2)
+  F_Z: entry(F, 3)
+
+noise:
+  W_X: 0.01
+  W_Y: 0.01
+  W_Z: 0.01
+  F_X: 0.0001
+  F_Y: 0.0001
+  F_Z: 0.0001

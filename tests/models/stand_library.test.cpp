@@ -1,0 +1,191 @@
+// The stand library (models/): each model's analysis as harmonid derives it, confirmed by
+// the numeric checks; the six-position accelerometer program; reports for every model.
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "cli/common.h"
+#include "cli/report.h"
+#include "cli/verify.h"
+#include "fixtures/models.h"
+#include "numeric/checks.h"
+#include "reports/json.h"
+#include "symbolic/analysis.h"
+#include "symbolic/model_file.h"
+
+using namespace harmonid;
+using harmonid::testing::shipped_model_path;
+using Json = reports::Json;
+
+namespace {
+
+struct Loaded {
+  symbolic::Model model;
+  Json json;  ///< analyze --json, with the numeric checks
+};
+
+Loaded analyze_shipped(const std::string& name, const std::map<std::string, double>& fix = {}) {
+  Loaded out{symbolic::load_model_file(shipped_model_path(name)), {}};
+  symbolic::AnalysisOptions o;
+  o.fix = fix;
+  const symbolic::Analysis a = symbolic::analyze(out.model, o);
+  const numeric::NumericChecks c = numeric::check_analysis(a, out.model.constant_values(), 1);
+  out.json = reports::analysis_json(a, &c);
+  return out;
+}
+
+std::vector<std::vector<std::string>> blocks(const Json& j) {
+  std::vector<std::vector<std::string>> out;
+  for (const auto& b : j["blocks"]) out.push_back(b["parameters"].get<std::vector<std::string>>());
+  return out;
+}
+
+std::vector<std::string> strings(const Json& j) { return j.get<std::vector<std::string>>(); }
+
+void checks_pass(const Json& j) {
+  INFO(j["numeric_checks"].dump(1));
+  CHECK(j["numeric_checks"]["all_passed"].get<bool>());
+}
+
+using Blocks = std::vector<std::vector<std::string>>;
+
+}  // namespace
+
+TEST_CASE("library: both DTG channels share the stand errors", "[models][library]") {
+  const Loaded l = analyze_shipped("dtg-two-channel");
+  const Json& j = l.json;
+  checks_pass(j);
+  // The second channel sees er3 and gP through sin(alpha1) (U_L*sin(alpha1) and
+  // U_L*sin(alpha1)*cos(alpha2)), which channel I_Y lacks: that pins them and separates
+  // the seed's pairs w0/gP and wY/er3, for every azimuth.
+  CHECK(j["rank"] == 15);
+  CHECK(j["null_space"].empty());
+  CHECK(j["identifiable_combinations"].empty());
+  CHECK(j["interest_identifiable"].get<bool>());
+  CHECK(strings(j["degenerate_when"]) == std::vector<std::string>{"U_L", "U_N"});
+  CHECK(j["invariance"][0]["generic"].get<bool>());
+  CHECK(j["min_distinct_values"]["alpha1"] == 3);
+  CHECK(j["min_distinct_values"]["alpha2"] == 3);
+  CHECK(blocks(j) == Blocks{{"w0", "wY", "dX", "dZ", "dYZ", "er1", "er3", "gP"},
+                            {"wX", "wZ", "wYZ", "d0", "dY", "PsiX", "PsiZ"}});
+  // At A = 90 deg the rank stays 15 and the blocks split further.
+  const Loaded at90 = analyze_shipped("dtg-two-channel", {{"A", 90}});
+  checks_pass(at90.json);
+  CHECK(at90.json["rank"] == 15);
+  CHECK(blocks(at90.json) == Blocks{{"w0", "wY", "dZ", "dYZ", "er1"},
+                                    {"wX", "PsiZ"},
+                                    {"wZ", "wYZ", "d0", "dY", "PsiX"},
+                                    {"dX", "er3", "gP"}});
+}
+
+TEST_CASE("library: DTG on a stand with a vertical outer axis", "[models][library]") {
+  const Loaded l = analyze_shipped("dtg-vertical-stand");
+  const Json& j = l.json;
+  checks_pass(j);
+  // The instrument's X axis lies along the inner axis, which stays horizontal: gX = 0 in
+  // every position, so wX does not enter the measurement at all.
+  CHECK(j["rank"] == 9);
+  REQUIRE(j["null_space"].size() == 1);
+  CHECK(j["null_space"][0] == Json({{"wX", "1"}}));
+  CHECK_FALSE(j["interest_identifiable"].get<bool>());
+  CHECK(strings(j["degenerate_when"]) == std::vector<std::string>{"U_L", "U_N"});
+  CHECK(j["min_distinct_values"]["alpha1"] == 4);
+  CHECK(j["min_distinct_values"]["alpha2"] == 3);
+  // The anisoelastic term gY*gZ = -sin(2*alpha1)/2 has its own harmonic of alpha1.
+  CHECK(blocks(j) == Blocks{{"w0", "PsiZ"}, {"wY", "wZ", "e1", "e2", "gP", "PsiX"}, {"wYZ"}});
+}
+
+TEST_CASE("library: gyro triad on a three-axis stand", "[models][library]") {
+  const Loaded l = analyze_shipped("gyro-triad-three-axis");
+  const Json& j = l.json;
+  checks_pass(j);
+  CHECK(j["rank"] == 14);
+  CHECK(j["null_space"].empty());
+  CHECK(j["interest_identifiable"].get<bool>());
+  // At the equator the Earth rate points north and e2 (about north) does not turn it.
+  CHECK(strings(j["degenerate_when"]) == std::vector<std::string>{"U_L"});
+  CHECK(blocks(j) == Blocks{{"bX", "mXY"},
+                            {"bY", "sX", "sY", "sZ", "mXZ", "mZX", "e1", "e2"},
+                            {"bZ", "mZY"},
+                            {"mYX", "mYZ"}});
+  // With two angles over the continuum, one value of the third suffices.
+  CHECK(j["min_distinct_values"]["alpha1"] == 1);
+  CHECK(j["min_distinct_values"]["alpha3"] == 1);
+}
+
+TEST_CASE("library: accelerometer triad and the six-position test", "[models][library]") {
+  const Loaded l = analyze_shipped("accelerometer-triad-six-position");
+  const Json& j = l.json;
+  checks_pass(j);
+  CHECK(j["rank"] == 18);
+  CHECK(j["null_space"].empty());
+  CHECK(j["degenerate_when"].empty());
+  CHECK(j["min_distinct_values"]["alpha1"] == 2);
+  CHECK(j["min_distinct_values"]["alpha2"] == 4);
+
+  // The classic six-position program: bias and misalignments identified; the scale factor
+  // only together with the cubic coefficient, since f^3 = f at +-1 g.
+  cli::VerifyOptions o;
+  o.model = "accelerometer-triad-six-position";
+  o.program = std::string(HARMONID_TEST_MODELS) + "/programs/accelerometer-six-position.csv";
+  o.json = "";
+  std::ostringstream text;
+  CHECK(cli::run_verify(o, text) == cli::kNegative);
+  const std::string out = text.str();
+  CHECK_THAT(out, Catch::Contains("Rank 15 of 18"));
+  CHECK_THAT(out, Catch::Contains("sY and cY merge (sY - cY is hidden)"));
+  CHECK_THAT(out, Catch::Contains("sX and cX merge (sX - cX is hidden)"));
+  CHECK_THAT(out, Catch::Contains("sZ and cZ merge (sZ - cZ is hidden)"));
+  CHECK_THAT(out, Catch::Contains("parameters of interest NOT identifiable (sX, sY and sZ)"));
+  // Biases and misalignments: std = noise/sqrt(4) and noise/sqrt(2) (four and two
+  // positions carry them), quadratic terms noise*sqrt(3)/2.
+  CHECK_THAT(out, Catch::Contains("bX    yes       yes           5e-05"));
+  CHECK_THAT(out, Catch::Contains("mXY   yes       yes           7.071e-05"));
+  CHECK_THAT(out, Catch::Contains("qX    no        yes           8.66e-05"));
+}
+
+TEST_CASE("library: a full strapdown block on a two-axis stand", "[models][library]") {
+  const Loaded l = analyze_shipped("strapdown-two-axis");
+  const Json& j = l.json;
+  checks_pass(j);
+  REQUIRE(l.model.channels.size() == 6);
+  CHECK(j["parameters"].size() == 27);
+  CHECK(j["rank"] == 27);
+  CHECK(j["null_space"].empty());
+  CHECK(j["interest_identifiable"].get<bool>());
+  CHECK(j["degenerate_when"].empty());
+  CHECK(j["invariance"][0]["generic"].get<bool>());
+  CHECK(j["min_distinct_values"]["alpha1"] == 2);
+  CHECK(j["min_distinct_values"]["alpha2"] == 2);
+  CHECK(blocks(j).size() == 8);
+  // The linearization drops terms far below the noise at the typical magnitudes.
+  for (const auto& d : j["linearization"]["dropped"]) {
+    INFO(d.dump());
+    CHECK(d["max_dropped"].get<double>() < 0.1 * d["noise"].get<double>());
+  }
+}
+
+TEST_CASE("library: every shipped model gives a report", "[models][library][report]") {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("harmonid-library-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  for (const std::string name : {"dtg-horizontal-stand-kinematic", "dtg-two-channel",
+                                 "dtg-vertical-stand", "gyro-triad-three-axis",
+                                 "accelerometer-triad-six-position", "strapdown-two-axis"}) {
+    INFO(name);
+    cli::ReportOptions o;
+    o.model = name;
+    o.output = (dir / (name + ".tex")).string();
+    std::ostringstream out;
+    CHECK(cli::run_report(o, out) == cli::kOk);
+    std::ifstream in(o.output);
+    std::stringstream tex;
+    tex << in.rdbuf();
+    CHECK_THAT(tex.str(), Catch::Contains("\\end{document}"));
+  }
+  std::filesystem::remove_all(dir);
+}
