@@ -189,3 +189,26 @@ TEST_CASE("library: every shipped model gives a report", "[models][library][repo
   }
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("library: the README's example of a new stand works as described", "[models][library]") {
+  std::ifstream in(std::string(HARMONID_TEST_MODELS) + "/../README.md");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string readme = ss.str();
+  const auto start = readme.find("```yaml\nname: my-stand");
+  REQUIRE(start != std::string::npos);
+  const auto end = readme.find("```\n", start + 8);
+  const symbolic::Model m =
+      symbolic::load_model_text(readme.substr(start + 8, end - start - 8), "README.md");
+  const symbolic::Analysis a = symbolic::analyze(m);
+  const numeric::NumericChecks c = numeric::check_analysis(a, m.constant_values(), 1);
+  const Json j = reports::analysis_json(a, &c);
+  checks_pass(j);
+  CHECK(j["rank"] == 4);
+  CHECK(strings(j["degenerate_when"]) == std::vector<std::string>{"U_N"});
+  const Json& k = j["parameters"][1]["harmonics"];
+  REQUIRE(k.size() == 1);
+  CHECK(k[0]["term"] == "cos(alpha1)");
+  CHECK(k[0]["coefficient"] == "-1");
+  CHECK(j["linearization"]["dropped"][0]["max_dropped"].get<double>() < 1e-3);
+}
