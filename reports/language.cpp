@@ -56,6 +56,28 @@ const Table& table() {
                           "Уравнение измерений канала {} в записи модели:"}},
       {"model.where", {"where", "где"}},
       {"model.vectors", {"The parameter vectors:", "Векторы параметров:"}},
+      {"model.linearized",
+       {"These equations are the exact measurements. The model asks for linearization: "
+        "harmonid replaces each of them by its first-order Taylor expansion in all parameters "
+        "about zero, dropping the products of two or more parameters, as the measurement "
+        "equation arises from the kinematics of the stand. The regressors below are those of "
+        "the expansion; the numeric checks compare them with central differences of the exact "
+        "measurements.",
+        "Эти уравнения описывают измерения точно. Модель требует линеаризации: harmonid "
+        "заменяет каждое из них разложением Тейлора первого порядка по всем параметрам в "
+        "окрестности нуля, отбрасывая произведения двух и более параметров, --- так уравнение "
+        "измерений получается из кинематики стенда. Приведённые ниже регрессоры относятся к "
+        "этому разложению; численная проверка сравнивает их с центральными разностями точных "
+        "измерений."}},
+      {"model.dropped",
+       {"With every parameter at $\\pm$ its typical magnitude (random signs, {} random "
+        "positions), the terms dropped by the linearization are at most:",
+        "При параметрах, равных по модулю типичным значениям (случайные знаки, {} случайных "
+        "положений), отброшенные линеаризацией слагаемые не превосходят:"}},
+      {"dropped.channel", {"Channel", "Канал"}},
+      {"dropped.dropped", {"Dropped terms", "Отброшенные слагаемые"}},
+      {"dropped.linear", {"First-order part", "Слагаемые первого порядка"}},
+      {"dropped.noise", {"Noise", "Шум"}},
       {"model.constants", {"The constants:", "Константы:"}},
       {"regressors.intro",
        {"Multiplying out the measurement equation gives each parameter's coefficient, its "
@@ -267,7 +289,8 @@ std::string check_name(Lang lang, const std::string& name) {
       {"invariance", "инвариантность"},
       {"grid witness", "проверочная сетка"},
       {"grid minimum", "минимум значений"},
-      {"Gramian", "грамиан"}};
+      {"Gramian", "грамиан"},
+      {"linearization", "линеаризация"}};
   for (const auto& [en, ru] : prefixes)
     if (name.compare(0, en.size(), en) == 0) return ru + name.substr(en.size());
   return name;

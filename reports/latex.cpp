@@ -197,6 +197,7 @@ class Writer {
         s += "\\begin{fit}\\fitmath{" + lhs + " = " + rhs + "}\\end{fit}\n";
       }
     }
+    s += linearization_text();
     s += tr(L_, "model.vectors") + "\n";
     for (const auto& g : m_.groups) {
       std::string v;
@@ -446,6 +447,24 @@ class Writer {
     }
     s += "\\end{itemize}\n" + tr(L_, a_.grid.joint ? "grid.joint" : "grid.joint_no") + "\n";
     if (o_.explain) s += "\n" + tr(L_, "explain.grid") + "\n";
+    return s;
+  }
+
+  // With `linearize`: what the expansion does, and the size of what it dropped.
+  std::string linearization_text() const {
+    if (!m_.linearize) return "";
+    std::string s = "\n" + tr(L_, "model.linearized") + "\n";
+    if (!checks_ || !checks_->linearization || checks_->linearization->dropped.empty()) return s + "\n";
+    const auto& l = *checks_->linearization;
+    s += say(L_, "model.dropped", l.points) + "\n";
+    s += "\\begin{center}\\begin{tabular}{lrrr}\\toprule\n" + tr(L_, "dropped.channel") + " & " +
+         tr(L_, "dropped.dropped") + " & " + tr(L_, "dropped.linear") + " & " + tr(L_, "dropped.noise") +
+         "\\\\\\midrule\n";
+    for (const auto& d : l.dropped)
+      s += "$" + channel_tex(d.channel) + "$ & " + fmt::format("{:.3g}", d.max_dropped) + " & " +
+           fmt::format("{:.3g}", d.max_linear) + " & " + (d.noise ? fmt::format("{:.3g}", *d.noise) : "---") +
+           "\\\\\n";
+    s += "\\bottomrule\\end{tabular}\\end{center}\n\n";
     return s;
   }
 

@@ -19,8 +19,8 @@ const std::set<std::string>& greek() {
 }
 
 struct Node {
-  enum Kind { Number, Name, Call, Binary, Negate, Group } kind;
-  std::string text;  // number, name, function or operator
+  enum Kind { Number, Name, Call, Binary, Negate, Group, List } kind;
+  std::string text;  // number, name, function or operator; a List of rows: "rows"
   std::vector<std::unique_ptr<Node>> args;
 };
 using NodePtr = std::unique_ptr<Node>;
@@ -102,6 +102,16 @@ class SourceParser {
     if (i_ >= s_.size()) throw std::runtime_error("end");
     auto n = std::make_unique<Node>();
     const char c = s_[i_];
+    if (c == '[') {  // [x, y, z] a column; [[a, b], [c, d]] rows
+      ++i_;
+      n->kind = Node::List;
+      skip();
+      if (i_ < s_.size() && s_[i_] == '[') n->text = "rows";
+      do n->args.push_back(n->text == "rows" ? primary() : expr());
+      while (eat(','));
+      if (!eat(']')) throw std::runtime_error("bracket");
+      return n;
+    }
     if (c == '(') {
       ++i_;
       n->kind = Node::Group;
@@ -148,6 +158,20 @@ class SourcePrinter {
       case Node::Name: return source_name(n.text, names_);
       case Node::Group: return "\\left(" + print(*n.args[0]) + "\\right)";
       case Node::Negate: return "-" + print(*n.args[0]);
+      case Node::List: {
+        std::string s = "\\begin{bmatrix}";
+        if (n.text != "rows") {  // a column, written as a transposed row
+          for (std::size_t i = 0; i < n.args.size(); ++i) s += (i ? " & " : "") + print(*n.args[i]);
+          return s + "\\end{bmatrix}^{\\mathsf T}";
+        }
+        for (std::size_t i = 0; i < n.args.size(); ++i) {
+          const Node& row = *n.args[i];
+          if (row.kind != Node::List) throw std::runtime_error("row");
+          for (std::size_t k = 0; k < row.args.size(); ++k) s += (k ? " & " : "") + print(*row.args[k]);
+          s += i + 1 < n.args.size() ? " \\\\ " : "";
+        }
+        return s + "\\end{bmatrix}";
+      }
       case Node::Binary: {
         const std::string a = print(*n.args[0]), b = print(*n.args[1]);
         if (n.text == "+") return a + " + " + b;
@@ -168,6 +192,14 @@ class SourcePrinter {
           for (std::size_t i = 0; i < n.args.size(); ++i) s += (i ? " \\\\ " : "") + print(*n.args[i]);
           return s + "\\end{bmatrix}";
         }
+        // The vector algebra: M^T, I_n, [v]x; the others by name.
+        if (f == "transpose" && n.args.size() == 1) {
+          const Node& m = *n.args[0];
+          const bool simple = m.kind == Node::Name || m.kind == Node::Group || m.kind == Node::List;
+          return (simple ? print(m) : "\\left(" + print(m) + "\\right)") + "^{\\mathsf T}";
+        }
+        if (f == "eye" && n.args.size() == 1) return "\\mathbf{I}_{" + print(*n.args[0]) + "}";
+        if (f == "skew" && n.args.size() == 1) return "\\left[" + print(*n.args[0]) + "\\right]_{\\times}";
         std::string head = (f == "sin" || f == "cos" || f == "tan" || f == "exp")
                                ? "\\" + f
                                : (f == "sqrt" ? "\\sqrt" : "\\operatorname{" + escape_text(f) + "}");

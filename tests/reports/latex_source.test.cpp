@@ -1,0 +1,45 @@
+// The model's text typeset: list literals and the vector algebra; the linearization
+// paragraph of a kinematic model's report.
+#include "reports/latex_source.h"
+
+#include <catch2/catch.hpp>
+
+#include "fixtures/models.h"
+#include "numeric/checks.h"
+#include "reports/latex.h"
+#include "symbolic/analysis.h"
+#include "symbolic/model_file.h"
+
+using namespace harmonid;
+
+TEST_CASE("latex_source: lists and the vector algebra", "[reports][latex_source]") {
+  reports::SourceNames names;
+  names.matrices = {"P"};
+  CHECK(reports::latex_source("[1, 0, 0]", names) == "\\begin{bmatrix}1 & 0 & 0\\end{bmatrix}^{\\mathsf T}");
+  CHECK(reports::latex_source("[[1, 2], [3, 4]]", names) == "\\begin{bmatrix}1 & 2 \\\\ 3 & 4\\end{bmatrix}");
+  CHECK(reports::latex_source("transpose(P)", names) == "\\mathbf{P}^{\\mathsf T}");
+  CHECK(reports::latex_source("transpose(P*P)", names) ==
+        "\\left(\\mathbf{P}\\,\\mathbf{P}\\right)^{\\mathsf T}");
+  CHECK(reports::latex_source("eye(3)", names) == "\\mathbf{I}_{3}");
+  CHECK(reports::latex_source("skew(P)", names) == "\\left[\\mathbf{P}\\right]_{\\times}");
+  CHECK_THAT(reports::latex_source("rot([0, 0, 1], x)", names), Catch::StartsWith("\\operatorname{rot}"));
+  // Text that does not parse is set verbatim.
+  CHECK_THAT(reports::latex_source("[1, 2", names), Catch::StartsWith("\\text{"));
+}
+
+TEST_CASE("report: the linearization and its dropped terms", "[reports][latex_source][kinematic]") {
+  const symbolic::Model m =
+      symbolic::load_model_file(testing::shipped_model_path("dtg-horizontal-stand-kinematic"));
+  symbolic::AnalysisOptions o;
+  o.fix = {{"A", 90}};
+  const symbolic::Analysis a = symbolic::analyze(m, o);
+  const numeric::NumericChecks c = numeric::check_analysis(a, m.constant_values(), 1);
+  for (const auto lang : {reports::Lang::En, reports::Lang::Ru}) {
+    reports::LatexOptions lo;
+    lo.lang = lang;
+    const std::string tex = reports::analysis_latex(a, &c, lo);
+    CHECK_THAT(tex, Catch::Contains(lang == reports::Lang::En ? "first-order Taylor expansion"
+                                                               : "разложением Тейлора первого порядка"));
+    CHECK_THAT(tex, Catch::Contains("\\begin{tabular}{lrrr}"));
+  }
+}
