@@ -58,7 +58,8 @@ LinearizationCheck check_linearization(const symbolic::Model& model,
         const double coefficient = (lin - f0) / h;
         const double fd = (plus - minus) / (2 * h);
         const double err = std::abs(fd - coefficient) / (1 + std::abs(f0) + std::abs(coefficient));
-        out.derivative_error = std::max(out.derivative_error, err);
+        // A value that is not finite (a root of a negative number) fails the check.
+        out.derivative_error = std::isfinite(err) ? std::max(out.derivative_error, err) : INFINITY;
       }
       if (!any_typical) continue;
       for (const auto& p : model.parameters)
