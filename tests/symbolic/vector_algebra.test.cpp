@@ -157,3 +157,42 @@ TEST_CASE("vector algebra: shape errors name the place", "[symbolic][vector_alge
   CHECK(error_of("rot").first == "'rot' is a function: write rot(...)");
   CHECK(is_reserved_name("entry"));
 }
+
+TEST_CASE("cross, dot, skew, transpose, col, row, entry at random points (Eigen)",
+          "[symbolic][vector_algebra]") {
+  std::mt19937 gen(11);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  const Value c = eval("cross(a, b)");
+  const Value d = eval("dot(a, b)");
+  const Value k = eval("skew(a) * skew(b)");
+  const Value t = eval("transpose(rot(a, x) * skew(b))");
+  const Value r = eval("row(rot(a, x), 2)");
+  const Value q = eval("col(rot(a, x), 3)");
+  const Value e = eval("entry(rot(a, x), 3, 1)");
+  for (int n = 0; n < 20; ++n) {
+    const Eigen::Vector3d va(u(gen), u(gen), u(gen)), vb(u(gen), u(gen), u(gen));
+    const double th = u(gen);
+    const GiNaC::exmap at = {{a1, va(0)}, {a2, va(1)}, {a3, va(2)},
+                             {b1, vb(0)}, {b2, vb(1)}, {b3, vb(2)}, {x, th}};
+    auto hat = [](const Eigen::Vector3d& v) {
+      Eigen::Matrix3d m;
+      m << 0, -v(2), v(1), v(2), 0, -v(0), -v(1), v(0), 0;
+      return m;
+    };
+    const Eigen::Matrix3d rot = Eigen::AngleAxisd(th, va.normalized()).matrix();
+    const Eigen::Vector3d cross_ab = va.cross(vb);
+    const Eigen::Matrix3d kk = hat(va) * hat(vb);
+    const Eigen::Matrix3d tt = (rot * hat(vb)).transpose();
+    for (std::size_t i = 0; i < 3; ++i) {
+      CHECK(num(c.entries[i], at) == Approx(cross_ab(i)).margin(1e-12));
+      CHECK(num(r.entries[i], at) == Approx(rot(1, i)).margin(1e-12));
+      CHECK(num(q.entries[i], at) == Approx(rot(i, 2)).margin(1e-12));
+      for (std::size_t j = 0; j < 3; ++j) {
+        CHECK(num(k.at(i, j), at) == Approx(kk(i, j)).margin(1e-11));
+        CHECK(num(t.at(i, j), at) == Approx(tt(i, j)).margin(1e-11));
+      }
+    }
+    CHECK(num(d.entries[0], at) == Approx(va.dot(vb)).margin(1e-12));
+    CHECK(num(e.entries[0], at) == Approx(rot(2, 0)).margin(1e-12));
+  }
+}
