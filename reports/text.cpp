@@ -59,6 +59,9 @@ std::string analysis_text(const symbolic::Analysis& a, const numeric::NumericChe
     if (q.interest) interest.push_back(q.name);
   line(fmt::format("Parameters: {} ({} of interest: {})", m.parameters.size(), interest.size(),
                    list_text(interest, ", ")));
+  if (m.linearize)
+    line("Linearized: each channel is the first-order expansion of its exact measurement in all "
+         "parameters about zero");
 
   // Regressors.
   std::size_t width = 4;
