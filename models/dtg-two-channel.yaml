@@ -2,8 +2,8 @@
 # horizontal at azimuth A, inner axis vertical at zero angles (see
 # dtg-horizontal-stand-kinematic.yaml for the frames and the rotations, which are the same).
 #
-# A DTG has two input axes perpendicular to its spin axis. Here the spin axis is the
-# instrument's X axis: channel I_Y senses the rate about Y (the seed's channel, the inner
+# A DTG has two input axes perpendicular to its spin axis. This model takes the spin axis
+# along the instrument's X axis (the seed names only channel Y's input axis): channel I_Y senses the rate about Y (the seed's channel, the inner
 # axis), channel I_Z the rate about Z. Each channel has its own drift model of the seed's
 # form (bias, g-sensitive terms, one anisoelastic term in gY*gZ), and both see the same
 # stand errors: levelling er1, er3, non-orthogonality gP, mounting PsiX, PsiZ.
