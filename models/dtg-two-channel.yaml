@@ -3,10 +3,11 @@
 # dtg-horizontal-stand-kinematic.yaml for the frames and the rotations, which are the same).
 #
 # A DTG has two input axes perpendicular to its spin axis. This model takes the spin axis
-# along the instrument's X axis (the seed names only channel Y's input axis): channel I_Y senses the rate about Y (the seed's channel, the inner
-# axis), channel I_Z the rate about Z. Each channel has its own drift model of the seed's
-# form (bias, g-sensitive terms, one anisoelastic term in gY*gZ), and both see the same
-# stand errors: levelling er1, er3, non-orthogonality gP, mounting PsiX, PsiZ.
+# along the instrument's X axis (the seed names only channel Y's input axis): channel I_Y
+# senses the rate about Y (the seed's channel, the inner axis), channel I_Z the rate about
+# Z. Each channel has its own drift model of the seed's form (bias, g-sensitive terms, one
+# anisoelastic term in gY*gZ), and both see the same stand errors: levelling er1, er3,
+# non-orthogonality gP, mounting PsiX, PsiZ.
 #
 # What harmonid finds (tests/models/stand_library.test.cpp records it): all 15 parameters
 # are identifiable for every azimuth A (rank 15; the seed's single channel has rank 8 of
