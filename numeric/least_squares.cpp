@@ -101,7 +101,7 @@ std::map<std::string, double> fixed_angle_values(const symbolic::Model& model,
                                                  const Program& program,
                                                  const std::map<std::string, double>& fix) {
   for (const auto& [name, v] : fix) {
-    const Place place{"", "--fix " + name, 0, 0};
+    const Place place{model.file, "--fix " + name, 0, 0};
     const auto a = model.find_angle(name);
     if (!a) throw InputError(place, "'" + name + "' is not an angle of the model " + model.name);
     if (!model.angles[*a].fixed)

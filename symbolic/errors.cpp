@@ -15,7 +15,7 @@ std::string Place::str() const {
 // One line of at most kMaxMessage bytes (a hostile expression quoted whole could be
 // megabytes), not cut inside a UTF-8 character.
 static std::string one_line(std::string s) {
-  constexpr std::size_t kMaxMessage = 1000;
+  constexpr std::size_t kMaxMessage = 4096;
   for (char& c : s)
     if (c == '\n' || c == '\r') c = ' ';
   if (s.size() > kMaxMessage) {

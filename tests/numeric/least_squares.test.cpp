@@ -168,17 +168,17 @@ TEST_CASE("fixed angles come from --fix or the program, never both differently",
         std::map<std::string, double>{{"A", 60}});
   CHECK(numeric::fixed_angle_values(seed_model(), p, {{"A", 60}}).at("A") == 60);
   CHECK_THROWS_WITH(numeric::fixed_angle_values(seed_model(), p, {{"A", 90}}),
-                    "--fix A: --fix A=90 contradicts the program P.csv, where A = 60");
+                    Catch::EndsWith(".yaml: " "--fix A: --fix A=90 contradicts the program P.csv, where A = 60"));
   p.fixed_deg.clear();
   CHECK_THROWS_WITH(
       numeric::fixed_angle_values(seed_model(), p, {}),
       "P.csv: the fixed angle A has no value: give --fix A=DEG, or a column A in the program");
   CHECK_THROWS_WITH(numeric::fixed_angle_values(seed_model(), p, {{"alpha1", 0}, {"A", 90}}),
-                    "--fix alpha1: 'alpha1' is a program angle: its values come from the program");
+                    Catch::EndsWith(".yaml: " "--fix alpha1: 'alpha1' is a program angle: its values come from the program"));
   CHECK_THROWS_WITH(numeric::fixed_angle_values(seed_model(), p, {{"B", 0}}),
-                    "--fix B: 'B' is not an angle of the model dtg-horizontal-stand");
+                    Catch::EndsWith(".yaml: " "--fix B: 'B' is not an angle of the model dtg-horizontal-stand"));
   CHECK_THROWS_WITH(
       numeric::parameter_indices(seed_model(), {"w0", "nope"}, "--omit"),
-      "--omit nope: 'nope' is not a parameter or group of the model dtg-horizontal-stand");
+      Catch::EndsWith(".yaml: " "--omit nope: 'nope' is not a parameter or group of the model dtg-horizontal-stand"));
   CHECK(numeric::parameter_indices(seed_model(), {"gamma", "er1"}, "--omit").size() == 5);
 }

@@ -211,5 +211,5 @@ TEST_CASE("simulate rejects bad options", "[numeric][simulate]") {
   o.estimator.omit.clear();
   o.estimator.set["nope"] = 1;
   CHECK_THROWS_WITH(numeric::simulate(seed_model(), program_3x6(), truth(), o),
-                    "--set nope: 'nope' is not a constant of the model dtg-horizontal-stand");
+                    Catch::EndsWith(".yaml: " "--set nope: 'nope' is not a constant of the model dtg-horizontal-stand"));
 }

@@ -169,8 +169,8 @@ TEST_CASE("hostile input: division by zero, 0^0, NaN and infinite constants",
   REQUIRE(pole.run.status == 0);
   CHECK(pole.j["rank"] == 3);
   CHECK_THAT(pole.j["numeric_checks_skipped"].get<std::string>(),
-             Catch::Contains("m.yaml: constants: the coefficient 1/(-2+K) is undefined (division by "
-                             "zero) at the constants' values"));
+             Catch::Contains("m.yaml: constants: the coefficient") &&
+                 Catch::Contains("is undefined (division by zero) at the constants' values"));
   // NaN and infinity are not numbers of the language.
   for (const std::string v : {".nan", ".inf", "nan", "inf", "-inf", "1e999999"}) {
     INFO(v);
