@@ -50,32 +50,6 @@ std::vector<std::size_t> parse_grid(const symbolic::Model& m, const std::vector<
   return out;
 }
 
-// The analysis with every fixed angle given a value: from --fix, or the first invariance
-// value, at which every parameter of interest is identifiable.
-symbolic::Analysis analysis_with_fixed(const symbolic::Model& m, std::map<std::string, double> fix,
-                                       std::vector<std::string>& by_invariance) {
-  symbolic::AnalysisOptions ao;
-  ao.fix = fix;
-  ao.conditions = false;
-  symbolic::Analysis a = symbolic::analyze(m, ao);
-  if (a.problem.free_fixed.empty()) return a;
-  for (std::size_t j : a.problem.free_fixed) {
-    const std::string& name = m.angles[j].name;
-    const symbolic::Invariance* inv = nullptr;
-    for (const auto& v : a.invariance)
-      if (v.angle == j) inv = &v;
-    if (!inv || inv->values.empty())
-      throw InputError(Place{"", "--fix", 0, 0},
-                       fmt::format("a design needs a value of the fixed angle {}: give --fix {}=DEG{}", name,
-                                   name, inv && inv->generic ? "" : " (the analysis finds no value at which every "
-                                                                     "parameter of interest is identifiable)"));
-    fix[name] = inv->values.front().degrees;
-    by_invariance.push_back(name);
-  }
-  ao.fix = fix;
-  return symbolic::analyze(m, ao);
-}
-
 }  // namespace
 
 void setup_design(CLI::App& app, DesignOptions& o) {
@@ -123,7 +97,7 @@ int run_design(const DesignOptions& o, std::ostream& out) {
   const std::vector<std::size_t> counts = grid ? parse_grid(model, o.grid, o.compare) : std::vector<std::size_t>{};
 
   std::vector<std::string> by_invariance;
-  const symbolic::Analysis a = analysis_with_fixed(model, fix, by_invariance);
+  const symbolic::Analysis a = analysis_with_fixed_angles(model, fix, by_invariance);
   numeric::DesignSetup setup = numeric::design_setup(a, model.constant_values(set), kind, o.step);
   setup.fixed_by_invariance = by_invariance;
   numeric::ExchangeOptions eo;
@@ -131,24 +105,7 @@ int run_design(const DesignOptions& o, std::ostream& out) {
   eo.starts = o.starts;
 
   if (o.compare) {
-    // The minimum count of every angle but the last, and four counts of the last.
-    const auto& per = a.grid.per_angle;
-    std::vector<std::size_t> base(per.size());
-    for (std::size_t j = 0; j < per.size(); ++j) {
-      base[j] = static_cast<std::size_t>(std::max(1, per[j].minimum));
-      if (!counts.empty() && counts[j] > 0 && j + 1 < per.size()) base[j] = counts[j];
-    }
-    if (base.empty()) throw InputError(Place{model.file, "angles", 0, 0}, "the model has no program angle");
-    const std::size_t last = base.size() - 1, first = base[last];
-    const std::size_t top = !counts.empty() && counts[last] > 0 ? counts[last] : first + 3;
-    if (top < first)
-      throw InputError(Place{"", fmt::format("--grid {}={}", setup.candidates.angles[last], top), 0, 0},
-                       fmt::format("a grid needs at least {} values of {}", first, setup.candidates.angles[last]));
-    std::vector<std::vector<std::size_t>> grids;
-    for (std::size_t k = first; k <= top; ++k) {
-      grids.push_back(base);
-      grids.back()[last] = k;
-    }
+    const auto grids = numeric::comparison_grids(a, counts);
     const numeric::Comparison c = numeric::compare_designs(setup, grids, eo);
     if (!o.json.empty()) reports::write_output(o.json, reports::comparison_json(setup, c).dump(2) + "\n");
     if (o.json != "-") out << reports::comparison_text(setup, c);

@@ -1,10 +1,17 @@
 #include "cli/report.h"
 
+#include <fmt/format.h>
+
+#include <optional>
 #include <ostream>
 
 #include "cli/common.h"
+#include "numeric/aliasing.h"
 #include "numeric/checks.h"
+#include "numeric/design.h"
+#include "numeric/evaluator.h"
 #include "reports/latex.h"
+#include "reports/latex_programs.h"
 #include "reports/output.h"
 #include "reports/pdf.h"
 #include "symbolic/analysis.h"
@@ -33,6 +40,13 @@ void setup_report(CLI::App& app, ReportOptions& o) {
   cmd->add_option("--lang", o.lang, "Language of the report: en or ru");
   cmd->add_flag("--explain", o.explain, "Add the teaching text between the steps");
   cmd->add_option("-o,--output", o.output, "REPORT.pdf or REPORT.tex")->required();
+  cmd->add_option("--criteria", o.criteria, "Criteria of the optimal-programs tables (default D,Ds)")
+      ->delimiter(',')
+      ->allow_extra_args(false);
+  cmd->add_option("--compare", o.compare, "Criterion of the comparative study (default Ds)");
+  cmd->add_option("--step", o.step, "Angular step of the candidate positions, degrees (default 2)");
+  cmd->add_option("--starts", o.starts, "Random starts of the exchange algorithms (default 8)");
+  cmd->add_flag("!--no-programs", o.programs, "Leave out the optimal-programs section");
 }
 
 int run_report(const ReportOptions& o, std::ostream& out) {
@@ -55,6 +69,48 @@ int run_report(const ReportOptions& o, std::ostream& out) {
   reports::LatexOptions lo;
   lo.lang = lang;
   lo.explain = o.explain;
+
+  // The numeric layer's part: aliasing of equally spaced values and the optimal programs,
+  // with every fixed angle at its value (given, or the first invariance value). A model
+  // whose constants lack values, or whose fixed angle has no such value, gets neither.
+  std::vector<numeric::EqualSpacingRule> spacing;
+  std::optional<symbolic::Analysis> fixed;
+  std::optional<numeric::ProgramStudy> study;
+  std::vector<std::string> by_invariance;
+  numeric::StudyRequest request;
+  request.criteria.clear();
+  for (const auto& c : o.criteria) request.criteria.push_back(numeric::parse_criterion(c));
+  if (request.criteria.empty()) throw InputError(Place{"", "--criteria", 0, 0}, "give at least one criterion");
+  request.compare = numeric::parse_criterion(o.compare);
+  request.step_deg = o.step;
+  if (o.starts < 0 || o.starts > 1000)
+    throw InputError(Place{"", fmt::format("--starts {}", o.starts), 0, 0}, "expected 0 to 1000 random starts");
+  request.exchange.starts = o.starts;
+  request.exchange.seed = o.seed;
+  if (checks && !a.problem.program.empty()) {
+    try {
+      fixed = analysis_with_fixed_angles(model, ao.fix, by_invariance, &a);
+    } catch (const InputError&) {
+      fixed.reset();
+    }
+  }
+  if (fixed) {
+    const auto constants = model.constant_values(set);
+    // The angles the analysis leaves symbolic, at the values the programs use.
+    std::map<std::string, double> free_fixed;
+    for (std::size_t j : a.problem.free_fixed) free_fixed[model.angles[j].name] = fixed->problem.fixed.at(j).degrees;
+    const numeric::Evaluator ev(a.problem, constants, free_fixed);
+    std::vector<double> noise;
+    for (const auto& ch : model.channels) noise.push_back(ch.noise && *ch.noise > 0 ? *ch.noise : 1.0);
+    spacing = numeric::equal_spacing_rules(a, ev, noise);
+    lo.spacing = &spacing;
+    lo.spacing_fixed_deg = free_fixed;
+    if (o.programs) {
+      study = numeric::program_study(*fixed, constants, request);
+      study->compare_setup.fixed_by_invariance = by_invariance;
+      lo.extra.push_back(reports::programs_section(*study, lo));
+    }
+  }
   write_latex_output(o.output, reports::analysis_latex(a, checks ? &*checks : nullptr, lo));
   out << "Wrote " << o.output << "\n";
   return checks && !checks->all_passed() ? kInternal : kOk;

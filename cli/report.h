@@ -20,6 +20,13 @@ struct ReportOptions {
   bool explain = false;
   unsigned seed = 1;
   std::string output;  ///< .pdf or .tex
+  /// The optimal-programs section: the criteria of its program tables, the criterion of the
+  /// comparative study, the candidates' step (degrees) and the random starts.
+  std::vector<std::string> criteria = {"D", "Ds"};
+  std::string compare = "Ds";
+  double step = 2;  ///< a modest step keeps the report quick; design's default is 1
+  int starts = 8;
+  bool programs = true;
 };
 
 void setup_report(CLI::App& app, ReportOptions& options);

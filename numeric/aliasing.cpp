@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <stdexcept>
 
 #include "symbolic/harmonics.h"
 
@@ -186,6 +187,80 @@ MatrixXd directions_matrix(const std::vector<Direction>& ds, const VectorXd& sca
   return out;
 }
 
+// The aliasing of program angle jj on `values` (degrees, any order, repeats allowed), the
+// other angles over their continuum; `hidden` receives the directions it hides (C's column
+// scaling, the continuum's null space included).
+AngleAliasing explain_one_angle(const symbolic::Analysis& a, const Explainer& ex, std::size_t jj,
+                                const std::vector<double>& values, std::size_t continuum_rank,
+                                MatrixXd& hidden_out) {
+  const Index np = ex.parameters();
+  AngleAliasing aa;
+  aa.angle = a.problem.program[jj];
+  for (double v : values) aa.values_deg.push_back(reduce_degrees(v));
+  std::sort(aa.values_deg.begin(), aa.values_deg.end());
+  aa.values_deg.erase(std::unique(aa.values_deg.begin(), aa.values_deg.end(),
+                                  [](double x, double y) { return std::fabs(x - y) < 1e-9; }),
+                      aa.values_deg.end());
+  const std::size_t nv = aa.values_deg.size();
+  if (nv >= 2) {
+    const double step = aa.values_deg[1] - aa.values_deg[0];
+    bool equal = true;
+    for (std::size_t i = 2; i < nv; ++i)
+      equal = equal && std::fabs(aa.values_deg[i] - aa.values_deg[i - 1] - step) < 1e-9;
+    if (equal) {
+      aa.step_deg = step;
+      aa.full_circle = std::fabs(step * static_cast<double>(nv) - 360.0) < 1e-9;
+    }
+  }
+  if (jj < a.grid.per_angle.size()) {
+    aa.lower_bound = a.grid.per_angle[jj].lower_bound;
+    aa.minimum = a.grid.per_angle[jj].minimum;
+    aa.certified = a.grid.per_angle[jj].certified;
+  }
+  aa.harmonics = ex.harmonics(jj);
+  const Index nh = static_cast<Index>(aa.harmonics.size());
+  if (nh == 0) {
+    aa.rank = continuum_rank;
+    hidden_out = ex.continuum_null();
+    return aa;
+  }
+  MatrixXd e(static_cast<Index>(nv), nh);
+  for (std::size_t i = 0; i < nv; ++i)
+    for (Index h = 0; h < nh; ++h)
+      e(static_cast<Index>(i), h) = basis_value_degrees(aa.harmonics[h], aa.values_deg[i]);
+  const MatrixXd rel_null = null_basis(e);
+  MatrixXd singly = ex.continuum_null();
+  if (rel_null.cols() > 0) {
+    // Pivots on the highest harmonics: each relation expresses one in terms of lower ones.
+    std::vector<Index> order;
+    for (Index h = nh - 1; h >= 0; --h) order.push_back(h);
+    const MatrixXd rels = rref(rel_null.transpose(), order);
+    for (Index k = 0; k < rels.rows(); ++k) {
+      const VectorXd r = rels.row(k).transpose();
+      HarmonicRelation hr;
+      Index pivot = -1;
+      for (Index h : order)
+        if (pivot < 0 && r(h) != 0) pivot = h;
+      hr.harmonic = aa.harmonics[pivot];
+      for (Index h = 0; h < nh; ++h)
+        if (h != pivot && r(h) != 0) hr.equals.emplace_back(aa.harmonics[h], -r(h) / r(pivot));
+      const MatrixXd q = MatrixXd::Identity(nh, nh) - r * r.transpose() / r.squaredNorm();
+      const MatrixXd hidden = null_basis(ex.stack(jj, aa.harmonics, q));
+      hr.rank = static_cast<std::size_t>(np - hidden.cols());
+      hr.hidden = ex.beyond(hidden, ex.continuum_null());
+      singly = hstack(singly, directions_matrix(hr.hidden, ex.scale()));
+      aa.relations.push_back(std::move(hr));
+    }
+  }
+  // All of the angle's relations: the projection onto the complement of ker E_j (the same
+  // null space as E_j itself, with |H_j| rows per group however many values there are).
+  const MatrixXd qj = MatrixXd::Identity(nh, nh) - rel_null * rel_null.transpose();
+  hidden_out = null_basis(ex.stack(jj, aa.harmonics, qj));
+  aa.rank = static_cast<std::size_t>(np - hidden_out.cols());
+  aa.hidden_together = ex.beyond(hidden_out, singly);
+  return aa;
+}
+
 }  // namespace
 
 double reduce_degrees(double d) {
@@ -218,72 +293,11 @@ Aliasing explain_aliasing(const symbolic::Analysis& a, const Evaluator& ev,
 
   MatrixXd explained = ex.continuum_null();  // spans what single angles hide, and ker C
   for (std::size_t jj = 0; jj < a.problem.program.size(); ++jj) {
-    AngleAliasing aa;
-    aa.angle = a.problem.program[jj];
-    for (const auto& pos : values_deg) aa.values_deg.push_back(reduce_degrees(pos[jj]));
-    std::sort(aa.values_deg.begin(), aa.values_deg.end());
-    aa.values_deg.erase(std::unique(aa.values_deg.begin(), aa.values_deg.end(),
-                                    [](double x, double y) { return std::fabs(x - y) < 1e-9; }),
-                        aa.values_deg.end());
-    const std::size_t nv = aa.values_deg.size();
-    if (nv >= 2) {
-      const double step = aa.values_deg[1] - aa.values_deg[0];
-      bool equal = true;
-      for (std::size_t i = 2; i < nv; ++i)
-        equal = equal && std::fabs(aa.values_deg[i] - aa.values_deg[i - 1] - step) < 1e-9;
-      if (equal) {
-        aa.step_deg = step;
-        aa.full_circle = std::fabs(step * static_cast<double>(nv) - 360.0) < 1e-9;
-      }
-    }
-    if (jj < a.grid.per_angle.size()) {
-      aa.lower_bound = a.grid.per_angle[jj].lower_bound;
-      aa.minimum = a.grid.per_angle[jj].minimum;
-      aa.certified = a.grid.per_angle[jj].certified;
-    }
-    aa.harmonics = ex.harmonics(jj);
-    const Index nh = static_cast<Index>(aa.harmonics.size());
-    if (nh == 0) {
-      aa.rank = out.continuum_rank;
-      out.angles.push_back(std::move(aa));
-      continue;
-    }
-    MatrixXd e(static_cast<Index>(nv), nh);
-    for (std::size_t i = 0; i < nv; ++i)
-      for (Index h = 0; h < nh; ++h)
-        e(static_cast<Index>(i), h) = basis_value_degrees(aa.harmonics[h], aa.values_deg[i]);
-    const MatrixXd rel_null = null_basis(e);
-    MatrixXd singly = ex.continuum_null();
-    if (rel_null.cols() > 0) {
-      // Pivots on the highest harmonics: each relation expresses one in terms of lower ones.
-      std::vector<Index> order;
-      for (Index h = nh - 1; h >= 0; --h) order.push_back(h);
-      const MatrixXd rels = rref(rel_null.transpose(), order);
-      for (Index k = 0; k < rels.rows(); ++k) {
-        const VectorXd r = rels.row(k).transpose();
-        HarmonicRelation hr;
-        Index pivot = -1;
-        for (Index h : order)
-          if (pivot < 0 && r(h) != 0) pivot = h;
-        hr.harmonic = aa.harmonics[pivot];
-        for (Index h = 0; h < nh; ++h)
-          if (h != pivot && r(h) != 0) hr.equals.emplace_back(aa.harmonics[h], -r(h) / r(pivot));
-        const MatrixXd q = MatrixXd::Identity(nh, nh) - r * r.transpose() / r.squaredNorm();
-        const MatrixXd hidden = null_basis(ex.stack(jj, aa.harmonics, q));
-        hr.rank = static_cast<std::size_t>(np - hidden.cols());
-        hr.hidden = ex.beyond(hidden, ex.continuum_null());
-        singly = hstack(singly, directions_matrix(hr.hidden, ex.scale()));
-        aa.relations.push_back(std::move(hr));
-      }
-    }
-    // All of the angle's relations: the projection onto the complement of ker E_j (the same
-    // null space as E_j itself, with |H_j| rows per group however many values there are).
-    const MatrixXd qj = MatrixXd::Identity(nh, nh) - rel_null * rel_null.transpose();
-    const MatrixXd hidden = null_basis(ex.stack(jj, aa.harmonics, qj));
-    aa.rank = static_cast<std::size_t>(np - hidden.cols());
-    aa.hidden_together = ex.beyond(hidden, singly);
+    std::vector<double> values;
+    for (const auto& pos : values_deg) values.push_back(pos[jj]);
+    MatrixXd hidden;
+    out.angles.push_back(explain_one_angle(a, ex, jj, values, out.continuum_rank, hidden));
     explained = hstack(explained, hidden);
-    out.angles.push_back(std::move(aa));
   }
 
   // The program's null space in C's column scaling: y = diag(scale) diag(program_scale) z.
@@ -292,6 +306,46 @@ Aliasing explain_aliasing(const symbolic::Analysis& a, const Evaluator& ev,
   pn = orthonormal(pn);
   out.hidden = ex.beyond(pn, ex.continuum_null());
   out.hidden_jointly = ex.beyond(pn, explained);
+  return out;
+}
+
+AngleAliasing explain_angle(const symbolic::Analysis& a, const Evaluator& ev, std::size_t jj,
+                            const std::vector<double>& values_deg, const std::vector<double>& noise) {
+  if (jj >= a.problem.program.size()) throw std::logic_error("explain_angle: no such program angle");
+  const Explainer ex(ev, noise);
+  const std::size_t continuum_rank = static_cast<std::size_t>(ex.parameters() - ex.continuum_null().cols());
+  MatrixXd hidden;
+  return explain_one_angle(a, ex, jj, values_deg, continuum_rank, hidden);
+}
+
+std::vector<EqualSpacingRule> equal_spacing_rules(const symbolic::Analysis& a, const Evaluator& ev,
+                                                  const std::vector<double>& noise) {
+  const Explainer ex(ev, noise);
+  const std::size_t continuum_rank = static_cast<std::size_t>(ex.parameters() - ex.continuum_null().cols());
+  std::vector<EqualSpacingRule> out;
+  for (std::size_t jj = 0; jj < a.problem.program.size(); ++jj) {
+    const symbolic::Angle& angle = a.model->angles[a.problem.program[jj]];
+    if (angle.max_deg - angle.min_deg < 360 - 1e-9) continue;  // not a full circle
+    int kmax = 0;
+    for (int h : ex.harmonics(jj)) kmax = std::max(kmax, std::abs(h));
+    const int lower = jj < a.grid.per_angle.size() ? std::max(1, a.grid.per_angle[jj].lower_bound) : 1;
+    // n > 2 kmax equally spaced values separate every harmonic up to kmax: the table ends
+    // at the first such n.
+    for (int n = lower; n <= std::max(lower, 2 * kmax + 1); ++n) {
+      for (int from_offset = 0; from_offset < 2; ++from_offset) {
+        EqualSpacingRule rule;
+        rule.angle = jj;
+        rule.count = static_cast<std::size_t>(n);
+        rule.offset_deg = from_offset ? 180.0 / n : 0.0;
+        std::vector<double> values;
+        for (int k = 0; k < n; ++k) values.push_back(angle.min_deg + rule.offset_deg + 360.0 * k / n);
+        MatrixXd hidden;
+        rule.aliasing = explain_one_angle(a, ex, jj, values, continuum_rank, hidden);
+        rule.full_rank = rule.aliasing.rank == continuum_rank;
+        out.push_back(std::move(rule));
+      }
+    }
+  }
   return out;
 }
 

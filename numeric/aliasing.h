@@ -77,6 +77,27 @@ Aliasing explain_aliasing(const symbolic::Analysis& a, const Evaluator& ev,
                           const Eigen::MatrixXd& program_null, const Eigen::VectorXd& program_scale,
                           const std::vector<double>& noise, std::size_t program_rank);
 
+/// The aliasing of program angle `jj` (Problem::program order) alone on `values_deg`, the
+/// other angles over their continuum (the per-angle part of explain_aliasing).
+AngleAliasing explain_angle(const symbolic::Analysis& a, const Evaluator& ev, std::size_t jj,
+                            const std::vector<double>& values_deg, const std::vector<double>& noise);
+
+/// The aliasing rules of equally spaced values: n values 360/n apart around the full circle,
+/// from the angle's start (`offset_deg` 0) and from half a step (`offset_deg` 180/n).
+struct EqualSpacingRule {
+  std::size_t angle = 0;  ///< Problem::program index
+  std::size_t count = 0;
+  double offset_deg = 0;
+  AngleAliasing aliasing;
+  bool full_rank = false;  ///< the values lose nothing against the continuum
+};
+
+/// For every full-circle program angle: n = its proved lower bound .. 2 kmax + 1 (kmax its
+/// highest harmonic; from there on no two harmonics coincide on the values), each from the
+/// start and from half a step.
+std::vector<EqualSpacingRule> equal_spacing_rules(const symbolic::Analysis& a, const Evaluator& ev,
+                                                  const std::vector<double>& noise);
+
 /// An angle in degrees reduced to [0, 360) (within 1e-9 of 0 or 360 is 0).
 double reduce_degrees(double d);
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <stdexcept>
 
 #include "symbolic/errors.h"
 
@@ -570,6 +571,20 @@ void check_counts(const DesignSetup& s, const std::vector<std::size_t>& counts) 
                                  c.dimension()));
 }
 
+// The candidate at a position (degrees) on the candidate values.
+std::size_t candidate_at(const Candidates& c, const std::vector<double>& pos) {
+  std::vector<std::size_t> vi;
+  for (std::size_t j = 0; j < c.values_deg.size(); ++j) {
+    const auto& vals = c.values_deg[j];
+    std::size_t best = 0;
+    for (std::size_t v = 1; v < vals.size(); ++v)
+      if (std::fabs(vals[v] - pos[j]) < std::fabs(vals[best] - pos[j])) best = v;
+    if (std::fabs(vals[best] - pos[j]) > 1e-9) throw std::logic_error("candidate_at: not a candidate position");
+    vi.push_back(best);
+  }
+  return c.index(vi);
+}
+
 }  // namespace
 
 std::vector<double> candidate_values(const symbolic::Angle& a, double step) {
@@ -753,7 +768,7 @@ Program design_program(const DesignSetup& s, const ExactDesign& e) {
 }
 
 ExactDesign free_design(const DesignSetup& s, std::size_t n, const ApproximateDesign& approx,
-                        const ExchangeOptions& o) {
+                        const ExchangeOptions& o, const std::vector<std::vector<std::vector<double>>>& also_from) {
   const auto& c = s.candidates;
   if (n < c.dimension())
     throw InputError(Place{"", fmt::format("--positions {}", n), 0, 0},
@@ -762,11 +777,16 @@ ExactDesign free_design(const DesignSetup& s, std::size_t n, const ApproximateDe
   FreeSearch search(s, approx, rng);
   double best = -kInf;
   std::vector<std::size_t> best_pts;
-  const int starts = std::max(0, o.starts) + 1;
-  for (int k = 0; k < starts; ++k) {
+  const int random_starts = std::max(0, o.starts);
+  const int given = static_cast<int>(also_from.size());
+  for (int k = 0; k < 1 + given + random_starts; ++k) {
     std::vector<std::size_t> start;
     if (k == 0) {
       start = efficient_rounding(approx.support, approx.weights, n);
+    } else if (k <= given) {
+      const auto& program = also_from[static_cast<std::size_t>(k - 1)];
+      if (program.size() != n) throw std::logic_error("free_design: a start of another size");
+      for (const auto& pos : program) start.push_back(candidate_at(c, pos));
     } else {
       for (std::size_t i = 0; i < n; ++i) start.push_back(rng.below(c.size()));
     }
@@ -870,12 +890,67 @@ Comparison compare_designs(const DesignSetup& s, const std::vector<std::vector<s
     row.counts = counts;
     row.grid = grid_design(s, counts, out.approximate, o);
     row.positions = row.grid.positions_deg.size();
-    row.free = free_design(s, row.positions, out.approximate, o);
+    // The grid is a program of that size: the free search starts from it too.
+    row.free = free_design(s, row.positions, out.approximate, o, {row.grid.positions_deg});
     row.equal = equally_spaced_grid(s, counts, out.approximate);
     row.grid_vs_free = row.grid.utility / row.free.utility;
     row.equal_vs_free = row.equal.utility / row.free.utility;
     row.equal_vs_grid = row.equal.utility / row.grid.utility;
     out.rows.push_back(std::move(row));
+  }
+  out.seconds = seconds_since(t0);
+  return out;
+}
+
+std::vector<std::vector<std::size_t>> comparison_grids(const symbolic::Analysis& a,
+                                                       const std::vector<std::size_t>& counts) {
+  const auto& per = a.grid.per_angle;
+  const symbolic::Model& m = *a.model;
+  if (per.empty()) throw InputError(Place{m.file, "angles", 0, 0}, "the model has no program angle");
+  std::vector<std::size_t> base(per.size());
+  for (std::size_t j = 0; j < per.size(); ++j) {
+    base[j] = static_cast<std::size_t>(std::max(1, per[j].minimum));
+    if (j < counts.size() && counts[j] > 0 && j + 1 < per.size()) base[j] = counts[j];
+  }
+  const std::size_t last = base.size() - 1, first = base[last];
+  const std::size_t top = last < counts.size() && counts[last] > 0 ? counts[last] : first + 3;
+  const std::string& name = m.angles[a.problem.program[last]].name;
+  if (top < first)
+    throw InputError(Place{"", fmt::format("--grid {}={}", name, top), 0, 0},
+                     fmt::format("a grid needs at least {} values of {}", first, name));
+  std::vector<std::vector<std::size_t>> grids;
+  for (std::size_t k = first; k <= top; ++k) {
+    grids.push_back(base);
+    grids.back()[last] = k;
+  }
+  return grids;
+}
+
+ProgramStudy program_study(const symbolic::Analysis& a, const std::map<std::string, double>& constants,
+                           const StudyRequest& r) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ProgramStudy out;
+  const auto grids = comparison_grids(a, r.counts);
+  out.compare_setup = design_setup(a, constants, r.compare, r.step_deg);
+  out.comparison = compare_designs(out.compare_setup, grids, r.exchange);
+  for (CriterionKind kind : r.criteria) {
+    const auto t1 = std::chrono::steady_clock::now();
+    CriterionPrograms p;
+    p.counts = grids.back();
+    if (kind == r.compare) {
+      p.setup = out.compare_setup;
+      p.approximate = out.comparison.approximate;
+      p.grid = out.comparison.rows.back().grid;
+      p.free = out.comparison.rows.back().free;
+    } else {
+      p.setup = design_setup(a, constants, kind, r.step_deg);
+      p.approximate = approximate_optimum(p.setup, r.exchange.seed);
+      p.grid = grid_design(p.setup, p.counts, p.approximate, r.exchange);
+      p.free = free_design(p.setup, p.grid.positions_deg.size(), p.approximate, r.exchange,
+                           {p.grid.positions_deg});
+    }
+    p.seconds = seconds_since(t1);
+    out.criteria.push_back(std::move(p));
   }
   out.seconds = seconds_since(t0);
   return out;

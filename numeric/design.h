@@ -119,9 +119,12 @@ struct ExchangeOptions {
   int starts = 8;  ///< random starts, besides the deterministic ones
 };
 
-/// The best free program of n positions found.
+/// The best free program of n positions found: the exchanges start from the efficient
+/// rounding of the approximate optimum, from each program of `also_from` (n positions on
+/// the candidates, in degrees) and from o.starts random programs.
 ExactDesign free_design(const DesignSetup& s, std::size_t n, const ApproximateDesign& approx,
-                        const ExchangeOptions& o = {});
+                        const ExchangeOptions& o = {},
+                        const std::vector<std::vector<std::vector<double>>>& also_from = {});
 
 /// The best grid with counts[j] distinct values of program angle j found. Throws
 /// InputError when a count exceeds the candidate values of its angle.
@@ -178,5 +181,44 @@ struct Comparison {
 
 Comparison compare_designs(const DesignSetup& s, const std::vector<std::vector<std::size_t>>& grids,
                            const ExchangeOptions& o = {});
+
+/// The grids of the comparative study: every program angle but the last at its proved
+/// minimum count (or counts[j] where non-zero), the last from its minimum up to counts.back()
+/// (its minimum + 3 when zero or not given); for the seed 3x3, 3x4, 3x5, 3x6. Throws
+/// InputError when the last count is below the minimum.
+std::vector<std::vector<std::size_t>> comparison_grids(const symbolic::Analysis& a,
+                                                       const std::vector<std::size_t>& counts = {});
+
+/// The optimal programs of one criterion at the study's largest size: the best grid, the
+/// best free program of as many positions, and the approximate optimum that certifies them.
+struct CriterionPrograms {
+  DesignSetup setup;
+  ApproximateDesign approximate;
+  std::vector<std::size_t> counts;
+  ExactDesign grid, free;
+  double seconds = 0;
+};
+
+/// What the report's optimal-programs section shows: the programs of each criterion asked
+/// for, and the comparative study under the criterion of the comparison.
+struct ProgramStudy {
+  std::vector<CriterionPrograms> criteria;
+  DesignSetup compare_setup;
+  Comparison comparison;
+  double seconds = 0;
+};
+
+struct StudyRequest {
+  std::vector<CriterionKind> criteria = {CriterionKind::D, CriterionKind::Ds};
+  CriterionKind compare = CriterionKind::Ds;
+  double step_deg = 1;
+  std::vector<std::size_t> counts;  ///< as for comparison_grids
+  ExchangeOptions exchange;
+};
+
+/// `a` has every fixed angle given a value and must outlive the study; `constants` as for
+/// design_setup. A criterion equal to the comparison's reuses the comparison's largest row.
+ProgramStudy program_study(const symbolic::Analysis& a, const std::map<std::string, double>& constants,
+                           const StudyRequest& r);
 
 }  // namespace harmonid::numeric

@@ -1,6 +1,7 @@
 #include "reports/language.h"
 
 #include <map>
+#include <regex>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -206,6 +207,173 @@ const Table& table() {
                        "Вывод: идентифицируемы {} из {} параметров, в том числе все оцениваемые."}},
       {"verdict.no", {"Verdict: {} of {} parameters are identifiable; not every parameter of interest is.",
                       "Вывод: идентифицируемы {} из {} параметров; не все оцениваемые параметры идентифицируемы."}},
+      {"prog.intro",
+       {"The programs are computed for {}. They determine the {} identifiable coordinates {}{}. "
+        "The measurement noise is {}; every standard deviation below is that of the "
+        "least-squares estimate from one measurement per position.",
+        "Программы рассчитаны при {}. Они определяют {} идентифицируемых координат: {}{}. "
+        "Шум измерений: {}; все приведённые ниже СКО --- это СКО оценок метода наименьших "
+        "квадратов при одном измерении в каждом положении."}},
+      {"prog.no_fixed", {"the model as given", "модели в исходном виде"}},
+      {"prog.by_invariance",
+       {" (the invariance value found above, at which every parameter of interest is identifiable)",
+        " (значение, найденное выше из условия инвариантности: при нём идентифицируемы все "
+        "оцениваемые параметры)"}},
+      {"prog.hidden", {"; {} are not identifiable there and are not estimated",
+                       "; параметры {} при этом не идентифицируемы и не оцениваются"}},
+      {"prog.noise_none", {"(none given: 1)", "(не задан: 1)"}},
+      {"prog.candidates",
+       {"Candidate positions: every combination of the values of {} on a ${}^\\circ$ step "
+        "({} positions). The approximate optimum on them is found by a randomized vertex "
+        "exchange and certified by the equivalence theorem; the exact programs by exchange "
+        "algorithms from deterministic starts and {} random ones (seed {}). The efficiency "
+        "bound of a program is a certified lower bound on its efficiency against every program "
+        "of as many measurements, grid or free.",
+        "Кандидаты: все сочетания значений углов {} с шагом ${}^\\circ$ ({} положений). "
+        "Приближённый оптимум на них найден рандомизированным обменом вершин и подтверждён "
+        "теоремой эквивалентности; точные программы --- алгоритмами обмена из "
+        "детерминированных и {} случайных начальных программ (зерно {}). Граница "
+        "эффективности программы --- гарантированная нижняя оценка её эффективности "
+        "относительно любой программы из того же числа измерений, сеточной или свободной."}},
+      {"prog.criteria", {"The criteria:", "Критерии:"}},
+      {"prog.criterion", {"Criterion", "Критерий"}},
+      {"prog.goal", {"Goal", "Цель"}},
+      {"crit.D", {"maximize $\\det\\mathbf{M}$, the information on every identifiable coordinate",
+                  "максимум $\\det\\mathbf{M}$ --- информации по всем идентифицируемым координатам"}},
+      {"crit.Ds", {"maximize the determinant of the information on the parameters of interest, "
+                   "the others estimated alongside",
+                   "максимум определителя информационной матрицы оцениваемых параметров при "
+                   "одновременной оценке остальных"}},
+      {"crit.A", {"minimize the sum of the scaled variances of the parameters of interest",
+                  "минимум суммы масштабированных дисперсий оцениваемых параметров"}},
+      {"crit.E", {"minimize the largest eigenvalue of the scaled covariance of the parameters of interest",
+                  "минимум наибольшего собственного значения масштабированной ковариационной "
+                  "матрицы оцениваемых параметров"}},
+      {"crit.minimax", {"minimize the largest scaled standard deviation of a parameter of interest",
+                        "минимум наибольшего масштабированного СКО оцениваемого параметра"}},
+      {"crit.minimax.name", {"minimax", "минимакс"}},
+      {"prog.scaling",
+       {"The $A$, $E$ and minimax criteria scale each parameter of interest by the RMS of its "
+        "noise-weighted regressor over the candidates, so that parameters of different units "
+        "can be compared.",
+        "Критерии $A$, $E$ и минимакс масштабируют каждый оцениваемый параметр "
+        "среднеквадратическим значением его регрессора (с учётом шума) по кандидатам, чтобы "
+        "параметры разных размерностей были сравнимы."}},
+      {"prog.table_intro",
+       {"The optimal programs of {} positions: the best {} grid and the best free program of "
+        "as many positions (repeats allowed), with the standard deviations of the parameters "
+        "of interest and the certified efficiency bounds.",
+        "Оптимальные программы из {} положений: лучшая сетка {} и лучшая свободная программа "
+        "из того же числа положений (повторы допускаются), СКО оценок оцениваемых параметров и "
+        "гарантированные границы эффективности."}},
+      {"prog.program", {"Program", "Программа"}},
+      {"prog.bound", {"Bound", "Граница"}},
+      {"prog.grid", {"grid {}", "сетка {}"}},
+      {"prog.free", {"free", "свободная"}},
+      {"prog.values", {"The values of the optimal grids (degrees):",
+                       "Значения углов оптимальных сеток (в градусах):"}},
+      {"prog.free_positions",
+       {"The positions of the best free programs (degrees; $\\times$: the number of measurements "
+        "of a repeated position):",
+        "Положения лучших свободных программ (в градусах; $\\times$ --- число измерений "
+        "повторяющегося положения):"}},
+      {"prog.study_title", {"Comparative study", "Сравнительный анализ программ"}},
+      {"prog.study",
+       {"As in the paper's comparative study, under the {} criterion: the optimal grids of {} "
+        "positions ({}), the best free programs of the same sizes, and the equally spaced "
+        "grids (values $360^\\circ/n$ apart from $0^\\circ$). Figure~\\ref{{fig:study}} shows "
+        "the standard deviation of each parameter of interest against the number of positions "
+        "$N$; the table gives the figures, the certified bounds and the efficiency against the "
+        "best free program.",
+        "Как в сравнительном анализе статьи, по критерию {}: оптимальные сетки из {} "
+        "положений ({}), лучшие свободные программы того же размера и равномерные сетки "
+        "(значения через $360^\\circ/n$ от $0^\\circ$). На рис.~\\ref{{fig:study}} показано СКО "
+        "оценки каждого оцениваемого параметра в зависимости от числа положений $N$; в таблице "
+        "приведены числа, гарантированные границы и эффективность относительно лучшей "
+        "свободной программы."}},
+      {"prog.vs_free", {"vs free", "к свободной"}},
+      {"prog.optimal_grid", {"optimal grid", "оптимальная сетка"}},
+      {"prog.best_free", {"best free", "лучшая свободная"}},
+      {"prog.equal_grid", {"equally spaced", "равномерная"}},
+      {"prog.optimal_grids", {"optimal grids", "оптимальные сетки"}},
+      {"prog.best_frees", {"best free programs", "лучшие свободные программы"}},
+      {"prog.equal_grids", {"equally spaced grids", "равномерные сетки"}},
+      {"prog.rank_lost", {"rank lost (aliasing)", "ранг потерян (наложение частот)"}},
+      {"prog.std_axis", {"standard deviation", "СКО"}},
+      {"prog.figure",
+       {"Standard deviations of the parameters of interest against the number of positions "
+        "({}-optimal programs).\\label{{fig:study}}",
+        "СКО оценок оцениваемых параметров в зависимости от числа положений "
+        "(программы, оптимальные по критерию {}).\\label{{fig:study}}"}},
+      {"prog.study_notes",
+       {"Efficiencies compare the criterion's information function per measurement ($D$: "
+        "$(\\det\\mathbf{M})^{1/r}$, $D_s$: $(\\det\\mathbf{M}_s)^{1/s}$); an equally spaced grid that "
+        "loses rank is left out of the plot. The values of the optimal grids, and the "
+        "efficiency of each equally spaced grid against the optimal grid of its size:",
+        "Эффективности сравнивают информационную функцию критерия на одно измерение ($D$: "
+        "$(\\det\\mathbf{M})^{1/r}$, $D_s$: $(\\det\\mathbf{M}_s)^{1/s}$); равномерная сетка, "
+        "теряющая ранг, на графике не показана. Значения углов оптимальных сеток и "
+        "эффективность каждой равномерной сетки относительно оптимальной сетки того же "
+        "размера:"}},
+      {"prog.grid_values", {"Values of the optimal grid (degrees)", "Значения оптимальной сетки (в градусах)"}},
+      {"prog.equal_vs_grid", {"Equally spaced vs optimal", "Равномерная к оптимальной"}},
+      {"prog.approximate",
+       {"The approximate optimum that certifies the bounds has {1} support points and is "
+        "itself certified to efficiency {0}.",
+        "Приближённый оптимум, дающий границы, имеет {1} точек носителя; его собственная "
+        "эффективность подтверждена не ниже {0}."}},
+      {"explain.programs",
+       {"\\paragraph{{What an efficiency bound certifies.}} Identifiability says what a program "
+        "can estimate; the criteria say how precisely. The information of a program, "
+        "$\\mathbf{{M}} = \\sum_i h(x_i) h(x_i)^{{\\mathsf T}}/\\sigma^2$, is the inverse of the "
+        "covariance of the least-squares estimates. Allowing weights on the candidate positions "
+        "(an approximate design) makes the problem concave, and the equivalence theorem of "
+        "Kiefer and Wolfowitz gives a certificate: for $D$, no design of $N$ measurements has "
+        "more than $\\max_x d(x)/r$ times the information per measurement of a design whose "
+        "sensitivity $d(x) = h(x)^{{\\mathsf T}}\\mathbf{{M}}^{{-1}}h(x)$ is at most $\\max_x "
+        "d(x)$ everywhere. So a program's efficiency bound is proved, not estimated: no program "
+        "of as many measurements, however found, is better by more than that factor.",
+        "\\paragraph{{Что гарантирует граница эффективности.}} Идентифицируемость говорит о "
+        "том, что программа может оценить, критерии --- о том, насколько точно. Информационная "
+        "матрица программы $\\mathbf{{M}} = \\sum_i h(x_i) h(x_i)^{{\\mathsf T}}/\\sigma^2$ "
+        "обратна ковариационной матрице оценок метода наименьших квадратов. Если допустить веса "
+        "положений-кандидатов (непрерывный план), задача становится вогнутой, и теорема "
+        "эквивалентности Кифера--Вольфовица даёт сертификат: для $D$ ни один план из $N$ "
+        "измерений не содержит более чем в $\\max_x d(x)/r$ раз больше информации на "
+        "измерение, чем план с функцией чувствительности $d(x) = h(x)^{{\\mathsf "
+        "T}}\\mathbf{{M}}^{{-1}}h(x)$. Поэтому граница эффективности программы доказана, а не "
+        "оценена: никакая программа из того же числа измерений не лучше более чем в это число "
+        "раз."}},
+      {"spacing.title", {"Aliasing of equally spaced values.", "Наложение частот на равномерных значениях."}},
+      {"spacing.rule",
+       {"On $n$ values $t_i = t_0 + i\\cdot 360^\\circ/n$ only the harmonic numbers modulo $n$ "
+        "are seen: $\\cos kt$ and $\\sin kt$ coincide there with $\\cos k't$ and $\\pm\\sin k't$ "
+        "for $k' \\equiv \\pm k \\pmod n$, and when $n$ divides $2k$ they are proportional, "
+        "$\\cos kt_i = (-1)^{{2ki/n}} \\cos kt_0$, $\\sin kt_i = (-1)^{{2ki/n}} \\sin kt_0$. So from "
+        "$t_0 = 0$ the sine vanishes; from half a step, $t_0 = 180^\\circ/n$, the cosine vanishes "
+        "when $2k/n$ is odd and the sine when it is even. A relation between the harmonics of "
+        "the model merges the parameters whose regressors it confuses. The table applies the "
+        "rule to the model's harmonics, for $n$ from the proved minimum until $n > 2k_{{\\max}}$, "
+        "where no two harmonics coincide any more; the hidden directions are in the parameters' "
+        "own units.",
+        "На $n$ значениях $t_i = t_0 + i\\cdot 360^\\circ/n$ различимы лишь номера гармоник по "
+        "модулю $n$: $\\cos kt$ и $\\sin kt$ совпадают там с $\\cos k't$ и $\\pm\\sin k't$ при "
+        "$k' \\equiv \\pm k \\pmod n$, а если $2k$ делится на $n$, они пропорциональны: "
+        "$\\cos kt_i = (-1)^{{2ki/n}} \\cos kt_0$, $\\sin kt_i = (-1)^{{2ki/n}} \\sin kt_0$. "
+        "Поэтому от $t_0 = 0$ синус обращается в нуль; от половины шага, $t_0 = 180^\\circ/n$, "
+        "обращается в нуль косинус при нечётном $2k/n$ и синус при чётном. Соотношение между "
+        "гармониками модели объединяет параметры, регрессоры которых оно смешивает. В таблице "
+        "правило применено к гармоникам модели для $n$ от доказанного минимума до "
+        "$n > 2k_{{\\max}}$, когда гармоники уже не совпадают; ненаблюдаемые направления "
+        "даны в собственных единицах параметров."}},
+      {"spacing.at", {"The figures are for {}.", "Данные приведены для {}."}},
+      {"spacing.values", {"Values (degrees)", "Значения (в градусах)"}},
+      {"spacing.relations", {"Harmonics that coincide or vanish", "Совпадающие или исчезающие гармоники"}},
+      {"spacing.hidden", {"Consequence", "Следствие"}},
+      {"spacing.none", {"none", "нет"}},
+      {"spacing.nothing", {"full rank", "полный ранг"}},
+      {"spacing.lost", {"rank {}; hidden: {}", "ранг {}; ненаблюдаемы: {}"}},
+      {"spacing.jointly", {"only jointly", "только совместно"}},
       {"explain.identifiability",
        {"\\paragraph{{What identifiability means.}} A parameter is identifiable when no two "
         "different values of it (whatever the other parameters) produce the same measurements. "
@@ -271,6 +439,39 @@ std::string check_name(Lang lang, const std::string& name) {
   for (const auto& [en, ru] : prefixes)
     if (name.compare(0, en.size(), en) == 0) return ru + name.substr(en.size());
   return name;
+}
+
+std::string check_detail(Lang lang, const std::string& detail) {
+  if (lang == Lang::En) return detail;
+  // The figures of numeric/checks.cpp, phrase by phrase; anything else stays as it is.
+  static const std::vector<std::pair<std::regex, std::string>> phrases = [] {
+    std::vector<std::pair<std::regex, std::string>> v;
+    const auto add = [&v](const char* re, const char* ru) { v.emplace_back(std::regex(re), ru); };
+    add(R"(^SVD rank (\d+) of (\d+) random positions \(symbolic (\d+)\), (.+)$)",
+        "ранг по SVD $1 в $2 случайных положениях (символьный $3), $4");
+    add(R"(^numeric and symbolic agree for every parameter$)",
+        "численный и символьный результаты совпадают для всех параметров");
+    add(R"(^they disagree for (.+)$)", "расходятся для $1");
+    add(R"(^(\d+) directions, max (.+)$)", "направлений: $1, max $2");
+    add(R"(^(\d+) combinations, max (\S+) over numeric null directions = (.+)$)",
+        "комбинаций: $1, max $2 по численным направлениям ядра = $3");
+    add(R"(^could not place a numeric point on the condition$)",
+        "не удалось найти численную точку на условии");
+    add(R"(^rank (\d+) where it vanishes \(symbolic (\d+)\), generic (\d+)$)",
+        "ранг $1 там, где множитель равен нулю (символьный $2), в общем положении $3");
+    add(R"(^every parameter of interest identifiable \(rank (\d+)\)$)",
+        "все оцениваемые параметры идентифицируемы (ранг $1)");
+    add(R"(^not identifiable there: (.+)$)", "там не идентифицируемы: $1");
+    add(R"(^the (\S+) witness grid has rank (\d+) \(symbolic (\d+)\), condition (.+)$)",
+        "проверочная сетка $1 имеет ранг $2 (символьный $3), число обусловленности $4");
+    add(R"(^with (\d+) values instead of (\d+): rank (\d+) < (\d+)$)", "при $1 значениях вместо $2: ранг $3 < $4");
+    add(R"(^quadrature vs exact: relative difference (\S+); rank (\d+) \(exact (\d+), frequency separation (\d+)\)$)",
+        "квадратура и точный расчёт: относительное расхождение $1; ранг $2 (точный $3, частотное разделение $4)");
+    return v;
+  }();
+  for (const auto& [re, ru] : phrases)
+    if (std::regex_match(detail, re)) return std::regex_replace(detail, re, ru);
+  return detail;
 }
 
 Lang parse_lang(const std::string& s) {

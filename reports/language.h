@@ -17,4 +17,8 @@ const std::string& tr(Lang lang, const std::string& key);
 /// The name of a numeric check ("generic rank", "condition U_L", ...) in `lang`.
 std::string check_name(Lang lang, const std::string& name);
 
+/// The figures of a numeric check (numeric::Check::detail) in `lang`: the phrases of the
+/// numeric layer translated, the numbers and names kept; plain text, not yet escaped.
+std::string check_detail(Lang lang, const std::string& detail);
+
 }  // namespace harmonid::reports

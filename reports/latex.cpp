@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "reports/format.h"
 #include "reports/latex_math.h"
@@ -30,6 +31,7 @@ std::string preamble(Lang lang) {
 \usepackage{graphicx}
 \usepackage[a4paper,margin=24mm]{geometry}
 \usepackage{pgfplots}
+\usepgfplotslibrary{groupplots}
 \pgfplotsset{compat=1.18}
 \allowdisplaybreaks
 \setlength{\parindent}{0pt}
@@ -246,7 +248,7 @@ class Writer {
       s += "\\midrule\n\\text{" + tr(L_, "known_term") + "} & " + known_tex(ch) + "\\\\\n";
       s += "\\bottomrule\\end{longtable}\n";
     }
-    if (o_.explain) s += tr(L_, "explain.separation") + "\n";
+    if (o_.explain) s += say(L_, "explain.separation") + "\n";
     return s;
   }
 
@@ -344,7 +346,7 @@ class Writer {
   std::string identifiability_section() const {
     const auto& id = a_.identifiability;
     std::string s = "\\section{" + tr(L_, "s.identifiability") + "}\n";
-    if (o_.explain) s += tr(L_, "explain.identifiability") + "\n\n";
+    if (o_.explain) s += say(L_, "explain.identifiability") + "\n\n";
     s += tr(L_, "id.intro") + "\n\n" + say(L_, "id.rank", id.rank, m_.parameters.size()) + " ";
     std::vector<std::size_t> yes, no;
     for (std::size_t q = 0; q < m_.parameters.size(); ++q) (id.identifiable[q] ? yes : no).push_back(q);
@@ -445,14 +447,117 @@ class Writer {
       s += "\n";
     }
     s += "\\end{itemize}\n" + tr(L_, a_.grid.joint ? "grid.joint" : "grid.joint_no") + "\n";
-    if (o_.explain) s += "\n" + tr(L_, "explain.grid") + "\n";
+    if (o_.explain) s += "\n" + say(L_, "explain.grid") + "\n";
+    s += spacing_rules();
+    return s;
+  }
+
+  // A coefficient as typeset: integral values exactly, others to 4 digits.
+  static std::string coefficient_text(double c) {
+    const double r = std::round(c);
+    if (std::fabs(c - r) <= 1e-9 * std::max(1.0, std::fabs(c))) return fmt::format("{:g}", r == 0 ? 0.0 : r);
+    return fmt::format("{:.4g}", c);
+  }
+
+  // c*x as a term of a sum: "x", "-x", "2\,x", "-0.5\,x".
+  static std::string scaled(double c, const std::string& x) {
+    const std::string t = coefficient_text(c);
+    if (t == "1") return x;
+    if (t == "-1") return "-" + x;
+    return t + "\\," + x;
+  }
+
+  std::string relation_tex(const numeric::HarmonicRelation& r, std::size_t angle_index) const {
+    const ex t = m_.angles[angle_index].symbol;
+    std::string rhs;
+    for (const auto& [h, c] : r.equals) append_term(rhs, scaled(c, math(symbolic::basis_function(h, t))));
+    return "$" + math(symbolic::basis_function(r.harmonic, t)) + " = " + (rhs.empty() ? "0" : rhs) + "$";
+  }
+
+  std::string direction_tex(const numeric::Direction& d) const {
+    std::string s;
+    for (const auto& [q, c] : d.terms) append_term(s, scaled(c, param(q)));
+    return "$" + s + "$";
+  }
+
+  // The aliasing rules for equally spaced values: which harmonics coincide or vanish on n
+  // values from 0 and from half a step, and what that hides.
+  std::string spacing_rules() const {
+    if (!o_.spacing || o_.spacing->empty()) return "";
+    std::string at;
+    for (const auto& [n, v] : o_.spacing_fixed_deg) {
+      const auto j = m_.find_angle(n);
+      if (j) at += (at.empty() ? "" : ", ") + ("$" + angle(*j) + " = " + degrees_text(v) + "^\\circ$");
+    }
+    std::string s = "\n\\paragraph{" + tr(L_, "spacing.title") + "} " + say(L_, "spacing.rule") +
+                    (at.empty() ? "" : " " + say(L_, "spacing.at", at)) + "\n";
+    s += "{\\small\\begin{longtable}{>{$}c<{$}>{$}c<{$}p{0.2\\linewidth}p{0.3\\linewidth}p{0.28\\linewidth}}\\toprule\n";
+    s += "\\text{" + tr(L_, "angle") + "} & n & " + tr(L_, "spacing.values") + " & " + tr(L_, "spacing.relations") + " & " +
+         tr(L_, "spacing.hidden") + "\\\\\\midrule\\endhead\n";
+    std::size_t last_angle = static_cast<std::size_t>(-1);
+    for (const auto& r : *o_.spacing) {
+      const auto& aa = r.aliasing;
+      if (last_angle != static_cast<std::size_t>(-1) && last_angle != aa.angle) s += "\\midrule\n";
+      last_angle = aa.angle;
+      std::string values;
+      if (aa.values_deg.size() <= 6) {
+        for (double v : aa.values_deg) values += (values.empty() ? "" : ", ") + degrees_text(v);
+      } else {
+        values = degrees_text(aa.values_deg[0]) + ", " + degrees_text(aa.values_deg[1]) + ", \\ldots, " +
+                 degrees_text(aa.values_deg.back());
+      }
+      std::string rels;
+      for (const auto& hr : aa.relations) rels += (rels.empty() ? "" : "; ") + relation_tex(hr, aa.angle);
+      std::vector<numeric::Direction> hidden;
+      for (const auto& hr : aa.relations) hidden.insert(hidden.end(), hr.hidden.begin(), hr.hidden.end());
+      hidden.insert(hidden.end(), aa.hidden_together.begin(), aa.hidden_together.end());
+      std::string lost;
+      if (r.full_rank) {
+        lost = tr(L_, "spacing.nothing");
+      } else {
+        for (const auto& d : hidden) lost += (lost.empty() ? "" : "; ") + direction_tex(d);
+        lost = say(L_, "spacing.lost", aa.rank, lost.empty() ? tr(L_, "spacing.jointly") : lost);
+      }
+      s += angle(aa.angle) + " & " + std::to_string(r.count) + " & " + values + " & " +
+           (rels.empty() ? tr(L_, "spacing.none") : rels) + " & " + lost + "\\\\\n";
+    }
+    s += "\\bottomrule\\end{longtable}}\n";
+    return s;
+  }
+
+  // "condition U_L" -> "condition $U_L$", "invariance A = 90" -> "invariance $A = 90^\circ$",
+  // "grid minimum alpha1" -> "grid minimum $\alpha_1$", the words in the report's language.
+  std::string check_name_tex(const std::string& name) const {
+    for (const std::string prefix : {"condition ", "invariance ", "grid minimum "}) {
+      if (name.compare(0, prefix.size(), prefix) != 0) continue;
+      const std::string rest = name.substr(prefix.size());
+      const std::string words = escape_text(check_name(L_, prefix.substr(0, prefix.size() - 1))) + " ";
+      if (auto it = tex_.find(rest); it != tex_.end()) return words + "$" + it->second + "$";
+      const auto eq = rest.find(" = ");
+      if (eq != std::string::npos)
+        if (auto it = tex_.find(rest.substr(0, eq)); it != tex_.end())
+          return words + "$" + it->second + " = " + escape_text(rest.substr(eq + 3)) + "^\\circ$";
+    }
+    return escape_text(check_name(L_, name));
+  }
+
+  // The figures, in the report's language, with the numeric layer's formulas typeset.
+  std::string check_detail_tex(const std::string& detail) const {
+    std::string s = escape_text(check_detail(L_, detail));
+    const std::vector<std::pair<std::string, std::string>> formulas = {
+        {escape_text("sigma_min/sigma_max"), "$\\sigma_{\\min}/\\sigma_{\\max}$"},
+        {escape_text("|M v|/(|M||v|)"), "$|\\mathbf{M}v|/(|\\mathbf{M}|\\,|v|)$"},
+        {escape_text("|c.v|/(|c||v|)"), "$|c \\cdot v|/(|c|\\,|v|)$"}};
+    for (const auto& [raw, tex] : formulas)
+      for (std::size_t at = s.find(raw); at != std::string::npos; at = s.find(raw, at + tex.size()))
+        s.replace(at, raw.size(), tex);
     return s;
   }
 
   std::string checks_section() const {
     if (!checks_) return "";
     std::string s = "\\section{" + tr(L_, "s.checks") + "}\n";
-    if (o_.explain) s += tr(L_, "explain.checks") + "\n\n";
+    if (o_.explain) s += say(L_, "explain.checks") + "\n\n";
     std::string fixed;
     for (const auto& [n, v] : checks_->fixed_angles) {
       auto j = m_.find_angle(n);
@@ -462,8 +567,8 @@ class Writer {
     s += "{\\small\\begin{longtable}{p{0.26\\linewidth}lp{0.56\\linewidth}}\\toprule\n" + tr(L_, "check") + " & " +
          tr(L_, "result") + " & " + tr(L_, "figures") + "\\\\\\midrule\\endhead\n";
     for (const auto& c : checks_->checks)
-      s += escape_text(check_name(L_, c.name)) + " & " + (c.passed ? tr(L_, "passed") : "\\textbf{" + tr(L_, "failed") + "}") + " & " +
-           escape_text(c.detail) + "\\\\\n";
+      s += check_name_tex(c.name) + " & " + (c.passed ? tr(L_, "passed") : "\\textbf{" + tr(L_, "failed") + "}") + " & " +
+           check_detail_tex(c.detail) + "\\\\\n";
     s += "\\bottomrule\\end{longtable}}\n";
     s += "\\textbf{" + tr(L_, checks_->all_passed() ? "checks.all" : "checks.some") + "}\n";
     return s;

@@ -5,9 +5,11 @@
 // the model file is escaped; the model's `latex` keys are used only when plainly math.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
+#include "numeric/aliasing.h"
 #include "numeric/checks.h"
 #include "reports/language.h"
 #include "symbolic/analysis.h"
@@ -25,6 +27,10 @@ struct LatexOptions {
   Lang lang = Lang::En;
   bool explain = false;  ///< teaching text between the steps
   std::vector<LatexSection> extra;
+  /// The aliasing rules of equally spaced values for the grid section
+  /// (numeric::equal_spacing_rules), computed with the fixed angles at `spacing_fixed_deg`.
+  const std::vector<numeric::EqualSpacingRule>* spacing = nullptr;
+  std::map<std::string, double> spacing_fixed_deg;
 };
 
 std::string analysis_latex(const symbolic::Analysis& a, const numeric::NumericChecks* checks,

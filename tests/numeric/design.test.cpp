@@ -279,3 +279,50 @@ TEST_CASE("random models: row space confirmed, designs certified", "[numeric][de
   }
   CHECK(designed >= 5);
 }
+
+TEST_CASE("the comparative study of the seed: sizes, grids against free programs", "[numeric][design][seed]") {
+  const auto s = seed(CriterionKind::Ds, 5.0);
+  const auto grids = numeric::comparison_grids(s->analysis);
+  REQUIRE(grids.size() == 4);
+  for (std::size_t i = 0; i < 4; ++i) CHECK(grids[i] == std::vector<std::size_t>{3, 3 + i});
+  CHECK(numeric::comparison_grids(s->analysis, {0, 4}).size() == 2);
+  CHECK_THROWS_AS(numeric::comparison_grids(s->analysis, {3, 2}), InputError);
+  const auto c = numeric::compare_designs(s->design, grids, {1, 2});
+  REQUIRE(c.rows.size() == 4);
+  for (const auto& row : c.rows) {
+    // The free search starts from the grid too, so the free program is never worse.
+    CHECK(row.free.utility >= row.grid.utility * (1 - 1e-12));
+    CHECK(row.grid_vs_free <= 1 + 1e-12);
+    CHECK(row.free.efficiency_bound <= 1);
+    CHECK(row.grid.efficiency_bound > 0.5);
+    // w0's regressor is 1: no program of N measurements estimates it better than 0.01/sqrt(N).
+    const double floor_w0 = 0.01 / std::sqrt(static_cast<double>(row.positions));
+    CHECK(*row.free.std[0] >= floor_w0 * (1 - 1e-9));
+    CHECK(*row.grid.std[0] >= floor_w0 * (1 - 1e-9));
+    CHECK(*row.free.std[0] <= floor_w0 * 1.2);
+  }
+  for (std::size_t i = 1; i < 4; ++i) CHECK(*c.rows[i].grid.std[0] < *c.rows[i - 1].grid.std[0]);
+  // 3 and 4 equally spaced alpha2 values from 0 alias; 5 and 6 do not.
+  CHECK_FALSE(c.rows[0].equal.estimable);
+  CHECK_FALSE(c.rows[1].equal.estimable);
+  CHECK(c.rows[2].equal.estimable);
+  CHECK(c.rows[3].equal.estimable);
+  CHECK(c.rows[3].equal_vs_grid < 1);
+}
+
+TEST_CASE("the program study reuses the comparison for its criterion", "[numeric][design][seed]") {
+  const auto s = seed(CriterionKind::Ds, 10.0);
+  numeric::StudyRequest r;
+  r.criteria = {CriterionKind::Ds, CriterionKind::D};
+  r.step_deg = 10;
+  r.exchange = {1, 1};
+  const auto st = numeric::program_study(s->analysis, s->model.constant_values(), r);
+  REQUIRE(st.criteria.size() == 2);
+  REQUIRE(st.comparison.rows.size() == 4);
+  CHECK(st.criteria[0].grid.positions_deg == st.comparison.rows.back().grid.positions_deg);
+  CHECK(st.criteria[0].counts == std::vector<std::size_t>{3, 6});
+  CHECK(st.criteria[1].setup.criterion.kind == CriterionKind::D);
+  CHECK(st.criteria[1].free.positions_deg.size() == 18);
+  CHECK(st.criteria[1].free.utility >= st.criteria[1].grid.utility * (1 - 1e-12));
+  CHECK(st.criteria[1].grid.efficiency_bound > 0.9);
+}

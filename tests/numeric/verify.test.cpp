@@ -18,14 +18,7 @@ namespace {
 
 const std::string kPrograms = std::string(HARMONID_TEST_MODELS) + "/programs/";
 
-const symbolic::Analysis& seed_at_90() {
-  static const symbolic::Analysis a = [] {
-    symbolic::AnalysisOptions o;
-    o.fix["A"] = 90;
-    return symbolic::analyze(seed_model(), o);
-  }();
-  return a;
-}
+using harmonid::testing::seed_at_90;
 
 numeric::Verification verify_shipped(const std::string& name) {
   const numeric::Program p = numeric::read_program_csv(kPrograms + name, seed_model());

@@ -2,13 +2,19 @@
 
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "fixtures/models.h"
+#include "numeric/aliasing.h"
 #include "numeric/checks.h"
+#include "numeric/design.h"
+#include "numeric/evaluator.h"
+#include "reports/latex_programs.h"
 #include "reports/pdf.h"
 #include "symbolic/model_file.h"
 
@@ -49,45 +55,97 @@ void check_golden(const std::string& name, const std::string& text) {
   CHECK(slurp(path) == text);
 }
 
+// The text of a PDF, through pdftotext, in a directory of this process alone (CTest runs
+// the PDF tests in parallel).
 std::string pdf_text(const std::string& pdf) {
-  const fs::path dir = fs::temp_directory_path() / "harmonid-test-pdf";
+  const fs::path dir = fs::temp_directory_path() / ("harmonid-test-pdf-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / "r.pdf", std::ios::binary) << pdf;
-  const std::string cmd = "pdftotext -layout " + (dir / "r.pdf").string() + " " + (dir / "r.txt").string();
+  const std::string cmd = "pdftotext " + (dir / "r.pdf").string() + " " + (dir / "r.txt").string();
   REQUIRE(std::system(cmd.c_str()) == 0);
-  return slurp(dir / "r.txt");
+  std::string text = slurp(dir / "r.txt");
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  // One line: words that the layout breaks over lines are found all the same.
+  for (char& c : text)
+    if (c == '\n') c = ' ';
+  return text;
 }
 
 }  // namespace
 
 TEST_CASE("LaTeX of a small model matches its golden file", "[reports][latex][golden]") {
+  // Without the numeric checks, whose floating-point figures may differ in the last digits
+  // between machines; the aliasing rules print integers and exact relations only.
   const symbolic::Model m = symbolic::load_model_text(kTiny, "tiny-stand.yaml");
   const symbolic::Analysis a = symbolic::analyze(m);
-  const auto checks = numeric::check_analysis(a, m.constant_values());
-  check_golden("tiny-stand.en.tex", reports::analysis_latex(a, &checks));
+  const numeric::Evaluator ev(a.problem, m.constant_values());
+  const auto spacing = numeric::equal_spacing_rules(a, ev, {1.0});
+  REQUIRE(spacing.size() == 2);
+  reports::LatexOptions en;
+  en.spacing = &spacing;
+  check_golden("tiny-stand.en.tex", reports::analysis_latex(a, nullptr, en));
   reports::LatexOptions ru;
   ru.lang = reports::Lang::Ru;
   ru.explain = true;
-  check_golden("tiny-stand.ru.tex", reports::analysis_latex(a, &checks, ru));
+  ru.spacing = &spacing;
+  check_golden("tiny-stand.ru.tex", reports::analysis_latex(a, nullptr, ru));
+}
+
+TEST_CASE("the LaTeX of a model is the same on every call", "[reports][latex]") {
+  const symbolic::Model m = symbolic::load_model_text(kTiny, "tiny-stand.yaml");
+  const symbolic::Analysis a = symbolic::analyze(m);
+  const auto checks = numeric::check_analysis(a, m.constant_values());
+  const std::string first = reports::analysis_latex(a, &checks);
+  CHECK(reports::analysis_latex(a, &checks) == first);
+  CHECK_THAT(first, Catch::Contains("All checks passed"));
 }
 
 TEST_CASE("the seed report compiles to PDF in English and Russian", "[reports][latex][pdf]") {
   if (!reports::tex_available()) FAIL("no TeX engine: run scripts/setup.sh");
-  const symbolic::Analysis a = symbolic::analyze(testing::seed_model());
-  const auto checks = numeric::check_analysis(a, testing::seed_model().constant_values());
-  const std::string en = pdf_text(reports::compile_pdf(reports::analysis_latex(a, &checks), "seed.pdf"));
-  CHECK_THAT(en, Catch::Contains("The rank is 8 of 10"));
-  CHECK_THAT(en, Catch::Contains("A = 90"));
-  CHECK_THAT(en, Catch::Contains("270"));
-  CHECK_THAT(en, Catch::Contains("at least 3 distinct values"));
-  CHECK_THAT(en, Catch::Contains("decomposes into 2 blocks"));
-  CHECK_THAT(en, Catch::Contains("All checks passed"));
-  reports::LatexOptions ru;
-  ru.lang = reports::Lang::Ru;
-  const std::string rus = pdf_text(reports::compile_pdf(reports::analysis_latex(a, &checks, ru), "seed-ru.pdf"));
-  CHECK_THAT(rus, Catch::Contains("Ранг равен 8 из 10"));
-  CHECK_THAT(rus, Catch::Contains("Идентифицируемость"));
-  CHECK_THAT(rus, Catch::Contains("не менее 3 различных значений"));
+  const symbolic::Model& m = testing::seed_model();
+  const symbolic::Analysis a = symbolic::analyze(m);
+  const auto checks = numeric::check_analysis(a, m.constant_values());
+  // The numeric part at the invariance value A = 90, on a coarse step to keep the test short.
+  symbolic::AnalysisOptions ao;
+  ao.fix["A"] = 90;
+  ao.conditions = false;
+  const symbolic::Analysis at90 = symbolic::analyze(m, ao);
+  const numeric::Evaluator ev(a.problem, m.constant_values(), {{"A", 90}});
+  const auto spacing = numeric::equal_spacing_rules(a, ev, {0.01});
+  numeric::StudyRequest request;
+  request.step_deg = 10;
+  request.exchange = {1, 1};
+  const auto study = numeric::program_study(at90, m.constant_values(), request);
+  for (const auto lang : {reports::Lang::En, reports::Lang::Ru}) {
+    reports::LatexOptions o;
+    o.lang = lang;
+    o.spacing = &spacing;
+    o.spacing_fixed_deg = {{"A", 90}};
+    o.extra.push_back(reports::programs_section(study, o));
+    const std::string text =
+        pdf_text(reports::compile_pdf(reports::analysis_latex(a, &checks, o), lang == reports::Lang::En ? "seed.pdf" : "seed-ru.pdf"));
+    if (lang == reports::Lang::En) {
+      CHECK_THAT(text, Catch::Contains("The rank is 8 of 10"));
+      CHECK_THAT(text, Catch::Contains("A = 90"));
+      CHECK_THAT(text, Catch::Contains("270"));
+      CHECK_THAT(text, Catch::Contains("at least 3 distinct values"));
+      CHECK_THAT(text, Catch::Contains("decomposes into 2 blocks"));
+      CHECK_THAT(text, Catch::Contains("All checks passed"));
+      CHECK_THAT(text, Catch::Contains("Aliasing of equally spaced values"));
+      CHECK_THAT(text, Catch::Contains("Optimal programs"));
+      CHECK_THAT(text, Catch::Contains("The optimal programs of 18 positions"));
+      CHECK_THAT(text, Catch::Contains("Comparative study"));
+      CHECK_THAT(text, Catch::Contains("rank lost"));
+    } else {
+      CHECK_THAT(text, Catch::Contains("Ранг равен 8 из 10"));
+      CHECK_THAT(text, Catch::Contains("Идентифицируемость"));
+      CHECK_THAT(text, Catch::Contains("не менее 3 различных значений"));
+      CHECK_THAT(text, Catch::Contains("Наложение частот на равномерных значениях"));
+      CHECK_THAT(text, Catch::Contains("Оптимальные программы из 18 положений"));
+      CHECK_THAT(text, Catch::Contains("Сравнительный анализ программ"));
+    }
+  }
 }
 
 TEST_CASE("hostile names cannot inject TeX", "[reports][latex][pdf]") {

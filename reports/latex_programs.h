@@ -1,0 +1,15 @@
+// The report's optimal-programs section, typeset from the numeric layer's program study
+// (numeric::program_study): the programs of each criterion with the standard deviations of
+// the parameters of interest and their certified efficiency bounds, and the comparative
+// study of optimal grids, best free programs and equally spaced grids against the number of
+// positions, as a pgfplots plot and a table. Nothing is recomputed here.
+#pragma once
+
+#include "numeric/design.h"
+#include "reports/latex.h"
+
+namespace harmonid::reports {
+
+LatexSection programs_section(const numeric::ProgramStudy& study, const LatexOptions& options);
+
+}  // namespace harmonid::reports

@@ -1,0 +1,110 @@
+#include "cli/report.h"
+
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "cli/common.h"
+#include "symbolic/errors.h"
+
+using namespace harmonid;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Scratch {
+  fs::path path;
+  Scratch() {
+    static int counter = 0;
+    path = fs::temp_directory_path() / ("harmonid-report-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    fs::create_directories(path);
+  }
+  ~Scratch() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+  std::string file(const std::string& name) const { return (path / name).string(); }
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+bool has(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
+
+cli::ReportOptions seed_options(const Scratch& dir, const std::string& name) {
+  cli::ReportOptions o;
+  o.model = "dtg-horizontal-stand";
+  o.output = dir.file(name);
+  o.step = 10;  // a coarse candidate grid keeps the test short
+  o.starts = 1;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("report: the seed's LaTeX with the aliasing rules and the optimal programs", "[cli][report]") {
+  Scratch dir;
+  const cli::ReportOptions o = seed_options(dir, "seed.tex");
+  std::ostringstream out;
+  REQUIRE(cli::run_report(o, out) == cli::kOk);
+  const std::string tex = slurp(o.output);
+  CHECK(has(tex, "\\paragraph{Aliasing of equally spaced values.}"));
+  CHECK(has(tex, "The figures are for $A = 90^\\circ$."));
+  CHECK(has(tex, "\\section{Optimal programs}"));
+  CHECK(has(tex, "on a $10^\\circ$ step"));
+  CHECK(has(tex, "\\begin{groupplot}"));
+  CHECK(has(tex, "\\nextgroupplot[title={$\\omega_{YZ}$}"));
+  CHECK(has(tex, "the invariance value found above"));
+  // The programs section comes before the numeric verification.
+  CHECK(tex.find("\\section{Optimal programs}") < tex.find("\\section{Numeric verification}"));
+  cli::ReportOptions none = o;
+  none.programs = false;
+  none.output = dir.file("none.tex");
+  REQUIRE(cli::run_report(none, out) == cli::kOk);
+  const std::string without = slurp(none.output);
+  CHECK_FALSE(has(without, "\\section{Optimal programs}"));
+  CHECK(has(without, "Aliasing of equally spaced values"));
+}
+
+TEST_CASE("report: the criteria asked for, at a given azimuth", "[cli][report]") {
+  Scratch dir;
+  cli::ReportOptions o = seed_options(dir, "a.tex");
+  o.fix = {"A=270"};
+  o.criteria = {"A", "minimax"};
+  o.lang = "ru";
+  std::ostringstream out;
+  REQUIRE(cli::run_report(o, out) == cli::kOk);
+  const std::string tex = slurp(o.output);
+  CHECK(has(tex, "\\section{Оптимальные программы идентификации}"));
+  CHECK(has(tex, "минимакс & "));
+  CHECK(has(tex, "$A$ & "));
+  CHECK(has(tex, "$A = 270^\\circ$"));
+  CHECK_FALSE(has(tex, "значение, найденное выше"));  // the azimuth was given
+}
+
+TEST_CASE("report: bad options are exit status 2 and write nothing", "[cli][report]") {
+  Scratch dir;
+  const std::string out = dir.file("r.tex");
+  for (const std::string args : {"--criteria X", "--compare Q", "--step 0", "--step -2", "--starts -1", "--lang de"}) {
+    INFO(args);
+    const std::string cmd = std::string(HARMONID_EXECUTABLE) + " report dtg-horizontal-stand " + args + " -o " + out +
+                            " >" + dir.file("o") + " 2>" + dir.file("e");
+    const int status = std::system(cmd.c_str());
+    CHECK(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 2);
+    const std::string err = slurp(dir.file("e"));
+    CHECK(std::count(err.begin(), err.end(), '\n') == 1);
+    CHECK_FALSE(fs::exists(out));
+  }
+}
