@@ -44,7 +44,7 @@ void setup_report(CLI::App& app, ReportOptions& o) {
       ->delimiter(',')
       ->allow_extra_args(false);
   cmd->add_option("--compare", o.compare, "Criterion of the comparative study (default Ds)");
-  cmd->add_option("--step", o.step, "Angular step of the candidate positions, degrees (default 2)");
+  cmd->add_option("--step", o.step, "Angular step of the candidate positions, degrees (default 2, coarser when the candidates would be too many)");
   cmd->add_option("--starts", o.starts, "Random starts of the exchange algorithms (default 8)");
   cmd->add_flag("!--no-programs", o.programs, "Leave out the optimal-programs section");
 }
@@ -106,9 +106,17 @@ int run_report(const ReportOptions& o, std::ostream& out) {
     lo.spacing = &spacing;
     lo.spacing_fixed_deg = free_fixed;
     if (o.programs) {
-      study = numeric::program_study(*fixed, constants, request);
-      study->compare_setup.fixed_by_invariance = by_invariance;
-      lo.extra.push_back(reports::programs_section(*study, lo));
+      if (!(o.step >= 0) || o.step > 360)
+        throw InputError(Place{"", fmt::format("--step {}", o.step), 0, 0}, "the step must be positive");
+      try {
+        study = numeric::program_study(*fixed, constants, request);
+        study->compare_setup.fixed_by_invariance = by_invariance;
+        lo.extra.push_back(reports::programs_section(*study, lo));
+      } catch (const InputError& e) {
+        // Said in the report, not hidden: e.g. a candidate set too large for an explicit --step.
+        if (o.step > 0) throw;
+        lo.extra.push_back(reports::programs_unavailable(e.what(), lo));
+      }
     }
   }
   write_latex_output(o.output, reports::analysis_latex(a, checks ? &*checks : nullptr, lo));

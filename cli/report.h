@@ -24,7 +24,9 @@ struct ReportOptions {
   /// comparative study, the candidates' step (degrees) and the random starts.
   std::vector<std::string> criteria = {"D", "Ds"};
   std::string compare = "Ds";
-  double step = 2;  ///< a modest step keeps the report quick; design's default is 1
+  /// 0: a modest step, 2 degrees or coarser when the candidates would be too many (design's
+  /// default is 1), to keep the report quick.
+  double step = 0;
   int starts = 8;
   bool programs = true;
 };

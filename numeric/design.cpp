@@ -903,7 +903,8 @@ Comparison compare_designs(const DesignSetup& s, const std::vector<std::vector<s
 }
 
 std::vector<std::vector<std::size_t>> comparison_grids(const symbolic::Analysis& a,
-                                                       const std::vector<std::size_t>& counts) {
+                                                       const std::vector<std::size_t>& counts,
+                                                       std::size_t min_positions) {
   const auto& per = a.grid.per_angle;
   const symbolic::Model& m = *a.model;
   if (per.empty()) throw InputError(Place{m.file, "angles", 0, 0}, "the model has no program angle");
@@ -918,20 +919,42 @@ std::vector<std::vector<std::size_t>> comparison_grids(const symbolic::Analysis&
   if (top < first)
     throw InputError(Place{"", fmt::format("--grid {}={}", name, top), 0, 0},
                      fmt::format("a grid needs at least {} values of {}", first, name));
+  std::size_t others = 1;
+  for (std::size_t j = 0; j < last; ++j) others *= base[j];
+  std::size_t from = first, to = top;
+  while (others * from < min_positions) ++from, ++to;  // too few positions for the coordinates
   std::vector<std::vector<std::size_t>> grids;
-  for (std::size_t k = first; k <= top; ++k) {
+  for (std::size_t k = from; k <= to; ++k) {
     grids.push_back(base);
     grids.back()[last] = k;
   }
   return grids;
 }
 
+double modest_step(const symbolic::Analysis& a, double finest, std::size_t entries) {
+  const symbolic::Model& m = *a.model;
+  const std::size_t per = m.channels.size() * static_cast<std::size_t>(std::max<std::size_t>(1, a.identifiability.rank));
+  double step = 45;
+  for (double s : {1.0, 2.0, 3.0, 5.0, 10.0, 15.0, 30.0, 45.0}) {
+    if (s < finest) continue;
+    double n = 1;
+    for (std::size_t j : a.problem.program) n *= static_cast<double>(candidate_values(m.angles[j], s).size());
+    if (n * static_cast<double>(per) <= static_cast<double>(entries)) {
+      step = s;
+      break;
+    }
+  }
+  return step;
+}
+
 ProgramStudy program_study(const symbolic::Analysis& a, const std::map<std::string, double>& constants,
                            const StudyRequest& r) {
   const auto t0 = std::chrono::steady_clock::now();
   ProgramStudy out;
-  const auto grids = comparison_grids(a, r.counts);
-  out.compare_setup = design_setup(a, constants, r.compare, r.step_deg);
+  const double step = r.step_deg > 0 ? r.step_deg : modest_step(a, 2, 300000);
+  out.step_chosen = !(r.step_deg > 0);
+  out.compare_setup = design_setup(a, constants, r.compare, step);
+  const auto grids = comparison_grids(a, r.counts, out.compare_setup.candidates.dimension());
   out.comparison = compare_designs(out.compare_setup, grids, r.exchange);
   for (CriterionKind kind : r.criteria) {
     const auto t1 = std::chrono::steady_clock::now();
@@ -943,7 +966,7 @@ ProgramStudy program_study(const symbolic::Analysis& a, const std::map<std::stri
       p.grid = out.comparison.rows.back().grid;
       p.free = out.comparison.rows.back().free;
     } else {
-      p.setup = design_setup(a, constants, kind, r.step_deg);
+      p.setup = design_setup(a, constants, kind, step);
       p.approximate = approximate_optimum(p.setup, r.exchange.seed);
       p.grid = grid_design(p.setup, p.counts, p.approximate, r.exchange);
       p.free = free_design(p.setup, p.grid.positions_deg.size(), p.approximate, r.exchange,

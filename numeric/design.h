@@ -186,8 +186,16 @@ Comparison compare_designs(const DesignSetup& s, const std::vector<std::vector<s
 /// minimum count (or counts[j] where non-zero), the last from its minimum up to counts.back()
 /// (its minimum + 3 when zero or not given); for the seed 3x3, 3x4, 3x5, 3x6. Throws
 /// InputError when the last count is below the minimum.
+/// Grids of fewer than `min_positions` positions are skipped, and the last angle's counts
+/// continue until there are four grids.
 std::vector<std::vector<std::size_t>> comparison_grids(const symbolic::Analysis& a,
-                                                       const std::vector<std::size_t>& counts = {});
+                                                       const std::vector<std::size_t>& counts = {},
+                                                       std::size_t min_positions = 0);
+
+/// The finest step of 1, 2, 3, 5, 10, 15, 30, 45 degrees, at least `finest`, whose candidate
+/// set holds at most `entries` numbers (candidates x channels x identifiable coordinates);
+/// `a` has every fixed angle given a value.
+double modest_step(const symbolic::Analysis& a, double finest, std::size_t entries);
 
 /// The optimal programs of one criterion at the study's largest size: the best grid, the
 /// best free program of as many positions, and the approximate optimum that certifies them.
@@ -202,6 +210,7 @@ struct CriterionPrograms {
 /// What the report's optimal-programs section shows: the programs of each criterion asked
 /// for, and the comparative study under the criterion of the comparison.
 struct ProgramStudy {
+  bool step_chosen = false;  ///< the step was chosen by modest_step
   std::vector<CriterionPrograms> criteria;
   DesignSetup compare_setup;
   Comparison comparison;
@@ -211,7 +220,7 @@ struct ProgramStudy {
 struct StudyRequest {
   std::vector<CriterionKind> criteria = {CriterionKind::D, CriterionKind::Ds};
   CriterionKind compare = CriterionKind::Ds;
-  double step_deg = 1;
+  double step_deg = 1;  ///< 0: modest_step(a, 2, 300000), 2 degrees for the seed
   std::vector<std::size_t> counts;  ///< as for comparison_grids
   ExchangeOptions exchange;
 };

@@ -214,6 +214,13 @@ const Table& table() {
         "Программы рассчитаны при {}. Они определяют {} идентифицируемых координат: {}{}. "
         "Шум измерений: {}; все приведённые ниже СКО --- это СКО оценок метода наименьших "
         "квадратов при одном измерении в каждом положении."}},
+      {"prog.unavailable", {"No optimal programs were computed for this model: {}.",
+                            "Оптимальные программы для этой модели не рассчитаны: {}."}},
+      {"prog.step_chosen",
+       {"The step is the report's own choice, coarse enough to keep the report quick; "
+        "\\texttt{harmonid design} searches a $1^\\circ$ step by default, a superset of these candidates.",
+        "Шаг выбран самим отчётом, достаточно крупный для быстрого расчёта; "
+        "\\texttt{harmonid design} по умолчанию использует шаг $1^\\circ$, то есть более широкое множество кандидатов."}},
       {"prog.no_fixed", {"the model as given", "модели в исходном виде"}},
       {"prog.by_invariance",
        {" (the invariance value found above, at which every parameter of interest is identifiable)",

@@ -142,7 +142,7 @@ class Writer {
     for (const auto& x : sizes) sz += (sz.empty() ? "" : "\\times ") + x;
     s += say(L_, "prog.candidates", list(angles), degrees_text(s_.step_deg), "$" + sz + " = " + std::to_string(s_.candidates.size()) + "$",
              st_.comparison.exchange.starts, st_.comparison.exchange.seed) +
-         "\n\n";
+         (st_.step_chosen ? " " + tr(L_, "prog.step_chosen") : std::string()) + "\n\n";
     // The criteria.
     s += tr(L_, "prog.criteria") + "\n\\begin{center}\\begin{tabular}{lp{0.72\\linewidth}}\\toprule\n" + tr(L_, "prog.criterion") +
          " & " + tr(L_, "prog.goal") + "\\\\\\midrule\n";
@@ -331,6 +331,10 @@ class Writer {
 
 LatexSection programs_section(const numeric::ProgramStudy& study, const LatexOptions& options) {
   return Writer(study, options).section();
+}
+
+LatexSection programs_unavailable(const std::string& reason, const LatexOptions& options) {
+  return {tr(options.lang, "s.programs"), say(options.lang, "prog.unavailable", escape_text(reason)) + "\n"};
 }
 
 }  // namespace harmonid::reports

@@ -12,4 +12,7 @@ namespace harmonid::reports {
 
 LatexSection programs_section(const numeric::ProgramStudy& study, const LatexOptions& options);
 
+/// The section when the programs could not be computed, with the reason.
+LatexSection programs_unavailable(const std::string& reason, const LatexOptions& options);
+
 }  // namespace harmonid::reports

@@ -96,7 +96,7 @@ TEST_CASE("report: the criteria asked for, at a given azimuth", "[cli][report]")
 TEST_CASE("report: bad options are exit status 2 and write nothing", "[cli][report]") {
   Scratch dir;
   const std::string out = dir.file("r.tex");
-  for (const std::string args : {"--criteria X", "--compare Q", "--step 0", "--step -2", "--starts -1", "--lang de"}) {
+  for (const std::string args : {"--criteria X", "--compare Q", "--step 400", "--step -2", "--starts -1", "--lang de"}) {
     INFO(args);
     const std::string cmd = std::string(HARMONID_EXECUTABLE) + " report dtg-horizontal-stand " + args + " -o " + out +
                             " >" + dir.file("o") + " 2>" + dir.file("e");
@@ -108,3 +108,4 @@ TEST_CASE("report: bad options are exit status 2 and write nothing", "[cli][repo
     CHECK_FALSE(fs::exists(out));
   }
 }
+

@@ -326,3 +326,11 @@ TEST_CASE("the program study reuses the comparison for its criterion", "[numeric
   CHECK(st.criteria[1].free.utility >= st.criteria[1].grid.utility * (1 - 1e-12));
   CHECK(st.criteria[1].grid.efficiency_bound > 0.9);
 }
+
+TEST_CASE("a modest step for quick studies", "[numeric][design][seed]") {
+  // The seed: 8 coordinates, one channel; 2 deg gives 180 x 180 x 8 = 259200 numbers.
+  CHECK(numeric::modest_step(testing::seed_at_90(), 2, 300000) == 2);
+  CHECK(numeric::modest_step(testing::seed_at_90(), 2, 120000) == 3);  // 120 x 120 x 8 = 115200
+  CHECK(numeric::modest_step(testing::seed_at_90(), 1, 2000000) == 1);
+  CHECK(numeric::modest_step(testing::seed_at_90(), 2, 10) == 45);     // nothing fits: the coarsest
+}
