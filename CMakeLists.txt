@@ -11,7 +11,8 @@ endif()
 
 option(HARMONID_WERROR "Treat warnings as errors" OFF)
 option(HARMONID_TESTS "Build the test suite" ON)
-option(HARMONID_BENCH "Build the benchmarks" OFF)
+option(HARMONID_STATIC_DEPS "Link GiNaC, CLN, GMP, yaml-cpp and the C++ runtime statically where \
+their archives are installed (a third of the start-up time of a run is dynamic linking)" ON)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac>=1.7)
@@ -21,6 +22,49 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(benchmark QUIET)
+option(HARMONID_BENCH "Build the benchmarks (bench/; default: when Google Benchmark is installed)"
+       ${benchmark_FOUND})
+
+# The layers link these three instead of the packages' targets. A short run of harmonid
+# (the seed's analysis takes a few milliseconds) spends most of its time starting up:
+# relocating and binding the symbols of libginac, libcln and libstdc++ and faulting in their
+# pages. Static archives, fmt compiled into the program, and a static C++ runtime leave only
+# libc and libm to the dynamic linker.
+add_library(harmonid_algebra INTERFACE)
+add_library(harmonid_yaml INTERFACE)
+add_library(harmonid_fmt INTERFACE)
+set(HARMONID_STATIC_LINKED OFF)
+set(HARMONID_RUNTIME_LINK_OPTIONS)
+if(HARMONID_STATIC_DEPS)
+  find_library(HARMONID_GINAC_A NAMES libginac.a HINTS ${GINAC_LIBRARY_DIRS})
+  find_library(HARMONID_CLN_A NAMES libcln.a HINTS ${CLN_LIBRARY_DIRS})
+  find_library(HARMONID_GMP_A NAMES libgmp.a)
+  find_library(HARMONID_YAML_A NAMES libyaml-cpp.a)
+  if(HARMONID_GINAC_A AND HARMONID_CLN_A AND HARMONID_GMP_A AND HARMONID_YAML_A
+     AND TARGET fmt::fmt-header-only)
+    set(HARMONID_STATIC_LINKED ON)
+  endif()
+endif()
+if(HARMONID_STATIC_LINKED)
+  target_include_directories(harmonid_algebra INTERFACE ${GINAC_INCLUDE_DIRS} ${CLN_INCLUDE_DIRS})
+  target_link_libraries(harmonid_algebra INTERFACE ${HARMONID_GINAC_A} ${HARMONID_CLN_A} ${HARMONID_GMP_A}
+                        ${CMAKE_DL_LIBS})
+  get_target_property(HARMONID_YAML_INCLUDES yaml-cpp INTERFACE_INCLUDE_DIRECTORIES)
+  if(HARMONID_YAML_INCLUDES)
+    target_include_directories(harmonid_yaml INTERFACE ${HARMONID_YAML_INCLUDES})
+  endif()
+  target_link_libraries(harmonid_yaml INTERFACE ${HARMONID_YAML_A})
+  target_link_libraries(harmonid_fmt INTERFACE fmt::fmt-header-only)
+  # Every C++ library is now in the program, so its runtime can be too (one copy of it);
+  # not in programs that also load a shared C++ library (the benchmarks).
+  set(HARMONID_RUNTIME_LINK_OPTIONS -static-libstdc++ -static-libgcc)
+else()
+  target_link_libraries(harmonid_algebra INTERFACE PkgConfig::GINAC PkgConfig::CLN)
+  target_link_libraries(harmonid_yaml INTERFACE yaml-cpp)
+  target_link_libraries(harmonid_fmt INTERFACE fmt::fmt)
+endif()
+message(STATUS "harmonid: static dependencies ${HARMONID_STATIC_LINKED}, benchmarks ${HARMONID_BENCH}")
 
 function(harmonid_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
@@ -42,5 +86,6 @@ if(HARMONID_TESTS)
   add_subdirectory(tests)
 endif()
 if(HARMONID_BENCH)
+  find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()

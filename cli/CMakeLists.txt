@@ -3,12 +3,13 @@ file(GLOB HARMONID_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c
 list(REMOVE_ITEM HARMONID_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(harmonid_cli_lib ${HARMONID_CLI_SOURCES})
 add_library(harmonid::cli_lib ALIAS harmonid_cli_lib)
-target_link_libraries(harmonid_cli_lib PUBLIC harmonid::reports CLI11::CLI11)
+target_link_libraries(harmonid_cli_lib PUBLIC harmonid::reports CLI11::CLI11 PRIVATE harmonid_fmt)
 target_compile_definitions(harmonid_cli_lib PRIVATE HARMONID_MODELS_DIR="${HARMONID_MODELS_DIR}")
 harmonid_warnings(harmonid_cli_lib)
 
 add_executable(harmonid main.cpp)
 target_link_libraries(harmonid PRIVATE harmonid::cli_lib)
+target_link_options(harmonid PRIVATE ${HARMONID_RUNTIME_LINK_OPTIONS})
 harmonid_warnings(harmonid)
 
 install(TARGETS harmonid RUNTIME DESTINATION bin)

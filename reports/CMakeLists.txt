@@ -1,5 +1,5 @@
 file(GLOB HARMONID_REPORTS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(harmonid_reports ${HARMONID_REPORTS_SOURCES})
 add_library(harmonid::reports ALIAS harmonid_reports)
-target_link_libraries(harmonid_reports PUBLIC harmonid::numeric nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
+target_link_libraries(harmonid_reports PUBLIC harmonid::numeric nlohmann_json::nlohmann_json PRIVATE harmonid_fmt)
 harmonid_warnings(harmonid_reports)

@@ -17,5 +17,5 @@ add_library(harmonid_symbolic
 )
 add_library(harmonid::symbolic ALIAS harmonid_symbolic)
 target_include_directories(harmonid_symbolic PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(harmonid_symbolic PUBLIC PkgConfig::GINAC PkgConfig::CLN PRIVATE yaml-cpp)
+target_link_libraries(harmonid_symbolic PUBLIC harmonid_algebra PRIVATE harmonid_yaml)
 harmonid_warnings(harmonid_symbolic)

@@ -7,6 +7,7 @@ file(GLOB_RECURSE HARMONID_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE
 add_executable(harmonid_tests main.cpp fixtures/models.cpp ${HARMONID_TEST_SOURCES})
 target_include_directories(harmonid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(harmonid_tests PRIVATE harmonid::cli_lib Catch2::Catch2)
+target_link_options(harmonid_tests PRIVATE ${HARMONID_RUNTIME_LINK_OPTIONS})
 target_compile_definitions(harmonid_tests PRIVATE
   HARMONID_TEST_MODELS="${PROJECT_SOURCE_DIR}/models"
   HARMONID_TEST_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
@@ -15,3 +16,14 @@ target_compile_definitions(harmonid_tests PRIVATE
 add_dependencies(harmonid_tests harmonid)
 harmonid_warnings(harmonid_tests)
 catch_discover_tests(harmonid_tests)
+
+# The benchmark inputs: the generated scaling family analyzes with every numeric check
+# passed, and the sympy peer agrees with harmonid (bench/check.py).
+# The system's interpreter first: python3-sympy and python3-yaml are Debian packages.
+find_program(HARMONID_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(HARMONID_PYTHON NAMES python3)
+if(HARMONID_PYTHON)
+  add_test(NAME bench.inputs
+           COMMAND ${HARMONID_PYTHON} ${PROJECT_SOURCE_DIR}/bench/check.py $<TARGET_FILE:harmonid>
+                   ${CMAKE_CURRENT_BINARY_DIR}/bench-models)
+endif()
