@@ -65,8 +65,20 @@ class Checker {
   NumericChecks out_;
   GiNaC::exmap values_;
 
+  // n generic positions span the row functions of channel c once n >= their dimension, at
+  // most the number of parameters whose regressor in c is non-zero; so n >= that number for
+  // every channel gives the rank of the whole model (the sum of the channels' spaces). Four
+  // times it keeps the matrix well conditioned; a bound by all the parameters would make
+  // many independent channels cost (channels x parameters) rows.
   std::size_t positions_needed() const {
-    return std::max<std::size_t>(40, 4 * p_.parameter_count());
+    std::size_t widest = 0;
+    for (const auto& ch : p_.reg.channels) {
+      std::size_t n = 0;
+      for (const auto& f : ch.form)
+        if (!f.terms.empty()) ++n;
+      widest = std::max(widest, n);
+    }
+    return std::max<std::size_t>(40, 4 * widest);
   }
 
   std::vector<Position> random_positions(std::size_t n) {

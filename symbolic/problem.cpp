@@ -221,13 +221,19 @@ CoefficientMatrix coefficient_matrix(const Problem& p) {
     ex denominator = 1;
     bool nonzero = false;
     for (std::size_t q = 0; q < np; ++q) {
+      // Most entries of a model with many channels or blocks are empty: keep their cost
+      // at an assignment, so the matrix costs its non-zero entries, not rows x columns.
+      if (acc[i].trig[q].empty()) continue;
       trow[q] = GiNaC::ex(GiNaC::add(acc[i].trig[q])).expand();
       frow[q] = GiNaC::normal(GiNaC::ex(GiNaC::add(acc[i].field[q])));
-      if (!frow[q].is_zero()) nonzero = true;
+      if (frow[q].is_zero()) continue;
+      nonzero = true;
       denominator = GiNaC::lcm(denominator, frow[q].denom());
     }
     if (!nonzero) continue;  // e.g. cos^2 A + sin^2 A - 1 folded to zero
-    for (auto& x : frow) x = GiNaC::normal(x * denominator);
+    if (!denominator.is_equal(1))
+      for (auto& x : frow)
+        if (!x.is_zero()) x = GiNaC::normal(x * denominator);
     m.row_channel.push_back(keys[i].first);
     m.row_key.push_back(keys[i].second);
     m.trig.push_back(std::move(trow));
