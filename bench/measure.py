@@ -1,0 +1,306 @@
+#!/usr/bin/env python3
+"""Whole-process timings, the scaling family and the sympy peer; writes bench/README.md.
+
+Run by bench/run.sh after the Google Benchmark run (its JSON: --stages). Every figure is the
+median of --runs runs made in this one invocation; process figures are wall time, CPU time
+(user + system of the child) and peak resident memory (wait4), with the start of an empty
+process (/bin/true) measured alongside as the baseline.
+"""
+import argparse
+import datetime
+import json
+import math
+import os
+import platform
+import statistics
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+SEED = "dtg-horizontal-stand"
+KS = [1, 2, 4, 8, 16, 32]
+
+
+def run_once(cmd, timeout=None):
+    """(wall s, cpu s, peak KiB, exit status, stdout) of one run; None on timeout."""
+    with tempfile.TemporaryFile() as out:
+        start = time.perf_counter()
+        p = subprocess.Popen(cmd, stdout=out, stderr=subprocess.DEVNULL, cwd=ROOT)
+        timer = None
+        killed = []
+        if timeout:
+            def kill():
+                killed.append(True)
+                p.kill()
+            timer = threading.Timer(timeout, kill)
+            timer.start()
+        _, status, ru = os.wait4(p.pid, 0)
+        wall = time.perf_counter() - start
+        p.returncode = os.waitstatus_to_exitcode(status)
+        if timer:
+            timer.cancel()
+        if killed:
+            return None
+        out.seek(0)
+        return wall, ru.ru_utime + ru.ru_stime, ru.ru_maxrss, p.returncode, out.read().decode()
+
+
+def measure(cmd, runs, timeout=None, ok=(0,)):
+    """Medians over `runs` runs: {'wall', 'cpu', 'rss', 'stdout'}; None on timeout."""
+    walls, cpus, rss, stdout = [], [], [], ""
+    for _ in range(runs):
+        r = run_once(cmd, timeout)
+        if r is None:
+            return None
+        if r[3] not in ok:
+            raise SystemExit("%s: exit status %d" % (" ".join(cmd), r[3]))
+        walls.append(r[0])
+        cpus.append(r[1])
+        rss.append(r[2])
+        stdout = r[4]
+    return {"wall": statistics.median(walls), "cpu": statistics.median(cpus),
+            "rss": max(rss), "stdout": stdout, "runs": runs}
+
+
+def ms(s):
+    return "%.1f ms" % (1e3 * s) if s < 1 else "%.2f s" % s
+
+
+def mib(kib):
+    return "%.0f MiB" % (kib / 1024.0)
+
+
+def machine():
+    cpu = "unknown CPU"
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    cpu = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    mem = ""
+    try:
+        with open("/proc/meminfo") as f:
+            mem = "%.0f GiB" % (int(f.readline().split()[1]) / 1048576.0)
+    except (OSError, ValueError, IndexError):
+        pass
+    return "%s, %d cores, %s RAM, Linux %s" % (cpu, os.cpu_count() or 0, mem, platform.release())
+
+
+def stages(path):
+    """{benchmark run_name: (median real s, median cpu s)} from Google Benchmark JSON."""
+    scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
+    out = {}
+    with open(path) as f:
+        doc = json.load(f)
+    for b in doc.get("benchmarks", []):
+        if b.get("aggregate_name", "median") != "median" or b.get("error_occurred"):
+            continue
+        k = scale[b.get("time_unit", "ns")]
+        out[b.get("run_name", b["name"])] = (b["real_time"] * k, b["cpu_time"] * k)
+    return out, doc.get("context", {})
+
+
+def harmonid_result(h, model, fix):
+    cmd = [h, "analyze", model, "--no-checks", "--json", "-"] + (["--fix", fix] if fix else [])
+    d = json.loads(subprocess.run(cmd, check=True, capture_output=True, cwd=ROOT).stdout)
+    return d["rank"], [b["parameters"] for b in d["blocks"]], len(d["parameters"])
+
+
+def slope(xs, ys):
+    """Least-squares slope of log y against log x: the growth exponent."""
+    lx = [math.log(x) for x in xs]
+    ly = [math.log(y) for y in ys]
+    mx, my = statistics.mean(lx), statistics.mean(ly)
+    return sum((a - mx) * (b - my) for a, b in zip(lx, ly)) / sum((a - mx) ** 2 for a in lx)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--build", default="build")
+    ap.add_argument("--runs", type=int, default=7)
+    ap.add_argument("--stages", required=True)
+    ap.add_argument("--readme", default=os.path.join(HERE, "README.md"))
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--peer-timeout", type=float, default=600)
+    a = ap.parse_args()
+    build = os.path.join(ROOT, a.build) if not os.path.isabs(a.build) else a.build
+    h = os.path.join(build, "cli", "harmonid")
+    gen = os.path.join(build, "bench", "models")
+    peer = [sys.executable, os.path.join(HERE, "peers", "sympy_peer.py")]
+    runs = a.runs
+    load0 = os.getloadavg()
+    date = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+    inproc, context = stages(a.stages)
+    log = lambda *s: print(*s, file=sys.stderr, flush=True)
+
+    # Whole processes on the shipped seed, and the empty process as the baseline.
+    proc_rows = []
+    base = measure(["/bin/true"], runs * 3)
+    proc_rows.append(("`/bin/true` (baseline: an empty process)", base))
+    for label, cmd, okc in [
+        ("`harmonid models` (start-up: lists the shipped models)", [h, "models"], (0,)),
+        ("`harmonid analyze %s`" % SEED, [h, "analyze", SEED], (0,)),
+        ("`harmonid analyze %s --no-checks`" % SEED, [h, "analyze", SEED, "--no-checks"], (0,)),
+        ("`harmonid analyze %s --fix A=90`" % SEED, [h, "analyze", SEED, "--fix", "A=90"], (0,)),
+        ("`harmonid analyze %s --json -`" % SEED, [h, "analyze", SEED, "--json", "-"], (0,)),
+    ]:
+        log("process:", label)
+        proc_rows.append((label, measure(cmd, runs * 3, ok=okc)))
+
+    design_rows = []
+    for label, extra in [("18 free positions, D", ["--positions", "18", "--criterion", "D"]),
+                         ("18 free positions, Ds", ["--positions", "18", "--criterion", "Ds"]),
+                         ("3 x 6 grid, D", ["--grid", "alpha1=3,alpha2=6", "--criterion", "D"]),
+                         ("3 x 6 grid, Ds", ["--grid", "alpha1=3,alpha2=6", "--criterion", "Ds"])]:
+        log("design:", label)
+        cmd = [h, "design", SEED, "--fix", "A=90", "--step", "1"] + extra + ["--json", "-"]
+        m = measure(cmd, max(3, runs // 2))
+        d = json.loads(m["stdout"])
+        design_rows.append((label, m, d.get("efficiency_bound")))
+
+    # The scaling family: whole `analyze` (with the numeric checks) and the analysis alone.
+    family = [("seed-x%d" % k, k, os.path.join(gen, "seed-x%d.yaml" % k)) for k in KS]
+    family.append(("strapdown", None, os.path.join(gen, "strapdown.yaml")))
+    scale_rows = []
+    for name, k, path in family:
+        log("family:", name)
+        m = measure([h, "analyze", path], max(3, runs // 2), ok=(0, 1))
+        rank, blocks, n = harmonid_result(h, path, None)
+        ip = inproc.get("BM_AnalyzeModel/" + path)
+        scale_rows.append((name, k, n, m, ip, rank, len(blocks)))
+
+    # The peer: same models, same work (rank, blocks), results compared.
+    peer_models = [("%s (A symbolic)" % SEED, os.path.join(ROOT, "models", SEED + ".yaml"), None,
+                    inproc.get("BM_Analysis/0")),
+                   ("%s, A = 90" % SEED, os.path.join(ROOT, "models", SEED + ".yaml"), "A=90",
+                    inproc.get("BM_Analysis/90"))]
+    for name, k, path in family:
+        if a.quick and k and k > 4:
+            continue
+        if a.quick and k is None:
+            continue
+        peer_models.append((name, path, None, inproc.get("BM_AnalyzeModel/" + path)))
+    peer_rows = []
+    for name, path, fix, ip in peer_models:
+        log("peer:", name)
+        fixargs = ["--fix", fix] if fix else []
+        pr = run_once(peer + [path] + fixargs, a.peer_timeout)
+        if pr is None:
+            peer_rows.append((name, None, None, ip, None, "did not finish in %.0f s" % a.peer_timeout))
+            continue
+        # Repeat only when a run is short enough.
+        prs = [pr] + [run_once(peer + [path] + fixargs) for _ in range(2 if pr[0] < 30 else 0)]
+        docs = [json.loads(r[4]) for r in prs]
+        peer_in = statistics.median(d["cpu_seconds"] for d in docs)
+        peer_wall = statistics.median(r[0] for r in prs)
+        rank, blocks, _ = harmonid_result(h, path, fix)
+        agree = docs[0]["rank"] == rank and \
+            sorted(map(sorted, docs[0]["blocks"])) == sorted(map(sorted, blocks))
+        hp = measure([h, "analyze", path, "--no-checks"] + fixargs, runs, ok=(0, 1))
+        verdict = "yes (rank %d, %d blocks)" % (rank, len(blocks)) if agree else \
+            "NO: peer rank %d, blocks %s; harmonid rank %d, blocks %s" % (
+                docs[0]["rank"], docs[0]["blocks"], rank, blocks)
+        peer_rows.append((name, peer_in, peer_wall, ip, hp, verdict))
+    load1 = os.getloadavg()
+
+    # The README.
+    L = []
+    w = L.append
+    w("# Benchmarks\n")
+    w("All figures below are written by one command, `bash bench/run.sh` (it builds with\n"
+      "`-DHARMONID_BENCH=ON`, runs everything and rewrites this file; `--quick` for a smoke run).\n"
+      "Figures are medians of several runs made in the same invocation; process figures are\n"
+      "wall time, CPU time (user + system) and peak resident memory of the child process.\n")
+    w("- `stages.bench.cpp`: Google Benchmark of the in-process stages on the seed model.\n"
+      "- `generate.py`: the scaling family, ordinary model files: `seed-xK.yaml`, K independent\n"
+      "  copies of the seed channel (renamed parameters), and `strapdown.yaml`, a strapdown block\n"
+      "  (three gyros, three accelerometers, 48 instrument errors) on a three-axis stand with\n"
+      "  10 stand errors: 58 parameters, six channels, three program angles.\n"
+      "- `peers/sympy_peer.py`: the same symbolic work in Python with sympy (harmonic normal form\n"
+      "  by exponential rewriting, exact rank over the field of the constants, blocks by the first\n"
+      "  angle's harmonics); its rank and blocks are compared with harmonid's on every model.\n"
+      "- `measure.py`: the process timings, the family, the peer, and this file.\n")
+    w("## Machine and run\n")
+    w("- %s" % machine())
+    w("- %s; %d runs per figure; load average %.1f at the start, %.1f at the end (other jobs\n"
+      "  shared the machine: wall times include waiting for a core, CPU times do not)%s\n" % (
+          date, runs, load0[0], load1[0], "; **quick run**" if a.quick else ""))
+    if context:
+        w("- Google Benchmark: library build %s, %s CPUs at %s MHz\n" % (
+            context.get("library_build_type", "?"), context.get("num_cpus", "?"),
+            context.get("mhz_per_cpu", "?")))
+
+    w("## Whole process on the seed\n")
+    w("| command | wall | CPU | peak memory | CPU / baseline |")
+    w("|---|---|---|---|---|")
+    for label, m in proc_rows:
+        w("| %s | %s | %s | %s | %.1f |" % (label, ms(m["wall"]), ms(m["cpu"]), mib(m["rss"]),
+                                          m["cpu"] / max(base["cpu"], 1e-6)))
+    w("")
+    w("## In-process stages (Google Benchmark, seed model)\n")
+    w("| stage | real | CPU |")
+    w("|---|---|---|")
+    for name in sorted(inproc):
+        if name.startswith("BM_LoadModel/") or name.startswith("BM_AnalyzeModel/"):
+            continue
+        r, c = inproc[name]
+        w("| `%s` | %s | %s |" % (name, ms(r), ms(c)))
+    w("\n`BM_Analysis/0`: the whole symbolic analysis with A symbolic (normal form, blocks, rank,\n"
+      "null space, conditions, invariance, minimum distinct values, Gramian); `/90` at A = 90 deg.\n"
+      "`BM_Identifiability/1` includes the conditions on the constants. `BM_Design*`: Arg 0 an\n"
+      "18-position free program, Arg 1 a 3 x 6 grid, on 360 x 360 candidates (1 deg).\n")
+
+    w("## Design (whole process, seed at A = 90 deg, 1 deg candidates)\n")
+    w("| design | wall | CPU | certified efficiency bound |")
+    w("|---|---|---|---|")
+    for label, m, b in design_rows:
+        w("| %s | %s | %s | %s |" % (label, ms(m["wall"]), ms(m["cpu"]),
+                                    "%.4f" % b if b is not None else "-"))
+    w("")
+
+    w("## Scaling family\n")
+    w("| model | parameters | rank | blocks | `analyze` wall | CPU | peak memory | analysis in-process |")
+    w("|---|---|---|---|---|---|---|---|")
+    for name, k, n, m, ip, rank, nb in scale_rows:
+        w("| %s | %d | %d | %d | %s | %s | %s | %s |" % (
+            name, n, rank, nb, ms(m["wall"]), ms(m["cpu"]), mib(m["rss"]), ms(ip[1]) if ip else "-"))
+    ks = [k for _, k, *_ in scale_rows if k]
+    cpu = [r[3]["cpu"] for r in scale_rows if r[1]]
+    ipc = [r[4][1] for r in scale_rows if r[1] and r[4]]
+    w("")
+    w("Growth against K (least-squares slope of log time on log K, K = %d..%d): whole `analyze`\n"
+      "CPU time K^%.2f (start-up included), the analysis alone K^%.2f%s; between the two largest\n"
+      "members the analysis grows K^%.2f.\n" % (
+          ks[0], ks[-1], slope(ks, cpu), slope(ks[-len(ipc):], ipc) if len(ipc) > 1 else float("nan"),
+          "" if len(ipc) > 1 else " (no in-process figures)",
+          math.log(ipc[-1] / ipc[-2]) / math.log(ks[-1] / ks[-2]) if len(ipc) > 1 else float("nan")))
+
+    w("## The sympy peer\n")
+    w("| model | harmonid analysis | sympy peer | ratio | harmonid process | peer process | ratio | results agree |")
+    w("|---|---|---|---|---|---|---|---|")
+    for name, pin, pwall, ip, hp, verdict in peer_rows:
+        if pin is None:
+            w("| %s | %s | - | - | - | - | - | %s |" % (name, ms(ip[1]) if ip else "-", verdict))
+            continue
+        w("| %s | %s | %s | %s | %s | %s | %.0fx | %s |" % (
+            name, ms(ip[1]) if ip else "-", ms(pin), "%.0fx" % (pin / ip[1]) if ip else "-",
+            ms(hp["wall"]), ms(pwall), pwall / hp["wall"], verdict))
+    w("\nThe analysis columns compare CPU time of the work in the process (harmonid: the whole symbolic analysis,\n"
+      "which also finds the null space, the identifiable combinations, the conditions on the\n"
+      "constants, invariance, minimum distinct values and the Gramian; the peer: normal form, rank\n"
+      "and blocks only, after its imports); the process columns compare whole runs\n"
+      "(`harmonid analyze --no-checks` against `python3 peers/sympy_peer.py`, imports included).\n")
+    with open(a.readme, "w") as f:
+        f.write("\n".join(L))
+    log("wrote", a.readme)
+
+
+if __name__ == "__main__":
+    main()
