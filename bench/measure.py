@@ -25,6 +25,24 @@ SEED = "dtg-horizontal-stand"
 KS = [1, 2, 4, 8, 16, 32]
 
 
+GNU_TIME = "/usr/bin/time"
+
+
+def peak_memory(cmd):
+    """Peak resident memory (KiB) of one run, from GNU time: a child of a small process. (The
+    peak wait4 reports for a child of this interpreter includes the interpreter's own pages,
+    held by the child between fork and exec.) None when GNU time is not installed."""
+    if not os.access(GNU_TIME, os.X_OK):
+        return None
+    with tempfile.NamedTemporaryFile("r") as f:
+        subprocess.run([GNU_TIME, "-f", "%M", "-o", f.name] + cmd, stdout=subprocess.DEVNULL,
+                       stderr=subprocess.DEVNULL, cwd=ROOT)
+        try:
+            return int(f.read().split()[-1])
+        except (ValueError, IndexError):
+            return None
+
+
 def run_once(cmd, timeout=None):
     """(wall s, cpu s, peak KiB, exit status, stdout) of one run; None on timeout."""
     with tempfile.TemporaryFile() as out:
@@ -62,8 +80,9 @@ def measure(cmd, runs, timeout=None, ok=(0,)):
         cpus.append(r[1])
         rss.append(r[2])
         stdout = r[4]
+    peak = peak_memory(cmd)
     return {"wall": statistics.median(walls), "cpu": statistics.median(cpus),
-            "rss": max(rss), "stdout": stdout, "runs": runs}
+            "rss": peak if peak is not None else max(rss), "stdout": stdout, "runs": runs}
 
 
 def ms(s):
@@ -138,6 +157,12 @@ def main():
     load0 = os.getloadavg()
     date = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     inproc, context = stages(a.stages)
+    by_file = {}
+    for key, v in inproc.items():
+        head, _, path = key.partition("/")
+        if head in ("BM_AnalyzeModel", "BM_LoadModel"):
+            by_file[(head, os.path.basename(path))] = v
+    in_model = lambda path: by_file.get(("BM_AnalyzeModel", os.path.basename(path)))
     log = lambda *s: print(*s, file=sys.stderr, flush=True)
 
     # Whole processes on the shipped seed, and the empty process as the baseline.
@@ -173,7 +198,7 @@ def main():
         log("family:", name)
         m = measure([h, "analyze", path], max(3, runs // 2), ok=(0, 1))
         rank, blocks, n = harmonid_result(h, path, None)
-        ip = inproc.get("BM_AnalyzeModel/" + path)
+        ip = in_model(path)
         scale_rows.append((name, k, n, m, ip, rank, len(blocks)))
 
     # The peer: same models, same work (rank, blocks), results compared.
@@ -186,7 +211,7 @@ def main():
             continue
         if a.quick and k is None:
             continue
-        peer_models.append((name, path, None, inproc.get("BM_AnalyzeModel/" + path)))
+        peer_models.append((name, path, None, in_model(path)))
     peer_rows = []
     for name, path, fix, ip in peer_models:
         log("peer:", name)
@@ -217,7 +242,8 @@ def main():
     w("All figures below are written by one command, `bash bench/run.sh` (it builds with\n"
       "`-DHARMONID_BENCH=ON`, runs everything and rewrites this file; `--quick` for a smoke run).\n"
       "Figures are medians of several runs made in the same invocation; process figures are\n"
-      "wall time, CPU time (user + system) and peak resident memory of the child process.\n")
+      "wall time, CPU time (user + system) and peak resident memory of the child process (GNU\n"
+      "`time`).\n")
     w("- `stages.bench.cpp`: Google Benchmark of the in-process stages on the seed model.\n"
       "- `generate.py`: the scaling family, ordinary model files: `seed-xK.yaml`, K independent\n"
       "  copies of the seed channel (renamed parameters), and `strapdown.yaml`, a strapdown block\n"
@@ -233,8 +259,8 @@ def main():
       "  shared the machine: wall times include waiting for a core, CPU times do not)%s\n" % (
           date, runs, load0[0], load1[0], "; **quick run**" if a.quick else ""))
     if context:
-        w("- Google Benchmark: library build %s, %s CPUs at %s MHz\n" % (
-            context.get("library_build_type", "?"), context.get("num_cpus", "?"),
+        w("- Google Benchmark %s: %s CPUs at %s MHz; harmonid built RelWithDebInfo (-O2)\n" % (
+            context.get("library_version", ""), context.get("num_cpus", "?"),
             context.get("mhz_per_cpu", "?")))
 
     w("## Whole process on the seed\n")

@@ -9,7 +9,7 @@ packages=(build-essential cmake pkg-config
           nlohmann-json3-dev catch2 libbenchmark-dev
           texlive-latex-base texlive-latex-recommended texlive-pictures texlive-lang-cyrillic
           texlive-fonts-recommended cm-super latexmk poppler-utils
-          python3 python3-sympy python3-yaml)
+          python3 python3-sympy python3-yaml time)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
