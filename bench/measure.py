@@ -170,7 +170,8 @@ def main():
     base = measure(["/bin/true"], runs * 3)
     proc_rows.append(("`/bin/true` (baseline: an empty process)", base))
     for label, cmd, okc in [
-        ("`harmonid models` (start-up: lists the shipped models)", [h, "models"], (0,)),
+        ("`harmonid --help` (start-up)", [h, "--help"], (0,)),
+        ("`harmonid models` (loads and lists the shipped models)", [h, "models"], (0,)),
         ("`harmonid analyze %s`" % SEED, [h, "analyze", SEED], (0,)),
         ("`harmonid analyze %s --no-checks`" % SEED, [h, "analyze", SEED, "--no-checks"], (0,)),
         ("`harmonid analyze %s --fix A=90`" % SEED, [h, "analyze", SEED, "--fix", "A=90"], (0,)),
@@ -178,6 +179,14 @@ def main():
     ]:
         log("process:", label)
         proc_rows.append((label, measure(cmd, runs * 3, ok=okc)))
+
+    shipped_rows = []
+    for f in sorted(os.listdir(os.path.join(ROOT, "models"))):
+        if not f.endswith(".yaml"):
+            continue
+        name = f[:-5]
+        log("shipped:", name)
+        shipped_rows.append((name, measure([h, "analyze", name], runs, ok=(0, 1))))
 
     design_rows = []
     for label, extra in [("18 free positions, D", ["--positions", "18", "--criterion", "D"]),
@@ -259,9 +268,8 @@ def main():
       "  shared the machine: wall times include waiting for a core, CPU times do not)%s\n" % (
           date, runs, load0[0], load1[0], "; **quick run**" if a.quick else ""))
     if context:
-        w("- Google Benchmark %s: %s CPUs at %s MHz; harmonid built RelWithDebInfo (-O2)\n" % (
-            context.get("library_version", ""), context.get("num_cpus", "?"),
-            context.get("mhz_per_cpu", "?")))
+        w("- Google Benchmark: %s CPUs at %s MHz; harmonid built RelWithDebInfo (-O2)\n" % (
+            context.get("num_cpus", "?"), context.get("mhz_per_cpu", "?")))
 
     w("## Whole process on the seed\n")
     w("| command | wall | CPU | peak memory | CPU / baseline |")
@@ -269,6 +277,12 @@ def main():
     for label, m in proc_rows:
         w("| %s | %s | %s | %s | %.1f |" % (label, ms(m["wall"]), ms(m["cpu"]), mib(m["rss"]),
                                           m["cpu"] / max(base["cpu"], 1e-6)))
+    w("")
+    w("## `harmonid analyze` on every shipped model (whole process, numeric checks included)\n")
+    w("| model | wall | CPU | peak memory |")
+    w("|---|---|---|---|")
+    for name, m in shipped_rows:
+        w("| `%s` | %s | %s | %s |" % (name, ms(m["wall"]), ms(m["cpu"]), mib(m["rss"])))
     w("")
     w("## In-process stages (Google Benchmark, seed model)\n")
     w("| stage | real | CPU |")
@@ -323,6 +337,39 @@ def main():
       "constants, invariance, minimum distinct values and the Gramian; the peer: normal form, rank\n"
       "and blocks only, after its imports); the process columns compare whole runs\n"
       "(`harmonid analyze --no-checks` against `python3 peers/sympy_peer.py`, imports included).\n")
+    # The targets, as measured in this run.
+    def verdict(ok):
+        return "met" if ok else "**missed**"
+    seed_proc = [m for label, m in proc_rows if label == "`harmonid analyze %s`" % SEED][0]
+    sym = inproc.get("BM_Analysis/0")
+    strap = [r for r in scale_rows if r[0] == "strapdown"][0]
+    k32 = [r for r in scale_rows if r[1] == 32]
+    grid18 = [r for r in design_rows if r[0] == "3 x 6 grid, D"][0]
+    free18 = [r for r in design_rows if r[0] == "18 free positions, D"][0]
+    ratios = [(r[0], r[1] / r[3][1]) for r in peer_rows if r[1] is not None and r[3]]
+    T = []
+    T.append(("`analyze` on the seed, whole process <= 15 ms", "%s CPU, %s wall" % (
+        ms(seed_proc["cpu"]), ms(seed_proc["wall"])), verdict(seed_proc["cpu"] <= 0.015)))
+    if sym:
+        T.append(("the analysis itself (A symbolic) <= 2 ms", "%s CPU" % ms(sym[1]), verdict(sym[1] <= 0.002)))
+    if inproc.get("BM_Analysis/90"):
+        c = inproc["BM_Analysis/90"][1]
+        T.append(("the analysis itself at A = 90 <= 2 ms", "%s CPU" % ms(c), verdict(c <= 0.002)))
+    if ratios:
+        worst = min(ratios, key=lambda x: x[1])
+        T.append((">= 100x the sympy peer on every model it finishes",
+                  "lowest %.0fx (%s)" % (worst[1], worst[0]), verdict(worst[1] >= 100)))
+    T.append(("strapdown `analyze` <= 1 s, <= 300 MB", "%s CPU, %s" % (ms(strap[3]["cpu"]), mib(strap[3]["rss"])),
+              verdict(strap[3]["cpu"] <= 1 and strap[3]["rss"] <= 300 * 1024)))
+    if k32:
+        T.append(("K = 32 seed copies <= 2 s", "%s CPU" % ms(k32[0][3]["cpu"]), verdict(k32[0][3]["cpu"] <= 2)))
+    T.append(("18-position design on a 1 deg grid <= 0.5 s", "3 x 6 grid D %s, free D %s CPU" % (
+        ms(grid18[1]["cpu"]), ms(free18[1]["cpu"])), verdict(max(grid18[1]["cpu"], free18[1]["cpu"]) <= 0.5)))
+    if free18[2] is not None:
+        T.append(("free design: certified bound >= 0.99", "%.4f" % free18[2], verdict(free18[2] >= 0.99)))
+    L.insert(L.index("## Whole process on the seed\n"), "\n".join(
+        ["## Targets (CPU time, so that other jobs on the machine do not count)\n",
+         "| target | measured | |", "|---|---|---|"] + ["| %s | %s | %s |" % t for t in T]) + "\n")
     with open(a.readme, "w") as f:
         f.write("\n".join(L))
     log("wrote", a.readme)

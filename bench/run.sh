@@ -7,7 +7,8 @@
 #   bash bench/run.sh [--runs N] [--quick]
 #
 # --quick: fewer repetitions and the peer only up to K = 4 (a smoke run; the README figures
-# should come from a full run). Environment: BUILD_DIR (default build), PYTHON.
+# should come from a full run). Environment: BUILD_DIR (default build), PYTHON, PEER_TIMEOUT
+# (seconds one peer run may take, default 300; a model it cannot finish is reported so).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build="${BUILD_DIR:-build}"
@@ -30,4 +31,4 @@ models=("$build"/bench/models/seed-x{1,2,4,8,16,32}.yaml "$build/bench/models/st
 "$build/bench/harmonid_bench" --benchmark_repetitions="$runs" --benchmark_report_aggregates_only=true \
   --benchmark_out="$build/bench/stages.json" --benchmark_out_format=json "${models[@]}"
 "$py" bench/measure.py --build "$build" --runs "$runs" --stages "$build/bench/stages.json" \
-  $( ((quick)) && echo --quick ) --readme bench/README.md
+  --peer-timeout "${PEER_TIMEOUT:-300}" $( ((quick)) && echo --quick ) --readme bench/README.md
