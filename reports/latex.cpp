@@ -478,7 +478,7 @@ class Writer {
   std::string direction_tex(const numeric::Direction& d) const {
     std::string s;
     for (const auto& [q, c] : d.terms) append_term(s, scaled(c, param(q)));
-    return "$" + s + "$";
+    return "\\mbox{$" + s + "$}";  // one direction is not broken over lines
   }
 
   // The aliasing rules for equally spaced values: which harmonics coincide or vanish on n
@@ -492,7 +492,7 @@ class Writer {
     }
     std::string s = "\n\\paragraph{" + tr(L_, "spacing.title") + "} " + say(L_, "spacing.rule") +
                     (at.empty() ? "" : " " + say(L_, "spacing.at", at)) + "\n";
-    s += "{\\small\\begin{longtable}{>{$}c<{$}>{$}c<{$}p{0.2\\linewidth}p{0.3\\linewidth}p{0.28\\linewidth}}\\toprule\n";
+    s += "{\\small\\begin{longtable}{>{$}c<{$}>{$}c<{$}p{0.19\\linewidth}p{0.24\\linewidth}p{0.35\\linewidth}}\\toprule\n";
     s += "\\text{" + tr(L_, "angle") + "} & n & " + tr(L_, "spacing.values") + " & " + tr(L_, "spacing.relations") + " & " +
          tr(L_, "spacing.hidden") + "\\\\\\midrule\\endhead\n";
     std::size_t last_angle = static_cast<std::size_t>(-1);
