@@ -9,6 +9,7 @@ packages=(build-essential cmake pkg-config
           nlohmann-json3-dev catch2 libbenchmark-dev
           texlive-latex-base texlive-latex-recommended texlive-pictures texlive-lang-cyrillic
           texlive-fonts-recommended cm-super latexmk poppler-utils
+          python3 python3-sympy python3-yaml time
           clang libclang-rt-dev)
 missing=()
 for p in "${packages[@]}"; do
