@@ -1,5 +1,6 @@
 #include "symbolic/model_file.h"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -21,6 +22,44 @@ namespace {
 
 constexpr std::size_t kMaxFileBytes = 16u << 20;
 
+// Records where the second YAML document of a text starts (its first node, else the
+// document start); ignores everything else.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  YAML::Mark second = YAML::Mark::null_mark();
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++count_ == 2) second = mark;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    node(mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void node(const YAML::Mark& mark) {
+    if (count_ == 2 && !node_seen_) {
+      node_seen_ = true;
+      if (!mark.is_null()) second = mark;
+    }
+  }
+  int count_ = 0;
+  bool node_seen_ = false;
+};
+
+
 class Loader {
  public:
   Loader(std::string file, const Limits& limits) : file_(std::move(file)), limits_(limits) {}
@@ -30,9 +69,18 @@ class Loader {
     line_starts_.assign(1, 0);
     for (std::size_t i = 0; i < text.size(); ++i)
       if (text[i] == '\n') line_starts_.push_back(i + 1);
-    std::vector<YAML::Node> docs;
+    YAML::Node root;
+    std::size_t documents = 0;
+    YAML::Mark second_document;
     try {
-      docs = YAML::LoadAll(text);
+      root = YAML::Load(text);
+      // Count the documents with a bounded number of parser steps: YAML::LoadAll never ends
+      // on some malformed text (a stray `]` at document level yields empty documents forever).
+      std::istringstream in(text);
+      YAML::Parser parser(in);
+      DocumentStarts starts;
+      while (documents < 2 && parser.HandleNextDocument(starts)) ++documents;
+      second_document = starts.second;
     } catch (const YAML::ParserException& e) {
       const bool known = !e.mark.is_null();
       throw InputError(Place{file_, "", known ? e.mark.line + 1 : 0, known ? e.mark.column + 1 : 0},
@@ -40,11 +88,12 @@ class Loader {
     } catch (const YAML::Exception& e) {
       throw InputError(Place{file_, "", 0, 0}, std::string("cannot read YAML: ") + e.what());
     }
-    if (docs.empty()) throw InputError(Place{file_, "", 0, 0}, "the model file is empty");
-    if (docs.size() > 1)
-      fail(docs[1], "",
-           "a model file holds one YAML document, this one holds " + std::to_string(docs.size()));
-    YAML::Node root = docs[0];
+    if (documents == 0) throw InputError(Place{file_, "", 0, 0}, "the model file is empty");
+    if (documents > 1)
+      throw InputError(Place{file_, "", second_document.line + 1,
+                             second_document.column + 1},
+                       "a model file holds one YAML document; another one (or text the YAML "
+                       "parser reads as one, such as an unmatched bracket) starts here");
     if (!root.IsMap()) fail(root, "", "a model file must be a YAML mapping of keys");
     check_keys(root, "",
                {"name", "title", "source", "angles", "constants", "parameters", "interest", "latex",

@@ -308,6 +308,9 @@ TEST_CASE("model files: the file as a whole", "[symbolic][model_file]") {
   expect_error("- a\n- b\n", "", "must be a YAML mapping");
   expect_error("just text\n", "", "must be a YAML mapping");
   expect_error(kBase + "---\nname: n\n", "", "one YAML document", 16, 1);
+  // A bracket closed at document level: yaml-cpp's LoadAll would read empty documents from
+  // it forever (found by fuzzing the loader); the loader stops at the second one.
+  expect_error("  [x],\n  [y]]\n", "", "one YAML document", 1, 6);
 }
 
 TEST_CASE("model files: missing required keys", "[symbolic][model_file]") {
