@@ -23,6 +23,15 @@ bool NumericChecks::all_passed() const {
 
 namespace {
 
+// The rational number a double stands for, exactly (GiNaC::numeric(double) is a float).
+GiNaC::numeric exact_rational(double d) {
+  if (d == 0 || !std::isfinite(d)) return GiNaC::numeric(0);
+  int e = 0;
+  const double m = std::frexp(d, &e);  // d = m 2^e, 0.5 <= |m| < 1
+  const auto mantissa = static_cast<long long>(std::ldexp(m, 53));
+  return GiNaC::numeric(mantissa) * GiNaC::numeric(2).power(GiNaC::numeric(e - 53));
+}
+
 double evaluate(const ex& e, const GiNaC::exmap& values) {
   const ex v = GiNaC::evalf(e.subs(values));
   if (!GiNaC::is_a<GiNaC::numeric>(v)) return NAN;
@@ -157,32 +166,46 @@ class Checker {
   }
 
   void conditions() {
+    // The point on each condition is placed exactly: the constants as the exact rationals of
+    // their doubles, each fixed angle at a rational point of the unit circle (rational
+    // half-tangent u), and the solved value exact, so that the coefficients that vanish on
+    // the condition are exactly 0 in the evaluator, not rounding residues it would count.
+    GiNaC::exmap exact;
+    for (const auto& c : a_.model->constants) exact[c.symbol] = exact_rational(constants_.at(c.name));
+    std::map<std::size_t, ex> u_values;
+    for (const auto& [j, u] : p_.half_tangent)
+      u_values[j] = exact_rational(
+          std::tan(radians(out_.fixed_angles.at(a_.model->angles[j].name)) / 2));
     for (const auto& cond : a_.identifiability.degenerate_when) {
       const std::string name = "condition " + symbolic::to_model_syntax(cond.factor);
-      // Solve the factor for a constant it contains linearly; keep the others.
-      GiNaC::exmap vals = values_;
-      std::map<std::string, double> consts = constants_;
-      std::map<std::string, double> fixed = out_.fixed_angles;
+      const ex f = cond.field_factor;
+      GiNaC::exmap consts = exact;
+      std::map<std::size_t, ex> us = u_values;
+      std::map<std::size_t, symbolic::AngleValue> special;  // fixed angles placed otherwise
+      auto at_point = [&](const ex& e, const ex& except) {
+        GiNaC::exmap v = consts;
+        for (const auto& [j, u] : p_.half_tangent) v[u] = us.at(j);
+        v.erase(except);
+        return GiNaC::normal(e.subs(v));
+      };
+      auto rational = [](const ex& e) {
+        return GiNaC::is_a<GiNaC::numeric>(e) && GiNaC::ex_to<GiNaC::numeric>(e).is_rational();
+      };
       bool solved = false;
       for (const auto& c : a_.model->constants) {
-        const ex f = cond.field_factor;
         if (!f.has(c.symbol) || f.degree(c.symbol) != 1) continue;
-        GiNaC::exmap others = field_values();
-        others.erase(c.symbol);
-        const double x0 = evaluate(-f.coeff(c.symbol, 0) / f.coeff(c.symbol, 1), others);
-        if (!std::isfinite(x0)) continue;
-        consts[c.name] = x0;
+        const ex x0 = at_point(-f.coeff(c.symbol, 0) / f.coeff(c.symbol, 1), c.symbol);
+        if (!rational(x0)) continue;
+        consts[c.symbol] = x0;
         solved = true;
         break;
       }
       if (!solved) {
         for (const auto& [j, u] : p_.half_tangent) {
-          const ex f = cond.field_factor;
           if (!f.has(u) || f.degree(u) != 1) continue;
-          GiNaC::exmap others = field_values();
-          const double u0 = evaluate(-f.coeff(u, 0) / f.coeff(u, 1), others);
-          if (!std::isfinite(u0)) continue;
-          fixed[a_.model->angles[j].name] = 2 * std::atan(u0) * 180 / M_PI;
+          const ex u0 = at_point(-f.coeff(u, 0) / f.coeff(u, 1), u);
+          if (!rational(u0)) continue;
+          us[j] = u0;
           solved = true;
           break;
         }
@@ -190,13 +213,22 @@ class Checker {
       if (!solved && cond.factor.is_equal(cond.field_factor)) {  // 1 + cos(A): A = 180
         for (std::size_t j : p_.free_fixed)
           if (cond.factor.has(a_.model->angles[j].symbol)) {
-            fixed[a_.model->angles[j].name] = 180;
+            special[j] = symbolic::angle_value_degrees(180, symbolic::max_harmonic(p_.reg, j));
             solved = true;
           }
       }
       if (!solved) {
         add(name, false, "could not place a numeric point on the condition");
         continue;
+      }
+      std::map<std::size_t, symbolic::AngleValue> fixed = special;
+      for (std::size_t j : p_.free_fixed) {
+        if (fixed.count(j)) continue;
+        const int kmax = symbolic::max_harmonic(p_.reg, j);
+        fixed.emplace(j, us.count(j) ? symbolic::angle_value_half_tangent(
+                                           GiNaC::ex_to<GiNaC::numeric>(us.at(j)), kmax)
+                                     : symbolic::angle_value_degrees(
+                                           out_.fixed_angles.at(a_.model->angles[j].name), kmax));
       }
       const Evaluator ev(p_, consts, fixed);
       const RankResult rr = numeric_rank(ev.matrix(random_positions(positions_needed())));

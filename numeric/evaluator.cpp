@@ -74,26 +74,51 @@ std::pair<double, double> value_and_magnitude(const ex& e, const GiNaC::exmap& v
 
 }  // namespace
 
-Evaluator::Evaluator(const symbolic::Problem& problem, const std::map<std::string, double>& constants,
-                     const std::map<std::string, double>& free_fixed_deg)
-    : channels_(problem.reg.channels.size()), parameters_(problem.parameter_count()) {
-  // A fixed angle's value enters exactly (cos 90 deg is 0, not 6e-17), as in the symbolic
-  // analysis, so that a regressor that vanishes there is exactly zero.
-  symbolic::Problem p = problem;
-  for (std::size_t j : problem.free_fixed) {
-    const auto& a = p.model->angles[j];
-    auto it = free_fixed_deg.find(a.name);
-    if (it == free_fixed_deg.end())
-      throw std::invalid_argument("no value for the fixed angle " + a.name);
-    p = symbolic::with_fixed_value(
-        p, j, symbolic::angle_value_degrees(it->second, symbolic::max_harmonic(p.reg, j)));
-  }
+namespace {
+
+GiNaC::exmap constant_values(const symbolic::Problem& problem,
+                             const std::map<std::string, double>& constants) {
   GiNaC::exmap values;
-  for (const auto& c : p.model->constants) {
+  for (const auto& c : problem.model->constants) {
     auto it = constants.find(c.name);
     if (it == constants.end())
       throw std::invalid_argument("no value for the constant " + c.name);
     values[c.symbol] = GiNaC::numeric(it->second);
+  }
+  return values;
+}
+
+std::map<std::size_t, symbolic::AngleValue> fixed_values(
+    const symbolic::Problem& problem, const std::map<std::string, double>& free_fixed_deg) {
+  // A fixed angle's value enters exactly (cos 90 deg is 0, not 6e-17), as in the symbolic
+  // analysis, so that a regressor that vanishes there is exactly zero.
+  std::map<std::size_t, symbolic::AngleValue> out;
+  for (std::size_t j : problem.free_fixed) {
+    const auto& a = problem.model->angles[j];
+    auto it = free_fixed_deg.find(a.name);
+    if (it == free_fixed_deg.end())
+      throw std::invalid_argument("no value for the fixed angle " + a.name);
+    out.emplace(j, symbolic::angle_value_degrees(it->second,
+                                                 symbolic::max_harmonic(problem.reg, j)));
+  }
+  return out;
+}
+
+}  // namespace
+
+Evaluator::Evaluator(const symbolic::Problem& problem, const std::map<std::string, double>& constants,
+                     const std::map<std::string, double>& free_fixed_deg)
+    : Evaluator(problem, constant_values(problem, constants), fixed_values(problem, free_fixed_deg)) {}
+
+Evaluator::Evaluator(const symbolic::Problem& problem, const GiNaC::exmap& values,
+                     const std::map<std::size_t, symbolic::AngleValue>& fixed)
+    : channels_(problem.reg.channels.size()), parameters_(problem.parameter_count()) {
+  symbolic::Problem p = problem;
+  for (std::size_t j : problem.free_fixed) {
+    auto it = fixed.find(j);
+    if (it == fixed.end())
+      throw std::invalid_argument("no value for the fixed angle " + p.model->angles[j].name);
+    p = symbolic::with_fixed_value(p, j, it->second);
   }
   for (std::size_t j : p.program) {
     kmax_.push_back(symbolic::max_harmonic(p.reg, j));

@@ -24,6 +24,11 @@ class Evaluator {
   /// fixed angle the problem leaves symbolic.
   Evaluator(const symbolic::Problem& p, const std::map<std::string, double>& constants,
             const std::map<std::string, double>& free_fixed_deg = {});
+  /// The same with exact values: `constant_values` maps every constant's symbol to a number,
+  /// `fixed_values` gives each fixed angle the problem leaves symbolic its exact value (so
+  /// that a point placed exactly on a condition makes the vanishing coefficients exactly 0).
+  Evaluator(const symbolic::Problem& p, const GiNaC::exmap& constant_values,
+            const std::map<std::size_t, symbolic::AngleValue>& fixed_values);
 
   std::size_t channels() const { return channels_; }
   std::size_t parameters() const { return parameters_; }

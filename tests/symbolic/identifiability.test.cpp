@@ -140,3 +140,33 @@ measurements: {y: p0*sin(t) + cos(A)*cos(t)*p1}
   CHECK(to_model_syntax(a.identifiability.degenerate_when[0].factor) == "cos(A)");
   CHECK(a.identifiability.degenerate_when[0].rank_when_zero == 1);
 }
+
+TEST_CASE("a condition on a fixed angle and a constant is confirmed at an exact point",
+          "[symbolic][identifiability]") {
+  // The regressor of p1 is 1 + sin(3A)(1 + K cos A), a function of the fixed angle alone:
+  // it vanishes at A = 90 deg and on a curve in (A, K). The check places K on that curve; in
+  // floating point the regressor left a residue of 1e-13 that the column-scaled rank counted
+  // (found by fuzzing the analysis). On an exact point it is exactly zero.
+  const Model m = load_model_text(R"(name: fixed-angle-condition
+angles:
+  t: {}
+  A: {fixed: true}
+constants:
+  K: 2
+parameters:
+  p: [p0, p1]
+measurements:
+  y0: 'p1 + p1*sin(3*A)*(1 + K*cos(A))'
+  y1: '0'
+)", "fixed-angle-condition.yaml");
+  const Analysis a = analyze(m);
+  CHECK(a.identifiability.rank == 1);
+  CHECK(a.identifiability.degenerate_when.size() == 2);
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    const auto checks = harmonid::numeric::check_analysis(a, m.constant_values(), seed);
+    for (const auto& c : checks.checks) {
+      INFO("seed " << seed << ", " << c.name << ": " << c.detail);
+      CHECK(c.passed);
+    }
+  }
+}
