@@ -238,13 +238,6 @@ class Checker {
     }
   }
 
-  GiNaC::exmap field_values() const {
-    GiNaC::exmap v;
-    for (const auto& c : a_.model->constants) v[c.symbol] = GiNaC::numeric(constants_.at(c.name));
-    for (const auto& [j, u] : p_.half_tangent)
-      v[u] = GiNaC::numeric(std::tan(radians(out_.fixed_angles.at(a_.model->angles[j].name)) / 2));
-    return v;
-  }
 
   void invariance() {
     for (const auto& inv : a_.invariance) {
