@@ -302,7 +302,10 @@ Aliasing explain_aliasing(const symbolic::Analysis& a, const Evaluator& ev,
 
   // The program's null space in C's column scaling: y = diag(scale) diag(program_scale) z.
   MatrixXd pn = program_null;
-  for (Index p = 0; p < np; ++p) pn.row(p) *= program_scale(p) * ex.scale()(p);
+  // (An empty null space has no rows to scale: Eigen's row() of a 0-column matrix offsets a
+  // null pointer.)
+  if (pn.cols() > 0)
+    for (Index p = 0; p < np; ++p) pn.row(p) *= program_scale(p) * ex.scale()(p);
   pn = orthonormal(pn);
   out.hidden = ex.beyond(pn, ex.continuum_null());
   out.hidden_jointly = ex.beyond(pn, explained);

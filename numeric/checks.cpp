@@ -32,10 +32,14 @@ GiNaC::numeric exact_rational(double d) {
   return GiNaC::numeric(mantissa) * GiNaC::numeric(2).power(GiNaC::numeric(e - 53));
 }
 
+// A symbolic result at the check's point; NaN (a failed check, not a skipped one) where it
+// has no value there.
 double evaluate(const ex& e, const GiNaC::exmap& values) {
-  const ex v = GiNaC::evalf(e.subs(values));
-  if (!GiNaC::is_a<GiNaC::numeric>(v)) return NAN;
-  return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+  try {
+    return value_at(e, values, "");
+  } catch (const InputError&) {
+    return NAN;
+  }
 }
 
 class Checker {
@@ -307,19 +311,19 @@ class Checker {
     }
     if (count > 200000) return;
     const std::size_t np = p_.parameter_count();
-    Eigen::MatrixXd g_num = Eigen::MatrixXd::Zero(np, np);
-    if (!p_.program.empty()) {
-      const Eigen::MatrixXd m = grid_matrix(ev, values);
-      g_num = m.transpose() * m / static_cast<double>(count);
-    } else {
-      const Eigen::MatrixXd h = ev.regressors({});
-      g_num = h.transpose() * h;
-    }
+    // G = M^T M / count for the quadrature matrix M. Its rank is taken from M, whose singular
+    // values are the square roots of G's eigenvalues: the rank test on G itself would need a
+    // tolerance on squared quantities, and with hundreds of parameters rounding in G alone
+    // passes n eps |G| (a 1000-parameter model read two spurious ranks that way).
+    const Eigen::MatrixXd m =
+        p_.program.empty() ? ev.regressors({}) : grid_matrix(ev, values);
+    const double weight = p_.program.empty() ? 1.0 : 1.0 / static_cast<double>(count);
+    const Eigen::MatrixXd g_num = m.transpose() * m * weight;
     Eigen::MatrixXd g_sym(np, np);
     for (std::size_t i = 0; i < np; ++i)
       for (std::size_t j = 0; j < np; ++j) g_sym(i, j) = evaluate(a_.gramian.matrix[i][j], values_);
     const double diff = (g_num - g_sym).norm() / std::max(1e-300, g_sym.norm());
-    const RankResult rr = numeric_rank(g_num);
+    const RankResult rr = numeric_rank(m);
     add("Gramian", diff < 1e-10 && rr.rank == a_.gramian.rank && a_.gramian.rank == a_.identifiability.rank,
         fmt::format("quadrature vs exact: relative difference {:.2g}; rank {} (exact {}, frequency separation {})",
                     diff, rr.rank, a_.gramian.rank, a_.identifiability.rank));

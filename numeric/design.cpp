@@ -7,8 +7,10 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <random>
 #include <stdexcept>
 
+#include "numeric/rank.h"
 #include "symbolic/errors.h"
 
 namespace harmonid::numeric {
@@ -27,13 +29,6 @@ bool full_circle(const symbolic::Angle& a) { return a.max_deg - a.min_deg >= 360
 double clean(double deg) {
   const double r = std::round(deg * 1e9) / 1e9;
   return r == 0 ? 0.0 : r;
-}
-
-double to_double(const GiNaC::ex& e, const GiNaC::exmap& values) {
-  const GiNaC::ex v = GiNaC::evalf(e.subs(values));
-  if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
-    throw std::runtime_error("a combination coefficient does not evaluate to a real number");
-  return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
 }
 
 Criterion with_interest(const DesignSetup& s) {
@@ -637,11 +632,11 @@ DesignSetup design_setup(const symbolic::Analysis& a, const std::map<std::string
     throw InputError(Place{"", "--fix", 0, 0},
                      "a design needs a value for every fixed angle: give --fix " +
                          m.angles[p.free_fixed.front()].name + "=DEG");
+  const auto& id = a.identifiability;
   DesignSetup s;
   s.analysis = &a;
   s.step_deg = step_deg;
   const std::size_t np = m.parameters.size();
-  const auto& id = a.identifiability;
   for (std::size_t q = 0; q < np; ++q)
     if (id.identifiable[q]) s.coordinates.push_back({q, std::nullopt, Eigen::VectorXd::Unit(np, q)});
   GiNaC::exmap values;
@@ -650,7 +645,7 @@ DesignSetup design_setup(const symbolic::Analysis& a, const std::map<std::string
     Coordinate co;
     co.combination = k;
     co.t = Eigen::VectorXd::Zero(np);
-    for (const auto& [q, coef] : id.combinations[k].terms) co.t(q) = to_double(coef, values);
+    for (const auto& [q, coef] : id.combinations[k].terms) co.t(q) = value_at(coef, values, m.file);
     s.coordinates.push_back(co);
   }
   const Eigen::Index r = static_cast<Eigen::Index>(s.coordinates.size());
@@ -674,6 +669,26 @@ DesignSetup design_setup(const symbolic::Analysis& a, const std::map<std::string
   s.projector = (t * t.transpose()).ldlt().solve(t);
   s.evaluator = std::make_shared<Evaluator>(p, constants);
   for (const auto& ch : m.channels) s.noise.push_back(ch.noise && *ch.noise > 0 ? *ch.noise : 1.0);
+  // The coordinates are those of the generic rank. At constants on a condition of the
+  // analysis (U_L = 0 at the equator) the rank is lower and every program's information
+  // matrix singular: random positions, which reach the rank of the continuum, show it.
+  {
+    std::mt19937_64 gen(20050101);
+    std::vector<std::vector<double>> probe(2 * static_cast<std::size_t>(r) + 8);
+    for (auto& pos : probe)
+      for (std::size_t j : p.program) {
+        const symbolic::Angle& an = m.angles[j];
+        pos.push_back(full_circle(an) ? std::uniform_real_distribution<double>(0, 360)(gen)
+                                      : std::uniform_real_distribution<double>(an.min_deg, an.max_deg)(gen));
+      }
+    const RankResult probe_rank = numeric_rank(s.rows(probe));
+    if (probe_rank.rank < static_cast<std::size_t>(r))
+      throw InputError(Place{m.file, "constants", 0, 0},
+                       fmt::format("at these values of the constants the regressors have rank {} < {}, the "
+                                   "generic rank (`harmonid analyze` lists the conditions on the constants): "
+                                   "no program identifies every coordinate, so there is nothing to design",
+                                   probe_rank.rank, r));
+  }
 
   auto& c = s.candidates;
   c.channels = m.channels.size();

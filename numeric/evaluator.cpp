@@ -17,27 +17,7 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 // A coefficient at the constants' values. Symbolically 1/(K - 2) is fine; at K = 2 it is
 // not a number, and that is the user's constants, not a fault of harmonid.
 double to_double(const ex& e, const GiNaC::exmap& values, const std::string& file) {
-  auto undefined = [&](const std::string& why) {
-    std::ostringstream os;
-    os << e;
-    return InputError(Place{file, "constants", 0, 0},
-                      "the coefficient " + os.str() + " is " + why + " at the constants' values");
-  };
-  ex v;
-  try {
-    v = GiNaC::evalf(e.subs(values));
-  } catch (const std::bad_alloc&) {
-    throw;
-  } catch (const std::exception& err) {
-    const std::string what = err.what();
-    throw undefined(what.find("division by zero") != std::string::npos ? "undefined (division by zero)"
-                                                                       : "undefined (" + what + ")");
-  }
-  if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
-    throw undefined("not a real number");
-  const double d = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
-  if (!std::isfinite(d)) throw undefined("too large for a double");
-  return d;
+  return value_at(e, values, file);
 }
 
 // The value of e and its magnitude: the same expression with every sum replaced by the
@@ -218,6 +198,118 @@ std::vector<Evaluator::Coefficient> Evaluator::coefficients() const {
   std::vector<Coefficient> out;
   out.reserve(terms_.size());
   for (const Term& t : terms_) out.push_back({t.key, t.channel, t.parameter, t.coefficient});
+  return out;
+}
+
+namespace {
+
+[[noreturn]] void undefined_value(const ex& e, const std::string& file, const std::string& why) {
+  std::ostringstream os;
+  os << e;
+  throw InputError(Place{file, "constants", 0, 0},
+                   "the coefficient " + os.str() + " is " + why + " at the constants' values");
+}
+
+// GiNaC's own substitution and evalf, for what the walk below does not know. It throws on a
+// pole (and then leaks the expression it was building), so it is the last resort.
+double by_ginac(const ex& e, const GiNaC::exmap& values, const std::string& file, const ex& whole) {
+  ex v;
+  try {
+    v = GiNaC::evalf(e.subs(values));
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& err) {
+    const std::string what = err.what();
+    undefined_value(whole, file,
+                    what.find("division by zero") != std::string::npos ? "undefined (division by zero)"
+                                                                       : "undefined (" + what + ")");
+  }
+  if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
+    undefined_value(whole, file, "not a real number");
+  return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+}
+
+double walk(const ex& e, const GiNaC::exmap& values, const std::string& file, const ex& whole) {
+  if (GiNaC::is_exactly_a<GiNaC::numeric>(e)) {
+    const auto& n = GiNaC::ex_to<GiNaC::numeric>(e);
+    if (!n.is_real()) undefined_value(whole, file, "not a real number");
+    return n.to_double();
+  }
+  if (GiNaC::is_a<GiNaC::symbol>(e)) {
+    const auto it = values.find(e);
+    if (it == values.end() || !GiNaC::is_exactly_a<GiNaC::numeric>(it->second))
+      return by_ginac(e, values, file, whole);
+    return walk(it->second, values, file, whole);
+  }
+  if (GiNaC::is_exactly_a<GiNaC::add>(e)) {
+    double v = 0;
+    for (std::size_t i = 0; i < e.nops(); ++i) v += walk(e.op(i), values, file, whole);
+    return v;
+  }
+  if (GiNaC::is_exactly_a<GiNaC::mul>(e)) {
+    double v = 1;
+    for (std::size_t i = 0; i < e.nops(); ++i) v *= walk(e.op(i), values, file, whole);
+    return v;
+  }
+  if (GiNaC::is_exactly_a<GiNaC::power>(e)) {
+    const double b = walk(e.op(0), values, file, whole);
+    const double x = walk(e.op(1), values, file, whole);
+    if (b == 0 && x < 0) undefined_value(whole, file, "undefined (division by zero)");
+    if (b == 0 && x == 0) undefined_value(whole, file, "undefined (0^0)");
+    const double v = std::pow(b, x);
+    if (std::isnan(v)) undefined_value(whole, file, "not a real number");
+    return v;
+  }
+  if (GiNaC::is_a<GiNaC::function>(e) && e.nops() == 1) {
+    const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+    const double x = walk(e.op(0), values, file, whole);
+    double v = NAN;
+    if (name == "sin") v = std::sin(x);
+    else if (name == "cos") v = std::cos(x);
+    else if (name == "exp") v = std::exp(x);
+    else if (name == "atan") v = std::atan(x);
+    else if (name == "abs") v = std::fabs(x);
+    else if (name == "tan" && std::cos(x) != 0) v = std::tan(x);
+    else if (name == "log" && x > 0) v = std::log(x);
+    else if ((name == "asin" || name == "acos") && std::fabs(x) <= 1) v = name == "asin" ? std::asin(x) : std::acos(x);
+    else return by_ginac(e, values, file, whole);
+    return v;
+  }
+  return by_ginac(e, values, file, whole);
+}
+
+}  // namespace
+
+double value_at(const ex& e, const GiNaC::exmap& values, const std::string& file) {
+  const double d = walk(e, values, file, e);
+  if (!std::isfinite(d)) undefined_value(e, file, "too large for a double");
+  return d;
+}
+
+bool vanishes(const ex& factor, const GiNaC::exmap& values) {
+  const ex e = GiNaC::expand(factor);
+  auto value = [&](const ex& x) {
+    try {
+      return value_at(x, values, "");
+    } catch (const InputError&) {
+      return static_cast<double>(NAN);
+    }
+  };
+  double magnitude = 0;
+  if (GiNaC::is_a<GiNaC::add>(e))
+    for (std::size_t i = 0; i < e.nops(); ++i) magnitude += std::fabs(value(e.op(i)));
+  else
+    magnitude = std::fabs(value(e));
+  return std::isfinite(magnitude) && std::fabs(value(e)) <= 1e-9 * magnitude;
+}
+
+std::vector<std::size_t> vanishing_conditions(const symbolic::Analysis& a,
+                                              const std::map<std::string, double>& constants) {
+  GiNaC::exmap values;
+  for (const auto& c : a.model->constants) values[c.symbol] = GiNaC::numeric(constants.at(c.name));
+  std::vector<std::size_t> out;
+  for (std::size_t k = 0; k < a.identifiability.degenerate_when.size(); ++k)
+    if (vanishes(a.identifiability.degenerate_when[k].factor, values)) out.push_back(k);
   return out;
 }
 

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "symbolic/analysis.h"
 #include "symbolic/problem.h"
 
 namespace harmonid::numeric {
@@ -68,6 +69,22 @@ class Evaluator {
 };
 
 /// Degrees to radians.
+/// The value of an expression in the constants at `values` (every constant's symbol, and
+/// any fixed angle's, mapped to a number), in doubles. A pole (1/(K - 2) at K = 2), 0^0, a
+/// value that is not real or beyond a double is an InputError naming `file` and its
+/// constants. Evaluated by walking the expression, not by GiNaC's substitution.
+double value_at(const GiNaC::ex& e, const GiNaC::exmap& values, const std::string& file);
+
+/// Whether a factor of the constants vanishes at their values (`values` maps every constant's
+/// symbol to its number), to rounding: its value is below 1e-9 of the sum of the absolute
+/// values of its terms.
+bool vanishes(const GiNaC::ex& factor, const GiNaC::exmap& values);
+
+/// The conditions of `a` (indices into degenerate_when) whose factor vanishes at `constants`:
+/// there the generic rank of the analysis does not hold.
+std::vector<std::size_t> vanishing_conditions(const symbolic::Analysis& a,
+                                              const std::map<std::string, double>& constants);
+
 inline double radians(double deg) { return deg * 3.14159265358979323846 / 180.0; }
 
 }  // namespace harmonid::numeric

@@ -91,10 +91,7 @@ double evaluate_constant_expression(const GiNaC::ex& e, const symbolic::Model& m
     auto it = constants.find(c.name);
     if (it != constants.end()) values[c.symbol] = GiNaC::numeric(it->second);
   }
-  const GiNaC::ex v = GiNaC::evalf(e.subs(values));
-  if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
-    throw std::runtime_error("an expression does not evaluate to a real number at the constants");
-  return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+  return value_at(e, values, model.file);
 }
 
 std::map<std::string, double> fixed_angle_values(const symbolic::Model& model,

@@ -14,22 +14,6 @@ using Eigen::VectorXd;
 
 namespace {
 
-// Whether a factor of the constants vanishes at their values, to rounding: its value is
-// below 1e-9 of the sum of the absolute values of its terms.
-bool vanishes(const GiNaC::ex& factor, const GiNaC::exmap& values) {
-  const GiNaC::ex e = GiNaC::expand(factor);
-  auto value = [&](const GiNaC::ex& x) {
-    const GiNaC::ex v = GiNaC::evalf(x.subs(values));
-    return GiNaC::is_a<GiNaC::numeric>(v) ? GiNaC::ex_to<GiNaC::numeric>(v).to_double() : NAN;
-  };
-  double magnitude = 0;
-  if (GiNaC::is_a<GiNaC::add>(e))
-    for (std::size_t i = 0; i < e.nops(); ++i) magnitude += std::fabs(value(e.op(i)));
-  else
-    magnitude = std::fabs(value(e));
-  return std::isfinite(magnitude) && std::fabs(value(e)) <= 1e-9 * magnitude;
-}
-
 }  // namespace
 
 Verification verify_program(const symbolic::Analysis& a, const Program& program,
@@ -94,11 +78,7 @@ Verification verify_program(const symbolic::Analysis& a, const Program& program,
   v.svd = numeric_rank(b);
   v.rank = v.svd.rank;
   v.continuum_rank = a.identifiability.rank;
-  GiNaC::exmap values;
-  for (const auto& c : m.constants) values[c.symbol] = GiNaC::numeric(constants.at(c.name));
-  for (std::size_t k = 0; k < a.identifiability.degenerate_when.size(); ++k)
-    if (vanishes(a.identifiability.degenerate_when[k].factor, values))
-      v.vanishing_conditions.push_back(k);
+  v.vanishing_conditions = vanishing_conditions(a, constants);
 
   // The same column scaling and SVD as numeric_rank, for the right singular vectors.
   const Index np = b.cols();

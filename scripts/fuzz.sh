@@ -1,27 +1,35 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (clang, -fsanitize=fuzzer,address,undefined) in build-fuzz
-# and runs each for SECONDS (default 60), on corpora seeded from models/ and fuzz/corpus/.
+# Runs the libFuzzer targets (clang, -fsanitize=fuzzer,address,undefined) for SECONDS each
+# (default 60), on corpora seeded from models/ and fuzz/corpus/, with a fixed seed (-seed=1),
+# so that a run is repeatable on the same machine. They live in build-sanitize, the
+# sanitizer build of scripts/sanitize.sh; this script configures and builds only them if
+# that build is not there yet.
 #   bash scripts/fuzz.sh [SECONDS] [TARGET...]      TARGET: model program analyze
-# New inputs stay in build-fuzz/corpus/TARGET; a crash is written to build-fuzz/crashes/
-# and ends the script with status 1 (turn it into a test in tests/robustness/).
+# New inputs stay in build-sanitize/corpus/TARGET; a crash is written to
+# build-sanitize/crashes/ and ends the script with status 1 (turn it into a test in
+# tests/robustness/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
 shift || true
 targets=("$@")
 ((${#targets[@]})) || targets=(model program analyze)
+source scripts/sanitizer-options.sh
+build=build-sanitize
 
-launcher=()
-command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-      -DHARMONID_FUZZ=ON -DHARMONID_SANITIZE=address,undefined -DHARMONID_TESTS=OFF \
-      "${launcher[@]}" >/dev/null
-cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]/#/harmonid_fuzz_}"
+if [[ ! -f $build/CMakeCache.txt ]]; then
+  launcher=()
+  command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  cmake -S . -B $build -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+        -DHARMONID_SANITIZE=address,undefined -DHARMONID_FUZZ=ON -DHARMONID_BENCH=OFF \
+        "${launcher[@]}" >/dev/null
+fi
+cmake --build $build -j"$(nproc)" --target "${targets[@]/#/harmonid_fuzz_}"
 
-mkdir -p build-fuzz/crashes
+mkdir -p $build/crashes
 status=0
 for t in "${targets[@]}"; do
-  corpus="build-fuzz/corpus/$t"
+  corpus="$build/corpus/$t"
   mkdir -p "$corpus"
   cp -n fuzz/corpus/"$t"/* "$corpus"/ 2>/dev/null || true
   case "$t" in
@@ -32,16 +40,16 @@ for t in "${targets[@]}"; do
   [[ -f "fuzz/$t.dict" ]] && dict=(-dict="fuzz/$t.dict")
   echo "== $t: ${seconds} s"
   set +e
-  UBSAN_OPTIONS=print_stacktrace=1 \
-    "build-fuzz/fuzz/harmonid_fuzz_$t" "$corpus" "${dict[@]}" -max_total_time="$seconds" \
+  ASAN_OPTIONS="$ASAN_OPTIONS:abort_on_error=0" \
+    "$build/fuzz/harmonid_fuzz_$t" "$corpus" "${dict[@]}" -max_total_time="$seconds" -seed=1 \
     -timeout=20 -rss_limit_mb=2560 -max_len=8192 -print_final_stats=1 \
-    -artifact_prefix="build-fuzz/crashes/$t-" >"build-fuzz/$t.log" 2>&1
+    -artifact_prefix="$build/crashes/$t-" >"$build/$t.log" 2>&1
   rc=$?
   set -e
   grep -E "^#[0-9]+ +(INITED|DONE)|^stat::(number_of_executed_units|peak_rss_mb)|ERROR|runtime error|SUMMARY" \
-    "build-fuzz/$t.log" || true
+    "$build/$t.log" || true
   if ((rc)); then
-    echo "== $t: FAILED with status $rc (see build-fuzz/$t.log and build-fuzz/crashes/)"
+    echo "== $t: FAILED with status $rc (see $build/$t.log and $build/crashes/)"
     status=1
   else
     echo "== $t: clean"

@@ -214,6 +214,9 @@ class Parser {
         const auto& n = GiNaC::ex_to<GiNaC::numeric>(ex);
         if (!n.is_rational()) fail(op, "the exponent must be rational");
         check_exponent(op, n);
+        // Caught here, not from GiNaC's exception: GiNaC leaks the power it was building.
+        if (b.is_zero() && n.is_zero()) fail(op, "0^0 is undefined");
+        if (b.is_zero() && n.is_negative()) fail(op, "division by zero");
         if (GiNaC::is_a<GiNaC::numeric>(b)) {
           const auto& nb = GiNaC::ex_to<GiNaC::numeric>(b);
           if (!n.is_integer() && nb.is_real() && nb.is_negative())

@@ -210,6 +210,9 @@ TEST_CASE("design: bad input is exit status 2 with a one-line message", "[cli][d
       {"--grid alpha1=3,alpha2=2", "at least 3 distinct values of alpha2"},
       {"--positions 18 --step 0", "--step"},
       {"--positions 18 --compare", "--compare"},
+      // At the equator U_L vanishes and the rank drops: a design of the generic model would
+      // invert a singular information matrix.
+      {"--positions 18 --set phi=0", "< 8, the generic rank"},
   };
   for (const auto& [args, message] : cases) {
     const Run r = run_harmonid(base + args);
