@@ -82,6 +82,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size > 64) return 0;  // small models: the search is over structure, not size
   Bytes b(data, size);
   const std::string text = model_text(b);
+  // To read a finding: HARMONID_FUZZ_PRINT=1 harmonid_fuzz_analyze CRASH-FILE
+  if (std::getenv("HARMONID_FUZZ_PRINT")) std::fprintf(stderr, "%s\n", text.c_str());
   try {
     const symbolic::Model m = symbolic::load_model_text(text, "fuzz.yaml");
     symbolic::AnalysisOptions o;

@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
+#include <tuple>
 
 #include "numeric/evaluator.h"
 #include "numeric/rank.h"
@@ -45,18 +47,28 @@ double evaluate(const ex& e, const GiNaC::exmap& values) {
 class Checker {
  public:
   Checker(const Analysis& a, const std::map<std::string, double>& constants, unsigned seed)
-      : a_(a), p_(a.problem), constants_(constants), gen_(seed) {
+      : a_(a), p_(a.problem), constants_(constants), model_constants_(constants), gen_(seed) {
     out_.constants = constants;
     out_.seed = seed;
+    // The conclusions are generic in the constants. Where the model's own values make a
+    // condition vanish (K = 1 on the factor K - 1), the rank there is lower: the first check
+    // says so with its figures, and the others run at the values moved off the condition.
+    on_condition_ = vanishing_conditions(a, constants);
+    if (!on_condition_.empty()) {
+      std::uniform_real_distribution<double> nudge(0.01, 0.02);
+      for (auto& [name, v] : constants_) v = v == 0 ? nudge(gen_) : v * (1 + nudge(gen_));
+      out_.constants = constants_;
+    }
     std::uniform_real_distribution<double> deg(0.0, 360.0);
     for (std::size_t j : p_.free_fixed) out_.fixed_angles[a.model->angles[j].name] = deg(gen_);
-    for (const auto& c : a.model->constants) values_[c.symbol] = GiNaC::numeric(constants.at(c.name));
+    for (const auto& c : a.model->constants) values_[c.symbol] = GiNaC::numeric(constants_.at(c.name));
     for (std::size_t j : p_.free_fixed)
       values_[a.model->angles[j].symbol] =
           GiNaC::numeric(radians(out_.fixed_angles.at(a.model->angles[j].name)));
   }
 
   NumericChecks run() {
+    if (!on_condition_.empty()) at_model_constants();
     const Evaluator ev(p_, constants_, out_.fixed_angles);
     const Eigen::MatrixXd m = ev.matrix(random_positions(positions_needed()));
     const RankResult rr = numeric_rank(m);
@@ -75,6 +87,8 @@ class Checker {
   const Analysis& a_;
   const Problem& p_;
   std::map<std::string, double> constants_;
+  std::vector<std::size_t> on_condition_;  ///< conditions the model's constants satisfy
+  std::map<std::string, double> model_constants_;
   std::mt19937 gen_;
   NumericChecks out_;
   GiNaC::exmap values_;
@@ -298,6 +312,21 @@ class Checker {
     }
   }
 
+  void at_model_constants() {
+    std::string factors;
+    for (std::size_t k : on_condition_)
+      factors += (factors.empty() ? "" : ", ") + symbolic::to_model_syntax(a_.identifiability.degenerate_when[k].factor);
+    const Evaluator ev(p_, model_constants_, out_.fixed_angles);
+    const RankResult rr = numeric_rank(ev.matrix(random_positions(positions_needed())));
+    std::string moved;
+    for (const auto& [name, v] : constants_)
+      if (v != model_constants_.at(name)) moved += fmt::format("{}{} = {:.6g}", moved.empty() ? "" : ", ", name, v);
+    add("constants on a condition", rr.rank < a_.identifiability.rank,
+        fmt::format("the model's values make {} vanish: rank {} there (random positions), generic {}; "
+                    "the other checks use {}",
+                    factors, rr.rank, a_.identifiability.rank, moved));
+  }
+
   void gramian(const Evaluator& ev) {
     // Equally spaced 2K+1 values per angle integrate products of degree 2K exactly.
     std::vector<std::vector<double>> values;
@@ -319,12 +348,23 @@ class Checker {
         p_.program.empty() ? ev.regressors({}) : grid_matrix(ev, values);
     const double weight = p_.program.empty() ? 1.0 : 1.0 / static_cast<double>(count);
     const Eigen::MatrixXd g_num = m.transpose() * m * weight;
-    Eigen::MatrixXd g_sym(np, np);
+    Eigen::MatrixXd g_sym(np, np), g_mag(np, np);
     for (std::size_t i = 0; i < np; ++i)
-      for (std::size_t j = 0; j < np; ++j) g_sym(i, j) = evaluate(a_.gramian.matrix[i][j], values_);
+      for (std::size_t j = 0; j < np; ++j) {
+        try {
+          std::tie(g_sym(i, j), g_mag(i, j)) = value_and_magnitude(a_.gramian.matrix[i][j], values_, "");
+        } catch (const InputError&) {
+          g_sym(i, j) = g_mag(i, j) = NAN;
+        }
+      }
     const double diff = (g_num - g_sym).norm() / std::max(1e-300, g_sym.norm());
     const RankResult rr = numeric_rank(m);
-    add("Gramian", diff < 1e-10 && rr.rank == a_.gramian.rank && a_.gramian.rank == a_.identifiability.rank,
+    // Rounding in the evaluated coefficients bounds the agreement (1 - cos A near A = 0).
+    // and so does rounding in the exact entries' own evaluation (1 - 2 cos A + cos^2 A).
+    const double tol =
+        1e-10 + 1024 * std::numeric_limits<double>::epsilon() *
+                    (ev.cancellation() + g_mag.norm() / std::max(1e-300, g_sym.norm()));
+    add("Gramian", diff < tol && rr.rank == a_.gramian.rank && a_.gramian.rank == a_.identifiability.rank,
         fmt::format("quadrature vs exact: relative difference {:.2g}; rank {} (exact {}, frequency separation {})",
                     diff, rr.rank, a_.gramian.rank, a_.identifiability.rank));
   }

@@ -1,5 +1,6 @@
 #include "numeric/evaluator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -19,42 +20,6 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 double to_double(const ex& e, const GiNaC::exmap& values, const std::string& file) {
   return value_at(e, values, file);
 }
-
-// The value of e and its magnitude: the same expression with every sum replaced by the
-// sum of the absolute values of its terms, which bounds the rounding error of the value.
-std::pair<double, double> value_and_magnitude(const ex& e, const GiNaC::exmap& values,
-                                              const std::string& file) {
-  if (GiNaC::is_a<GiNaC::add>(e)) {
-    double v = 0, m = 0;
-    for (std::size_t i = 0; i < e.nops(); ++i) {
-      const auto [vi, mi] = value_and_magnitude(e.op(i), values, file);
-      v += vi;
-      m += mi;
-    }
-    return {v, m};
-  }
-  if (GiNaC::is_a<GiNaC::mul>(e)) {
-    double v = 1, m = 1;
-    for (std::size_t i = 0; i < e.nops(); ++i) {
-      const auto [vi, mi] = value_and_magnitude(e.op(i), values, file);
-      v *= vi;
-      m *= mi;
-    }
-    return {v, m};
-  }
-  if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
-      GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_pos_integer()) {
-    const auto [vb, mb] = value_and_magnitude(e.op(0), values, file);
-    const double n = GiNaC::ex_to<GiNaC::numeric>(e.op(1)).to_double();
-    return {std::pow(vb, n), std::pow(mb, n)};
-  }
-  const double v = to_double(e, values, file);
-  return {v, std::fabs(v)};
-}
-
-}  // namespace
-
-namespace {
 
 GiNaC::exmap constant_values(const symbolic::Problem& problem,
                              const std::map<std::string, double>& constants) {
@@ -118,7 +83,10 @@ Evaluator::Evaluator(const symbolic::Problem& problem, const GiNaC::exmap& value
                            "the coefficient " + os.str() +
                                " is too large for a double at the constants' values");
         }
-        if (std::fabs(v) > 64 * kEps * mag) terms_.push_back({key, c, q, v});
+        if (std::fabs(v) > 64 * kEps * mag) {
+          terms_.push_back({key, c, q, v});
+          cancellation_ = std::max(cancellation_, mag / std::fabs(v));
+        }
       }
     }
   }
@@ -285,6 +253,39 @@ double value_at(const ex& e, const GiNaC::exmap& values, const std::string& file
   if (!std::isfinite(d)) undefined_value(e, file, "too large for a double");
   return d;
 }
+
+// The value of e and its magnitude: the same expression with every sum replaced by the
+// sum of the absolute values of its terms, which bounds the rounding error of the value.
+std::pair<double, double> value_and_magnitude(const ex& e, const GiNaC::exmap& values,
+                                              const std::string& file) {
+  if (GiNaC::is_a<GiNaC::add>(e)) {
+    double v = 0, m = 0;
+    for (std::size_t i = 0; i < e.nops(); ++i) {
+      const auto [vi, mi] = value_and_magnitude(e.op(i), values, file);
+      v += vi;
+      m += mi;
+    }
+    return {v, m};
+  }
+  if (GiNaC::is_a<GiNaC::mul>(e)) {
+    double v = 1, m = 1;
+    for (std::size_t i = 0; i < e.nops(); ++i) {
+      const auto [vi, mi] = value_and_magnitude(e.op(i), values, file);
+      v *= vi;
+      m *= mi;
+    }
+    return {v, m};
+  }
+  if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
+      GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_pos_integer()) {
+    const auto [vb, mb] = value_and_magnitude(e.op(0), values, file);
+    const double n = GiNaC::ex_to<GiNaC::numeric>(e.op(1)).to_double();
+    return {std::pow(vb, n), std::pow(mb, n)};
+  }
+  const double v = to_double(e, values, file);
+  return {v, std::fabs(v)};
+}
+
 
 bool vanishes(const ex& factor, const GiNaC::exmap& values) {
   const ex e = GiNaC::expand(factor);

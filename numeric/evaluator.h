@@ -9,6 +9,7 @@
 
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "symbolic/analysis.h"
@@ -52,6 +53,11 @@ class Evaluator {
   };
   std::vector<Coefficient> coefficients() const;
 
+  /// The largest loss of relative accuracy in evaluating a coefficient: the sum of the
+  /// absolute values of its terms over its value (1 - cos A near A = 0 cancels). Comparisons
+  /// of evaluated regressors with exact results scale their tolerance by it.
+  double cancellation() const { return cancellation_; }
+
  private:
   struct Term {
     std::vector<int> key;
@@ -62,6 +68,7 @@ class Evaluator {
   std::size_t channels_ = 0, parameters_ = 0;
   std::vector<int> kmax_;
   int kmax_total_ = 0;
+  double cancellation_ = 1;
   std::vector<Term> terms_;
 
   void tables(const Position& t, std::vector<std::vector<double>>& tab) const;
@@ -74,6 +81,11 @@ class Evaluator {
 /// value that is not real or beyond a double is an InputError naming `file` and its
 /// constants. Evaluated by walking the expression, not by GiNaC's substitution.
 double value_at(const GiNaC::ex& e, const GiNaC::exmap& values, const std::string& file);
+
+/// value_at, and the magnitude: the same expression with every sum replaced by the sum of
+/// the absolute values of its terms, which bounds the rounding error of the value.
+std::pair<double, double> value_and_magnitude(const GiNaC::ex& e, const GiNaC::exmap& values,
+                                              const std::string& file);
 
 /// Whether a factor of the constants vanishes at their values (`values` maps every constant's
 /// symbol to its number), to rounding: its value is below 1e-9 of the sum of the absolute

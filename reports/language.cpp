@@ -457,6 +457,7 @@ std::string check_name(Lang lang, const std::string& name) {
   if (lang == Lang::En) return name;
   static const std::vector<std::pair<std::string, std::string>> prefixes = {
       {"generic rank", "ранг в общем положении"},
+      {"constants on a condition", "константы на условии"},
       {"identifiable parameters", "идентифицируемые параметры"},
       {"null space", "ядро"},
       {"identifiable combinations", "идентифицируемые комбинации"},
@@ -479,6 +480,9 @@ std::string check_detail(Lang lang, const std::string& detail) {
     const auto add = [&v](const char* re, const char* ru) { v.emplace_back(std::regex(re), ru); };
     add(R"(^SVD rank (\d+) of (\d+) random positions \(symbolic (\d+)\), (.+)$)",
         "ранг по SVD $1 в $2 случайных положениях (символьный $3), $4");
+    add(R"(^the model's values make (.+) vanish: rank (\d+) there \(random positions\), generic (\d+); the other checks use (.+)$)",
+        "при значениях модели обращается в нуль $1: там ранг $2 (случайные положения), в общем положении $3; "
+        "остальные проверки при $4");
     add(R"(^numeric and symbolic agree for every parameter$)",
         "численный и символьный результаты совпадают для всех параметров");
     add(R"(^they disagree for (.+)$)", "расходятся для $1");

@@ -276,9 +276,21 @@ ex field_to_trig(const ex& e, const Problem& p) {
   return cur;
 }
 
+namespace {
+
+// A common multiple of two denominators. GiNaC's lcm takes polynomials over the rationals
+// only; an irrational number (sqrt(2), from sin(A - pi/4)) stands in as a symbol meanwhile.
+ex common_multiple(const ex& a, const ex& b) {
+  GiNaC::exmap repl;
+  const ex pa = a.to_polynomial(repl), pb = b.to_polynomial(repl);
+  return GiNaC::lcm(pa, pb).subs(repl);
+}
+
+}  // namespace
+
 std::vector<ex> vector_to_trig(const std::vector<ex>& v, const Problem& p) {
   ex den = 1;
-  for (const ex& x : v) den = GiNaC::lcm(den, GiNaC::normal(x).denom());
+  for (const ex& x : v) den = common_multiple(den, GiNaC::normal(x).denom());
   std::vector<ex> out;
   for (const ex& x : v) out.push_back(GiNaC::normal(x * den).expand());
   for (const auto& [j, u] : p.half_tangent) {
