@@ -54,6 +54,7 @@ add_library(harmonid_yaml INTERFACE)
 add_library(harmonid_fmt INTERFACE)
 set(HARMONID_STATIC_LINKED OFF)
 set(HARMONID_RUNTIME_LINK_OPTIONS)
+set(HARMONID_PROGRAM_LINK_OPTIONS)
 if(HARMONID_STATIC_DEPS)
   find_library(HARMONID_GINAC_A NAMES libginac.a HINTS ${GINAC_LIBRARY_DIRS})
   find_library(HARMONID_CLN_A NAMES libcln.a HINTS ${CLN_LIBRARY_DIRS})
@@ -77,6 +78,19 @@ if(HARMONID_STATIC_LINKED)
   # Every C++ library is now in the program, so its runtime can be too (one copy of it);
   # not in programs that also load a shared C++ library (the benchmarks).
   set(HARMONID_RUNTIME_LINK_OPTIONS -static-libstdc++ -static-libgcc)
+  # The program (not the test suite) takes libc and libm in too: a fully static program
+  # skips the dynamic loader, whose relocations and symbol binding were an eighth of a short
+  # run's CPU time. Not with sanitizers, whose runtimes are shared libraries.
+  if(NOT HARMONID_SANITIZE AND NOT HARMONID_FUZZ)
+    include(CheckCXXSourceCompiles)
+    set(CMAKE_REQUIRED_LINK_OPTIONS -static)
+    check_cxx_source_compiles("#include <cmath>\n#include <cstdio>\nint main(int c, char**) { std::printf(\"%f\", std::sin(c)); }"
+                              HARMONID_FULLY_STATIC)
+    unset(CMAKE_REQUIRED_LINK_OPTIONS)
+    if(HARMONID_FULLY_STATIC)
+      set(HARMONID_PROGRAM_LINK_OPTIONS -static)
+    endif()
+  endif()
 else()
   target_link_libraries(harmonid_algebra INTERFACE PkgConfig::GINAC PkgConfig::CLN)
   target_link_libraries(harmonid_yaml INTERFACE yaml-cpp)
