@@ -104,7 +104,7 @@ BENCHMARK(BM_MinimumDistinctValues)->Unit(benchmark::kMicrosecond);
 
 void BM_Gramian(benchmark::State& st) {
   const symbolic::Analysis& a = seed_symbolic();
-  for (auto _ : st) benchmark::DoNotOptimize(symbolic::gramian(a.problem, a.matrix));
+  for (auto _ : st) benchmark::DoNotOptimize(symbolic::gramian(a.problem, a.matrix, a.identifiability.rank));
 }
 BENCHMARK(BM_Gramian)->Unit(benchmark::kMicrosecond);
 

@@ -33,7 +33,7 @@ Analysis analyze(const Model& model, const AnalysisOptions& options) {
   a.interest_identifiable = interest_identifiable(p, a.identifiability);
   a.invariance = invariance(p, a.matrix, a.identifiability);
   if (options.grid) a.grid = grid_conditions(p, a.matrix, a.identifiability, options.seed);
-  a.gramian = gramian(p, a.matrix);
+  a.gramian = gramian(p, a.matrix, a.identifiability.rank);
   a.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return a;
 }

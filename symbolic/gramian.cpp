@@ -6,7 +6,7 @@ namespace harmonid::symbolic {
 
 using GiNaC::ex;
 
-Gramian gramian(const Problem& p, const CoefficientMatrix& c) {
+Gramian gramian(const Problem& p, const CoefficientMatrix& c, std::optional<std::size_t> rank_c) {
   const std::size_t np = p.parameter_count();
   Gramian g;
   ExMatrix field(np, std::vector<ex>(np, 0));
@@ -41,10 +41,14 @@ Gramian gramian(const Problem& p, const CoefficientMatrix& c) {
       }
     }
   }
-  for (auto& row : field)
+  for (auto& row : g.matrix)
     for (auto& x : row)
       if (!x.is_zero()) x = x.expand();
-  for (auto& row : g.matrix)
+  if (rank_c && rank_lower_bound(field, np) >= *rank_c) {
+    g.rank = *rank_c;
+    return g;
+  }
+  for (auto& row : field)
     for (auto& x : row)
       if (!x.is_zero()) x = x.expand();
   g.rank = exact_rank(field, np);

@@ -5,6 +5,8 @@
 // Its rank equals rank C (frequency separation); both are computed and compared.
 #pragma once
 
+#include <optional>
+
 #include "symbolic/problem.h"
 
 namespace harmonid::symbolic {
@@ -14,6 +16,9 @@ struct Gramian {
   std::size_t rank = 0;  ///< exact, over the field
 };
 
-Gramian gramian(const Problem& p, const CoefficientMatrix& c);
+/// `rank_c`, when given, is rank C, an upper bound of rank G (G = C^T W C): the rank is then
+/// confirmed at a point (linear_algebra.h, rank_at_most) where it can be, exactly otherwise.
+Gramian gramian(const Problem& p, const CoefficientMatrix& c,
+                std::optional<std::size_t> rank_c = std::nullopt);
 
 }  // namespace harmonid::symbolic

@@ -66,14 +66,12 @@ GridConditions grid_conditions(const Problem& p, const CoefficientMatrix& c,
   std::vector<int> kmax;
   for (std::size_t j : p.program) kmax.push_back(max_harmonic(p.reg, j));
 
-  // Exact rank of each component, for rank C_{not o} = sum over components.
+  // Exact rank of each component (from the identifiability), for rank C_{not o} = sum
+  // over components.
   std::vector<std::size_t> comp_of(np, id.components.size());
-  std::vector<std::size_t> comp_rank;
-  for (std::size_t k = 0; k < id.components.size(); ++k) {
+  const std::vector<std::size_t>& comp_rank = id.component_rank;
+  for (std::size_t k = 0; k < id.components.size(); ++k)
     for (std::size_t q : id.components[k]) comp_of[q] = k;
-    comp_rank.push_back(exact_rank(restrict_columns(c.field, id.components[k]),
-                                   id.components[k].size()));
-  }
 
   for (std::size_t jj = 0; jj < p.program.size(); ++jj) {
     MinimumValues mv;
@@ -104,6 +102,9 @@ GridConditions grid_conditions(const Problem& p, const CoefficientMatrix& c,
           }
           if (nz) rest.push_back(v);
         }
+        // The rows outside o have rank at most the component's: reaching it at a point
+        // proves no direction is lost, without the exact elimination.
+        if (rank_lower_bound(rest, id.components[k].size()) >= comp_rank[k]) continue;
         const Echelon e = echelon(rest, id.components[k].size());
         dim += comp_rank[k] - e.rank;
         if (comp_rank[k] == e.rank) continue;
@@ -154,7 +155,8 @@ GridConditions grid_conditions(const Problem& p, const CoefficientMatrix& c,
                 if (!u[row][q].is_zero()) line[q] += u[row][q] * phi(c.row_key[row][jj], v);
             m.push_back(line);
           }
-        if (exact_rank(m, np) == r) {
+        // The rows are combinations of those of C at a point: rank at most r.
+        if (rank_at_most(m, np, r) == r) {
           found = true;
           mv.minimum = n;
           for (const AngleValue& v : vals) mv.witness_degrees.push_back(v.degrees);
@@ -197,7 +199,7 @@ GridConditions grid_conditions(const Problem& p, const CoefficientMatrix& c,
           idx[jj] = 0;
         }
       }
-      if (exact_rank(m, np) == r) {
+      if (rank_at_most(m, np, r) == r) {
         out.joint = true;
         out.joint_witness.clear();
         for (const auto& v : vals) {

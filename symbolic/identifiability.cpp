@@ -37,10 +37,7 @@ bool linear_symbol(const ex& f, const std::vector<ex>& symbols, ex& x) {
   return false;
 }
 
-bool same_up_to_constant(const ex& a, const ex& b) {
-  const ex q = GiNaC::normal(a / b);
-  return GiNaC::is_a<GiNaC::numeric>(q);
-}
+bool same_up_to_constant(const ex& a, const ex& b) { return proportional(a, b); }
 
 Combination to_combination(const std::vector<ex>& v, const std::vector<std::size_t>& cols,
                            const Problem& p) {
@@ -99,7 +96,16 @@ ExMatrix restrict_columns(const ExMatrix& m, const std::vector<std::size_t>& col
 
 std::vector<ex> irreducible_factors(const ex& poly, const Problem& p) {
   std::vector<ex> out;
-  const ex f = GiNaC::factor(GiNaC::normal(poly).numer().expand());
+  // 1 + u^2 (a row scale, so a frequent factor of minors) is dropped anyway: divide it out
+  // exactly first, which lowers the degree that factor() works on.
+  ex num = GiNaC::normal(poly).numer().expand();
+  for (const auto& [j, u] : p.half_tangent) {
+    if (!num.info(GiNaC::info_flags::rational_polynomial)) break;  // e.g. sqrt(3) in it
+    const ex circle = 1 + u * u;
+    ex q;
+    while (!GiNaC::is_a<GiNaC::numeric>(num) && GiNaC::divide(num, circle, q)) num = q.expand();
+  }
+  const ex f = GiNaC::factor(num);
   std::vector<ex> parts;
   if (GiNaC::is_a<GiNaC::mul>(f))
     for (std::size_t i = 0; i < f.nops(); ++i) parts.push_back(f.op(i));
@@ -148,6 +154,7 @@ Identifiability identify(const Problem& p, const CoefficientMatrix& c, bool cond
     const ExMatrix m = restrict_columns(c.field, comp);
     const Echelon e = echelon(m, comp.size());
     out.rank += e.rank;
+    out.component_rank.push_back(e.rank);
     const ExMatrix kernel = null_space(e, comp.size());
     std::vector<std::size_t> hidden;  // local indices of unidentifiable parameters
     for (std::size_t i = 0; i < comp.size(); ++i) {
@@ -194,7 +201,12 @@ Identifiability identify(const Problem& p, const CoefficientMatrix& c, bool cond
       const ex x0 = GiNaC::normal(-f.coeff(x, 0) / f.coeff(x, 1));
       ExMatrix ms = m;
       for (auto& row : ms)
-        for (auto& entry : row) entry = GiNaC::normal(entry.subs(x == x0));
+        for (auto& entry : row) entry = entry.subs(x == x0);
+      // On f = 0 the rank is at most e.rank; a point of f = 0 where it is still e.rank
+      // proves that f is no condition, without normalizing the matrix.
+      if (rank_lower_bound(ms, comp.size()) >= e.rank) continue;
+      for (auto& row : ms)
+        for (auto& entry : row) entry = GiNaC::normal(entry);
       const std::size_t r0 = exact_rank(ms, comp.size());
       cand->drop += e.rank - r0;
     }
@@ -237,7 +249,9 @@ Identifiability identify(const Problem& p, const CoefficientMatrix& c, bool cond
   if (conditions) {
     for (std::size_t j : p.free_fixed) {
       const Problem at180 = with_fixed_value(p, j, angle_value_degrees(180, max_harmonic(p.reg, j)));
-      const std::size_t r = identify(at180, coefficient_matrix(at180), false).rank;
+      const CoefficientMatrix c180 = coefficient_matrix(at180);
+      if (rank_lower_bound(c180.field, np) >= out.rank) continue;  // no drop at 180 deg
+      const std::size_t r = identify(at180, c180, false).rank;
       if (r < out.rank) points.push_back({j, std::nullopt, r, 1 + GiNaC::cos(p.reg.angles[j])});
     }
   }

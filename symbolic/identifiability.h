@@ -43,6 +43,7 @@ struct Identifiability {
   std::vector<Condition> degenerate_when;
   std::vector<std::string> notes;             ///< candidates that could not be decided
   std::vector<std::vector<std::size_t>> components;  ///< parameter sets of C's blocks
+  std::vector<std::size_t> component_rank;           ///< rank of C on each of them
 };
 
 /// The parameter sets of the connected components of C (zero columns left out).

@@ -9,6 +9,28 @@ namespace harmonid::symbolic {
 
 using GiNaC::ex;
 
+namespace {
+
+// Whether every parameter of interest is identifiable, certified at a point where it can be:
+// a component of full column rank identifies all its parameters, and a modular rank bound
+// that reaches the component's size proves that. Otherwise the exact identifiability.
+bool interest_identifiable_fast(const Problem& p, const CoefficientMatrix& c) {
+  const std::size_t np = p.parameter_count();
+  std::vector<bool> settled(np, false);
+  for (const auto& comp : components(c, np)) {
+    bool interesting = false;
+    for (std::size_t q : comp) interesting = interesting || p.model->parameters[q].interest;
+    if (!interesting) continue;
+    if (rank_lower_bound(restrict_columns(c.field, comp), comp.size()) < comp.size()) break;
+    for (std::size_t q : comp) settled[q] = true;
+  }
+  bool all = true;
+  for (std::size_t q = 0; q < np; ++q) all = all && (settled[q] || !p.model->parameters[q].interest);
+  return all || interest_identifiable(p, identify(p, c, false));
+}
+
+}  // namespace
+
 bool interest_identifiable(const Problem& p, const Identifiability& id) {
   for (std::size_t q = 0; q < p.parameter_count(); ++q)
     if (p.model->parameters[q].interest && !id.identifiable[q]) return false;
@@ -68,8 +90,7 @@ std::vector<Invariance> invariance(const Problem& p, const CoefficientMatrix& c,
       trial.push_back(angle_value_degrees(180, kmax));
       for (const AngleValue& v : trial) {
         const Problem at = with_fixed_value(p, j, v);
-        const Identifiability ida = identify(at, coefficient_matrix(at), false);
-        if (interest_identifiable(at, ida)) inv.values.push_back(v);
+        if (interest_identifiable_fast(at, coefficient_matrix(at))) inv.values.push_back(v);
       }
       std::sort(inv.values.begin(), inv.values.end(),
                 [](const AngleValue& a, const AngleValue& b) { return a.degrees < b.degrees; });

@@ -1,6 +1,9 @@
 #include "symbolic/linear_algebra.h"
 
+#include <cstdint>
+#include <map>
 #include <numeric>
+#include <random>
 
 namespace harmonid::symbolic {
 
@@ -67,7 +70,122 @@ void eliminate(ExMatrix& a, std::size_t ncols, const std::vector<std::size_t>& o
   if (minor) out.minor = GiNaC::normal(out.minor);
 }
 
+constexpr std::uint64_t kPrime = ModularPoint::kPrime;
+
+std::uint64_t mul_mod(std::uint64_t a, std::uint64_t b) { return a * b % kPrime; }
+
+std::uint64_t pow_mod(std::uint64_t a, std::uint64_t e) {
+  std::uint64_t r = 1;
+  for (; e; e >>= 1, a = mul_mod(a, a))
+    if (e & 1) r = mul_mod(r, a);
+  return r;
+}
+
+std::uint64_t inverse_mod(std::uint64_t a) { return pow_mod(a, kPrime - 2); }
+
+bool residue(const GiNaC::numeric& q, std::uint64_t& out) {
+  if (!q.is_rational()) return false;
+  const GiNaC::numeric p(static_cast<long>(kPrime));
+  const auto n = static_cast<std::uint64_t>(GiNaC::mod(q.numer(), p).to_long());
+  const auto d = static_cast<std::uint64_t>(GiNaC::mod(q.denom(), p).to_long());
+  if (d == 0) return false;
+  out = mul_mod(n, inverse_mod(d));
+  return true;
+}
+
 }  // namespace
+
+ModularPoint::ModularPoint(std::uint64_t seed) : gen_(seed) {}
+
+bool ModularPoint::eval(const ex& e, std::uint64_t& out) {
+  if (GiNaC::is_exactly_a<GiNaC::numeric>(e)) return residue(GiNaC::ex_to<GiNaC::numeric>(e), out);
+  if (GiNaC::is_exactly_a<GiNaC::symbol>(e) || GiNaC::is_exactly_a<GiNaC::realsymbol>(e) ||
+      GiNaC::is_exactly_a<GiNaC::possymbol>(e)) {
+    auto it = values_.find(e);
+    if (it == values_.end()) {
+      std::uniform_int_distribution<std::uint64_t> draw(1, kPrime - 1);
+      it = values_.emplace(e, draw(gen_)).first;
+    }
+    out = it->second;
+    return true;
+  }
+  if (GiNaC::is_exactly_a<GiNaC::add>(e) || GiNaC::is_exactly_a<GiNaC::mul>(e)) {
+    const bool sum = GiNaC::is_exactly_a<GiNaC::add>(e);
+    std::uint64_t acc = sum ? 0 : 1;
+    for (std::size_t i = 0; i < e.nops(); ++i) {
+      std::uint64_t v;
+      if (!eval(e.op(i), v)) return false;
+      acc = sum ? (acc + v) % kPrime : mul_mod(acc, v);
+    }
+    out = acc;
+    return true;
+  }
+  if (GiNaC::is_exactly_a<GiNaC::power>(e)) {
+    const ex expo = e.op(1);
+    if (!expo.info(GiNaC::info_flags::integer)) return false;
+    const GiNaC::numeric n = GiNaC::ex_to<GiNaC::numeric>(expo);
+    std::uint64_t b;
+    if (!eval(e.op(0), b)) return false;
+    const GiNaC::numeric m = GiNaC::mod(GiNaC::abs(n), GiNaC::numeric(static_cast<long>(kPrime - 1)));
+    b = pow_mod(b, static_cast<std::uint64_t>(m.to_long()));
+    if (n.is_negative()) {
+      if (b == 0) return false;
+      b = inverse_mod(b);
+    }
+    out = b;
+    return true;
+  }
+  return false;
+}
+
+bool proportional(const ex& a, const ex& b) {
+  // a = c b makes a(x) b(y) = a(y) b(x) at any two points (and modulo the prime): a pair of
+  // points where it fails disproves it at the cost of two evaluations.
+  ModularPoint x(1), y(2);
+  std::uint64_t ax, bx, ay, by;
+  if (x.eval(a, ax) && x.eval(b, bx) && y.eval(a, ay) && y.eval(b, by) &&
+      mul_mod(ax, by) != mul_mod(ay, bx))
+    return false;
+  if (b.is_zero()) return a.is_zero();
+  return GiNaC::is_a<GiNaC::numeric>(GiNaC::normal(a / b));
+}
+
+std::size_t rank_lower_bound(const ExMatrix& a, std::size_t ncols) {
+  ModularPoint point;
+  std::vector<std::vector<std::uint64_t>> m;
+  m.reserve(a.size());
+  for (const auto& row : a) {
+    std::vector<std::uint64_t> r(ncols, 0);
+    bool nonzero = false;
+    for (std::size_t j = 0; j < ncols; ++j) {
+      if (row[j].is_zero()) continue;
+      if (!point.eval(row[j], r[j])) return 0;
+      nonzero = nonzero || r[j] != 0;
+    }
+    if (nonzero) m.push_back(std::move(r));
+  }
+  std::size_t rank = 0;
+  for (std::size_t c = 0; c < ncols && rank < m.size(); ++c) {
+    std::size_t p = rank;
+    while (p < m.size() && m[p][c] == 0) ++p;
+    if (p == m.size()) continue;
+    std::swap(m[rank], m[p]);
+    const std::uint64_t inv = inverse_mod(m[rank][c]);
+    for (std::size_t i = rank + 1; i < m.size(); ++i) {
+      if (m[i][c] == 0) continue;
+      const std::uint64_t f = mul_mod(m[i][c], inv);
+      for (std::size_t j = c; j < ncols; ++j)
+        if (m[rank][j]) m[i][j] = (m[i][j] + kPrime - mul_mod(f, m[rank][j])) % kPrime;
+    }
+    ++rank;
+  }
+  return rank;
+}
+
+std::size_t rank_at_most(const ExMatrix& a, std::size_t ncols, std::size_t expected) {
+  if (rank_lower_bound(a, ncols) >= expected) return expected;
+  return exact_rank(a, ncols);
+}
 
 Echelon echelon(const ExMatrix& input, std::size_t ncols, const std::vector<std::size_t>& order) {
   ExMatrix a = input;

@@ -5,6 +5,9 @@
 
 #include <ginac/ginac.h>
 
+#include <cstdint>
+#include <map>
+#include <random>
 #include <vector>
 
 namespace harmonid::symbolic {
@@ -28,6 +31,41 @@ ExMatrix null_space(const Echelon& e, std::size_t ncols);
 
 /// The rank alone.
 std::size_t exact_rank(const ExMatrix& a, std::size_t ncols);
+
+/// The image of expressions under x -> (pseudo-random residue) for every symbol x, modulo
+/// the prime kPrime: a ring homomorphism from the rational functions with rational
+/// coefficients that are defined at the point (denominators non-zero there modulo kPrime)
+/// onto Z/kPrime. Each symbol gets its residue when first met, from the seed.
+class ModularPoint {
+ public:
+  static constexpr std::uint64_t kPrime = 4294967291ULL;  ///< largest prime below 2^32
+  explicit ModularPoint(std::uint64_t seed = 0x9e3779b97f4a7c15ULL);
+  /// false (out unspecified) outside that ring: a pole at the point, a function, a float.
+  bool eval(const GiNaC::ex& e, std::uint64_t& out);
+
+ private:
+  std::map<GiNaC::ex, std::uint64_t, GiNaC::ex_is_less> values_;
+  std::mt19937_64 gen_;
+};
+
+/// Whether a / b is a rational number (b non-zero), exactly; a modular test at two points
+/// rejects most non-proportional pairs before the exact normal().
+bool proportional(const GiNaC::ex& a, const GiNaC::ex& b);
+
+/// A certified lower bound on the rank of `a` over the field of its entries' variables:
+/// the rank over the integers modulo a prime near 2^32 at a pseudo-random point (fixed
+/// seed). Every minor that vanishes identically vanishes at the point and modulo the prime,
+/// so the bound never exceeds the rank; it equals it unless the point lies on a proper
+/// subvariety (probability about degree / 2^32). Entries must be rational functions with
+/// rational coefficients; anything else (or a pole at the point) gives the trivial bound 0.
+/// Confirming an expected full rank this way costs microseconds where the exact
+/// elimination with normal() costs milliseconds.
+std::size_t rank_lower_bound(const ExMatrix& a, std::size_t ncols);
+
+/// The rank of `a`, exact: `expected` (an upper bound the caller knows, e.g. the rank of a
+/// matrix whose rows span those of `a`) when the modular bound reaches it, else by exact
+/// elimination.
+std::size_t rank_at_most(const ExMatrix& a, std::size_t ncols, std::size_t expected);
 
 /// Size of an expression tree, to prefer simple pivots.
 std::size_t expression_size(const GiNaC::ex& e);

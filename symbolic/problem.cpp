@@ -182,6 +182,14 @@ CoefficientMatrix coefficient_matrix(const Problem& p) {
   };
   std::vector<std::pair<std::size_t, HarmonicKey>> keys;
   std::vector<Acc> acc;
+  // phi_h(A) in u, built once per angle and harmonic (each takes |h| normal() calls).
+  std::map<std::pair<std::size_t, int>, ex> field_basis;
+  auto field_phi = [&](std::size_t j, int h) -> const ex& {
+    auto it = field_basis.find({j, h});
+    if (it == field_basis.end())
+      it = field_basis.emplace(std::make_pair(j, h), half_tangent_basis(h, p.half_tangent.at(j))).first;
+    return it->second;
+  };
   for (std::size_t c = 0; c < p.reg.channels.size(); ++c) {
     for (std::size_t q = 0; q < np; ++q) {
       for (const auto& [k, coef] : p.reg.channels[c].form[q].terms) {
@@ -190,7 +198,7 @@ CoefficientMatrix coefficient_matrix(const Problem& p) {
         ex t = coef, f = coef;
         for (std::size_t j : p.free_fixed) {
           t *= basis_function(k[j], angles[j]);
-          f *= half_tangent_basis(k[j], p.half_tangent.at(j));
+          f *= field_phi(j, k[j]);
         }
         auto key = std::make_pair(c, kp);
         auto it = index.find(key);
@@ -245,14 +253,32 @@ CoefficientMatrix coefficient_matrix(const Problem& p) {
 
 namespace {
 
-// p(u) of degree <= D as sum_k a_k sin(B)^k cos(B)^(D-k) with B = A/2, D even, written in
-// integer harmonics of A.
-ex homogenize(const ex& poly, const GiNaC::realsymbol& u, int D, const ex& A) {
+// sin(B)^k cos(B)^(D-k), k = 0..D, in harmonics of B (D even: all of them even, integer
+// harmonics of A = 2 B); built once per D and shared by every polynomial of that degree.
+std::vector<TrigPoly> half_angle_monomials(int D) {
   static const GiNaC::realsymbol B("B_half");
-  ex h = 0;
+  std::vector<TrigPoly> out;
   for (int k = 0; k <= D; ++k)
-    h += poly.coeff(u, k) * GiNaC::pow(GiNaC::sin(B), k) * GiNaC::pow(GiNaC::cos(B), D - k);
-  const TrigPoly t = to_trig_poly(h, {B}, {"B"});
+    out.push_back(to_trig_poly(GiNaC::pow(GiNaC::sin(B), k) * GiNaC::pow(GiNaC::cos(B), D - k), {B}, {"B"}));
+  return out;
+}
+
+// p(u) of degree <= D as sum_k a_k sin(B)^k cos(B)^(D-k) with B = A/2, D even, written in
+// integer harmonics of A; `mono` from half_angle_monomials(D).
+ex homogenize(const ex& poly, const GiNaC::realsymbol& u, const std::vector<TrigPoly>& mono, const ex& A) {
+  TrigPoly t;
+  for (std::size_t k = 0; k < mono.size(); ++k) {
+    const ex a = poly.coeff(u, static_cast<int>(k));
+    if (a.is_zero()) continue;
+    for (const auto& [key, c] : mono[k].terms) {
+      auto it = t.terms.find(key);
+      if (it == t.terms.end())
+        t.terms.emplace(key, a * c);
+      else
+        it->second += a * c;
+    }
+  }
+  canonicalize(t);
   ex out = 0;
   for (const auto& [key, c] : t.terms) out += c * basis_function(key[0] / 2, A);
   return out;
@@ -269,7 +295,8 @@ ex field_to_trig(const ex& e, const Problem& p) {
     int D = std::max(n.degree(u), d.degree(u));
     if (D % 2) ++D;
     const ex A = p.reg.angles[j];
-    const ex tn = homogenize(n, u, D, A), td = homogenize(d, u, D, A);
+    const std::vector<TrigPoly> mono = half_angle_monomials(D);
+    const ex tn = homogenize(n, u, mono, A), td = homogenize(d, u, mono, A);
     cur = td.is_equal(1) ? tn : tn / td;
     if (GiNaC::is_a<GiNaC::numeric>(td)) cur = (tn / td).expand();
   }
@@ -286,7 +313,8 @@ std::vector<ex> vector_to_trig(const std::vector<ex>& v, const Problem& p) {
     for (const ex& x : out) D = std::max(D, x.degree(u));
     if (D == 0) continue;
     if (D % 2) ++D;
-    for (ex& x : out) x = homogenize(x, u, D, p.reg.angles[j]);
+    const std::vector<TrigPoly> mono = half_angle_monomials(D);
+    for (ex& x : out) x = homogenize(x, u, mono, p.reg.angles[j]);
   }
   // A common numeric factor is arbitrary: make the integer content 1.
   GiNaC::numeric g = 0;
