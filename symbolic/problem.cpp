@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 
 namespace harmonid::symbolic {
 
@@ -255,12 +256,17 @@ namespace {
 
 // sin(B)^k cos(B)^(D-k), k = 0..D, in harmonics of B (D even: all of them even, integer
 // harmonics of A = 2 B); built once per D and shared by every polynomial of that degree.
-std::vector<TrigPoly> half_angle_monomials(int D) {
+const std::vector<TrigPoly>& half_angle_monomials(int D) {
   static const GiNaC::realsymbol B("B_half");
+  static std::map<int, std::vector<TrigPoly>> cache;
+  static std::mutex guard;
+  const std::lock_guard<std::mutex> lock(guard);
+  auto it = cache.find(D);
+  if (it != cache.end()) return it->second;
   std::vector<TrigPoly> out;
   for (int k = 0; k <= D; ++k)
     out.push_back(to_trig_poly(GiNaC::pow(GiNaC::sin(B), k) * GiNaC::pow(GiNaC::cos(B), D - k), {B}, {"B"}));
-  return out;
+  return cache.emplace(D, std::move(out)).first->second;
 }
 
 // p(u) of degree <= D as sum_k a_k sin(B)^k cos(B)^(D-k) with B = A/2, D even, written in
@@ -295,7 +301,7 @@ ex field_to_trig(const ex& e, const Problem& p) {
     int D = std::max(n.degree(u), d.degree(u));
     if (D % 2) ++D;
     const ex A = p.reg.angles[j];
-    const std::vector<TrigPoly> mono = half_angle_monomials(D);
+    const std::vector<TrigPoly>& mono = half_angle_monomials(D);
     const ex tn = homogenize(n, u, mono, A), td = homogenize(d, u, mono, A);
     cur = td.is_equal(1) ? tn : tn / td;
     if (GiNaC::is_a<GiNaC::numeric>(td)) cur = (tn / td).expand();
@@ -313,7 +319,7 @@ std::vector<ex> vector_to_trig(const std::vector<ex>& v, const Problem& p) {
     for (const ex& x : out) D = std::max(D, x.degree(u));
     if (D == 0) continue;
     if (D % 2) ++D;
-    const std::vector<TrigPoly> mono = half_angle_monomials(D);
+    const std::vector<TrigPoly>& mono = half_angle_monomials(D);
     for (ex& x : out) x = homogenize(x, u, mono, p.reg.angles[j]);
   }
   // A common numeric factor is arbitrary: make the integer content 1.
