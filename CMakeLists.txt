@@ -54,7 +54,6 @@ add_library(harmonid_yaml INTERFACE)
 add_library(harmonid_fmt INTERFACE)
 set(HARMONID_STATIC_LINKED OFF)
 set(HARMONID_RUNTIME_LINK_OPTIONS)
-set(HARMONID_PROGRAM_LINK_OPTIONS)
 if(HARMONID_STATIC_DEPS)
   find_library(HARMONID_GINAC_A NAMES libginac.a HINTS ${GINAC_LIBRARY_DIRS})
   find_library(HARMONID_CLN_A NAMES libcln.a HINTS ${CLN_LIBRARY_DIRS})
@@ -78,20 +77,31 @@ if(HARMONID_STATIC_LINKED)
   # Every C++ library is now in the program, so its runtime can be too (one copy of it);
   # not in programs that also load a shared C++ library (the benchmarks).
   set(HARMONID_RUNTIME_LINK_OPTIONS -static-libstdc++ -static-libgcc)
+  set(HARMONID_PROGRAM_LINK_OPTIONS ${HARMONID_RUNTIME_LINK_OPTIONS})
   # The program (not the test suite) takes libc and libm in too: a fully static program
   # skips the dynamic loader, whose relocations and symbol binding were an eighth of a short
-  # run's CPU time. Not with sanitizers, whose runtimes are shared libraries.
+  # run's CPU time. Static PIE where it links: a plain static program registers its unwind
+  # tables at start-up and sorts all of them on the first exception (3 ms for --help or an
+  # input error), where a PIE finds them through its sorted header. Not with sanitizers,
+  # whose runtimes are shared libraries.
   if(NOT HARMONID_SANITIZE AND NOT HARMONID_FUZZ)
-    include(CheckCXXSourceCompiles)
+    include(CheckCXXSourceRuns)
+    set(HARMONID_STATIC_PROBE "#include <cmath>\n#include <cstdio>\n#include <string>\n\
+int main(int c, char**) { try { if (c > 0) throw std::string(\"x\"); } catch (const std::string& s) {\n\
+std::printf(\"%f %s\", std::sin(c), s.c_str()); } }")
+    set(CMAKE_REQUIRED_LINK_OPTIONS -static-pie)
+    check_cxx_source_runs("${HARMONID_STATIC_PROBE}" HARMONID_STATIC_PIE_RUNS)
     set(CMAKE_REQUIRED_LINK_OPTIONS -static)
-    check_cxx_source_compiles("#include <cmath>\n#include <cstdio>\nint main(int c, char**) { std::printf(\"%f\", std::sin(c)); }"
-                              HARMONID_FULLY_STATIC)
+    check_cxx_source_runs("${HARMONID_STATIC_PROBE}" HARMONID_STATIC_RUNS)
     unset(CMAKE_REQUIRED_LINK_OPTIONS)
-    if(HARMONID_FULLY_STATIC)
+    if(HARMONID_STATIC_PIE_RUNS)
+      set(HARMONID_PROGRAM_LINK_OPTIONS -static-pie)
+    elseif(HARMONID_STATIC_RUNS)
       set(HARMONID_PROGRAM_LINK_OPTIONS -static)
     endif()
   endif()
 else()
+  set(HARMONID_PROGRAM_LINK_OPTIONS)
   target_link_libraries(harmonid_algebra INTERFACE PkgConfig::GINAC PkgConfig::CLN)
   target_link_libraries(harmonid_yaml INTERFACE yaml-cpp)
   target_link_libraries(harmonid_fmt INTERFACE fmt::fmt)

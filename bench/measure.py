@@ -160,9 +160,10 @@ def main():
     by_file = {}
     for key, v in inproc.items():
         head, _, path = key.partition("/")
-        if head in ("BM_AnalyzeModel", "BM_LoadModel"):
+        if head in ("BM_AnalyzeModel", "BM_LoadModel", "BM_PeerWorkModel"):
             by_file[(head, os.path.basename(path))] = v
     in_model = lambda path: by_file.get(("BM_AnalyzeModel", os.path.basename(path)))
+    same_work = lambda path: by_file.get(("BM_PeerWorkModel", os.path.basename(path)))
     log = lambda *s: print(*s, file=sys.stderr, flush=True)
 
     # Whole processes on the shipped seed, and the empty process as the baseline.
@@ -212,22 +213,22 @@ def main():
 
     # The peer: same models, same work (rank, blocks), results compared.
     peer_models = [("%s (A symbolic)" % SEED, os.path.join(ROOT, "models", SEED + ".yaml"), None,
-                    inproc.get("BM_Analysis/0")),
+                    inproc.get("BM_Analysis/0"), inproc.get("BM_PeerWork/0")),
                    ("%s, A = 90" % SEED, os.path.join(ROOT, "models", SEED + ".yaml"), "A=90",
-                    inproc.get("BM_Analysis/90"))]
+                    inproc.get("BM_Analysis/90"), inproc.get("BM_PeerWork/90"))]
     for name, k, path in family:
         if a.quick and k and k > 4:
             continue
         if a.quick and k is None:
             continue
-        peer_models.append((name, path, None, in_model(path)))
+        peer_models.append((name, path, None, in_model(path), same_work(path)))
     peer_rows = []
-    for name, path, fix, ip in peer_models:
+    for name, path, fix, ip, sw in peer_models:
         log("peer:", name)
         fixargs = ["--fix", fix] if fix else []
         pr = run_once(peer + [path] + fixargs, a.peer_timeout)
         if pr is None:
-            peer_rows.append((name, None, None, ip, None, "did not finish in %.0f s" % a.peer_timeout))
+            peer_rows.append((name, None, None, ip, None, "did not finish in %.0f s" % a.peer_timeout, sw))
             continue
         # Repeat only when a run is short enough.
         prs = [pr] + [run_once(peer + [path] + fixargs) for _ in range(2 if pr[0] < 30 else 0)]
@@ -241,7 +242,7 @@ def main():
         verdict = "yes (rank %d, %d blocks)" % (rank, len(blocks)) if agree else \
             "NO: peer rank %d, blocks %s; harmonid rank %d, blocks %s" % (
                 docs[0]["rank"], docs[0]["blocks"], rank, blocks)
-        peer_rows.append((name, peer_in, peer_wall, ip, hp, verdict))
+        peer_rows.append((name, peer_in, peer_wall, ip, hp, verdict, sw))
     load1 = os.getloadavg()
 
     # The README.
@@ -323,20 +324,25 @@ def main():
           math.log(ipc[-1] / ipc[-2]) / math.log(ks[-1] / ks[-2]) if len(ipc) > 1 else float("nan")))
 
     w("## The sympy peer\n")
-    w("| model | harmonid analysis | sympy peer | ratio | harmonid process | peer process | ratio | results agree |")
-    w("|---|---|---|---|---|---|---|---|")
-    for name, pin, pwall, ip, hp, verdict in peer_rows:
+    w("| model | sympy peer | harmonid, same work | ratio | harmonid, whole analysis | ratio | harmonid process | peer process | ratio | results agree |")
+    w("|---|---|---|---|---|---|---|---|---|---|")
+    for name, pin, pwall, ip, hp, verdict, sw in peer_rows:
         if pin is None:
-            w("| %s | %s | - | - | - | - | - | %s |" % (name, ms(ip[1]) if ip else "-", verdict))
+            w("| %s | - | %s | - | %s | - | - | - | - | %s |" % (
+                name, ms(sw[1]) if sw else "-", ms(ip[1]) if ip else "-", verdict))
             continue
-        w("| %s | %s | %s | %s | %s | %s | %.0fx | %s |" % (
-            name, ms(ip[1]) if ip else "-", ms(pin), "%.0fx" % (pin / ip[1]) if ip else "-",
+        w("| %s | %s | %s | %s | %s | %s | %s | %s | %.0fx | %s |" % (
+            name, ms(pin), ms(sw[1]) if sw else "-", "%.0fx" % (pin / sw[1]) if sw else "-",
+            ms(ip[1]) if ip else "-", "%.0fx" % (pin / ip[1]) if ip else "-",
             ms(hp["wall"]), ms(pwall), pwall / hp["wall"], verdict))
-    w("\nThe analysis columns compare CPU time of the work in the process (harmonid: the whole symbolic analysis,\n"
-      "which also finds the null space, the identifiable combinations, the conditions on the\n"
-      "constants, invariance, minimum distinct values and the Gramian; the peer: normal form, rank\n"
-      "and blocks only, after its imports); the process columns compare whole runs\n"
-      "(`harmonid analyze --no-checks` against `python3 peers/sympy_peer.py`, imports included).\n")
+    w("\nCPU time of the work in the process. The peer does the harmonic normal form, the exact\n"
+      "rank and the blocks, after its imports. \"harmonid, same work\" is exactly that work in\n"
+      "harmonid (`BM_PeerWork*`: normal form, coefficient matrix, blocks, exact rank of every\n"
+      "component by elimination over the field, without the modular rank bound); \"whole\n"
+      "analysis\" is all of `symbolic::analyze`, which also finds the null space, the\n"
+      "identifiable combinations, the conditions on the constants, invariance, minimum distinct\n"
+      "values and the Gramian. The process columns compare whole runs (`harmonid analyze\n"
+      "--no-checks` against `python3 peers/sympy_peer.py`, imports included).\n")
     # The targets, as measured in this run.
     def verdict(ok):
         return "met" if ok else "**missed**"
@@ -347,6 +353,7 @@ def main():
     grid18 = [r for r in design_rows if r[0] == "3 x 6 grid, D"][0]
     free18 = [r for r in design_rows if r[0] == "18 free positions, D"][0]
     ratios = [(r[0], r[1] / r[3][1]) for r in peer_rows if r[1] is not None and r[3]]
+    same_ratios = [(r[0], r[1] / r[6][1]) for r in peer_rows if r[1] is not None and r[6]]
     T = []
     T.append(("`analyze` on the seed, whole process <= 15 ms", "%s CPU, %s wall" % (
         ms(seed_proc["cpu"]), ms(seed_proc["wall"])), verdict(seed_proc["cpu"] <= 0.015)))
@@ -357,7 +364,11 @@ def main():
         T.append(("the analysis itself at A = 90 <= 2 ms", "%s CPU" % ms(c), verdict(c <= 0.002)))
     if ratios:
         worst = min(ratios, key=lambda x: x[1])
-        T.append((">= 100x the sympy peer on every model it finishes",
+        T.append((">= 100x the sympy peer on every model it finishes (whole analysis against the peer's part of it)",
+                  "lowest %.0fx (%s)" % (worst[1], worst[0]), verdict(worst[1] >= 100)))
+    if same_ratios:
+        worst = min(same_ratios, key=lambda x: x[1])
+        T.append((">= 100x the sympy peer on every model it finishes (the same work)",
                   "lowest %.0fx (%s)" % (worst[1], worst[0]), verdict(worst[1] >= 100)))
     T.append(("strapdown `analyze` <= 1 s, <= 300 MB", "%s CPU, %s" % (ms(strap[3]["cpu"]), mib(strap[3]["rss"])),
               verdict(strap[3]["cpu"] <= 1 and strap[3]["rss"] <= 300 * 1024)))
@@ -370,6 +381,11 @@ def main():
     L.insert(L.index("## Whole process on the seed\n"), "\n".join(
         ["## Targets (CPU time, so that other jobs on the machine do not count)\n",
          "| target | measured | |", "|---|---|---|"] + ["| %s | %s | %s |" % t for t in T]) + "\n")
+    # Where the time goes: a profile written by hand (bench/profile.md), kept with the figures.
+    profile = os.path.join(HERE, "profile.md")
+    if os.path.exists(profile):
+        with open(profile) as f:
+            L.append(f.read())
     with open(a.readme, "w") as f:
         f.write("\n".join(L))
     log("wrote", a.readme)

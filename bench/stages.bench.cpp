@@ -10,6 +10,7 @@
 // family.
 #include <benchmark/benchmark.h>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -213,6 +214,31 @@ BENCHMARK(BM_ReportPdf)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 
+namespace {
+
+// The work of the sympy peer alone (bench/peers/sympy_peer.py), for a like-for-like ratio:
+// harmonic normal form, coefficient matrix, blocks, and the exact rank of every component by
+// elimination over the field (no modular shortcut, no null space, conditions or the rest).
+std::size_t peer_work(const symbolic::Model& m, const std::map<std::string, double>& fix) {
+  const symbolic::Problem p = symbolic::prepare(m, symbolic::extract_regressors(m), fix);
+  const symbolic::CoefficientMatrix c = symbolic::coefficient_matrix(p);
+  benchmark::DoNotOptimize(symbolic::decompose(p, c));
+  std::size_t rank = 0;
+  for (const auto& comp : symbolic::components(c, p.parameter_count()))
+    rank += symbolic::exact_rank(symbolic::restrict_columns(c.field, comp), comp.size());
+  return rank;
+}
+
+void BM_PeerWork(benchmark::State& st) {
+  const symbolic::Model& m = seed();
+  std::map<std::string, double> fix;
+  if (st.range(0) != 0) fix["A"] = static_cast<double>(st.range(0));
+  for (auto _ : st) benchmark::DoNotOptimize(peer_work(m, fix));
+}
+BENCHMARK(BM_PeerWork)->Arg(0)->Arg(90)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   // The remaining arguments are model files: load and whole analysis of each.
@@ -224,6 +250,10 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("BM_AnalyzeModel/" + path).c_str(), [path](benchmark::State& st) {
       const symbolic::Model m = symbolic::load_model_file(path);
       for (auto _ : st) benchmark::DoNotOptimize(symbolic::analyze(m));
+    })->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_PeerWorkModel/" + path).c_str(), [path](benchmark::State& st) {
+      const symbolic::Model m = symbolic::load_model_file(path);
+      for (auto _ : st) benchmark::DoNotOptimize(peer_work(m, {}));
     })->Unit(benchmark::kMillisecond);
   }
   benchmark::RunSpecifiedBenchmarks();

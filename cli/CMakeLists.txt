@@ -9,7 +9,7 @@ harmonid_warnings(harmonid_cli_lib)
 
 add_executable(harmonid main.cpp)
 target_link_libraries(harmonid PRIVATE harmonid::cli_lib)
-target_link_options(harmonid PRIVATE ${HARMONID_RUNTIME_LINK_OPTIONS} ${HARMONID_PROGRAM_LINK_OPTIONS})
+target_link_options(harmonid PRIVATE ${HARMONID_PROGRAM_LINK_OPTIONS})
 harmonid_warnings(harmonid)
 
 install(TARGETS harmonid RUNTIME DESTINATION bin)
