@@ -289,7 +289,7 @@ def main():
     w("| stage | real | CPU |")
     w("|---|---|---|")
     for name in sorted(inproc):
-        if name.startswith("BM_LoadModel/") or name.startswith("BM_AnalyzeModel/"):
+        if name.startswith(("BM_LoadModel/", "BM_AnalyzeModel/", "BM_PeerWorkModel/")):
             continue
         r, c = inproc[name]
         w("| `%s` | %s | %s |" % (name, ms(r), ms(c)))

@@ -178,9 +178,12 @@ CoefficientMatrix coefficient_matrix(const Problem& p) {
   const std::size_t np = p.parameter_count();
   const auto& angles = p.reg.angles;
   std::map<std::pair<std::size_t, HarmonicKey>, std::size_t> index;
-  struct Acc {
-    std::vector<GiNaC::exvector> trig, field;
+  // The terms of each row, by parameter: only the parameters the row has (a model of many
+  // channels or blocks has few per row), so a row costs its terms, not the parameter count.
+  struct Terms {
+    GiNaC::exvector trig, field;
   };
+  using Acc = std::map<std::size_t, Terms>;
   std::vector<std::pair<std::size_t, HarmonicKey>> keys;
   std::vector<Acc> acc;
   // phi_h(A) in u, built once per angle and harmonic (each takes |h| normal() calls).
@@ -208,12 +211,13 @@ CoefficientMatrix coefficient_matrix(const Problem& p) {
           row = keys.size();
           index.emplace(key, row);
           keys.push_back(key);
-          acc.push_back(Acc{std::vector<GiNaC::exvector>(np), std::vector<GiNaC::exvector>(np)});
+          acc.emplace_back();
         } else {
           row = it->second;
         }
-        acc[row].trig[q].push_back(t);
-        acc[row].field[q].push_back(f);
+        Terms& terms = acc[row][q];
+        terms.trig.push_back(t);
+        terms.field.push_back(f);
       }
     }
   }
@@ -229,12 +233,9 @@ CoefficientMatrix coefficient_matrix(const Problem& p) {
     std::vector<ex> trow(np), frow(np);
     ex denominator = 1;
     bool nonzero = false;
-    for (std::size_t q = 0; q < np; ++q) {
-      // Most entries of a model with many channels or blocks are empty: keep their cost
-      // at an assignment, so the matrix costs its non-zero entries, not rows x columns.
-      if (acc[i].trig[q].empty()) continue;
-      trow[q] = GiNaC::ex(GiNaC::add(acc[i].trig[q])).expand();
-      frow[q] = GiNaC::normal(GiNaC::ex(GiNaC::add(acc[i].field[q])));
+    for (const auto& [q, terms] : acc[i]) {
+      trow[q] = GiNaC::ex(GiNaC::add(terms.trig)).expand();
+      frow[q] = GiNaC::normal(GiNaC::ex(GiNaC::add(terms.field)));
       if (frow[q].is_zero()) continue;
       nonzero = true;
       denominator = GiNaC::lcm(denominator, frow[q].denom());

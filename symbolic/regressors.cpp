@@ -1,6 +1,7 @@
 #include "symbolic/regressors.h"
 
 #include <cmath>
+#include <map>
 #include <sstream>
 
 namespace harmonid::symbolic {
@@ -18,7 +19,8 @@ std::string text_of(const ex& e) {
 class Splitter {
  public:
   Splitter(const Model& m, const Channel& ch) : model_(m), channel_(ch) {
-    for (const auto& p : m.parameters) params_.push_back(p.symbol);
+    for (std::size_t i = 0; i < m.parameters.size(); ++i)
+      index_.emplace(m.parameters[i].symbol, static_cast<int>(i));
   }
 
   // Adds one expanded term to the regressors or to the known term.
@@ -58,18 +60,24 @@ class Splitter {
  private:
   const Model& model_;
   const Channel& channel_;
-  std::vector<ex> params_;
+  // Symbol -> parameter index: one lookup per factor, where testing every parameter made
+  // a model's cost grow with channels x parameters.
+  std::map<ex, int, GiNaC::ex_is_less> index_;
 
   int parameter_index(const ex& f) const {
-    for (std::size_t i = 0; i < params_.size(); ++i)
-      if (f.is_equal(params_[i])) return static_cast<int>(i);
-    return -1;
+    if (!GiNaC::is_a<GiNaC::symbol>(f)) return -1;
+    const auto it = index_.find(f);
+    return it == index_.end() ? -1 : it->second;
   }
   bool has_parameter(const ex& f) const { return first_parameter(f) >= 0; }
+  // The lowest index of a parameter anywhere in f (function arguments included), or -1.
   int first_parameter(const ex& f) const {
-    for (std::size_t i = 0; i < params_.size(); ++i)
-      if (f.has(params_[i])) return static_cast<int>(i);
-    return -1;
+    int best = parameter_index(f);
+    for (std::size_t i = 0; i < f.nops(); ++i) {
+      const int p = first_parameter(f.op(i));
+      if (p >= 0 && (best < 0 || p < best)) best = p;
+    }
+    return best;
   }
 };
 
@@ -202,6 +210,10 @@ Regressors extract_regressors(const Model& model, const Limits& limits) {
       split.term(e, cr.regressor, cr.known);
     }
     for (std::size_t p = 0; p < model.parameters.size(); ++p) {
+      if (cr.regressor[p].is_zero()) {  // most of them in a model of many channels
+        cr.form.emplace_back();
+        continue;
+      }
       try {
         cr.form.push_back(to_trig_poly(cr.regressor[p], out.angles, out.angle_names, limits));
       } catch (const NotTrigonometric& err) {
