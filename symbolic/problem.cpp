@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 
 namespace harmonid::symbolic {
 
@@ -177,11 +178,22 @@ CoefficientMatrix coefficient_matrix(const Problem& p) {
   const std::size_t np = p.parameter_count();
   const auto& angles = p.reg.angles;
   std::map<std::pair<std::size_t, HarmonicKey>, std::size_t> index;
-  struct Acc {
-    std::vector<GiNaC::exvector> trig, field;
+  // The terms of each row, by parameter: only the parameters the row has (a model of many
+  // channels or blocks has few per row), so a row costs its terms, not the parameter count.
+  struct Terms {
+    GiNaC::exvector trig, field;
   };
+  using Acc = std::map<std::size_t, Terms>;
   std::vector<std::pair<std::size_t, HarmonicKey>> keys;
   std::vector<Acc> acc;
+  // phi_h(A) in u, built once per angle and harmonic (each takes |h| normal() calls).
+  std::map<std::pair<std::size_t, int>, ex> field_basis;
+  auto field_phi = [&](std::size_t j, int h) -> const ex& {
+    auto it = field_basis.find({j, h});
+    if (it == field_basis.end())
+      it = field_basis.emplace(std::make_pair(j, h), half_tangent_basis(h, p.half_tangent.at(j))).first;
+    return it->second;
+  };
   for (std::size_t c = 0; c < p.reg.channels.size(); ++c) {
     for (std::size_t q = 0; q < np; ++q) {
       for (const auto& [k, coef] : p.reg.channels[c].form[q].terms) {
@@ -190,7 +202,7 @@ CoefficientMatrix coefficient_matrix(const Problem& p) {
         ex t = coef, f = coef;
         for (std::size_t j : p.free_fixed) {
           t *= basis_function(k[j], angles[j]);
-          f *= half_tangent_basis(k[j], p.half_tangent.at(j));
+          f *= field_phi(j, k[j]);
         }
         auto key = std::make_pair(c, kp);
         auto it = index.find(key);
@@ -199,12 +211,13 @@ CoefficientMatrix coefficient_matrix(const Problem& p) {
           row = keys.size();
           index.emplace(key, row);
           keys.push_back(key);
-          acc.push_back(Acc{std::vector<GiNaC::exvector>(np), std::vector<GiNaC::exvector>(np)});
+          acc.emplace_back();
         } else {
           row = it->second;
         }
-        acc[row].trig[q].push_back(t);
-        acc[row].field[q].push_back(f);
+        Terms& terms = acc[row][q];
+        terms.trig.push_back(t);
+        terms.field.push_back(f);
       }
     }
   }
@@ -220,12 +233,9 @@ CoefficientMatrix coefficient_matrix(const Problem& p) {
     std::vector<ex> trow(np), frow(np);
     ex denominator = 1;
     bool nonzero = false;
-    for (std::size_t q = 0; q < np; ++q) {
-      // Most entries of a model with many channels or blocks are empty: keep their cost
-      // at an assignment, so the matrix costs its non-zero entries, not rows x columns.
-      if (acc[i].trig[q].empty()) continue;
-      trow[q] = GiNaC::ex(GiNaC::add(acc[i].trig[q])).expand();
-      frow[q] = GiNaC::normal(GiNaC::ex(GiNaC::add(acc[i].field[q])));
+    for (const auto& [q, terms] : acc[i]) {
+      trow[q] = GiNaC::ex(GiNaC::add(terms.trig)).expand();
+      frow[q] = GiNaC::normal(GiNaC::ex(GiNaC::add(terms.field)));
       if (frow[q].is_zero()) continue;
       nonzero = true;
       denominator = GiNaC::lcm(denominator, frow[q].denom());
@@ -245,14 +255,37 @@ CoefficientMatrix coefficient_matrix(const Problem& p) {
 
 namespace {
 
-// p(u) of degree <= D as sum_k a_k sin(B)^k cos(B)^(D-k) with B = A/2, D even, written in
-// integer harmonics of A.
-ex homogenize(const ex& poly, const GiNaC::realsymbol& u, int D, const ex& A) {
+// sin(B)^k cos(B)^(D-k), k = 0..D, in harmonics of B (D even: all of them even, integer
+// harmonics of A = 2 B); built once per D and shared by every polynomial of that degree.
+const std::vector<TrigPoly>& half_angle_monomials(int D) {
   static const GiNaC::realsymbol B("B_half");
-  ex h = 0;
+  static std::map<int, std::vector<TrigPoly>> cache;
+  static std::mutex guard;
+  const std::lock_guard<std::mutex> lock(guard);
+  auto it = cache.find(D);
+  if (it != cache.end()) return it->second;
+  std::vector<TrigPoly> out;
   for (int k = 0; k <= D; ++k)
-    h += poly.coeff(u, k) * GiNaC::pow(GiNaC::sin(B), k) * GiNaC::pow(GiNaC::cos(B), D - k);
-  const TrigPoly t = to_trig_poly(h, {B}, {"B"});
+    out.push_back(to_trig_poly(GiNaC::pow(GiNaC::sin(B), k) * GiNaC::pow(GiNaC::cos(B), D - k), {B}, {"B"}));
+  return cache.emplace(D, std::move(out)).first->second;
+}
+
+// p(u) of degree <= D as sum_k a_k sin(B)^k cos(B)^(D-k) with B = A/2, D even, written in
+// integer harmonics of A; `mono` from half_angle_monomials(D).
+ex homogenize(const ex& poly, const GiNaC::realsymbol& u, const std::vector<TrigPoly>& mono, const ex& A) {
+  TrigPoly t;
+  for (std::size_t k = 0; k < mono.size(); ++k) {
+    const ex a = poly.coeff(u, static_cast<int>(k));
+    if (a.is_zero()) continue;
+    for (const auto& [key, c] : mono[k].terms) {
+      auto it = t.terms.find(key);
+      if (it == t.terms.end())
+        t.terms.emplace(key, a * c);
+      else
+        it->second += a * c;
+    }
+  }
+  canonicalize(t);
   ex out = 0;
   for (const auto& [key, c] : t.terms) out += c * basis_function(key[0] / 2, A);
   return out;
@@ -269,7 +302,8 @@ ex field_to_trig(const ex& e, const Problem& p) {
     int D = std::max(n.degree(u), d.degree(u));
     if (D % 2) ++D;
     const ex A = p.reg.angles[j];
-    const ex tn = homogenize(n, u, D, A), td = homogenize(d, u, D, A);
+    const std::vector<TrigPoly>& mono = half_angle_monomials(D);
+    const ex tn = homogenize(n, u, mono, A), td = homogenize(d, u, mono, A);
     cur = td.is_equal(1) ? tn : tn / td;
     if (GiNaC::is_a<GiNaC::numeric>(td)) cur = (tn / td).expand();
   }
@@ -298,7 +332,8 @@ std::vector<ex> vector_to_trig(const std::vector<ex>& v, const Problem& p) {
     for (const ex& x : out) D = std::max(D, x.degree(u));
     if (D == 0) continue;
     if (D % 2) ++D;
-    for (ex& x : out) x = homogenize(x, u, D, p.reg.angles[j]);
+    const std::vector<TrigPoly>& mono = half_angle_monomials(D);
+    for (ex& x : out) x = homogenize(x, u, mono, p.reg.angles[j]);
   }
   // A common numeric factor is arbitrary: make the integer content 1.
   GiNaC::numeric g = 0;
