@@ -5,6 +5,9 @@
 # sanitizer build of scripts/sanitize.sh; this script configures and builds only them if
 # that build is not there yet.
 #   bash scripts/fuzz.sh [SECONDS] [TARGET...]      TARGET: model program analyze
+#   bash scripts/fuzz.sh ci                         CI's bounded run: a fixed number of
+#     executions per target (about a minute each on 2 cores), -seed=1, so that it repeats
+#     exactly on a clean checkout
 # New inputs stay in build-sanitize/corpus/TARGET; a crash is written to
 # build-sanitize/crashes/ and ends the script with status 1 (turn it into a test in
 # tests/robustness/).
@@ -14,6 +17,7 @@ seconds="${1:-60}"
 shift || true
 targets=("$@")
 ((${#targets[@]})) || targets=(model program analyze)
+declare -A ci_runs=([model]=3000 [program]=150000 [analyze]=3000)
 source scripts/sanitizer-options.sh
 build=build-sanitize
 
@@ -30,6 +34,8 @@ mkdir -p $build/crashes
 status=0
 for t in "${targets[@]}"; do
   corpus="$build/corpus/$t"
+  # The bounded run starts from the shipped seeds alone, every time.
+  [[ $seconds == ci ]] && corpus="$build/corpus-ci/$t" && rm -rf "$corpus"
   mkdir -p "$corpus"
   cp -n fuzz/corpus/"$t"/* "$corpus"/ 2>/dev/null || true
   case "$t" in
@@ -38,10 +44,16 @@ for t in "${targets[@]}"; do
   esac
   dict=()
   [[ -f "fuzz/$t.dict" ]] && dict=(-dict="fuzz/$t.dict")
-  echo "== $t: ${seconds} s"
+  if [[ $seconds == ci ]]; then
+    bound=(-runs="${ci_runs[$t]}")
+    echo "== $t: ${ci_runs[$t]} executions"
+  else
+    bound=(-max_total_time="$seconds")
+    echo "== $t: ${seconds} s"
+  fi
   set +e
   ASAN_OPTIONS="$ASAN_OPTIONS:abort_on_error=0" \
-    "$build/fuzz/harmonid_fuzz_$t" "$corpus" "${dict[@]}" -max_total_time="$seconds" -seed=1 \
+    "$build/fuzz/harmonid_fuzz_$t" "$corpus" "${dict[@]}" "${bound[@]}" -seed=1 \
     -timeout=20 -rss_limit_mb=2560 -max_len=8192 -print_final_stats=1 \
     -artifact_prefix="$build/crashes/$t-" >"$build/$t.log" 2>&1
   rc=$?
