@@ -157,7 +157,10 @@ noise:
 
 
 def main(argv):
-    if len(argv) < 2:
+    if len(argv) >= 2 and argv[1] in ("-h", "--help"):
+        sys.stdout.write(__doc__)
+        return 0
+    if len(argv) < 2 or argv[1].startswith("-") or not all(k.isdigit() and int(k) > 0 for k in argv[2:]):
         sys.stderr.write(__doc__)
         return 2
     outdir = argv[1]

@@ -209,11 +209,18 @@ class Checker {
       auto rational = [](const ex& e) {
         return GiNaC::is_a<GiNaC::numeric>(e) && GiNaC::ex_to<GiNaC::numeric>(e).is_rational();
       };
+      // A constant may take an exact real algebraic value (sqrt(2)/(1 - u) from
+      // sin(A - pi/4)): the evaluator substitutes it exactly, as it does a rational one.
+      auto real_number = [&rational](const ex& e) {
+        if (rational(e)) return true;
+        const ex v = GiNaC::evalf(e);
+        return GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::ex_to<GiNaC::numeric>(v).is_real();
+      };
       bool solved = false;
       for (const auto& c : a_.model->constants) {
         if (!f.has(c.symbol) || f.degree(c.symbol) != 1) continue;
         const ex x0 = at_point(-f.coeff(c.symbol, 0) / f.coeff(c.symbol, 1), c.symbol);
-        if (!rational(x0)) continue;
+        if (!real_number(x0)) continue;
         consts[c.symbol] = x0;
         solved = true;
         break;

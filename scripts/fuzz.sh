@@ -17,7 +17,7 @@ seconds="${1:-60}"
 shift || true
 targets=("$@")
 ((${#targets[@]})) || targets=(model program analyze)
-declare -A ci_runs=([model]=3000 [program]=150000 [analyze]=3000)
+declare -A ci_runs=([model]=12000 [program]=400000 [analyze]=12000)
 source scripts/sanitizer-options.sh
 build=build-sanitize
 

@@ -56,3 +56,10 @@ TEST_CASE("fuzz finding: the model's constants on a condition", "[robustness][fu
                                           Catch::Contains("vanish: rank 1 there"));
   CHECK(c.constants.at("K") != 1.0);
 }
+
+TEST_CASE("fuzz finding: a condition solved by an irrational constant", "[robustness][fuzz]") {
+  // 1 + K sin(A - pi/4) vanishes at K = sqrt(2)/(sin A - cos A)... never at a rational K: the
+  // check places K there exactly, an algebraic number.
+  checked("name: fuzz\nangles:\n  t: {}\n  A: {fixed: true}\nconstants:\n  K: 1\n  L: 1/5\n"
+          "parameters:\n  p: [p0, p1]\nmeasurements:\n  y0: '0 + p1 + p1*K*sin(A - pi/4)'\n  y1: '0 + p0'\n");
+}
