@@ -1,10 +1,11 @@
 #include "reports/latex_math.h"
 
 #include <algorithm>
-#include <algorithm>
 #include <cctype>
 #include <set>
 #include <sstream>
+
+#include "symbolic/canonical.h"
 
 namespace harmonid::reports {
 
@@ -44,10 +45,11 @@ class Printer {
       return e.is_equal(GiNaC::Pi) ? "\\pi" : "\\mathrm{const}";
     }
     if (is_a<GiNaC::add>(e)) {
+      const std::vector<ex> terms = symbolic::sum_terms(e);
       std::string s;
-      for (std::size_t i = 0; i < e.nops(); ++i) {
+      for (std::size_t i = 0; i < terms.size(); ++i) {
         int p;
-        const std::string t = print(e.op(i), p);
+        const std::string t = print(terms[i], p);
         if (i == 0)
           s = t;
         else if (!t.empty() && t[0] == '-')
@@ -58,27 +60,9 @@ class Printer {
       prec = kSum;
       return s;
     }
-    if (is_a<GiNaC::mul>(e) || (is_a<GiNaC::power>(e) && negative_power(e))) return product(e, prec);
-    if (is_a<GiNaC::power>(e)) {
-      const ex& b = e.op(0);
-      const ex& x = e.op(1);
-      if (is_a<GiNaC::numeric>(x) && ex_to<GiNaC::numeric>(x) == GiNaC::numeric(1, 2)) {
-        prec = kAtom;
-        int p;
-        return "\\sqrt{" + print(b, p) + "}";
-      }
-      int px;
-      const std::string xs = print(x, px);
-      if (is_a<GiNaC::function>(b)) {  // \sin^2 \alpha
-        const std::string f = function_name(b);
-        if (!f.empty()) {
-          prec = kProduct;
-          return f + "^{" + xs + "}" + argument(b.op(0));
-        }
-      }
-      prec = kPower;
-      return wrap(b, kAtom) + "^{" + xs + "}";
-    }
+    if (is_a<GiNaC::mul>(e) || (is_a<GiNaC::power>(e) && (negative_power(e) || sum_power(e))))
+      return product(e, prec);
+    if (is_a<GiNaC::power>(e)) return power(e, prec);
     if (is_a<GiNaC::function>(e)) {
       const std::string f = function_name(e);
       prec = kProduct;
@@ -101,6 +85,42 @@ class Printer {
 
   static bool negative_power(const ex& e) {
     return is_a<GiNaC::numeric>(e.op(1)) && ex_to<GiNaC::numeric>(e.op(1)).is_negative();
+  }
+
+  // (a - b)^2: printed as a product, its sum made primitive.
+  static bool sum_power(const ex& e) {
+    return is_a<GiNaC::add>(e.op(0)) && is_a<GiNaC::numeric>(e.op(1)) &&
+           ex_to<GiNaC::numeric>(e.op(1)).is_integer();
+  }
+
+  // b^x with a non-negative exponent, as it stands.
+  std::string power(const ex& e, int& prec) const {
+    const ex& b = e.op(0);
+    const ex& x = e.op(1);
+    if (is_a<GiNaC::numeric>(x) && ex_to<GiNaC::numeric>(x) == GiNaC::numeric(1, 2)) {
+      prec = kAtom;
+      int p;
+      return "\\sqrt{" + print(b, p) + "}";
+    }
+    int px;
+    const std::string xs = print(x, px);
+    if (is_a<GiNaC::function>(b)) {  // \sin^2 \alpha
+      const std::string f = function_name(b);
+      if (!f.empty()) {
+        prec = kProduct;
+        return f + "^{" + xs + "}" + argument(b.op(0));
+      }
+    }
+    prec = kPower;
+    return wrap(b, kAtom) + "^{" + xs + "}";
+  }
+
+  // A factor of a product: a power as it stands (its base is already normalized).
+  std::string factor_text(const ex& f) const {
+    if (!is_a<GiNaC::power>(f)) return wrap(f, kProduct);
+    int p;
+    const std::string s = power(f, p);
+    return p < kProduct ? "\\left(" + s + "\\right)" : s;
   }
 
   static std::string function_name(const ex& e) {
@@ -148,30 +168,19 @@ class Printer {
   }
 
   std::string product(const ex& e, int& prec) const {
-    GiNaC::numeric coef = 1;
-    std::vector<ex> num, den;
-    auto take = [&](const ex& f) {
-      if (is_a<GiNaC::numeric>(f))
-        coef *= ex_to<GiNaC::numeric>(f);
-      else if (is_a<GiNaC::power>(f) && negative_power(f))
-        den.push_back(GiNaC::pow(f.op(0), -f.op(1)));
-      else
-        num.push_back(f);
-    };
-    if (is_a<GiNaC::mul>(e))
-      for (std::size_t i = 0; i < e.nops(); ++i) take(e.op(i));
-    else
-      take(e);
-    std::stable_partition(num.begin(), num.end(), [](const ex& f) { return !is_a<GiNaC::function>(f); });
+    const symbolic::ProductParts parts = symbolic::product_parts(e);
+    GiNaC::numeric coef = parts.coefficient;
+    const std::vector<ex>& num = parts.numerator;
+    const std::vector<ex>& den = parts.denominator;
     const bool negative = coef.is_negative();
     if (negative) coef = -coef;
     std::string top;
     for (const ex& f : num) {
-      const std::string s = wrap(f, kProduct);
+      const std::string s = factor_text(f);
       top += (top.empty() || s[0] == '\\' ? "" : " ") + s;
     }
     std::string bottom;
-    for (const ex& f : den) bottom += (bottom.empty() ? "" : " ") + wrap(f, kProduct);
+    for (const ex& f : den) bottom += (bottom.empty() ? "" : " ") + factor_text(f);
     const GiNaC::numeric cn = coef.is_rational() ? coef.numer() : coef;
     const GiNaC::numeric cd = coef.is_rational() ? coef.denom() : GiNaC::numeric(1);
     std::ostringstream a, b;

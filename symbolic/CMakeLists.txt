@@ -1,5 +1,6 @@
 add_library(harmonid_symbolic
   analysis.cpp
+  canonical.cpp
   decomposition.cpp
   errors.cpp
   expression.cpp

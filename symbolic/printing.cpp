@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "symbolic/canonical.h"
+
 namespace harmonid::symbolic {
 
 using GiNaC::ex;
@@ -39,37 +41,44 @@ std::string wrap(const ex& e, int need) {
   return p < need ? "(" + s + ")" : s;
 }
 
-// A product as  [-][k*]a*b/(c*d)  with the rational coefficient split in two.
+// b^x with a non-negative exponent, as it stands.
+std::string power(const ex& e, int& prec) {
+  const ex& b = e.op(0);
+  const ex& x = e.op(1);
+  if (is_a<GiNaC::numeric>(x) && ex_to<GiNaC::numeric>(x) == GiNaC::numeric(1, 2)) {
+    prec = kAtom;
+    int p;
+    return "sqrt(" + print(b, p) + ")";
+  }
+  prec = kPower;
+  return wrap(b, kAtom) + "^" + wrap(x, kAtom);
+}
+
+// A factor of a product: a power as it stands (its base is already normalized).
+std::string factor_text(const ex& f) {
+  if (!is_a<GiNaC::power>(f)) return wrap(f, kPower);
+  int p;
+  const std::string s = power(f, p);
+  return p < kPower ? "(" + s + ")" : s;
+}
+
+// A product as  [-][k*]a*b/(c*d)  with the rational coefficient split in two, the factors
+// in canonical order.
 std::string product(const ex& e, int& prec) {
-  GiNaC::numeric coef = 1;
-  std::vector<ex> num, den;
-  auto take = [&](const ex& f) {
-    if (is_a<GiNaC::numeric>(f)) {
-      coef *= ex_to<GiNaC::numeric>(f);
-    } else if (is_a<GiNaC::power>(f) && is_a<GiNaC::numeric>(f.op(1)) &&
-               ex_to<GiNaC::numeric>(f.op(1)).is_negative()) {
-      den.push_back(GiNaC::pow(f.op(0), -f.op(1)));
-    } else {
-      num.push_back(f);
-    }
-  };
-  if (is_a<GiNaC::mul>(e))
-    for (std::size_t i = 0; i < e.nops(); ++i) take(e.op(i));
-  else
-    take(e);
-  // Symbols and powers before function calls: U_N*cos(A), not cos(A)*U_N.
-  std::stable_partition(num.begin(), num.end(),
-                        [](const ex& f) { return !is_a<GiNaC::function>(f); });
+  const ProductParts parts = product_parts(e);
+  GiNaC::numeric coef = parts.coefficient;
+  const std::vector<ex>& num = parts.numerator;
+  const std::vector<ex>& den = parts.denominator;
   std::string s;
   const bool negative = coef.is_negative();
   if (negative) coef = -coef;
   const GiNaC::numeric cn = coef.is_rational() ? coef.numer() : coef;
   const GiNaC::numeric cd = coef.is_rational() ? coef.denom() : GiNaC::numeric(1);
   if (cn != 1 || num.empty()) s = number(cn);
-  for (const ex& f : num) s += (s.empty() ? "" : "*") + wrap(f, kPower);
+  for (const ex& f : num) s += (s.empty() ? "" : "*") + factor_text(f);
   std::string d;
   if (cd != 1) d = number(cd);
-  for (const ex& f : den) d += (d.empty() ? "" : "*") + wrap(f, kPower);
+  for (const ex& f : den) d += (d.empty() ? "" : "*") + factor_text(f);
   if (!d.empty()) {
     const bool many = (cd != 1 ? 1 : 0) + den.size() > 1;
     s += "/" + (many ? "(" + d + ")" : d);
@@ -97,10 +106,11 @@ std::string print(const ex& e, int& prec) {
     return os.str();
   }
   if (is_a<GiNaC::add>(e)) {
+    const std::vector<ex> terms = sum_terms(e);
     std::string s;
-    for (std::size_t i = 0; i < e.nops(); ++i) {
+    for (std::size_t i = 0; i < terms.size(); ++i) {
       int p;
-      std::string t = print(e.op(i), p);
+      std::string t = print(terms[i], p);
       if (i == 0)
         s = t;
       else if (!t.empty() && t[0] == '-')
@@ -113,19 +123,12 @@ std::string print(const ex& e, int& prec) {
   }
   if (is_a<GiNaC::mul>(e)) return product(e, prec);
   if (is_a<GiNaC::power>(e)) {
-    const ex& b = e.op(0);
+    // 1/x and (a - b)^2 as products: a denominator, a sum made primitive.
     const ex& x = e.op(1);
-    if (is_a<GiNaC::numeric>(x)) {
-      const auto& n = ex_to<GiNaC::numeric>(x);
-      if (n.is_negative()) return product(e, prec);
-      if (n == GiNaC::numeric(1, 2)) {
-        prec = kAtom;
-        int p;
-        return "sqrt(" + print(b, p) + ")";
-      }
-    }
-    prec = kPower;
-    return wrap(b, kAtom) + "^" + wrap(x, kAtom);
+    if (is_a<GiNaC::numeric>(x) && (ex_to<GiNaC::numeric>(x).is_negative() ||
+                                    (ex_to<GiNaC::numeric>(x).is_integer() && is_a<GiNaC::add>(e.op(0)))))
+      return product(e, prec);
+    return power(e, prec);
   }
   if (is_a<GiNaC::function>(e)) {
     std::string s = ex_to<GiNaC::function>(e).get_name() + "(";
