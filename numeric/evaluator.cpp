@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
+#include <tuple>
+#include <vector>
 
+#include "symbolic/canonical.h"
 #include "symbolic/harmonics.h"
+#include "symbolic/printing.h"
 
 namespace harmonid::numeric {
 
@@ -77,10 +80,8 @@ Evaluator::Evaluator(const symbolic::Problem& problem, const GiNaC::exmap& value
         // A coefficient that cancels to rounding level (5*k - 1 at k = 0.2) is zero.
         const auto [v, mag] = value_and_magnitude(coef, values, p.model->file);
         if (!std::isfinite(v) || !std::isfinite(mag)) {
-          std::ostringstream os;
-          os << coef;
           throw InputError(Place{p.model->file, "constants", 0, 0},
-                           "the coefficient " + os.str() +
+                           "the coefficient " + symbolic::to_model_syntax(coef) +
                                " is too large for a double at the constants' values");
         }
         if (std::fabs(v) > 64 * kEps * mag) {
@@ -172,10 +173,9 @@ std::vector<Evaluator::Coefficient> Evaluator::coefficients() const {
 namespace {
 
 [[noreturn]] void undefined_value(const ex& e, const std::string& file, const std::string& why) {
-  std::ostringstream os;
-  os << e;
   throw InputError(Place{file, "constants", 0, 0},
-                   "the coefficient " + os.str() + " is " + why + " at the constants' values");
+                   "the coefficient " + symbolic::to_model_syntax(e) + " is " + why +
+                       " at the constants' values");
 }
 
 // GiNaC's own substitution and evalf, for what the walk below does not know. It throws on a
@@ -209,15 +209,11 @@ double walk(const ex& e, const GiNaC::exmap& values, const std::string& file, co
       return by_ginac(e, values, file, whole);
     return walk(it->second, values, file, whole);
   }
-  if (GiNaC::is_exactly_a<GiNaC::add>(e)) {
-    double v = 0;
-    for (std::size_t i = 0; i < e.nops(); ++i) v += walk(e.op(i), values, file, whole);
-    return v;
-  }
-  if (GiNaC::is_exactly_a<GiNaC::mul>(e)) {
-    double v = 1;
-    for (std::size_t i = 0; i < e.nops(); ++i) v *= walk(e.op(i), values, file, whole);
-    return v;
+  if (GiNaC::is_exactly_a<GiNaC::add>(e) || GiNaC::is_exactly_a<GiNaC::mul>(e)) {
+    std::vector<double> v(e.nops());
+    for (std::size_t i = 0; i < e.nops(); ++i) v[i] = walk(e.op(i), values, file, whole);
+    return GiNaC::is_exactly_a<GiNaC::add>(e) ? symbolic::sum_in_order(std::move(v))
+                                              : symbolic::product_in_order(std::move(v));
   }
   if (GiNaC::is_exactly_a<GiNaC::power>(e)) {
     const double b = walk(e.op(0), values, file, whole);
@@ -258,23 +254,13 @@ double value_at(const ex& e, const GiNaC::exmap& values, const std::string& file
 // sum of the absolute values of its terms, which bounds the rounding error of the value.
 std::pair<double, double> value_and_magnitude(const ex& e, const GiNaC::exmap& values,
                                               const std::string& file) {
-  if (GiNaC::is_a<GiNaC::add>(e)) {
-    double v = 0, m = 0;
-    for (std::size_t i = 0; i < e.nops(); ++i) {
-      const auto [vi, mi] = value_and_magnitude(e.op(i), values, file);
-      v += vi;
-      m += mi;
-    }
-    return {v, m};
-  }
-  if (GiNaC::is_a<GiNaC::mul>(e)) {
-    double v = 1, m = 1;
-    for (std::size_t i = 0; i < e.nops(); ++i) {
-      const auto [vi, mi] = value_and_magnitude(e.op(i), values, file);
-      v *= vi;
-      m *= mi;
-    }
-    return {v, m};
+  if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
+    std::vector<double> v(e.nops()), m(e.nops());
+    for (std::size_t i = 0; i < e.nops(); ++i)
+      std::tie(v[i], m[i]) = value_and_magnitude(e.op(i), values, file);
+    if (GiNaC::is_a<GiNaC::add>(e))
+      return {symbolic::sum_in_order(std::move(v)), symbolic::sum_in_order(std::move(m))};
+    return {symbolic::product_in_order(std::move(v)), symbolic::product_in_order(std::move(m))};
   }
   if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
       GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_pos_integer()) {
@@ -296,11 +282,12 @@ bool vanishes(const ex& factor, const GiNaC::exmap& values) {
       return static_cast<double>(NAN);
     }
   };
-  double magnitude = 0;
+  std::vector<double> terms;
   if (GiNaC::is_a<GiNaC::add>(e))
-    for (std::size_t i = 0; i < e.nops(); ++i) magnitude += std::fabs(value(e.op(i)));
+    for (std::size_t i = 0; i < e.nops(); ++i) terms.push_back(std::fabs(value(e.op(i))));
   else
-    magnitude = std::fabs(value(e));
+    terms.push_back(std::fabs(value(e)));
+  const double magnitude = symbolic::sum_in_order(std::move(terms));
   return std::isfinite(magnitude) && std::fabs(value(e)) <= 1e-9 * magnitude;
 }
 

@@ -1,6 +1,7 @@
 #include "symbolic/harmonics.h"
 
-#include <sstream>
+#include "symbolic/canonical.h"
+#include "symbolic/printing.h"
 
 namespace harmonid::symbolic {
 
@@ -21,11 +22,7 @@ bool HarmonicKeyLess::operator()(const HarmonicKey& a, const HarmonicKey& b) con
 
 namespace {
 
-std::string text_of(const ex& e) {
-  std::ostringstream os;
-  os << e;
-  return os.str();
-}
+std::string text_of(const ex& e) { return to_model_syntax(e); }
 
 // phi_a * phi_b as a list of (h, factor); the identities of the header.
 struct Part {
@@ -88,18 +85,26 @@ class Builder {
     if (!depends(e)) return constant(e);
     if (is_a<GiNaC::add>(e)) {
       TrigPoly sum;
-      for (std::size_t i = 0; i < e.nops(); ++i) add_scaled(sum, build(e.op(i)), 1);
+      try {
+        for (std::size_t i = 0; i < e.nops(); ++i) add_scaled(sum, build(e.op(i)), 1);
+      } catch (const NotTrigonometric&) {
+        first_failure(e);
+      }
       return sum;
     }
     if (is_a<GiNaC::mul>(e)) {
       TrigPoly prod = constant(1);
       ex scalar = 1;
-      for (std::size_t i = 0; i < e.nops(); ++i) {
-        if (!depends(e.op(i))) {
-          scalar *= e.op(i);
-          continue;
+      try {
+        for (std::size_t i = 0; i < e.nops(); ++i) {
+          if (!depends(e.op(i))) {
+            scalar *= e.op(i);
+            continue;
+          }
+          prod = bounded(multiply(prod, build(e.op(i))), e);
         }
-        prod = bounded(multiply(prod, build(e.op(i))), e);
+      } catch (const NotTrigonometric&) {
+        first_failure(e);
       }
       for (auto& [k, c] : prod.terms) c = scalar * c;
       return prod;
@@ -129,6 +134,15 @@ class Builder {
   const std::vector<ex>& angles_;
   const std::vector<std::string>& names_;
   const Limits& limits_;
+
+  // Called while a NotTrigonometric from an operand of `e` is handled: the error of the first
+  // failing operand in canonical order instead (the one handled when the operands only fail
+  // together), so that the message does not follow GiNaC's order of the operands.
+  [[noreturn]] void first_failure(const ex& e) {
+    for (const ex& x : ordered_operands(e))
+      if (depends(x)) build(x);
+    throw;
+  }
 
   bool depends(const ex& e) const {
     for (const ex& a : angles_)

@@ -1,8 +1,11 @@
 #include "symbolic/linearize.h"
 
 #include <cmath>
-#include <sstream>
 #include <unordered_map>
+#include <vector>
+
+#include "symbolic/canonical.h"
+#include "symbolic/printing.h"
 
 namespace harmonid::symbolic {
 
@@ -10,11 +13,7 @@ using GiNaC::ex;
 
 namespace {
 
-std::string text_of(const ex& e) {
-  std::ostringstream os;
-  os << e;
-  return os.str();
-}
+std::string text_of(const ex& e) { return to_model_syntax(e); }
 
 const GiNaC::basic* key(const ex& e) { return &GiNaC::ex_to<GiNaC::basic>(e); }
 
@@ -48,6 +47,14 @@ class Linearizer {
     if (!fresh) it->second += v;
   }
 
+  // Called while a NotLinearizable from an operand of `e` is handled: the error of the first
+  // failing operand in canonical order instead, so that the message does not follow GiNaC's
+  // order of the operands.
+  [[noreturn]] void first_failure(const ex& e) {
+    for (const ex& x : ordered_operands(e)) jet(x);
+    throw;
+  }
+
   Jet compute(const ex& e) {
     if (GiNaC::is_a<GiNaC::symbol>(e)) {
       auto it = index_.find(e);
@@ -60,11 +67,15 @@ class Linearizer {
       Jet out{0, {}};
       GiNaC::exvector f0;
       bool same = true;
-      for (std::size_t i = 0; i < e.nops(); ++i) {
-        const Jet& c = jet(e.op(i));
-        same = same && c.d.empty() && c.f0.is_equal(e.op(i));
-        f0.push_back(c.f0);
-        for (const auto& [p, v] : c.d) add_to(out.d, p, v);
+      try {
+        for (std::size_t i = 0; i < e.nops(); ++i) {
+          const Jet& c = jet(e.op(i));
+          same = same && c.d.empty() && c.f0.is_equal(e.op(i));
+          f0.push_back(c.f0);
+          for (const auto& [p, v] : c.d) add_to(out.d, p, v);
+        }
+      } catch (const NotLinearizable&) {
+        first_failure(e);
       }
       out.f0 = same ? e : ex(GiNaC::add(f0)).expand();
       for (auto& [p, v] : out.d) v = v.expand();
@@ -74,9 +85,13 @@ class Linearizer {
       const std::size_t n = e.nops();
       std::vector<const Jet*> c(n);
       bool same = true;
-      for (std::size_t i = 0; i < n; ++i) {
-        c[i] = &jet(e.op(i));
-        same = same && c[i]->d.empty() && c[i]->f0.is_equal(e.op(i));
+      try {
+        for (std::size_t i = 0; i < n; ++i) {
+          c[i] = &jet(e.op(i));
+          same = same && c[i]->d.empty() && c[i]->f0.is_equal(e.op(i));
+        }
+      } catch (const NotLinearizable&) {
+        first_failure(e);
       }
       if (same) return Jet{e, {}};
       // prefix[i] = f0_0 ... f0_{i-1}, suffix[i] = f0_i ... f0_{n-1}
@@ -161,15 +176,10 @@ class Evaluator {
     }
     if (GiNaC::is_a<GiNaC::constant>(e))
       return GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e)).to_double();
-    if (GiNaC::is_a<GiNaC::add>(e)) {
-      double s = 0;
-      for (std::size_t i = 0; i < e.nops(); ++i) s += value(e.op(i));
-      return s;
-    }
-    if (GiNaC::is_a<GiNaC::mul>(e)) {
-      double s = 1;
-      for (std::size_t i = 0; i < e.nops(); ++i) s *= value(e.op(i));
-      return s;
+    if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
+      std::vector<double> v(e.nops());
+      for (std::size_t i = 0; i < e.nops(); ++i) v[i] = value(e.op(i));
+      return GiNaC::is_a<GiNaC::add>(e) ? sum_in_order(std::move(v)) : product_in_order(std::move(v));
     }
     if (GiNaC::is_a<GiNaC::power>(e)) return std::pow(value(e.op(0)), value(e.op(1)));
     if (GiNaC::is_a<GiNaC::function>(e) && e.nops() == 1) {

@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <map>
-#include <sstream>
+
+#include "symbolic/canonical.h"
+#include "symbolic/printing.h"
 
 namespace harmonid::symbolic {
 
@@ -10,11 +12,7 @@ using GiNaC::ex;
 
 namespace {
 
-std::string text_of(const ex& e) {
-  std::ostringstream os;
-  os << e;
-  return os.str();
-}
+std::string text_of(const ex& e) { return to_model_syntax(e); }
 
 class Splitter {
  public:
@@ -23,24 +21,34 @@ class Splitter {
       index_.emplace(m.parameters[i].symbol, static_cast<int>(i));
   }
 
-  // Adds one expanded term to the regressors or to the known term.
+  // Adds one expanded term to the regressors or to the known term. A term with more than one
+  // parameter, or a parameter other than as a factor, names its lowest-indexed parameter and
+  // every factor that holds one (whatever GiNaC's order of the factors).
   void term(const ex& t, std::vector<ex>& coef, ex& known) {
     int found = -1;
+    bool linear = true;
     ex rest = 1;
-    std::vector<ex> param_factors;
+    GiNaC::exvector param_factors;
     const bool is_mul = GiNaC::is_a<GiNaC::mul>(t);
     const std::size_t n = is_mul ? t.nops() : 1;
     for (std::size_t i = 0; i < n; ++i) {
       const ex f = is_mul ? t.op(i) : t;
       const int p = parameter_index(f);
-      if (p >= 0) {
+      if (p >= 0 || has_parameter(f)) {
+        if (p < 0 || found >= 0) linear = false;
+        if (p >= 0) found = p;
         param_factors.push_back(f);
-        if (found >= 0) nonlinear(found, GiNaC::mul(param_factors));
-        found = p;
         continue;
       }
-      if (has_parameter(f)) nonlinear(first_parameter(f), f);
       rest *= f;
+    }
+    if (!linear) {
+      int lowest = -1;
+      for (const ex& f : param_factors) {
+        const int q = first_parameter(f);
+        if (lowest < 0 || q < lowest) lowest = q;
+      }
+      nonlinear(lowest, GiNaC::mul(param_factors));
     }
     if (found < 0)
       known += t;
@@ -205,7 +213,15 @@ Regressors extract_regressors(const Model& model, const Limits& limits) {
       throw InputError(split.place(), std::string("cannot expand the measurement: ") + err.what());
     }
     if (GiNaC::is_a<GiNaC::add>(e)) {
-      for (std::size_t i = 0; i < e.nops(); ++i) split.term(e.op(i), cr.regressor, cr.known);
+      try {
+        for (std::size_t i = 0; i < e.nops(); ++i) split.term(e.op(i), cr.regressor, cr.known);
+      } catch (const InputError&) {
+        // The first offending term in canonical order, not in GiNaC's.
+        std::vector<ex> scratch(model.parameters.size(), 0);
+        ex known = 0;
+        for (const ex& t : ordered_operands(e)) split.term(t, scratch, known);
+        throw;
+      }
     } else if (!e.is_zero()) {
       split.term(e, cr.regressor, cr.known);
     }
