@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <numeric>
 #include <optional>
-#include <sstream>
+
+#include "symbolic/canonical.h"
+#include "symbolic/printing.h"
 
 namespace harmonid::symbolic {
 
@@ -21,11 +23,7 @@ struct UnionFind {
   void unite(std::size_t a, std::size_t b) { parent[find(a)] = find(b); }
 };
 
-std::string text_of(const ex& e) {
-  std::ostringstream os;
-  os << e;
-  return os.str();
-}
+std::string text_of(const ex& e) { return to_model_syntax(e); }
 
 // A symbol the polynomial contains to the first power, for solving f = 0.
 bool linear_symbol(const ex& f, const std::vector<ex>& symbols, ex& x) {
@@ -121,8 +119,9 @@ std::vector<ex> irreducible_factors(const ex& poly, const Problem& p) {
     bool dup = false;
     for (const ex& o : out)
       if (same_up_to_constant(o, part)) dup = true;
-    if (!dup) out.push_back(part.expand());
+    if (!dup) out.push_back(unit_normal(part.expand()));
   }
+  std::sort(out.begin(), out.end(), CanonicalLess());  // GiNaC's order follows addresses
   return out;
 }
 

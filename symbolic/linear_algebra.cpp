@@ -3,7 +3,8 @@
 #include <cstdint>
 #include <map>
 #include <numeric>
-#include <random>
+
+#include "symbolic/random.h"
 
 namespace harmonid::symbolic {
 
@@ -95,7 +96,7 @@ bool residue(const GiNaC::numeric& q, std::uint64_t& out) {
 
 }  // namespace
 
-ModularPoint::ModularPoint(std::uint64_t seed) : gen_(seed) {}
+ModularPoint::ModularPoint(std::uint64_t seed) : seed_(seed) {}
 
 bool ModularPoint::eval(const ex& e, std::uint64_t& out) {
   if (GiNaC::is_exactly_a<GiNaC::numeric>(e)) return residue(GiNaC::ex_to<GiNaC::numeric>(e), out);
@@ -103,8 +104,10 @@ bool ModularPoint::eval(const ex& e, std::uint64_t& out) {
       GiNaC::is_exactly_a<GiNaC::possymbol>(e)) {
     auto it = values_.find(e);
     if (it == values_.end()) {
-      std::uniform_int_distribution<std::uint64_t> draw(1, kPrime - 1);
-      it = values_.emplace(e, draw(gen_)).first;
+      std::uint64_t h = 14695981039346656037ULL;  // FNV-1a of the name
+      for (unsigned char ch : GiNaC::ex_to<GiNaC::symbol>(e).get_name()) h = (h ^ ch) * 1099511628211ULL;
+      Random draw(seed_ ^ h);
+      it = values_.emplace(e, 1 + draw.below(kPrime - 1)).first;
     }
     out = it->second;
     return true;

@@ -7,7 +7,6 @@
 
 #include <cstdint>
 #include <map>
-#include <random>
 #include <vector>
 
 namespace harmonid::symbolic {
@@ -35,7 +34,8 @@ std::size_t exact_rank(const ExMatrix& a, std::size_t ncols);
 /// The image of expressions under x -> (pseudo-random residue) for every symbol x, modulo
 /// the prime kPrime: a ring homomorphism from the rational functions with rational
 /// coefficients that are defined at the point (denominators non-zero there modulo kPrime)
-/// onto Z/kPrime. Each symbol gets its residue when first met, from the seed.
+/// onto Z/kPrime. Each symbol's residue is drawn from the seed and its name alone, so it does
+/// not depend on the order in which symbols are met (GiNaC's order of a sum's terms).
 class ModularPoint {
  public:
   static constexpr std::uint64_t kPrime = 4294967291ULL;  ///< largest prime below 2^32
@@ -44,8 +44,8 @@ class ModularPoint {
   bool eval(const GiNaC::ex& e, std::uint64_t& out);
 
  private:
-  std::map<GiNaC::ex, std::uint64_t, GiNaC::ex_is_less> values_;
-  std::mt19937_64 gen_;
+  std::map<GiNaC::ex, std::uint64_t, GiNaC::ex_is_less> values_;  ///< a cache, never printed
+  std::uint64_t seed_;
 };
 
 /// Whether a / b is a rational number (b non-zero), exactly; a modular test at two points
