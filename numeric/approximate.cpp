@@ -9,12 +9,6 @@
 
 namespace harmonid::numeric {
 
-std::size_t Random::below(std::size_t n) {
-  return n == 0 ? 0 : static_cast<std::size_t>(gen_() % static_cast<std::uint64_t>(n));
-}
-
-double Random::uniform() { return static_cast<double>(gen_() >> 11) * 0x1.0p-53; }
-
 std::size_t Candidates::size() const {
   std::size_t n = 1;
   for (const auto& v : values_deg) n *= v.size();

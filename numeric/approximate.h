@@ -22,29 +22,13 @@
 #include <Eigen/Dense>
 
 #include <cstdint>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "numeric/criteria.h"
+#include "symbolic/random.h"
 
 namespace harmonid::numeric {
-
-/// A seeded generator whose sequence does not depend on the standard library's
-/// distributions, so that a seed gives the same design everywhere.
-class Random {
- public:
-  explicit Random(std::uint64_t seed) : gen_(seed) {}
-  std::size_t below(std::size_t n);  ///< in [0, n)
-  double uniform();                  ///< in [0, 1)
-  template <class T>
-  void shuffle(std::vector<T>& v) {
-    for (std::size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[below(i)]);
-  }
-
- private:
-  std::mt19937_64 gen_;
-};
 
 /// The candidate positions: every combination of the candidate values of each program angle
 /// (the last angle varies fastest), with the regressor block of each in the identifiable

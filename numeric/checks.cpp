@@ -4,12 +4,12 @@
 
 #include <cmath>
 #include <limits>
-#include <random>
 #include <tuple>
 
 #include "numeric/evaluator.h"
 #include "numeric/rank.h"
 #include "symbolic/printing.h"
+#include "symbolic/random.h"
 
 namespace harmonid::numeric {
 
@@ -55,12 +55,13 @@ class Checker {
     // says so with its figures, and the others run at the values moved off the condition.
     on_condition_ = vanishing_conditions(a, constants);
     if (!on_condition_.empty()) {
-      std::uniform_real_distribution<double> nudge(0.01, 0.02);
-      for (auto& [name, v] : constants_) v = v == 0 ? nudge(gen_) : v * (1 + nudge(gen_));
+      for (auto& [name, v] : constants_) {
+        const double nudge = gen_.uniform(0.01, 0.02);
+        v = v == 0 ? nudge : v * (1 + nudge);
+      }
       out_.constants = constants_;
     }
-    std::uniform_real_distribution<double> deg(0.0, 360.0);
-    for (std::size_t j : p_.free_fixed) out_.fixed_angles[a.model->angles[j].name] = deg(gen_);
+    for (std::size_t j : p_.free_fixed) out_.fixed_angles[a.model->angles[j].name] = gen_.uniform(0.0, 360.0);
     for (const auto& c : a.model->constants) values_[c.symbol] = GiNaC::numeric(constants_.at(c.name));
     for (std::size_t j : p_.free_fixed)
       values_[a.model->angles[j].symbol] =
@@ -89,7 +90,7 @@ class Checker {
   std::map<std::string, double> constants_;
   std::vector<std::size_t> on_condition_;  ///< conditions the model's constants satisfy
   std::map<std::string, double> model_constants_;
-  std::mt19937 gen_;
+  Random gen_;
   NumericChecks out_;
   GiNaC::exmap values_;
 
@@ -122,10 +123,9 @@ class Checker {
   }
 
   std::vector<Position> random_positions(std::size_t n) {
-    std::uniform_real_distribution<double> ang(-M_PI, M_PI);
     std::vector<Position> out(n, Position(p_.program.size()));
     for (auto& pos : out)
-      for (auto& t : pos) t = ang(gen_);
+      for (auto& t : pos) t = gen_.uniform(-M_PI, M_PI);
     return out;
   }
 

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <random>
 #include <stdexcept>
 
 #include "numeric/rank.h"
@@ -673,13 +672,12 @@ DesignSetup design_setup(const symbolic::Analysis& a, const std::map<std::string
   // analysis (U_L = 0 at the equator) the rank is lower and every program's information
   // matrix singular: random positions, which reach the rank of the continuum, show it.
   {
-    std::mt19937_64 gen(20050101);
+    Random gen(20050101);
     std::vector<std::vector<double>> probe(2 * static_cast<std::size_t>(r) + 8);
     for (auto& pos : probe)
       for (std::size_t j : p.program) {
         const symbolic::Angle& an = m.angles[j];
-        pos.push_back(full_circle(an) ? std::uniform_real_distribution<double>(0, 360)(gen)
-                                      : std::uniform_real_distribution<double>(an.min_deg, an.max_deg)(gen));
+        pos.push_back(full_circle(an) ? gen.uniform(0, 360) : gen.uniform(an.min_deg, an.max_deg));
       }
     const RankResult probe_rank = numeric_rank(s.rows(probe));
     if (probe_rank.rank < static_cast<std::size_t>(r))

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 
 #include "symbolic/linearize.h"
+#include "symbolic/random.h"
 
 namespace harmonid::numeric {
 
@@ -17,7 +17,7 @@ LinearizationCheck check_linearization(const symbolic::Model& model,
   LinearizationCheck out;
   out.points = points;
   out.derivative_points = std::min<std::size_t>(points, 8);
-  std::mt19937 gen(seed);
+  Random gen(seed);
   symbolic::SymbolValues values;
   for (const auto& c : model.constants) values[c.symbol] = constants.at(c.name);
   bool any_typical = false;
@@ -34,13 +34,11 @@ LinearizationCheck check_linearization(const symbolic::Model& model,
   constexpr double h = 1e-5;
   // Central differences cost two exact evaluations per parameter: a few positions suffice.
   const std::size_t derivative_points = std::min<std::size_t>(points, 8);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::bernoulli_distribution sign(0.5);
   for (std::size_t k = 0; k < points; ++k) {
     for (const auto& a : model.angles) {
       const auto it = a.fixed ? fixed_deg.find(a.name) : fixed_deg.end();
       const double deg = it != fixed_deg.end() ? it->second
-                                               : a.min_deg + (a.max_deg - a.min_deg) * unit(gen);
+                                               : a.min_deg + (a.max_deg - a.min_deg) * gen.uniform();
       values[a.symbol] = deg * M_PI / 180.0;
     }
     for (std::size_t c = 0; c < model.channels.size(); ++c) {
@@ -63,7 +61,7 @@ LinearizationCheck check_linearization(const symbolic::Model& model,
       }
       if (!any_typical) continue;
       for (const auto& p : model.parameters)
-        values[p.symbol] = p.typical ? (sign(gen) ? 1 : -1) * *p.typical : 0.0;
+        values[p.symbol] = p.typical ? (gen.below(2) == 1 ? 1 : -1) * *p.typical : 0.0;
       const double exact = symbolic::evaluate_double(ch.exact, values);
       const double lin = symbolic::evaluate_double(ch.expression, values);
       for (const auto& p : model.parameters) values[p.symbol] = 0;

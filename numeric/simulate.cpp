@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <random>
 
 #include "symbolic/errors.h"
+#include "symbolic/random.h"
 
 namespace harmonid::numeric {
 
@@ -90,11 +90,10 @@ Simulation simulate(const symbolic::Model& model, const Program& program, const 
   }
 
   std::vector<Running> run(e.kept.size()), run_combo(combos.size());
-  std::mt19937_64 gen(options.seed);
-  std::normal_distribution<double> normal(0.0, 1.0);
+  Random gen(options.seed);
   Eigen::VectorXd y(rows);
   for (std::size_t t = 0; t < options.trials; ++t) {
-    for (Eigen::Index r = 0; r < rows; ++r) y(r) = clean(r) + sigma(r) * normal(gen);
+    for (Eigen::Index r = 0; r < rows; ++r) y(r) = clean(r) + sigma(r) * gen.normal();
     if (t == 0) s.first_trial = y;
     const Eigen::VectorXd xk = e.estimate_kept(y - e.known);
     for (std::size_t j = 0; j < e.kept.size(); ++j) run[j].add(xk(static_cast<Eigen::Index>(j)));

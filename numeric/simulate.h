@@ -13,10 +13,10 @@
 //     program bias    [G_K M_O x_O]_k, exact for this program
 // and z = (mean error - predicted bias) / (predicted std / sqrt(N)).
 //
-// The generator is std::mt19937_64 seeded with `seed`, and the noise comes from
-// std::normal_distribution<double>, drawn trial by trial, position by position, channel by
-// channel: the same seed gives the same output with the same standard library (the
-// distribution's algorithm is the library's own).
+// The generator is harmonid::Random (SplitMix64, symbolic/random.h) seeded with `seed`, and
+// the noise comes from its Box-Muller normal draws, trial by trial, position by position,
+// channel by channel: the same seed gives the same output with every compiler and standard
+// library.
 #pragma once
 
 #include <cstdint>

@@ -13,7 +13,7 @@ namespace harmonid::reports {
 
 namespace {
 
-constexpr const char* kGenerator = "std::mt19937_64, std::normal_distribution<double>";
+constexpr const char* kGenerator = "SplitMix64, Box-Muller";
 
 std::string num(double v) { return std::isnan(v) ? "-" : fmt::format("{:.6g}", v); }
 
@@ -64,8 +64,7 @@ std::string simulate_text(const numeric::Simulation& s) {
     noise += fmt::format("{}{} {}{}", c ? ", " : "", m.channels[c].name, num(e.noise[c]),
                          e.noise_given[c] ? "" : " (none in the model)");
   line("Noise (standard deviation): " + noise);
-  line(fmt::format("{} trials, seed {} ({}; the stream depends on the standard library)", s.trials,
-                   s.seed, kGenerator));
+  line(fmt::format("{} trials, seed {} ({})", s.trials, s.seed, kGenerator));
   std::vector<std::size_t> hidden;
   for (std::size_t j = 0; j < e.kept.size(); ++j)
     if (!e.reduced.identifiable[j]) hidden.push_back(e.kept[j]);

@@ -1,8 +1,9 @@
 #include "symbolic/grid_conditions.h"
 
 #include <algorithm>
-#include <random>
 #include <set>
+
+#include "symbolic/random.h"
 
 namespace harmonid::symbolic {
 
@@ -14,9 +15,11 @@ class RandomRationals {
  public:
   explicit RandomRationals(unsigned seed) : gen_(seed) {}
   GiNaC::numeric next() {
-    std::uniform_int_distribution<int> num(1, 97), den(1, 89), sign(0, 1);
-    const int a = num(gen_) * (sign(gen_) ? 1 : -1);
-    return GiNaC::numeric(a, den(gen_));
+    // One draw per statement: the numerator, its sign, the denominator, in this order.
+    const long num = static_cast<long>(gen_.between(1, 97));
+    const bool negative = gen_.below(2) == 1;
+    const long den = static_cast<long>(gen_.between(1, 89));
+    return GiNaC::numeric(negative ? -num : num, den);
   }
   // n distinct half-angle tangents.
   std::vector<GiNaC::numeric> distinct(int n) {
@@ -29,7 +32,7 @@ class RandomRationals {
   }
 
  private:
-  std::mt19937 gen_;
+  Random gen_;
 };
 
 ex phi(int h, const AngleValue& v) {

@@ -198,8 +198,8 @@ TEST_CASE("the command line: exit 2 with one line for bad input, JSON alone on '
         2);
 }
 
-#if defined(__GLIBCXX__)
-// std::normal_distribution is the standard library's own: the shipped file is libstdc++'s.
+// The noise is harmonid::Random's own (no standard-library distribution), so the shipped file
+// is what every build writes.
 TEST_CASE("the shipped data file is what its documented command writes", "[cli][simulate]") {
   TempDir dir;
   cli::SimulateOptions o = seed_options();
@@ -216,4 +216,3 @@ TEST_CASE("the shipped data file is what its documented command writes", "[cli][
   };
   CHECK(body(read(o.write_data)) == body(read(kModels + "/programs/dtg-3x6-data.csv")));
 }
-#endif
