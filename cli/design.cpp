@@ -71,6 +71,8 @@ void setup_design(CLI::App& app, DesignOptions& o) {
   cmd->add_option("--starts", o.starts, "Random starts of the exchange algorithm (default 8)");
   cmd->add_flag("--compare", o.compare, "The comparative study of grid, free and equally spaced "
                                         "programs against the number of positions");
+  cmd->add_flag("--timing", o.timing, "Also print the wall time of the search (which differs from "
+                                      "run to run; the rest of the output does not)");
 }
 
 int run_design(const DesignOptions& o, std::ostream& out) {
@@ -108,7 +110,7 @@ int run_design(const DesignOptions& o, std::ostream& out) {
     const auto grids = numeric::comparison_grids(a, counts);
     const numeric::Comparison c = numeric::compare_designs(setup, grids, eo);
     if (!o.json.empty()) reports::write_output(o.json, reports::comparison_json(setup, c).dump(2) + "\n");
-    if (o.json != "-") out << reports::comparison_text(setup, c);
+    if (o.json != "-") out << reports::comparison_text(setup, c, o.timing);
     return kOk;
   }
 
@@ -120,7 +122,7 @@ int run_design(const DesignOptions& o, std::ostream& out) {
   if (!o.out.empty())
     reports::write_output(o.out, numeric::program_csv(numeric::design_program(setup, r.design)));
   if (!o.json.empty()) reports::write_output(o.json, reports::design_json(setup, r).dump(2) + "\n");
-  if (o.json != "-") out << reports::design_text(setup, r);
+  if (o.json != "-") out << reports::design_text(setup, r, o.timing);
   return kOk;
 }
 

@@ -32,6 +32,7 @@ struct DesignOptions {
   std::uint64_t seed = 1;
   int starts = 8;                 ///< random starts of the exchange algorithms
   bool compare = false;
+  bool timing = false;            ///< also print the wall times of the search (they vary)
 };
 
 void setup_design(CLI::App& app, DesignOptions& options);

@@ -241,7 +241,7 @@ std::string noise_text(const DesignSetup& s) {
 
 }  // namespace
 
-std::string design_text(const DesignSetup& s, const numeric::DesignResult& r) {
+std::string design_text(const DesignSetup& s, const numeric::DesignResult& r, bool timing) {
   const auto& e = r.design;
   std::string o = header_text(s);
   if (!r.request.grid.empty())
@@ -277,9 +277,11 @@ std::string design_text(const DesignSetup& s, const numeric::DesignResult& r) {
       o += fmt::format(", efficiency against the best grid found {:.6f}", *r.equally_spaced_vs_best);
     o += "\n";
   }
-  o += fmt::format("Seed {}, {} random starts; {:.3g} s (approximate {:.3g} s, exchange {:.3g} s)\n",
-                   r.request.exchange.seed, r.request.exchange.starts, r.seconds_approximate + r.seconds_exact,
-                   r.seconds_approximate, r.seconds_exact);
+  o += fmt::format("Seed {}, {} random starts", r.request.exchange.seed, r.request.exchange.starts);
+  if (timing)
+    o += fmt::format("; {:.3g} s (approximate {:.3g} s, exchange {:.3g} s)", r.seconds_approximate + r.seconds_exact,
+                     r.seconds_approximate, r.seconds_exact);
+  o += "\n";
   return o;
 }
 
@@ -316,7 +318,7 @@ Json design_json(const DesignSetup& s, const numeric::DesignResult& r) {
   return j;
 }
 
-std::string comparison_text(const DesignSetup& s, const numeric::Comparison& c) {
+std::string comparison_text(const DesignSetup& s, const numeric::Comparison& c, bool timing) {
   std::string o = header_text(s);
   const auto names = interest_names(s);
   o += fmt::format("\nComparative study: standard deviations (noise: {}) against the number of positions\n",
@@ -350,7 +352,9 @@ std::string comparison_text(const DesignSetup& s, const numeric::Comparison& c) 
     o += fmt::format("  {:>4}  {}\n", row.positions, grid_values_text(s, row.grid.grid_deg));
   o += fmt::format("\nApproximate optimum: certified efficiency {:.8f}, {} support points\n",
                    c.approximate.efficiency_bound, c.approximate.support.size());
-  o += fmt::format("Seed {}, {} random starts; {:.3g} s\n", c.exchange.seed, c.exchange.starts, c.seconds);
+  o += fmt::format("Seed {}, {} random starts", c.exchange.seed, c.exchange.starts);
+  if (timing) o += fmt::format("; {:.3g} s", c.seconds);
+  o += "\n";
   return o;
 }
 

@@ -11,10 +11,12 @@
 
 namespace harmonid::reports {
 
-std::string design_text(const numeric::DesignSetup& s, const numeric::DesignResult& r);
+/// `timing`: with the wall time of the search (else the text is the same for the same input
+/// and seed, byte for byte).
+std::string design_text(const numeric::DesignSetup& s, const numeric::DesignResult& r, bool timing = false);
 Json design_json(const numeric::DesignSetup& s, const numeric::DesignResult& r);
 
-std::string comparison_text(const numeric::DesignSetup& s, const numeric::Comparison& c);
+std::string comparison_text(const numeric::DesignSetup& s, const numeric::Comparison& c, bool timing = false);
 Json comparison_json(const numeric::DesignSetup& s, const numeric::Comparison& c);
 
 }  // namespace harmonid::reports
