@@ -2,7 +2,9 @@
 # Builds harmonid with clang, AddressSanitizer and UndefinedBehaviorSanitizer in
 # build-sanitize and runs the whole test suite there. Every finding is fatal
 # (-fno-sanitize-recover=all), and the executable the tests run is instrumented too. The same
-# build holds the libFuzzer targets (fuzz/), which scripts/fuzz.sh then runs.
+# build holds the libFuzzer targets (fuzz/), which scripts/fuzz.sh then runs. Last, the clang
+# build must write exactly what the gcc build in build/ writes for every shipped model
+# (scripts/outputs.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/sanitizer-options.sh
@@ -17,3 +19,11 @@ cmake --build build-sanitize -j"$(nproc)"
 # A sanitizer report aborts (exit status 134 through the shell) rather than exiting with 1,
 # which the tests would read as harmonid's negative verdict.
 ctest --test-dir build-sanitize --output-on-failure -j"$(nproc)" --timeout 1500
+# The two compilers' builds print and write the same bytes: no order of GiNaC's, no
+# floating-point evaluation order and no standard-library random distribution reaches the
+# output. CI (.ci/run) has built build/ with gcc before.
+if [[ -x build/cli/harmonid ]]; then
+  bash scripts/same-outputs.sh build/cli/harmonid build-sanitize/cli/harmonid
+else
+  echo "sanitize.sh: no gcc build in build/ to compare the outputs with (bash scripts/test.sh makes it)" >&2
+fi

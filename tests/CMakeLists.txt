@@ -28,3 +28,11 @@ if(HARMONID_PYTHON)
            COMMAND ${HARMONID_PYTHON} ${PROJECT_SOURCE_DIR}/bench/check.py $<TARGET_FILE:harmonid>
                    ${CMAKE_CURRENT_BINARY_DIR}/bench-models)
 endif()
+
+# Every command's output is the same from run to run, byte for byte: each run has its own
+# address-space layout, and so its own order of GiNaC's terms, which must not reach the
+# output (scripts/outputs.sh lists the commands: every shipped model's analysis as text, JSON
+# and LaTeX, and verify, design, simulate, estimate and report examples).
+add_test(NAME outputs.reproducible
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/same-outputs.sh $<TARGET_FILE:harmonid>
+                 $<TARGET_FILE:harmonid> $<TARGET_FILE:harmonid>)
