@@ -62,7 +62,7 @@ class Printer {
     }
     if (is_a<GiNaC::mul>(e) || (is_a<GiNaC::power>(e) && (negative_power(e) || sum_power(e))))
       return product(e, prec);
-    if (is_a<GiNaC::power>(e)) return power(e, prec);
+    if (is_a<GiNaC::power>(e)) return power(e.op(0), e.op(1), prec);
     if (is_a<GiNaC::function>(e)) {
       const std::string f = function_name(e);
       prec = kProduct;
@@ -94,9 +94,7 @@ class Printer {
   }
 
   // b^x with a non-negative exponent, as it stands.
-  std::string power(const ex& e, int& prec) const {
-    const ex& b = e.op(0);
-    const ex& x = e.op(1);
+  std::string power(const ex& b, const ex& x, int& prec) const {
     if (is_a<GiNaC::numeric>(x) && ex_to<GiNaC::numeric>(x) == GiNaC::numeric(1, 2)) {
       prec = kAtom;
       int p;
@@ -115,11 +113,11 @@ class Printer {
     return wrap(b, kAtom) + "^{" + xs + "}";
   }
 
-  // A factor of a product: a power as it stands (its base is already normalized).
-  std::string factor_text(const ex& f) const {
-    if (!is_a<GiNaC::power>(f)) return wrap(f, kProduct);
+  // A factor of a product (its base already normalized).
+  std::string factor_text(const symbolic::PrintedFactor& f) const {
+    if (f.exponent.is_equal(1)) return wrap(f.base, kProduct);
     int p;
-    const std::string s = power(f, p);
+    const std::string s = power(f.base, f.exponent, p);
     return p < kProduct ? "\\left(" + s + "\\right)" : s;
   }
 
@@ -170,17 +168,17 @@ class Printer {
   std::string product(const ex& e, int& prec) const {
     const symbolic::ProductParts parts = symbolic::product_parts(e);
     GiNaC::numeric coef = parts.coefficient;
-    const std::vector<ex>& num = parts.numerator;
-    const std::vector<ex>& den = parts.denominator;
+    const std::vector<symbolic::PrintedFactor>& num = parts.numerator;
+    const std::vector<symbolic::PrintedFactor>& den = parts.denominator;
     const bool negative = coef.is_negative();
     if (negative) coef = -coef;
     std::string top;
-    for (const ex& f : num) {
+    for (const symbolic::PrintedFactor& f : num) {
       const std::string s = factor_text(f);
       top += (top.empty() || s[0] == '\\' ? "" : " ") + s;
     }
     std::string bottom;
-    for (const ex& f : den) bottom += (bottom.empty() ? "" : " ") + factor_text(f);
+    for (const symbolic::PrintedFactor& f : den) bottom += (bottom.empty() ? "" : " ") + factor_text(f);
     const GiNaC::numeric cn = coef.is_rational() ? coef.numer() : coef;
     const GiNaC::numeric cd = coef.is_rational() ? coef.denom() : GiNaC::numeric(1);
     std::ostringstream a, b;

@@ -90,8 +90,6 @@ int compare_factors(const Factor& a, const Factor& b) {
   return canonical_compare(a.exponent, b.exponent);
 }
 
-bool factor_less(const ex& a, const ex& b) { return compare_factors(split_power(a), split_power(b)) < 0; }
-
 // A term of a sum as its numeric coefficient, its other factors (sorted) and its degree.
 struct Term {
   ex term;
@@ -234,20 +232,19 @@ std::vector<ex> sum_terms(const ex& e) {
 ProductParts product_parts(const ex& e) {
   ProductParts out;
   const std::vector<ex> fs = is_a<GiNaC::mul>(e) ? operands(e) : std::vector<ex>{e};
-  auto put = [&out](std::vector<ex>& where, const ex& base, const ex& exponent) {
+  auto put = [&out](std::vector<PrintedFactor>& where, const ex& base, const ex& exponent) {
     // A sum to an integer power: its content and sign go to the coefficient.
     if (is_a<GiNaC::add>(base) && is_a<numeric>(exponent) && ex_to<numeric>(exponent).is_integer()) {
       const auto [content, prim] = primitive(base);
-      const numeric n = ex_to<numeric>(exponent);
-      const numeric scale = content.power(n);
+      const numeric scale = content.power(ex_to<numeric>(exponent));
       if (&where == &out.numerator)
         out.coefficient *= scale;
       else
         out.coefficient /= scale;
-      where.push_back(n == 1 ? prim : GiNaC::pow(prim, n));
+      where.push_back({prim, exponent});
       return;
     }
-    where.push_back(exponent.is_equal(1) ? base : GiNaC::pow(base, exponent));
+    where.push_back({base, exponent});
   };
   for (const ex& f : fs) {
     if (is_a<numeric>(f)) {
@@ -261,16 +258,19 @@ ProductParts product_parts(const ex& e) {
     else
       put(out.numerator, x.base, x.exponent);
   }
-  std::sort(out.numerator.begin(), out.numerator.end(), factor_less);
-  std::sort(out.denominator.begin(), out.denominator.end(), factor_less);
+  const auto less = [](const PrintedFactor& a, const PrintedFactor& b) {
+    return compare_factors({a.base, a.exponent}, {b.base, b.exponent}) < 0;
+  };
+  std::sort(out.numerator.begin(), out.numerator.end(), less);
+  std::sort(out.denominator.begin(), out.denominator.end(), less);
   return out;
 }
 
 ex unit_normal(const ex& e) {
   if (is_a<numeric>(e)) return e.is_zero() ? e : ex(1);
   if (is_a<GiNaC::add>(e)) return primitive(e).second;
-  const ProductParts parts = product_parts(e);
-  return parts.coefficient.is_zero() ? e : e * ex(parts.coefficient.inverse());
+  const numeric c = product_parts(e).coefficient;
+  return c.is_zero() ? e : e * ex(c.inverse());
 }
 
 double sum_in_order(std::vector<double> values) {

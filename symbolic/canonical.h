@@ -41,11 +41,18 @@ std::vector<GiNaC::ex> ordered_operands(const GiNaC::ex& e);
 /// The terms of a sum (`e` itself when it is not a sum) in printed order.
 std::vector<GiNaC::ex> sum_terms(const GiNaC::ex& e);
 
+/// One factor base^exponent of a printed product, kept apart: GiNaC would renormalize a
+/// power of a sum by its own order ((x - y)^2 may become (y - x)^2).
+struct PrintedFactor {
+  GiNaC::ex base;
+  GiNaC::ex exponent;  ///< 1 for the base alone
+};
+
 /// A product split for printing: value = coefficient * prod(numerator) / prod(denominator).
 struct ProductParts {
   GiNaC::numeric coefficient = 1;
-  std::vector<GiNaC::ex> numerator;    ///< factors with positive exponents, printed order
-  std::vector<GiNaC::ex> denominator;  ///< the others with their exponents negated
+  std::vector<PrintedFactor> numerator;    ///< factors with positive exponents, printed order
+  std::vector<PrintedFactor> denominator;  ///< the others with their exponents negated
 };
 
 /// `e` (a product, a power or any single factor) as coefficient, numerator and denominator.

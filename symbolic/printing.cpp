@@ -42,9 +42,7 @@ std::string wrap(const ex& e, int need) {
 }
 
 // b^x with a non-negative exponent, as it stands.
-std::string power(const ex& e, int& prec) {
-  const ex& b = e.op(0);
-  const ex& x = e.op(1);
+std::string power(const ex& b, const ex& x, int& prec) {
   if (is_a<GiNaC::numeric>(x) && ex_to<GiNaC::numeric>(x) == GiNaC::numeric(1, 2)) {
     prec = kAtom;
     int p;
@@ -54,11 +52,11 @@ std::string power(const ex& e, int& prec) {
   return wrap(b, kAtom) + "^" + wrap(x, kAtom);
 }
 
-// A factor of a product: a power as it stands (its base is already normalized).
-std::string factor_text(const ex& f) {
-  if (!is_a<GiNaC::power>(f)) return wrap(f, kPower);
+// A factor of a product (its base already normalized).
+std::string factor_text(const PrintedFactor& f) {
+  if (f.exponent.is_equal(1)) return wrap(f.base, kPower);
   int p;
-  const std::string s = power(f, p);
+  const std::string s = power(f.base, f.exponent, p);
   return p < kPower ? "(" + s + ")" : s;
 }
 
@@ -67,18 +65,18 @@ std::string factor_text(const ex& f) {
 std::string product(const ex& e, int& prec) {
   const ProductParts parts = product_parts(e);
   GiNaC::numeric coef = parts.coefficient;
-  const std::vector<ex>& num = parts.numerator;
-  const std::vector<ex>& den = parts.denominator;
+  const std::vector<PrintedFactor>& num = parts.numerator;
+  const std::vector<PrintedFactor>& den = parts.denominator;
   std::string s;
   const bool negative = coef.is_negative();
   if (negative) coef = -coef;
   const GiNaC::numeric cn = coef.is_rational() ? coef.numer() : coef;
   const GiNaC::numeric cd = coef.is_rational() ? coef.denom() : GiNaC::numeric(1);
   if (cn != 1 || num.empty()) s = number(cn);
-  for (const ex& f : num) s += (s.empty() ? "" : "*") + factor_text(f);
+  for (const PrintedFactor& f : num) s += (s.empty() ? "" : "*") + factor_text(f);
   std::string d;
   if (cd != 1) d = number(cd);
-  for (const ex& f : den) d += (d.empty() ? "" : "*") + factor_text(f);
+  for (const PrintedFactor& f : den) d += (d.empty() ? "" : "*") + factor_text(f);
   if (!d.empty()) {
     const bool many = (cd != 1 ? 1 : 0) + den.size() > 1;
     s += "/" + (many ? "(" + d + ")" : d);
@@ -128,7 +126,7 @@ std::string print(const ex& e, int& prec) {
     if (is_a<GiNaC::numeric>(x) && (ex_to<GiNaC::numeric>(x).is_negative() ||
                                     (ex_to<GiNaC::numeric>(x).is_integer() && is_a<GiNaC::add>(e.op(0)))))
       return product(e, prec);
-    return power(e, prec);
+    return power(e.op(0), e.op(1), prec);
   }
   if (is_a<GiNaC::function>(e)) {
     std::string s = ex_to<GiNaC::function>(e).get_name() + "(";
