@@ -1,5 +1,6 @@
 #include "symbolic/regressors.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -21,34 +22,39 @@ class Splitter {
       index_.emplace(m.parameters[i].symbol, static_cast<int>(i));
   }
 
-  // Adds one expanded term to the regressors or to the known term. A term with more than one
-  // parameter, or a parameter other than as a factor, names its lowest-indexed parameter and
-  // every factor that holds one (whatever GiNaC's order of the factors).
+  // Adds one expanded term to the regressors or to the known term. A factor that holds a
+  // parameter other than as itself (a^2, sin(a)) is named with that parameter; a product of
+  // parameters with the lowest-indexed one. Either way the first in canonical order, not in
+  // GiNaC's order of the factors.
   void term(const ex& t, std::vector<ex>& coef, ex& known) {
     int found = -1;
-    bool linear = true;
     ex rest = 1;
-    GiNaC::exvector param_factors;
+    GiNaC::exvector bare, other;
     const bool is_mul = GiNaC::is_a<GiNaC::mul>(t);
     const std::size_t n = is_mul ? t.nops() : 1;
     for (std::size_t i = 0; i < n; ++i) {
       const ex f = is_mul ? t.op(i) : t;
       const int p = parameter_index(f);
-      if (p >= 0 || has_parameter(f)) {
-        if (p < 0 || found >= 0) linear = false;
-        if (p >= 0) found = p;
-        param_factors.push_back(f);
-        continue;
+      if (p >= 0) {
+        bare.push_back(f);
+        found = p;
+      } else if (has_parameter(f)) {
+        other.push_back(f);
+      } else {
+        rest *= f;
       }
-      rest *= f;
     }
-    if (!linear) {
-      int lowest = -1;
-      for (const ex& f : param_factors) {
-        const int q = first_parameter(f);
-        if (lowest < 0 || q < lowest) lowest = q;
-      }
-      nonlinear(lowest, GiNaC::mul(param_factors));
+    if (!other.empty()) {
+      const ex f = *std::min_element(other.begin(), other.end(), [this](const ex& a, const ex& b) {
+        const int pa = first_parameter(a), pb = first_parameter(b);
+        return pa != pb ? pa < pb : canonical_compare(a, b) < 0;
+      });
+      nonlinear(first_parameter(f), f);
+    }
+    if (bare.size() > 1) {
+      int lowest = parameter_index(bare.front());
+      for (const ex& f : bare) lowest = std::min(lowest, parameter_index(f));
+      nonlinear(lowest, GiNaC::mul(bare));
     }
     if (found < 0)
       known += t;

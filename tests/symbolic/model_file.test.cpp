@@ -501,10 +501,9 @@ TEST_CASE("model files: parameters must enter linearly", "[symbolic][model_file]
 
   expect_error(with_channel("a^2 + b*sin(t)"), "measurements.y", "a enters non-linearly: a^2", 12,
                6);
-  expect_error(with_channel("a*b + c"), "measurements.y", "enters non-linearly: ");
-  CHECK_THAT(
-      load_error(with_channel("a*b + c")).what(),
-      Catch::Contains("enters non-linearly: a*b") || Catch::Contains("enters non-linearly: b*a"));
+  // The lowest-indexed parameter and the factors in declaration order, whatever GiNaC's order.
+  expect_error(with_channel("b*a + c"), "measurements.y", "a enters non-linearly: a*b");
+  expect_error(with_channel("c*sin(b) + a*cos(c)"), "measurements.y", "c enters non-linearly: cos(c)");
   expect_error(with_channel("b + 1/a"), "measurements.y", "a enters non-linearly");
   expect_error(with_channel("b + (1 + a)^2"), "measurements.y", "a enters non-linearly");
   expect_error(with_channel("b + sqrt(a)"), "measurements.y", "a enters non-linearly");
