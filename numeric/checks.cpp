@@ -8,6 +8,7 @@
 
 #include "numeric/evaluator.h"
 #include "numeric/rank.h"
+#include "symbolic/plural.h"
 #include "symbolic/printing.h"
 #include "symbolic/random.h"
 
@@ -101,9 +102,9 @@ class Checker {
     out_.linearization = check_linearization(*a_.model, constants_, fixed, out_.seed);
     const auto& l = *out_.linearization;
     add("linearization", l.derivatives_agree,
-        fmt::format("regressors against central differences of the exact measurement at {} "
-                    "positions: largest relative difference {:.2e}",
-                    l.derivative_points, l.derivative_error));
+        fmt::format("regressors against central differences of the exact measurement at {}: "
+                    "largest relative difference {:.2e}",
+                    count_en(l.derivative_points, "position", "positions"), l.derivative_error));
   }
 
   // n generic positions span the row functions of channel c once n >= their dimension, at
@@ -138,8 +139,8 @@ class Checker {
   void generic_rank(const RankResult& rr) {
     const std::size_t r = a_.identifiability.rank;
     add("generic rank", rr.rank == r,
-        fmt::format("SVD rank {} of {} random positions (symbolic {}), sigma_min/sigma_max = {:.3g}",
-                    rr.rank, positions_needed(), r,
+        fmt::format("SVD rank {} of {} (symbolic {}), sigma_min/sigma_max = {:.3g}", rr.rank,
+                    count_en(positions_needed(), "random position", "random positions"), r,
                     rr.rank ? rr.singular_values(rr.rank - 1) / rr.singular_values(0) : 0.0));
     std::string differ;
     for (std::size_t q = 0; q < p_.parameter_count(); ++q)
@@ -159,8 +160,8 @@ class Checker {
       if (denom > 0) worst = std::max(worst, (m * x).norm() / denom);
     }
     add("null space", worst < 1e-9,
-        fmt::format("{} directions, max |M v|/(|M||v|) = {:.2g}", a_.identifiability.null_space.size(),
-                    worst));
+        fmt::format("{}, max |M v|/(|M||v|) = {:.2g}",
+                    count_en(a_.identifiability.null_space.size(), "direction", "directions"), worst));
   }
 
   void combinations(const Eigen::MatrixXd& m, const RankResult& r2) {
@@ -179,8 +180,8 @@ class Checker {
       }
     }
     add("identifiable combinations", worst < 1e-8,
-        fmt::format("{} combinations, max |c.v|/(|c||v|) over numeric null directions = {:.2g}",
-                    a_.identifiability.combinations.size(), worst));
+        fmt::format("{}, max |c.v|/(|c||v|) over numeric null directions = {:.2g}",
+                    count_en(a_.identifiability.combinations.size(), "combination", "combinations"), worst));
   }
 
   void conditions() {
@@ -314,7 +315,7 @@ class Checker {
       const RankResult rf = numeric_rank(grid_matrix(ev, fewer));
       add("grid minimum " + a_.model->angles[p_.program[jj]].name,
           rf.rank < a_.identifiability.rank,
-          fmt::format("with {} values instead of {}: rank {} < {}", fewer[jj].size(),
+          fmt::format("with {} instead of {}: rank {} < {}", count_en(fewer[jj].size(), "value", "values"),
                       g.joint_witness[jj].size(), rf.rank, a_.identifiability.rank));
     }
   }

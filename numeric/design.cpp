@@ -11,6 +11,7 @@
 
 #include "numeric/rank.h"
 #include "symbolic/errors.h"
+#include "symbolic/plural.h"
 
 namespace harmonid::numeric {
 
@@ -549,20 +550,23 @@ void check_counts(const DesignSetup& s, const std::vector<std::size_t>& counts) 
     const Place at{"", fmt::format("--grid {}={}", c.angles[j], counts[j]), 0, 0};
     if (counts[j] == 0) throw InputError(at, "a count must be at least 1");
     if (counts[j] > c.values_deg[j].size())
-      throw InputError(at, fmt::format("more values than the {} candidate values of {} on the {} deg step",
-                                       c.values_deg[j].size(), c.angles[j], s.step_deg));
+      throw InputError(at, fmt::format("more values than the {} of {} on the {} deg step",
+                                       count_en(c.values_deg[j].size(), "candidate value", "candidate values"),
+                                       c.angles[j], s.step_deg));
     const auto& g = s.analysis->grid;
     if (s.analysis->options.grid && j < g.per_angle.size() &&
         static_cast<int>(counts[j]) < g.per_angle[j].lower_bound)
-      throw InputError(at, fmt::format("a grid needs at least {} distinct values of {} to identify "
+      throw InputError(at, fmt::format("a grid needs at least {} of {} to identify "
                                        "every identifiable parameter (proved by the analysis)",
-                                       g.per_angle[j].lower_bound, c.angles[j]));
+                                       count_en(static_cast<unsigned>(g.per_angle[j].lower_bound),
+                                                "distinct value", "distinct values"),
+                                       c.angles[j]));
     n *= counts[j];
   }
   if (n < c.dimension())
     throw InputError(Place{"", "--grid", 0, 0},
-                     fmt::format("{} positions cannot determine {} identifiable coordinates", n,
-                                 c.dimension()));
+                     fmt::format("{} cannot determine {}", count_en(n, "position", "positions"),
+                                 count_en(c.dimension(), "identifiable coordinate", "identifiable coordinates")));
 }
 
 // The candidate at a position (degrees) on the candidate values.
@@ -785,7 +789,8 @@ ExactDesign free_design(const DesignSetup& s, std::size_t n, const ApproximateDe
   const auto& c = s.candidates;
   if (n < c.dimension())
     throw InputError(Place{"", fmt::format("--positions {}", n), 0, 0},
-                     fmt::format("fewer positions than the {} identifiable coordinates", c.dimension()));
+                     fmt::format("fewer positions than the {}",
+                                 count_en(c.dimension(), "identifiable coordinate", "identifiable coordinates")));
   Random rng(o.seed);
   FreeSearch search(s, approx, rng);
   double best = -kInf;
@@ -872,8 +877,9 @@ DesignResult run_design(const DesignSetup& s, const DesignRequest& r) {
   if (!r.grid.empty()) check_counts(s, r.grid);
   else if (r.positions < s.candidates.dimension())
     throw InputError(Place{"", fmt::format("--positions {}", r.positions), 0, 0},
-                     fmt::format("fewer positions than the {} identifiable coordinates",
-                                 s.candidates.dimension()));
+                     fmt::format("fewer positions than the {}",
+                                 count_en(s.candidates.dimension(), "identifiable coordinate",
+                                          "identifiable coordinates")));
   auto t0 = std::chrono::steady_clock::now();
   out.approximate = approximate_optimum(s, r.exchange.seed);
   out.seconds_approximate = seconds_since(t0);
@@ -931,7 +937,7 @@ std::vector<std::vector<std::size_t>> comparison_grids(const symbolic::Analysis&
   const std::string& name = m.angles[a.problem.program[last]].name;
   if (top < first)
     throw InputError(Place{"", fmt::format("--grid {}={}", name, top), 0, 0},
-                     fmt::format("a grid needs at least {} values of {}", first, name));
+                     fmt::format("a grid needs at least {} of {}", count_en(first, "value", "values"), name));
   std::size_t others = 1;
   for (std::size_t j = 0; j < last; ++j) others *= base[j];
   std::size_t from = first, to = top;

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "symbolic/errors.h"
+#include "symbolic/plural.h"
 
 namespace harmonid::numeric {
 
@@ -204,8 +205,8 @@ Program parse_program_csv(const std::string& text_in, const std::string& file,
       Place p = at;
       p.column = cells.size() > header.size() ? cols[header.size()]
                                               : static_cast<int>(line.size()) + 1;
-      throw InputError(p, fmt::format("{} cells, but the header has {} columns", cells.size(),
-                                      header.size()));
+      throw InputError(p, fmt::format("{}, but the header has {}", count_en(cells.size(), "cell", "cells"),
+                                      count_en(header.size(), "column", "columns")));
     }
     if (prog.rows.size() >= kMaxRows) throw InputError(at, "more than 1000000 rows");
     ProgramRow row;

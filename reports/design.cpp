@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "reports/format.h"
+#include "symbolic/plural.h"
 
 namespace harmonid::reports {
 
@@ -218,8 +219,9 @@ std::string header_text(const DesignSetup& s) {
                    hidden.empty() ? "" : "; not identifiable: " + list_text(hidden));
   std::vector<std::string> sizes;
   for (const auto& v : s.candidates.values_deg) sizes.push_back(std::to_string(v.size()));
-  o += fmt::format("Candidates: every combination of {} values on a {} deg step ({} positions)\n",
-                   fmt::format("{}", fmt::join(sizes, " x ")), degrees_text(s.step_deg), s.candidates.size());
+  o += fmt::format("Candidates: every combination of {} values on a {} deg step ({})\n",
+                   fmt::format("{}", fmt::join(sizes, " x ")), degrees_text(s.step_deg),
+                   count_en(s.candidates.size(), "position", "positions"));
   if (s.criterion.kind != CriterionKind::D && s.criterion.kind != CriterionKind::Ds) {
     std::vector<std::string> sc;
     for (std::size_t i = 0; i < s.interest_parameters.size(); ++i)
@@ -245,13 +247,14 @@ std::string design_text(const DesignSetup& s, const numeric::DesignResult& r, bo
   const auto& e = r.design;
   std::string o = header_text(s);
   if (!r.request.grid.empty())
-    o += fmt::format("Design space: grid of {} values of {} ({} positions)\n", counts_text(r.request.grid),
-                     list_text(s.candidates.angles), r.measurements);
+    o += fmt::format("Design space: grid of {} values of {} ({})\n", counts_text(r.request.grid),
+                     list_text(s.candidates.angles), count_en(r.measurements, "position", "positions"));
   else
-    o += fmt::format("Design space: free programs of {} positions (repeats allowed)\n", r.measurements);
+    o += fmt::format("Design space: free programs of {} (repeats allowed)\n",
+                     count_en(r.measurements, "position", "positions"));
   o += "\n";
   if (!e.grid_deg.empty()) o += "Grid values: " + grid_values_text(s, e.grid_deg) + "\n";
-  o += fmt::format("Program ({} measurements)\n", r.measurements);
+  o += fmt::format("Program ({})\n", count_en(r.measurements, "measurement", "measurements"));
   o += program_table(s, e);
   o += "\n";
   o += fmt::format("Standard deviations of the parameters of interest (noise: {})\n", noise_text(s));
@@ -264,11 +267,12 @@ std::string design_text(const DesignSetup& s, const numeric::DesignResult& r, bo
   o += "\n";
   o += fmt::format("Criterion value ({}): {}\n", numeric::criterion_name(s.criterion.kind), value_text(e));
   o += fmt::format("Certified efficiency bound: {:.6f} (against the best approximate design on the candidates, "
-                   "so against every program of {} measurements)\n",
-                   e.efficiency_bound, r.measurements);
-  o += fmt::format("Approximate optimum: value {:.6g} for {} measurements, {} support points, certified "
-                   "efficiency {:.8f}\n",
-                   r.approximate_value, r.measurements, r.approximate.support.size(), r.approximate.efficiency_bound);
+                   "so against every program of {})\n",
+                   e.efficiency_bound, count_en(r.measurements, "measurement", "measurements"));
+  o += fmt::format("Approximate optimum: value {:.6g} for {}, {}, certified efficiency {:.8f}\n",
+                   r.approximate_value, count_en(r.measurements, "measurement", "measurements"),
+                   count_en(r.approximate.support.size(), "support point", "support points"),
+                   r.approximate.efficiency_bound);
   if (r.equally_spaced) {
     const auto& q = *r.equally_spaced;
     o += fmt::format("Equally spaced grid ({}): value {}, efficiency bound {:.6f}", grid_values_text(s, q.grid_deg),
@@ -277,7 +281,8 @@ std::string design_text(const DesignSetup& s, const numeric::DesignResult& r, bo
       o += fmt::format(", efficiency against the best grid found {:.6f}", *r.equally_spaced_vs_best);
     o += "\n";
   }
-  o += fmt::format("Seed {}, {} random starts", r.request.exchange.seed, r.request.exchange.starts);
+  o += fmt::format("Seed {}, {}", r.request.exchange.seed,
+                   count_en(static_cast<unsigned>(r.request.exchange.starts), "random start", "random starts"));
   if (timing)
     o += fmt::format("; {:.3g} s (approximate {:.3g} s, exchange {:.3g} s)", r.seconds_approximate + r.seconds_exact,
                      r.seconds_approximate, r.seconds_exact);
@@ -350,9 +355,10 @@ std::string comparison_text(const DesignSetup& s, const numeric::Comparison& c, 
   o += "\nGrid values of the optimal grids\n";
   for (const auto& row : c.rows)
     o += fmt::format("  {:>4}  {}\n", row.positions, grid_values_text(s, row.grid.grid_deg));
-  o += fmt::format("\nApproximate optimum: certified efficiency {:.8f}, {} support points\n",
-                   c.approximate.efficiency_bound, c.approximate.support.size());
-  o += fmt::format("Seed {}, {} random starts", c.exchange.seed, c.exchange.starts);
+  o += fmt::format("\nApproximate optimum: certified efficiency {:.8f}, {}\n", c.approximate.efficiency_bound,
+                   count_en(c.approximate.support.size(), "support point", "support points"));
+  o += fmt::format("Seed {}, {}", c.exchange.seed,
+                   count_en(static_cast<unsigned>(c.exchange.starts), "random start", "random starts"));
   if (timing) o += fmt::format("; {:.3g} s", c.seconds);
   o += "\n";
   return o;

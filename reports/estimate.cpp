@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "reports/format.h"
+#include "symbolic/plural.h"
 #include "symbolic/printing.h"
 
 namespace harmonid::reports {
@@ -75,24 +76,25 @@ std::string estimate_text(const numeric::Estimate& r) {
   std::string o;
   auto line = [&](const std::string& s) { o += s + "\n"; };
   const std::string fixed = fixed_text(e);
-  line(fmt::format("Estimates of {} from {}: {} positions, {} measurements{}", m.name, r.data_file,
-                   r.rows, r.measurements, fixed.empty() ? "" : "; " + fixed));
+  line(fmt::format("Estimates of {} from {}: {}, {}{}", m.name, r.data_file,
+                   count_en(r.rows, "position", "positions"),
+                   count_en(r.measurements, "measurement", "measurements"), fixed.empty() ? "" : "; " + fixed));
   std::vector<std::size_t> hidden;
   for (std::size_t j = 0; j < e.kept.size(); ++j)
     if (!e.reduced.identifiable[j]) hidden.push_back(e.kept[j]);
   line(
-      fmt::format("Estimator: least squares on {} of {} parameters (omitted: {}), rank {}, "
+      fmt::format("Estimator: least squares on {} of {} (omitted: {}), rank {}, "
                   "condition number {:.4g}; not identifiable with this data: {}",
-                  e.kept.size(), m.parameters.size(), names(m, e.omitted), e.reduced.rank,
+                  e.kept.size(), count_en(m.parameters.size(), "parameter", "parameters"), names(m, e.omitted), e.reduced.rank,
                   e.reduced.condition_number, names(m, hidden)));
   std::string noise;
   for (std::size_t c = 0; c < e.channels(); ++c)
     noise += fmt::format("{}{} {} ({})", c ? ", " : "", m.channels[c].name, num(r.channel_sigma[c]),
                          e.noise_given[c] ? "model: " + num(e.noise[c]) : "no noise in the model");
   line(
-      fmt::format("Residuals: weighted sum of squares {}, {} degrees of freedom; noise estimated "
+      fmt::format("Residuals: weighted sum of squares {}, {}; noise estimated "
                   "from them: {}",
-                  num(r.weighted_rss), r.dof, r.dof ? noise : "unknown (no redundancy)"));
+                  num(r.weighted_rss), count_en(r.dof, "degree of freedom", "degrees of freedom"), r.dof ? noise : "unknown (no redundancy)"));
   line("");
   std::size_t width = 9;
   for (const auto& p : m.parameters) width = std::max(width, p.name.size());

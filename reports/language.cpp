@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "symbolic/errors.h"
+#include "symbolic/plural.h"
 
 namespace harmonid::reports {
 
@@ -71,10 +72,10 @@ const Table& table() {
         "этому разложению; численная проверка сравнивает их с центральными разностями точных "
         "измерений."}},
       {"model.dropped",
-       {"With every parameter at $\\pm$ its typical magnitude (random signs, {} random "
-        "positions), the terms dropped by the linearization are at most:",
-        "При параметрах, равных по модулю типичным значениям (случайные знаки, {} случайных "
-        "положений), отброшенные линеаризацией слагаемые не превосходят:"}},
+       {"With every parameter at $\\pm$ its typical magnitude (random signs, {}), the terms "
+        "dropped by the linearization are at most:",
+        "При параметрах, равных по модулю типичным значениям (случайные знаки, {}), "
+        "отброшенные линеаризацией слагаемые не превосходят:"}},
       {"dropped.channel", {"Channel", "Канал"}},
       {"dropped.dropped", {"Dropped terms", "Отброшенные слагаемые"}},
       {"dropped.linear", {"First-order part", "Слагаемые первого порядка"}},
@@ -117,8 +118,10 @@ const Table& table() {
         "(rows) at each parameter (columns); it is a function of the remaining angles.",
         "Каждая таблица содержит для одного блока коэффициенты при гармониках первого угла "
         "(строки) для каждого параметра (столбцы); это функции остальных углов."}},
-      {"blocks.count", {"The model decomposes into {} blocks:", "Задача распадается на {} блок(а/ов):"}},
+      {"blocks.count", {"The model decomposes into {}:", "Задача распадается на {}:"}},
+      {"blocks.single", {"The model forms a single block:", "Задача образует один блок:"}},
       {"blocks.one", {"Block {} couples ${}$ through {}.", "Блок {} связывает ${}$ через {}."}},
+      {"blocks.alone", {"Block {} holds ${}$ alone, through {}.", "Блок {} содержит только ${}$, через {}."}},
       {"id.intro",
        {"Over the continuum of positions, the measurements determine exactly the parameter "
         "combinations $\\mathbf{{C}} x$, where $\\mathbf{{C}}$ is the matrix of the coefficients of "
@@ -139,14 +142,26 @@ const Table& table() {
                    "measurement can see:",
                    "Ненаблюдаемые направления (базис ядра $\\mathbf{{C}}$), которые не видит ни "
                    "одно измерение:"}},
+      {"id.null.one", {"The hidden direction (a basis of the null space of $\\mathbf{{C}}$), which no "
+                       "measurement can see:",
+                       "Ненаблюдаемое направление (базис ядра $\\mathbf{{C}}$), которое не видит ни "
+                       "одно измерение:"}},
       {"id.combinations", {"The identifiable combinations of the parameters that are not "
                            "identifiable themselves:",
                            "Идентифицируемые комбинации параметров, которые сами по себе не "
                            "идентифицируемы:"}},
+      {"id.combinations.one", {"The identifiable combination of the parameters that are not "
+                               "identifiable themselves:",
+                               "Идентифицируемая комбинация параметров, которые сами по себе не "
+                               "идентифицируемы:"}},
       {"id.conditions", {"These conclusions hold unless one of the following factors of the "
                          "constants vanishes; each lowers the rank, as shown:",
                          "Эти выводы справедливы, если не обращается в нуль ни один из следующих "
                          "множителей; каждый из них понижает ранг, как указано:"}},
+      {"id.conditions.one", {"These conclusions hold unless the following factor of the constants "
+                             "vanishes; it lowers the rank, as shown:",
+                             "Эти выводы справедливы, если не обращается в нуль следующий "
+                             "множитель; он понижает ранг, как указано:"}},
       {"id.no_conditions", {"No factor of the constants lowers the rank.",
                             "Ни один множитель констант не понижает ранг."}},
       {"id.factor", {"Factor", "Множитель"}},
@@ -191,15 +206,13 @@ const Table& table() {
         "Сеточная программа содержит все сочетания заданных наборов значений углов программы. "
         "Наименьшее число различных значений, при котором идентифицируемо всё, что "
         "идентифицируемо на континууме:"}},
-      {"grid.minimum", {"${}$: at least ${}$ distinct values{}.", "${}$: не менее ${}$ различных значений{}."}},
+      {"grid.minimum", {"${}$: at least ${}$ {}{}.", "${}$: не менее ${}$ {}{}."}},
       {"grid.proved", {" (proved minimal)", " (минимальность доказана)"}},
       {"grid.reason",
-       {"Why no fewer: in channel {}, the terms {} carry ${}$ linearly independent functions of "
-        "${}$ alone (${}$; parameters {}); values fewer than the functions cannot separate them, "
-        "whatever the values.",
-        "Почему не меньше: в канале {} слагаемые {} несут ${}$ линейно независимых функций "
-        "только угла ${}$ (${}$; параметры {}); меньшее число значений не может их разделить "
-        "ни при каком выборе значений."}},
+       {"Why no fewer: in channel {}, the terms{} carry ${}$ {} of ${}$ alone (${}$; {} {}); "
+        "values fewer than the functions cannot separate them, whatever the values.",
+        "Почему не меньше: в канале {} слагаемые{} несут ${}$ {} только угла ${}$ (${}$; {} {}); "
+        "меньшее число значений не может их разделить ни при каком выборе значений."}},
       {"grid.constant_in", {"constant in ${}$", "не зависящие от ${}$"}},
       {"grid.in", {"in ${}$", "при ${}$"}},
       {"grid.witness", {"Enough: the exact rank is ${}$ with ${} \\in \\{{{}\\}}$ (degrees).",
@@ -225,15 +238,15 @@ const Table& table() {
       {"checks.all", {"All checks passed.", "Все проверки пройдены."}},
       {"checks.some", {"SOME CHECKS FAILED: the symbolic and numeric results disagree.",
                        "НЕКОТОРЫЕ ПРОВЕРКИ НЕ ПРОЙДЕНЫ: символьные и численные результаты расходятся."}},
-      {"verdict.yes", {"Verdict: {} of {} parameters are identifiable; every parameter of interest is.",
-                       "Вывод: идентифицируемы {} из {} параметров, в том числе все оцениваемые."}},
-      {"verdict.no", {"Verdict: {} of {} parameters are identifiable; not every parameter of interest is.",
-                      "Вывод: идентифицируемы {} из {} параметров; не все оцениваемые параметры идентифицируемы."}},
+      {"verdict.yes", {"Verdict: {0} of {1} {2} {3} identifiable; every parameter of interest is.",
+                       "Вывод: {3} {0} из {1} {2}, в том числе все оцениваемые."}},
+      {"verdict.no", {"Verdict: {0} of {1} {2} {3} identifiable; not every parameter of interest is.",
+                      "Вывод: {3} {0} из {1} {2}; не все оцениваемые параметры идентифицируемы."}},
       {"prog.intro",
-       {"The programs are computed for {}. They determine the {} identifiable coordinates {}{}. "
+       {"The programs are computed for {}. They determine the {} {}{}. "
         "The measurement noise is {}; every standard deviation below is that of the "
         "least-squares estimate from one measurement per position.",
-        "Программы рассчитаны при {}. Они определяют {} идентифицируемых координат: {}{}. "
+        "Программы рассчитаны при {}. Они определяют {}: {}{}. "
         "Шум измерений: {}; все приведённые ниже СКО --- это СКО оценок метода наименьших "
         "квадратов при одном измерении в каждом положении."}},
       {"prog.unavailable", {"No optimal programs were computed for this model: {}.",
@@ -253,15 +266,15 @@ const Table& table() {
       {"prog.noise_none", {"(none given: 1)", "(не задан: 1)"}},
       {"prog.candidates",
        {"Candidate positions: every combination of the values of {} on a ${}^\\circ$ step "
-        "({} positions). The approximate optimum on them is found by a randomized vertex "
+        "({} {}). The approximate optimum on them is found by a randomized vertex "
         "exchange and certified by the equivalence theorem; the exact programs by exchange "
-        "algorithms from deterministic starts and {} random ones (seed {}). The efficiency "
+        "algorithms from deterministic starts and {} {} (seed {}). The efficiency "
         "bound of a program is a certified lower bound on its efficiency against every program "
         "of as many measurements, grid or free.",
-        "Кандидаты: все сочетания значений углов {} с шагом ${}^\\circ$ ({} положений). "
+        "Кандидаты: все сочетания значений углов {} с шагом ${}^\\circ$ ({} {}). "
         "Приближённый оптимум на них найден рандомизированным обменом вершин и подтверждён "
         "теоремой эквивалентности; точные программы --- алгоритмами обмена из "
-        "детерминированных и {} случайных начальных программ (зерно {}). Граница "
+        "детерминированных и {} {} (зерно {}). Граница "
         "эффективности программы --- гарантированная нижняя оценка её эффективности "
         "относительно любой программы из того же числа измерений, сеточной или свободной."}},
       {"prog.criteria", {"The criteria:", "Критерии:"}},
@@ -289,10 +302,10 @@ const Table& table() {
         "среднеквадратическим значением его регрессора (с учётом шума) по кандидатам, чтобы "
         "параметры разных размерностей были сравнимы."}},
       {"prog.table_intro",
-       {"The optimal programs of {} positions: the best {} grid and the best free program of "
+       {"The optimal programs of {} {}: the best {} grid and the best free program of "
         "as many positions (repeats allowed), with the standard deviations of the parameters "
         "of interest and the certified efficiency bounds.",
-        "Оптимальные программы из {} положений: лучшая сетка {} и лучшая свободная программа "
+        "Оптимальные программы из {} {}: лучшая сетка {} и лучшая свободная программа "
         "из того же числа положений (повторы допускаются), СКО оценок оцениваемых параметров и "
         "гарантированные границы эффективности."}},
       {"prog.program", {"Program", "Программа"}},
@@ -309,13 +322,13 @@ const Table& table() {
       {"prog.study_title", {"Comparative study", "Сравнительный анализ программ"}},
       {"prog.study",
        {"As in the paper's comparative study, under the {} criterion: the optimal grids of {} "
-        "positions ({}), the best free programs of the same sizes, and the equally spaced "
+        "{} ({}), the best free programs of the same sizes, and the equally spaced "
         "grids (values $360^\\circ/n$ apart from $0^\\circ$). Figure~\\ref{{fig:study}} shows "
         "the standard deviation of each parameter of interest against the number of positions "
         "$N$; the table gives the figures, the certified bounds and the efficiency against the "
         "best free program.",
         "Как в сравнительном анализе статьи, по критерию {}: оптимальные сетки из {} "
-        "положений ({}), лучшие свободные программы того же размера и равномерные сетки "
+        "{} ({}), лучшие свободные программы того же размера и равномерные сетки "
         "(значения через $360^\\circ/n$ от $0^\\circ$). На рис.~\\ref{{fig:study}} показано СКО "
         "оценки каждого оцениваемого параметра в зависимости от числа положений $N$; в таблице "
         "приведены числа, гарантированные границы и эффективность относительно лучшей "
@@ -347,9 +360,9 @@ const Table& table() {
       {"prog.grid_values", {"Values of the optimal grid (degrees)", "Значения оптимальной сетки (в градусах)"}},
       {"prog.equal_vs_grid", {"Equally spaced vs optimal", "Равномерная к оптимальной"}},
       {"prog.approximate",
-       {"The approximate optimum that certifies the bounds has {1} support points and is "
+       {"The approximate optimum that certifies the bounds has {1} {2} and is "
         "itself certified to efficiency {0}.",
-        "Приближённый оптимум, дающий границы, имеет {1} точек носителя; его собственная "
+        "Приближённый оптимум, дающий границы, имеет {1} {2}; его собственная "
         "эффективность подтверждена не ниже {0}."}},
       {"explain.programs",
        {"\\paragraph{{What an efficiency bound certifies.}} Identifiability says what a program "
@@ -451,7 +464,81 @@ const Table& table() {
   return t;
 }
 
+// A noun's forms: English one, other; Russian one, few, many (symbolic/plural.h), and the
+// Russian gender for numbers in words ('m', 'f', 'n').
+struct Noun {
+  std::string en_one, en_other;
+  std::string ru_one, ru_few, ru_many;
+  char gender;
+};
+
+const std::map<std::string, Noun>& nouns() {
+  static const std::map<std::string, Noun> t = {
+      {"block", {"block", "blocks", "блок", "блока", "блоков", 'm'}},
+      {"parameter", {"parameter", "parameters", "параметр", "параметра", "параметров", 'm'}},
+      {"parameter.gen", {"parameter", "parameters", "параметра", "параметров", "параметров", 'm'}},
+      {"parameters", {"parameter", "parameters", "параметр", "параметры", "параметры", 'm'}},  // list label
+      {"is identifiable", {"is", "are", "идентифицируем", "идентифицируемы", "идентифицируемы", 'm'}},
+      {"position", {"position", "positions", "положение", "положения", "положений", 'n'}},
+      {"position.gen", {"position", "positions", "положения", "положений", "положений", 'n'}},
+      {"random position", {"random position", "random positions", "случайное положение",
+                           "случайных положения", "случайных положений", 'n'}},
+      {"random position.prep", {"random position", "random positions", "случайном положении",
+                                "случайных положениях", "случайных положениях", 'n'}},
+      {"distinct value.gen", {"distinct value", "distinct values", "различного значения",
+                              "различных значений", "различных значений", 'n'}},
+      {"value.prep", {"value", "values", "значении", "значениях", "значениях", 'n'}},
+      {"function.acc", {"linearly independent function", "linearly independent functions",
+                        "линейно независимую функцию", "линейно независимые функции",
+                        "линейно независимых функций", 'f'}},
+      {"identifiable coordinate.acc", {"identifiable coordinate", "identifiable coordinates",
+                                       "идентифицируемую координату", "идентифицируемые координаты",
+                                       "идентифицируемых координат", 'f'}},
+      {"random start.gen", {"random one", "random ones", "случайной начальной программы",
+                            "случайных начальных программ", "случайных начальных программ", 'f'}},
+      {"support point.acc", {"support point", "support points", "точку носителя", "точки носителя",
+                             "точек носителя", 'f'}},
+      {"direction", {"direction", "directions", "направление", "направления", "направлений", 'n'}},
+      {"combination", {"combination", "combinations", "комбинация", "комбинации", "комбинаций", 'f'}},
+  };
+  return t;
+}
+
+const Noun& noun_entry(const std::string& key) {
+  auto it = nouns().find(key);
+  if (it == nouns().end()) throw std::logic_error("no noun '" + key + "'");
+  return it->second;
+}
+
+const std::string& form(const Noun& w, Lang lang, Plural p) {
+  if (lang == Lang::En) return p == Plural::One ? w.en_one : w.en_other;
+  return p == Plural::One ? w.ru_one : p == Plural::Few ? w.ru_few : w.ru_many;
+}
+
+std::string number_word(Lang lang, unsigned long long n, char gender) {
+  static const char* en[] = {"", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine"};
+  static const char* ru[] = {"", "", "", "три", "четыре", "пять", "шесть", "семь", "восемь", "девять"};
+  if (n == 0 || n > 9) return std::to_string(n);
+  if (lang == Lang::En) return en[n];
+  if (n == 1) return gender == 'f' ? "одна" : gender == 'n' ? "одно" : "один";
+  if (n == 2) return gender == 'f' ? "две" : "два";
+  return ru[n];
+}
+
 }  // namespace
+
+const std::string& noun(Lang lang, const std::string& key, unsigned long long n) {
+  return form(noun_entry(key), lang, lang == Lang::En ? english_plural(n) : russian_plural(n));
+}
+
+std::string count(Lang lang, const std::string& key, unsigned long long n, bool words) {
+  const Noun& w = noun_entry(key);
+  return (words ? number_word(lang, n, w.gender) : std::to_string(n)) + " " + noun(lang, key, n);
+}
+
+const std::string& label(Lang lang, const std::string& key, std::size_t items) {
+  return form(noun_entry(key), lang, items == 1 ? Plural::One : Plural::Many);
+}
 
 std::string check_name(Lang lang, const std::string& name) {
   if (lang == Lang::En) return name;
@@ -474,21 +561,22 @@ std::string check_name(Lang lang, const std::string& name) {
 
 std::string check_detail(Lang lang, const std::string& detail) {
   if (lang == Lang::En) return detail;
-  // The figures of numeric/checks.cpp, phrase by phrase; anything else stays as it is.
+  // The figures of numeric/checks.cpp, phrase by phrase; anything else stays as it is. In a
+  // translation, {k:noun} is the form of `noun` that agrees with the number of group k.
   static const std::vector<std::pair<std::regex, std::string>> phrases = [] {
     std::vector<std::pair<std::regex, std::string>> v;
     const auto add = [&v](const char* re, const char* ru) { v.emplace_back(std::regex(re), ru); };
-    add(R"(^SVD rank (\d+) of (\d+) random positions \(symbolic (\d+)\), (.+)$)",
-        "ранг по SVD $1 в $2 случайных положениях (символьный $3), $4");
+    add(R"(^SVD rank (\d+) of (\d+) random positions? \(symbolic (\d+)\), (.+)$)",
+        "ранг по SVD $1 в $2 {2:random position.prep} (символьный $3), $4");
     add(R"(^the model's values make (.+) vanish: rank (\d+) there \(random positions\), generic (\d+); the other checks use (.+)$)",
         "при значениях модели обращается в нуль $1: там ранг $2 (случайные положения), в общем положении $3; "
         "остальные проверки при $4");
     add(R"(^numeric and symbolic agree for every parameter$)",
         "численный и символьный результаты совпадают для всех параметров");
     add(R"(^they disagree for (.+)$)", "расходятся для $1");
-    add(R"(^(\d+) directions, max (.+)$)", "направлений: $1, max $2");
-    add(R"(^(\d+) combinations, max (\S+) over numeric null directions = (.+)$)",
-        "комбинаций: $1, max $2 по численным направлениям ядра = $3");
+    add(R"(^(\d+) directions?, max (.+)$)", "$1 {1:direction}, max $2");
+    add(R"(^(\d+) combinations?, max (\S+) over numeric null directions = (.+)$)",
+        "$1 {1:combination}, max $2 по численным направлениям ядра = $3");
     add(R"(^could not place a numeric point on the condition$)",
         "не удалось найти численную точку на условии");
     add(R"(^rank (\d+) where it vanishes \(symbolic (\d+)\), generic (\d+)$)",
@@ -498,13 +586,23 @@ std::string check_detail(Lang lang, const std::string& detail) {
     add(R"(^not identifiable there: (.+)$)", "там не идентифицируемы: $1");
     add(R"(^the (\S+) witness grid has rank (\d+) \(symbolic (\d+)\), condition (.+)$)",
         "проверочная сетка $1 имеет ранг $2 (символьный $3), число обусловленности $4");
-    add(R"(^with (\d+) values instead of (\d+): rank (\d+) < (\d+)$)", "при $1 значениях вместо $2: ранг $3 < $4");
+    add(R"(^with (\d+) values? instead of (\d+): rank (\d+) < (\d+)$)", "при $1 {1:value.prep} вместо $2: ранг $3 < $4");
     add(R"(^quadrature vs exact: relative difference (\S+); rank (\d+) \(exact (\d+), frequency separation (\d+)\)$)",
         "квадратура и точный расчёт: относительное расхождение $1; ранг $2 (точный $3, частотное разделение $4)");
     return v;
   }();
-  for (const auto& [re, ru] : phrases)
-    if (std::regex_match(detail, re)) return std::regex_replace(detail, re, ru);
+  static const std::regex agree(R"(\{(\d):([^}]+)\})");
+  for (const auto& [re, ru] : phrases) {
+    std::smatch m;
+    if (!std::regex_match(detail, m, re)) continue;
+    std::string t = ru;
+    std::smatch a;
+    while (std::regex_search(t, a, agree)) {
+      const std::string number = m[static_cast<std::size_t>(std::stoi(a[1].str()))].str();
+      t = a.prefix().str() + noun(lang, a[2].str(), std::stoull(number)) + a.suffix().str();
+    }
+    return m.format(t);
+  }
   return detail;
 }
 

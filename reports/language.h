@@ -2,6 +2,7 @@
 // seed paper: идентифицируемость, модулируется углом, критерий частотного разделения, ...).
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 namespace harmonid::reports {
@@ -13,6 +14,23 @@ Lang parse_lang(const std::string& s);
 
 /// The phrase for `key` in `lang`. Phrases may hold fmt-style {} placeholders.
 const std::string& tr(Lang lang, const std::string& key);
+
+/// The form of the noun (or noun phrase) `key` that agrees with the count n, by the plural
+/// rules of symbolic/plural.h: noun(En, "block", 1) = "block", noun(Ru, "block", 2) = "блока",
+/// noun(Ru, "block", 5) = "блоков", noun(Ru, "block", 21) = "блок". Keys whose name ends in
+/// a case (".gen", ".acc", ".prep") hold the Russian forms that case takes after a numeral
+/// ("не менее 1 различного значения", "при 2 значениях").
+const std::string& noun(Lang lang, const std::string& key, unsigned long long n);
+
+/// The count and its noun: "1 block", "3 blocks", "21 блок", "5 блоков". With `words`,
+/// 1 to 9 are written out, in Russian in the noun's gender and in the nominative (which is
+/// also the accusative of an inanimate masculine or neuter noun): "два блока", "одно
+/// значение", "две комбинации"; for running text where small numbers read better.
+std::string count(Lang lang, const std::string& key, unsigned long long n, bool words = false);
+
+/// A list's label: the singular for one item, the plural otherwise ("parameter wX",
+/// "parameters wX, wZ"; "параметр", "параметры").
+const std::string& label(Lang lang, const std::string& key, std::size_t items);
 
 /// The name of a numeric check ("generic rank", "condition U_L", ...) in `lang`.
 std::string check_name(Lang lang, const std::string& name);

@@ -129,10 +129,12 @@ class Writer {
     std::size_t yes = 0;
     for (bool b : id.identifiable) yes += b ? 1 : 0;
     std::string s = "\\section*{" + tr(L_, "summary") + "}\n\\begin{itemize}\n";
-    s += "\\item " + say(L_, a_.interest_identifiable ? "verdict.yes" : "verdict.no", yes, m_.parameters.size()) + "\n";
+    s += "\\item " + say(L_, a_.interest_identifiable ? "verdict.yes" : "verdict.no", yes, m_.parameters.size(),
+                         noun(L_, "parameter.gen", m_.parameters.size()), noun(L_, "is identifiable", yes)) +
+         "\n";
     s += "\\item " + say(L_, "id.rank", id.rank, m_.parameters.size()) + "\n";
     if (!id.combinations.empty()) {
-      s += "\\item " + tr(L_, "id.combinations") + " ";
+      s += "\\item " + tr(L_, id.combinations.size() == 1 ? "id.combinations.one" : "id.combinations") + " ";
       for (std::size_t i = 0; i < id.combinations.size(); ++i)
         s += (i ? ", " : "") + ("$" + linear_form(id.combinations[i]) + "$");
       s += ".\n";
@@ -151,7 +153,8 @@ class Writer {
     if (!a_.grid.per_angle.empty()) {
       std::string g;
       for (const auto& mv : a_.grid.per_angle) {
-        std::string one = say(L_, "grid.minimum", angle(mv.angle), mv.minimum, "");
+        std::string one = say(L_, "grid.minimum", angle(mv.angle), mv.minimum,
+                              noun(L_, "distinct value.gen", static_cast<unsigned>(mv.minimum)), "");
         if (!one.empty() && one.back() == '.') one.pop_back();
         g += (g.empty() ? "" : "; ") + one;
       }
@@ -298,7 +301,8 @@ class Writer {
     if (a_.blocks.empty() || !a_.blocks[0].angle) return s;
     const std::size_t first = *a_.blocks[0].angle;
     s += say(L_, "blocks.intro", angle(first), angle(first), angle(first)) + "\n";
-    s += say(L_, "blocks.count", a_.blocks.size()) + "\n";
+    s += (a_.blocks.size() == 1 ? tr(L_, "blocks.single") : say(L_, "blocks.count", count(L_, "block", a_.blocks.size(), true))) +
+         "\n";
     // The other angles: remaining program angles, then free fixed ones, folded into entries.
     std::vector<ex> rest;
     for (std::size_t jj = 1; jj < p_.program.size(); ++jj) rest.push_back(m_.angles[p_.program[jj]].symbol);
@@ -311,7 +315,8 @@ class Writer {
       std::string vec;
       for (std::size_t q : blk.parameters) vec += (vec.empty() ? "" : ", ") + param(q);
       const std::string X = "\\mathbf{X}_{" + std::to_string(b + 1) + "}";
-      s += "\\par " + say(L_, "blocks.one", b + 1, X + " = \\left[" + vec + "\\right]^{\\mathsf T}", hs) + "\n";
+      s += "\\par " + say(L_, blk.parameters.size() == 1 ? "blocks.alone" : "blocks.one", b + 1,
+                         X + " = \\left[" + vec + "\\right]^{\\mathsf T}", hs) + "\n";
       // Rows: (channel, harmonic of the first angle); columns: the block's parameters;
       // entries: functions of the other angles.
       std::string table = "\\begin{fit}\\fitmath{\\begin{array}{" + std::string(m_.channels.size() > 1 ? "ll" : "l") + "|" +
@@ -356,7 +361,7 @@ class Writer {
     else
       s += say(L_, "id.identifiable", param_list(yes)) + " " + say(L_, "id.unidentifiable", param_list(no)) + "\n";
     if (!id.null_space.empty()) {
-      s += "\n" + tr(L_, "id.null") + "\n\\begin{itemize}\n";
+      s += "\n" + tr(L_, id.null_space.size() == 1 ? "id.null.one" : "id.null") + "\n\\begin{itemize}\n";
       for (const auto& v : id.null_space) {
         std::string d;
         for (const auto& [q, c] : v.terms) d += (d.empty() ? "" : ",\\ ") + param(q) + " = " + math(c);
@@ -365,14 +370,14 @@ class Writer {
       s += "\\end{itemize}\n";
     }
     if (!id.combinations.empty()) {
-      s += tr(L_, "id.combinations") + "\n\\begin{itemize}\n";
+      s += tr(L_, id.combinations.size() == 1 ? "id.combinations.one" : "id.combinations") + "\n\\begin{itemize}\n";
       for (const auto& c : id.combinations) s += "\\item $" + linear_form(c) + "$\n";
       s += "\\end{itemize}\n";
     }
     if (id.degenerate_when.empty()) {
       s += tr(L_, "id.no_conditions") + "\n";
     } else {
-      s += tr(L_, "id.conditions") + "\n\\begin{center}\\begin{tabular}{>{$}l<{$}lc}\\toprule\n" +
+      s += tr(L_, id.degenerate_when.size() == 1 ? "id.conditions.one" : "id.conditions") + "\n\\begin{center}\\begin{tabular}{>{$}l<{$}lc}\\toprule\n" +
            "\\text{" + tr(L_, "id.factor") + "} & " + tr(L_, "meaning") + " & " + tr(L_, "id.rank_when_zero") + "\\\\\\midrule\n";
       for (const auto& c : id.degenerate_when) {
         std::string meaning;
@@ -423,7 +428,9 @@ class Writer {
     std::vector<std::string> names = program_angle_names(a_);
     for (std::size_t jj = 0; jj < a_.grid.per_angle.size(); ++jj) {
       const auto& mv = a_.grid.per_angle[jj];
-      s += "\\item " + say(L_, "grid.minimum", angle(mv.angle), mv.minimum, mv.certified ? tr(L_, "grid.proved") : "");
+      s += "\\item " + say(L_, "grid.minimum", angle(mv.angle), mv.minimum,
+                           noun(L_, "distinct value.gen", static_cast<unsigned>(mv.minimum)),
+                           mv.certified ? tr(L_, "grid.proved") : "");
       if (mv.lower_bound > 1 && !mv.witness_parameters.empty()) {
         std::vector<std::string> through;
         std::size_t k = 0;
@@ -437,8 +444,10 @@ class Writer {
         for (const auto& x : through) t += (t.empty() ? "" : ", ") + x;
         std::string fs;
         for (int h : mv.witness_harmonics) fs += (fs.empty() ? "" : ",\\ ") + math(symbolic::basis_function(h, m_.angles[mv.angle].symbol));
-        s += " " + say(L_, "grid.reason", "$" + channel_tex(m_.channels[mv.witness_channel].name) + "$", t,
-                       mv.lower_bound, angle(mv.angle), fs, param_list(mv.witness_parameters));
+        s += " " + say(L_, "grid.reason", "$" + channel_tex(m_.channels[mv.witness_channel].name) + "$",
+                       t.empty() ? t : " " + t, mv.lower_bound,
+                       noun(L_, "function.acc", static_cast<unsigned>(mv.lower_bound)), angle(mv.angle), fs,
+                       label(L_, "parameters", mv.witness_parameters.size()), param_list(mv.witness_parameters));
       }
       if (!mv.witness_degrees.empty()) {
         std::string w;
@@ -561,7 +570,7 @@ class Writer {
     std::string s = "\n" + tr(L_, "model.linearized") + "\n";
     if (!checks_ || !checks_->linearization || checks_->linearization->dropped.empty()) return s + "\n";
     const auto& l = *checks_->linearization;
-    s += say(L_, "model.dropped", l.points) + "\n";
+    s += say(L_, "model.dropped", count(L_, "random position", l.points)) + "\n";
     s += "\\begin{center}\\begin{tabular}{lrrr}\\toprule\n" + tr(L_, "dropped.channel") + " & " +
          tr(L_, "dropped.dropped") + " & " + tr(L_, "dropped.linear") + " & " + tr(L_, "dropped.noise") +
          "\\\\\\midrule\n";

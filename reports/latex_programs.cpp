@@ -130,7 +130,8 @@ class Writer {
     std::string fixed = fixed_text();
     if (!s_.fixed_by_invariance.empty()) fixed += tr(L_, "prog.by_invariance");
     std::string s =
-        say(L_, "prog.intro", fixed.empty() ? tr(L_, "prog.no_fixed") : fixed, s_.coordinates.size(), list(coords),
+        say(L_, "prog.intro", fixed.empty() ? tr(L_, "prog.no_fixed") : fixed,
+            count(L_, "identifiable coordinate.acc", s_.coordinates.size()), list(coords),
             hidden.empty() ? "" : say(L_, "prog.hidden", list(hidden)), noise_text()) +
         "\n\n";
     std::vector<std::string> angles, sizes;
@@ -140,8 +141,10 @@ class Writer {
     }
     std::string sz;
     for (const auto& x : sizes) sz += (sz.empty() ? "" : "\\times ") + x;
-    s += say(L_, "prog.candidates", list(angles), degrees_text(s_.step_deg), "$" + sz + " = " + std::to_string(s_.candidates.size()) + "$",
-             st_.comparison.exchange.starts, st_.comparison.exchange.seed) +
+    s += say(L_, "prog.candidates", list(angles), degrees_text(s_.step_deg),
+             "$" + sz + " = " + std::to_string(s_.candidates.size()) + "$", noun(L_, "position", s_.candidates.size()),
+             st_.comparison.exchange.starts, noun(L_, "random start.gen", st_.comparison.exchange.starts),
+             st_.comparison.exchange.seed) +
          (st_.step_chosen ? " " + tr(L_, "prog.step_chosen") : std::string()) + "\n\n";
     // The criteria.
     s += tr(L_, "prog.criteria") + "\n\\begin{center}\\begin{tabular}{lp{0.72\\linewidth}}\\toprule\n" + tr(L_, "prog.criterion") +
@@ -192,7 +195,7 @@ class Writer {
     if (st_.criteria.empty()) return "";
     const auto& first = st_.criteria.front();
     const std::size_t n = first.grid.positions_deg.size();
-    std::string s = say(L_, "prog.table_intro", n, counts_tex(first.counts)) + "\n";
+    std::string s = say(L_, "prog.table_intro", n, noun(L_, "position.gen", n), counts_tex(first.counts)) + "\n";
     s += "\\begin{center}\\small\\begin{tabular}{ll" + std::string(interest_columns(), 'r') + "r}\\toprule\n";
     s += tr(L_, "prog.criterion") + " & " + tr(L_, "prog.program") + std_header() + " & " + tr(L_, "prog.bound") +
          "\\\\\\midrule\n";
@@ -252,7 +255,9 @@ class Writer {
       sizes.push_back(std::to_string(r.positions));
       grids.push_back(counts_tex(r.counts));
     }
-    s += say(L_, "prog.study", criterion_tex(s_.criterion.kind), list(sizes), list(grids)) + "\n";
+    s += say(L_, "prog.study", criterion_tex(s_.criterion.kind), list(sizes),
+             noun(L_, "position.gen", rows.back().positions), list(grids)) +
+         "\n";
     s += plot();
     // The table: one row per size and kind of program.
     s += "\\begin{center}\\small\\begin{tabular}{rl" + std::string(interest_columns(), 'r') + "rr}\\toprule\n";
@@ -281,7 +286,8 @@ class Writer {
            (r.equal.estimable ? ratio(r.equal_vs_grid) : tr(L_, "prog.rank_lost")) + "\\\\\n";
     s += "\\bottomrule\\end{tabular}\\end{center}\n";
     s += say(L_, "prog.approximate", fmt::format("{:.8f}", st_.comparison.approximate.efficiency_bound),
-             st_.comparison.approximate.support.size()) +
+             st_.comparison.approximate.support.size(),
+             noun(L_, "support point.acc", st_.comparison.approximate.support.size())) +
          "\n";
     return s;
   }

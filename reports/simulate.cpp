@@ -7,6 +7,7 @@
 
 #include "reports/estimate.h"
 #include "reports/format.h"
+#include "symbolic/plural.h"
 #include "symbolic/printing.h"
 
 namespace harmonid::reports {
@@ -52,8 +53,9 @@ std::string simulate_text(const numeric::Simulation& s) {
   std::string o;
   auto line = [&](const std::string& t) { o += t + "\n"; };
   const std::string fixed = fixed_text(e);
-  line(fmt::format("Simulated calibration of {} on {}: {} positions, {} measurements per channel{}",
-                   m.name, s.program_file, s.positions, s.measurements,
+  line(fmt::format("Simulated calibration of {} on {}: {}, {} per channel{}",
+                   m.name, s.program_file, count_en(s.positions, "position", "positions"),
+                   count_en(s.measurements, "measurement", "measurements"),
                    fixed.empty() ? "" : "; " + fixed));
   const auto defaulted = s.truth.defaulted(m);
   line(fmt::format(
@@ -64,14 +66,14 @@ std::string simulate_text(const numeric::Simulation& s) {
     noise += fmt::format("{}{} {}{}", c ? ", " : "", m.channels[c].name, num(e.noise[c]),
                          e.noise_given[c] ? "" : " (none in the model)");
   line("Noise (standard deviation): " + noise);
-  line(fmt::format("{} trials, seed {} ({})", s.trials, s.seed, kGenerator));
+  line(fmt::format("{}, seed {} ({})", count_en(s.trials, "trial", "trials"), s.seed, kGenerator));
   std::vector<std::size_t> hidden;
   for (std::size_t j = 0; j < e.kept.size(); ++j)
     if (!e.reduced.identifiable[j]) hidden.push_back(e.kept[j]);
   line(fmt::format(
-      "Estimator: least squares on {} of {} parameters (omitted: {}), rank {}, "
+      "Estimator: least squares on {} of {} (omitted: {}), rank {}, "
       "condition number {:.4g}; not identifiable with this program: {}",
-      e.kept.size(), m.parameters.size(), e.omitted.empty() ? "none" : names_text(m, e.omitted),
+      e.kept.size(), count_en(m.parameters.size(), "parameter", "parameters"), e.omitted.empty() ? "none" : names_text(m, e.omitted),
       e.reduced.rank, e.reduced.condition_number, hidden.empty() ? "none" : names_text(m, hidden)));
   line("");
   std::size_t width = 9;

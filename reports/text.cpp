@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "reports/format.h"
+#include "symbolic/plural.h"
 #include "symbolic/printing.h"
 
 namespace harmonid::reports {
@@ -108,8 +109,8 @@ std::string analysis_text(const symbolic::Analysis& a, const numeric::NumericChe
   line("");
   if (!a.blocks.empty() && a.blocks[0].angle) {
     const std::string angle = m.angles[*a.blocks[0].angle].name;
-    line(fmt::format("Blocks by frequency separation in {} ({} block{})", angle, a.blocks.size(),
-                     a.blocks.size() == 1 ? "" : "s"));
+    line(fmt::format("Blocks by frequency separation in {} ({})", angle,
+                     count_en(a.blocks.size(), "block", "blocks")));
     for (std::size_t b = 0; b < a.blocks.size(); ++b)
       line(fmt::format("  block {}: [{}]  through {}", b, names_text(m, a.blocks[b].parameters),
                        harmonics_text(a.blocks[b].harmonics, angle)));
@@ -128,17 +129,20 @@ std::string analysis_text(const symbolic::Analysis& a, const numeric::NumericChe
   line("  identifiable: " + (yes.empty() ? std::string("none") : names_text(m, yes)));
   line("  not identifiable: " + (no.empty() ? std::string("none") : names_text(m, no)));
   if (!id.null_space.empty()) {
-    line("  hidden directions (a basis of the null space):");
+    line(id.null_space.size() == 1 ? "  hidden direction (a basis of the null space):"
+                                   : "  hidden directions (a basis of the null space):");
     for (const auto& v : id.null_space) line("    " + combination_text(m, v));
   }
   if (!id.combinations.empty()) {
-    line("  identifiable combinations of the unidentifiable parameters:");
+    line(id.combinations.size() == 1 ? "  identifiable combination of the unidentifiable parameters:"
+                                     : "  identifiable combinations of the unidentifiable parameters:");
     for (const auto& c : id.combinations) line("    " + combination_text(m, c));
   }
   if (id.degenerate_when.empty()) {
     line("  no factor of the constants lowers the rank");
   } else {
-    line("  the rank holds unless one of these vanishes:");
+    line(id.degenerate_when.size() == 1 ? "  the rank holds unless this vanishes:"
+                                        : "  the rank holds unless one of these vanishes:");
     for (const auto& c : id.degenerate_when) {
       std::string meaning;
       if (auto k = m.find_constant(to_model_syntax(c.factor)))
@@ -189,17 +193,20 @@ std::string analysis_text(const symbolic::Analysis& a, const numeric::NumericChe
       if (mv.lower_bound > 1 && !mv.witness_parameters.empty()) {
         std::vector<std::string> fs;
         for (int h : mv.witness_harmonics) fs.push_back(harmonic_name(h, angle));
-        line(fmt::format("    at least {}: the terms of {} {} carry {} functions of {} alone "
-                         "(through {}; parameters {}); fewer values cannot separate them",
+        line(fmt::format("    at least {}: the terms of {}{} carry {} of {} alone "
+                         "(through {}; {} {}); fewer values cannot separate them",
                          mv.lower_bound, m.channels[mv.witness_channel].name,
-                         through.empty() ? std::string("") : list_text(through), mv.lower_bound, angle,
-                         list_text(fs, ", "), names_text(m, mv.witness_parameters)));
+                         through.empty() ? std::string("") : " " + list_text(through),
+                         count_en(static_cast<unsigned>(mv.lower_bound), "function", "functions"), angle,
+                         list_text(fs, ", "), english_form(mv.witness_parameters.size(), "parameter", "parameters"),
+                         names_text(m, mv.witness_parameters)));
       }
       std::vector<std::string> w;
       for (double d : mv.witness_degrees) w.push_back(fmt::format("{:.2f}", d));
       if (!w.empty())
-        line(fmt::format("    {} values suffice: exact rank {} with {} = {} deg", mv.minimum, id.rank,
-                         angle, list_text(w, ", ")));
+        line(fmt::format("    {} {}: exact rank {} with {} = {} deg", mv.minimum,
+                         english_form(static_cast<unsigned>(mv.minimum), "value suffices", "values suffice"), id.rank, angle,
+                         list_text(w, ", ")));
     }
     line(std::string("  the grid of these counts together: ") +
          (a.grid.joint ? "full rank (exact, at a witness grid)" : "NOT shown to have full rank"));
@@ -218,7 +225,7 @@ std::string analysis_text(const symbolic::Analysis& a, const numeric::NumericChe
       const auto& l = *checks->linearization;
       line("");
       line(fmt::format("Terms dropped by the linearization, parameters at +-their typical "
-                       "magnitudes ({} random positions):", l.points));
+                       "magnitudes ({}):", count_en(l.points, "random position", "random positions")));
       for (const auto& d : l.dropped)
         line(fmt::format("  {}: largest dropped {:.3g}, largest first-order part {:.3g}{}", d.channel,
                          d.max_dropped, d.max_linear,
@@ -231,8 +238,9 @@ std::string analysis_text(const symbolic::Analysis& a, const numeric::NumericChe
   }
 
   line("");
-  line(fmt::format("Verdict: {} of {} parameters identifiable; parameters of interest {}.", yes.size(),
-                   m.parameters.size(), a.interest_identifiable ? "identifiable" : "NOT identifiable"));
+  line(fmt::format("Verdict: {} of {} identifiable; parameters of interest {}.", yes.size(),
+                   count_en(m.parameters.size(), "parameter", "parameters"),
+                   a.interest_identifiable ? "identifiable" : "NOT identifiable"));
   return o;
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "reports/format.h"
+#include "symbolic/plural.h"
 #include "symbolic/printing.h"
 
 namespace harmonid::reports {
@@ -148,7 +149,7 @@ std::vector<AliasingMessage> aliasing_messages(const Verification& v) {
         "positions (generic rank {}){}",
         al.continuum_rank, v.continuum_rank,
         factors.empty() ? std::string()
-                        : ": " + list_text(factors) + (factors.size() == 1 ? " is 0" : " are 0"));
+                        : ": " + list_text(factors) + english_form(factors.size(), " is 0", " are 0"));
     out.push_back(msg);
   }
   for (const auto& aa : al.angles) {
@@ -160,13 +161,14 @@ std::vector<AliasingMessage> aliasing_messages(const Verification& v) {
       msg.angle = angle;
       msg.text = n < aa.lower_bound
                      ? fmt::format(
-                           "only {} distinct {} value{}: any program needs at least {} "
+                           "only {} distinct {} {}: any program needs at least {} "
                            "(a proved lower bound; see harmonid analyze)",
-                           n, angle, n == 1 ? "" : "s", aa.lower_bound)
+                           n, angle, english_form(n, "value", "values"), aa.lower_bound)
                      : fmt::format(
-                           "{} distinct {} values: fewer than the {} of the analysis' "
-                           "witness grid (at least {} are needed, proved)",
-                           n, angle, aa.minimum, aa.lower_bound);
+                           "{} distinct {} {}: fewer than the {} of the analysis' "
+                           "witness grid (at least {} {} needed, proved)",
+                           n, angle, english_form(n, "value", "values"), aa.minimum, aa.lower_bound,
+                           english_form(aa.lower_bound, "is", "are"));
       out.push_back(msg);
     }
     for (const auto& r : aa.relations) {
@@ -190,7 +192,9 @@ std::vector<AliasingMessage> aliasing_messages(const Verification& v) {
       AliasingMessage msg;
       msg.kind = "relations together";
       msg.angle = angle;
-      msg.relation = vanish.size() == rels.size() ? list_text(vanish) + " vanish" : list_text(rels);
+      msg.relation = vanish.size() == rels.size()
+                         ? list_text(vanish) + english_form(vanish.size(), " vanishes", " vanish")
+                         : list_text(rels);
       msg.hidden = &aa.hidden_together;
       msg.rank_lost = aa.hidden_together.size();
       msg.text = fmt::format("{}: {} on these values, together; {}", values_text(aa, angle),
@@ -211,8 +215,8 @@ std::vector<AliasingMessage> aliasing_messages(const Verification& v) {
         "{}: {}",
         v.grid ? "the grid of these values of " + list_text(angles) +
                      " together (no single angle's values alone)"
-               : fmt::format("the positions use {} of the {} combinations of these values of {}",
-                             v.positions, combinations, list_text(angles)),
+               : fmt::format("the positions use {} of the {} of these values of {}", v.positions,
+                             count_en(combinations, "combination", "combinations"), list_text(angles)),
         consequences_text(m, al.hidden_jointly));
     out.push_back(msg);
   }
@@ -242,9 +246,9 @@ std::string verify_text(const Verification& v) {
   for (const auto& aa : v.aliasing.angles) counts.push_back(std::to_string(aa.values_deg.size()));
   std::string shape;
   for (std::size_t i = 0; i < counts.size(); ++i) shape += (i ? " x " : "") + counts[i];
-  line(fmt::format("Program {}: {} distinct position{}, {} measurement{}; {}{}", v.program_file,
-                   v.positions, v.positions == 1 ? "" : "s", v.measurements,
-                   v.measurements == 1 ? "" : "s",
+  line(fmt::format("Program {}: {}, {}; {}{}", v.program_file,
+                   count_en(v.positions, "distinct position", "distinct positions"),
+                   count_en(v.measurements, "measurement", "measurements"),
                    counts.empty() ? "no program angles"
                    : v.grid       ? "a grid of " + shape + " values"
                                   : "not a grid",
@@ -253,8 +257,9 @@ std::string verify_text(const Verification& v) {
 
   line("");
   const bool lost = v.rank < v.continuum_rank;
-  line(fmt::format("Rank {} of {} parameters; over the continuum of positions {}{}", v.rank,
-                   m.parameters.size(), v.continuum_rank, lost ? ": RANK LOST" : ""));
+  line(fmt::format("Rank {} of {}; over the continuum of positions {}{}", v.rank,
+                   count_en(m.parameters.size(), "parameter", "parameters"), v.continuum_rank,
+                   lost ? ": RANK LOST" : ""));
   line(
       fmt::format("  singular values of the regressor matrix with rows weighted by "
                   "sqrt(repeat)/noise and columns scaled to unit norm (unit-invariant), "
@@ -302,10 +307,10 @@ std::string verify_text(const Verification& v) {
   }
 
   line("");
-  line(fmt::format("Verdict: {} of {} parameters identifiable; parameters of interest {}{}.",
+  line(fmt::format("Verdict: {} of {} identifiable; parameters of interest {}{}.",
                    std::count_if(v.parameters.begin(), v.parameters.end(),
                                  [](const auto& pv) { return pv.identifiable; }),
-                   m.parameters.size(),
+                   count_en(m.parameters.size(), "parameter", "parameters"),
                    v.interest_identifiable
                        ? "identifiable"
                        : "NOT identifiable (" + list_text(unident_interest) + ")",

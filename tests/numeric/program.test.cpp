@@ -89,7 +89,7 @@ TEST_CASE("program: comments and blank lines", "[numeric][program]") {
 }
 
 TEST_CASE("program: missing cells", "[numeric][program]") {
-  check_place(error_of("alpha1,alpha2\n0,0\n120\n"), 3, 4, "1 cells, but the header has 2");
+  check_place(error_of("alpha1,alpha2\n0,0\n120\n"), 3, 4, "1 cell, but the header has 2");
   check_place(error_of("alpha1,alpha2\n0,\n"), 2, 3, "a missing value");
   check_place(error_of("alpha1,alpha2\n,0\n"), 2, 1, "a missing value");
 }

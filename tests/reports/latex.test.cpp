@@ -130,7 +130,7 @@ TEST_CASE("the seed report compiles to PDF in English and Russian", "[reports][l
       CHECK_THAT(text, Catch::Contains("A = 90"));
       CHECK_THAT(text, Catch::Contains("270"));
       CHECK_THAT(text, Catch::Contains("at least 3 distinct values"));
-      CHECK_THAT(text, Catch::Contains("decomposes into 2 blocks"));
+      CHECK_THAT(text, Catch::Contains("decomposes into two blocks"));
       CHECK_THAT(text, Catch::Contains("All checks passed"));
       CHECK_THAT(text, Catch::Contains("Aliasing of equally spaced values"));
       CHECK_THAT(text, Catch::Contains("Optimal programs"));
@@ -141,6 +141,7 @@ TEST_CASE("the seed report compiles to PDF in English and Russian", "[reports][l
       CHECK_THAT(text, Catch::Contains("Ранг равен 8 из 10"));
       CHECK_THAT(text, Catch::Contains("Идентифицируемость"));
       CHECK_THAT(text, Catch::Contains("не менее 3 различных значений"));
+      CHECK_THAT(text, Catch::Contains("распадается на два блока"));
       CHECK_THAT(text, Catch::Contains("Наложение частот на равномерных значениях"));
       CHECK_THAT(text, Catch::Contains("Оптимальные программы из 18 положений"));
       CHECK_THAT(text, Catch::Contains("Сравнительный анализ программ"));
@@ -177,4 +178,45 @@ TEST_CASE("a TeX failure is a clear error", "[reports][pdf]") {
     CHECK_THAT(e.what(), Catch::Contains("x.pdf"));
     CHECK_THAT(e.what(), Catch::Contains("Undefined control sequence"));
   }
+}
+
+TEST_CASE("LaTeX: singular and Russian plural forms in real outputs", "[reports][latex]") {
+  const symbolic::Model m = symbolic::load_model_text(
+      "name: one-block\nangles:\n  t: {}\nparameters:\n  p: [p0, p1, p2]\n"
+      "measurements:\n  y: p0 + p1 + p2*(1 + sin(t))\n",
+      "one.yaml");
+  const symbolic::Analysis a = symbolic::analyze(m);
+  const numeric::NumericChecks checks = numeric::check_analysis(a, m.constant_values());
+  const std::string en = reports::analysis_latex(a, &checks);
+  reports::LatexOptions ru_options;
+  ru_options.lang = reports::Lang::Ru;
+  const std::string ru = reports::analysis_latex(a, &checks, ru_options);
+  INFO(en);
+  CHECK(en.find("Verdict: 1 of 3 parameters is identifiable;") != std::string::npos);
+  CHECK(en.find("The model forms a single block:") != std::string::npos);
+  CHECK(en.find("The hidden direction (a basis") != std::string::npos);
+  CHECK(en.find("The identifiable combination of the parameters") != std::string::npos);
+  CHECK(en.find("$t$: at least $2$ distinct values") != std::string::npos);
+  CHECK(en.find("the terms carry $2$ linearly independent functions of $t$ alone") != std::string::npos);
+  CHECK(en.find("1 direction, max") != std::string::npos);
+  INFO(ru);
+  CHECK(ru.find("Вывод: идентифицируем 1 из 3 параметров;") != std::string::npos);
+  CHECK(ru.find("Задача образует один блок:") != std::string::npos);
+  CHECK(ru.find("Ненаблюдаемое направление (базис") != std::string::npos);
+  CHECK(ru.find("Идентифицируемая комбинация параметров") != std::string::npos);
+  CHECK(ru.find("$t$: не менее $2$ различных значений") != std::string::npos);
+  CHECK(ru.find("слагаемые несут $2$ линейно независимые функции только угла $t$") != std::string::npos);
+  CHECK(ru.find("1 направление, max") != std::string::npos);
+  CHECK(ru.find("1 комбинация, max") != std::string::npos);
+  CHECK(ru.find("при 1 значении вместо 2") != std::string::npos);
+  CHECK(en.find("the terms  carry") == std::string::npos);
+}
+
+TEST_CASE("LaTeX: blocks counted in words", "[reports][latex]") {
+  const symbolic::Model m = symbolic::load_model_text(kTiny, "tiny.yaml");
+  const symbolic::Analysis a = symbolic::analyze(m);
+  reports::LatexOptions o;
+  o.lang = reports::Lang::Ru;
+  CHECK(reports::analysis_latex(a, nullptr, o).find("Задача распадается на три блока:") != std::string::npos);
+  CHECK(reports::analysis_latex(a, nullptr).find("The model decomposes into three blocks:") != std::string::npos);
 }

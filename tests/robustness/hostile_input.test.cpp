@@ -305,7 +305,7 @@ TEST_CASE("awkward CSV: BOM, CRLF, comments, quotes give the plain answer", "[ro
 TEST_CASE("awkward CSV: bad cells are named by file, line and column", "[robustness][csv]") {
   const TempDir dir;
   const std::string head = "alpha1,alpha2\n0,0\n";
-  expect_bad_input(verify(dir, head + "120\n"), "p.csv:3:", "1 cells, but the header has 2");
+  expect_bad_input(verify(dir, head + "120\n"), "p.csv:3:", "1 cell, but the header has 2");
   expect_bad_input(verify(dir, head + "120,\n"), "p.csv:3:5", "a missing value");
   expect_bad_input(verify(dir, head + "120,0,7\n"), "p.csv:3:", "3 cells, but the header has 2");
   expect_bad_input(verify(dir, "alpha1,alpha2,beta\n0,0,1\n"), "p.csv:1:", "unknown column 'beta'");

@@ -1,0 +1,56 @@
+#include "reports/language.h"
+
+#include <catch2/catch.hpp>
+
+using namespace harmonid::reports;
+
+TEST_CASE("nouns agree with their counts in both languages", "[reports][language]") {
+  const std::pair<unsigned long long, const char*> ru[] = {
+      {0, "0 блоков"},   {1, "1 блок"},    {2, "2 блока"},    {5, "5 блоков"},     {11, "11 блоков"},
+      {21, "21 блок"},   {22, "22 блока"}, {25, "25 блоков"}, {101, "101 блок"}, {111, "111 блоков"}};
+  for (const auto& [n, text] : ru) CHECK(count(Lang::Ru, "block", n) == text);
+  const std::pair<unsigned long long, const char*> en[] = {
+      {0, "0 blocks"},   {1, "1 block"},    {2, "2 blocks"},   {5, "5 blocks"},     {11, "11 blocks"},
+      {21, "21 blocks"}, {22, "22 blocks"}, {25, "25 blocks"}, {101, "101 blocks"}, {111, "111 blocks"}};
+  for (const auto& [n, text] : en) CHECK(count(Lang::En, "block", n) == text);
+  // Cases after prepositions: "не менее 1 различного значения", "при 2 значениях".
+  CHECK(noun(Lang::Ru, "distinct value.gen", 1) == "различного значения");
+  CHECK(noun(Lang::Ru, "distinct value.gen", 21) == "различного значения");
+  CHECK(noun(Lang::Ru, "distinct value.gen", 3) == "различных значений");
+  CHECK(noun(Lang::Ru, "distinct value.gen", 11) == "различных значений");
+  CHECK(noun(Lang::Ru, "value.prep", 1) == "значении");
+  CHECK(noun(Lang::Ru, "value.prep", 2) == "значениях");
+  CHECK(noun(Lang::Ru, "function.acc", 1) == "линейно независимую функцию");
+  CHECK(noun(Lang::Ru, "function.acc", 3) == "линейно независимые функции");
+  CHECK(noun(Lang::Ru, "function.acc", 5) == "линейно независимых функций");
+  CHECK(noun(Lang::En, "is identifiable", 1) == "is");
+  CHECK(noun(Lang::Ru, "is identifiable", 8) == "идентифицируемы");
+  CHECK(noun(Lang::Ru, "is identifiable", 21) == "идентифицируем");
+}
+
+TEST_CASE("small counts in words, in the noun's gender", "[reports][language]") {
+  CHECK(count(Lang::Ru, "block", 2, true) == "два блока");
+  CHECK(count(Lang::Ru, "block", 5, true) == "пять блоков");
+  CHECK(count(Lang::Ru, "block", 1, true) == "один блок");
+  CHECK(count(Lang::Ru, "position", 1, true) == "одно положение");
+  CHECK(count(Lang::Ru, "combination", 2, true) == "две комбинации");
+  CHECK(count(Lang::Ru, "block", 12, true) == "12 блоков");
+  CHECK(count(Lang::En, "block", 2, true) == "two blocks");
+  CHECK(count(Lang::En, "block", 1, true) == "one block");
+  CHECK(label(Lang::Ru, "parameters", 1) == "параметр");
+  CHECK(label(Lang::Ru, "parameters", 3) == "параметры");
+  CHECK(label(Lang::En, "parameters", 2) == "parameters");
+  CHECK_THROWS(noun(Lang::En, "no such noun", 1));
+}
+
+TEST_CASE("check figures translated with agreeing nouns", "[reports][language]") {
+  CHECK(check_detail(Lang::Ru, "1 direction, max |M v|/(|M||v|) = 1e-17") ==
+        "1 направление, max |M v|/(|M||v|) = 1e-17");
+  CHECK(check_detail(Lang::Ru, "2 directions, max |M v|/(|M||v|) = 0") == "2 направления, max |M v|/(|M||v|) = 0");
+  CHECK(check_detail(Lang::Ru, "1 combination, max |c.v|/(|c||v|) over numeric null directions = 3e-17") ==
+        "1 комбинация, max |c.v|/(|c||v|) по численным направлениям ядра = 3e-17");
+  CHECK(check_detail(Lang::Ru, "with 1 value instead of 2: rank 1 < 2") == "при 1 значении вместо 2: ранг 1 < 2");
+  CHECK(check_detail(Lang::Ru, "SVD rank 8 of 40 random positions (symbolic 8), sigma_min/sigma_max = 0.1") ==
+        "ранг по SVD 8 в 40 случайных положениях (символьный 8), sigma_min/sigma_max = 0.1");
+  CHECK(check_detail(Lang::En, "1 direction, max 0") == "1 direction, max 0");
+}
