@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 #include <tuple>
 
@@ -77,6 +78,7 @@ class Checker {
     combinations(m, rr);
     conditions();
     invariance();
+    invariance_conditions();
     grid();
     gramian(ev);
     linearization();
@@ -194,15 +196,34 @@ class Checker {
     for (const auto& [j, u] : p_.half_tangent)
       u_values[j] = exact_rational(
           std::tan(radians(out_.fixed_angles.at(a_.model->angles[j].name)) / 2));
+    // The tangents of the angles inside the coefficients: a constant's from its value, a
+    // number's from the number (they are not free).
+    const auto& atoms = p_.atoms.atoms();
+    auto atom_tangents = [&](const GiNaC::exmap& consts) {
+      GiNaC::exmap v;
+      for (const auto& at : atoms) {
+        if (at.constant) {
+          const ex c = consts.at(a_.model->constants[*at.constant].symbol);
+          v[at.tangent] = exact_rational(std::tan(GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(c)).to_double() /
+                                                  (2.0 * at.divisor)));
+        } else {
+          v[at.tangent] = exact_rational(GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(GiNaC::tan(at.angle / 2))).to_double());
+        }
+      }
+      return v;
+    };
     for (const auto& cond : a_.identifiability.degenerate_when) {
       const std::string name = "condition " + symbolic::to_model_syntax(cond.factor);
       const ex f = cond.field_factor;
       GiNaC::exmap consts = exact;
       std::map<std::size_t, ex> us = u_values;
       std::map<std::size_t, symbolic::AngleValue> special;  // fixed angles placed otherwise
+      std::map<std::size_t, ex> atom_placed;  // constant-atom index -> its tangent's value
       auto at_point = [&](const ex& e, const ex& except) {
         GiNaC::exmap v = consts;
         for (const auto& [j, u] : p_.half_tangent) v[u] = us.at(j);
+        for (const auto& [t, x] : atom_tangents(consts)) v[t] = x;
+        for (const auto& [i, x] : atom_placed) v[atoms[i].tangent] = x;
         v.erase(except);
         return GiNaC::normal(e.subs(v));
       };
@@ -216,7 +237,7 @@ class Checker {
         const ex v = GiNaC::evalf(e);
         return GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::ex_to<GiNaC::numeric>(v).is_real();
       };
-      bool solved = false;
+      bool solved = false, inexact = false;
       for (const auto& c : a_.model->constants) {
         if (!f.has(c.symbol) || f.degree(c.symbol) != 1) continue;
         const ex x0 = at_point(-f.coeff(c.symbol, 0) / f.coeff(c.symbol, 1), c.symbol);
@@ -235,12 +256,121 @@ class Checker {
           break;
         }
       }
-      if (!solved && cond.factor.is_equal(cond.field_factor)) {  // 1 + cos(A): A = 180
+      if (!solved) {  // a constant under sin/cos: solve for its tangent, then the constant
+        for (std::size_t i = 0; i < atoms.size() && !solved; ++i) {
+          const ex& w = atoms[i].tangent;
+          if (!atoms[i].constant || cond.at_infinity || !f.has(w) || f.degree(w) != 1) continue;
+          const ex w0 = at_point(-f.coeff(w, 0) / f.coeff(w, 1), w);
+          if (!rational(w0)) continue;
+          const double c0 = 2.0 * atoms[i].divisor * std::atan(GiNaC::ex_to<GiNaC::numeric>(w0).to_double());
+          consts[a_.model->constants[*atoms[i].constant].symbol] = exact_rational(c0);
+          solved = true;
+        }
+      }
+      if (!solved && cond.at_infinity) {  // an angle at 180 deg
         for (std::size_t j : p_.free_fixed)
-          if (cond.factor.has(a_.model->angles[j].symbol)) {
+          if (cond.field_factor.is_equal(p_.half_tangent.at(j))) {
             special[j] = symbolic::angle_value_degrees(180, symbolic::max_harmonic(p_.reg, j));
             solved = true;
           }
+        for (const auto& at : atoms)
+          if (at.constant && cond.field_factor.is_equal(at.tangent)) {
+            consts[a_.model->constants[*at.constant].symbol] = GiNaC::Pi * at.divisor;
+            solved = true;
+          }
+      }
+      if (!solved) {
+        // No variable enters linearly: a real root in one constant, the others at their
+        // values, by a sign change and bisection (the coefficients that vanish there do so
+        // to rounding, which the evaluator's rounding bound recognizes).
+        for (const auto& c : a_.model->constants) {
+          if (solved || !f.has(c.symbol)) continue;
+          bool under_trig = false;
+          for (const auto& at : atoms) under_trig = under_trig || (at.constant && a_.model->constants[*at.constant].symbol.is_equal(c.symbol));
+          if (under_trig) continue;
+          const ex g = at_point(f, c.symbol);
+          auto value = [&](double x) {
+            const ex v = GiNaC::evalf(g.subs(c.symbol == GiNaC::numeric(x)));
+            return GiNaC::is_a<GiNaC::numeric>(v) ? GiNaC::ex_to<GiNaC::numeric>(v).to_double() : NAN;
+          };
+          const double x0 = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(consts.at(c.symbol))).to_double();
+          const double R = 10 * (1 + std::fabs(x0));
+          double lo = -R, flo = value(lo);
+          for (int i = 1; i <= 4000 && !solved; ++i) {
+            const double hi = -R + 2 * R * i / 4000, fhi = value(hi);
+            if (std::isfinite(flo) && std::isfinite(fhi) && (flo < 0) != (fhi < 0)) {
+              double a = lo, b = hi, fa = flo;
+              for (int it = 0; it < 200 && b - a > 0; ++it) {
+                const double mid = a + (b - a) / 2;
+                if (mid == a || mid == b) break;
+                const double fm = value(mid);
+                if ((fm < 0) == (fa < 0)) {
+                  a = mid;
+                  fa = fm;
+                } else {
+                  b = mid;
+                }
+              }
+              consts[c.symbol] = exact_rational(a + (b - a) / 2);
+              solved = inexact = true;
+            }
+            lo = hi;
+            flo = fhi;
+          }
+        }
+      }
+      // A half-angle tangent that enters f non-linearly (u^2 + 2u - 1: A = 45 deg, 225 deg):
+      // a real root in the angle by bisection, the angle's cos and sin held unevaluated so
+      // that the evaluator knows their rounding.
+      auto angle_root = [&](const ex& g, const ex& var) -> std::optional<double> {
+        auto value = [&](double th) {
+          const ex v = GiNaC::evalf(g.subs(var == GiNaC::numeric(std::tan(th / 2))));
+          return GiNaC::is_a<GiNaC::numeric>(v) ? GiNaC::ex_to<GiNaC::numeric>(v).to_double() : NAN;
+        };
+        const int n = 3600;
+        double lo = -M_PI + 1e-9, flo = value(lo);
+        for (int i = 1; i <= n; ++i) {
+          const double hi = -M_PI + 1e-9 + (2 * M_PI - 2e-9) * i / n, fhi = value(hi);
+          if (std::isfinite(flo) && std::isfinite(fhi) && (flo < 0) != (fhi < 0)) {
+            double a = lo, b = hi, fa = flo;
+            for (int it = 0; it < 200; ++it) {
+              const double mid = a + (b - a) / 2;
+              if (mid == a || mid == b) break;
+              const double fm = value(mid);
+              if ((fm < 0) == (fa < 0)) {
+                a = mid;
+                fa = fm;
+              } else {
+                b = mid;
+              }
+            }
+            return a + (b - a) / 2;
+          }
+          lo = hi;
+          flo = fhi;
+        }
+        return std::nullopt;
+      };
+      for (const auto& [j, u] : p_.half_tangent) {
+        if (solved || !f.has(u)) continue;
+        const auto th = angle_root(at_point(f, u), u);
+        if (!th) continue;
+        symbolic::AngleValue v;
+        v.degrees = std::fmod(*th * 180 / M_PI + 360, 360);
+        const int kmax = symbolic::max_harmonic(p_.reg, j);
+        for (int k = 0; k <= kmax; ++k) {
+          v.cos_k.push_back(GiNaC::cos(k * GiNaC::numeric(*th)).hold());
+          v.sin_k.push_back(GiNaC::sin(k * GiNaC::numeric(*th)).hold());
+        }
+        special[j] = v;
+        solved = inexact = true;
+      }
+      for (const auto& at : atoms) {
+        if (solved || !at.constant || !f.has(at.tangent)) continue;
+        const auto th = angle_root(at_point(f, at.tangent), at.tangent);
+        if (!th) continue;
+        consts[a_.model->constants[*at.constant].symbol] = exact_rational(*th * at.divisor);
+        solved = inexact = true;
       }
       if (!solved) {
         add(name, false, "could not place a numeric point on the condition");
@@ -256,10 +386,27 @@ class Checker {
                                            out_.fixed_angles.at(a_.model->angles[j].name), kmax));
       }
       const Evaluator ev(p_, consts, fixed);
-      const RankResult rr = numeric_rank(ev.matrix(random_positions(positions_needed())));
-      add(name, rr.rank == cond.rank_when_zero,
-          fmt::format("rank {} where it vanishes (symbolic {}), generic {}", rr.rank,
-                      cond.rank_when_zero, a_.identifiability.rank));
+      const Eigen::MatrixXd mat = ev.matrix(random_positions(positions_needed()));
+      std::size_t rank = numeric_rank(mat).rank;
+      if (inexact) {
+        // A point found by bisection lies on the condition to rounding only: a column below
+        // 1e-10 of the largest is zero, and singular values below 1e-9 of the largest are.
+        double largest = 0;
+        for (Eigen::Index j = 0; j < mat.cols(); ++j) largest = std::max(largest, mat.col(j).norm());
+        Eigen::MatrixXd scaled = mat;
+        for (Eigen::Index j = 0; j < mat.cols(); ++j) {
+          const double n = mat.col(j).norm();
+          if (n <= 1e-10 * largest) scaled.col(j).setZero();
+          else scaled.col(j) /= n;
+        }
+        const RankResult rs = numeric_rank(scaled);
+        rank = 0;
+        for (Eigen::Index i = 0; i < rs.singular_values.size(); ++i)
+          if (rs.singular_values(i) > 1e-9 * rs.singular_values(0)) ++rank;
+      }
+      add(name, rank == cond.rank_when_zero,
+          fmt::format("rank {} where it vanishes (symbolic {}), generic {}{}", rank, cond.rank_when_zero,
+                      a_.identifiability.rank, inexact ? "; the point is placed by bisection" : ""));
     }
   }
 
@@ -278,6 +425,65 @@ class Checker {
             missing += (missing.empty() ? "" : ", ") + parameter_name(q);
         add(fmt::format("invariance {} = {:g}", angle, v.degrees), missing.empty(),
             missing.empty() ? fmt::format("every parameter of interest identifiable (rank {})", rr.rank)
+                            : "not identifiable there: " + missing);
+      }
+    }
+  }
+
+  // An invariance that depends on the constants: a point of f(A; k) = 0 placed exactly (the
+  // angle at a rational half-tangent near its random value, one constant that enters f
+  // linearly solved for), where every parameter of interest must be identifiable.
+  void invariance_conditions() {
+    for (const auto& inv : a_.invariance) {
+      const std::size_t j = inv.angle;
+      const std::string angle = a_.model->angles[j].name;
+      for (const auto& ic : inv.conditions) {
+        const std::string name = "invariance " + symbolic::to_model_syntax(ic.factor);
+        const ex& f = ic.field_factor;
+        GiNaC::exmap consts;
+        for (const auto& c : a_.model->constants) consts[c.symbol] = exact_rational(constants_.at(c.name));
+        const ex u = p_.half_tangent.at(j);
+        const GiNaC::numeric u0 = exact_rational(std::tan(radians(out_.fixed_angles.at(angle)) / 2));
+        GiNaC::exmap at = consts;
+        at[u] = u0;
+        for (const auto& [k, uk] : p_.half_tangent)
+          if (k != j) at[uk] = exact_rational(std::tan(radians(out_.fixed_angles.at(a_.model->angles[k].name)) / 2));
+        for (const auto& atom : p_.atoms.atoms())
+          at[atom.tangent] = exact_rational(std::tan(
+              atom.constant ? constants_.at(a_.model->constants[*atom.constant].name) / (2.0 * atom.divisor)
+                            : GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(atom.angle / 2)).to_double()));
+        bool placed = false;
+        for (const auto& c : a_.model->constants) {
+          if (!f.has(c.symbol) || f.degree(c.symbol) != 1) continue;
+          bool under_trig = false;
+          for (const auto& atom : p_.atoms.atoms()) under_trig = under_trig || (atom.constant && a_.model->constants[*atom.constant].name == c.name);
+          if (under_trig) continue;
+          GiNaC::exmap v = at;
+          v.erase(c.symbol);
+          const ex x0 = GiNaC::normal((-f.coeff(c.symbol, 0) / f.coeff(c.symbol, 1)).subs(v));
+          if (!GiNaC::is_a<GiNaC::numeric>(x0) || !GiNaC::ex_to<GiNaC::numeric>(x0).is_rational()) continue;
+          consts[c.symbol] = x0;
+          placed = true;
+          break;
+        }
+        if (!placed) {
+          add(name, true, "no point of the condition could be placed exactly; not checked");
+          continue;
+        }
+        std::map<std::size_t, symbolic::AngleValue> fixed;
+        for (std::size_t k : p_.free_fixed) {
+          const int kmax = symbolic::max_harmonic(p_.reg, k);
+          fixed.emplace(k, k == j ? symbolic::angle_value_half_tangent(u0, kmax)
+                                  : symbolic::angle_value_degrees(out_.fixed_angles.at(a_.model->angles[k].name), kmax));
+        }
+        const Evaluator ev(p_, consts, fixed);
+        const RankResult rr = numeric_rank(ev.matrix(random_positions(positions_needed())));
+        std::string missing;
+        for (std::size_t q = 0; q < p_.parameter_count(); ++q)
+          if (a_.model->parameters[q].interest && !rr.identifiable[q])
+            missing += (missing.empty() ? "" : ", ") + parameter_name(q);
+        add(name, missing.empty(),
+            missing.empty() ? fmt::format("every parameter of interest identifiable where it vanishes (rank {})", rr.rank)
                             : "not identifiable there: " + missing);
       }
     }

@@ -282,6 +282,16 @@ std::pair<double, double> value_and_magnitude(const ex& e, const GiNaC::exmap& v
     const double n = GiNaC::ex_to<GiNaC::numeric>(e.op(1)).to_double();
     return {std::pow(vb, n), std::pow(mb, n)};
   }
+  // sin and cos of an argument x carry the rounding of x: about eps (1 + |x|) absolutely
+  // (cos(pi/2) is 6e-17 in doubles, not a coefficient).
+  if (GiNaC::is_a<GiNaC::function>(e) && e.nops() == 1) {
+    const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+    if (name == "sin" || name == "cos") {
+      const auto [va, ma] = value_and_magnitude(e.op(0), values, file);
+      const double v = to_double(e, values, file);
+      return {v, std::max(std::fabs(v), 1 + std::fabs(ma))};
+    }
+  }
   const double v = to_double(e, values, file);
   return {v, std::fabs(v)};
 }

@@ -1,5 +1,7 @@
 #include "reports/json.h"
 
+#include <algorithm>
+
 #include "reports/format.h"
 #include "symbolic/printing.h"
 
@@ -102,8 +104,31 @@ Json analysis_json(const symbolic::Analysis& a, const numeric::NumericChecks* ch
       vals.push_back(degrees_json(x.degrees));
       approx = approx || x.approximated;
     }
+    // Values that depend on the constants: their degrees at the constants' values, and
+    // the condition on the angle beside them.
+    Json ics = Json::array();
+    std::vector<double> all;
+    for (const auto& x : v.values) all.push_back(x.degrees);
+    for (const auto& ic : v.conditions) {
+      Json d = Json::array();
+      for (double x : ic.degrees) {
+        d.push_back(degrees_json(x));
+        all.push_back(x);
+      }
+      Json c = {{"condition", to_model_syntax(ic.factor)}, {"degrees", d}};
+      if (!ic.closed_form.empty()) c["closed_form"] = ic.closed_form;
+      ics.push_back(c);
+    }
+    if (!v.conditions.empty()) {
+      std::sort(all.begin(), all.end());
+      vals = Json::array();
+      for (double x : all) vals.push_back(degrees_json(x));
+      e["condition"] = to_model_syntax(v.conditions.front().factor);
+      e["conditions"] = ics;
+    }
     e["values"] = vals;
     e["generic"] = v.generic;
+    e["none_proved"] = v.none_proved;
     if (!v.notes.empty()) e["notes"] = v.notes;
     inv.push_back(e);
   }
@@ -143,6 +168,14 @@ Json analysis_json(const symbolic::Analysis& a, const numeric::NumericChecks* ch
 
   // Beyond the fixed interface.
   j["conditions"] = conds;
+  Json joint = Json::array();
+  for (const auto& c : id.joint_conditions) {
+    Json fs = Json::array();
+    for (const auto& f : c.factors) fs.push_back(to_model_syntax(f));
+    joint.push_back({{"factors", fs}, {"rank_when_zero", c.rank_when_zero}});
+  }
+  j["joint_conditions"] = joint;
+  j["exact"] = id.exact;
   if (!id.notes.empty()) j["condition_notes"] = id.notes;
   Json g;
   g["per_angle"] = grid;

@@ -146,6 +146,11 @@ std::string analysis_text(const symbolic::Analysis& a, const numeric::NumericChe
       line(fmt::format("    {}{}: rank {}", to_model_syntax(c.factor), meaning, c.rank_when_zero));
     }
   }
+  for (const auto& c : id.joint_conditions) {
+    std::vector<std::string> fs;
+    for (const auto& f : c.factors) fs.push_back(to_model_syntax(f) + " = 0");
+    line(fmt::format("    jointly, {}: rank {}", list_text(fs), c.rank_when_zero));
+  }
   for (const auto& n : id.notes) line("  note: " + n);
   line(std::string("  parameters of interest: ") +
        (a.interest_identifiable ? "all identifiable" : "NOT all identifiable"));
@@ -161,11 +166,21 @@ std::string analysis_text(const symbolic::Analysis& a, const numeric::NumericChe
     for (const auto& x : v.values) vals.push_back(degrees_text(x.degrees));
     line("");
     line("Invariance");
-    if (vals.empty())
-      line(fmt::format("  no value of {} makes every parameter of interest identifiable", angle));
-    else
+    if (!vals.empty())
       line(fmt::format("  every parameter of interest is identifiable at {} = {} deg", angle,
                        list_text(vals)));
+    for (const auto& ic : v.conditions) {
+      std::vector<std::string> ds;
+      for (double d : ic.degrees) ds.push_back(degrees_text(d));
+      line(fmt::format("  every parameter of interest is identifiable where {} = 0{}{}", to_model_syntax(ic.factor),
+                       ic.closed_form.empty() ? "" : ": " + ic.closed_form,
+                       ds.empty() ? "" : fmt::format(" ({} = {} deg at the constants' values)", angle, list_text(ds))));
+    }
+    if (vals.empty() && v.conditions.empty())
+      line(v.none_proved
+               ? fmt::format("  no value of {} makes every parameter of interest identifiable (proved)", angle)
+               : fmt::format("  no value of {} was found that makes every parameter of interest "
+                             "identifiable; some could not be decided (see the notes)", angle));
     for (const auto& n : v.notes) line("  note: " + n);
   }
 
@@ -231,8 +246,9 @@ std::string analysis_text(const symbolic::Analysis& a, const numeric::NumericChe
   }
 
   line("");
-  line(fmt::format("Verdict: {} of {} parameters identifiable; parameters of interest {}.", yes.size(),
-                   m.parameters.size(), a.interest_identifiable ? "identifiable" : "NOT identifiable"));
+  line(fmt::format("Verdict: {} of {} parameters identifiable; parameters of interest {}.{}", yes.size(),
+                   m.parameters.size(), a.interest_identifiable ? "identifiable" : "NOT identifiable",
+                   id.exact ? "" : " NOT EXACT: see the notes (some conclusions could not be decided)."));
   return o;
 }
 

@@ -1,5 +1,6 @@
 add_library(harmonid_symbolic
   analysis.cpp
+  coefficient_field.cpp
   decomposition.cpp
   errors.cpp
   expression.cpp

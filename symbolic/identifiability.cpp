@@ -5,6 +5,9 @@
 #include <optional>
 #include <sstream>
 
+#include "symbolic/printing.h"
+#include "symbolic/random.h"
+
 namespace harmonid::symbolic {
 
 using GiNaC::ex;
@@ -55,6 +58,23 @@ ex point_condition(const ex& u0, const ex& A) {
   return (1 - c0 * GiNaC::cos(A) - s0 * GiNaC::sin(A)).expand();
 }
 
+// sin(A - A0) = 0 for the pair u0 = tan(A0/2), -1/u0: (1 - u0^2) sin A - 2 u0 cos A,
+// integer coefficients.
+ex opposite_pair_factor(const GiNaC::numeric& u0, const ex& A) {
+  GiNaC::numeric cs = 1 - u0 * u0, cc = -2 * u0;
+  const GiNaC::numeric l = GiNaC::lcm(cs.denom(), cc.denom());
+  cs = cs * l;
+  cc = cc * l;
+  const GiNaC::numeric g = GiNaC::gcd(cs, cc);
+  cs = cs / g;
+  cc = cc / g;
+  if (cc.is_negative() || (cc.is_zero() && cs.is_negative())) {
+    cs = -cs;
+    cc = -cc;
+  }
+  return (cc * GiNaC::cos(A) + cs * GiNaC::sin(A)).expand();
+}
+
 }  // namespace
 
 std::vector<std::vector<std::size_t>> components(const CoefficientMatrix& c, std::size_t np) {
@@ -96,14 +116,15 @@ ExMatrix restrict_columns(const ExMatrix& m, const std::vector<std::size_t>& col
 
 std::vector<ex> irreducible_factors(const ex& poly, const Problem& p) {
   std::vector<ex> out;
+  const std::vector<Problem::CircleVariable> circle = p.circle_variables();
   // 1 + u^2 (a row scale, so a frequent factor of minors) is dropped anyway: divide it out
   // exactly first, which lowers the degree that factor() works on.
   ex num = GiNaC::normal(poly).numer().expand();
-  for (const auto& [j, u] : p.half_tangent) {
+  for (const auto& cv : circle) {
     if (!num.info(GiNaC::info_flags::rational_polynomial)) break;  // e.g. sqrt(3) in it
-    const ex circle = 1 + u * u;
+    const ex circle_poly = 1 + cv.tangent * cv.tangent;
     ex q;
-    while (!GiNaC::is_a<GiNaC::numeric>(num) && GiNaC::divide(num, circle, q)) num = q.expand();
+    while (!GiNaC::is_a<GiNaC::numeric>(num) && GiNaC::divide(num, circle_poly, q)) num = q.expand();
   }
   const ex f = GiNaC::factor(num);
   std::vector<ex> parts;
@@ -114,10 +135,10 @@ std::vector<ex> irreducible_factors(const ex& poly, const Problem& p) {
   for (ex part : parts) {
     if (GiNaC::is_a<GiNaC::power>(part)) part = part.op(0);
     if (GiNaC::is_a<GiNaC::numeric>(part)) continue;
-    bool circle = false;  // 1 + u^2
-    for (const auto& [j, u] : p.half_tangent)
-      if (same_up_to_constant(part, 1 + u * u)) circle = true;
-    if (circle) continue;
+    bool on_circle = false;  // 1 + u^2
+    for (const auto& cv : circle)
+      if (same_up_to_constant(part, 1 + cv.tangent * cv.tangent)) on_circle = true;
+    if (on_circle) continue;
     bool dup = false;
     for (const ex& o : out)
       if (same_up_to_constant(o, part)) dup = true;
@@ -125,6 +146,202 @@ std::vector<ex> irreducible_factors(const ex& poly, const Problem& p) {
   }
   return out;
 }
+
+std::optional<std::size_t> rank_where_zero(const ExMatrix& m, std::size_t ncols, std::size_t rank,
+                                           const ex& f, const Problem& p) {
+  const std::vector<ex> symbols = p.field_symbols();
+  ex x;
+  try {
+    if (linear_symbol(f, symbols, x)) {
+      const ex x0 = GiNaC::normal(-f.coeff(x, 0) / f.coeff(x, 1));
+      ExMatrix ms = m;
+      for (auto& row : ms)
+        for (auto& entry : row) entry = entry.subs(x == x0);
+      // On f = 0 the rank is at most `rank`; a point of f = 0 where it is still `rank`
+      // proves that f is no condition, without normalizing the matrix.
+      if (rank_lower_bound(ms, ncols) >= rank) return rank;
+      for (auto& row : ms)
+        for (auto& entry : row) entry = GiNaC::normal(entry);
+      return exact_rank(ms, ncols);
+    }
+    // No variable enters linearly: eliminate over the function field of f = 0, in the
+    // variable of lowest degree.
+    int best = 0;
+    for (const ex& s : symbols) {
+      if (!f.has(s)) continue;
+      const int d = f.degree(s);
+      if (d > 0 && (best == 0 || d < best)) {
+        best = d;
+        x = s;
+      }
+    }
+    if (best == 0) return std::nullopt;
+    return rank_on_hypersurface(m, ncols, f, x);
+  } catch (const std::exception&) {
+    return std::nullopt;  // an irrational number GiNaC's polynomial division refuses
+  }
+}
+
+namespace {
+
+// Whether a polynomial in the tangents of numbers alone (t of 34.25 deg) vanishes at their
+// values: evaluated with 60 digits, against the magnitude of its terms. Returns false when it
+// is clearly non-zero, true when it vanishes to 40 digits (not a proof: undecided).
+bool vanishes_at_numbers(const ex& f, const Problem& p) {
+  GiNaC::exmap v;
+  for (const auto& a : p.atoms.atoms())
+    if (!a.constant) v[a.tangent] = GiNaC::tan(a.angle / 2);
+  const long saved = GiNaC::Digits;
+  GiNaC::Digits = 60;
+  const ex e = f.expand();
+  GiNaC::numeric value = 0, magnitude = 0;
+  bool ok = true;
+  auto add_term = [&](const ex& t) {
+    const ex n = GiNaC::evalf(t.subs(v));
+    if (!GiNaC::is_a<GiNaC::numeric>(n)) {
+      ok = false;
+      return;
+    }
+    value += GiNaC::ex_to<GiNaC::numeric>(n);
+    magnitude += GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(n));
+  };
+  if (GiNaC::is_a<GiNaC::add>(e))
+    for (std::size_t i = 0; i < e.nops(); ++i) add_term(e.op(i));
+  else
+    add_term(e);
+  const bool zero = ok && GiNaC::abs(value) <= magnitude * GiNaC::numeric(1, 10).power(40);
+  GiNaC::Digits = saved;
+  return zero || !ok;
+}
+
+// Whether the polynomial takes both signs at real points (sampled). An irreducible
+// polynomial has a real zero set of codimension one exactly when it changes sign; one that
+// does not (U_N^2 + U_L^2) vanishes only on a set of higher codimension, which the joint
+// conditions cover, and is no condition by itself.
+bool changes_sign(const ex& f, const std::vector<ex>& symbols) {
+  harmonid::Random rnd(0x5eed);
+  bool pos = false, neg = false;
+  for (int i = 0; i < 400 && !(pos && neg); ++i) {
+    GiNaC::exmap v;
+    for (const ex& s : symbols)
+      if (f.has(s)) v[s] = GiNaC::numeric(static_cast<long>(rnd.between(-4000, 4000)), 1000);
+    const ex x = GiNaC::evalf(f.subs(v));
+    if (!GiNaC::is_a<GiNaC::numeric>(x) || !GiNaC::ex_to<GiNaC::numeric>(x).is_real()) return true;
+    const GiNaC::numeric n = GiNaC::ex_to<GiNaC::numeric>(x);
+    if (n.is_positive()) pos = true;
+    if (n.is_negative()) neg = true;
+  }
+  return pos && neg;
+}
+
+bool only_numbers(const ex& f, const Problem& p) {
+  for (const auto& c : p.model->constants)
+    if (f.has(c.symbol)) return false;
+  for (const auto& [j, u] : p.half_tangent)
+    if (f.has(u)) return false;
+  for (const auto& a : p.atoms.atoms())
+    if (a.constant && f.has(a.tangent)) return false;
+  return true;
+}
+
+// The field rows at the tangent w = infinity (its angle at 180 deg): row r of C is
+// field_r / scale_r; both are polynomials in w and C is bounded in w, so the limit is the
+// coefficient of w^deg(scale_r) in field_r over that of scale_r.
+ExMatrix at_infinity(const CoefficientMatrix& c, const ex& w) {
+  const GiNaC::symbol& s = GiNaC::ex_to<GiNaC::symbol>(w);
+  ExMatrix out;
+  for (std::size_t r = 0; r < c.field.size(); ++r) {
+    const ex scale = c.row_scale[r].expand();
+    const int D = scale.degree(s);
+    std::vector<ex> row;
+    for (const ex& e : c.field[r]) row.push_back(e.is_zero() ? ex(0) : e.expand().coeff(s, D));
+    out.push_back(std::move(row));
+  }
+  return out;
+}
+
+// Pairs of conditions: where both factors vanish the rank can fall below what either gives
+// alone. One factor is solved for a variable it has linearly; the other, on that
+// hypersurface, splits into the components of the intersection, and the rank on each is
+// rank_where_zero's; the generic rank on the intersection is the largest of them.
+void joint_conditions(const Problem& p, const std::vector<ExMatrix>& comp_matrix,
+                      Identifiability& out) {
+  const std::vector<ex> symbols = p.field_symbols();
+  const auto& conds = out.degenerate_when;
+  for (std::size_t i = 0; i < conds.size(); ++i)
+    for (std::size_t k = i + 1; k < conds.size(); ++k) {
+      if (conds[i].at_infinity || conds[k].at_infinity) continue;
+      ex f1 = conds[i].field_factor, f2 = conds[k].field_factor, x;
+      if (expression_size(f2) < expression_size(f1)) std::swap(f1, f2);
+      if (!linear_symbol(f1, symbols, x)) {
+        std::swap(f1, f2);
+        if (!linear_symbol(f1, symbols, x)) continue;
+      }
+      const ex x0 = GiNaC::normal(-f1.coeff(x, 0) / f1.coeff(x, 1));
+      const ex g = GiNaC::normal(f2.subs(x == x0)).numer();
+      if (g.is_zero() || GiNaC::is_a<GiNaC::numeric>(g)) continue;  // no common point
+      // Each component h of the intersection on its own: where its rank is below what
+      // either condition gives alone, f1 = 0 and h = 0 is a joint condition.
+      for (const ex& h : irreducible_factors(g, p)) {
+        std::size_t total = 0;
+        bool decided = true;
+        for (std::size_t b = 0; b < comp_matrix.size() && decided; ++b) {
+          ExMatrix ms = comp_matrix[b];
+          for (auto& row : ms)
+            for (auto& e : row)
+              if (!e.is_zero()) e = GiNaC::normal(e.subs(x == x0)).numer();
+          const std::size_t n = out.components[b].size();
+          std::size_t r1 = out.component_rank[b];
+          if (rank_lower_bound(ms, n) < r1) r1 = exact_rank(ms, n);
+          const std::optional<std::size_t> r = rank_where_zero(ms, n, r1, h, p);
+          if (!r)
+            decided = false;
+          else
+            total += *r;
+        }
+        if (!decided) {
+          out.exact = false;
+          out.notes.push_back("not decided whether " + to_model_syntax(conds[i].factor) + " = 0 and " +
+                              to_model_syntax(conds[k].factor) + " = 0 together lower the rank further");
+          continue;
+        }
+        if (total >= std::min(conds[i].rank_when_zero, conds[k].rank_when_zero)) continue;
+        // The component as a second factor: the other condition itself where it is that
+        // component, else the factor h (in the variables left after solving f1).
+        const bool whole = proportional(h, GiNaC::normal(f2.subs(x == x0)).numer());
+        JointCondition j;
+        const ex first = f1.is_equal(conds[i].field_factor) ? conds[i].factor : conds[k].factor;
+        ex second = whole ? (f1.is_equal(conds[i].field_factor) ? conds[k].factor : conds[i].factor)
+                          : factor_to_trig(h, p);
+        // A point u0 of one angle: with its opposite -1/u0 the pair sin(A - A0) = 0.
+        for (const auto& cv : p.circle_variables()) {
+          const ex& u = cv.tangent;
+          if (whole || !h.has(u) || h.degree(u) != 1) continue;
+          const ex root = GiNaC::normal(-h.coeff(u, 0) / h.coeff(u, 1));
+          if (!GiNaC::is_a<GiNaC::numeric>(root)) continue;
+          const GiNaC::numeric u0 = GiNaC::ex_to<GiNaC::numeric>(root);
+          const ex opposite = u0.is_zero() ? ex(0) : ex(u + 1 / u0);
+          bool paired = false;
+          for (const ex& h2 : irreducible_factors(g, p))
+            if (!u0.is_zero() && proportional(h2, (u * u0 + 1).expand())) paired = true;
+          (void)opposite;
+          if (paired) second = opposite_pair_factor(u0.is_negative() || u0 > 1 ? -1 / u0 : u0, cv.angle);
+        }
+        j.factors = {first, second};
+        j.field_factors = {f1, h};
+        j.rank_when_zero = total;
+        bool dup = false;
+        for (const auto& o : out.joint_conditions)
+          if (o.rank_when_zero == j.rank_when_zero && o.factors.size() == 2 &&
+              ((to_model_syntax(o.factors[0]) == to_model_syntax(first) && to_model_syntax(o.factors[1]) == to_model_syntax(second)) ||
+               (to_model_syntax(o.factors[1]) == to_model_syntax(first) && to_model_syntax(o.factors[0]) == to_model_syntax(second))))
+            dup = true;
+        if (!dup) out.joint_conditions.push_back(j);
+      }
+    }
+}
+
+}  // namespace
 
 Identifiability identify(const Problem& p, const CoefficientMatrix& c, bool conditions) {
   const std::size_t np = p.parameter_count();
@@ -149,9 +366,12 @@ Identifiability identify(const Problem& p, const CoefficientMatrix& c, bool cond
   };
   std::vector<Candidate> candidates;
   const std::vector<ex> symbols = p.field_symbols();
+  std::vector<ExMatrix> comp_matrix;
+  for (const auto& comp : out.components) comp_matrix.push_back(restrict_columns(c.field, comp));
 
-  for (const auto& comp : out.components) {
-    const ExMatrix m = restrict_columns(c.field, comp);
+  for (std::size_t k = 0; k < out.components.size(); ++k) {
+    const auto& comp = out.components[k];
+    const ExMatrix& m = comp_matrix[k];
     const Echelon e = echelon(m, comp.size());
     out.rank += e.rank;
     out.component_rank.push_back(e.rank);
@@ -184,38 +404,56 @@ Identifiability identify(const Problem& p, const CoefficientMatrix& c, bool cond
       for (std::size_t i : hidden) cols.push_back(comp[i]);
       for (const auto& v : combos) out.combinations.push_back(to_combination(v, cols, p));
     }
+    // A model with angles given by numbers without a closed form treats their tangents as
+    // transcendental; the rank holds at the true values unless the pivot minor vanishes
+    // there.
+    if (!p.atoms.empty() && e.rank > 0) {
+      for (const ex& f : irreducible_factors(e.minor, p))
+        if (only_numbers(f, p) && vanishes_at_numbers(f, p)) {
+          out.exact = false;
+          out.notes.push_back("the rank " + std::to_string(e.rank) + " of the block of " +
+                              p.model->parameters[comp[0]].name +
+                              " is not certified at the angles' values: " +
+                              to_model_syntax(factor_to_trig(f, p)) + " vanishes there to 40 digits");
+        }
+    }
     if (!conditions || e.rank == 0) continue;
     for (const ex& f : irreducible_factors(e.minor, p)) {
+      if (only_numbers(f, p)) continue;  // a number, not a condition on the constants
+      ex lin;
+      if (!linear_symbol(f, symbols, lin) && !changes_sign(f, symbols)) {
+        const std::string note = to_model_syntax(factor_to_trig(f, p)) +
+                                 " = 0 has no real solutions of codimension one (it does not change "
+                                 "sign), so it is no condition by itself";
+        if (std::find(out.notes.begin(), out.notes.end(), note) == out.notes.end()) out.notes.push_back(note);
+        continue;
+      }
       Candidate* cand = nullptr;
-      for (auto& k : candidates)
-        if (same_up_to_constant(k.factor, f)) cand = &k;
+      for (auto& kk : candidates)
+        if (same_up_to_constant(kk.factor, f)) cand = &kk;
       if (!cand) {
         candidates.push_back({f, 0, true});
         cand = &candidates.back();
       }
-      ex x;
-      if (!linear_symbol(f, symbols, x)) {
+      const std::optional<std::size_t> r0 = rank_where_zero(m, comp.size(), e.rank, f, p);
+      if (!r0) {
         cand->decided = false;
         continue;
       }
-      const ex x0 = GiNaC::normal(-f.coeff(x, 0) / f.coeff(x, 1));
-      ExMatrix ms = m;
-      for (auto& row : ms)
-        for (auto& entry : row) entry = entry.subs(x == x0);
-      // On f = 0 the rank is at most e.rank; a point of f = 0 where it is still e.rank
-      // proves that f is no condition, without normalizing the matrix.
-      if (rank_lower_bound(ms, comp.size()) >= e.rank) continue;
-      for (auto& row : ms)
-        for (auto& entry : row) entry = GiNaC::normal(entry);
-      const std::size_t r0 = exact_rank(ms, comp.size());
-      cand->drop += e.rank - r0;
+      cand->drop += e.rank - *r0;
     }
+  }
+  for (const auto& o : p.atoms.opaque()) {
+    out.exact = false;
+    out.notes.push_back(o + " is treated as a quantity independent of the constants: the rank "
+                            "may be overestimated");
   }
 
   // A factor u - u0 in one half-angle tangent alone is the single angle A0; u = infinity,
   // the angle 180 deg, lies outside the half-angle chart and is tested directly.
+  const std::vector<Problem::CircleVariable> circle = p.circle_variables();
   struct Point {
-    std::size_t angle;
+    std::size_t var;
     std::optional<GiNaC::numeric> u0;  // none: 180 deg
     std::size_t rank;
     ex field_factor;
@@ -223,19 +461,21 @@ Identifiability identify(const Problem& p, const CoefficientMatrix& c, bool cond
   std::vector<Point> points;
   for (const auto& k : candidates) {
     if (!k.decided) {
-      out.notes.push_back("not decided whether " + text_of(field_to_trig(k.factor, p)) +
-                          " = 0 lowers the rank (no variable enters it linearly)");
+      out.exact = false;
+      out.notes.push_back("not decided whether " + to_model_syntax(factor_to_trig(k.factor, p)) +
+                          " = 0 lowers the rank");
       continue;
     }
     if (k.drop == 0) continue;
     bool point = false;
-    for (const auto& [j, u] : p.half_tangent) {
+    for (std::size_t v = 0; v < circle.size() && !point; ++v) {
+      const ex& u = circle[v].tangent;
       bool only_u = k.factor.degree(u) == 1;
       for (const auto& s : symbols)
         if (!s.is_equal(u) && k.factor.has(s)) only_u = false;
       const ex root = only_u ? GiNaC::normal(-k.factor.coeff(u, 0) / k.factor.coeff(u, 1)) : ex(0);
       if (only_u && GiNaC::is_a<GiNaC::numeric>(root)) {
-        points.push_back({j, GiNaC::ex_to<GiNaC::numeric>(root), out.rank - k.drop, k.factor});
+        points.push_back({v, GiNaC::ex_to<GiNaC::numeric>(root), out.rank - k.drop, k.factor});
         point = true;
       }
     }
@@ -243,16 +483,31 @@ Identifiability identify(const Problem& p, const CoefficientMatrix& c, bool cond
     Condition cond;
     cond.field_factor = k.factor;
     cond.rank_when_zero = out.rank - k.drop;
-    cond.factor = field_to_trig(k.factor, p);
+    cond.factor = factor_to_trig(k.factor, p);
     out.degenerate_when.push_back(cond);
   }
   if (conditions) {
-    for (std::size_t j : p.free_fixed) {
-      const Problem at180 = with_fixed_value(p, j, angle_value_degrees(180, max_harmonic(p.reg, j)));
-      const CoefficientMatrix c180 = coefficient_matrix(at180);
-      if (rank_lower_bound(c180.field, np) >= out.rank) continue;  // no drop at 180 deg
-      const std::size_t r = identify(at180, c180, false).rank;
-      if (r < out.rank) points.push_back({j, std::nullopt, r, 1 + GiNaC::cos(p.reg.angles[j])});
+    for (std::size_t v = 0; v < circle.size(); ++v) {
+      const auto& cv = circle[v];
+      if (cv.atom && !p.atoms.atoms()[*cv.atom].constant) continue;  // a number is not 180 deg
+      std::size_t r = 0;
+      if (cv.fixed_angle) {
+        const std::size_t j = *cv.fixed_angle;
+        const Problem at180 = with_fixed_value(p, j, angle_value_degrees(180, max_harmonic(p.reg, j)));
+        const CoefficientMatrix c180 = coefficient_matrix(at180);
+        if (rank_lower_bound(c180.field, np) >= out.rank) continue;  // no drop at 180 deg
+        r = identify(at180, c180, false).rank;
+      } else {
+        const ExMatrix inf = at_infinity(c, cv.tangent);
+        if (rank_lower_bound(inf, np) >= out.rank) continue;
+        for (const auto& comp : components(c, np)) {
+          ExMatrix mc = restrict_columns(inf, comp);
+          for (auto& row : mc)
+            for (auto& x : row) x = GiNaC::normal(x);
+          r += exact_rank(mc, comp.size());
+        }
+      }
+      if (r < out.rank) points.push_back({v, std::nullopt, r, cv.tangent});
     }
   }
   // Two opposite angles A0 and A0 + 180 deg (u0 and -1/u0) with the same rank are the one
@@ -262,11 +517,11 @@ Identifiability identify(const Problem& p, const CoefficientMatrix& c, bool cond
     if (used[i]) continue;
     used[i] = true;
     const Point& a = points[i];
-    const ex A = p.reg.angles[a.angle];
+    const ex A = circle[a.var].angle;
     std::optional<std::size_t> partner;
     for (std::size_t k = i + 1; k < points.size() && !partner; ++k) {
       const Point& b = points[k];
-      if (used[k] || b.angle != a.angle || b.rank != a.rank) continue;
+      if (used[k] || b.var != a.var || b.rank != a.rank) continue;
       const bool opposite =
           (a.u0 && b.u0 && !a.u0->is_zero() && *b.u0 == -1 / *a.u0) ||
           (a.u0 && !b.u0 && a.u0->is_zero()) || (!a.u0 && b.u0 && b.u0->is_zero());
@@ -275,22 +530,10 @@ Identifiability identify(const Problem& p, const CoefficientMatrix& c, bool cond
     Condition cond;
     cond.rank_when_zero = a.rank;
     cond.field_factor = a.u0 ? a.field_factor : points[partner.value_or(i)].field_factor;
+    cond.at_infinity = !a.u0 && !partner;
     if (partner) {
       used[*partner] = true;
-      // (1 - u0^2) sin A - 2 u0 cos A, from the finite one of the two.
-      const GiNaC::numeric u0 = a.u0 ? *a.u0 : *points[*partner].u0;
-      GiNaC::numeric cs = 1 - u0 * u0, cc = -2 * u0;
-      const GiNaC::numeric l = GiNaC::lcm(cs.denom(), cc.denom());
-      cs = cs * l;
-      cc = cc * l;
-      const GiNaC::numeric g = GiNaC::gcd(cs, cc);
-      cs = cs / g;
-      cc = cc / g;
-      if (cc.is_negative() || (cc.is_zero() && cs.is_negative())) {
-        cs = -cs;
-        cc = -cc;
-      }
-      cond.factor = (cc * GiNaC::cos(A) + cs * GiNaC::sin(A)).expand();
+      cond.factor = opposite_pair_factor(a.u0 ? *a.u0 : *points[*partner].u0, A);
     } else {
       cond.factor = a.u0 ? point_condition(*a.u0, A) : ex(1 + GiNaC::cos(A));
     }
@@ -298,6 +541,7 @@ Identifiability identify(const Problem& p, const CoefficientMatrix& c, bool cond
   }
   std::sort(out.degenerate_when.begin(), out.degenerate_when.end(),
             [](const Condition& a, const Condition& b) { return text_of(a.factor) < text_of(b.factor); });
+  if (conditions) joint_conditions(p, comp_matrix, out);
   return out;
 }
 

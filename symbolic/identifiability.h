@@ -17,6 +17,7 @@
 
 #include <ginac/ginac.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,16 @@ struct Condition {
   GiNaC::ex factor;        ///< in the constants and fixed angles
   GiNaC::ex field_factor;  ///< the same in the constants and half-angle tangents
   std::size_t rank_when_zero = 0;
+  bool at_infinity = false;  ///< an angle at 180 deg (its half-angle tangent infinite):
+                             ///< field_factor is then the tangent itself
+};
+
+/// Two conditions that hold together and lower the rank below what either gives alone
+/// (U_N = 0 and U_L = 0: no Earth rate at all).
+struct JointCondition {
+  std::vector<GiNaC::ex> factors;        ///< in the constants and fixed angles
+  std::vector<GiNaC::ex> field_factors;
+  std::size_t rank_when_zero = 0;
 };
 
 struct Identifiability {
@@ -41,7 +52,11 @@ struct Identifiability {
   std::vector<Combination> null_space;
   std::vector<Combination> combinations;
   std::vector<Condition> degenerate_when;
-  std::vector<std::string> notes;             ///< candidates that could not be decided
+  std::vector<JointCondition> joint_conditions;
+  std::vector<std::string> notes;             ///< what could not be decided exactly
+  /// Every conclusion is exact: no quantity was treated as independent of the constants
+  /// without being so (CoefficientField::opaque) and every candidate condition was decided.
+  bool exact = true;
   std::vector<std::vector<std::size_t>> components;  ///< parameter sets of C's blocks
   std::vector<std::size_t> component_rank;           ///< rank of C on each of them
 };
@@ -53,6 +68,11 @@ std::vector<std::vector<std::size_t>> components(const CoefficientMatrix& c, std
 ExMatrix restrict_columns(const ExMatrix& m, const std::vector<std::size_t>& cols);
 
 Identifiability identify(const Problem& p, const CoefficientMatrix& c, bool conditions = true);
+
+/// The rank of `m` (the field rows of one component, `ncols` columns, generic rank `rank`)
+/// where the irreducible polynomial f vanishes, exactly; empty when it cannot be decided.
+std::optional<std::size_t> rank_where_zero(const ExMatrix& m, std::size_t ncols, std::size_t rank,
+                                           const GiNaC::ex& f, const Problem& p);
 
 /// The irreducible non-constant factors of a polynomial, without multiplicity and without
 /// 1 + u^2 (never zero for a real angle).

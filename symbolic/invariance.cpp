@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <optional>
 
 #include "symbolic/printing.h"
 
@@ -37,10 +39,147 @@ bool interest_identifiable(const Problem& p, const Identifiability& id) {
   return true;
 }
 
+namespace {
+
+// f(u) * cos(A/2)^D at A (radians), for the polynomial f of degree D in u = tan(A/2) with the
+// constants at their values: bounded, and zero exactly where f is (A = 180 deg aside).
+double homogeneous_value(const std::vector<double>& coef, double A) {
+  const int D = static_cast<int>(coef.size()) - 1;
+  const double c = std::cos(A / 2), s = std::sin(A / 2);
+  double v = 0;
+  for (int k = 0; k <= D; ++k) v += coef[k] * std::pow(s, k) * std::pow(c, D - k);
+  return v;
+}
+
+// The zeros in [0, 360) deg of f(tan(A/2)) (180 deg is tested exactly elsewhere): sign
+// changes on a fine grid, refined by bisection, and grazing minima (a double root).
+std::vector<double> zeros_degrees(const std::vector<double>& coef) {
+  std::vector<double> out;
+  const int n = 7200;
+  auto h = [&](double deg) { return homogeneous_value(coef, deg * M_PI / 180); };
+  double scale = 0;
+  for (double c : coef) scale = std::max(scale, std::fabs(c));
+  if (scale == 0) return out;
+  auto add = [&](double d) {
+    d = std::fmod(d + 360.0, 360.0);
+    if (std::fabs(d - 180) < 1e-9) return;
+    for (double o : out)
+      if (std::fabs(o - d) < 1e-7) return;
+    out.push_back(d);
+  };
+  double prev = h(-180);
+  for (int i = 1; i <= n; ++i) {
+    const double a = -180 + 360.0 * (i - 1) / n, b = -180 + 360.0 * i / n;
+    const double cur = h(b);
+    if (cur == 0) {
+      add(b);
+    } else if ((prev < 0) != (cur < 0) && prev != 0) {
+      double lo = a, hi = b, flo = prev;
+      for (int it = 0; it < 200 && hi - lo > 1e-13; ++it) {
+        const double mid = (lo + hi) / 2, fm = h(mid);
+        if ((fm < 0) == (flo < 0)) {
+          lo = mid;
+          flo = fm;
+        } else {
+          hi = mid;
+        }
+      }
+      add((lo + hi) / 2);
+    } else if (i > 1 && i < n) {
+      // A local minimum of |h| that touches zero.
+      const double next = h(b + 360.0 / n);
+      if (std::fabs(cur) < std::fabs(prev) && std::fabs(cur) < std::fabs(next) &&
+          std::fabs(cur) < 1e-9 * scale) {
+        double lo = a, hi = b + 360.0 / n;
+        for (int it = 0; it < 200; ++it) {  // golden-section search on |h|
+          const double m1 = lo + (hi - lo) * 0.381966, m2 = hi - (hi - lo) * 0.381966;
+          if (std::fabs(h(m1)) < std::fabs(h(m2))) hi = m2; else lo = m1;
+        }
+        if (std::fabs(h((lo + hi) / 2)) < 1e-12 * scale) add((lo + hi) / 2);
+      }
+    }
+    prev = cur;
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// "A = atan2(y, x) + k*180 deg" or "A = atan2(y, x) +- acos(c) + k*360 deg" for a factor
+// a + b cos A + c sin A; empty for higher harmonics.
+std::string closed_form(const ex& trig, const ex& A, const std::string& name) {
+  const ex e = trig.expand();
+  const ex cA = GiNaC::cos(A), sA = GiNaC::sin(A);
+  const ex b = e.coeff(cA, 1), c = e.coeff(sA, 1);
+  const ex a = (e - b * cA - c * sA).expand();
+  if (a.has(A) || b.has(A) || c.has(A) || (b.is_zero() && c.is_zero())) return "";
+  if (a.is_zero()) {
+    // b cos A + c sin A = 0: tan A = -b/c.
+    ex y = -b, x = c;
+    const ex lead = GiNaC::is_a<GiNaC::add>(y) ? y.op(0) : y;
+    if (GiNaC::is_a<GiNaC::numeric>(lead) ? GiNaC::ex_to<GiNaC::numeric>(lead).is_negative()
+        : (GiNaC::is_a<GiNaC::mul>(lead) && GiNaC::is_a<GiNaC::numeric>(lead.op(lead.nops() - 1)) &&
+           GiNaC::ex_to<GiNaC::numeric>(lead.op(lead.nops() - 1)).is_negative())) {
+      y = -y;
+      x = -x;
+    }
+    return name + " = atan2(" + to_model_syntax(y) + ", " + to_model_syntax(x) + ") + k*180 deg";
+  }
+  if (c.is_zero())  // a + b cos A = 0
+    return name + " = +-acos(" + to_model_syntax((-a / b).normal()) + ") + k*360 deg";
+  if (b.is_zero())  // a + c sin A = 0
+    return name + " = asin(" + to_model_syntax((-a / c).normal()) + ") or 180 deg - asin(" +
+           to_model_syntax((-a / c).normal()) + ")";
+  return name + " = atan2(" + to_model_syntax(c) + ", " + to_model_syntax(b) + ") +- acos(" +
+         to_model_syntax((-a).expand()) + "/sqrt(" + to_model_syntax((b * b + c * c).expand()) +
+         ")) + k*360 deg";
+}
+
+// Whether every parameter of interest is identifiable on f = 0 (exactly; empty: undecided).
+std::optional<bool> interest_on(const Problem& p, const CoefficientMatrix& c, const Identifiability& id,
+                                const ex& f) {
+  for (std::size_t k = 0; k < id.components.size(); ++k) {
+    const auto& comp = id.components[k];
+    bool interesting = false;
+    for (std::size_t q : comp) interesting = interesting || p.model->parameters[q].interest;
+    if (!interesting) continue;
+    const ExMatrix m = restrict_columns(c.field, comp);
+    const auto r = rank_where_zero(m, comp.size(), id.component_rank[k], f, p);
+    if (!r) return std::nullopt;
+    for (std::size_t i = 0; i < comp.size(); ++i) {
+      if (!p.model->parameters[comp[i]].interest) continue;
+      std::vector<std::size_t> rest;
+      for (std::size_t kk : comp)
+        if (kk != comp[i]) rest.push_back(kk);
+      const ExMatrix mr = restrict_columns(c.field, rest);
+      const std::size_t generic = exact_rank(mr, rest.size());
+      const auto rr = rank_where_zero(mr, rest.size(), generic, f, p);
+      if (!rr) return std::nullopt;
+      if (*rr != *r - 1) return false;
+    }
+  }
+  // A parameter of interest with a zero regressor never becomes identifiable.
+  for (std::size_t q = 0; q < p.parameter_count(); ++q) {
+    if (!p.model->parameters[q].interest) continue;
+    bool in = false;
+    for (const auto& comp : id.components) in = in || std::find(comp.begin(), comp.end(), q) != comp.end();
+    if (!in) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 std::vector<Invariance> invariance(const Problem& p, const CoefficientMatrix& c,
                                    const Identifiability& id) {
   std::vector<Invariance> out;
   const std::size_t np = p.parameter_count();
+  std::map<std::string, double> values;
+  bool have_values = true;
+  try {
+    values = p.model->constant_values();
+  } catch (const InputError&) {
+    have_values = false;
+  }
   for (std::size_t j : p.free_fixed) {
     Invariance inv;
     inv.angle = j;
@@ -52,7 +191,9 @@ std::vector<Invariance> invariance(const Problem& p, const CoefficientMatrix& c,
     const GiNaC::realsymbol& u = p.half_tangent.at(j);
     const std::vector<ex> symbols = p.field_symbols();
     std::vector<GiNaC::numeric> candidates;
+    std::vector<ex> factors;  // candidates that are not a rational point
     bool hopeless = false;
+    bool undecided = false;
     for (std::size_t q = 0; q < np; ++q) {
       if (!p.model->parameters[q].interest || id.identifiable[q]) continue;
       const std::vector<std::size_t>* comp = nullptr;
@@ -67,20 +208,22 @@ std::vector<Invariance> invariance(const Problem& p, const CoefficientMatrix& c,
         if (k != q) rest.push_back(k);
       const Echelon e = echelon(restrict_columns(c.field, rest), rest.size());
       for (const ex& f : irreducible_factors(e.minor, p)) {
+        if (!f.has(u)) continue;
         bool only_u = true;
         for (const ex& s : symbols)
           if (!s.is_equal(u) && f.has(s)) only_u = false;
-        if (!only_u || !f.has(u)) continue;
-        if (f.degree(u) != 1) {
-          inv.notes.push_back("the values where " + to_model_syntax(field_to_trig(f, p)) +
-                              " = 0 were not checked (irrational)");
-          continue;
+        if (only_u && f.degree(u) == 1) {
+          const ex root = GiNaC::normal(-f.coeff(u, 0) / f.coeff(u, 1));
+          if (GiNaC::is_a<GiNaC::numeric>(root)) {
+            const auto r = GiNaC::ex_to<GiNaC::numeric>(root);
+            if (std::find(candidates.begin(), candidates.end(), r) == candidates.end())
+              candidates.push_back(r);
+            continue;
+          }
         }
-        const ex root = GiNaC::normal(-f.coeff(u, 0) / f.coeff(u, 1));
-        if (!GiNaC::is_a<GiNaC::numeric>(root)) continue;
-        const auto r = GiNaC::ex_to<GiNaC::numeric>(root);
-        if (std::find(candidates.begin(), candidates.end(), r) == candidates.end())
-          candidates.push_back(r);
+        bool dup = false;
+        for (const ex& g : factors) dup = dup || proportional(g, f);
+        if (!dup) factors.push_back(f);
       }
     }
     if (!hopeless) {
@@ -94,7 +237,47 @@ std::vector<Invariance> invariance(const Problem& p, const CoefficientMatrix& c,
       }
       std::sort(inv.values.begin(), inv.values.end(),
                 [](const AngleValue& a, const AngleValue& b) { return a.degrees < b.degrees; });
+      const ex A = p.reg.angles[j];
+      const std::string name = p.model->angles[j].name;
+      for (const ex& f : factors) {
+        const ex trig = factor_to_trig(f, p);
+        const std::optional<bool> ok = interest_on(p, c, id, f);
+        if (!ok) {
+          undecided = true;
+          inv.notes.push_back("not decided whether the parameters of interest are identifiable where " +
+                              to_model_syntax(trig) + " = 0");
+          continue;
+        }
+        if (!*ok) continue;
+        InvarianceCondition ic;
+        ic.field_factor = f;
+        ic.factor = trig;
+        ic.closed_form = closed_form(trig, A, name);
+        ic.at_values = have_values;
+        if (have_values) {
+          // f as a polynomial in u with the constants (and other tangents) at their values.
+          GiNaC::exmap at;
+          for (const auto& k : p.model->constants) at[k.symbol] = values.at(k.name);
+          for (const auto& a : p.atoms.atoms())
+            at[a.tangent] = a.constant ? GiNaC::tan(values.at(p.model->constants[*a.constant].name) / (2 * a.divisor))
+                                       : GiNaC::tan(a.angle / 2);
+          std::vector<double> coef;
+          bool finite = true;
+          for (int k = 0; k <= f.degree(u); ++k) {
+            const ex v = GiNaC::evalf(f.coeff(u, k).subs(at));
+            if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real()) {
+              finite = false;
+              break;
+            }
+            coef.push_back(GiNaC::ex_to<GiNaC::numeric>(v).to_double());
+          }
+          if (finite) ic.degrees = zeros_degrees(coef);
+          else ic.at_values = false;
+        }
+        inv.conditions.push_back(ic);
+      }
     }
+    inv.none_proved = hopeless || (!undecided && inv.values.empty() && inv.conditions.empty());
     out.push_back(inv);
   }
   return out;

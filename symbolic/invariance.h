@@ -16,11 +16,26 @@
 
 namespace harmonid::symbolic {
 
+/// Values of the angle that depend on the constants: the zeros of a factor f(A; k), where
+/// every parameter of interest is identifiable (confirmed exactly on the hypersurface f = 0,
+/// the constants generic), e.g. K1*cos(B) - K2*sin(B) = 0, tan(B) = K1/K2.
+struct InvarianceCondition {
+  GiNaC::ex factor;        ///< in the angle and the constants
+  GiNaC::ex field_factor;  ///< in the half-angle tangents and the constants
+  std::string closed_form; ///< "B = atan2(K1, K2) + k*180 deg", where it is solvable
+  std::vector<double> degrees;  ///< its zeros in [0, 360) at the constants' values
+  bool at_values = true;   ///< the constants' values were all known
+};
+
 struct Invariance {
   std::size_t angle = 0;
   bool generic = false;            ///< interest already identifiable for generic values
   std::vector<AngleValue> values;  ///< confirmed, in increasing degrees in [0, 360)
+  std::vector<InvarianceCondition> conditions;  ///< values that depend on the constants
   std::vector<std::string> notes;  ///< candidates that could not be confirmed exactly
+  /// No value exists (every candidate was refuted exactly); false when some could not be
+  /// decided.
+  bool none_proved = false;
 };
 
 std::vector<Invariance> invariance(const Problem& p, const CoefficientMatrix& c,

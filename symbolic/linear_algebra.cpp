@@ -95,6 +95,83 @@ bool residue(const GiNaC::numeric& q, std::uint64_t& out) {
 
 }  // namespace
 
+namespace {
+
+// The row, times one power of lc, reduced modulo f to degree < d in x.
+void reduce_row(std::vector<ex>& row, const ex& f, const GiNaC::symbol& x, int d, const ex& lc) {
+  int top = 0;
+  for (auto& e : row) {
+    if (e.is_zero()) continue;
+    e = e.expand();
+    top = std::max(top, e.degree(x) - d + 1);
+  }
+  if (top <= 0) return;
+  for (auto& e : row) {
+    if (e.is_zero()) continue;
+    const int deg = e.degree(x);
+    if (deg < d) {
+      e = (e * GiNaC::pow(lc, top)).expand();
+      continue;
+    }
+    // prem multiplies by lc^(deg - d + 1).
+    const ex r = GiNaC::prem(e, f, x);
+    e = (r * GiNaC::pow(lc, top - (deg - d + 1))).expand();
+  }
+  // A common numeric content is a unit: divide it out to keep the numbers small.
+  GiNaC::numeric g = 0;
+  for (const auto& e : row)
+    if (!e.is_zero()) g = GiNaC::gcd(g, e.integer_content());
+  if (g != 0 && g != 1)
+    for (auto& e : row)
+      if (!e.is_zero()) e = (e / g).expand();
+}
+
+}  // namespace
+
+std::size_t rank_on_hypersurface(const ExMatrix& a_in, std::size_t ncols, const ex& f_in,
+                                 const ex& x_in) {
+  const GiNaC::symbol& x = GiNaC::ex_to<GiNaC::symbol>(x_in);
+  const ex f = f_in.expand();
+  const int d = f.degree(x);
+  const ex lc = f.lcoeff(x);
+  ExMatrix a;
+  for (const auto& row_in : a_in) {
+    std::vector<ex> row;
+    bool nonzero = false;
+    for (const ex& e : row_in) {
+      ex n = e.is_zero() ? ex(0) : GiNaC::normal(e).numer();
+      row.push_back(n);
+    }
+    reduce_row(row, f, x, d, lc);
+    for (const ex& e : row) nonzero = nonzero || !e.is_zero();
+    if (nonzero) a.push_back(std::move(row));
+  }
+  std::size_t r = 0;
+  for (std::size_t c = 0; c < ncols && r < a.size(); ++c) {
+    std::size_t best = a.size(), best_size = 0;
+    for (std::size_t i = r; i < a.size(); ++i) {
+      if (a[i][c].is_zero()) continue;
+      const std::size_t s = expression_size(a[i][c]);
+      if (best == a.size() || s < best_size) {
+        best = i;
+        best_size = s;
+      }
+    }
+    if (best == a.size()) continue;
+    std::swap(a[r], a[best]);
+    const ex pivot = a[r][c];
+    for (std::size_t i = r + 1; i < a.size(); ++i) {
+      if (a[i][c].is_zero()) continue;
+      const ex m = a[i][c];
+      for (std::size_t j = 0; j < ncols; ++j) a[i][j] = (pivot * a[i][j] - m * a[r][j]).expand();
+      a[i][c] = 0;
+      reduce_row(a[i], f, x, d, lc);
+    }
+    ++r;
+  }
+  return r;
+}
+
 ModularPoint::ModularPoint(std::uint64_t seed) : gen_(seed) {}
 
 bool ModularPoint::eval(const ex& e, std::uint64_t& out) {

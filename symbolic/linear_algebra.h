@@ -67,6 +67,16 @@ std::size_t rank_lower_bound(const ExMatrix& a, std::size_t ncols);
 /// elimination.
 std::size_t rank_at_most(const ExMatrix& a, std::size_t ncols, std::size_t expected);
 
+/// The rank of `a` (polynomial entries) on the hypersurface f = 0, exactly, for f an
+/// irreducible polynomial of degree d >= 1 in the variable x: the rank over the field of
+/// rational functions on f = 0, in which x is algebraic of degree d over the other
+/// variables. Fraction-free elimination with every row reduced modulo f (pseudo-remainders
+/// in x, the whole row scaled by the same power of f's leading coefficient, a unit there);
+/// a reduced entry, of degree < d in x, is zero on f = 0 exactly when it is the zero
+/// polynomial.
+std::size_t rank_on_hypersurface(const ExMatrix& a, std::size_t ncols, const GiNaC::ex& f,
+                                 const GiNaC::ex& x);
+
 /// Size of an expression tree, to prefer simple pivots.
 std::size_t expression_size(const GiNaC::ex& e);
 

@@ -10,11 +10,6 @@ using GiNaC::ex;
 
 namespace {
 
-bool has_trig(const ex& e) {
-  return e.has(GiNaC::sin(GiNaC::wild())) || e.has(GiNaC::cos(GiNaC::wild())) ||
-         e.has(GiNaC::tan(GiNaC::wild()));
-}
-
 // The continued-fraction approximation of x to within tol.
 GiNaC::numeric rationalize(double x, double tol) {
   long long h0 = 0, h1 = 1, k0 = 1, k1 = 0;
@@ -90,27 +85,52 @@ AngleValue angle_value_degrees(double degrees, int max_k) {
   const ex a = r * GiNaC::Pi / 180;
   AngleValue v;
   v.degrees = degrees;
-  bool exact = true;
-  for (int k = 0; k <= max_k && exact; ++k) {
-    const ex c = GiNaC::cos(k * a), s = GiNaC::sin(k * a);
-    if (has_trig(c) || has_trig(s)) exact = false;
-    v.cos_k.push_back(c);
-    v.sin_k.push_back(s);
+  v.exact_degrees = r;
+  for (int k = 0; k <= max_k; ++k) {
+    v.cos_k.push_back(GiNaC::cos(k * a));
+    v.sin_k.push_back(GiNaC::sin(k * a));
   }
-  if (exact) return v;
-  const double half = std::fmod(degrees, 360.0) * M_PI / 360.0;
-  AngleValue approx = angle_value_half_tangent(rationalize(std::tan(half), 1e-13), max_k);
-  approx.degrees = degrees;
-  approx.approximated = true;
-  return approx;
+  return v;
 }
 
 std::vector<ex> Problem::field_symbols() const {
   std::vector<ex> out;
   for (const auto& c : model->constants) out.push_back(c.symbol);
   for (const auto& [j, u] : half_tangent) out.push_back(u);
+  for (const auto& a : atoms.atoms()) out.push_back(a.tangent);
   return out;
 }
+
+std::vector<Problem::CircleVariable> Problem::circle_variables() const {
+  std::vector<CircleVariable> out;
+  for (const auto& [j, u] : half_tangent) out.push_back({u, reg.angles[j], j, std::nullopt});
+  for (std::size_t i = 0; i < atoms.atoms().size(); ++i)
+    out.push_back({atoms.atoms()[i].tangent, atoms.atoms()[i].angle, std::nullopt, i});
+  return out;
+}
+
+namespace {
+
+// Each coefficient that holds an angle of the field is brought to the field and back: zero
+// when it is zero (cos(eps)^2 + sin(eps)^2 - 1), otherwise the shorter of the two forms.
+void canonicalize_atoms(TrigPoly& f, const Problem& p) {
+  for (auto it = f.terms.begin(); it != f.terms.end();) {
+    if (!p.atoms.touches(it->second)) {
+      ++it;
+      continue;
+    }
+    const ex image = GiNaC::normal(p.atoms.to_field(it->second));
+    if (image.is_zero()) {
+      it = f.terms.erase(it);
+      continue;
+    }
+    const ex back = field_to_trig(image, p);
+    if (expression_size(back) < expression_size(it->second)) it->second = back;
+    ++it;
+  }
+}
+
+}  // namespace
 
 Problem prepare(const Model& model, const Regressors& reg,
                 const std::map<std::string, double>& fix_degrees) {
@@ -143,6 +163,17 @@ Problem prepare(const Model& model, const Regressors& reg,
       substitute(ch.known_form, j, v);
     }
     p.fixed.emplace(j, v);
+    if (v.exact_degrees) p.atoms.collect_degrees(*v.exact_degrees);
+  }
+  for (const auto& ch : p.reg.channels) {
+    for (const auto& f : ch.form)
+      for (const auto& [k, c] : f.terms) p.atoms.collect(c, model);
+    for (const auto& [k, c] : ch.known_form.terms) p.atoms.collect(c, model);
+  }
+  p.atoms.finalize(model);
+  for (auto& ch : p.reg.channels) {
+    for (auto& f : ch.form) canonicalize_atoms(f, p);
+    canonicalize_atoms(ch.known_form, p);
   }
   return p;
 }
@@ -156,6 +187,10 @@ Problem with_fixed_value(const Problem& src, std::size_t angle, const AngleValue
   p.free_fixed.erase(std::remove(p.free_fixed.begin(), p.free_fixed.end(), angle), p.free_fixed.end());
   p.half_tangent.erase(angle);
   p.fixed[angle] = v;
+  if (v.exact_degrees) {
+    p.atoms.collect_degrees(*v.exact_degrees);
+    p.atoms.finalize(*p.model);
+  }
   return p;
 }
 
@@ -199,7 +234,7 @@ CoefficientMatrix coefficient_matrix(const Problem& p) {
       for (const auto& [k, coef] : p.reg.channels[c].form[q].terms) {
         HarmonicKey kp;
         for (std::size_t j : p.program) kp.push_back(k[j]);
-        ex t = coef, f = coef;
+        ex t = coef, f = p.atoms.to_field(coef);
         for (std::size_t j : p.free_fixed) {
           t *= basis_function(k[j], angles[j]);
           f *= field_phi(j, k[j]);
@@ -272,7 +307,8 @@ const std::vector<TrigPoly>& half_angle_monomials(int D) {
 
 // p(u) of degree <= D as sum_k a_k sin(B)^k cos(B)^(D-k) with B = A/2, D even, written in
 // integer harmonics of A; `mono` from half_angle_monomials(D).
-ex homogenize(const ex& poly, const GiNaC::realsymbol& u, const std::vector<TrigPoly>& mono, const ex& A) {
+ex homogenize(const ex& poly, const GiNaC::symbol& u, const std::vector<TrigPoly>& mono, const ex& A,
+               bool half = false) {
   TrigPoly t;
   for (std::size_t k = 0; k < mono.size(); ++k) {
     const ex a = poly.coeff(u, static_cast<int>(k));
@@ -287,7 +323,8 @@ ex homogenize(const ex& poly, const GiNaC::realsymbol& u, const std::vector<Trig
   }
   canonicalize(t);
   ex out = 0;
-  for (const auto& [key, c] : t.terms) out += c * basis_function(key[0] / 2, A);
+  for (const auto& [key, c] : t.terms)
+    out += c * (half ? basis_function(key[0], A / 2) : basis_function(key[0] / 2, A));
   return out;
 }
 
@@ -295,13 +332,14 @@ ex homogenize(const ex& poly, const GiNaC::realsymbol& u, const std::vector<Trig
 
 ex field_to_trig(const ex& e, const Problem& p) {
   ex cur = GiNaC::normal(e);
-  for (const auto& [j, u] : p.half_tangent) {
+  for (const auto& cv : p.circle_variables()) {
+    const GiNaC::symbol& u = GiNaC::ex_to<GiNaC::symbol>(cv.tangent);
     if (!cur.has(u)) continue;
     const ex nd = GiNaC::normal(cur).numer_denom();
     const ex n = nd.op(0).expand(), d = nd.op(1).expand();
     int D = std::max(n.degree(u), d.degree(u));
     if (D % 2) ++D;
-    const ex A = p.reg.angles[j];
+    const ex A = cv.angle;
     const std::vector<TrigPoly>& mono = half_angle_monomials(D);
     const ex tn = homogenize(n, u, mono, A), td = homogenize(d, u, mono, A);
     cur = td.is_equal(1) ? tn : tn / td;
@@ -322,18 +360,40 @@ ex common_multiple(const ex& a, const ex& b) {
 
 }  // namespace
 
+ex factor_to_trig(const ex& f, const Problem& p) {
+  ex out = GiNaC::normal(f).numer().expand();
+  for (const auto& cv : p.circle_variables()) {
+    const GiNaC::symbol& u = GiNaC::ex_to<GiNaC::symbol>(cv.tangent);
+    const int D = out.degree(u);
+    if (D == 0) continue;
+    // f(u) cos(A/2)^D: of odd degree, a trigonometric polynomial in A/2 (an even power of
+    // cos(A/2) would add the zero A = 180 deg that f does not have).
+    out = homogenize(out, u, half_angle_monomials(D), cv.angle, D % 2 == 1).expand();
+  }
+  // A numeric factor is arbitrary: integer content 1.
+  if (out.info(GiNaC::info_flags::polynomial) || GiNaC::is_a<GiNaC::add>(out)) {
+    try {
+      const GiNaC::numeric g = out.integer_content();
+      if (!g.is_zero() && g != 1) out = (out / g).expand();
+    } catch (const std::exception&) {
+    }
+  }
+  return out;
+}
+
 std::vector<ex> vector_to_trig(const std::vector<ex>& v, const Problem& p) {
   ex den = 1;
   for (const ex& x : v) den = common_multiple(den, GiNaC::normal(x).denom());
   std::vector<ex> out;
   for (const ex& x : v) out.push_back(GiNaC::normal(x * den).expand());
-  for (const auto& [j, u] : p.half_tangent) {
+  for (const auto& cv : p.circle_variables()) {
+    const GiNaC::symbol& u = GiNaC::ex_to<GiNaC::symbol>(cv.tangent);
     int D = 0;
     for (const ex& x : out) D = std::max(D, x.degree(u));
     if (D == 0) continue;
     if (D % 2) ++D;
     const std::vector<TrigPoly>& mono = half_angle_monomials(D);
-    for (ex& x : out) x = homogenize(x, u, mono, p.reg.angles[j]);
+    for (ex& x : out) x = homogenize(x, u, mono, cv.angle);
   }
   // A common numeric factor is arbitrary: make the integer content 1.
   GiNaC::numeric g = 0;

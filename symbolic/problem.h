@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "symbolic/coefficient_field.h"
 #include "symbolic/harmonics.h"
 #include "symbolic/linear_algebra.h"
 #include "symbolic/model.h"
@@ -27,12 +28,17 @@ namespace harmonid::symbolic {
 /// cos(k A0), sin(k A0) for k = 0..max_k, exactly.
 struct AngleValue {
   double degrees = 0;
-  bool approximated = false;  ///< replaced by the nearest rational point of the unit circle
+  bool approximated = false;  ///< replaced by a nearby rational point of the unit circle
   std::vector<GiNaC::ex> cos_k, sin_k;
+  /// The value as an exact number of degrees, where it is one (from --fix, a program, a
+  /// model file); empty for a point placed by its half-angle tangent.
+  std::optional<GiNaC::numeric> exact_degrees;
 };
 
-/// Exact where GiNaC knows the value (multiples of 15 and 18 degrees among others);
-/// otherwise the rational point (1-u^2, 2u)/(1+u^2) with u within 1e-12 of tan(A0/2).
+/// Exact: the closed form where GiNaC knows one (multiples of 15 and 18 degrees among
+/// others), otherwise cos(k r pi), sin(k r pi) kept as such for r = degrees/180 (the degrees
+/// as the shortest rational within 1e-9), which the coefficient field writes through the
+/// tangent of the half angle. Never approximated.
 AngleValue angle_value_degrees(double degrees, int max_k);
 /// The point with half-angle tangent u0 (rational), exactly.
 AngleValue angle_value_half_tangent(const GiNaC::numeric& u0, int max_k);
@@ -44,10 +50,24 @@ struct Problem {
   std::vector<std::size_t> free_fixed;    ///< fixed angles left symbolic
   std::map<std::size_t, AngleValue> fixed;  ///< fixed angles with a value
   std::map<std::size_t, GiNaC::realsymbol> half_tangent;  ///< u for each free fixed angle
+  /// Angles inside the coefficients (constants under sin/cos, values without a closed
+  /// form) and their half-angle tangents.
+  CoefficientField atoms;
 
   std::size_t parameter_count() const { return model->parameters.size(); }
-  /// Every constant symbol, and u of each free fixed angle: the field's generators.
+  /// Every constant symbol, u of each free fixed angle, and the tangent of each atom: the
+  /// field's generators.
   std::vector<GiNaC::ex> field_symbols() const;
+
+  /// A half-angle tangent of the field and the angle it stands for.
+  struct CircleVariable {
+    GiNaC::ex tangent;
+    GiNaC::ex angle;                       ///< A, eps, beta/2, 137/720*Pi
+    std::optional<std::size_t> fixed_angle;  ///< a free fixed angle's index
+    std::optional<std::size_t> atom;       ///< an index into atoms.atoms()
+  };
+  /// Every half-angle tangent: the free fixed angles', then the atoms'.
+  std::vector<CircleVariable> circle_variables() const;
 };
 
 /// Prepares the model; `fix` maps fixed-angle names to degrees. Throws InputError for an
@@ -76,6 +96,10 @@ CoefficientMatrix coefficient_matrix(const Problem& p);
 /// A rational function of the half-angle tangents back to a trigonometric expression of
 /// the fixed angles (numerator and denominator each a trigonometric polynomial).
 GiNaC::ex field_to_trig(const GiNaC::ex& e, const Problem& p);
+
+/// A polynomial factor f of the half-angle tangents as a trigonometric polynomial with the
+/// same real zeros: f(u) cos(A/2)^deg f, in harmonics of A (even degree) or of A/2 (odd).
+GiNaC::ex factor_to_trig(const GiNaC::ex& f, const Problem& p);
 
 /// A vector of rational functions of the half-angle tangents, up to a common non-zero
 /// factor, as trigonometric polynomials of the fixed angles (denominators cleared first).

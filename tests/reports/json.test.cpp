@@ -45,7 +45,7 @@ TEST_CASE("analyze JSON at generic azimuth", "[reports][json]") {
   CHECK(j["fixed"].empty());
   CHECK(j["rank"] == 8);
   CHECK(j["interest_identifiable"] == false);
-  CHECK(j["invariance"] == reports::Json::parse(R"([{"angle": "A", "values": [90, 270], "generic": false}])"));
+  CHECK(j["invariance"] == reports::Json::parse(R"([{"angle": "A", "values": [90, 270], "generic": false, "none_proved": false}])"));
   const auto& combos = j["identifiable_combinations"];
   REQUIRE(combos.size() == 2);
   CHECK(combos[0] == reports::Json::parse(R"j({"w0": "1", "gP": "-U_N*cos(A)"})j"));
