@@ -174,6 +174,19 @@ const Table& table() {
                       "регрессоры которых в остальных случаях с ними совпадают."}},
       {"inv.none", {"No value of ${}$ makes every parameter of interest identifiable.",
                     "Ни при каком значении ${}$ не все оцениваемые параметры идентифицируемы."}},
+      {"inv.undecided", {"No value of ${}$ was found that makes every parameter of interest "
+                         "identifiable; some candidates could not be decided (see below).",
+                         "Значение ${}$, при котором идентифицируемы все оцениваемые параметры, "
+                         "не найдено; часть кандидатов не удалось проверить (см. ниже)."}},
+      {"inv.condition", {"Every parameter of interest becomes identifiable where ${} = 0$, a "
+                         "condition that depends on the constants (confirmed exactly on its zero "
+                         "set){}.",
+                         "Все оцениваемые параметры становятся идентифицируемыми при ${} = 0$; "
+                         "это условие зависит от констант (проверено точно на множестве его "
+                         "нулей){}."}},
+      {"inv.at_values", {"{}; at the constants' values ${} = {}$ (degrees)",
+                         "{}; при значениях констант ${} = {}$ (в градусах)"}},
+      {"id.joint", {"Jointly (two factors at once)", "Совместно (два множителя сразу)"}},
       {"inv.generic", {"The parameters of interest are identifiable for generic ${}$.",
                        "Оцениваемые параметры идентифицируемы при ${}$ общего положения."}},
       {"inv.method",

@@ -379,6 +379,11 @@ class Writer {
         if (auto k = m_.find_constant(symbolic::to_model_syntax(c.factor))) meaning = m_.constants[*k].description;
         s += math(c.factor) + " & " + escape_text(meaning) + " & " + std::to_string(c.rank_when_zero) + "\\\\\n";
       }
+      for (const auto& c : id.joint_conditions) {
+        std::string fs;
+        for (const auto& f : c.factors) fs += (fs.empty() ? "" : ",\\ ") + math(f) + " = 0";
+        s += fs + " & " + tr(L_, "id.joint") + " & " + std::to_string(c.rank_when_zero) + "\\\\\n";
+      }
       s += "\\bottomrule\\end{tabular}\\end{center}\n";
     }
     for (const auto& n : id.notes) s += "\\textit{" + escape_text(n) + "}\n\n";
@@ -404,9 +409,17 @@ class Writer {
         s += say(L_, "inv.generic", angle(v.angle)) + "\n";
         continue;
       }
-      if (v.values.empty()) {
-        s += say(L_, "inv.none", angle(v.angle)) + "\n";
-      } else {
+      for (const auto& ic : v.conditions) {
+        std::string vals;
+        for (double d : ic.degrees) vals += (vals.empty() ? "" : ", ") + degrees_text(d) + "^\\circ";
+        const std::string closed = ic.closed_form.empty() ? "" : ": \\texttt{" + escape_text(ic.closed_form) + "}";
+        s += say(L_, "inv.condition", math(ic.factor),
+                 vals.empty() ? closed : say(L_, "inv.at_values", closed, angle(v.angle), vals)) +
+             "\n\n";
+      }
+      if (v.values.empty() && v.conditions.empty()) {
+        s += say(L_, v.none_proved ? "inv.none" : "inv.undecided", angle(v.angle)) + "\n";
+      } else if (!v.values.empty()) {
         std::string vals;
         for (const auto& x : v.values) vals += (vals.empty() ? "" : ", ") + degrees_text(x.degrees) + "^\\circ";
         s += say(L_, "inv.values", angle(v.angle), vals) + "\n\n";
