@@ -386,23 +386,25 @@ class Checker {
                                            out_.fixed_angles.at(a_.model->angles[j].name), kmax));
       }
       const Evaluator ev(p_, consts, fixed);
-      const Eigen::MatrixXd mat = ev.matrix(random_positions(positions_needed()));
+      const std::vector<Position> positions = random_positions(positions_needed());
+      const Eigen::MatrixXd mat = ev.matrix(positions);
       std::size_t rank = numeric_rank(mat).rank;
       if (inexact) {
         // A point found by bisection lies on the condition to rounding only: a column below
-        // 1e-10 of the largest is zero, and singular values below 1e-9 of the largest are.
-        double largest = 0;
-        for (Eigen::Index j = 0; j < mat.cols(); ++j) largest = std::max(largest, mat.col(j).norm());
+        // 1e-10 of its own norm at the generic values (the same positions) is zero, and
+        // singular values below 1e-9 of the largest are.
+        const Evaluator generic(p_, constants_, out_.fixed_angles);
+        const Eigen::MatrixXd m0 = generic.matrix(positions);
         Eigen::MatrixXd scaled = mat;
         for (Eigen::Index j = 0; j < mat.cols(); ++j) {
           const double n = mat.col(j).norm();
-          if (n <= 1e-10 * largest) scaled.col(j).setZero();
+          if (n <= 1e-10 * m0.col(j).norm() || n == 0) scaled.col(j).setZero();
           else scaled.col(j) /= n;
         }
         const RankResult rs = numeric_rank(scaled);
         rank = 0;
         for (Eigen::Index i = 0; i < rs.singular_values.size(); ++i)
-          if (rs.singular_values(i) > 1e-9 * rs.singular_values(0)) ++rank;
+          if (rs.singular_values(i) > 1e-9 * rs.singular_values(0) && rs.singular_values(i) > 0) ++rank;
       }
       add(name, rank == cond.rank_when_zero,
           fmt::format("rank {} where it vanishes (symbolic {}), generic {}{}", rank, cond.rank_when_zero,
