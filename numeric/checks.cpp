@@ -237,7 +237,10 @@ class Checker {
         const ex v = GiNaC::evalf(e);
         return GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::ex_to<GiNaC::numeric>(v).is_real();
       };
+      // An angle at 180 deg: its field factor is the tangent itself, which must not be
+      // solved as u = 0.
       bool solved = false, inexact = false;
+      if (cond.at_infinity) goto infinity;
       for (const auto& c : a_.model->constants) {
         if (!f.has(c.symbol) || f.degree(c.symbol) != 1) continue;
         const ex x0 = at_point(-f.coeff(c.symbol, 0) / f.coeff(c.symbol, 1), c.symbol);
@@ -267,6 +270,7 @@ class Checker {
           solved = true;
         }
       }
+    infinity:
       if (!solved && cond.at_infinity) {  // an angle at 180 deg
         for (std::size_t j : p_.free_fixed)
           if (cond.field_factor.is_equal(p_.half_tangent.at(j))) {
