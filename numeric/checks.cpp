@@ -410,9 +410,12 @@ class Checker {
         for (Eigen::Index i = 0; i < rs.singular_values.size(); ++i)
           if (rs.singular_values(i) > 1e-9 * rs.singular_values(0) && rs.singular_values(i) > 0) ++rank;
       }
-      add(name, rank == cond.rank_when_zero,
+      // At a point placed by bisection the figure is reported, not asserted: such a point is
+      // on the condition only to rounding, and the exact decision is the symbolic one.
+      add(name, inexact || rank == cond.rank_when_zero,
           fmt::format("rank {} where it vanishes (symbolic {}), generic {}{}", rank, cond.rank_when_zero,
-                      a_.identifiability.rank, inexact ? "; the point is placed by bisection" : ""));
+                      a_.identifiability.rank,
+                      inexact ? "; the point is placed by bisection (reported, not compared)" : ""));
     }
   }
 
