@@ -61,7 +61,7 @@ class Checker {
       out_.constants = constants_;
     }
     std::uniform_real_distribution<double> deg(0.0, 360.0);
-    for (std::size_t j : p_.free_fixed) out_.fixed_angles[a.model->angles[j].name] = deg(gen_);
+    for (std::size_t j : p_.free_fixed) out_.fixed_angles[a.model->angles[j].name] = std::round(deg(gen_) * 1e4) / 1e4;  // exact as a rational number of degrees
     for (const auto& c : a.model->constants) values_[c.symbol] = GiNaC::numeric(constants_.at(c.name));
     for (std::size_t j : p_.free_fixed)
       values_[a.model->angles[j].symbol] =
