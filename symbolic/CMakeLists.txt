@@ -1,6 +1,7 @@
 add_library(harmonid_symbolic
   analysis.cpp
   canonical.cpp
+  coefficient_field.cpp
   decomposition.cpp
   errors.cpp
   expression.cpp

@@ -36,3 +36,9 @@ endif()
 add_test(NAME outputs.reproducible
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/same-outputs.sh $<TARGET_FILE:harmonid>
                  $<TARGET_FILE:harmonid> $<TARGET_FILE:harmonid>)
+# The expectations of tests/models/new_geometries.test.cpp, derived from the physics in
+# sympy without harmonid (tests/models/derivations/run_all.py asserts them).
+if(HARMONID_PYTHON)
+  add_test(NAME models.derivations
+           COMMAND ${HARMONID_PYTHON} -B ${CMAKE_CURRENT_SOURCE_DIR}/models/derivations/run_all.py)
+endif()
