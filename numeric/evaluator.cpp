@@ -14,6 +14,8 @@ using GiNaC::ex;
 namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
+// The rounding of an evaluated coefficient, in units of eps times its magnitude.
+constexpr double kCoefficientRounding = 64;
 
 // A coefficient at the constants' values. Symbolically 1/(K - 2) is fine; at K = 2 it is
 // not a number, and that is the user's constants, not a fault of harmonid.
@@ -83,8 +85,10 @@ Evaluator::Evaluator(const symbolic::Problem& problem, const GiNaC::exmap& value
                            "the coefficient " + os.str() +
                                " is too large for a double at the constants' values");
         }
-        if (std::fabs(v) > 64 * kEps * mag) {
-          terms_.push_back({key, c, q, v});
+        // The coefficient's own rounding follows its magnitude, not its value: a sum that
+        // cancels to 1e-13 of its terms carries their rounding, not its own.
+        if (std::fabs(v) > kCoefficientRounding * kEps * mag) {
+          terms_.push_back({key, c, q, v, kCoefficientRounding * kEps * mag});
           cancellation_ = std::max(cancellation_, mag / std::fabs(v));
         }
       }
@@ -109,14 +113,17 @@ void Evaluator::tables(const Position& t, std::vector<std::vector<double>>& tab)
 }
 
 void Evaluator::accumulate(const Position& t, Eigen::Ref<Eigen::MatrixXd> h,
-                           Eigen::Ref<Eigen::VectorXd> u) const {
+                           Eigen::Ref<Eigen::VectorXd> u, Eigen::MatrixXd* bound,
+                           Eigen::Index row) const {
   if (t.size() != kmax_.size()) throw std::invalid_argument("position has the wrong number of angles");
   std::vector<std::vector<double>> tab;
   tables(t, tab);
-  // Each entry with its magnitude sum |c_K prod phi|: an entry below its rounding bound
-  // is zero (sin 180 deg is 1.2e-16 in floating point, not a regressor).
+  // Each entry with a bound on its rounding: per term, the coefficient's own bound and the
+  // rounding of the tables (the recurrence loses about eps per step) and of the sum, times
+  // |c_K| (|prod phi| <= 1). An entry within its bound is zero (sin 180 deg is 1.2e-16 in
+  // floating point, not a regressor).
+  const double table = (16.0 + 8.0 * kmax_total_) * kEps;
   Eigen::MatrixXd mh = Eigen::MatrixXd::Zero(h.rows(), h.cols());
-  Eigen::VectorXd mu = Eigen::VectorXd::Zero(u.size());
   for (const Term& term : terms_) {
     double v = term.coefficient;
     for (std::size_t j = 0; j < term.key.size(); ++j) {
@@ -128,16 +135,15 @@ void Evaluator::accumulate(const Position& t, Eigen::Ref<Eigen::MatrixXd> h,
     }
     if (term.parameter < parameters_) {
       h(term.channel, term.parameter) += v;
-      mh(term.channel, term.parameter) += std::fabs(term.coefficient);
+      mh(term.channel, term.parameter) += table * std::fabs(term.coefficient) + term.bound;
     } else {
       u(term.channel) += v;
-      mu(term.channel) += std::fabs(term.coefficient);
     }
   }
-  const double bound = (16.0 + 8.0 * kmax_total_) * kEps;
   for (Eigen::Index c = 0; c < h.rows(); ++c)
     for (Eigen::Index q = 0; q < h.cols(); ++q)
-      if (std::fabs(h(c, q)) <= bound * mh(c, q)) h(c, q) = 0;
+      if (std::fabs(h(c, q)) <= mh(c, q)) h(c, q) = 0;
+  if (bound) bound->middleRows(row, h.rows()) = mh;
 }
 
 Eigen::MatrixXd Evaluator::regressors(const Position& t) const {
@@ -154,18 +160,22 @@ Eigen::VectorXd Evaluator::known(const Position& t) const {
   return u;
 }
 
-Eigen::MatrixXd Evaluator::matrix(const std::vector<Position>& positions) const {
-  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(positions.size() * channels_, parameters_);
+Eigen::MatrixXd Evaluator::matrix(const std::vector<Position>& positions, Eigen::MatrixXd* bound) const {
+  const auto rows = static_cast<Eigen::Index>(positions.size() * channels_);
+  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(rows, static_cast<Eigen::Index>(parameters_));
+  if (bound) *bound = Eigen::MatrixXd::Zero(rows, static_cast<Eigen::Index>(parameters_));
   Eigen::VectorXd u = Eigen::VectorXd::Zero(channels_);
-  for (std::size_t i = 0; i < positions.size(); ++i)
-    accumulate(positions[i], m.block(i * channels_, 0, channels_, parameters_), u);
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    const auto row = static_cast<Eigen::Index>(i * channels_);
+    accumulate(positions[i], m.middleRows(row, static_cast<Eigen::Index>(channels_)), u, bound, row);
+  }
   return m;
 }
 
 std::vector<Evaluator::Coefficient> Evaluator::coefficients() const {
   std::vector<Coefficient> out;
   out.reserve(terms_.size());
-  for (const Term& t : terms_) out.push_back({t.key, t.channel, t.parameter, t.coefficient});
+  for (const Term& t : terms_) out.push_back({t.key, t.channel, t.parameter, t.coefficient, t.bound});
   return out;
 }
 
@@ -281,6 +291,15 @@ std::pair<double, double> value_and_magnitude(const ex& e, const GiNaC::exmap& v
     const auto [vb, mb] = value_and_magnitude(e.op(0), values, file);
     const double n = GiNaC::ex_to<GiNaC::numeric>(e.op(1)).to_double();
     return {std::pow(vb, n), std::pow(mb, n)};
+  }
+  if (GiNaC::is_a<GiNaC::function>(e) && e.nops() == 1) {
+    // sin and cos move by at most the error of their argument: cos(pi/2) in doubles is
+    // 6e-17, an error of the argument's size, not of the value's.
+    const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+    if (name == "sin" || name == "cos") {
+      const double v = to_double(e, values, file);
+      return {v, std::fabs(v) + value_and_magnitude(e.op(0), values, file).second};
+    }
   }
   const double v = to_double(e, values, file);
   return {v, std::fabs(v)};

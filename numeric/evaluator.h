@@ -40,8 +40,11 @@ class Evaluator {
   Eigen::MatrixXd regressors(const Position& t) const;
   /// The known terms u_c at one position.
   Eigen::VectorXd known(const Position& t) const;
-  /// The stacked regressor matrix of a program: rows (position, channel).
-  Eigen::MatrixXd matrix(const std::vector<Position>& positions) const;
+  /// The stacked regressor matrix of a program: rows (position, channel). With `bound`, also
+  /// a bound on the absolute error of every entry (same shape): the rounding of the
+  /// coefficients (their magnitudes, value_and_magnitude), of the basis tables and of the
+  /// sums. An entry within its bound is 0.
+  Eigen::MatrixXd matrix(const std::vector<Position>& positions, Eigen::MatrixXd* bound = nullptr) const;
 
   /// One coefficient c_K of h_{c,p} as evaluated (parameter == parameters() for the known
   /// term u_c), K over the program angles: together, the numeric coefficient matrix C.
@@ -50,6 +53,7 @@ class Evaluator {
     std::size_t channel = 0;
     std::size_t parameter = 0;
     double value = 0;
+    double bound = 0;  ///< on its absolute error
   };
   std::vector<Coefficient> coefficients() const;
 
@@ -58,12 +62,14 @@ class Evaluator {
   /// of evaluated regressors with exact results scale their tolerance by it.
   double cancellation() const { return cancellation_; }
 
+
  private:
   struct Term {
     std::vector<int> key;
     std::size_t channel;
     std::size_t parameter;  // == parameters_ for a known term
     double coefficient;
+    double bound;           // on the coefficient's absolute error
   };
   std::size_t channels_ = 0, parameters_ = 0;
   std::vector<int> kmax_;
@@ -72,10 +78,10 @@ class Evaluator {
   std::vector<Term> terms_;
 
   void tables(const Position& t, std::vector<std::vector<double>>& tab) const;
-  void accumulate(const Position& t, Eigen::Ref<Eigen::MatrixXd> h, Eigen::Ref<Eigen::VectorXd> u) const;
+  void accumulate(const Position& t, Eigen::Ref<Eigen::MatrixXd> h, Eigen::Ref<Eigen::VectorXd> u,
+                  Eigen::MatrixXd* bound = nullptr, Eigen::Index row = 0) const;
 };
 
-/// Degrees to radians.
 /// The value of an expression in the constants at `values` (every constant's symbol, and
 /// any fixed angle's, mapped to a number), in doubles. A pole (1/(K - 2) at K = 2), 0^0, a
 /// value that is not real or beyond a double is an InputError naming `file` and its
@@ -83,7 +89,8 @@ class Evaluator {
 double value_at(const GiNaC::ex& e, const GiNaC::exmap& values, const std::string& file);
 
 /// value_at, and the magnitude: the same expression with every sum replaced by the sum of
-/// the absolute values of its terms, which bounds the rounding error of the value.
+/// the absolute values of its terms (and sin, cos given the argument's magnitude), which
+/// bounds the rounding error of the value.
 std::pair<double, double> value_and_magnitude(const GiNaC::ex& e, const GiNaC::exmap& values,
                                               const std::string& file);
 
@@ -97,6 +104,7 @@ bool vanishes(const GiNaC::ex& factor, const GiNaC::exmap& values);
 std::vector<std::size_t> vanishing_conditions(const symbolic::Analysis& a,
                                               const std::map<std::string, double>& constants);
 
+/// Degrees to radians.
 inline double radians(double deg) { return deg * 3.14159265358979323846 / 180.0; }
 
 }  // namespace harmonid::numeric
