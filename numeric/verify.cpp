@@ -12,10 +12,6 @@ using Eigen::Index;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
-namespace {
-
-}  // namespace
-
 Verification verify_program(const symbolic::Analysis& a, const Program& program,
                             const std::map<std::string, double>& constants) {
   const symbolic::Model& m = *a.model;
@@ -69,52 +65,44 @@ Verification verify_program(const symbolic::Analysis& a, const Program& program,
     for (double x : d) t.push_back(radians(x));
     pos.push_back(t);
   }
-  MatrixXd b = ev.matrix(pos);
+  MatrixXd bound;
+  MatrixXd b = ev.matrix(pos, &bound);
   const std::size_t nc = ev.channels();
   for (std::size_t i = 0; i < pos.size(); ++i)
-    for (std::size_t c = 0; c < nc; ++c)
-      b.row(static_cast<Index>(i * nc + c)) *= std::sqrt(weight[i]) / v.noise[c];
+    for (std::size_t c = 0; c < nc; ++c) {
+      const auto row = static_cast<Index>(i * nc + c);
+      const double w = std::sqrt(weight[i]) / v.noise[c];
+      b.row(row) *= w;
+      bound.row(row) *= w;
+    }
 
-  v.svd = numeric_rank(b);
+  v.svd = numeric_rank(b, bound);
   v.rank = v.svd.rank;
   v.continuum_rank = a.identifiability.rank;
   v.vanishing_conditions = vanishing_conditions(a, constants);
 
-  // The same column scaling and SVD as numeric_rank, for the right singular vectors.
   const Index np = b.cols();
-  VectorXd dscale = VectorXd::Ones(np);
-  MatrixXd scaled = b;
-  for (Index p = 0; p < np; ++p) {
-    const double n = b.col(p).norm();
-    if (n == 0 || !std::isfinite(n)) {
-      scaled.col(p).setZero();
-    } else {
-      dscale(p) = 1 / n;
-      scaled.col(p) /= n;
-    }
-  }
-  Eigen::BDCSVD<MatrixXd> svd(scaled, Eigen::ComputeFullV);
-  const MatrixXd& vv = svd.matrixV();
-  const VectorXd& s = svd.singularValues();
   v.interest_identifiable = true;
   for (Index p = 0; p < np; ++p) {
+    const auto q = static_cast<std::size_t>(p);
     ParameterVerdict pv;
-    pv.identifiable = v.svd.identifiable[static_cast<std::size_t>(p)];
-    pv.continuum_identifiable = a.identifiability.identifiable[static_cast<std::size_t>(p)];
-    if (pv.identifiable) {
-      double var = 0;
-      for (Index k = 0; k < static_cast<Index>(v.rank); ++k) {
-        const double t = dscale(p) * vv(p, k) / s(k);
-        var += t * t;
-      }
-      pv.std = std::sqrt(var);
-    }
-    if (m.parameters[static_cast<std::size_t>(p)].interest && !pv.identifiable)
-      v.interest_identifiable = false;
+    pv.near_singular = v.svd.near_singular_column[q];
+    pv.identifiable = v.svd.identifiable[q] && !pv.near_singular;
+    pv.continuum_identifiable = a.identifiability.identifiable[q];
+    pv.rounding_ratio = v.svd.rounding_ratio(p);
+    if (v.svd.identifiable[q]) pv.std = v.svd.std_of(p);
+    if (pv.near_singular)
+      v.warnings.push_back(fmt::format(
+          "{} is near-singular, not counted as identifiable: std {:.4g}; the rounding of its "
+          "regressor is {:.2g} of what separates it from the others' (near-singular above {:g}, "
+          "or along a singular value below {:g} sigma_max)",
+          m.parameters[q].name, *pv.std, pv.rounding_ratio, kNearSingularRounding,
+          kNearSingularSigma));
+    if (m.parameters[q].interest && !pv.identifiable) v.interest_identifiable = false;
     v.parameters.push_back(pv);
   }
 
-  v.aliasing = explain_aliasing(a, ev, deg, v.svd.null_space, dscale, v.noise, v.rank);
+  v.aliasing = explain_aliasing(a, ev, deg, v.svd.null_space, v.svd.scale, v.noise, v.rank);
   return v;
 }
 

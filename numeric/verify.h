@@ -7,7 +7,11 @@
 // J the information matrix of the weighted least-squares estimate. The rank of B is that of
 // numeric_rank: the SVD of B D, D = diag(1 / |b_p|) scaling each column to unit norm (so the
 // parameters' units do not matter; rows are in units of their channel's noise, so the
-// channels' units do not matter either), singular values above max(rows, cols) eps s_1.
+// channels' units do not matter either), singular values above max(rows, cols) eps s_1 and
+// above the rounding bound of the evaluated entries (weighted alike); a column within its
+// entries' rounding is zero. A parameter in the row space whose regressor's rounding could
+// account for more than 1e-6 of its distance from the span of the others is near-singular:
+// reported with a warning and its std, never as identifiable.
 //
 // x_p is identifiable iff e_p lies in the row space of B (no null direction touches it). The
 // standard deviation of its estimate is
@@ -34,9 +38,15 @@
 namespace harmonid::numeric {
 
 struct ParameterVerdict {
+  /// In the row space and not near-singular.
   bool identifiable = false;
+  /// In the row space of the evaluated numbers, but within rounding (numeric/rank.h:
+  /// rho_p > 1e-6): never counted as identifiable.
+  bool near_singular = false;
+  double rounding_ratio = 0;            ///< rho_p of numeric/rank.h
   bool continuum_identifiable = false;  ///< over the continuum of positions (symbolic)
-  std::optional<double> std;            ///< standard deviation; none when unidentifiable
+  std::optional<double> std;            ///< standard deviation (also when near-singular);
+                                        ///< none when unidentifiable
 };
 
 struct Verification {
@@ -56,6 +66,7 @@ struct Verification {
   RankResult svd;  ///< of the weighted, column-scaled matrix B D
   std::vector<ParameterVerdict> parameters;
   bool interest_identifiable = false;
+  std::vector<std::string> warnings;  ///< near-singular parameters, one sentence each
   Aliasing aliasing;
 };
 

@@ -258,7 +258,8 @@ std::string verify_text(const Verification& v) {
   line(
       fmt::format("  singular values of the regressor matrix with rows weighted by "
                   "sqrt(repeat)/noise and columns scaled to unit norm (unit-invariant), "
-                  "counted above max(rows, cols)*eps*sigma_max = {:.3g}",
+                  "counted above max(rows, cols)*eps*sigma_max and the entries' rounding "
+                  "bound, per independent block: {:.3g}",
                   v.svd.tolerance));
   if (v.rank > 0)
     line(
@@ -277,8 +278,12 @@ std::string verify_text(const Verification& v) {
        ")");
   std::size_t width = 4;
   for (const auto& q : m.parameters) width = std::max(width, q.name.size());
-  line(
-      fmt::format("  {:<{}}  {:<8}  {:<12}  {}", "name", width, "interest", "identifiable", "std"));
+  // "near-singular" is one character wider than the column's heading.
+  const std::size_t idw =
+      std::any_of(v.parameters.begin(), v.parameters.end(), [](const auto& pv) { return pv.near_singular; })
+          ? 13
+          : 12;
+  line(fmt::format("  {:<{}}  {:<8}  {:<{}}  {}", "name", width, "interest", "identifiable", idw, "std"));
   std::vector<std::string> lost_names, unident_interest;
   for (std::size_t q = 0; q < m.parameters.size(); ++q) {
     const auto& pv = v.parameters[q];
@@ -287,9 +292,16 @@ std::string verify_text(const Verification& v) {
     if (!pv.identifiable && pv.continuum_identifiable) lost_names.push_back(m.parameters[q].name);
     if (!pv.identifiable && m.parameters[q].interest)
       unident_interest.push_back(m.parameters[q].name);
-    line(fmt::format("  {:<{}}  {:<8}  {:<12}  {}{}", m.parameters[q].name, width,
-                     m.parameters[q].interest ? "yes" : "no", pv.identifiable ? "yes" : "no",
+    line(fmt::format("  {:<{}}  {:<8}  {:<{}}  {}{}", m.parameters[q].name, width,
+                     m.parameters[q].interest ? "yes" : "no",
+                     pv.identifiable ? "yes" : pv.near_singular ? "near-singular" : "no", idw,
                      pv.std ? fmt::format("{:.4g}", *pv.std) : std::string("-"), note));
+  }
+
+  if (!v.warnings.empty()) {
+    line("");
+    line("Warnings");
+    for (const auto& w : v.warnings) line("  " + w);
   }
 
   const auto messages = aliasing_messages(v);
@@ -329,6 +341,8 @@ Json verify_json(const Verification& v) {
     p["std"] = pv.std ? Json(*pv.std) : Json(nullptr);
     p["interest"] = m.parameters[q].interest;
     p["continuum_identifiable"] = pv.continuum_identifiable;
+    p["near_singular"] = pv.near_singular;
+    p["rounding_ratio"] = pv.rounding_ratio;
     params.push_back(p);
   }
   j["parameters"] = params;
@@ -362,7 +376,10 @@ Json verify_json(const Verification& v) {
   j["tolerance"] = v.svd.tolerance;
   j["rank_method"] =
       "SVD of the regressor matrix, rows weighted by sqrt(repeat)/noise, columns scaled to unit "
-      "norm; singular values above max(rows, cols)*eps*sigma_max";
+      "norm (a column within its entries' rounding bounds is zero), per independent block; "
+      "singular values above max(rows, cols)*eps*sigma_max and the rounding bound of the "
+      "block's entries";
+  j["warnings"] = v.warnings;
   Json lost = Json::array();
   for (std::size_t q = 0; q < m.parameters.size(); ++q)
     if (v.parameters[q].continuum_identifiable && !v.parameters[q].identifiable)

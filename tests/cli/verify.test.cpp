@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "cli/common.h"
+#include "fixtures/command.h"
 #include "symbolic/errors.h"
 
 using namespace harmonid;
@@ -279,4 +280,43 @@ TEST_CASE("verify: relations that hide a parameter only together", "[cli][verify
         "values, together; b unidentifiable");
   // With no noise in the model, the noise is 1: a's std over 2 positions is 1/sqrt(2).
   CHECK(v["parameters"][0]["std"].get<double>() == Approx(std::sqrt(0.5)));
+}
+
+TEST_CASE("verify: a regressor that vanishes at the fixed angle's value exits 1",
+          "[cli][verify][vanishing]") {
+  // c's regressor is cos(phi + T) sin(t), zero at the program's T = 90 deg - phi: its column
+  // is rounding (or the error of T's value), never an identifiable parameter with std 1e13.
+  const std::string dir = std::string(HARMONID_TEST_FIXTURES) + "/models/";
+  const std::string args = "verify " + testing::quoted(dir + "vanishing-regressor.yaml") +
+                           " --program " + testing::quoted(dir + "vanishing-regressor.csv");
+  const testing::Run j = testing::run_harmonid(args + " --json -");
+  INFO(j.out << j.err);
+  CHECK(j.status == 1);
+  CHECK(j.err.empty());
+  const json v = json::parse(j.out);
+  CHECK(v["interest_identifiable"] == false);
+  CHECK(v["fixed"]["T"] == 34.25);
+  CHECK(v["continuum_rank"] == 2);
+  REQUIRE(v["parameters"].size() == 2);
+  const json& a = v["parameters"][0];
+  const json& c = v["parameters"][1];
+  CHECK(a["name"] == "a");
+  CHECK(a["identifiable"] == true);
+  CHECK(a["near_singular"] == false);
+  CHECK(a["std"].get<double>() == Approx(0.5).epsilon(1e-12));
+  CHECK(c["name"] == "c");
+  CHECK(c["identifiable"] == false);
+  CHECK(c["continuum_identifiable"] == true);
+  REQUIRE(v["warnings"].is_array());
+  if (c["near_singular"] == true) {
+    CHECK(v["warnings"].size() == 1);
+  } else {
+    CHECK(c["std"].is_null());
+    CHECK(v["rank"] == 1);
+    CHECK(v["lost"] == json::array({"c"}));
+  }
+  const testing::Run text = testing::run_harmonid(args);
+  INFO(text.out);
+  CHECK(text.status == 1);
+  CHECK(has(text.out, "parameters of interest NOT identifiable (c)"));
 }

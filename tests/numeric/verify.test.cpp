@@ -1,5 +1,6 @@
 #include "numeric/verify.h"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <iomanip>
@@ -464,7 +465,161 @@ TEST_CASE("verify: nearly aliased values are near-singular", "[numeric][verify][
       verify_text(seed_at_90(), grid_csv("alpha1", {0, 120, 240}, "alpha2", {0, 120.0000001, 240}));
   CHECK(v.rank == 8);
   CHECK(v.svd.near_singular);
-  CHECK(v.interest_identifiable);
-  CHECK(*v.parameters[param(m, "wYZ")].std > 1e5);
+  // Identifiable in exact arithmetic, but along a direction with sigma < 1e-8 sigma_max:
+  // never plainly identifiable, so the parameters of interest are not.
+  CHECK_FALSE(v.interest_identifiable);
+  for (const char* name : {"wZ", "wYZ"}) {
+    INFO(name);
+    const auto& pv = v.parameters[param(m, name)];
+    CHECK(pv.near_singular);
+    CHECK_FALSE(pv.identifiable);
+    REQUIRE(pv.std);
+    CHECK(*pv.std > 1e5);
+  }
+  CHECK(v.parameters[param(m, "w0")].identifiable);
+  CHECK_FALSE(v.parameters[param(m, "w0")].near_singular);
+  CHECK(v.warnings.size() >= 2);
   CHECK(v.aliasing.hidden.empty());
+}
+
+namespace {
+
+const std::string kFixtureModels = std::string(HARMONID_TEST_FIXTURES) + "/models/";
+
+}  // namespace
+
+TEST_CASE("verify: a regressor that vanishes at the fixed angle's value is not identifiable",
+          "[numeric][verify][vanishing]") {
+  // y = a cos(t) + c (U_N cos T - U_L sin T) sin(t) with U_N = cos(phi), U_L = sin(phi):
+  // c's regressor is cos(phi + T) sin(t), zero at T = 90 deg - phi = 34.25 deg, where its
+  // evaluated column holds nothing but rounding (and the error of T's value where the
+  // symbolic layer approximates it).
+  const symbolic::Model m = symbolic::load_model_file(kFixtureModels + "vanishing-regressor.yaml");
+  const numeric::Program p = numeric::read_program_csv(kFixtureModels + "vanishing-regressor.csv", m);
+  symbolic::AnalysisOptions o;
+  o.fix = numeric::fixed_angle_values(m, p, {});
+  REQUIRE(o.fix.at("T") == 34.25);
+  const symbolic::Analysis a = symbolic::analyze(m, o);
+  CHECK(a.identifiability.rank == 2);  // U_N and U_L are independent symbols
+  const auto v = numeric::verify_program(a, p, m.constant_values());
+  const auto& pa = v.parameters[param(m, "a")];
+  const auto& pc = v.parameters[param(m, "c")];
+  CHECK(pa.identifiable);
+  CHECK_FALSE(pa.near_singular);
+  REQUIRE(pa.std);
+  CHECK(*pa.std == Approx(0.5).epsilon(1e-12));  // 1/sqrt(sum cos^2 t) over 8 values
+  CHECK(pc.continuum_identifiable);
+  CHECK_FALSE(pc.identifiable);
+  CHECK_FALSE(v.interest_identifiable);
+  // Either its column is zero (within the entries' rounding) or, where the fixed angle's
+  // value carries an error above rounding, near-singular with a warning; never a std of
+  // 1e13 read as identifiable.
+  if (pc.near_singular) {
+    CHECK(v.rank == 2);
+    REQUIRE(v.warnings.size() == 1);
+    CHECK_THAT(v.warnings[0], Catch::Contains("c is near-singular"));
+  } else {
+    CHECK(v.rank == 1);
+    CHECK_FALSE(pc.std);
+    CHECK(v.warnings.empty());
+  }
+  // Away from that value c is plainly identifiable: the rule flags only what rounding holds.
+  const numeric::Program off = numeric::parse_program_csv(
+      "t,T\n0,40\n45,40\n90,40\n135,40\n180,40\n225,40\n270,40\n315,40\n", "off.csv", m);
+  symbolic::AnalysisOptions o40;
+  o40.fix["T"] = 40;
+  const symbolic::Analysis a40 = symbolic::analyze(m, o40);
+  const auto w = numeric::verify_program(a40, off, m.constant_values());
+  CHECK(w.rank == 2);
+  CHECK(w.interest_identifiable);
+  CHECK(w.warnings.empty());
+  const auto& wc = w.parameters[param(m, "c")];
+  CHECK(wc.identifiable);
+  REQUIRE(wc.std);
+  // cos(phi + 40 deg) = cos(95.75 deg): std = 1 / (|cos(95.75 deg)| * 2).
+  CHECK(*wc.std == Approx(1 / (2 * std::fabs(std::cos(95.75 * M_PI / 180)))).epsilon(1e-9));
+}
+
+TEST_CASE("verify: random models with a regressor vanishing at the fixed angle's value",
+          "[numeric][verify][vanishing][random]") {
+  // Each model: parameters with distinct harmonics of t1, t2 (identifiable on the grid), and
+  // one parameter v whose regressor carries the factor cos(T - T0) written through constants
+  // (C0 cos T + S0 sin T, C0 = cos(T0 deg), S0 = sin(T0 deg), or the Earth-rate form
+  // U_N cos T - U_L sin T = cos(T + phi)), with T fixed where that factor is exactly zero.
+  // Its column is either its own harmonic or another parameter's (then within rounding of
+  // the span of the others). v must never read as identifiable; the others must.
+  std::mt19937 gen(20261218);
+  std::uniform_int_distribution<int> hundredths(1, 35999), coin(0, 1), special(0, 4), nparams(2, 5);
+  const std::vector<std::string> basis = {"cos(t1)", "sin(t1)", "cos(2*t1)", "sin(t2)",
+                                          "cos(t1)*sin(t2)", "sin(2*t1)*cos(t2)", "cos(t2)"};
+  int zero = 0, near = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    INFO("trial " << trial);
+    // T0 in hundredths of a degree; now and then a multiple of 15 deg (exact values).
+    double t0 = hundredths(gen) / 100.0;
+    if (special(gen) == 0) t0 = 15.0 * std::round(t0 / 15.0);
+    const bool earth = coin(gen) == 1;
+    // The factor vanishes at T = T0 + 90 (C0 cos T + S0 sin T = cos(T - T0)); in the
+    // Earth-rate form with phi = T0 - 180, at T = 90 - phi = 270 - T0.
+    const double t_fixed = std::fmod(earth ? 270.0 - t0 + 720.0 : t0 + 90.0, 360.0);
+    const int n = nparams(gen);
+    std::vector<std::string> bs = basis;
+    std::shuffle(bs.begin(), bs.end(), gen);
+    const int own = coin(gen);  // v on a harmonic of its own, or on p0's
+    const std::string vb = own ? bs[static_cast<std::size_t>(n)] : bs[0];
+    std::ostringstream y;
+    y << std::setprecision(17);
+    y << "name: vanishing\nangles:\n  t1: {}\n  t2: {}\n  T: {fixed: true}\nconstants:\n"
+      << "  T0: {value: " << t0 << "*deg}\n  C0: {value: cos(T0)}\n  S0: {value: sin(T0)}\n"
+      << "  phi: {value: T0 - pi}\n  U_N: {value: cos(phi)}\n  U_L: {value: sin(phi)}\n"
+      << "  k: {value: 1.7}\n"
+      << "parameters:\n  p: [";
+    for (int i = 0; i < n; ++i) y << "p" << i << ", ";
+    y << "v]\ninterest: [p]\nmeasurements:\n  y: ";
+    for (int i = 0; i < n; ++i)
+      y << (i % 2 ? "k*" : "") << (i == 1 ? "(1 + cos(T))*" : "") << bs[static_cast<std::size_t>(i)]
+        << "*p" << i << " + ";
+    y << (earth ? "(U_N*cos(T) - U_L*sin(T))" : "(C0*cos(T) + S0*sin(T))") << "*" << vb << "*v\n";
+    const std::string text = y.str();
+    INFO(text);
+    INFO("T = " << t_fixed);
+    const symbolic::Model m = symbolic::load_model_text(text, "vanishing.yaml");
+    symbolic::AnalysisOptions ao;
+    ao.fix["T"] = t_fixed;
+    ao.conditions = false;
+    ao.grid = false;
+    const symbolic::Analysis a = symbolic::analyze(m, ao);
+    // A 5 x 5 grid from a random offset separates every harmonic up to 2.
+    std::uniform_real_distribution<double> offset(0, 72);
+    const double o1 = offset(gen), o2 = offset(gen);
+    std::string csv = "t1,t2\n";
+    for (int i = 0; i < 5; ++i)
+      for (int k = 0; k < 5; ++k) csv += num(o1 + 72 * i) + "," + num(o2 + 72 * k) + "\n";
+    const auto v = verify_text(a, csv);
+    const std::size_t iv = param(m, "v");
+    const auto& pv = v.parameters[iv];
+    CHECK_FALSE(pv.identifiable);
+    CHECK_FALSE(v.interest_identifiable);
+    const bool is_zero = v.svd.zero_column[iv];
+    zero += is_zero ? 1 : 0;
+    near += pv.near_singular ? 1 : 0;
+    for (int i = 0; i < n; ++i) {
+      INFO("p" << i);
+      const auto& pi = v.parameters[param(m, "p" + std::to_string(i))];
+      // 1 + cos(T) vanishes only at T = 180.
+      if (i == 1 && std::fabs(t_fixed - 180) < 1e-9) continue;
+      // A residue of v exactly proportional to p0's column (the error of an approximated
+      // fixed angle's value, above rounding) hides p0 with it: conservative, never a false
+      // identifiable.
+      if (i == 0 && !own && !is_zero) {
+        CHECK_FALSE(pi.identifiable);
+        continue;
+      }
+      CHECK(pi.identifiable);
+      CHECK_FALSE(pi.near_singular);
+    }
+  }
+  // Exact zeros occur (closed forms at multiples of 15 deg at least).
+  CHECK(zero > 0);
+  CHECK(zero + near <= 40);
 }

@@ -83,9 +83,20 @@ TEST_CASE("near-singular programs are reported with the figures", "[robustness][
   for (const char* a1 : {"0", "120", "240"})
     for (const char* a2 : {"0", "120.0000001", "240"}) csv += std::string(a1) + "," + a2 + "\n";
   const std::string p = dir.write("near.csv", csv);
-  const json j = run_json("verify " + quoted(kSeed) + " --program " + quoted(p) + " --fix A=90");
+  // Identifiable in exact arithmetic, but wZ and wYZ only along a direction with sigma <
+  // 1e-8 sigma_max: near-singular, never plainly identifiable, so the verdict is negative.
+  const json j = run_json("verify " + quoted(kSeed) + " --program " + quoted(p) + " --fix A=90", 1);
   CHECK(j["rank"] == 8);
   CHECK(j["near_singular"] == true);
+  CHECK(j["interest_identifiable"] == false);
+  for (const auto& q : j["parameters"]) {
+    INFO(q.dump());
+    const bool merged = q["name"] == "wZ" || q["name"] == "wYZ";
+    CHECK(q["near_singular"] == merged);
+    if (merged) CHECK(q["identifiable"] == false);
+    if (merged) CHECK(q["std"].get<double>() > 1e5);
+  }
+  CHECK(j["warnings"].size() == 2);
   CHECK(j["smallest_singular_value"].get<double>() < 1e-8);
   CHECK(j["condition_number"].get<double>() > 1e8);
   const Run text = run_harmonid("verify " + quoted(kSeed) + " --program " + quoted(p) + " --fix A=90");
