@@ -6,6 +6,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "numeric/rank.h"
 #include "symbolic/harmonics.h"
 
 namespace harmonid::numeric {
@@ -15,32 +16,6 @@ using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
 namespace {
-
-constexpr double kEps = std::numeric_limits<double>::epsilon();
-
-// An orthonormal basis of {x : a x = 0}, with numeric_rank's tolerance.
-MatrixXd null_basis(const MatrixXd& a) {
-  const Index n = a.cols();
-  if (a.rows() == 0 || n == 0) return MatrixXd::Identity(n, n);
-  Eigen::JacobiSVD<MatrixXd> svd(a, Eigen::ComputeFullV);
-  const VectorXd& s = svd.singularValues();
-  const double tol = static_cast<double>(std::max(a.rows(), n)) * kEps * (s.size() ? s(0) : 0.0);
-  Index rank = 0;
-  for (Index i = 0; i < s.size(); ++i)
-    if (s(i) > tol) ++rank;
-  return svd.matrixV().rightCols(n - rank);
-}
-
-// An orthonormal basis of the column space.
-MatrixXd orthonormal(const MatrixXd& a) {
-  if (a.cols() == 0) return a;
-  Eigen::JacobiSVD<MatrixXd> svd(a, Eigen::ComputeThinU);
-  const VectorXd& s = svd.singularValues();
-  Index rank = 0;
-  for (Index i = 0; i < s.size(); ++i)
-    if (s(i) > 1e-9 * s(0)) ++rank;
-  return svd.matrixU().leftCols(rank);
-}
 
 // Reduced row echelon form, pivots taken in `order`; rows without a pivot dropped.
 MatrixXd rref(MatrixXd a, const std::vector<Index>& order) {
@@ -79,26 +54,33 @@ class Explainer {
   Explainer(const Evaluator& ev, const std::vector<double>& noise)
       : np_(static_cast<Index>(ev.parameters())) {
     std::map<std::pair<std::size_t, std::vector<int>>, Index> index;
-    std::vector<std::tuple<Index, std::size_t, double>> entries;
+    std::vector<std::tuple<Index, std::size_t, double, double>> entries;
     for (const auto& t : ev.coefficients()) {
       if (t.parameter >= ev.parameters()) continue;
       auto it =
           index.emplace(std::make_pair(t.channel, t.key), static_cast<Index>(index.size())).first;
-      entries.emplace_back(it->second, t.parameter, t.value / noise[t.channel]);
+      entries.emplace_back(it->second, t.parameter, t.value / noise[t.channel],
+                           t.bound / noise[t.channel]);
     }
     c_ = MatrixXd::Zero(static_cast<Index>(index.size()), np_);
-    for (const auto& [r, p, v] : entries) c_(r, static_cast<Index>(p)) += v;
+    MatrixXd bound = MatrixXd::Zero(c_.rows(), np_);
+    for (const auto& [r, p, v, b] : entries) {
+      c_(r, static_cast<Index>(p)) += v;
+      bound(r, static_cast<Index>(p)) += b;
+    }
     row_channel_.resize(index.size());
     row_key_.resize(index.size());
     for (const auto& [k, r] : index) {
       row_channel_[r] = k.first;
       row_key_[r] = k.second;
     }
-    scale_ = VectorXd::Ones(np_);
+    // The column scaling and the null space of C by numeric_rank's rule.
+    const RankResult rr = numeric_rank(c_, bound);
+    scale_ = rr.scale.cwiseInverse();
+    c_ = c_ * rr.scale.asDiagonal();
     for (Index p = 0; p < np_; ++p)
-      if (c_.col(p).norm() > 0) scale_(p) = c_.col(p).norm();
-    c_ = c_ * scale_.cwiseInverse().asDiagonal();
-    continuum_null_ = null_basis(c_);
+      if (rr.zero_column[static_cast<std::size_t>(p)]) c_.col(p).setZero();
+    continuum_null_ = rr.null_space;
   }
 
   Index parameters() const { return np_; }
@@ -306,7 +288,7 @@ Aliasing explain_aliasing(const symbolic::Analysis& a, const Evaluator& ev,
   // null pointer.)
   if (pn.cols() > 0)
     for (Index p = 0; p < np; ++p) pn.row(p) *= program_scale(p) * ex.scale()(p);
-  pn = orthonormal(pn);
+  pn = column_basis(pn);
   out.hidden = ex.beyond(pn, ex.continuum_null());
   out.hidden_jointly = ex.beyond(pn, explained);
   return out;

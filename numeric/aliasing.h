@@ -17,8 +17,9 @@
 // What the program hides beyond every angle's own restriction comes from how its positions
 // combine the angles' values (a grid, or fewer combinations).
 //
-// Ranks: SVD with every column scaled to the unit norm of its column of C (so parameter
-// units do not matter) and the tolerance max(rows, cols) * eps * sigma_max of numeric_rank.
+// Ranks: numeric_rank's rule (numeric/rank.h): every column scaled to the unit norm of its
+// column of C (so parameter units do not matter; a column of C within its coefficients'
+// rounding is zero), the tolerance following the size and the rounding of the entries.
 // Hidden directions are given modulo the continuum's null space, as a reduced echelon basis
 // (few parameters each), in the parameters' own units with the leading coefficient 1.
 #pragma once

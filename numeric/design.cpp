@@ -610,7 +610,8 @@ std::vector<double> equally_spaced_values(const symbolic::Angle& a, std::size_t 
   return v;
 }
 
-Eigen::MatrixXd DesignSetup::rows(const std::vector<std::vector<double>>& positions_deg) const {
+Eigen::MatrixXd DesignSetup::rows(const std::vector<std::vector<double>>& positions_deg,
+                                  Eigen::MatrixXd* bound) const {
   std::vector<Position> pos;
   pos.reserve(positions_deg.size());
   for (const auto& p : positions_deg) {
@@ -618,9 +619,19 @@ Eigen::MatrixXd DesignSetup::rows(const std::vector<std::vector<double>>& positi
     for (double d : p) t.push_back(radians(d));
     pos.push_back(t);
   }
-  Eigen::MatrixXd z = evaluator->matrix(pos) * projector.transpose();
+  Eigen::MatrixXd hb;
+  const Eigen::MatrixXd h = evaluator->matrix(pos, bound ? &hb : nullptr);
+  Eigen::MatrixXd z = h * projector.transpose();
+  // The product's own rounding: about (parameters) eps |h| |P|^T.
+  if (bound)
+    *bound = (hb + static_cast<double>(h.cols()) * std::numeric_limits<double>::epsilon() *
+                       h.cwiseAbs()) *
+             projector.cwiseAbs().transpose();
   const std::size_t ch = noise.size();
-  for (Eigen::Index i = 0; i < z.rows(); ++i) z.row(i) /= noise[static_cast<std::size_t>(i) % ch];
+  for (Eigen::Index i = 0; i < z.rows(); ++i) {
+    z.row(i) /= noise[static_cast<std::size_t>(i) % ch];
+    if (bound) bound->row(i) /= noise[static_cast<std::size_t>(i) % ch];
+  }
   return z;
 }
 
@@ -681,7 +692,9 @@ DesignSetup design_setup(const symbolic::Analysis& a, const std::map<std::string
         pos.push_back(full_circle(an) ? std::uniform_real_distribution<double>(0, 360)(gen)
                                       : std::uniform_real_distribution<double>(an.min_deg, an.max_deg)(gen));
       }
-    const RankResult probe_rank = numeric_rank(s.rows(probe));
+    Eigen::MatrixXd bound;
+    const Eigen::MatrixXd rows = s.rows(probe, &bound);
+    const RankResult probe_rank = numeric_rank(rows, bound);
     if (probe_rank.rank < static_cast<std::size_t>(r))
       throw InputError(Place{m.file, "constants", 0, 0},
                        fmt::format("at these values of the constants the regressors have rank {} < {}, the "

@@ -78,8 +78,10 @@ struct DesignSetup {
   std::vector<std::string> fixed_by_invariance;
 
   const symbolic::Model& model() const { return *analysis->model; }
-  /// Noise-weighted regressor rows in the coordinates at arbitrary positions (degrees).
-  Eigen::MatrixXd rows(const std::vector<std::vector<double>>& positions_deg) const;
+  /// Noise-weighted regressor rows in the coordinates at arbitrary positions (degrees); with
+  /// `bound`, a bound on each entry's rounding (the evaluator's, through |projector|).
+  Eigen::MatrixXd rows(const std::vector<std::vector<double>>& positions_deg,
+                       Eigen::MatrixXd* bound = nullptr) const;
 
   std::shared_ptr<const Evaluator> evaluator;
   Eigen::MatrixXd projector;  ///< (T T^T)^-1 T

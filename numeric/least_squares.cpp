@@ -37,7 +37,8 @@ bool contains(const std::vector<std::size_t>& v, std::size_t x) {
 
 }  // namespace
 
-LeastSquares least_squares(const Eigen::MatrixXd& m, const Eigen::VectorXd& weights) {
+LeastSquares least_squares(const Eigen::MatrixXd& m, const Eigen::VectorXd& weights,
+                           const Eigen::MatrixXd& bound) {
   if (weights.size() != m.rows()) throw std::invalid_argument("one weight per row is needed");
   LeastSquares ls;
   ls.rows = static_cast<std::size_t>(m.rows());
@@ -46,28 +47,24 @@ LeastSquares least_squares(const Eigen::MatrixXd& m, const Eigen::VectorXd& weig
   ls.weights = weights;
   const Eigen::VectorXd root = weights.cwiseSqrt();
   const Eigen::MatrixXd a = root.asDiagonal() * m;
-  // Rank and identifiability by the project's one rule, so that verify and simulate agree.
-  const RankResult r = numeric_rank(a);
+  // Rank, identifiability and the SVD by the project's one rule, so that verify and
+  // simulate agree: A D = U_r S_r V_r^T on the numeric rank.
+  const RankResult r =
+      numeric_rank(a, bound.size() ? Eigen::MatrixXd(root.asDiagonal() * bound) : Eigen::MatrixXd(), true);
   ls.rank = r.rank;
   ls.condition_number = r.condition_number;
   ls.near_singular = r.near_singular;
+  ls.near_singular_columns = r.near_singular_column;
   ls.identifiable = r.identifiable;
-  ls.scale = Eigen::VectorXd::Ones(m.cols());
-  for (Eigen::Index j = 0; j < m.cols(); ++j) {
-    const double n = a.col(j).norm();
-    if (n > 0 && std::isfinite(n)) ls.scale(j) = 1 / n;
-  }
-  const Eigen::MatrixXd scaled = a * ls.scale.asDiagonal();
-  Eigen::BDCSVD<Eigen::MatrixXd> svd(scaled, Eigen::ComputeThinU | Eigen::ComputeThinV);
-  const Eigen::Index k =
-      std::min<Eigen::Index>(static_cast<Eigen::Index>(ls.rank), svd.singularValues().size());
-  const Eigen::MatrixXd u = svd.matrixU().leftCols(k);
-  const Eigen::MatrixXd v = svd.matrixV().leftCols(k);
-  const Eigen::VectorXd inv = svd.singularValues().head(k).cwiseInverse();
-  ls.row_basis = v;
-  ls.gain = ls.scale.asDiagonal() * v * inv.asDiagonal() * u.transpose() * root.asDiagonal();
-  ls.covariance = ls.scale.asDiagonal() * v * inv.cwiseAbs2().asDiagonal() * v.transpose() *
-                  ls.scale.asDiagonal();
+  for (std::size_t j = 0; j < ls.cols; ++j)
+    if (r.near_singular_column[j]) ls.identifiable[j] = false;
+  ls.scale = r.scale;
+  const Eigen::VectorXd inv = r.kept.cwiseInverse();
+  ls.row_basis = r.row_basis;
+  ls.gain = ls.scale.asDiagonal() * r.row_basis * inv.asDiagonal() * r.left_basis.transpose() *
+            root.asDiagonal();
+  ls.covariance = ls.scale.asDiagonal() * r.row_basis * inv.cwiseAbs2().asDiagonal() *
+                  r.row_basis.transpose() * ls.scale.asDiagonal();
   return ls;
 }
 
@@ -176,7 +173,8 @@ Estimator make_estimator(const symbolic::Model& model, const std::vector<Positio
     e.noise.push_back(ch.noise.value_or(1.0));
     e.noise_given.push_back(ch.noise.has_value());
   }
-  e.full = ev.matrix(positions);
+  Eigen::MatrixXd bound;
+  e.full = ev.matrix(positions, &bound);
   const Eigen::Index rows = e.full.rows();
   e.known = Eigen::VectorXd::Zero(rows);
   Eigen::VectorXd w(rows);
@@ -193,8 +191,9 @@ Estimator make_estimator(const symbolic::Model& model, const std::vector<Positio
     if (!contains(e.omitted, q)) e.kept.push_back(q);
   if (e.kept.empty())
     throw InputError(Place{"", "--omit", 0, 0}, "every parameter is left out: nothing to estimate");
-  e.all = least_squares(e.full, w);
-  e.reduced = e.omitted.empty() ? e.all : least_squares(columns(e.full, e.kept), w);
+  e.all = least_squares(e.full, w, bound);
+  e.reduced =
+      e.omitted.empty() ? e.all : least_squares(columns(e.full, e.kept), w, columns(bound, e.kept));
   // The omitted columns lie in the span of the kept ones iff leaving them out keeps the rank.
   e.omitted_confounded = e.omitted.empty() || e.reduced.rank == e.all.rank;
 

@@ -36,7 +36,8 @@ struct LeastSquares {
   std::size_t rows = 0, cols = 0, rank = 0;
   double condition_number = 0;  ///< of A D on its rank
   bool near_singular = false;
-  std::vector<bool> identifiable;  ///< per column: e_p in the row space
+  std::vector<bool> identifiable;  ///< per column: e_p in the row space, not near-singular
+  std::vector<bool> near_singular_columns;  ///< per column: within rounding (numeric/rank.h)
   Eigen::MatrixXd gain;            ///< cols x rows: x^ = gain * y
   Eigen::MatrixXd covariance;      ///< (M^T W M)^+, cols x cols (for sigma = 1)
   Eigen::MatrixXd matrix;          ///< M
@@ -51,8 +52,10 @@ struct LeastSquares {
   double weighted_rss(const Eigen::VectorXd& y, const Eigen::VectorXd& x) const;
 };
 
-/// Builds the solution operator; `weights` positive, one per row.
-LeastSquares least_squares(const Eigen::MatrixXd& m, const Eigen::VectorXd& weights);
+/// Builds the solution operator; `weights` positive, one per row; `bound` the rounding
+/// bounds of m's entries (numeric/rank.h; empty: eps |m_ij|).
+LeastSquares least_squares(const Eigen::MatrixXd& m, const Eigen::VectorXd& weights,
+                           const Eigen::MatrixXd& bound = Eigen::MatrixXd());
 
 struct EstimatorOptions {
   std::map<std::string, double> fix;  ///< fixed angle -> degrees (--fix)
