@@ -19,8 +19,14 @@ using symbolic::Problem;
 
 bool NumericChecks::all_passed() const {
   for (const auto& c : checks)
-    if (!c.passed) return false;
+    if (!c.passed && !c.undecided) return false;
   return true;
+}
+
+std::size_t NumericChecks::undecided() const {
+  std::size_t n = 0;
+  for (const auto& c : checks) n += c.undecided ? 1 : 0;
+  return n;
 }
 
 namespace {
@@ -32,6 +38,23 @@ GiNaC::numeric exact_rational(double d) {
   const double m = std::frexp(d, &e);  // d = m 2^e, 0.5 <= |m| < 1
   const auto mantissa = static_cast<long long>(std::ldexp(m, 53));
   return GiNaC::numeric(mantissa) * GiNaC::numeric(2).power(GiNaC::numeric(e - 53));
+}
+
+// M^T M, over the non-zero entries of each row when they are few (a model of many channels
+// with their own parameters): the cost of the rows' non-zeros squared, not of cols^2 rows.
+Eigen::MatrixXd gram(const Eigen::MatrixXd& m) {
+  const Eigen::Index nnz = (m.array() != 0).count();
+  if (static_cast<double>(nnz) > 0.2 * static_cast<double>(m.size())) return m.transpose() * m;
+  Eigen::MatrixXd g = Eigen::MatrixXd::Zero(m.cols(), m.cols());
+  std::vector<Eigen::Index> cols;
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    cols.clear();
+    for (Eigen::Index j = 0; j < m.cols(); ++j)
+      if (m(i, j) != 0) cols.push_back(j);
+    for (Eigen::Index a : cols)
+      for (Eigen::Index b : cols) g(a, b) += m(i, a) * m(i, b);
+  }
+  return g;
 }
 
 // A symbolic result at the check's point; NaN (a failed check, not a skipped one) where it
@@ -70,8 +93,9 @@ class Checker {
   NumericChecks run() {
     if (!on_condition_.empty()) at_model_constants();
     const Evaluator ev(p_, constants_, out_.fixed_angles);
-    const Eigen::MatrixXd m = ev.matrix(random_positions(positions_needed()));
-    const RankResult rr = numeric_rank(m);
+    Eigen::MatrixXd bound;
+    const Eigen::MatrixXd m = ev.matrix(random_positions(positions_needed()), &bound);
+    const RankResult rr = numeric_rank(m, bound);
     generic_rank(rr);
     null_space(m);
     combinations(m, rr);
@@ -133,30 +157,78 @@ class Checker {
     out_.checks.push_back({name, ok, detail});
   }
 
+  // A rank comparison against the symbolic result: passed, or undecided when the singular
+  // values leave the expected outcome possible, else failed.
+  void add_rank(const std::string& name, bool ok, bool possible, const RankResult& rr,
+                const std::string& detail) {
+    Check c{name, ok, detail};
+    if (!ok && possible) {
+      c.undecided = true;
+      c.detail += fmt::format("; undecided: singular values within a factor {:g} of the tolerance "
+                              "{:.2g} leave ranks {} to {}",
+                              kRankGap, rr.tolerance, rr.rank_min, rr.rank_max);
+    }
+    out_.checks.push_back(std::move(c));
+  }
+  void add_rank_equal(const std::string& name, const RankResult& rr, std::size_t expected,
+                      const std::string& detail) {
+    add_rank(name, rr.rank == expected, rr.rank_min <= expected && expected <= rr.rank_max, rr,
+             detail);
+  }
+
+  RankResult grid_rank(const Evaluator& ev, const std::vector<std::vector<double>>& values) {
+    Eigen::MatrixXd bound;
+    const Eigen::MatrixXd m = grid_matrix(ev, values, &bound);
+    return numeric_rank(m, bound);
+  }
+
+  RankResult rank_at(const Evaluator& ev, const std::vector<Position>& positions) const {
+    Eigen::MatrixXd bound;
+    const Eigen::MatrixXd m = ev.matrix(positions, &bound);
+    return numeric_rank(m, bound);
+  }
+
   std::string parameter_name(std::size_t q) const { return a_.model->parameters[q].name; }
 
   void generic_rank(const RankResult& rr) {
     const std::size_t r = a_.identifiability.rank;
-    add("generic rank", rr.rank == r,
-        fmt::format("SVD rank {} of {} random positions (symbolic {}), sigma_min/sigma_max = {:.3g}",
-                    rr.rank, positions_needed(), r,
-                    rr.rank ? rr.singular_values(rr.rank - 1) / rr.singular_values(0) : 0.0));
-    std::string differ;
-    for (std::size_t q = 0; q < p_.parameter_count(); ++q)
-      if (rr.identifiable[q] != a_.identifiability.identifiable[q])
+    add_rank_equal("generic rank", rr, r,
+                   fmt::format("SVD rank {} of {} random positions (symbolic {}), sigma_min/sigma_max = {:.3g}",
+                               rr.rank, positions_needed(), r,
+                               rr.rank ? rr.kept(static_cast<Eigen::Index>(rr.rank) - 1) / rr.singular_values(0)
+                                       : 0.0));
+    // A near-singular column (numeric/rank.h) neither confirms nor contradicts: within
+    // rounding, it could be either.
+    std::string differ, open;
+    for (std::size_t q = 0; q < p_.parameter_count(); ++q) {
+      if (rr.near_singular_column[q]) {
+        if (!a_.identifiability.identifiable[q]) open += (open.empty() ? "" : ", ") + parameter_name(q);
+      } else if (rr.identifiable[q] != a_.identifiability.identifiable[q]) {
         differ += (differ.empty() ? "" : ", ") + parameter_name(q);
-    add("identifiable parameters", differ.empty(),
-        differ.empty() ? "numeric and symbolic agree for every parameter"
-                       : "they disagree for " + differ);
+      }
+    }
+    Check c{"identifiable parameters", differ.empty() && open.empty(),
+            differ.empty() ? (open.empty() ? "numeric and symbolic agree for every parameter"
+                                           : "near-singular, so undecided, for " + open)
+                           : "they disagree for " + differ};
+    c.undecided = differ.empty() && !open.empty();
+    out_.checks.push_back(std::move(c));
   }
 
   void null_space(const Eigen::MatrixXd& m) {
     double worst = 0;
+    const double mnorm = m.norm();
     for (const auto& v : a_.identifiability.null_space) {
-      Eigen::VectorXd x = Eigen::VectorXd::Zero(p_.parameter_count());
-      for (const auto& [q, c] : v.terms) x(q) = evaluate(c, values_);
-      const double denom = m.norm() * x.norm();
-      if (denom > 0) worst = std::max(worst, (m * x).norm() / denom);
+      // M v over the direction's few parameters, not all columns.
+      Eigen::VectorXd mx = Eigen::VectorXd::Zero(m.rows());
+      double x2 = 0;
+      for (const auto& [q, c] : v.terms) {
+        const double x = evaluate(c, values_);
+        mx += x * m.col(static_cast<Eigen::Index>(q));
+        x2 += x * x;
+      }
+      const double denom = mnorm * std::sqrt(x2);
+      if (denom > 0) worst = std::max(worst, mx.norm() / denom);
     }
     add("null space", worst < 1e-9,
         fmt::format("{} directions, max |M v|/(|M||v|) = {:.2g}", a_.identifiability.null_space.size(),
@@ -168,8 +240,7 @@ class Checker {
     // The numeric null directions are D V in the parameters' own units (D the column
     // scaling); an identifiable combination c is orthogonal to all of them.
     double worst = 0;
-    Eigen::VectorXd scale(m.cols());
-    for (Eigen::Index j = 0; j < m.cols(); ++j) scale(j) = m.col(j).norm() > 0 ? 1 / m.col(j).norm() : 1;
+    const Eigen::VectorXd& scale = r2.scale;
     for (const auto& comb : a_.identifiability.combinations) {
       Eigen::VectorXd c = Eigen::VectorXd::Zero(p_.parameter_count());
       for (const auto& [q, coef] : comb.terms) c(q) = evaluate(coef, values_);
@@ -256,10 +327,10 @@ class Checker {
                                            out_.fixed_angles.at(a_.model->angles[j].name), kmax));
       }
       const Evaluator ev(p_, consts, fixed);
-      const RankResult rr = numeric_rank(ev.matrix(random_positions(positions_needed())));
-      add(name, rr.rank == cond.rank_when_zero,
-          fmt::format("rank {} where it vanishes (symbolic {}), generic {}", rr.rank,
-                      cond.rank_when_zero, a_.identifiability.rank));
+      const RankResult rr = rank_at(ev, random_positions(positions_needed()));
+      add_rank_equal(name, rr, cond.rank_when_zero,
+                     fmt::format("rank {} where it vanishes (symbolic {}), generic {}", rr.rank,
+                                 cond.rank_when_zero, a_.identifiability.rank));
     }
   }
 
@@ -271,19 +342,27 @@ class Checker {
         std::map<std::string, double> fixed = out_.fixed_angles;
         fixed[angle] = v.degrees;
         const Evaluator ev(p_, constants_, fixed);
-        const RankResult rr = numeric_rank(ev.matrix(random_positions(positions_needed())));
-        std::string missing;
-        for (std::size_t q = 0; q < p_.parameter_count(); ++q)
-          if (a_.model->parameters[q].interest && !rr.identifiable[q])
+        const RankResult rr = rank_at(ev, random_positions(positions_needed()));
+        std::string missing, open;
+        for (std::size_t q = 0; q < p_.parameter_count(); ++q) {
+          if (!a_.model->parameters[q].interest) continue;
+          if (rr.near_singular_column[q])
+            open += (open.empty() ? "" : ", ") + parameter_name(q);
+          else if (!rr.identifiable[q])
             missing += (missing.empty() ? "" : ", ") + parameter_name(q);
-        add(fmt::format("invariance {} = {:g}", angle, v.degrees), missing.empty(),
-            missing.empty() ? fmt::format("every parameter of interest identifiable (rank {})", rr.rank)
-                            : "not identifiable there: " + missing);
+        }
+        Check c{fmt::format("invariance {} = {:g}", angle, v.degrees), missing.empty() && open.empty(),
+                !missing.empty() ? "not identifiable there: " + missing
+                : !open.empty()  ? "near-singular there, so undecided: " + open
+                                 : fmt::format("every parameter of interest identifiable (rank {})", rr.rank)};
+        c.undecided = missing.empty() && !open.empty();
+        out_.checks.push_back(std::move(c));
       }
     }
   }
 
-  Eigen::MatrixXd grid_matrix(const Evaluator& ev, const std::vector<std::vector<double>>& values) {
+  Eigen::MatrixXd grid_matrix(const Evaluator& ev, const std::vector<std::vector<double>>& values,
+                              Eigen::MatrixXd* bound = nullptr) {
     std::vector<Position> positions;
     std::vector<std::size_t> idx(values.size(), 0);
     for (;;) {
@@ -294,28 +373,28 @@ class Checker {
       while (j < values.size() && ++idx[j] == values[j].size()) idx[j++] = 0;
       if (j == values.size()) break;
     }
-    return ev.matrix(positions);
+    return ev.matrix(positions, bound);
   }
 
   void grid() {
     const auto& g = a_.grid;
     if (!g.joint || p_.program.empty()) return;
     const Evaluator ev(p_, constants_, out_.fixed_angles);
-    const RankResult rr = numeric_rank(grid_matrix(ev, g.joint_witness));
+    const RankResult rr = grid_rank(ev, g.joint_witness);
     std::string sizes;
     for (const auto& v : g.joint_witness) sizes += (sizes.empty() ? "" : "x") + std::to_string(v.size());
-    add("grid witness", rr.rank == a_.identifiability.rank,
-        fmt::format("the {} witness grid has rank {} (symbolic {}), condition {:.3g}", sizes, rr.rank,
-                    a_.identifiability.rank, rr.condition_number));
+    add_rank_equal("grid witness", rr, a_.identifiability.rank,
+                   fmt::format("the {} witness grid has rank {} (symbolic {}), condition {:.3g}", sizes,
+                               rr.rank, a_.identifiability.rank, rr.condition_number));
     for (std::size_t jj = 0; jj < p_.program.size(); ++jj) {
       if (!g.per_angle[jj].certified || g.joint_witness[jj].size() < 2) continue;
       auto fewer = g.joint_witness;
       fewer[jj].pop_back();
-      const RankResult rf = numeric_rank(grid_matrix(ev, fewer));
-      add("grid minimum " + a_.model->angles[p_.program[jj]].name,
-          rf.rank < a_.identifiability.rank,
-          fmt::format("with {} values instead of {}: rank {} < {}", fewer[jj].size(),
-                      g.joint_witness[jj].size(), rf.rank, a_.identifiability.rank));
+      const RankResult rf = grid_rank(ev, fewer);
+      add_rank("grid minimum " + a_.model->angles[p_.program[jj]].name,
+               rf.rank < a_.identifiability.rank, rf.rank_min < a_.identifiability.rank, rf,
+               fmt::format("with {} values instead of {}: rank {} < {}", fewer[jj].size(),
+                           g.joint_witness[jj].size(), rf.rank, a_.identifiability.rank));
     }
   }
 
@@ -324,14 +403,15 @@ class Checker {
     for (std::size_t k : on_condition_)
       factors += (factors.empty() ? "" : ", ") + symbolic::to_model_syntax(a_.identifiability.degenerate_when[k].factor);
     const Evaluator ev(p_, model_constants_, out_.fixed_angles);
-    const RankResult rr = numeric_rank(ev.matrix(random_positions(positions_needed())));
+    const RankResult rr = rank_at(ev, random_positions(positions_needed()));
     std::string moved;
     for (const auto& [name, v] : constants_)
       if (v != model_constants_.at(name)) moved += fmt::format("{}{} = {:.6g}", moved.empty() ? "" : ", ", name, v);
-    add("constants on a condition", rr.rank < a_.identifiability.rank,
-        fmt::format("the model's values make {} vanish: rank {} there (random positions), generic {}; "
-                    "the other checks use {}",
-                    factors, rr.rank, a_.identifiability.rank, moved));
+    add_rank("constants on a condition", rr.rank < a_.identifiability.rank,
+             rr.rank_min < a_.identifiability.rank, rr,
+             fmt::format("the model's values make {} vanish: rank {} there (random positions), "
+                         "generic {}; the other checks use {}",
+                         factors, rr.rank, a_.identifiability.rank, moved));
   }
 
   void gramian(const Evaluator& ev) {
@@ -351,13 +431,18 @@ class Checker {
     // values are the square roots of G's eigenvalues: the rank test on G itself would need a
     // tolerance on squared quantities, and with hundreds of parameters rounding in G alone
     // passes n eps |G| (a 1000-parameter model read two spurious ranks that way).
-    const Eigen::MatrixXd m =
-        p_.program.empty() ? ev.regressors({}) : grid_matrix(ev, values);
+    Eigen::MatrixXd bound;
+    const Eigen::MatrixXd m = p_.program.empty() ? ev.matrix({Position{}}, &bound)
+                                                 : grid_matrix(ev, values, &bound);
     const double weight = p_.program.empty() ? 1.0 : 1.0 / static_cast<double>(count);
-    const Eigen::MatrixXd g_num = m.transpose() * m * weight;
+    const Eigen::MatrixXd g_num = gram(m) * weight;
     Eigen::MatrixXd g_sym(np, np), g_mag(np, np);
     for (std::size_t i = 0; i < np; ++i)
       for (std::size_t j = 0; j < np; ++j) {
+        if (a_.gramian.matrix[i][j].is_zero()) {  // most of a model of many channels
+          g_sym(i, j) = g_mag(i, j) = 0;
+          continue;
+        }
         try {
           std::tie(g_sym(i, j), g_mag(i, j)) = value_and_magnitude(a_.gramian.matrix[i][j], values_, "");
         } catch (const InputError&) {
@@ -365,15 +450,22 @@ class Checker {
         }
       }
     const double diff = (g_num - g_sym).norm() / std::max(1e-300, g_sym.norm());
-    const RankResult rr = numeric_rank(m);
+    // The rank of G is that of M (rows sqrt(w_i) h(x_i), one weight), by numeric_rank: its
+    // independent blocks (the channels' own parameters) each on their own.
+    const RankResult rr = numeric_rank(m, bound);
     // Rounding in the evaluated coefficients bounds the agreement (1 - cos A near A = 0).
     // and so does rounding in the exact entries' own evaluation (1 - 2 cos A + cos^2 A).
     const double tol =
         1e-10 + 1024 * std::numeric_limits<double>::epsilon() *
                     (ev.cancellation() + g_mag.norm() / std::max(1e-300, g_sym.norm()));
-    add("Gramian", diff < tol && rr.rank == a_.gramian.rank && a_.gramian.rank == a_.identifiability.rank,
-        fmt::format("quadrature vs exact: relative difference {:.2g}; rank {} (exact {}, frequency separation {})",
-                    diff, rr.rank, a_.gramian.rank, a_.identifiability.rank));
+    const bool exact_agree = a_.gramian.rank == a_.identifiability.rank;
+    add_rank("Gramian", diff < tol && exact_agree && rr.rank == a_.gramian.rank,
+             diff < tol && exact_agree && rr.rank_min <= a_.gramian.rank &&
+                 a_.gramian.rank <= rr.rank_max,
+             rr,
+             fmt::format("quadrature vs exact: relative difference {:.2g}; rank {} (exact {}, "
+                         "frequency separation {})",
+                         diff, rr.rank, a_.gramian.rank, a_.identifiability.rank));
   }
 };
 

@@ -1,6 +1,9 @@
 // Numeric confirmation of the symbolic analysis: every exact conclusion is tested in
 // floating point at the constants' values, with random positions from a seeded
 // generator. A disagreement is a failed check, reported with its figures, never hidden.
+// Ranks follow numeric/rank.h (independent blocks, a tolerance from the size and the
+// entries' rounding bounds); where singular values lie so near the tolerance that the
+// symbolic rank stays possible, the check is undecided, not failed.
 //
 //  - generic rank and identifiability: SVD of the regressor matrix at random positions;
 //  - null space: |M v| / (|M| |v|) is at rounding level for each hidden direction;
@@ -30,6 +33,9 @@ struct Check {
   std::string name;    ///< "generic rank", "null space", ...
   bool passed = false;
   std::string detail;  ///< the figures
+  /// Not passed, but not a disagreement either: the figures decide neither way (singular
+  /// values within rounding of the tolerance leave the symbolic rank possible).
+  bool undecided = false;
 };
 
 struct NumericChecks {
@@ -38,7 +44,9 @@ struct NumericChecks {
   std::map<std::string, double> fixed_angles;  ///< degrees, for free fixed angles
   unsigned seed = 1;
   std::optional<LinearizationCheck> linearization;  ///< models with `linearize: true`
+  /// No check failed (an undecided check is no disagreement).
   bool all_passed() const;
+  std::size_t undecided() const;
 };
 
 /// `constants` as from Model::constant_values (with --set applied).

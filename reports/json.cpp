@@ -159,13 +159,17 @@ Json analysis_json(const symbolic::Analysis& a, const numeric::NumericChecks* ch
   if (checks) {
     Json cs = Json::array();
     for (const auto& c : checks->checks)
-      cs.push_back({{"name", c.name}, {"passed", c.passed}, {"detail", c.detail}});
+      cs.push_back({{"name", c.name},
+                    {"passed", c.passed},
+                    {"outcome", c.passed ? "passed" : c.undecided ? "undecided" : "failed"},
+                    {"detail", c.detail}});
     Json e;
     e["seed"] = checks->seed;
     Json fa = Json::object();
     for (const auto& [n, v] : checks->fixed_angles) fa[n] = v;
     e["fixed_angles"] = fa;
     e["all_passed"] = checks->all_passed();
+    e["undecided"] = checks->undecided();
     e["checks"] = cs;
     j["numeric_checks"] = e;
     if (checks->linearization) {

@@ -212,17 +212,27 @@ const Table& table() {
       {"checks.intro",
        {"Every symbolic conclusion above was tested in floating point at the constants' values{} "
         "(seed {}): ranks by singular value decomposition after scaling each column to unit "
-        "norm, with the tolerance $\\max(m,n)\\,\\varepsilon\\,\\sigma_{{\\max}}$.",
+        "norm, for each independent block of the matrix, with the tolerance "
+        "$\\max(m,n)\\,\\varepsilon\\,\\sigma_{{\\max}}$ or the bound of the entries' rounding, "
+        "whichever is larger; a check whose singular values lie too near the tolerance to decide "
+        "is undecided, not failed.",
         "Каждый символьный вывод выше проверен в арифметике с плавающей точкой при значениях "
         "констант{} (зерно {}): ранги --- по сингулярному разложению после нормировки столбцов, "
-        "с допуском $\\max(m,n)\\,\\varepsilon\\,\\sigma_{{\\max}}$."}},
+        "для каждого независимого блока матрицы, с допуском "
+        "$\\max(m,n)\\,\\varepsilon\\,\\sigma_{{\\max}}$ или оценкой погрешности округления "
+        "элементов, смотря что больше; проверка, сингулярные числа которой слишком близки к "
+        "допуску, не решена, а не провалена."}},
       {"checks.fixed", {" and {}", " и {}"}},
       {"check", {"Check", "Проверка"}},
       {"result", {"Result", "Результат"}},
       {"passed", {"passed", "пройдена"}},
       {"failed", {"FAILED", "НЕ ПРОЙДЕНА"}},
+      {"undecided", {"undecided", "не решена"}},
       {"figures", {"Figures", "Данные"}},
       {"checks.all", {"All checks passed.", "Все проверки пройдены."}},
+      {"checks.undecided", {"No check failed; some could not be decided in floating point.",
+                            "Ни одна проверка не провалена; некоторые не решены в арифметике "
+                            "с плавающей точкой."}},
       {"checks.some", {"SOME CHECKS FAILED: the symbolic and numeric results disagree.",
                        "НЕКОТОРЫЕ ПРОВЕРКИ НЕ ПРОЙДЕНЫ: символьные и численные результаты расходятся."}},
       {"verdict.yes", {"Verdict: {} of {} parameters are identifiable; every parameter of interest is.",

@@ -586,10 +586,14 @@ class Writer {
     s += "{\\small\\begin{longtable}{p{0.26\\linewidth}lp{0.56\\linewidth}}\\toprule\n" + tr(L_, "check") + " & " +
          tr(L_, "result") + " & " + tr(L_, "figures") + "\\\\\\midrule\\endhead\n";
     for (const auto& c : checks_->checks)
-      s += check_name_tex(c.name) + " & " + (c.passed ? tr(L_, "passed") : "\\textbf{" + tr(L_, "failed") + "}") + " & " +
+      s += check_name_tex(c.name) + " & " + (c.passed      ? tr(L_, "passed")
+                                            : c.undecided ? tr(L_, "undecided")
+                                                          : "\\textbf{" + tr(L_, "failed") + "}") + " & " +
            check_detail_tex(c.detail) + "\\\\\n";
     s += "\\bottomrule\\end{longtable}}\n";
-    s += "\\textbf{" + tr(L_, checks_->all_passed() ? "checks.all" : "checks.some") + "}\n";
+    s += "\\textbf{" +
+         tr(L_, !checks_->all_passed() ? "checks.some" : checks_->undecided() ? "checks.undecided" : "checks.all") +
+         "}\n";
     return s;
   }
 };

@@ -212,8 +212,12 @@ std::string analysis_text(const symbolic::Analysis& a, const numeric::NumericChe
     line(fmt::format("Checked numerically (seed {}{})", checks->seed,
                      vals.empty() ? "" : "; " + list_text(vals, ", ")));
     for (const auto& c : checks->checks)
-      line(fmt::format("  [{}] {}: {}", c.passed ? "ok" : "FAILED", c.name, c.detail));
+      line(fmt::format("  [{}] {}: {}", c.passed ? "ok" : c.undecided ? "undecided" : "FAILED", c.name,
+                       c.detail));
     if (!checks->all_passed()) line("  THE SYMBOLIC AND NUMERIC RESULTS DISAGREE");
+    else if (checks->undecided())
+      line(fmt::format("  {} check{} undecided in floating point (no disagreement)", checks->undecided(),
+                       checks->undecided() == 1 ? "" : "s"));
     if (checks->linearization && !checks->linearization->dropped.empty()) {
       const auto& l = *checks->linearization;
       line("");

@@ -1,0 +1,65 @@
+#include "numeric/checks.h"
+
+#include <catch2/catch.hpp>
+
+#include "fixtures/models.h"
+#include "symbolic/model_file.h"
+
+using namespace harmonid;
+
+namespace {
+
+const numeric::Check* find_check(const numeric::NumericChecks& c, const std::string& name) {
+  for (const auto& k : c.checks)
+    if (k.name == name) return &k;
+  return nullptr;
+}
+
+}  // namespace
+
+TEST_CASE("checks: the seed, every check passed", "[numeric][checks][seed]") {
+  const symbolic::Analysis a = symbolic::analyze(testing::seed_model());
+  const auto c = numeric::check_analysis(a, testing::seed_model().constant_values());
+  for (const auto& k : c.checks) {
+    INFO(k.name << ": " << k.detail);
+    CHECK(k.passed);
+    CHECK_FALSE(k.undecided);
+  }
+  CHECK(c.all_passed());
+  CHECK(c.undecided() == 0);
+}
+
+TEST_CASE("checks: 30 copies of the seed channel (300 parameters) agree with the exact analysis",
+          "[numeric][checks][large]") {
+  // Each copy has its own channel and parameters: the matrices of the checks split into
+  // 30 independent blocks of rank 8, whose null directions (w0 - U_N cos(A) gP, wY +
+  // U_N cos(A) er3) must not read as rank from the rounding of 300 columns together.
+  const symbolic::Model m = symbolic::load_model_text(testing::seed_copies_text(30), "seed-x30.yaml");
+  const symbolic::Analysis a = symbolic::analyze(m);
+  REQUIRE(a.identifiability.rank == 240);
+  REQUIRE(a.gramian.rank == 240);
+  const auto c = numeric::check_analysis(a, m.constant_values());
+  for (const auto& k : c.checks) {
+    INFO(k.name << ": " << k.detail);
+    CHECK(k.passed);
+  }
+  CHECK(c.all_passed());
+  CHECK(c.undecided() == 0);
+  for (const char* name : {"generic rank", "identifiable parameters", "Gramian", "grid witness"}) {
+    INFO(name);
+    CHECK(find_check(c, name) != nullptr);
+  }
+  CHECK_THAT(find_check(c, "Gramian")->detail, Catch::Contains("rank 240 (exact 240"));
+}
+
+TEST_CASE("checks: an undecided check is no disagreement", "[numeric][checks]") {
+  numeric::NumericChecks c;
+  c.checks.push_back({"generic rank", true, "rank 2"});
+  numeric::Check open{"Gramian", false, "rank 3"};
+  open.undecided = true;
+  c.checks.push_back(open);
+  CHECK(c.all_passed());
+  CHECK(c.undecided() == 1);
+  c.checks.push_back({"null space", false, "1e-3"});
+  CHECK_FALSE(c.all_passed());
+}
