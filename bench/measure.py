@@ -211,6 +211,11 @@ def main():
         ip = in_model(path)
         scale_rows.append((name, k, n, m, ip, rank, len(blocks)))
 
+    # The largest model: 100 copies (1000 parameters), whole `analyze` with every check.
+    import large
+    log("largest: seed-x100")
+    big = large.run(h, 100, max(1, runs // 3), gen)
+
     # The peer: same models, same work (rank, blocks), results compared.
     peer_models = [("%s (A symbolic)" % SEED, os.path.join(ROOT, "models", SEED + ".yaml"), None,
                     inproc.get("BM_Analysis/0"), inproc.get("BM_PeerWork/0")),
@@ -262,6 +267,8 @@ def main():
       "- `peers/sympy_peer.py`: the same symbolic work in Python with sympy (harmonic normal form\n"
       "  by exponential rewriting, exact rank over the field of the constants, blocks by the first\n"
       "  angle's harmonics); its rank and blocks are compared with harmonid's on every model.\n"
+      "- `large.py`: the largest model, 100 copies of the seed channel (1000 parameters), whole\n"
+      "  `analyze` with the numeric checks.\n"
       "- `measure.py`: the process timings, the family, the peer, and this file.\n")
     w("## Machine and run\n")
     w("- %s" % machine())
@@ -323,6 +330,15 @@ def main():
           "" if len(ipc) > 1 else " (no in-process figures)",
           math.log(ipc[-1] / ipc[-2]) / math.log(ks[-1] / ks[-2]) if len(ipc) > 1 else float("nan")))
 
+    w("## The largest model: 1000 parameters\n")
+    w("`bench/large.py`: `harmonid analyze seed-x100.yaml --max-parameters 2000` (100 copies of the\n"
+      "seed channel, 100 channels), whole process with every numeric check, median of %d runs.\n" % big["runs"])
+    w("| model | parameters | exit status | rank | checks | failed | undecided | wall | CPU | peak memory |")
+    w("|---|---|---|---|---|---|---|---|---|---|")
+    w("| seed-x100 | %d | %d | %s | %d | %s | %s | %s | %s | %s |\n" % (
+        big["parameters"], big["status"], big["rank"], big["checks"], ", ".join(big["failed"]) or "none",
+        ", ".join(big["undecided"]) or "none", ms(big["wall"]), ms(big["cpu"]), mib(big["rss"])))
+
     w("## The sympy peer\n")
     w("| model | sympy peer | harmonid, same work | ratio | harmonid, whole analysis | ratio | harmonid process | peer process | ratio | results agree |")
     w("|---|---|---|---|---|---|---|---|---|---|")
@@ -374,6 +390,9 @@ def main():
               verdict(strap[3]["cpu"] <= 1 and strap[3]["rss"] <= 300 * 1024)))
     if k32:
         T.append(("K = 32 seed copies <= 2 s", "%s CPU" % ms(k32[0][3]["cpu"]), verdict(k32[0][3]["cpu"] <= 2)))
+    T.append(("1000 parameters (K = 100): whole `analyze` <= 10 s, every check agreeing",
+              "%s CPU, exit %d, %d failed" % (ms(big["cpu"]), big["status"], len(big["failed"])),
+              verdict(big["cpu"] <= 10 and big["status"] == 0 and not big["failed"])))
     T.append(("18-position design on a 1 deg grid <= 0.5 s", "3 x 6 grid D %s, free D %s CPU" % (
         ms(grid18[1]["cpu"]), ms(free18[1]["cpu"])), verdict(max(grid18[1]["cpu"], free18[1]["cpu"]) <= 0.5)))
     if free18[2] is not None:
