@@ -1,3 +1,4 @@
+#include "numeric/least_squares.h"
 #include "numeric/verify.h"
 
 #include <algorithm>
