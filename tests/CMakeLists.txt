@@ -28,3 +28,10 @@ if(HARMONID_PYTHON)
            COMMAND ${HARMONID_PYTHON} ${PROJECT_SOURCE_DIR}/bench/check.py $<TARGET_FILE:harmonid>
                    ${CMAKE_CURRENT_BINARY_DIR}/bench-models)
 endif()
+
+# The expectations of tests/models/new_geometries.test.cpp, derived from the physics in
+# sympy without harmonid (tests/models/derivations/run_all.py asserts them).
+if(HARMONID_PYTHON)
+  add_test(NAME models.derivations
+           COMMAND ${HARMONID_PYTHON} -B ${CMAKE_CURRENT_SOURCE_DIR}/models/derivations/run_all.py)
+endif()
