@@ -10,7 +10,7 @@
 //
 // | model                         | rank  | hidden                          | conditions (rank there)                                  | invariance            | grid minima      |
 // |-------------------------------|-------|---------------------------------|-----------------------------------------------------------|-----------------------|------------------|
-// | gyro-tilted-stand             | 7/8   | wY : PsiX = 1 : -cos(th)/Wn      | Wn = U_L cos(th) - U_N sin(th) (6), U_N (5); both 4        | -                     | alpha1 3, alpha2 3 |
+// | gyro-tilted-stand             | 7/8   | wY : PsiX = 1 : -cos(th)/Wn      | Wn = U_L cos(th) - U_N sin(th) (6), U_N (5); both 4 or 3   | -                     | alpha1 3, alpha2 3 |
 // | dtg-input-axis-beta (A free)  | 10/10 | -                               | sin(beta) (8), cos(beta) (9), U_N (8), U_L (7), cos(A) (9), sin(A) (9) | generic     | alpha1 3, alpha2 4 |
 // | gyro-dividing-head (A free)   | 2/3   | b : delta = -(Om.d) : 1          | -                                                         | Om.d = 0: 105.009, 254.991 deg | t 2     |
 // | accelerometer-triad-levelling | 14/14 | -                               | -                                                         | -                     | alpha1 2, alpha2 2 |
@@ -22,6 +22,7 @@
 // (th = theta, Om.d = U_N cos(A) cos(eps) + U_L sin(eps).) /work/physics-findings.md lists
 // what harmonid says instead where it differs.
 #include <Eigen/SVD>
+#include <algorithm>
 #include <ginac/ginac.h>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -49,6 +50,7 @@ std::string geometry_path(const std::string& name) {
 
 /// A loaded geometry, its analysis and harmonid's own numeric checks.
 struct Run {
+  std::map<std::string, double> fix;  ///< fixed angles given values, degrees
   std::unique_ptr<symbolic::Model> model;
   symbolic::Analysis a;
   numeric::NumericChecks checks;
@@ -56,6 +58,7 @@ struct Run {
 
 Run run(const std::string& name, const std::map<std::string, double>& fix = {}) {
   Run r;
+  r.fix = fix;
   r.model = std::make_unique<symbolic::Model>(symbolic::load_model_file(geometry_path(name)));
   symbolic::AnalysisOptions o;
   o.fix = fix;
@@ -107,13 +110,15 @@ Point at_values(const symbolic::Model& m, const std::map<std::string, double>& f
   return pt;
 }
 
-/// Random values for every constant and every fixed angle (generic, away from zero).
-Point random_point(const symbolic::Model& m, std::mt19937_64& gen) {
+/// Random values for every constant and every free fixed angle (generic, away from zero);
+/// the fixed angles in `fix` (degrees) at their values.
+Point random_point(const symbolic::Model& m, std::mt19937_64& gen,
+                   const std::map<std::string, double>& fix) {
   std::uniform_real_distribution<double> c(0.4, 1.7), ang(0.1, 2 * kPi - 0.1);
   Point pt;
   for (const auto& k : m.constants) pt[k.name] = c(gen);
   for (const auto& a : m.angles)
-    if (a.fixed) pt[a.name] = ang(gen);
+    if (a.fixed) pt[a.name] = fix.count(a.name) ? fix.at(a.name) * kPi / 180 : ang(gen);
   return pt;
 }
 
@@ -237,8 +242,9 @@ struct Condition {
   std::size_t rank = 0;
 };
 
-Point point_on(const symbolic::Model& m, const Condition& c, std::mt19937_64& gen) {
-  Point pt = random_point(m, gen);
+Point point_on(const Run& r, const Condition& c, std::mt19937_64& gen) {
+  const symbolic::Model& m = *r.model;
+  Point pt = random_point(m, gen, r.fix);
   for (const auto& [name, e] : c.solve) pt[name] = value(parse(m, e), exmap_of(m, pt));
   return pt;
 }
@@ -261,7 +267,7 @@ void check_conditions(const Run& r, const std::vector<Condition>& expected,
   std::vector<std::vector<Point>> points;
   for (const auto& c : expected) {
     INFO("expected condition " << c.what << ", rank " << c.rank);
-    points.push_back({point_on(m, c, gen), point_on(m, c, gen)});
+    points.push_back({point_on(r, c, gen), point_on(r, c, gen)});
     CHECK(numeric_rank(m, points.back()[0]) == c.rank);
     bool found = false;
     for (const auto& g : got)
@@ -280,7 +286,7 @@ void check_conditions(const Run& r, const std::vector<Condition>& expected,
   }
   for (const auto& c : joint) {
     INFO("joint condition " << c.what);
-    CHECK(numeric_rank(m, point_on(m, c, gen)) == c.rank);
+    CHECK(numeric_rank(m, point_on(r, c, gen)) == c.rank);
   }
 }
 
@@ -307,8 +313,8 @@ void check_invariance(const Run& r, const std::string& angle, const std::vector<
     for (std::size_t p = 0; p < m.parameters.size(); ++p) {
       if (!m.parameters[p].interest) continue;
       Eigen::MatrixXd without(h.rows(), h.cols() - 1);
-      without << h.leftCols(static_cast<Eigen::Index>(p)),
-          h.rightCols(h.cols() - static_cast<Eigen::Index>(p) - 1);
+      for (Eigen::Index j = 0, k = 0; j < h.cols(); ++j)
+        if (j != static_cast<Eigen::Index>(p)) without.col(k++) = h.col(j);
       INFO(m.parameters[p].name);
       CHECK(rank_of(without) + 1 == full);
     }
@@ -362,8 +368,10 @@ TEST_CASE("geometry: single-axis gyro on a stand with a tilted outer axis", "[mo
   check_conditions(r,
                    {{"U_L*cos(theta) - U_N*sin(theta) (polar)", {{"U_N", "U_L*cos(theta)/sin(theta)"}}, 6},
                     {"U_N (pole)", {{"U_N", "0"}}, 5}},
-                   {{"polar and pole", {{"U_N", "0"}, {"theta", "Pi/2"}}, 4}});
+                   {{"no Earth rate", {{"U_N", "0"}, {"U_L", "0"}}, 4},
+                    {"the pole, outer axis vertical", {{"U_N", "0"}, {"theta", "Pi/2"}}, 3}});
   check_minima(r, {{"alpha1", 3}, {"alpha2", 3}});
+  CHECK(r.a.grid.joint);
   checks_pass(r);
 }
 
@@ -410,6 +418,7 @@ TEST_CASE("geometry: DTG channel with its input axis at a constant angle beta", 
   REQUIRE(inv.size() == 1);
   CHECK(inv[0].generic);
   check_minima(r, {{"alpha1", 3}, {"alpha2", 4}});
+  CHECK(r.a.grid.joint);
   checks_pass(r);
 }
 
@@ -424,6 +433,25 @@ TEST_CASE("geometry: the beta channel at beta = 0 is the seed", "[models][geomet
   const Eigen::MatrixXd e = vectors_at(m, {{{"wY", "1"}, {"er3", "1/(U_N*cos(A))"}},
                                            {{"w0", "1"}, {"gP", "-1/(U_N*cos(A))"}}}, pt);
   CHECK((h * e.transpose()).norm() <= 1e-9 * h.norm() * e.norm());
+}
+
+TEST_CASE("geometry: the beta channel at A = 90 deg", "[models][geometry]") {
+  // At the seed's invariance value the channel loses one direction: wX with gP and PsiZ.
+  const Run r = run("dtg-input-axis-beta", {{"A", 90}});
+  const symbolic::Model& m = *r.model;
+  const Point pt = at_values(m, {{"A", 90}});
+  CHECK(numeric_rank(m, pt) == 9);
+  CHECK(r.a.identifiability.rank == 9);
+  check_identifiable(r, {"wX", "gP", "PsiZ"});
+  check_null_space(r, {{{"wX", "1"}, {"gP", "-U_N/(sin(beta)*(U_N^2 + U_L^2))"},
+                        {"PsiZ", "-U_L/(cos(beta)*(U_N^2 + U_L^2))"}}}, pt);
+  CHECK_FALSE(r.a.interest_identifiable);
+  check_conditions(r, {{"U_N = 0", {{"U_N", "0"}}, 8},
+                       {"U_L = 0", {{"U_L", "0"}}, 7},
+                       {"sin(beta) = 0: beta = 0", {{"beta", "0"}}, 8},
+                       {"sin(beta) = 0: beta = 180 deg", {{"beta", "Pi"}}, 8}});
+  check_minima(r, {{"alpha1", 3}, {"alpha2", 3}});
+  checks_pass(r);
 }
 
 // 3. tests/models/derivations/dividing_head.py

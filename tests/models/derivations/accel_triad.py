@@ -21,7 +21,8 @@ the biases' constants and the misalignments' products of alpha1 and alpha2 harmo
 could share, and they do not.
 Expected (derived below): rank 14 of 14, no condition (there are no constants), every
 parameter identifiable over the continuum; grid minima 2 values of alpha1 (alpha2 over
-its continuum) and 2 of alpha2; the joint 2 x 2 grid cannot have full rank (12 rows).
+its continuum) and 2 of alpha2; the joint 2 x 2 grid cannot have full rank (12 rows),
+2 x 3 and 3 x 2 grids have.
 """
 import sympy as sp
 from harmonic_rank import Model, rot, vec, linearize, report
@@ -58,6 +59,8 @@ def check():
     assert mins == {'alpha1': 2, 'alpha2': 2}
     # 2 x 2 grid: 4 positions x 3 channels = 12 rows < 14
     assert not m.joint_grid([2, 2])
+    # 2 x 3 and 3 x 2 grids (18 rows) do
+    assert m.joint_grid([2, 3]) and m.joint_grid([3, 2])
 
 
 if __name__ == '__main__':

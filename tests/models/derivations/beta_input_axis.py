@@ -20,6 +20,9 @@ seed's pairs w0/gP and wY/er3. Conditions (each with the rank on it):
     cos(A) = 0 (A = 90, 270 deg): rank 9;  sin(A) = 0 (A = 0, 180 deg): rank 9
 Joint: U_N & U_L: 5; U_N & sin(beta): 6; U_L & cos(beta): 6; cos(beta) & sin(A): 8.
 Grid: 3 values of alpha1, 4 of alpha2.
+At A = 90 deg (fixed): rank 9, hidden direction wX : gP : PsiZ =
+1 : -U_N/(sin(beta)(U_N^2 + U_L^2)) : -U_L/(cos(beta)(U_N^2 + U_L^2)); conditions there
+U_N (8), U_L (7), sin(beta) (8; beta = 0 and 180 deg); cos(beta) = 0 is none; grid 3 x 3.
 """
 import sympy as sp
 from harmonic_rank import Model, rot, vec, linearize, report, invariance
@@ -44,6 +47,11 @@ Omega, phi = sp.Rational('15.041067'), sp.Rational('55.75') * sp.pi / 180
 m = Model(params, [('I', regs)], [a1, a2], [U_N, U_L, beta], angle_constants=[beta], fixed=[A],
           values={U_N: Omega * sp.cos(phi), U_L: Omega * sp.sin(phi), beta: 30 * sp.pi / 180})
 
+# A fixed at 90 deg: sin(A) = 1, cos(A) = 0
+m90 = Model(params, [(c, [sp.expand(x.subs({sp.sin(A): 1, sp.cos(A): 0})) for x in regs])
+                     for c, regs in m.channels],
+            [a1, a2], [U_N, U_L, beta], angle_constants=[beta])
+
 
 def check():
     r, conds = report(m, '2: DTG channel with its input axis at beta')
@@ -55,10 +63,24 @@ def check():
     full, mins = m.grid_minima()
     print('  grid minima:', mins)
     assert mins == {'alpha1': 3, 'alpha2': 4}
+    assert m.joint_grid([3, 4])
     # at beta = 0 the seed comes back: rank 8, the seed's hidden directions
     seed = m.substituted({vb: 0})
     assert seed.rank() == 8
     print('  beta = 0:', m.null_space(seed))
+    # at A = 90 deg (the seed's invariance value) the rank is 9: wX merges with gP and PsiZ
+    at90 = m.substituted({vA: 1})
+    assert at90.rank() == 9
+    (ns,) = m.null_space(at90)
+    assert [p for p, x in zip(params, ns) if x != 0] == [wX, gP, PsiZ]
+    W2 = U_N**2 + U_L**2
+    sb, cb = 2 * vb / (1 + vb**2), (1 - vb**2) / (1 + vb**2)
+    assert sp.cancel(ns[7] + U_N / (sb * W2)) == 0 and sp.cancel(ns[9] + U_L / (cb * W2)) == 0
+    print('  A = 90 deg:', dict(zip(params, ns)))
+    r90, conds90 = report(m90, '2 at A = 90 deg')
+    assert r90 == 9
+    assert {sp.expand(f): rz for f, rz in conds90} == {U_N: 8, U_L: 7, vb: 8, 1 / vb: 8}
+    assert m90.grid_minima()[1] == {'alpha1': 3, 'alpha2': 3}
 
 
 if __name__ == '__main__':

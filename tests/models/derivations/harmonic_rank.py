@@ -283,7 +283,9 @@ class Model:
         return out
 
     def joint_conditions(self, conds):
-        """Pairs of conditions that together lower the rank below each one alone."""
+        """Pairs of conditions that together lower the rank below each one alone. The
+        point is on one component of the intersection (f1 solved first, then f2 for a
+        variable left); where the intersection has several, the scripts check the others."""
         out = []
         for (f1, r1), (f2, r2) in combinations(conds, 2):
             pt = self.point_of([f1, f2])

@@ -23,8 +23,10 @@ The regressors of wY (-cos(theta) cos(alpha2)) and PsiX ((Omega.n) cos(alpha2) u
 have the same shape: the generic rank is 7 of 8; hidden direction wY : PsiX =
 1 : -cos(theta)/(Omega.n); identifiable combination wY + (Omega.n / cos(theta)) PsiX. Omega.n = 0 is the polar configuration: the outer axis
 parallel to the Earth's axis (theta = phi = 55.75 deg for theta counted from the horizontal);
-then PsiX and gP (both through Omega.n) vanish and the rank is 6. U_N = 0 (a pole) gives rank 5,
-both together rank 4. cos(theta) = 0 (outer axis vertical) does not lower the rank.
+then PsiX and gP (both through Omega.n) vanish and the rank is 6. U_N = 0 (a pole) gives rank 5.
+Both together: two components, U_N = U_L = 0 (no Earth rate: rank 4) and U_N = 0 with
+cos(theta) = 0 (the pole with the outer axis vertical: rank 3). cos(theta) = 0 alone (outer
+axis vertical) does not lower the rank.
 """
 import sympy as sp
 from harmonic_rank import Model, rot, vec, linearize, report
@@ -60,7 +62,11 @@ def check():
     got = {sp.expand(f): rz for f, rz in conds}
     assert got == {U_N: 5, sp.expand(polar): 6}, got
     joint = m.joint_conditions(conds)
-    assert [rz for *_, rz in joint] == [4]
+    assert [rz for *_, rz in joint] == [4]     # U_N = 0 and U_L = 0: no Earth rate
+    # the other component of U_N = 0 and the polar factor: the pole, outer axis vertical
+    # (v_theta = 1); the input axis never sees the Earth rate, PsiY sees U_L as a constant
+    # (merges with w0), wY's regressor -cos(theta) cos(alpha2) vanishes: rank 3
+    assert m.substituted({U_N: 0, vt: 1}).rank() == 3
     ns = m.null_space()
     assert len(ns) == 1 and [p for p, x in zip(params, ns[0]) if x != 0] == [wY, PsiX]
     # wY : PsiX = 1 : -cos(theta) / (U_L cos(theta) - U_N sin(theta))
@@ -70,6 +76,7 @@ def check():
     full, mins = m.grid_minima()
     print('  grid minima:', mins)
     assert mins == {'alpha1': 3, 'alpha2': 3}
+    assert m.joint_grid([3, 3])
     # theta = 34.25 deg is off the polar condition; theta = phi is on it
     print('  polar factor at theta = 34.25 deg:', m.value_of(polar))
     at_phi = polar.subs({U_N: sp.cos(phi), U_L: sp.sin(phi), vt: sp.tan(phi / 2)})
