@@ -299,8 +299,12 @@ void check_invariance(const Run& r, const std::string& angle, const std::vector<
     if (m.angles[v.angle].name == angle) inv = &v;
   REQUIRE(inv != nullptr);
   CHECK_FALSE(inv->generic);
+  // Values in closed form, and the zeros of conditions that depend on the constants (in
+  // degrees at the constants' values).
   std::vector<double> got;
   for (const auto& v : inv->values) got.push_back(v.degrees);
+  for (const auto& c : inv->conditions) got.insert(got.end(), c.degrees.begin(), c.degrees.end());
+  std::sort(got.begin(), got.end());
   INFO("harmonid's invariance values: " << Catch::Detail::stringify(got));
   REQUIRE(got.size() == degrees.size());
   for (std::size_t i = 0; i < got.size(); ++i) CHECK(got[i] == Approx(degrees[i]).margin(1e-4));
@@ -430,8 +434,8 @@ TEST_CASE("geometry: the beta channel at beta = 0 is the seed", "[models][geomet
   CHECK(numeric_rank(m, pt) == 8);
   std::mt19937_64 gen(2);
   const Eigen::MatrixXd h = regressor_matrix(m, pt, 30, gen);
-  const Eigen::MatrixXd e = vectors_at(m, {{{"wY", "1"}, {"er3", "1/(U_N*cos(A))"}},
-                                           {{"w0", "1"}, {"gP", "-1/(U_N*cos(A))"}}}, pt);
+  const Eigen::MatrixXd e = vectors_at(m, {{{"wY", "1"}, {"er3", "-1/(U_N*cos(A))"}},
+                                           {{"w0", "1"}, {"gP", "1/(U_N*cos(A))"}}}, pt);
   CHECK((h * e.transpose()).norm() <= 1e-9 * h.norm() * e.norm());
 }
 
