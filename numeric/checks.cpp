@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -9,6 +10,7 @@
 
 #include "numeric/evaluator.h"
 #include "numeric/rank.h"
+#include "symbolic/random.h"
 #include "symbolic/printing.h"
 
 namespace harmonid::numeric {
@@ -297,10 +299,49 @@ class Checker {
     return ev.matrix(positions);
   }
 
+  // Every minimal grid's witness has full rank; every size proved short has less at random
+  // grids of it (any grid, if the proof holds).
+  void minimal_grids(const Evaluator& ev) {
+    const auto& g = a_.grid;
+    const std::size_t r = a_.identifiability.rank;
+    Random rnd(0x9e1d0000ULL + out_.seed);
+    auto sizes_text = [](const std::vector<int>& n) {
+      std::string s;
+      for (int x : n) s += (s.empty() ? "" : "x") + std::to_string(x);
+      return s;
+    };
+    std::vector<std::vector<int>> seen;
+    for (const auto& mg : g.minimal) {
+      const RankResult rr = numeric_rank(grid_matrix(ev, mg.witness));
+      add("minimal grid " + sizes_text(mg.sizes), rr.rank == r,
+          fmt::format("the {} witness grid has rank {} (symbolic {}), condition {:.3g}", sizes_text(mg.sizes),
+                      rr.rank, r, rr.condition_number));
+      for (const auto& sf : mg.smaller) {
+        if (!sf.proved() || std::find(seen.begin(), seen.end(), sf.sizes) != seen.end()) continue;
+        seen.push_back(sf.sizes);
+        std::size_t most = 0;
+        const int grids = 4;
+        for (int t = 0; t < grids; ++t) {
+          std::vector<std::vector<double>> values(p_.program.size());
+          for (std::size_t jj = 0; jj < p_.program.size(); ++jj) {
+            const auto& angle = a_.model->angles[p_.program[jj]];
+            const double span = std::min(360.0, angle.max_deg - angle.min_deg);
+            for (int i = 0; i < sf.sizes[jj]; ++i) values[jj].push_back(angle.min_deg + rnd.uniform(0.0, span));
+          }
+          most = std::max(most, numeric_rank(grid_matrix(ev, values)).rank);
+        }
+        add("short grid " + sizes_text(sf.sizes), most < r,
+            fmt::format("random {} grids reach rank {} of {} at most ({} grids)", sizes_text(sf.sizes), most, r, grids));
+      }
+    }
+  }
+
   void grid() {
     const auto& g = a_.grid;
-    if (!g.joint || p_.program.empty()) return;
+    if (p_.program.empty()) return;
     const Evaluator ev(p_, constants_, out_.fixed_angles);
+    minimal_grids(ev);
+    if (!g.joint) return;
     const RankResult rr = numeric_rank(grid_matrix(ev, g.joint_witness));
     std::string sizes;
     for (const auto& v : g.joint_witness) sizes += (sizes.empty() ? "" : "x") + std::to_string(v.size());

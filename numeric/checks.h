@@ -10,7 +10,8 @@
 //  - invariance: at each value of the fixed angle every parameter of interest is
 //    identifiable;
 //  - grid conditions: the witness grid has full rank, and dropping one value of an angle
-//    whose minimum is certified loses rank;
+//    whose minimum is certified loses rank; every minimal grid's witness has full rank, and
+//    random grids of every size proved too small have less;
 //  - the Gramian: the mean of h h^T over an equally spaced grid of 2K+1 values per angle
 //    (exact for trigonometric polynomials of degree 2K) equals the symbolic Gramian;
 //  - linearization (models with `linearize: true`): the regressors are the derivatives

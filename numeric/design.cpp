@@ -924,8 +924,11 @@ std::vector<std::vector<std::size_t>> comparison_grids(const symbolic::Analysis&
   const symbolic::Model& m = *a.model;
   if (per.empty()) throw InputError(Place{m.file, "angles", 0, 0}, "the model has no program angle");
   std::vector<std::size_t> base(per.size());
+  // The minimal grid that identifies with fewest positions (min_distinct_values); the
+  // per-angle minima where the search found none.
+  const auto& minimal = a.grid.minimal;
   for (std::size_t j = 0; j < per.size(); ++j) {
-    base[j] = static_cast<std::size_t>(std::max(1, per[j].minimum));
+    base[j] = static_cast<std::size_t>(std::max(1, minimal.empty() ? per[j].minimum : minimal.front().sizes[j]));
     if (j < counts.size() && counts[j] > 0 && j + 1 < per.size()) base[j] = counts[j];
   }
   const std::size_t last = base.size() - 1, first = base[last];

@@ -182,8 +182,9 @@ struct Comparison {
 Comparison compare_designs(const DesignSetup& s, const std::vector<std::vector<std::size_t>>& grids,
                            const ExchangeOptions& o = {});
 
-/// The grids of the comparative study: every program angle but the last at its proved
-/// minimum count (or counts[j] where non-zero), the last from its minimum up to counts.back()
+/// The grids of the comparative study: every program angle but the last at its count in the
+/// minimal grid of fewest positions (symbolic::GridConditions::minimal, else the per-angle
+/// minimum; or counts[j] where non-zero), the last from that count up to counts.back()
 /// (its minimum + 3 when zero or not given); for the seed 3x3, 3x4, 3x5, 3x6. Throws
 /// InputError when the last count is below the minimum.
 /// Grids of fewer than `min_positions` positions are skipped, and the last angle's counts

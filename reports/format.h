@@ -44,4 +44,15 @@ std::string harmonics_text(const std::vector<int>& hs, const std::string& angle)
 /// A list of parameter names.
 std::string names_text(const symbolic::Model& m, const std::vector<std::size_t>& qs);
 
+/// A grid size in program-angle order: "2 x 3".
+std::string grid_size_text(const std::vector<int>& sizes, const std::string& times = " x ");
+
+/// Why a grid size is short (plain English, for the text and the JSON): "4 positions x 3
+/// channels give at most 12 of the 15 directions", or that this is not proved.
+std::string shortfall_text(const symbolic::Analysis& a, const symbolic::GridShortfall& s);
+
+/// The Pareto set in one line: "2 x 3 or 3 x 2; 2 x 2 is not enough: ...; 1 x 3 is not
+/// enough: ..." (each distinct size one value smaller, with its reason).
+std::string minimal_grids_text(const symbolic::Analysis& a);
+
 }  // namespace harmonid::reports

@@ -137,9 +137,56 @@ Json analysis_json(const symbolic::Analysis& a, const numeric::NumericChecks* ch
     for (int h : mv.witness_harmonics) wh.push_back(harmonic_name(h, angle));
     reason["functions"] = wh;
     e["reason"] = reason;
+    e["exact_bound"] = mv.exact_bound;
     grid[angle] = e;
   }
+  // One grid of the Pareto set that identifies: the fewest positions, ties in program
+  // order (the per-angle minima where no grid was found).
+  if (!a.grid.minimal.empty())
+    for (std::size_t jj = 0; jj < names.size(); ++jj) mins[names[jj]] = a.grid.minimal.front().sizes[jj];
   j["min_distinct_values"] = mins;
+  auto sizes_json = [&names](const std::vector<int>& sizes) {
+    Json o = Json::object();
+    for (std::size_t jj = 0; jj < names.size() && jj < sizes.size(); ++jj) o[names[jj]] = sizes[jj];
+    return o;
+  };
+  auto shortfall_json = [&](const symbolic::GridShortfall& sf) {
+    static const char* const kinds[] = {"none", "counting", "per_angle", "exact"};
+    Json o;
+    o["sizes"] = sizes_json(sf.sizes);
+    o["proved"] = sf.proved();
+    o["proof"] = kinds[static_cast<int>(sf.proof)];
+    o["reason"] = shortfall_text(a, sf);
+    return o;
+  };
+  Json minimal = Json::array();
+  for (const auto& mg : a.grid.minimal) {
+    Json e;
+    e["sizes"] = sizes_json(mg.sizes);
+    Json w = Json::object();
+    for (std::size_t jj = 0; jj < names.size() && jj < mg.witness.size(); ++jj) {
+      Json d = Json::array();
+      for (double x : mg.witness[jj]) d.push_back(degrees_json(x));
+      w[names[jj]] = d;
+    }
+    e["witness"] = w;
+    e["proved_minimal"] = mg.proved_minimal;
+    e["positions"] = mg.positions;
+    std::string why;
+    for (const auto& sf : mg.smaller)
+      why += (why.empty() ? "" : "; ") + grid_size_text(sf.sizes) +
+             (sf.proved() ? " is not enough: " : " falls short: ") + shortfall_text(a, sf);
+    e["reason"] = mg.smaller.empty() ? std::string("one value of every angle: no smaller grid")
+                  : mg.proved_minimal ? "minimal (proved): " + why
+                                      : "minimality not proved: " + why;
+    e["equally_spaced"] = mg.equally_spaced;
+    e["condition_number"] = mg.condition > 0 ? Json(mg.condition) : Json();
+    Json smaller = Json::array();
+    for (const auto& sf : mg.smaller) smaller.push_back(shortfall_json(sf));
+    e["smaller"] = smaller;
+    minimal.push_back(e);
+  }
+  j["minimal_grids"] = minimal;
 
   // Beyond the fixed interface.
   j["conditions"] = conds;
@@ -154,6 +201,12 @@ Json analysis_json(const symbolic::Analysis& a, const numeric::NumericChecks* ch
     jw[names[jj]] = w;
   }
   g["joint_witness"] = jw;
+  if (!a.grid.joint && !a.grid.joint_shortfall.sizes.empty())
+    g["joint_shortfall"] = shortfall_json(a.grid.joint_shortfall);
+  g["caps"] = sizes_json(a.grid.caps);
+  g["search_complete"] = a.grid.search_complete;
+  g["sizes_tested"] = a.grid.sizes_tested;
+  if (!a.grid.search_note.empty()) g["search_note"] = a.grid.search_note;
   j["grid_conditions"] = g;
   j["gramian_rank"] = a.gramian.rank;
   if (checks) {

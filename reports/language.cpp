@@ -209,6 +209,58 @@ const Table& table() {
                       "проверочной сетке)."}},
       {"grid.joint_no", {"The grid of these counts together was NOT shown to have full rank.",
                          "Для сетки из этих чисел значений полный ранг НЕ показан."}},
+      {"grid.joint_short", {"The grid of these counts together (${}$) is not enough: {}.",
+                            "Сетки из этих чисел значений вместе (${}$) недостаточно: {}."}},
+      {"grid.exact_bound",
+       {"Why no fewer: with ${}$ values of ${}$ as indeterminates (the other angles over their "
+        "continuum), the exact rank is below ${}$, whatever the values.",
+        "Почему не меньше: при ${}$ значениях ${}$ как независимых переменных (остальные углы на "
+        "континууме) точный ранг меньше ${}$ при любых значениях."}},
+      {"grid.pareto",
+       {"All program angles together: the minimal grid sizes ({}), those with no smaller grid that "
+        "identifies everything identifiable, are {}.",
+        "Все углы программы вместе: минимальные размеры сетки ({}), при которых никакая меньшая "
+        "сетка не идентифицирует всё идентифицируемое, --- {}."}},
+      {"grid.pareto_witness", {"${}$ (${}$ positions): the exact rank is ${}$ with {}",
+                               "${}$ (положений: ${}$): точный ранг равен ${}$ при {}"}},
+      {"grid.spaced", {" (equally spaced values)", " (равноотстоящие значения)"}},
+      {"grid.condition", {"; condition number ${}$", "; число обусловленности ${}$"}},
+      {"grid.minimal_proved",
+       {". Minimal: with one value fewer of any angle no grid has full rank (proved).",
+        ". Минимальна: при уменьшении числа значений любого угла на одно полного ранга нет ни "
+        "при каких значениях (доказано)."}},
+      {"grid.minimal_unproved", {". Its minimality is NOT proved.", ". Её минимальность НЕ доказана."}},
+      {"grid.minimal_trivial", {".", "."}},
+      {"grid.smaller_intro", {"Why no smaller grid:", "Почему не меньше:"}},
+      {"grid.not_enough", {"${}$ is not enough: {}.", "${}$ недостаточно: {}."}},
+      {"grid.falls_short", {"${}$ falls short at random grids: {}.",
+                            "${}$ не даёт полного ранга на случайных сетках: {}."}},
+      {"grid.why.positions", {"${}$ positions $\\times$ ${}$ channels give at most ${}$ of the ${}$ directions",
+                              "положений ${}$, каналов ${}$: не более ${}$ из ${}$ направлений"}},
+      {"grid.why.fewer", {", some channels spanning fewer", ", причём некоторые каналы дают меньше"}},
+      {"grid.why.block", {" (channels {})", " (каналы {})"}},
+      {"grid.why.combinations",
+       {"with ${0}$ combinations of the values of {1} (the other angles over their continuum), the "
+        "${2}$ pairs of a channel and a harmonic of {3} give at most ${4}$ of the ${5}$ directions",
+        "сочетаний значений {1}: ${0}$ (остальные углы на континууме), пар «канал, гармоника {3}»: "
+        "${2}$ --- не более ${4}$ из ${5}$ направлений"}},
+      {"grid.why.per_angle", {"{} has ${}$ values, fewer than the ${}$ it needs whatever the other angles",
+                              "у {} значений ${}$, меньше необходимых ${}$ при любых значениях остальных углов"}},
+      {"grid.why.exact",
+       {"the exact rank of every such grid (its values as indeterminates) is at most ${}$ of ${}$",
+        "точный ранг любой такой сетки (значения --- независимые переменные) не больше ${}$ из ${}$"}},
+      {"grid.why.exact_some",
+       {"with the values of {} as indeterminates and the other angles over their continuum, the exact "
+        "rank is ${}$ of ${}$",
+        "при значениях {} как независимых переменных (остальные углы на континууме) точный ранг "
+        "равен ${}$ из ${}$"}},
+      {"grid.why.none", {"the rank is ${}$ of ${}$ at random grids of this size, not proved for every grid",
+                         "ранг ${}$ из ${}$ на случайных сетках этого размера; для всех сеток не доказано"}},
+      {"grid.summary", {"Minimal grids ({}): {}.", "Минимальные сетки ({}): {}."}},
+      {"grid.search_incomplete",
+       {"The search of grid sizes is incomplete: larger sizes were not decided.",
+        "Перебор размеров сеток не завершён: более крупные размеры не исследованы."}},
+      {"or", {"or", "или"}},
       {"checks.intro",
        {"Every symbolic conclusion above was tested in floating point at the constants' values{} "
         "(seed {}): ranks by singular value decomposition after scaling each column to unit "
@@ -465,6 +517,8 @@ std::string check_name(Lang lang, const std::string& name) {
       {"invariance", "инвариантность"},
       {"grid witness", "проверочная сетка"},
       {"grid minimum", "минимум значений"},
+      {"minimal grid", "минимальная сетка"},
+      {"short grid", "недостаточная сетка"},
       {"Gramian", "грамиан"},
       {"linearization", "линеаризация"}};
   for (const auto& [en, ru] : prefixes)
@@ -499,6 +553,8 @@ std::string check_detail(Lang lang, const std::string& detail) {
     add(R"(^the (\S+) witness grid has rank (\d+) \(symbolic (\d+)\), condition (.+)$)",
         "проверочная сетка $1 имеет ранг $2 (символьный $3), число обусловленности $4");
     add(R"(^with (\d+) values instead of (\d+): rank (\d+) < (\d+)$)", "при $1 значениях вместо $2: ранг $3 < $4");
+    add(R"(^random (\S+) grids reach rank (\d+) of (\d+) at most \((\d+) grids\)$)",
+        "случайные сетки $1 достигают ранга не более $2 из $3 ($4 сеток)");
     add(R"(^quadrature vs exact: relative difference (\S+); rank (\d+) \(exact (\d+), frequency separation (\d+)\)$)",
         "квадратура и точный расчёт: относительное расхождение $1; ранг $2 (точный $3, частотное разделение $4)");
     return v;

@@ -157,8 +157,104 @@ class Writer {
       }
       g += ".";
       s += "\\item " + g + "\n";
+      if (p_.program.size() > 1 && !a_.grid.minimal.empty())
+        s += "\\item " + say(L_, "grid.summary", axes(), minimal_sizes()) + "\n";
     }
     s += "\\end{itemize}\n";
+    return s;
+  }
+
+  // "\alpha_1 \times \alpha_2" and "2 \times 3".
+  std::string axes() const {
+    std::string s;
+    for (std::size_t j : p_.program) s += (s.empty() ? "" : " \\times ") + angle(j);
+    return "$" + s + "$";
+  }
+  static std::string size_tex(const std::vector<int>& n) { return grid_size_text(n, " \\times "); }
+  std::string minimal_sizes() const {
+    const auto& mg = a_.grid.minimal;
+    std::string s;
+    for (std::size_t i = 0; i < mg.size(); ++i)
+      s += (i == 0 ? "" : i + 1 == mg.size() ? " " + tr(L_, "or") + " " : ", ") + "$" + size_tex(mg[i].sizes) + "$";
+    return s;
+  }
+  // The program angles (program indices) in S, or not in S.
+  std::string angles_of(const std::vector<std::size_t>& S, bool complement) const {
+    std::vector<std::size_t> js;
+    for (std::size_t jj = 0; jj < p_.program.size(); ++jj)
+      if ((std::find(S.begin(), S.end(), jj) != S.end()) != complement) js.push_back(p_.program[jj]);
+    return angle_list(js);
+  }
+
+  // Why a grid size is short, in the report's language.
+  std::string shortfall_tex(const symbolic::GridShortfall& sf) const {
+    using Proof = symbolic::GridShortfall::Proof;
+    std::string block;
+    if (sf.channels.size() != m_.channels.size()) {
+      std::string c;
+      for (std::size_t ch : sf.channels) c += (c.empty() ? "" : ", ") + ("$" + channel_tex(m_.channels[ch].name) + "$");
+      block = say(L_, "grid.why.block", c);
+    }
+    switch (sf.proof) {
+      case Proof::counting:
+        if (sf.counted.size() == p_.program.size())
+          return say(L_, "grid.why.positions", sf.combinations, sf.groups, sf.at_most, sf.needed) + block +
+                 (sf.at_most < sf.combinations * sf.groups ? tr(L_, "grid.why.fewer") : "");
+        return say(L_, "grid.why.combinations", sf.combinations, angles_of(sf.counted, false), sf.groups,
+                   angles_of(sf.counted, true), sf.at_most, sf.needed) +
+               block;
+      case Proof::per_angle:
+        return say(L_, "grid.why.per_angle", "$" + angle(p_.program[sf.angle]) + "$", sf.sizes[sf.angle], sf.lower_bound);
+      case Proof::exact:
+        if (sf.counted.size() == p_.program.size()) return say(L_, "grid.why.exact", sf.at_most, sf.needed) + block;
+        return say(L_, "grid.why.exact_some", angles_of(sf.counted, false), sf.at_most, sf.needed) + block;
+      case Proof::none:
+        break;
+    }
+    return say(L_, "grid.why.none", sf.rank_seen, a_.identifiability.rank);
+  }
+
+  // The grid of the per-angle minima, and the Pareto set of all angles together.
+  std::string joint_and_minimal() const {
+    const auto& g = a_.grid;
+    std::vector<int> minima;
+    for (const auto& mv : g.per_angle) minima.push_back(mv.minimum);
+    std::string s;
+    if (g.joint)
+      s += tr(L_, "grid.joint") + "\n";
+    else if (g.joint_shortfall.proved())
+      s += say(L_, "grid.joint_short", size_tex(minima), shortfall_tex(g.joint_shortfall)) + "\n";
+    else
+      s += tr(L_, "grid.joint_no") + "\n";
+    if (p_.program.size() < 2 || g.minimal.empty()) return s;
+    s += "\n" + say(L_, "grid.pareto", axes(), minimal_sizes()) + "\n\\begin{itemize}\n";
+    for (const auto& mg : g.minimal) {
+      std::string values;
+      for (std::size_t jj = 0; jj < mg.witness.size() && jj < p_.program.size(); ++jj) {
+        std::string w;
+        for (double d : mg.witness[jj]) w += (w.empty() ? "" : ",\\ ") + fmt::format("{:.2f}", d);
+        values += (values.empty() ? "" : ", ") + ("$" + angle(p_.program[jj]) + " \\in \\{" + w + "\\}$");
+      }
+      s += "\\item " + say(L_, "grid.pareto_witness", size_tex(mg.sizes), mg.positions, a_.identifiability.rank, values);
+      if (mg.equally_spaced) s += tr(L_, "grid.spaced");
+      if (mg.condition > 0) s += say(L_, "grid.condition", fmt::format("{:.3g}", mg.condition));
+      s += tr(L_, mg.smaller.empty() ? "grid.minimal_trivial"
+                  : mg.proved_minimal ? "grid.minimal_proved"
+                                      : "grid.minimal_unproved") +
+           "\n";
+    }
+    s += "\\end{itemize}\n";
+    std::vector<std::vector<int>> seen;
+    std::string why;
+    for (const auto& mg : g.minimal)
+      for (const auto& sf : mg.smaller) {
+        if (std::find(seen.begin(), seen.end(), sf.sizes) != seen.end()) continue;
+        seen.push_back(sf.sizes);
+        why += "\\item " + say(L_, sf.proved() ? "grid.not_enough" : "grid.falls_short", size_tex(sf.sizes),
+                                shortfall_tex(sf)) + "\n";
+      }
+    if (!why.empty()) s += tr(L_, "grid.smaller_intro") + "\n\\begin{itemize}\n" + why + "\\end{itemize}\n";
+    if (!g.search_complete) s += tr(L_, "grid.search_incomplete") + "\n";
     return s;
   }
 
@@ -424,7 +520,9 @@ class Writer {
     for (std::size_t jj = 0; jj < a_.grid.per_angle.size(); ++jj) {
       const auto& mv = a_.grid.per_angle[jj];
       s += "\\item " + say(L_, "grid.minimum", angle(mv.angle), mv.minimum, mv.certified ? tr(L_, "grid.proved") : "");
-      if (mv.lower_bound > 1 && !mv.witness_parameters.empty()) {
+      if (mv.exact_bound) {
+        s += " " + say(L_, "grid.exact_bound", mv.lower_bound - 1, angle(mv.angle), a_.identifiability.rank);
+      } else if (mv.lower_bound > 1 && !mv.witness_parameters.empty()) {
         std::vector<std::string> through;
         std::size_t k = 0;
         for (std::size_t i = 0; i < p_.program.size(); ++i) {
@@ -447,7 +545,7 @@ class Writer {
       }
       s += "\n";
     }
-    s += "\\end{itemize}\n" + tr(L_, a_.grid.joint ? "grid.joint" : "grid.joint_no") + "\n";
+    s += "\\end{itemize}\n" + joint_and_minimal();
     if (o_.explain) s += "\n" + say(L_, "explain.grid") + "\n";
     s += spacing_rules();
     return s;

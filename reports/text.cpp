@@ -35,6 +35,12 @@ std::string list_text(const std::vector<std::string>& v, const std::string& last
   return s;
 }
 
+std::string join(const std::vector<std::string>& v, const std::string& sep) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? sep : "") + v[i];
+  return s;
+}
+
 }  // namespace
 
 std::string analysis_text(const symbolic::Analysis& a, const numeric::NumericChecks* checks) {
@@ -186,7 +192,11 @@ std::string analysis_text(const symbolic::Analysis& a, const numeric::NumericChe
         }
       }
       line(fmt::format("  {}: {}{}", angle, mv.minimum, mv.certified ? " (proved minimal)" : ""));
-      if (mv.lower_bound > 1 && !mv.witness_parameters.empty()) {
+      if (mv.exact_bound) {
+        line(fmt::format("    at least {}: with {} values of {} as indeterminates (the other angles over "
+                         "their continuum) the exact rank is below {}",
+                         mv.lower_bound, mv.lower_bound - 1, angle, id.rank));
+      } else if (mv.lower_bound > 1 && !mv.witness_parameters.empty()) {
         std::vector<std::string> fs;
         for (int h : mv.witness_harmonics) fs.push_back(harmonic_name(h, angle));
         line(fmt::format("    at least {}: the terms of {} {} carry {} functions of {} alone "
@@ -201,8 +211,36 @@ std::string analysis_text(const symbolic::Analysis& a, const numeric::NumericChe
         line(fmt::format("    {} values suffice: exact rank {} with {} = {} deg", mv.minimum, id.rank,
                          angle, list_text(w, ", ")));
     }
-    line(std::string("  the grid of these counts together: ") +
-         (a.grid.joint ? "full rank (exact, at a witness grid)" : "NOT shown to have full rank"));
+    std::vector<int> minima;
+    for (const auto& mv : a.grid.per_angle) minima.push_back(mv.minimum);
+    const auto& js = a.grid.joint_shortfall;
+    line(fmt::format("  the grid of these counts together ({}): {}", grid_size_text(minima),
+                     a.grid.joint ? "full rank (exact, at a witness grid)"
+                     : js.sizes.empty() ? "NOT shown to have full rank"
+                     : js.proved()      ? "not enough: " + shortfall_text(a, js)
+                                        : "NOT shown to have full rank: " + shortfall_text(a, js)));
+    if (!a.grid.minimal.empty()) {
+      line("");
+      line(fmt::format("Grid programs: fewest values of all program angles together ({})", join(names, " x ")));
+      line("  " + minimal_grids_text(a));
+      for (const auto& mg : a.grid.minimal) {
+        std::vector<std::string> w;
+        for (std::size_t jj = 0; jj < mg.witness.size() && jj < names.size(); ++jj) {
+          std::vector<std::string> d;
+          for (double x : mg.witness[jj]) d.push_back(fmt::format("{:.2f}", x));
+          w.push_back(names[jj] + " = " + list_text(d, ", "));
+        }
+        line(fmt::format("  {} ({} positions){}: exact rank {} with {} deg{}{}", grid_size_text(mg.sizes),
+                         mg.positions,
+                         mg.smaller.empty()    ? ""
+                         : mg.proved_minimal ? ", proved minimal"
+                                             : ", minimality NOT proved",
+                         id.rank, join(w, "; "), mg.equally_spaced ? " (equally spaced)" : "",
+                         mg.condition > 0 ? fmt::format(", condition number {:.3g}", mg.condition) : ""));
+      }
+    }
+    if (!a.grid.search_complete && !a.grid.search_note.empty())
+      line("  the search of grid sizes is incomplete: " + a.grid.search_note);
   }
 
   if (checks) {
