@@ -169,9 +169,9 @@ class Checker {
     Check c{name, ok, detail};
     if (!ok && possible) {
       c.undecided = true;
-      c.detail += fmt::format("; undecided: singular values within a factor {:g} of the tolerance "
-                              "{:.2g} leave ranks {} to {}",
-                              kRankGap, rr.tolerance, rr.rank_min, rr.rank_max);
+      c.detail += fmt::format("; undecided: within the rounding of the entries (tolerance {:.2g}, "
+                              "a factor {:g} either way) ranks {} to {} are possible",
+                              rr.tolerance, kRankGap, rr.rank_min, rr.rank_max);
     }
     out_.checks.push_back(std::move(c));
   }

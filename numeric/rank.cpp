@@ -50,11 +50,24 @@ RankResult numeric_rank(const MatrixXd& m, const MatrixXd& bound, bool left) {
   r.zero_column.assign(static_cast<std::size_t>(cols), false);
   r.scale = VectorXd::Ones(cols);
   VectorXd beta = VectorXd::Zero(cols);  // |b_p| / |m_p|: the column's relative bound
+  std::size_t residue_columns = 0;
   for (Index j = 0; j < cols; ++j) {
     for (Index i = 0; i < rows; ++i)
       if (std::fabs(a(i, j)) <= b(i, j)) a(i, j) = 0;
     const double n = a.col(j).norm();
     if (n == 0 || !std::isfinite(n)) {
+      // A column of non-zero residues may still be a regressor whose rounding hides it: it
+      // leaves one more rank possible.
+      if (n == 0 && m.col(j).allFinite() && (m.col(j).cwiseAbs().maxCoeff() > 0 || b.col(j).maxCoeff() > 0))
+        ++residue_columns;
+      r.zero_column[static_cast<std::size_t>(j)] = true;
+      a.col(j).setZero();
+      continue;
+    }
+    // A column within its own rounding as a whole (|b_p| >= |m_p|: a sum of large terms that
+    // cancel, sin(t)^300 through its harmonics) cannot be told from zero either.
+    if (b.col(j).norm() >= n) {
+      ++residue_columns;
       r.zero_column[static_cast<std::size_t>(j)] = true;
       a.col(j).setZero();
       continue;
@@ -153,6 +166,13 @@ RankResult numeric_rank(const MatrixXd& m, const MatrixXd& bound, bool left) {
   std::sort(all_sigma.begin(), all_sigma.end(), std::greater<double>());
   r.singular_values = Eigen::Map<const VectorXd>(all_sigma.data(), static_cast<Index>(all_sigma.size()));
   r.rank = kept.size();
+  // Columns of residues, and columns whose rounding is within kRankGap of their norm, may
+  // each be independent of the others below the rounding: the rank may be that much higher.
+  std::size_t uncertain = residue_columns;
+  for (Index j = 0; j < cols; ++j)
+    if (!r.zero_column[static_cast<std::size_t>(j)] && beta(j) * kRankGap > 1) ++uncertain;
+  if (uncertain)
+    r.rank_max = std::max(r.rank_max, std::min(r.rank + uncertain, static_cast<std::size_t>(std::min(rows, cols))));
   const Index rank = static_cast<Index>(r.rank);
   r.kept.resize(rank);
   r.row_basis.resize(cols, rank);

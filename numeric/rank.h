@@ -5,9 +5,11 @@
 // Each entry comes with a bound b_ij on its absolute rounding error (the evaluator's:
 // numeric/evaluator.h; eps |m_ij| when none is given).
 //
-//  1. An entry with |m_ij| <= b_ij is zero. A column whose entries all are is zero: a hidden
-//     parameter, never rescaled (scaling a column of rounding residues to unit norm would
-//     make noise read as a well-determined regressor).
+//  1. An entry with |m_ij| <= b_ij is zero. A column whose entries all are, or whose bounds
+//     together reach its norm (|b_p| >= |m_p|), is zero: a hidden parameter, never rescaled
+//     (scaling a column of rounding residues to unit norm would make noise read as a
+//     well-determined regressor). Such a column of non-zero residues, and a column whose
+//     bounds are within kRankGap of its norm, leaves one more rank possible (rank_max).
 //  2. The other columns are scaled to unit Euclidean norm (M D, D = diag(1/|m_p|)), so that a
 //     parameter measured in rad/s and one in deg/h weigh alike.
 //  3. M D splits exactly into independent blocks: the connected components of its non-zero
@@ -53,7 +55,8 @@ struct RankResult {
   std::size_t rank = 0;
   /// The ranks the singular values leave possible: counted above kRankGap tol_k, and above
   /// tol_k / kRankGap. A rank outside [rank_min, rank_max] contradicts the matrix; one inside
-  /// and not equal to `rank` is undecided by it.
+  /// and not equal to `rank` is undecided by it. A zero column of non-zero residues counts
+  /// in rank_max: its regressor may be non-zero below the rounding.
   std::size_t rank_min = 0, rank_max = 0;
   Eigen::VectorXd singular_values;  ///< of the column-scaled matrix, decreasing, min(rows, cols)
   double tolerance = 0;             ///< the largest block tolerance tol_k

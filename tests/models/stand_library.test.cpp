@@ -99,6 +99,21 @@ TEST_CASE("library: DTG on a stand with a vertical outer axis", "[models][librar
   CHECK(blocks(j) == Blocks{{"w0", "PsiZ"}, {"wY", "wZ", "e1", "e2", "gP", "PsiX"}, {"wYZ"}});
 }
 
+namespace {
+
+// The minimal grid sizes in the order analyze lists them, e.g. "2x3".
+std::vector<std::string> grid_sizes(const Json& j) {
+  std::vector<std::string> out;
+  for (const auto& g : j["minimal_grids"]) {
+    std::string s;
+    for (const auto& [angle, n] : g["sizes"].items()) s += (s.empty() ? "" : "x") + std::to_string(n.get<int>());
+    out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace
+
 TEST_CASE("library: gyro triad on a three-axis stand", "[models][library]") {
   const Loaded l = analyze_shipped("gyro-triad-three-axis");
   const Json& j = l.json;
@@ -113,8 +128,15 @@ TEST_CASE("library: gyro triad on a three-axis stand", "[models][library]") {
                             {"bZ", "mZY"},
                             {"mYX", "mYZ"}});
   // With two angles over the continuum, one value of the third suffices.
-  CHECK(j["min_distinct_values"]["alpha1"] == 1);
-  CHECK(j["min_distinct_values"]["alpha3"] == 1);
+  CHECK(j["grid_conditions"]["per_angle"]["alpha1"]["minimum"] == 1);
+  CHECK(j["grid_conditions"]["per_angle"]["alpha3"]["minimum"] == 1);
+  // Together they do not: one position gives 3 equations for 14 unknowns. The minimal grids
+  // are the six orders of 1 x 2 x 3 (6 positions, 18 rows) and 2 x 2 x 2; 1 x 2 x 2 gives at
+  // most 12 rows, 1 x 1 x 3 at most 9.
+  CHECK(grid_sizes(j) == std::vector<std::string>{"1x2x3", "1x3x2", "2x1x3", "2x3x1", "3x1x2",
+                                                  "3x2x1", "2x2x2"});
+  for (const auto& g : j["minimal_grids"]) CHECK(g["proved_minimal"].get<bool>());
+  CHECK(j["min_distinct_values"] == Json({{"alpha1", 1}, {"alpha2", 2}, {"alpha3", 3}}));
 }
 
 TEST_CASE("library: accelerometer triad and the six-position test", "[models][library]") {
@@ -124,8 +146,14 @@ TEST_CASE("library: accelerometer triad and the six-position test", "[models][li
   CHECK(j["rank"] == 18);
   CHECK(j["null_space"].empty());
   CHECK(j["degenerate_when"].empty());
-  CHECK(j["min_distinct_values"]["alpha1"] == 2);
-  CHECK(j["min_distinct_values"]["alpha2"] == 4);
+  CHECK(j["grid_conditions"]["per_angle"]["alpha1"]["minimum"] == 2);
+  CHECK(j["grid_conditions"]["per_angle"]["alpha2"]["minimum"] == 4);
+  // Jointly 2 x 4 is short at random grids (not proved for every grid), so the grids found
+  // are 2 x 5 and 3 x 4, their minimality open; 1 x 5 is proved short (5 positions give a
+  // channel 5 of its 6 directions).
+  CHECK(grid_sizes(j) == std::vector<std::string>{"2x5", "3x4"});
+  CHECK_FALSE(j["minimal_grids"][0]["proved_minimal"].get<bool>());
+  CHECK(j["min_distinct_values"] == Json({{"alpha1", 2}, {"alpha2", 5}}));
 
   // The classic six-position program: bias and misalignments identified; the scale factor
   // only together with the cubic coefficient, since f^3 = f at +-1 g.
@@ -159,8 +187,12 @@ TEST_CASE("library: a full strapdown block on a two-axis stand", "[models][libra
   CHECK(j["interest_identifiable"].get<bool>());
   CHECK(j["degenerate_when"].empty());
   CHECK(j["invariance"][0]["generic"].get<bool>());
-  CHECK(j["min_distinct_values"]["alpha1"] == 2);
-  CHECK(j["min_distinct_values"]["alpha2"] == 2);
+  CHECK(j["grid_conditions"]["per_angle"]["alpha1"]["minimum"] == 2);
+  CHECK(j["grid_conditions"]["per_angle"]["alpha2"]["minimum"] == 2);
+  // 2 x 2 gives 4 positions x 6 channels, at most 24 of the 27 directions.
+  CHECK(grid_sizes(j) == std::vector<std::string>{"2x3", "3x2"});
+  for (const auto& g : j["minimal_grids"]) CHECK(g["proved_minimal"].get<bool>());
+  CHECK(j["min_distinct_values"] == Json({{"alpha1", 2}, {"alpha2", 3}}));
   CHECK(blocks(j).size() == 8);
   // The linearization drops terms far below the noise at the typical magnitudes.
   for (const auto& d : j["linearization"]["dropped"]) {
