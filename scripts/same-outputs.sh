@@ -6,7 +6,16 @@
 #   bash scripts/same-outputs.sh build/cli/harmonid build/cli/harmonid build/cli/harmonid
 #   bash scripts/same-outputs.sh build/cli/harmonid build-sanitize/cli/harmonid
 set -euo pipefail
-[[ $# -ge 2 ]] || { echo "usage: same-outputs.sh EXECUTABLE EXECUTABLE..." >&2; exit 2; }
+#   bash scripts/same-outputs.sh --skip 'design*' build/cli/harmonid build-sanitize/cli/harmonid
+#
+# --skip GLOB leaves out of the comparison the files whose names match GLOB (diff -x).
+skip=()
+while [[ ${1:-} == --skip ]]; do
+  [[ $# -ge 2 ]] || { echo "same-outputs.sh: --skip needs a file name pattern" >&2; exit 2; }
+  skip+=(-x "$2")
+  shift 2
+done
+[[ $# -ge 2 ]] || { echo "usage: same-outputs.sh [--skip GLOB]... EXECUTABLE EXECUTABLE..." >&2; exit 2; }
 here=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d "${TMPDIR:-/tmp}/harmonid-outputs.XXXXXX")
 trap 'rm -rf "$work"' EXIT
@@ -19,7 +28,7 @@ done
 files=$(find "$work/0" -type f | wc -l)
 status=0
 for ((k = 1; k < i; ++k)); do
-  if ! diff -r "$work/0" "$work/$k" >"$work/diff" 2>&1; then
+  if ! diff -r "${skip[@]}" "$work/0" "$work/$k" >"$work/diff" 2>&1; then
     echo "== outputs of run $((k + 1)) (${exes[k]}) differ from run 1 (${exes[0]}):"
     head -n 200 "$work/diff"
     status=1
