@@ -400,11 +400,13 @@ def main():
     L.insert(L.index("## Whole process on the seed\n"), "\n".join(
         ["## Targets (CPU time, so that other jobs on the machine do not count)\n",
          "| target | measured | |", "|---|---|---|"] + ["| %s | %s | %s |" % t for t in T]) + "\n")
-    # Where the time goes: a profile written by hand (bench/profile.md), kept with the figures.
-    profile = os.path.join(HERE, "profile.md")
-    if os.path.exists(profile):
-        with open(profile) as f:
-            L.append(f.read())
+    # Text written by hand, kept with the figures: figures of whole commands taken by hand
+    # (bench/by-hand.md) and the profile of where the time goes (bench/profile.md).
+    for name in ("by-hand.md", "profile.md"):
+        path = os.path.join(HERE, name)
+        if os.path.exists(path):
+            with open(path) as f:
+                L.append(f.read())
     with open(a.readme, "w") as f:
         f.write("\n".join(L))
     log("wrote", a.readme)
