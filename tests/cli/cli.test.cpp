@@ -1,5 +1,5 @@
 // The harmonid command run as a user runs it: exit statuses, messages on stderr, and the
-// files and JSON it writes (interfaces.md section 3).
+// files and JSON it writes (docs/cli.md, "Exit status").
 #include <sys/wait.h>
 #include <unistd.h>
 

@@ -89,7 +89,7 @@ TEST_CASE("verify: the 3x6 program works, as text and JSON", "[cli][verify]") {
   const Run j = verify(kPrograms + "dtg-3x6.csv", "--fix A=90 --json -");
   REQUIRE(j.status == 0);
   const json v = json::parse(j.out);
-  // The keys of interfaces.md, first and in order.
+  // The keys that docs/cli.md lists first, in order.
   const nlohmann::ordered_json ordered = nlohmann::ordered_json::parse(j.out);
   std::vector<std::string> keys;
   for (auto it = ordered.begin(); it != ordered.end(); ++it) keys.push_back(it.key());
