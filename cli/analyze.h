@@ -1,7 +1,7 @@
 // harmonid analyze MODEL [--fix A=90] [--set U_N=8.46] [--json OUT|-] [--latex OUT.tex] [--pdf OUT.pdf]
 //
 // The symbolic identifiability analysis, checked numerically, as text for people and
-// as JSON for scripts (interfaces.md section 4).
+// as JSON for scripts (docs/cli.md, "JSON output").
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -1,5 +1,5 @@
 // What every subcommand shares: finding a model by path or shipped name, the --fix and
-// --set assignments, and the exit codes of interfaces.md section 3.
+// --set assignments, and the exit codes of docs/cli.md, "Exit status".
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -1,4 +1,4 @@
-// Measurement programs (interfaces.md section 2): a CSV table with a header; columns
+// Measurement programs (docs/cli.md, "Program CSV files"): a CSV table with a header; columns
 // named after program angles hold degrees, a column named after a fixed angle may hold its
 // (constant) value, an optional `repeat` column (a positive integer, default 1) says how
 // many times a position is measured, and for measured data one more column per channel.

@@ -85,7 +85,7 @@ struct Simulation {
 Simulation simulate(const symbolic::Model& model, const Program& program, const Truth& truth,
                     const SimulateOptions& options);
 
-/// The first trial as measured data (interfaces.md section 2): one row per measurement,
+/// The first trial as measured data (docs/cli.md, "Program CSV files"): one row per measurement,
 /// the fixed angles' values as columns, a column per channel.
 Program first_trial_data(const Simulation& s, const Program& program);
 

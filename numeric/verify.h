@@ -1,4 +1,4 @@
-// Verification of a measurement program (interfaces.md sections 2-4): its rank, the
+// Verification of a measurement program (docs/cli.md: program files, exit status, JSON): its rank, the
 // parameters it identifies, and how precisely it estimates them.
 //
 // Distinct positions t_i (angles modulo 360 deg), each measured r_i times (the `repeat`

@@ -1,7 +1,7 @@
 // What `harmonid design` prints: the optimal program (positions and repeats), the standard
 // deviation of each parameter of interest, the criterion value and its certified
 // efficiency bound, and for --compare the side-by-side study of grid, free and equally
-// spaced programs; as text for people and as JSON for scripts (interfaces.md section 4).
+// spaced programs; as text for people and as JSON for scripts (docs/cli.md, "JSON output").
 #pragma once
 
 #include <string>

@@ -1,4 +1,4 @@
-// Small formatting helpers shared by the text, JSON and (later) LaTeX renderers.
+// Small formatting helpers shared by the text, JSON and LaTeX renderers.
 #pragma once
 
 #include <functional>

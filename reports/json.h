@@ -1,4 +1,4 @@
-// The JSON that scripts read (interfaces.md section 4), built from the result structs.
+// The JSON that scripts read (docs/cli.md, "JSON output"), built from the result structs.
 // Keys keep the order of the interface; output is deterministic (no timings).
 #pragma once
 

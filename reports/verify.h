@@ -1,6 +1,6 @@
 // What `harmonid verify` prints: the program's rank and conditioning, the identifiability
 // and standard deviation of every parameter, and why rank is lost (aliasing), as text for
-// people and as JSON for scripts (interfaces.md section 4).
+// people and as JSON for scripts (docs/cli.md, "JSON output").
 #pragma once
 
 #include <string>

@@ -1,4 +1,4 @@
-// Errors of the three tiers (see README, "Errors"):
+// Errors of the three tiers (docs/robustness.md, "Errors"):
 //  - a contract breach inside harmonid is an assertion;
 //  - an expected mathematical outcome (rank deficiency, a degenerate case) is a result;
 //  - bad user input is an InputError: it names the file, the key path and, where known,

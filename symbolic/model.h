@@ -19,7 +19,7 @@
 namespace harmonid::symbolic {
 
 /// Bounds that keep hostile input from exhausting time or memory. Each has a command-line
-/// option that raises it (harmonid --max-exponent N, ...); the README lists them.
+/// option that raises it (harmonid --max-exponent N, ...); docs/robustness.md, "Limits", lists them.
 struct Limits {
   int max_exponent = 256;            ///< |n| of an integer power in an expression
   int max_harmonic = 256;            ///< k of cos(k t) in a regressor, also as reached by

@@ -1,4 +1,4 @@
-// Model files (YAML): the format of interfaces.md section 1, loaded into a Model.
+// Model files (YAML): the format of docs/model-format.md, loaded into a Model.
 //
 // Every error is an InputError naming the file, the key path (0-based indices, e.g.
 // `definitions.Hg[1][2]`) and, where the YAML parser knows it, the line and column.
