@@ -337,6 +337,18 @@ void check_minima(const Run& r, const std::map<std::string, int>& expected) {
   }
 }
 
+/// The Pareto set of minimal grid sizes (values per program angle, in program order) is
+/// `expected` (the derivation's minimal_grids), every one proved minimal.
+void check_minimal_grids(const Run& r, const std::vector<std::vector<int>>& expected) {
+  std::vector<std::vector<int>> got;
+  for (const auto& g : r.a.grid.minimal) {
+    got.push_back(g.sizes);
+    CHECK(g.proved_minimal);
+  }
+  std::sort(got.begin(), got.end());
+  CHECK(got == expected);
+}
+
 void check_identifiable(const Run& r, const std::vector<std::string>& unidentifiable) {
   const symbolic::Model& m = *r.model;
   for (std::size_t p = 0; p < m.parameters.size(); ++p) {
@@ -375,6 +387,7 @@ TEST_CASE("geometry: single-axis gyro on a stand with a tilted outer axis", "[mo
                    {{"no Earth rate", {{"U_N", "0"}, {"U_L", "0"}}, 4},
                     {"the pole, outer axis vertical", {{"U_N", "0"}, {"theta", "Pi/2"}}, 3}});
   check_minima(r, {{"alpha1", 3}, {"alpha2", 3}});
+  check_minimal_grids(r, {{3, 3}});  // 2 x 3, 3 x 2: 6 rows for rank 7
   CHECK(r.a.grid.joint);
   checks_pass(r);
 }
@@ -422,6 +435,7 @@ TEST_CASE("geometry: DTG channel with its input axis at a constant angle beta", 
   REQUIRE(inv.size() == 1);
   CHECK(inv[0].generic);
   check_minima(r, {{"alpha1", 3}, {"alpha2", 4}});
+  check_minimal_grids(r, {{3, 4}});  // 2 x 4, 3 x 3: 8 and 9 rows for rank 10
   CHECK(r.a.grid.joint);
   checks_pass(r);
 }
@@ -455,6 +469,9 @@ TEST_CASE("geometry: the beta channel at A = 90 deg", "[models][geometry]") {
                        {"sin(beta) = 0: beta = 0", {{"beta", "0"}}, 8},
                        {"sin(beta) = 0: beta = 180 deg", {{"beta", "Pi"}}, 8}});
   check_minima(r, {{"alpha1", 3}, {"alpha2", 3}});
+  // each angle needs 3 values, and 3 x 3 gives 9 rows for rank 9 (the derivation's per-angle
+  // minima, and counting)
+  check_minimal_grids(r, {{3, 3}});
   checks_pass(r);
 }
 
@@ -492,6 +509,7 @@ TEST_CASE("geometry: accelerometer triad with levelling errors of the base", "[m
   check_minima(r, {{"alpha1", 2}, {"alpha2", 2}});
   // 2 x 2 positions give 12 rows for 14 parameters.
   CHECK_FALSE(r.a.grid.joint);
+  check_minimal_grids(r, {{2, 3}, {3, 2}});
   checks_pass(r);
 }
 

@@ -61,6 +61,11 @@ def check():
     assert not m.joint_grid([2, 2])
     # 2 x 3 and 3 x 2 grids (18 rows) do
     assert m.joint_grid([2, 3]) and m.joint_grid([3, 2])
+    # so the minimal grids are 2 x 3 and 3 x 2 (one value of alpha1 never suffices: its
+    # own minimum is 2)
+    grids = m.minimal_grids(5)
+    print('  minimal grids:', grids)
+    assert grids == [(2, 3), (3, 2)], grids
 
 
 if __name__ == '__main__':

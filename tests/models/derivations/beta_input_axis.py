@@ -64,6 +64,10 @@ def check():
     print('  grid minima:', mins)
     assert mins == {'alpha1': 3, 'alpha2': 4}
     assert m.joint_grid([3, 4])
+    # one channel: 2 x 4 and 3 x 3 give 8 and 9 rows for 10 parameters
+    grids = m.minimal_grids(5)
+    print('  minimal grids:', grids)
+    assert grids == [(3, 4)], grids
     # at beta = 0 the seed comes back: rank 8, the seed's hidden directions
     seed = m.substituted({vb: 0})
     assert seed.rank() == 8

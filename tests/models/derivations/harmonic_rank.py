@@ -370,6 +370,25 @@ class Model:
         full = self.sampled_rank(pt, [None] * len(self.program), rng)
         return max(self.sampled_rank(pt, counts, rng) for _ in range(2)) == full
 
+    def minimal_grids(self, cap, seed=1):
+        """The minimal grid sizes (n1, n2) of a two-angle program, each count at most cap:
+        the sizes whose grid has full rank at random rational values while neither size with
+        one value fewer of one angle has (at two random grids each). More values never lose
+        rank, so for each n1 the least sufficient n2 falls as n1 grows; the Pareto set holds
+        the n1 at which it falls."""
+        assert len(self.program) == 2
+        out, best = [], cap + 1
+        for n1 in range(1, cap + 1):
+            n2 = best
+            while n2 > 1 and self.joint_grid([n1, n2 - 1], seed):
+                n2 -= 1
+            if n2 == best and (n2 > cap or not self.joint_grid([n1, n2], seed)):
+                continue
+            if n2 < best:
+                out.append((n1, n2))
+                best = n2
+        return out
+
 
 def positive_definite(f):
     """A sum of even monomials with positive coefficients: zero only where all its

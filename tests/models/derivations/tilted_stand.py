@@ -77,6 +77,10 @@ def check():
     print('  grid minima:', mins)
     assert mins == {'alpha1': 3, 'alpha2': 3}
     assert m.joint_grid([3, 3])
+    # one channel: 2 x 3 and 3 x 2 give 6 rows for rank 7
+    grids = m.minimal_grids(5)
+    print('  minimal grids:', grids)
+    assert grids == [(3, 3)], grids
     # theta = 34.25 deg is off the polar condition; theta = phi is on it
     print('  polar factor at theta = 34.25 deg:', m.value_of(polar))
     at_phi = polar.subs({U_N: sp.cos(phi), U_L: sp.sin(phi), vt: sp.tan(phi / 2)})
