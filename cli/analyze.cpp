@@ -1,5 +1,7 @@
 #include "cli/analyze.h"
 
+#include <CLI/CLI.hpp>
+
 #include <ostream>
 
 #include "cli/common.h"

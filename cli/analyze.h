@@ -4,11 +4,13 @@
 // as JSON for scripts (interfaces.md section 4).
 #pragma once
 
-#include <CLI/CLI.hpp>
-
 #include <iosfwd>
 #include <string>
 #include <vector>
+
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace harmonid::cli {
 

@@ -2,14 +2,18 @@
 // --set assignments, and the exit codes of interfaces.md section 3.
 #pragma once
 
-#include <CLI/CLI.hpp>
-
 #include <map>
 #include <string>
 #include <vector>
 
 #include "symbolic/analysis.h"
 #include "symbolic/model.h"
+
+// Only the .cpp files that define options include <CLI/CLI.hpp>: it costs about 10 s of
+// compile time in every file that includes it, and the tests include these headers.
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace harmonid::cli {
 

@@ -1,5 +1,7 @@
 #include "cli/design.h"
 
+#include <CLI/CLI.hpp>
+
 #include <fmt/format.h>
 
 #include <cmath>

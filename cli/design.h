@@ -10,12 +10,14 @@
 // A fixed angle without --fix takes its first invariance value from the analysis.
 #pragma once
 
-#include <CLI/CLI.hpp>
-
 #include <cstdint>
 #include <iosfwd>
 #include <string>
 #include <vector>
+
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace harmonid::cli {
 

@@ -6,10 +6,13 @@
 // cannot be estimated from the data.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <iosfwd>
 #include <string>
 #include <vector>
+
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace harmonid::cli {
 

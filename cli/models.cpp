@@ -1,5 +1,7 @@
 #include "cli/models.h"
 
+#include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <filesystem>
 #include <ostream>

@@ -1,9 +1,11 @@
 // harmonid models: the models shipped in models/, with their titles.
 #pragma once
 
-#include <CLI/CLI.hpp>
-
 #include <iosfwd>
+
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace harmonid::cli {
 

@@ -1,5 +1,7 @@
 #include "cli/report.h"
 
+#include <CLI/CLI.hpp>
+
 #include <fmt/format.h>
 
 #include <optional>

@@ -5,10 +5,13 @@
 // Exit status 1 when a parameter of interest is unidentifiable.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <iosfwd>
 #include <string>
 #include <vector>
+
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace harmonid::cli {
 

@@ -3,6 +3,9 @@
 #include <cmath>
 #include <limits>
 
+// The one instantiation that rank.h declares extern.
+template class Eigen::BDCSVD<Eigen::MatrixXd>;
+
 namespace harmonid::numeric {
 
 RankResult numeric_rank(const Eigen::MatrixXd& m) {

@@ -13,6 +13,11 @@
 
 #include <vector>
 
+// Eigen's divide-and-conquer SVD of dynamic double matrices is compiled once, in rank.cpp:
+// every file that includes this header links to that copy instead of instantiating its own
+// (a sixth of the build's time was three copies of it).
+extern template class Eigen::BDCSVD<Eigen::MatrixXd>;
+
 namespace harmonid::numeric {
 
 struct RankResult {
