@@ -7,6 +7,9 @@
 #include <stdexcept>
 #include <tuple>
 
+// The one instantiation that rank.h declares extern.
+template class Eigen::BDCSVD<Eigen::MatrixXd>;
+
 namespace harmonid::numeric {
 
 using Eigen::Index;
