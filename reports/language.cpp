@@ -3,6 +3,7 @@
 #include <map>
 #include <regex>
 #include <stdexcept>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -638,6 +639,23 @@ std::string check_name(Lang lang, const std::string& name) {
 
 std::string check_detail(Lang lang, const std::string& detail) {
   if (lang == Lang::En) return detail;
+  // The remarks that numeric/checks.cpp appends to a figure, translated apart from it.
+  static const std::vector<std::tuple<std::string, std::regex, std::string>> remarks = {
+      {"; undecided: ",
+       std::regex(R"(^within the rounding of the entries \(tolerance (\S+), a factor (\S+) either way\) ranks (\d+) to (\d+) are possible$)"),
+       "; не решено: в пределах округления элементов (допуск $1, множитель $2 в обе стороны) возможны ранги "
+       "от $3 до $4"},
+      {"; the point is placed by ", std::regex(R"(^bisection \(reported, not compared\)$)"),
+       "; точка найдена бисекцией (ранг приводится, но не сравнивается)"},
+  };
+  for (const auto& [mark, re, ru] : remarks) {
+    const std::size_t at = detail.find(mark);
+    if (at == std::string::npos) continue;
+    const std::string rest = detail.substr(at + mark.size());
+    std::smatch m;
+    if (!std::regex_match(rest, m, re)) continue;
+    return check_detail(lang, detail.substr(0, at)) + m.format(ru);
+  }
   // The figures of numeric/checks.cpp, phrase by phrase; anything else stays as it is. In a
   // translation, {k:noun} is the form of `noun` that agrees with the number of group k.
   static const std::vector<std::pair<std::regex, std::string>> phrases = [] {
