@@ -626,6 +626,7 @@ class Search {
 
  private:
   static constexpr double kWorkLimit = 2e8;  // modular multiply-adds of the whole search
+  static constexpr std::size_t kFigurePositions = 64;  // random rank of a proved-short size
   static constexpr double kExactBudget = 2e5;  // products of terms in one exact elimination
   const Problem& p_;
   const CoefficientMatrix& c_;
@@ -723,7 +724,12 @@ class Search {
       for (std::size_t row = 0; row < c_.field.size(); ++row)
         for (std::size_t q = 0; q < np_; ++q) {
           if (c_.field[row][q].is_zero()) continue;
-          const ex v = GiNaC::evalf((c_.field[row][q] / c_.row_scale[row]).subs(point));
+          // Numerator and denominator apart: a substitution that meets a pole (a/(K - 2) at
+          // K = 2) throws from inside GiNaC, which then leaks what it was building.
+          const ex nd = (c_.field[row][q] / c_.row_scale[row]).numer_denom();
+          const ex den = GiNaC::evalf(nd.op(1).subs(point));
+          if (!GiNaC::is_a<GiNaC::numeric>(den) || den.is_zero()) return;
+          const ex v = GiNaC::evalf(nd.op(0).subs(point)) / den;
           if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real()) return;
           const double d = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
           if (!std::isfinite(d)) return;
@@ -1014,6 +1020,11 @@ class Search {
         proved = true;
       }
     for (std::size_t i = 1; i < sets.size() && !proved; ++i) proved = counting(sets[i]);
+    // A size proved short gets the rank of one random grid as a figure, where it has few
+    // positions: one of many would cost the most for nothing (1 x 2001 values of an angle
+    // of harmonic 1000).
+    ++out_.sizes_tested;
+    if (proved && positions(n) > kFigurePositions) return sf;
     // The rank at two independent random points: a lower bound on the best grid of the size.
     std::size_t best = 0;
     bool full = false;
@@ -1038,7 +1049,6 @@ class Search {
       best = std::max(best, total);
       if (proved) break;  // one point for the figure
     }
-    ++out_.sizes_tested;
     if (full && !proved) return GridShortfall{};
     sf.rank_seen = best;
     return sf;
