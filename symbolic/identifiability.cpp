@@ -146,8 +146,32 @@ std::vector<ex> irreducible_factors(const ex& poly, const Problem& p) {
   return out;
 }
 
+namespace {
+
+// Whether e holds an irrational number (sqrt(2) of a shift by pi/4, Pi): GiNaC's polynomial
+// arithmetic (normal, factor, prem) takes such a number for an independent quantity and
+// loses sqrt(2)^2 = 2 on the way, so an elimination on a condition could miss that an
+// entry vanishes there.
+bool has_irrational(const ex& e) {
+  if (GiNaC::is_a<GiNaC::constant>(e)) return true;
+  if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(0)) &&
+      !e.op(1).info(GiNaC::info_flags::integer))
+    return true;
+  for (std::size_t i = 0; i < e.nops(); ++i)
+    if (has_irrational(e.op(i))) return true;
+  return false;
+}
+
+}  // namespace
+
 std::optional<std::size_t> rank_where_zero(const ExMatrix& m, std::size_t ncols, std::size_t rank,
                                            const ex& f, const Problem& p) {
+  // Undecided rather than wrong: y = p0*sqrt(2)*sin(t)*sin(2*A) + p1*(sin(A) + 1) has rank 0
+  // at sin(A) = -1, which the elimination read as 1.
+  if (has_irrational(f)) return std::nullopt;
+  for (const auto& row : m)
+    for (const ex& entry : row)
+      if (has_irrational(entry)) return std::nullopt;
   const std::vector<ex> symbols = p.field_symbols();
   ex x;
   try {
@@ -362,8 +386,12 @@ Identifiability identify(const Problem& p, const CoefficientMatrix& c, bool cond
     ex factor;
     std::size_t drop = 0;
     bool decided = true;
+    std::vector<std::size_t> tested;  // the components whose rank on the factor is counted
   };
   std::vector<Candidate> candidates;
+  // Components with a factor of their pivot minor left undecided: their other zeros are not
+  // known, so a condition found elsewhere is tested on them too.
+  std::vector<bool> incomplete(out.components.size(), false);
   const std::vector<ex> symbols = p.field_symbols();
   std::vector<ExMatrix> comp_matrix;
   for (const auto& comp : out.components) comp_matrix.push_back(restrict_columns(c.field, comp));
@@ -431,17 +459,29 @@ Identifiability identify(const Problem& p, const CoefficientMatrix& c, bool cond
       for (auto& kk : candidates)
         if (same_up_to_constant(kk.factor, f)) cand = &kk;
       if (!cand) {
-        candidates.push_back({f, 0, true});
+        candidates.push_back({f, 0, true, {}});
         cand = &candidates.back();
       }
       const std::optional<std::size_t> r0 = rank_where_zero(m, comp.size(), e.rank, f, p);
+      cand->tested.push_back(k);
       if (!r0) {
         cand->decided = false;
+        incomplete[k] = true;
         continue;
       }
       cand->drop += e.rank - *r0;
     }
   }
+  for (auto& cand : candidates)
+    for (std::size_t k = 0; k < out.components.size() && cand.decided; ++k) {
+      if (!incomplete[k] || out.component_rank[k] == 0 ||
+          std::find(cand.tested.begin(), cand.tested.end(), k) != cand.tested.end())
+        continue;
+      const std::optional<std::size_t> r0 =
+          rank_where_zero(comp_matrix[k], out.components[k].size(), out.component_rank[k], cand.factor, p);
+      if (!r0) cand.decided = false;
+      else cand.drop += out.component_rank[k] - *r0;
+    }
   for (const auto& o : p.atoms.opaque()) {
     out.exact = false;
     out.notes.push_back(o + " is treated as a quantity independent of the constants: the rank "

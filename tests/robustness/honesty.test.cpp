@@ -138,3 +138,34 @@ TEST_CASE("determinism: the same seed gives the same bytes", "[robustness][deter
   const Run r2 = run_harmonid(std::regex_replace(c, std::regex("--seed 5"), "--seed 6") + " --json -");
   CHECK(r1.out != r2.out);
 }
+
+TEST_CASE("irrational coefficients: a condition is undecided, never given a wrong rank",
+          "[robustness][honesty]") {
+  // y = p0 c sin(t) cos(A) + p1 (sin(A) + 1) with c = sqrt(3) or sqrt(2)/2 (a shift by
+  // pi/4): at A = 270 deg both regressors vanish (rank 0 of 2), but polynomial arithmetic
+  // over the rationals does not factor the minor of p0 with sqrt(c) in it. Each such
+  // condition is reported as undecided (NOT EXACT), none with a rank that the numeric
+  // checks contradict, and for every irrational-free variant the rank at A = 270 deg is 0.
+  const TempDir dir;
+  for (const std::string c : {"sqrt(3)*sin(t)", "sin(t - pi/4)*2", "sin(t)"}) {
+    INFO(c);
+    const std::string model = dir.write(
+        "irrational.yaml", "name: irrational\nangles:\n  t: {}\n  A: {fixed: true}\nparameters:\n"
+                           "  p: [p0, p1]\nmeasurements:\n  y: 'p0*" + c + "*cos(A) + p1*(sin(A) + 1)'\n");
+    const json a = run_json("analyze " + quoted(model));
+    CHECK(a["rank"] == 2);
+    CHECK(a["numeric_checks"]["all_passed"] == true);
+    bool at_270 = false;
+    for (const auto& d : a["conditions"])
+      if (d["factor"] == "sin(A) + 1") {
+        at_270 = true;
+        CHECK(d["rank_when_zero"] == 0);
+      }
+    if (c == "sin(t)") {
+      CHECK(at_270);
+      CHECK(a["exact"] == true);
+    } else {
+      CHECK(a["exact"] == false);
+    }
+  }
+}
