@@ -19,8 +19,9 @@
 // | pythagoras-constant           | 1/2   | a : c = 1 : -1                  | -                                                         | -                     | t 1              |
 // | earth-rate-phase (T free)     | 2/2   | -                               | U_N cos(T) - U_L sin(T) (1); zero at T = 34.25 deg at the values | generic        | t 2              |
 //
-// (th = theta, Om.d = U_N cos(A) cos(eps) + U_L sin(eps).) /work/physics-findings.md lists
-// what harmonid says instead where it differs.
+// (th = theta, Om.d = U_N cos(A) cos(eps) + U_L sin(eps).) The minimal grid sizes of the
+// two-angle geometries: tilted stand 3 x 3, beta channel 3 x 4, accelerometer triad 2 x 3 and
+// 3 x 2 (harmonic_rank.py, minimal_grids).
 #include <Eigen/SVD>
 #include <algorithm>
 #include <ginac/ginac.h>
