@@ -66,7 +66,8 @@ void setup_design(CLI::App& app, DesignOptions& o) {
       ->allow_extra_args(false);
   cmd->add_option("--positions", o.positions, "Free programs of N positions");
   cmd->add_option("--criterion", o.criterion, "D, Ds (default), A, E or minimax");
-  cmd->add_option("--step", o.step, "Angular step of the candidate positions, degrees (default 1)");
+  cmd->add_option("--step", o.step, "Angular step of the candidate positions, degrees (default: the finest of 1, 2, 3, 5, 10, "
+                  "15, 30, 45 whose candidates fit the budget of a quick search)");
   cmd->add_option("--out", o.out, "Write the program CSV");
   cmd->add_option("--json", o.json, "Write JSON to OUT ('-' for standard output)");
   cmd->add_option("--seed", o.seed, "Seed of the random starts and exchanges");
@@ -102,7 +103,12 @@ int run_design(const DesignOptions& o, std::ostream& out) {
 
   std::vector<std::string> by_invariance;
   const symbolic::Analysis a = analysis_with_fixed_angles(model, fix, by_invariance);
-  numeric::DesignSetup setup = numeric::design_setup(a, model.constant_values(set), kind, o.step);
+  // Three-axis stands have a cube of candidates: the default step keeps their number within
+  // a budget (2 million numbers, the seed's 1 deg step holds 1 million).
+  const bool chosen = std::isnan(o.step);
+  const double step = chosen ? numeric::modest_step(a, 1, numeric::kDefaultCandidateEntries) : o.step;
+  numeric::DesignSetup setup = numeric::design_setup(a, model.constant_values(set), kind, step);
+  setup.step_chosen = chosen;
   setup.fixed_by_invariance = by_invariance;
   numeric::ExchangeOptions eo;
   eo.seed = o.seed;

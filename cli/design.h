@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -28,7 +29,7 @@ struct DesignOptions {
   std::vector<std::string> grid;  ///< NAME=COUNT per program angle
   long positions = -1;            ///< free programs; negative when not given
   std::string criterion = "Ds";
-  double step = 1;                ///< degrees
+  double step = std::numeric_limits<double>::quiet_NaN();  ///< degrees; NaN: not given, chosen
   std::string out;                ///< program CSV, empty for none
   std::string json;               ///< output path, "-" for standard output, empty for none
   std::uint64_t seed = 1;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <stdexcept>
 
 #include "symbolic/errors.h"
 
@@ -191,11 +192,20 @@ void solve_game(const Eigen::MatrixXd& p, Eigen::VectorXd& beta, Eigen::VectorXd
   beta = y / y.sum();
 }
 
+Criterion loose(Criterion c) {
+  c.strict = false;
+  return c;
+}
+
 class Solver {
  public:
   Solver(const Candidates& c, const Criterion& crit, const ApproximateOptions& o)
       : c_(c), crit_(crit), o_(o), rng_(o.seed), n_(c.size()), r_(c.z.cols()), w_(n_, 0.0) {
+    // The multiplicative and exchange steps need M^-1: the solver's designs stay positive
+    // definite (an optimum with a singular nuisance block is approached from inside).
+    crit_.strict = true;
     target_ = crit;
+    target_.strict = true;
     if (crit.kind == CriterionKind::E || crit.kind == CriterionKind::Minimax) {
       crit_.kind = CriterionKind::A;
       crit_.weight.resize(0, 0);
@@ -203,6 +213,20 @@ class Solver {
     closed_form_ = c.channels == 1 && (crit_.kind == CriterionKind::D ||
                                        crit_.kind == CriterionKind::Ds || crit_.kind == CriterionKind::A);
     if (crit_.kind == CriterionKind::Ds) nuisance_ = crit_.nuisance();
+    // Criteria of the interest: where the optimum leaves nuisance parameters undetermined
+    // (its support where every nuisance regressor vanishes), M itself tends to a singular
+    // matrix, and the solver crawls along that boundary. It optimizes u(M + R) instead
+    // (ApproximateOptions::nuisance_ridge): M + R stays positive definite, u(M + R) - u(M)
+    // is of the order of R, and the supergradient at M + R still bounds every design
+    // (bound_at). On the seed at A = 90, R = 1e-4 costs 2e-4 of the certificate; 1e-5 is
+    // 20 times slower.
+    if (o.nuisance_ridge > 0 && crit.kind != CriterionKind::D && !crit.nuisance().empty()) {
+      mean_ = Eigen::MatrixXd::Zero(r_, r_);
+      for (std::size_t x = 0; x < n_; ++x) mean_ += c_.outer(x);
+      mean_ /= static_cast<double>(n_);
+      ridge_ = Eigen::MatrixXd::Zero(r_, r_);
+      for (Eigen::Index i : crit.nuisance()) ridge_(i, i) = o.nuisance_ridge * mean_(i, i);
+    }
     const Eigen::Index k = static_cast<Eigen::Index>(nuisance_.size());
     zk_.resize(r_), zl_.resize(r_), pk_.resize(r_), pl_.resize(r_);
     const Eigen::Index ns = static_cast<Eigen::Index>(crit.s());
@@ -234,6 +258,8 @@ class Solver {
   long exchanges_ = 0, since_refresh_ = 0;
   Eigen::VectorXd zk_, zl_, pk_, pl_, nk_, nl_, qk_, ql_, pki_, pli_, wp_;
   Criterion target_;  // E and minimax: what the A designs approach
+  Eigen::MatrixXd mean_;   // the uniform design's information, when needed
+  Eigen::MatrixXd ridge_;  // the nuisance ridge R, or empty
 
   auto rows(std::size_t x) const {
     return c_.z.middleRows(static_cast<Eigen::Index>(x * c_.channels),
@@ -241,6 +267,28 @@ class Solver {
   }
 
   double log_u(const Eigen::MatrixXd& m) const { return log_utility(crit_, m); }
+
+  // A majorizing matrix near M. u is concave and positively homogeneous, so the
+  // supergradient G at any positive definite N bounds every design: u(M') <= tr(G M').
+  // Where the weights have left M (numerically) singular, as where the optimum leaves
+  // nuisance parameters undetermined (every stand-error regressor vanishing at its
+  // support), N = M + delta Mbar with Mbar the uniform design's information, delta as
+  // small as keeps N positive definite; the certificate is then a little weaker, never
+  // invalid.
+  Eigen::MatrixXd bound_at(const Criterion& c, const Eigen::MatrixXd& m) {
+    if (utility(c, m) > 0) return bound_matrix(c, m);
+    if (mean_.size() == 0) {
+      mean_ = Eigen::MatrixXd::Zero(r_, r_);
+      for (std::size_t x = 0; x < n_; ++x) mean_ += c_.outer(x);
+      mean_ /= static_cast<double>(n_);
+    }
+    const double scale = m.trace() / std::max(mean_.trace(), 1e-300);
+    for (double delta : {1e-12, 1e-10, 1e-8, 1e-6, 1e-4}) {
+      const Eigen::MatrixXd n = m + delta * scale * mean_;
+      if (utility(c, n) > 0) return bound_matrix(c, n);
+    }
+    throw std::logic_error("approximate design: no positive definite information near the design");
+  }
 
   void rebuild() {
     std::sort(work_.begin(), work_.end());
@@ -257,8 +305,12 @@ class Solver {
     std::vector<double> ws;
     for (std::size_t x : support_) ws.push_back(w_[x]);
     m_ = information(c_, support_, ws);
+    if (ridge_.size() > 0) m_ += ridge_;
     refresh_inverses();
   }
+
+  // The design's own information, without the nuisance ridge.
+  Eigen::MatrixXd plain() const { return ridge_.size() > 0 ? Eigen::MatrixXd(m_ - ridge_) : m_; }
 
   void refresh_inverses() {
     since_refresh_ = 0;
@@ -297,7 +349,7 @@ class Solver {
     // A few multiplicative steps concentrate the weight before the exchanges.
     const double lambda = crit_.kind == CriterionKind::D ? 1.0 : 0.5;
     for (int it = 0; it < 30; ++it) {
-      const Eigen::MatrixXd g = bound_matrix(crit_, m_);
+      const Eigen::MatrixXd g = bound_at(crit_, m_);
       const double u = utility(crit_, m_);
       double total = 0;
       for (std::size_t x : support_) {
@@ -436,11 +488,13 @@ class Solver {
 
   void apply(std::size_t k, std::size_t l, double a) {
     if (a == 0) return;
-    ++exchanges_;
+    const double wk = w_[k], wl = w_[l];
     w_[k] += a;
     w_[l] -= a;
     if (w_[k] < 1e-15) w_[k] = 0;
     if (w_[l] < 1e-15) w_[l] = 0;
+    const bool small = w_[k] < 1e-6 || w_[l] < 1e-6;
+    const Eigen::MatrixXd saved = small ? m_ : Eigen::MatrixXd();
     if (c_.channels == 1) {
       const auto zk = c_.z.row(static_cast<Eigen::Index>(k));
       const auto zl = c_.z.row(static_cast<Eigen::Index>(l));
@@ -449,6 +503,14 @@ class Solver {
     } else {
       m_ += a * (c_.outer(k) - c_.outer(l));
     }
+    // A point leaving the support may leave M singular where the optimum lies on the
+    // boundary (nuisance undetermined): the solver stays inside, the step is not taken.
+    if (small && !(utility(crit_, m_) > 0)) {
+      w_[k] = wk, w_[l] = wl;
+      m_ = saved;
+      return;
+    }
+    ++exchanges_;
     if (!closed_form_) return;
     // The inverses follow by two rank-one updates (the positive one first), and are
     // recomputed now and then and whenever an update is ill-conditioned.
@@ -487,7 +549,7 @@ class Solver {
       // The working set need not be solved much better than the whole problem is.
       inner(std::max(tol / 4, gap / 20));
       rebuild();
-      const Eigen::MatrixXd g = bound_matrix(crit_, m_);
+      const Eigen::MatrixXd g = bound_at(crit_, m_);
       const double u = utility(crit_, m_);
       const Eigen::VectorXd d = sensitivities(c_, g);
       gap = 1 - u / d.maxCoeff();
@@ -531,7 +593,7 @@ class Solver {
     const std::size_t pair_cap = 2000;
     for (int it = 0; it < (closed_form_ ? 100 : 400); ++it) {
       refresh_inverses();
-      const Eigen::MatrixXd g = bound_matrix(crit_, m_);
+      const Eigen::MatrixXd g = bound_at(crit_, m_);
       const double u = utility(crit_, m_);
       const Eigen::VectorXd d = work_sensitivities(g);
       std::vector<std::size_t> order(work_.size());
@@ -552,7 +614,7 @@ class Solver {
       if (!closed_form_) {
         // Without a closed-form line search, multiplicative steps w_x (d_x / u)^(1/2) do
         // the bulk of the work (monotone for these criteria) between leading exchanges.
-        const Eigen::MatrixXd g2 = bound_matrix(crit_, m_);
+        const Eigen::MatrixXd g2 = bound_at(crit_, m_);
         const double u2 = utility(crit_, m_);
         const Eigen::VectorXd d2 = work_sensitivities(g2);
         double total = 0;
@@ -562,11 +624,17 @@ class Solver {
           w *= std::sqrt(std::max(0.0, d2(static_cast<Eigen::Index>(i))) / u2);
           total += w;
         }
+        const std::vector<double> before = w_;
         for (std::size_t x : work_) {
           w_[x] /= total;
           if (w_[x] < 1e-14) w_[x] = 0;
         }
         rebuild();
+        if (!(utility(crit_, m_) > 0)) {
+          // Dropping the smallest weights left M singular: keep them.
+          for (std::size_t x : work_) w_[x] = before[x] / total;
+          rebuild();
+        }
         continue;
       }
       // Then pairs in random order among the support and the leading candidates.
@@ -636,7 +704,7 @@ class Solver {
         tr_e += (crit_.weight.size() > 0 ? crit_.weight(ii, ii) : target_.scale(ii) * target_.scale(ii)) /
                 (target_.scale(ii) * target_.scale(ii));
       }
-      const Eigen::MatrixXd g = tr_e * bound_matrix(crit_, m_);
+      const Eigen::MatrixXd g = tr_e * bound_at(crit_, m_);
       const double l = 1 / sensitivities(c_, g).maxCoeff();
       if (l > lower) lower = l, best_g = g;
       Eigen::MatrixXd v;
@@ -691,8 +759,8 @@ class Solver {
     a.criterion = target_;
     a.support = support_;
     for (std::size_t x : support_) a.weights.push_back(w_[x]);
-    a.information = m_;
-    a.utility = utility(target_, m_);
+    a.information = plain();
+    a.utility = utility(loose(target_), a.information);
     a.rounds = rounds_;
     a.exchanges = exchanges_;
     a.bound = best_g;
@@ -710,14 +778,15 @@ class Solver {
     a.criterion = target_;
     a.support = support_;
     for (std::size_t x : support_) a.weights.push_back(w_[x]);
-    a.information = m_;
-    a.utility = utility(target_, m_);
+    a.information = plain();
+    a.utility = utility(loose(target_), a.information);
     a.rounds = rounds_;
     a.exchanges = exchanges_;
-    a.bound = bound_matrix(target_, m_);
+    a.bound = bound_at(target_, m_);
     const Eigen::VectorXd d = sensitivities(c_, a.bound);
     Eigen::Index arg = 0;
     a.max_sensitivity = d.maxCoeff(&arg);
+
     a.argmax = static_cast<std::size_t>(arg);
     a.efficiency_bound = std::min(1.0, a.utility / a.max_sensitivity);
     return a;
@@ -732,7 +801,12 @@ ApproximateDesign approximate_design(const Candidates& c, const Criterion& crit,
 }
 
 double efficiency_bound(const ApproximateDesign& a, const Eigen::MatrixXd& m) {
-  return std::min(1.0, utility(a.criterion, m) / a.max_sensitivity);
+  // The bound u(N) <= tr(G N) holds for a singular N too (u(N) <= u(N + delta I) <=
+  // tr(G N) + delta tr G for every delta > 0): a design that leaves nuisance parameters
+  // undetermined is certified by its utility on the interest.
+  Criterion c = a.criterion;
+  c.strict = false;
+  return std::min(1.0, utility(c, m) / a.max_sensitivity);
 }
 
 }  // namespace harmonid::numeric

@@ -67,6 +67,13 @@ struct ApproximateOptions {
   double tolerance = 1e-6;   ///< stop when the certified efficiency is >= 1 - tolerance
   int max_rounds = 400;      ///< sweeps over all candidates
   std::uint64_t seed = 1;    ///< order of the exchanges
+  /// Optimize u(M + R), R = nuisance_ridge times the uniform design's information on each
+  /// nuisance coordinate (0: none). For candidate sets holding positions where every
+  /// nuisance regressor vanishes: the optimum may leave the nuisance undetermined, on the
+  /// boundary of the positive definite matrices, where the solver crawls. The certificate
+  /// stays valid (the supergradient at any positive definite matrix bounds every design)
+  /// and loses about R.
+  double nuisance_ridge = 0;
 };
 
 struct ApproximateDesign {

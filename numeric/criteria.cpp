@@ -34,6 +34,48 @@ bool solve_interest(const Criterion& c, const Eigen::MatrixXd& m, Eigen::MatrixX
   return true;
 }
 
+// V = K^T M^- K for a singular M whose null space misses every coordinate of interest (the
+// interest is estimable although some nuisance combination is not: Pukelsheim's
+// estimability condition range K in range M). M is scaled to unit diagonal first; a
+// coordinate with no information at all is a null direction by itself. False when an
+// interest coordinate has a component in the null space.
+bool general_interest(const Criterion& c, const Eigen::MatrixXd& m, Eigen::MatrixXd& v) {
+  const Eigen::Index r = m.rows();
+  if (r == 0 || c.s() == 0) return false;
+  const double top = m.diagonal().maxCoeff();
+  if (!(top > 0) || !std::isfinite(top)) return false;
+  Eigen::VectorXd d(r);
+  for (Eigen::Index i = 0; i < r; ++i) d(i) = m(i, i) > 1e-300 ? 1 / std::sqrt(m(i, i)) : 0.0;
+  const Eigen::MatrixXd ms = d.asDiagonal() * m * d.asDiagonal();
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(ms);
+  if (es.info() != Eigen::Success) return false;
+  const Eigen::VectorXd& ev = es.eigenvalues();
+  const Eigen::MatrixXd& q = es.eigenvectors();
+  // The rank rule of the exact path (solve_interest): a pivot below 1e-13 of its diagonal.
+  const double tol = 1e-13 * static_cast<double>(r) * std::max(ev.maxCoeff(), 0.0);
+  const Eigen::Index s = static_cast<Eigen::Index>(c.s());
+  Eigen::MatrixXd x = Eigen::MatrixXd::Zero(r, s);  // M^+ K in the scaled coordinates
+  for (Eigen::Index i = 0; i < s; ++i) {
+    const Eigen::Index k = c.interest[static_cast<std::size_t>(i)];
+    if (d(k) == 0) return false;
+    double null_part = 0;
+    for (Eigen::Index j = 0; j < r; ++j) {
+      if (ev(j) > tol) x.col(i) += q.col(j) * (q(k, j) / ev(j));
+      else null_part += q(k, j) * q(k, j);
+    }
+    if (null_part > 1e-10) return false;
+  }
+  v.resize(s, s);
+  for (Eigen::Index i = 0; i < s; ++i)
+    for (Eigen::Index j = 0; j < s; ++j) {
+      const Eigen::Index a = c.interest[static_cast<std::size_t>(i)], b = c.interest[static_cast<std::size_t>(j)];
+      v(i, j) = x(a, j) * d(a) * d(b);
+    }
+  v = (v + v.transpose()).eval() / 2;
+  Eigen::LLT<Eigen::MatrixXd> check(v);
+  return check.info() == Eigen::Success;
+}
+
 double log_det_spd(const Eigen::MatrixXd& m, bool& ok) {
   if (m.rows() == 0) {
     ok = true;
@@ -72,14 +114,30 @@ bool log_det_checked(const Eigen::MatrixXd& m, double& ld) {
   return true;
 }
 
-bool log_utility_of(const Criterion& c, const Eigen::MatrixXd& m, double& lu) {
+// The utility of a singular M from the interest covariance V alone.
+bool general_log_utility(const Criterion& c, const Eigen::MatrixXd& m, double& lu) {
+  Eigen::MatrixXd v;
+  if (!general_interest(c, m, v)) return false;
+  if (c.kind == CriterionKind::Ds) {
+    bool ok = false;
+    const double ldv = log_det_spd(v, ok);
+    if (!ok) return false;
+    lu = -ldv / static_cast<double>(c.s());
+    return std::isfinite(lu);
+  }
+  return false;
+}
+
+bool log_utility_of(const Criterion& c, const Eigen::MatrixXd& m_given, double& lu) {
+  const Eigen::MatrixXd m = without_rounding(c, m_given);
   Eigen::MatrixXd x, v;
   double ld = 0;
   // D and Ds need determinants only: the fast path of the exchange algorithms.
   if (c.kind == CriterionKind::D || c.kind == CriterionKind::Ds) {
-    if (!log_det_checked(m, ld)) return false;
+    if (!log_det_checked(m, ld)) return c.kind == CriterionKind::Ds && !c.strict && general_log_utility(c, m, lu);
   } else if (!solve_interest(c, m, x, v, &ld)) {
-    return false;
+    // A, E and minimax need V only: a singular M whose interest is estimable has one.
+    if (c.kind == CriterionKind::D || c.strict || !general_interest(c, m, v)) return false;
   }
   switch (c.kind) {
     case CriterionKind::D:
@@ -168,9 +226,26 @@ std::vector<Eigen::Index> Criterion::nuisance() const {
   return out;
 }
 
-bool interest_covariance(const Criterion& c, const Eigen::MatrixXd& m, Eigen::MatrixXd& v) {
+Eigen::MatrixXd without_rounding(const Criterion& c, const Eigen::MatrixXd& m) {
+  const Eigen::Index r = m.rows();
+  if (c.reference.size() != r) return m;
+  // The count-like scale of M: information per unit reference, at its largest.
+  double scale = 0;
+  for (Eigen::Index i = 0; i < r; ++i)
+    if (c.reference(i) > 0) scale = std::max(scale, m(i, i) / (c.reference(i) * c.reference(i)));
+  Eigen::MatrixXd out = m;
+  for (Eigen::Index i = 0; i < r; ++i)
+    if (!(m(i, i) > 1e-24 * scale * c.reference(i) * c.reference(i))) {
+      out.row(i).setZero();
+      out.col(i).setZero();
+    }
+  return out;
+}
+
+bool interest_covariance(const Criterion& c, const Eigen::MatrixXd& m_given, Eigen::MatrixXd& v) {
+  const Eigen::MatrixXd m = without_rounding(c, m_given);
   Eigen::MatrixXd x;
-  return solve_interest(c, m, x, v);
+  return solve_interest(c, m, x, v) || (!c.strict && general_interest(c, m, v));
 }
 
 double utility(const Criterion& c, const Eigen::MatrixXd& m) {

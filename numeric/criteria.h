@@ -51,15 +51,29 @@ struct Criterion {
   Eigen::VectorXd scale;              ///< rho_i per interest coordinate (A, E, minimax)
   /// A only: a weight W (s x s, positive semidefinite) in u = 1 / tr(W V) in place of R^2.
   Eigen::MatrixXd weight;
+  /// Optional, r entries: the RMS of each coordinate's regressor over the candidate
+  /// positions. A coordinate whose information is below 1e-24 of its reference (a regressor
+  /// at the rounding level of its evaluation, e.g. cos(90 deg) as 6e-17) counts as none.
+  Eigen::VectorXd reference;
+  /// Require M positive definite, as the approximate solver's supergradients do; otherwise a
+  /// singular M whose interest is estimable has a utility too (interest_covariance).
+  bool strict = false;
 
   std::size_t s() const { return interest.size(); }
   std::vector<Eigen::Index> nuisance() const;
 };
 
-/// The interest covariance V = K^T M^-1 K; false when M is not positive definite.
+/// M with the rows and columns of coordinates without information (Criterion::reference)
+/// set to zero; M itself without a reference.
+Eigen::MatrixXd without_rounding(const Criterion& c, const Eigen::MatrixXd& m);
+
+/// The interest covariance V = K^T M^- K; false when the interest is not estimable (M
+/// singular with a null direction touching a coordinate of interest). For a singular M
+/// whose null space lies in the nuisance coordinates, M^- is any generalized inverse (the
+/// criteria other than D then use V: designs need not determine the nuisance parameters).
 bool interest_covariance(const Criterion& c, const Eigen::MatrixXd& m, Eigen::MatrixXd& v);
 
-/// u(M); 0 when M is singular.
+/// u(M); 0 when M is singular (D) or the interest is not estimable.
 double utility(const Criterion& c, const Eigen::MatrixXd& m);
 /// log u(M); -infinity when M is singular.
 double log_utility(const Criterion& c, const Eigen::MatrixXd& m);

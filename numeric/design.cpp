@@ -71,6 +71,18 @@ std::vector<std::optional<double>> interest_std(const DesignSetup& s, const Eige
   return out;
 }
 
+// Cholesky succeeds with pivots above the rounding of their diagonal (the rule of
+// criteria.cpp).
+bool positive_definite(const Eigen::MatrixXd& m) {
+  Eigen::LLT<Eigen::MatrixXd> llt(m);
+  if (llt.info() != Eigen::Success) return false;
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    const double d = llt.matrixLLT()(i, i);
+    if (!(d > 0) || d * d <= 1e-13 * m(i, i)) return false;
+  }
+  return true;
+}
+
 // Efficient rounding (Pukelsheim & Rieder 1992) of approximate weights to n measurements.
 std::vector<std::size_t> efficient_rounding(std::vector<std::size_t> support, std::vector<double> w,
                                             std::size_t n) {
@@ -122,6 +134,7 @@ class FreeSearch {
     if (crit_.kind != CriterionKind::Ds) nuisance_.clear();
     const double tr = c_.z.squaredNorm() / static_cast<double>(c_.size());
     eps_unit_ = 1e-6 * tr / static_cast<double>(r_);
+    ridge_unit_ = 1e-9 * tr / static_cast<double>(r_);
     const Eigen::Index k = static_cast<Eigen::Index>(nuisance_.size());
     zo_.resize(r_), po_.resize(r_), zi_.resize(r_), pi_.resize(r_);
     no_.resize(k), qo_.resize(k), ni_.resize(k), qi_.resize(k);
@@ -182,7 +195,8 @@ class FreeSearch {
   std::vector<std::size_t> pool_;
   std::vector<std::size_t> pts_;
   Eigen::MatrixXd m_, minv_, mnn_inv_;
-  double eps_ = 0, eps_unit_ = 0, lu_ = -kInf, trw_ = 0;
+  double eps_ = 0, eps_unit_ = 0, ridge_unit_ = 0, lu_ = -kInf, trw_ = 0;
+  bool ridge_ = false;
   std::size_t out_ = 0;
   Eigen::VectorXd zo_, po_, no_, qo_, zi_, pi_, ni_, qi_, ai_, ao_;
   Eigen::MatrixXd rvr_, rvr_new_;
@@ -209,12 +223,29 @@ class FreeSearch {
     return unit * std::pow(pw_[0].squaredNorm(), 1.0 / q_);
   }
 
+  // M without rounding-level coordinates, plus eps I while a start leaves its singularity,
+  // plus the nuisance ridge where the design determines the interest but not every
+  // nuisance parameter (criteria other than D).
   Eigen::MatrixXd regularized() const {
-    return eps_ > 0 ? Eigen::MatrixXd(m_ + eps_ * Eigen::MatrixXd::Identity(r_, r_)) : m_;
+    Eigen::MatrixXd m = without_rounding(crit_, m_);
+    if (eps_ > 0) m.diagonal().array() += eps_;
+    if (ridge_)
+      for (Eigen::Index i : crit_.nuisance()) m(i, i) += ridge_unit_ * static_cast<double>(pts_.size());
+    return m;
   }
 
   void refresh() {
-    const Eigen::MatrixXd mr = regularized();
+    ridge_ = false;
+    Eigen::MatrixXd mr = regularized();
+    // The determinant lemma and Woodbury need M^-1: a design whose nuisance block is
+    // singular (every stand-error regressor vanishing at its positions) is followed on
+    // M + nu P_N, nu 1e-9 of a coordinate's information per measurement; its Ds
+    // information M_II - M_IN (M_NN + nu)^-1 M_NI tends to the exact one, with a
+    // generalized inverse, as nu -> 0 (the exact value is the one reported).
+    if (crit_.kind != CriterionKind::D && !positive_definite(mr)) {
+      ridge_ = true;
+      mr = regularized();
+    }
     lu_ = log_utility(crit_, mr);
     if (!fast_ || lu_ == -kInf) return;
     minv_ = mr.llt().solve(Eigen::MatrixXd::Identity(r_, r_));
@@ -541,6 +572,21 @@ RowMatrix grid_rows(const DesignSetup& s, const Eigen::MatrixXd& t) {
   return z;
 }
 
+// Why n positions cannot make a design: each position measures every channel, so it
+// gives as many rows as the model has channels; D needs every identifiable coordinate
+// determined, the other criteria those of interest only.
+std::string too_few(const DesignSetup& s, std::size_t n) {
+  const std::size_t ch = s.candidates.channels;
+  const bool d = s.criterion.kind == CriterionKind::D;
+  const std::size_t need = d ? s.candidates.dimension() : s.interest_coordinates.size();
+  const std::string what = d ? count_en(need, "identifiable coordinate", "identifiable coordinates")
+                             : count_en(need, "identifiable coordinate of interest",
+                                        "identifiable coordinates of interest");
+  if (ch == 1) return fmt::format("{} cannot determine the {}", count_en(n, "position", "positions"), what);
+  return fmt::format("{} of {} give {}, fewer than the {}", count_en(n, "position", "positions"),
+                     count_en(ch, "channel", "channels"), count_en(n * ch, "measurement", "measurements"), what);
+}
+
 void check_counts(const DesignSetup& s, const std::vector<std::size_t>& counts) {
   const auto& c = s.candidates;
   if (counts.size() != c.values_deg.size())
@@ -554,7 +600,8 @@ void check_counts(const DesignSetup& s, const std::vector<std::size_t>& counts) 
                                        count_en(c.values_deg[j].size(), "candidate value", "candidate values"),
                                        c.angles[j], s.step_deg));
     const auto& g = s.analysis->grid;
-    if (s.analysis->options.grid && j < g.per_angle.size() &&
+    // The proved minimum is that of every identifiable parameter: the D criterion's.
+    if (s.criterion.kind == CriterionKind::D && s.analysis->options.grid && j < g.per_angle.size() &&
         static_cast<int>(counts[j]) < g.per_angle[j].lower_bound)
       throw InputError(at, fmt::format("a grid needs at least {} of {} to identify "
                                        "every identifiable parameter (proved by the analysis)",
@@ -563,10 +610,7 @@ void check_counts(const DesignSetup& s, const std::vector<std::size_t>& counts) 
                                        c.angles[j]));
     n *= counts[j];
   }
-  if (n < c.dimension())
-    throw InputError(Place{"", "--grid", 0, 0},
-                     fmt::format("{} cannot determine {}", count_en(n, "position", "positions"),
-                                 count_en(c.dimension(), "identifiable coordinate", "identifiable coordinates")));
+  if (n < fewest_positions(s)) throw InputError(Place{"", "--grid", 0, 0}, too_few(s, n));
 }
 
 // The candidate at a position (degrees) on the candidate values.
@@ -583,7 +627,91 @@ std::size_t candidate_at(const Candidates& c, const std::vector<double>& pos) {
   return c.index(vi);
 }
 
+// The values of program angle j (degrees) at which every nuisance coordinate's regressor
+// vanishes whatever the other angles, e.g. alpha2 = 90 deg + phi and 270 deg + phi of the
+// seed at A = 90, where the inner axis is parallel to the Earth's axis. A design that puts
+// its positions there determines the interest without the nuisance parameters (criteria
+// other than D), and such values are seldom on a step. Found numerically: a random
+// combination f of the nuisance regressors at random values of the other angles is a
+// trigonometric polynomial in the angle; its sign changes on a fine scan are bisected to
+// 1e-12 deg, rounded to 1e-9 deg, and a root is kept only where every nuisance regressor at
+// every sample is at the rounding level of the regressors' scale.
+std::vector<double> nuisance_zeros(const DesignSetup& s, std::size_t j) {
+  const symbolic::Model& m = s.model();
+  const auto& program = s.analysis->problem.program;
+  std::vector<Eigen::Index> nuisance;
+  for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(s.coordinates.size()); ++i)
+    if (std::find(s.interest_coordinates.begin(), s.interest_coordinates.end(), i) == s.interest_coordinates.end())
+      nuisance.push_back(i);
+  if (nuisance.empty() || s.interest_coordinates.empty()) return {};
+  Random gen(19700101 + j);
+  constexpr int kSamples = 5;
+  std::vector<std::vector<double>> others(kSamples);
+  for (auto& o : others)
+    for (std::size_t k : program) {
+      const symbolic::Angle& an = m.angles[k];
+      o.push_back(full_circle(an) ? gen.uniform(0, 360) : gen.uniform(an.min_deg, an.max_deg));
+    }
+  const std::size_t ch = s.noise.size();
+  Eigen::MatrixXd weight(static_cast<Eigen::Index>(kSamples * ch), static_cast<Eigen::Index>(nuisance.size()));
+  for (Eigen::Index a = 0; a < weight.rows(); ++a)
+    for (Eigen::Index b = 0; b < weight.cols(); ++b) weight(a, b) = gen.uniform(-1, 1);
+  // The nuisance regressors at angle value v: (samples x channels) x nuisance.
+  auto at = [&](double v) {
+    std::vector<std::vector<double>> pos = others;
+    for (auto& p : pos) p[j] = v;
+    const Eigen::MatrixXd z = s.rows(pos);
+    Eigen::MatrixXd out(z.rows(), static_cast<Eigen::Index>(nuisance.size()));
+    for (std::size_t b = 0; b < nuisance.size(); ++b) out.col(static_cast<Eigen::Index>(b)) = z.col(nuisance[b]);
+    return out;
+  };
+  auto f = [&](double v) { return at(v).cwiseProduct(weight).sum(); };
+  const symbolic::Angle& an = m.angles[program[j]];
+  const double lo = an.min_deg, hi = full_circle(an) ? an.min_deg + 360 : an.max_deg;
+  constexpr int kScan = 1440;
+  double scale = 0;
+  std::vector<double> xs, fs;
+  for (int i = 0; i <= kScan; ++i) {
+    const double v = lo + (hi - lo) * i / kScan;
+    const Eigen::MatrixXd z = at(v);
+    scale = std::max(scale, z.cwiseAbs().maxCoeff());
+    xs.push_back(v);
+    fs.push_back((z.cwiseProduct(weight)).sum());
+  }
+  std::vector<double> roots;
+  if (!(scale > 0)) return roots;
+  for (int i = 0; i < kScan; ++i) {
+    double a = xs[i], b = xs[i + 1], fa = fs[i], fb = fs[i + 1];
+    double root;
+    if (fa == 0) root = a;
+    else if (fa * fb > 0) continue;
+    else {
+      for (int it = 0; it < 200 && b - a > 1e-12; ++it) {
+        const double c = 0.5 * (a + b), fc = f(c);
+        if (fc == 0) a = b = c;
+        else if ((fc > 0) == (fa > 0)) a = c, fa = fc;
+        else b = c;
+      }
+      root = 0.5 * (a + b);
+    }
+    root = clean(std::round(root * 1e9) / 1e9);
+    if (full_circle(an) && root >= lo + 360 - 1e-9) root = lo;
+    if (at(root).cwiseAbs().maxCoeff() > 1e-13 * scale) continue;
+    if (roots.empty() || std::fabs(roots.back() - root) > 1e-9) roots.push_back(root);
+  }
+  std::sort(roots.begin(), roots.end());
+  roots.erase(std::unique(roots.begin(), roots.end()), roots.end());
+  return roots;
+}
+
 }  // namespace
+
+std::size_t fewest_positions(const DesignSetup& s) {
+  const std::size_t need = s.criterion.kind == CriterionKind::D ? s.candidates.dimension()
+                                                                : s.interest_coordinates.size();
+  const std::size_t ch = std::max<std::size_t>(1, s.candidates.channels);
+  return std::max<std::size_t>(1, (need + ch - 1) / ch);
+}
 
 std::vector<double> candidate_values(const symbolic::Angle& a, double step) {
   const Place at{"", fmt::format("--step {}", step), 0, 0};
@@ -711,6 +839,16 @@ DesignSetup design_setup(const symbolic::Analysis& a, const std::map<std::string
   for (std::size_t j : p.program) {
     c.angles.push_back(m.angles[j].name);
     c.values_deg.push_back(candidate_values(m.angles[j], step_deg));
+    if (kind != CriterionKind::D) {
+      // The values that free a design of the nuisance parameters join the step's.
+      auto& vals = c.values_deg.back();
+      for (double v : nuisance_zeros(s, c.angles.size() - 1)) {
+        if (std::any_of(vals.begin(), vals.end(), [&](double w) { return std::fabs(w - v) < 1e-9; })) continue;
+        vals.push_back(v);
+        s.special_values.push_back({m.angles[j].name, v});
+      }
+      std::sort(vals.begin(), vals.end());
+    }
     c.circular.push_back(full_circle(m.angles[j]));
     n *= c.values_deg.back().size();
     if (n * c.channels * static_cast<std::size_t>(r) > kMaxCandidateEntries)
@@ -747,6 +885,8 @@ DesignSetup design_setup(const symbolic::Analysis& a, const std::map<std::string
   } else {
     crit.interest = s.interest_coordinates;
   }
+  crit.reference.resize(r);
+  for (Eigen::Index i = 0; i < r; ++i) crit.reference(i) = std::sqrt(c.z.col(i).squaredNorm() / static_cast<double>(n));
   crit.scale.resize(static_cast<Eigen::Index>(crit.interest.size()));
   for (std::size_t i = 0; i < crit.interest.size(); ++i) {
     const double ms = c.z.col(crit.interest[i]).squaredNorm() / static_cast<double>(n);
@@ -758,6 +898,7 @@ DesignSetup design_setup(const symbolic::Analysis& a, const std::map<std::string
 ApproximateDesign approximate_optimum(const DesignSetup& s, std::uint64_t seed) {
   ApproximateOptions o;
   o.seed = seed;
+  if (!s.special_values.empty()) o.nuisance_ridge = 1e-4;
   return approximate_design(s.candidates, s.criterion, o);
 }
 
@@ -800,10 +941,7 @@ Program design_program(const DesignSetup& s, const ExactDesign& e) {
 ExactDesign free_design(const DesignSetup& s, std::size_t n, const ApproximateDesign& approx,
                         const ExchangeOptions& o, const std::vector<std::vector<std::vector<double>>>& also_from) {
   const auto& c = s.candidates;
-  if (n < c.dimension())
-    throw InputError(Place{"", fmt::format("--positions {}", n), 0, 0},
-                     fmt::format("fewer positions than the {}",
-                                 count_en(c.dimension(), "identifiable coordinate", "identifiable coordinates")));
+  if (n < fewest_positions(s)) throw InputError(Place{"", fmt::format("--positions {}", n), 0, 0}, too_few(s, n));
   Random rng(o.seed);
   FreeSearch search(s, approx, rng);
   double best = -kInf;
@@ -841,12 +979,32 @@ ExactDesign grid_design(const DesignSetup& s, const std::vector<std::size_t>& co
   GridSearch search(s, counts, rng);
   double best = -kInf;
   std::vector<std::vector<std::size_t>> best_sets;
-  const int starts = std::max(0, o.starts) + 1;
+  // The special values (where every nuisance regressor vanishes) are a start of their own:
+  // a grid needs all its values of an angle there before the nuisance leaves it, which
+  // single exchanges do not find.
+  std::vector<std::vector<std::size_t>> special(counts.size());
+  for (const auto& [name, deg] : s.special_values)
+    for (std::size_t j = 0; j < counts.size(); ++j)
+      if (c.angles[j] == name)
+        for (std::size_t v = 0; v < c.values_deg[j].size(); ++v)
+          if (std::fabs(c.values_deg[j][v] - deg) < 1e-9) special[j].push_back(v);
+  const bool any_special = std::any_of(special.begin(), special.end(), [](const auto& v) { return !v.empty(); });
+  const int deterministic = any_special ? 2 : 1;
+  const int starts = std::max(0, o.starts) + deterministic;
   for (int k = 0; k < starts; ++k) {
     std::vector<std::vector<std::size_t>> sets(counts.size());
     for (std::size_t j = 0; j < counts.size(); ++j) {
       const std::size_t nj = c.values_deg[j].size();
-      if (k == 0) {
+      if (k == 1 && any_special) {
+        for (std::size_t v : special[j])
+          if (sets[j].size() < counts[j]) sets[j].push_back(v);
+        for (std::size_t i = 0; sets[j].size() < counts[j] && i < nj; ++i) {
+          const std::size_t v = (i * nj / counts[j]) % nj;
+          if (std::find(sets[j].begin(), sets[j].end(), v) == sets[j].end()) sets[j].push_back(v);
+        }
+        for (std::size_t v = 0; sets[j].size() < counts[j] && v < nj; ++v)
+          if (std::find(sets[j].begin(), sets[j].end(), v) == sets[j].end()) sets[j].push_back(v);
+      } else if (k == 0) {
         // Nearly equally spaced on the candidate values.
         for (std::size_t i = 0; i < counts[j]; ++i) sets[j].push_back(i * nj / counts[j]);
       } else {
@@ -888,11 +1046,8 @@ DesignResult run_design(const DesignSetup& s, const DesignRequest& r) {
   DesignResult out;
   out.request = r;
   if (!r.grid.empty()) check_counts(s, r.grid);
-  else if (r.positions < s.candidates.dimension())
-    throw InputError(Place{"", fmt::format("--positions {}", r.positions), 0, 0},
-                     fmt::format("fewer positions than the {}",
-                                 count_en(s.candidates.dimension(), "identifiable coordinate",
-                                          "identifiable coordinates")));
+  else if (r.positions < fewest_positions(s))
+    throw InputError(Place{"", fmt::format("--positions {}", r.positions), 0, 0}, too_few(s, r.positions));
   auto t0 = std::chrono::steady_clock::now();
   out.approximate = approximate_optimum(s, r.exchange.seed);
   out.seconds_approximate = seconds_since(t0);
@@ -989,7 +1144,7 @@ ProgramStudy program_study(const symbolic::Analysis& a, const std::map<std::stri
   const double step = r.step_deg > 0 ? r.step_deg : modest_step(a, 2, 300000);
   out.step_chosen = !(r.step_deg > 0);
   out.compare_setup = design_setup(a, constants, r.compare, step);
-  const auto grids = comparison_grids(a, r.counts, out.compare_setup.candidates.dimension());
+  const auto grids = comparison_grids(a, r.counts, fewest_positions(out.compare_setup));
   out.comparison = compare_designs(out.compare_setup, grids, r.exchange);
   for (CriterionKind kind : r.criteria) {
     const auto t1 = std::chrono::steady_clock::now();

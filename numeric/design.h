@@ -64,6 +64,10 @@ struct Coordinate {
 struct DesignSetup {
   const symbolic::Analysis* analysis = nullptr;  ///< every fixed angle has a value
   double step_deg = 1;
+  bool step_chosen = false;  ///< step_deg was chosen by modest_step, not given
+  /// Candidate values added to the step's (criteria other than D): where every nuisance
+  /// regressor vanishes whatever the other angles (angle name, degrees).
+  std::vector<std::pair<std::string, double>> special_values;
   std::vector<Coordinate> coordinates;            ///< r
   std::vector<std::size_t> interest_parameters;   ///< identifiable, of interest (model order)
   std::vector<Eigen::Index> interest_coordinates; ///< their coordinates
@@ -89,6 +93,8 @@ struct DesignSetup {
 
 /// Limits the candidate set to keep memory bounded (candidates x channels x r doubles).
 constexpr std::size_t kMaxCandidateEntries = 24u << 20;
+/// The candidate budget of the default step of `design` (modest_step).
+constexpr std::size_t kDefaultCandidateEntries = 2000000;
 
 /// Builds the setup. `constants` as from Model::constant_values. Throws InputError when
 /// the analysis leaves a fixed angle symbolic, the step is bad, the candidate set is too
@@ -96,12 +102,17 @@ constexpr std::size_t kMaxCandidateEntries = 24u << 20;
 DesignSetup design_setup(const symbolic::Analysis& a, const std::map<std::string, double>& constants,
                          CriterionKind criterion, double step_deg);
 
+/// The fewest positions whose measurements can determine what the criterion needs: every
+/// identifiable coordinate (D) or those of interest (the others; the nuisance parameters
+/// need not be estimable), each position giving one measurement per channel.
+std::size_t fewest_positions(const DesignSetup& s);
+
 /// An exact design and its figures.
 struct ExactDesign {
   std::vector<std::vector<double>> positions_deg;  ///< N measurements, repeats as copies
   std::vector<std::vector<double>> grid_deg;       ///< grid designs: the values per angle
   Eigen::MatrixXd information;                     ///< sum over the N measurements
-  bool estimable = false;                          ///< M positive definite
+  bool estimable = false;                          ///< D: M positive definite; else the interest estimable
   double utility = 0;                              ///< u(M / N)
   double value = 0;                                ///< criterion_value(M); NaN if singular
   double efficiency_bound = 0;                     ///< against the approximate optimum

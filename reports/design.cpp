@@ -153,6 +153,9 @@ void setup_json(const DesignSetup& s, Json& j) {
     j["scaling"] = sc;
   }
   j["step"] = s.step_deg;
+  j["step_chosen"] = s.step_chosen;
+  j["special_values"] = Json::array();
+  for (const auto& [angle, deg] : s.special_values) j["special_values"].push_back(Json{{"angle", angle}, {"deg", degrees_json(deg)}});
   j["candidates"] = s.candidates.size();
   Json noise = Json::object();
   for (std::size_t c = 0; c < s.noise.size(); ++c) noise[s.model().channels[c].name] = s.noise[c];
@@ -219,9 +222,15 @@ std::string header_text(const DesignSetup& s) {
                    hidden.empty() ? "" : "; not identifiable: " + list_text(hidden));
   std::vector<std::string> sizes;
   for (const auto& v : s.candidates.values_deg) sizes.push_back(std::to_string(v.size()));
-  o += fmt::format("Candidates: every combination of {} values on a {} deg step ({})\n",
+  o += fmt::format("Candidates: every combination of {} values on a {} deg step ({}){}\n",
                    fmt::format("{}", fmt::join(sizes, " x ")), degrees_text(s.step_deg),
-                   count_en(s.candidates.size(), "position", "positions"));
+                   count_en(s.candidates.size(), "position", "positions"),
+                   s.step_chosen ? "; the finest step within the default budget (--step sets another)" : "");
+  if (!s.special_values.empty()) {
+    std::vector<std::string> sv;
+    for (const auto& [angle, deg] : s.special_values) sv.push_back(fmt::format("{} = {}", angle, degrees_text(deg)));
+    o += "  with the values where every nuisance regressor vanishes: " + list_text(sv) + "\n";
+  }
   if (s.criterion.kind != CriterionKind::D && s.criterion.kind != CriterionKind::Ds) {
     std::vector<std::string> sc;
     for (std::size_t i = 0; i < s.interest_parameters.size(); ++i)
@@ -300,6 +309,7 @@ Json design_json(const DesignSetup& s, const numeric::DesignResult& r) {
   j["seed"] = r.request.exchange.seed;
   j["starts"] = r.request.exchange.starts;
   j["measurements"] = r.measurements;
+  j["estimable"] = r.design.estimable;
   Json space;
   if (!r.request.grid.empty()) {
     space["kind"] = "grid";

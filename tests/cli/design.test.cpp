@@ -204,10 +204,11 @@ TEST_CASE("design: bad input is exit status 2 with a one-line message", "[cli][d
       {"--grid alpha1=3", "no count for the program angle 'alpha2'"},
       {"", "--grid"},
       {"--grid alpha1=3,alpha2=6 --positions 18", "not both"},
-      {"--positions 5", "fewer positions than the 8 identifiable coordinates"},
+      {"--positions 4", "4 positions cannot determine the 5 identifiable coordinates of interest"},
+      {"--positions 7 --criterion D", "7 positions cannot determine the 8 identifiable coordinates"},
       {"--positions 0", "at least one position"},
       {"--grid alpha1=3,alpha2=6 --criterion X", "unknown criterion"},
-      {"--grid alpha1=3,alpha2=2", "at least 3 distinct values of alpha2"},
+      {"--grid alpha1=3,alpha2=2 --criterion D", "at least 3 distinct values of alpha2"},
       {"--positions 18 --step 0", "--step"},
       {"--positions 18 --compare", "--compare"},
       // At the equator U_L vanishes and the rank drops: a design of the generic model would
@@ -235,4 +236,101 @@ TEST_CASE("design: the executable writes the program CSV and JSON to standard ou
   CHECK(j["measurements"] == 10);
   const std::string csv = slurp(dir.file("p.csv"));
   CHECK(csv.rfind("alpha1,alpha2,A", 0) == 0);
+}
+
+// Each position measures every channel: an accelerometer triad's position gives three rows.
+TEST_CASE("design: a multi-channel model counts every channel of a position", "[cli][design]") {
+  Scratch dir;
+  cli::DesignOptions o;
+  o.model = testing::shipped_model_path("accelerometer-triad-six-position");
+  o.step = 15;
+  o.starts = 2;
+  o.criterion = "D";
+  o.positions = 6;  // 6 x 3 = 18 measurements for 18 coordinates
+  o.json = dir.file("d.json");
+  o.out = dir.file("p.csv");
+  std::ostringstream text;
+  REQUIRE(cli::run_design(o, text) == cli::kOk);
+  const json j = json::parse(slurp(o.json));
+  CHECK(j["measurements"] == 6);
+  CHECK(j["estimable"] == true);
+  CHECK(j["efficiency_bound"].get<double>() > 0);
+  // The classic six-position program leaves s_i + c_i as one combination: singular for D.
+  // The design found determines all 18, and verify agrees on its program file.
+  const Run v = run_harmonid("verify " + o.model + " --program " + o.out + " --json -");
+  INFO(v.out << v.err);
+  REQUIRE(v.status == 0);
+  CHECK(json::parse(v.out)["rank"] == 18);
+
+  // Five positions are 15 measurements: too few.
+  o.positions = 5;
+  REQUIRE_THROWS_WITH(cli::run_design(o, text),
+                      Catch::Contains("5 positions of 3 channels give 15 measurements, fewer than the 18"));
+  // A 2 x 5 grid (a minimal grid of the analysis) is 10 positions, 30 measurements.
+  o.positions = -1;
+  o.grid = {"alpha1=2", "alpha2=5"};
+  o.out.clear();
+  REQUIRE(cli::run_design(o, text) == cli::kOk);
+  CHECK(json::parse(slurp(o.json))["measurements"] == 10);
+  CHECK(json::parse(slurp(o.json))["estimable"] == true);
+}
+
+// At A = 90 every stand-error regressor carries U_L sin(alpha2) + U_N cos(alpha2), which
+// vanishes at alpha2 = 90 deg + phi and 270 deg + phi (the inner axis along the Earth's
+// axis). Six positions there identify all five drift coefficients; the nuisance parameters
+// are not estimable and need not be (Ds).
+TEST_CASE("design: a Ds program may leave the nuisance parameters undetermined", "[cli][design]") {
+  Scratch dir;
+  cli::DesignOptions o = seed_options();
+  o.positions = 6;
+  o.criterion = "Ds";
+  o.json = dir.file("d.json");
+  o.out = dir.file("p.csv");
+  std::ostringstream text;
+  REQUIRE(cli::run_design(o, text) == cli::kOk);
+  INFO(text.str());
+  CHECK(has(text.str(), "alpha2 = 145.75"));
+  const json j = json::parse(slurp(o.json));
+  REQUIRE(j["special_values"].size() == 2);
+  CHECK(j["special_values"][0]["deg"].get<double>() == 145.75);
+  CHECK(j["special_values"][1]["deg"].get<double>() == 325.75);
+  CHECK(j["measurements"] == 6);
+  CHECK(j["estimable"] == true);
+  // w0's standard deviation is that of the mean of six measurements, within 1 %.
+  const double sigma = 0.01;
+  REQUIRE(j["parameters"][0]["name"] == "w0");
+  const double w0 = j["parameters"][0]["std"].get<double>();
+  CHECK(w0 <= 1.01 * sigma / std::sqrt(6.0));
+  CHECK(w0 >= sigma / std::sqrt(6.0) * (1 - 1e-9));
+  for (const auto& p : j["positions"]) {
+    const double a2 = p["alpha2"].get<double>();
+    CHECK((a2 == 145.75 || a2 == 325.75));
+  }
+  // verify on the program: the drift identified, the stand errors not.
+  const Run v = run_harmonid("verify " + o.model + " --program " + o.out + " --json -");
+  INFO(v.out << v.err);
+  const json vj = json::parse(v.out);
+  CHECK(vj["rank"] == 5);
+
+  // Two values of alpha2 suffice then: a 3 x 2 grid on them identifies the drift.
+  o.positions = -1;
+  o.grid = {"alpha1=3", "alpha2=2"};
+  o.out.clear();
+  REQUIRE(cli::run_design(o, text) == cli::kOk);
+  const json g = json::parse(slurp(o.json));
+  CHECK(g["estimable"] == true);
+  CHECK(g["design_space"]["values"]["alpha2"] == json::array({145.75, 325.75}));
+}
+
+// A three-axis stand has a cube of candidates: the default step is chosen by a budget.
+TEST_CASE("design: a three-axis stand at the default step", "[cli][design]") {
+  const Run r = run_harmonid("design " + testing::shipped_model_path("gyro-triad-three-axis") +
+                             " --positions 12 --starts 1 --json -");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const json j = json::parse(r.out);
+  CHECK(j["step_chosen"] == true);
+  CHECK(j["step"].get<double>() >= 1);
+  CHECK(j["measurements"] == 12);
+  CHECK(j["estimable"] == true);
 }

@@ -114,8 +114,18 @@ TEST_CASE("approximate Ds optimum of the seed: certified, and the same for the s
   const auto s = make(testing::seed_model(), CriterionKind::Ds, 1.0, {{"A", 90}});
   const numeric::ApproximateDesign a = numeric::approximate_optimum(s->design, 7);
   const numeric::ApproximateDesign b = numeric::approximate_optimum(s->design, 7);
-  CHECK(a.efficiency_bound > 1 - 1e-5);
+  // The candidates hold alpha2 = 90 + phi, 270 + phi, where the nuisance regressors
+  // vanish: the solver works on M + R with a nuisance ridge of 1e-4, which the certificate
+  // pays for.
+  CHECK(a.efficiency_bound > 1 - 5e-4);
   CHECK(a.support == b.support);
+  // Most of the weight is where every stand-error regressor vanishes.
+  double special = 0;
+  for (std::size_t i = 0; i < a.support.size(); ++i) {
+    const double a2 = s->design.candidates.position_deg(a.support[i])[1];
+    if (a2 == 145.75 || a2 == 325.75) special += a.weights[i];
+  }
+  CHECK(special > 0.5);
   CHECK(a.weights == b.weights);
   // The paper's drift vector needs alpha2 off the axes: the support avoids alpha2 = 0, 90.
   for (std::size_t x : a.support) {

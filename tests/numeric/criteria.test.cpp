@@ -108,3 +108,74 @@ TEST_CASE("criterion names", "[numeric][criteria]") {
   CHECK(numeric::maximized(CriterionKind::D));
   CHECK_FALSE(numeric::maximized(CriterionKind::Minimax));
 }
+
+// Designs need not determine the nuisance parameters: where M is singular with its null
+// space inside the nuisance coordinates, the criteria other than D take V = K^T M^- K, the
+// limit of the nonsingular M + delta P_N as delta -> 0; where a null direction touches the
+// interest, nothing is estimable.
+TEST_CASE("a singular M whose null space is nuisance only: V from a generalized inverse",
+          "[numeric][criteria]") {
+  std::mt19937 gen(7);
+  std::normal_distribution<double> g;
+  for (CriterionKind k : {CriterionKind::Ds, CriterionKind::A, CriterionKind::E, CriterionKind::Minimax}) {
+    for (int trial = 0; trial < 20; ++trial) {
+      const int r = 7;
+      const numeric::Criterion c = random_criterion(gen, k, r);  // interest 0, 2, 4, 6
+      // Rows whose nuisance part lies in a 2-dimensional subspace of the 3 nuisance
+      // coordinates: M is singular (rank 6), the interest estimable.
+      Eigen::MatrixXd h(9, r);
+      for (int i = 0; i < h.rows(); ++i) {
+        for (int j = 0; j < r; ++j) h(i, j) = g(gen);
+        h(i, 5) = 0.5 * h(i, 1) - 2 * h(i, 3);
+      }
+      const Eigen::MatrixXd m = h.transpose() * h;
+      Eigen::MatrixXd v;
+      INFO(numeric::criterion_name(k) << " trial " << trial);
+      REQUIRE(numeric::interest_covariance(c, m, v));
+      REQUIRE(numeric::utility(c, m) > 0);
+      // The limit of the regularized matrices.
+      Eigen::MatrixXd ridge = m;
+      for (Eigen::Index i : c.nuisance()) ridge(i, i) += 1e-7;
+      Eigen::MatrixXd vr;
+      REQUIRE(numeric::interest_covariance(c, ridge, vr));
+      CHECK((v - vr).norm() <= 1e-5 * vr.norm());
+      CHECK(numeric::utility(c, m) == Approx(numeric::utility(c, ridge)).epsilon(1e-5));
+      // The same rows with a null direction that touches interest coordinate 2.
+      Eigen::MatrixXd h2 = h;
+      for (int i = 0; i < h2.rows(); ++i) h2(i, 2) = h2(i, 1) + h2(i, 3);
+      const Eigen::MatrixXd m2 = h2.transpose() * h2;
+      CHECK_FALSE(numeric::interest_covariance(c, m2, v));
+      CHECK(numeric::utility(c, m2) == 0);
+    }
+  }
+  // D needs every coordinate.
+  numeric::Criterion d = random_criterion(gen, CriterionKind::D, 3);
+  Eigen::MatrixXd m = Eigen::MatrixXd::Identity(3, 3);
+  m(2, 2) = 0;
+  CHECK(numeric::utility(d, m) == 0);
+}
+
+// A regressor that vanishes exactly is evaluated as rounding (cos(90 deg) = 6e-17): with a
+// reference scale per coordinate, such a column is no information, not a direction.
+TEST_CASE("a coordinate at the rounding level of its reference carries no information",
+          "[numeric][criteria]") {
+  std::mt19937 gen(11);
+  std::normal_distribution<double> g;
+  numeric::Criterion c;
+  c.kind = CriterionKind::Ds;
+  c.dimension = 4;
+  c.interest = {0, 1, 2};
+  // Three positions: the interest is determined, the nuisance regressor is 1e-17 there.
+  Eigen::MatrixXd h(3, 4);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) h(i, j) = g(gen);
+    h(i, 3) = 1e-17 * g(gen);
+  }
+  const Eigen::MatrixXd m = h.transpose() * h;
+  const double exact = std::pow((h.leftCols(3).transpose() * h.leftCols(3)).determinant(), 1.0 / 3);
+  c.reference = Eigen::VectorXd::Ones(4);
+  CHECK(numeric::utility(c, m) == Approx(exact).epsilon(1e-9));
+  // Without the reference the rounding is read as a regressor, and it takes a direction.
+  c.reference.resize(0);
+  CHECK(numeric::utility(c, m) < 0.5 * exact);
+}

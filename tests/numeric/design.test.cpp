@@ -83,7 +83,11 @@ TEST_CASE("the seed at A = 90: eight coordinates, the symbolic row space confirm
   CHECK(s->design.coordinates.size() == 8);
   CHECK(s->design.interest_parameters.size() == 5);
   CHECK(s->design.hidden_interest.empty());
-  CHECK(s->design.candidates.size() == 360 * 360);
+  // The 1 deg step, and alpha2 = 90 + phi and 270 + phi, where every nuisance regressor
+  // vanishes (phi = 55.75 deg).
+  CHECK(s->design.candidates.size() == 360 * 362);
+  using Special = std::vector<std::pair<std::string, double>>;
+  CHECK(s->design.special_values == Special{{"alpha2", 145.75}, {"alpha2", 325.75}});
   CHECK(s->design.projection_residual < 1e-12);
   CHECK(s->design.criterion.interest.size() == 5);
   CHECK(s->design.criterion.nuisance().size() == 3);
