@@ -1,6 +1,14 @@
-# One file per subcommand; main.cpp is the executable's alone.
-file(GLOB HARMONID_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM HARMONID_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+# One file per subcommand, listed; main.cpp is the executable's alone.
+set(HARMONID_CLI_SOURCES
+  analyze.cpp
+  common.cpp
+  design.cpp
+  estimate.cpp
+  models.cpp
+  report.cpp
+  simulate.cpp
+  verify.cpp
+)
 add_library(harmonid_cli_lib ${HARMONID_CLI_SOURCES})
 add_library(harmonid::cli_lib ALIAS harmonid_cli_lib)
 target_link_libraries(harmonid_cli_lib PUBLIC harmonid::reports CLI11::CLI11 PRIVATE harmonid_fmt)

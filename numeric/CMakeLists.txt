@@ -1,5 +1,21 @@
-# Every source of the layer; a new file joins the target by being here.
-file(GLOB HARMONID_NUMERIC_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# The layer's files, listed: a new file joins the target by being named here, and a stray
+# file in the directory changes nothing.
+set(HARMONID_NUMERIC_SOURCES
+  aliasing.cpp
+  approximate.cpp
+  checks.cpp
+  criteria.cpp
+  design.cpp
+  estimate.cpp
+  evaluator.cpp
+  least_squares.cpp
+  linearization.cpp
+  program.cpp
+  rank.cpp
+  simulate.cpp
+  truth.cpp
+  verify.cpp
+)
 add_library(harmonid_numeric ${HARMONID_NUMERIC_SOURCES})
 add_library(harmonid::numeric ALIAS harmonid_numeric)
 target_link_libraries(harmonid_numeric PUBLIC harmonid::symbolic Eigen3::Eigen PRIVATE harmonid_fmt harmonid_yaml)
