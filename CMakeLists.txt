@@ -106,6 +106,11 @@ else()
   target_link_libraries(harmonid_yaml INTERFACE yaml-cpp)
   target_link_libraries(harmonid_fmt INTERFACE fmt::fmt)
 endif()
+# An installed library built with sanitizers needs their runtimes in whatever links it.
+if(HARMONID_SANITIZE)
+  target_link_options(harmonid_algebra INTERFACE
+                      $<INSTALL_INTERFACE:-fsanitize=${HARMONID_SANITIZE}>)
+endif()
 message(STATUS "harmonid: static dependencies ${HARMONID_STATIC_LINKED}, benchmarks ${HARMONID_BENCH}")
 
 function(harmonid_warnings target)
@@ -118,10 +123,57 @@ endfunction()
 # The directory of the shipped models, for `harmonid models` and name look-up.
 set(HARMONID_MODELS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/models")
 
+# The installed package: the layers' libraries and headers, the program, the models and a
+# CMake package (find_package(harmonid) gives harmonid::symbolic, harmonid::numeric,
+# harmonid::reports). The program looks for its models in ../share/harmonid/models from its
+# own directory (cli/common.cpp), so these two places are fixed, not GNUInstallDirs'.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(HARMONID_INSTALL_BINDIR bin)
+set(HARMONID_INSTALL_MODELS_DIR share/harmonid/models)
+set(HARMONID_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/harmonid)
+set(HARMONID_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/harmonid)
+
+# A layer's library as harmonid::<layer> and its headers as include/harmonid/<layer>/*.h.
+function(harmonid_install_layer target layer)
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${layer})
+  install(TARGETS ${target} EXPORT harmonidTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          RUNTIME DESTINATION ${HARMONID_INSTALL_BINDIR})
+  install(FILES ${ARGN} DESTINATION ${HARMONID_INSTALL_INCLUDEDIR}/${layer})
+endfunction()
+
 add_subdirectory(symbolic)
 add_subdirectory(numeric)
 add_subdirectory(reports)
 add_subdirectory(cli)
+
+# The helper targets are part of what the layers link, so they are exported with them: with
+# static dependencies their archives by absolute path (the package is used on the machine it
+# was built on), otherwise the packages' targets, which harmonidConfig.cmake finds again.
+set_target_properties(harmonid_algebra PROPERTIES EXPORT_NAME algebra)
+set_target_properties(harmonid_yaml PROPERTIES EXPORT_NAME yaml)
+set_target_properties(harmonid_fmt PROPERTIES EXPORT_NAME fmt)
+install(TARGETS harmonid_algebra harmonid_yaml harmonid_fmt EXPORT harmonidTargets)
+install(EXPORT harmonidTargets NAMESPACE harmonid:: DESTINATION ${HARMONID_INSTALL_CMAKEDIR})
+set(HARMONID_STATIC_ARCHIVES)
+if(HARMONID_STATIC_LINKED)
+  set(HARMONID_STATIC_ARCHIVES ${HARMONID_GINAC_A} ${HARMONID_CLN_A} ${HARMONID_GMP_A}
+                               ${HARMONID_YAML_A})
+endif()
+configure_package_config_file(cmake/harmonidConfig.cmake.in
+                              ${CMAKE_CURRENT_BINARY_DIR}/harmonidConfig.cmake
+                              INSTALL_DESTINATION ${HARMONID_INSTALL_CMAKEDIR}
+                              PATH_VARS HARMONID_INSTALL_INCLUDEDIR HARMONID_INSTALL_MODELS_DIR)
+# 0.x: a new minor version may change the interface.
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/harmonidConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/harmonidConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/harmonidConfigVersion.cmake
+        DESTINATION ${HARMONID_INSTALL_CMAKEDIR})
+# Every shipped model with its programs (models/programs/) and truths (models/truth/).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/ DESTINATION ${HARMONID_INSTALL_MODELS_DIR})
 
 if(HARMONID_TESTS)
   enable_testing()

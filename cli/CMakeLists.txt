@@ -20,5 +20,5 @@ target_link_libraries(harmonid PRIVATE harmonid::cli_lib)
 target_link_options(harmonid PRIVATE ${HARMONID_PROGRAM_LINK_OPTIONS})
 harmonid_warnings(harmonid)
 
-install(TARGETS harmonid RUNTIME DESTINATION bin)
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/ DESTINATION share/harmonid/models FILES_MATCHING PATTERN "*.yaml")
+# Exported as harmonid::harmonid, for projects that run the program.
+install(TARGETS harmonid EXPORT harmonidTargets RUNTIME DESTINATION ${HARMONID_INSTALL_BINDIR})

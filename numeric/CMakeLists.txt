@@ -16,7 +16,24 @@ set(HARMONID_NUMERIC_SOURCES
   truth.cpp
   verify.cpp
 )
-add_library(harmonid_numeric ${HARMONID_NUMERIC_SOURCES})
+set(HARMONID_NUMERIC_HEADERS
+  aliasing.h
+  approximate.h
+  checks.h
+  criteria.h
+  design.h
+  estimate.h
+  evaluator.h
+  least_squares.h
+  linearization.h
+  program.h
+  rank.h
+  simulate.h
+  truth.h
+  verify.h
+)
+add_library(harmonid_numeric ${HARMONID_NUMERIC_SOURCES} ${HARMONID_NUMERIC_HEADERS})
 add_library(harmonid::numeric ALIAS harmonid_numeric)
 target_link_libraries(harmonid_numeric PUBLIC harmonid::symbolic Eigen3::Eigen PRIVATE harmonid_fmt harmonid_yaml)
 harmonid_warnings(harmonid_numeric)
+harmonid_install_layer(harmonid_numeric numeric ${HARMONID_NUMERIC_HEADERS})

@@ -15,7 +15,24 @@ set(HARMONID_REPORTS_SOURCES
   text.cpp
   verify.cpp
 )
-add_library(harmonid_reports ${HARMONID_REPORTS_SOURCES})
+set(HARMONID_REPORTS_HEADERS
+  design.h
+  estimate.h
+  format.h
+  json.h
+  language.h
+  latex.h
+  latex_math.h
+  latex_programs.h
+  latex_source.h
+  output.h
+  pdf.h
+  simulate.h
+  text.h
+  verify.h
+)
+add_library(harmonid_reports ${HARMONID_REPORTS_SOURCES} ${HARMONID_REPORTS_HEADERS})
 add_library(harmonid::reports ALIAS harmonid_reports)
 target_link_libraries(harmonid_reports PUBLIC harmonid::numeric nlohmann_json::nlohmann_json PRIVATE harmonid_fmt)
 harmonid_warnings(harmonid_reports)
+harmonid_install_layer(harmonid_reports reports ${HARMONID_REPORTS_HEADERS})

@@ -1,4 +1,4 @@
-add_library(harmonid_symbolic
+set(HARMONID_SYMBOLIC_SOURCES
   analysis.cpp
   canonical.cpp
   coefficient_field.cpp
@@ -19,7 +19,36 @@ add_library(harmonid_symbolic
   regressors.cpp
   vector_algebra.cpp
 )
+set(HARMONID_SYMBOLIC_HEADERS
+  analysis.h
+  canonical.h
+  coefficient_field.h
+  decomposition.h
+  errors.h
+  expression.h
+  gramian.h
+  grid_conditions.h
+  harmonics.h
+  identifiability.h
+  invariance.h
+  linear_algebra.h
+  linearize.h
+  model.h
+  model_file.h
+  plural.h
+  printing.h
+  problem.h
+  random.h
+  regressors.h
+  vector_algebra.h
+)
+add_library(harmonid_symbolic ${HARMONID_SYMBOLIC_SOURCES} ${HARMONID_SYMBOLIC_HEADERS})
 add_library(harmonid::symbolic ALIAS harmonid_symbolic)
-target_include_directories(harmonid_symbolic PUBLIC ${PROJECT_SOURCE_DIR})
+# Headers are included by layer ("symbolic/analysis.h"): from the source tree in the build,
+# from include/harmonid once installed.
+target_include_directories(harmonid_symbolic PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${HARMONID_INSTALL_INCLUDEDIR}>)
 target_link_libraries(harmonid_symbolic PUBLIC harmonid_algebra PRIVATE harmonid_yaml)
 harmonid_warnings(harmonid_symbolic)
+harmonid_install_layer(harmonid_symbolic symbolic ${HARMONID_SYMBOLIC_HEADERS})
