@@ -42,3 +42,16 @@ if(HARMONID_PYTHON)
   add_test(NAME models.derivations
            COMMAND ${HARMONID_PYTHON} -B ${CMAKE_CURRENT_SOURCE_DIR}/models/derivations/run_all.py)
 endif()
+
+# The installed package works for a project of its own: scripts/consumer.sh installs this
+# build into a scratch prefix and builds tests/consumer against it (find_package(harmonid),
+# harmonid::numeric, the seed's rank 8 of 10), with this build's compiler and launcher. Not in
+# fuzzing builds, whose libraries need libFuzzer's runtime in whatever links them.
+if(NOT HARMONID_FUZZ)
+  add_test(NAME consumer.find_package
+           COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/consumer.sh
+                   --config "$<CONFIG>" --compiler "${CMAKE_CXX_COMPILER}"
+                   --launcher "${CMAKE_CXX_COMPILER_LAUNCHER}" --generator "${CMAKE_GENERATOR}"
+                   ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/consumer)
+  set_tests_properties(consumer.find_package PROPERTIES TIMEOUT 300)
+endif()
