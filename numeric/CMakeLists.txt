@@ -1,6 +1,39 @@
-# Every source of the layer; a new file joins the target by being here.
-file(GLOB HARMONID_NUMERIC_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(harmonid_numeric ${HARMONID_NUMERIC_SOURCES})
+# The layer's files, listed: a new file joins the target by being named here, and a stray
+# file in the directory changes nothing.
+set(HARMONID_NUMERIC_SOURCES
+  aliasing.cpp
+  approximate.cpp
+  checks.cpp
+  criteria.cpp
+  design.cpp
+  estimate.cpp
+  evaluator.cpp
+  least_squares.cpp
+  linearization.cpp
+  program.cpp
+  rank.cpp
+  simulate.cpp
+  truth.cpp
+  verify.cpp
+)
+set(HARMONID_NUMERIC_HEADERS
+  aliasing.h
+  approximate.h
+  checks.h
+  criteria.h
+  design.h
+  estimate.h
+  evaluator.h
+  least_squares.h
+  linearization.h
+  program.h
+  rank.h
+  simulate.h
+  truth.h
+  verify.h
+)
+add_library(harmonid_numeric ${HARMONID_NUMERIC_SOURCES} ${HARMONID_NUMERIC_HEADERS})
 add_library(harmonid::numeric ALIAS harmonid_numeric)
 target_link_libraries(harmonid_numeric PUBLIC harmonid::symbolic Eigen3::Eigen PRIVATE harmonid_fmt harmonid_yaml)
 harmonid_warnings(harmonid_numeric)
+harmonid_install_layer(harmonid_numeric numeric ${HARMONID_NUMERIC_HEADERS})

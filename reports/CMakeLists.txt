@@ -1,5 +1,38 @@
-file(GLOB HARMONID_REPORTS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(harmonid_reports ${HARMONID_REPORTS_SOURCES})
+# The layer's files, listed: a new file joins the target by being named here.
+set(HARMONID_REPORTS_SOURCES
+  design.cpp
+  estimate.cpp
+  format.cpp
+  json.cpp
+  language.cpp
+  latex.cpp
+  latex_math.cpp
+  latex_programs.cpp
+  latex_source.cpp
+  output.cpp
+  pdf.cpp
+  simulate.cpp
+  text.cpp
+  verify.cpp
+)
+set(HARMONID_REPORTS_HEADERS
+  design.h
+  estimate.h
+  format.h
+  json.h
+  language.h
+  latex.h
+  latex_math.h
+  latex_programs.h
+  latex_source.h
+  output.h
+  pdf.h
+  simulate.h
+  text.h
+  verify.h
+)
+add_library(harmonid_reports ${HARMONID_REPORTS_SOURCES} ${HARMONID_REPORTS_HEADERS})
 add_library(harmonid::reports ALIAS harmonid_reports)
 target_link_libraries(harmonid_reports PUBLIC harmonid::numeric nlohmann_json::nlohmann_json PRIVATE harmonid_fmt)
 harmonid_warnings(harmonid_reports)
+harmonid_install_layer(harmonid_reports reports ${HARMONID_REPORTS_HEADERS})
