@@ -27,3 +27,27 @@ TEST_CASE("English and Russian plural categories", "[symbolic][plural]") {
   CHECK(harmonid::english_form(1, "is", "are") == "is");
   CHECK(harmonid::english_form(2, "is", "are") == "are");
 }
+
+TEST_CASE("Russian numerals in words, by case and gender", "[symbolic][plural]") {
+  using harmonid::russian_number;
+  using C = harmonid::RussianCase;
+  using G = harmonid::RussianGender;
+  CHECK(russian_number(1, C::Nominative, G::Masculine) == "один");
+  CHECK(russian_number(1, C::Nominative, G::Feminine) == "одна");
+  CHECK(russian_number(1, C::Nominative, G::Neuter) == "одно");
+  CHECK(russian_number(1, C::Accusative, G::Feminine) == "одну");
+  CHECK(russian_number(2, C::Accusative, G::Feminine) == "две");
+  CHECK(russian_number(2, C::Nominative, G::Neuter) == "два");
+  CHECK(russian_number(3, C::Accusative, G::Feminine) == "три");
+  CHECK(russian_number(10, C::Nominative, G::Masculine) == "десять");
+  CHECK(russian_number(1, C::Genitive, G::Neuter) == "одного");
+  CHECK(russian_number(1, C::Genitive, G::Feminine) == "одной");
+  CHECK(russian_number(3, C::Genitive, G::Neuter) == "трёх");
+  CHECK(russian_number(7, C::Genitive, G::Neuter) == "семи");
+  CHECK(russian_number(1, C::Prepositional, G::Neuter) == "одном");
+  CHECK(russian_number(2, C::Prepositional, G::Neuter) == "двух");
+  CHECK(russian_number(4, C::Instrumental, G::Feminine) == "четырьмя");
+  CHECK(russian_number(1, C::Instrumental, G::Masculine) == "одним");
+  CHECK(russian_number(0, C::Nominative, G::Masculine) == "0");
+  CHECK(russian_number(11, C::Genitive, G::Neuter) == "11");
+}
