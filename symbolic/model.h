@@ -32,10 +32,15 @@ struct Limits {
   std::size_t max_parameters = 500;  ///< parameters of a model
 };
 
+// Descriptions and titles are for the reports. A model file gives each as one string, used
+// for every language, or as {en: ..., ru: ...}; the field without a suffix is English and
+// the _ru field Russian (the English text where the file gives none).
+
 struct Angle {
   std::string name;
   std::string latex;
   std::string description;
+  std::string description_ru;
   bool fixed = false;       ///< keeps one value for a whole program
   double min_deg = 0.0;     ///< range of the stand, degrees
   double max_deg = 360.0;
@@ -46,6 +51,7 @@ struct Constant {
   std::string name;
   std::string latex;
   std::string description;
+  std::string description_ru;
   std::string value_text;   ///< as written; empty when no value is given
   GiNaC::ex value;          ///< expression in other constants, pi, deg; empty when none
   GiNaC::realsymbol symbol;
@@ -62,6 +68,8 @@ struct Parameter {
 
 struct Group {
   std::string name;
+  std::string description;     ///< what the group's parameters are (the `descriptions` map)
+  std::string description_ru;
   std::vector<std::size_t> members;  ///< indices into Model::parameters
 };
 
@@ -100,7 +108,9 @@ struct Channel {
 struct Model {
   std::string name;
   std::string title;
+  std::string title_ru;
   std::string source;
+  std::string source_ru;
   std::string file;  ///< where it was loaded from
 
   std::vector<Angle> angles;

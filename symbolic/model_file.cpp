@@ -97,7 +97,7 @@ class Loader {
     if (!root.IsMap()) fail(root, "", "a model file must be a YAML mapping of keys");
     check_keys(root, "",
                {"name", "title", "source", "angles", "constants", "parameters", "interest", "latex",
-                "definitions", "measurements", "noise", "linearize", "typical"});
+                "definitions", "measurements", "noise", "linearize", "typical", "descriptions"});
     m_.file = file_;
     m_.limits = limits_;
     load_header(root);
@@ -108,6 +108,7 @@ class Loader {
     if (root["latex"]) load_latex(root["latex"]);
     if (root["linearize"]) m_.linearize = boolean(root["linearize"], "linearize");
     if (root["typical"]) load_typical(root["typical"]);
+    if (root["descriptions"]) load_descriptions(root["descriptions"]);
     load_constant_values();
     if (root["definitions"]) load_definitions(root["definitions"]);
     load_measurements(require(root, "measurements", ""));
@@ -172,6 +173,21 @@ class Loader {
     return n.Scalar();
   }
 
+  // A text for the reports: one string for both languages, or {en: ..., ru: ...} (either
+  // may be left out; the other stands in for it).
+  void wording(const YAML::Node& n, const std::string& path, std::string& en, std::string& ru) {
+    if (!n.IsMap()) {
+      en = ru = scalar(n, path);
+      return;
+    }
+    check_keys(n, path, {"en", "ru"});
+    if (n["en"]) en = scalar(n["en"], path + ".en");
+    if (n["ru"]) ru = scalar(n["ru"], path + ".ru");
+    if (!n["en"] && !n["ru"]) fail(n, path, "expected a text, or a mapping such as {en: latitude, ru: широта}");
+    if (!n["en"]) en = ru;
+    if (!n["ru"]) ru = en;
+  }
+
   bool boolean(const YAML::Node& n, const std::string& path) const {
     const std::string s = scalar(n, path);
     if (s == "true" || s == "True" || s == "yes") return true;
@@ -211,8 +227,8 @@ class Loader {
     static const std::regex ok("[A-Za-z0-9_-]+");
     if (!std::regex_match(m_.name, ok))
       fail(name, "name", "a model name may hold only letters, digits, '-' and '_'");
-    if (root["title"]) m_.title = scalar(root["title"], "title");
-    if (root["source"]) m_.source = scalar(root["source"], "source");
+    if (root["title"]) wording(root["title"], "title", m_.title, m_.title_ru);
+    if (root["source"]) wording(root["source"], "source", m_.source, m_.source_ru);
   }
 
   void load_angles(const YAML::Node& node) {
@@ -231,7 +247,7 @@ class Loader {
         if (!v.IsMap()) fail(v, path, "expected a mapping such as {latex: '\\alpha_1'}");
         check_keys(v, path, {"latex", "description", "fixed", "range"});
         if (v["latex"]) a.latex = scalar(v["latex"], path + ".latex");
-        if (v["description"]) a.description = scalar(v["description"], path + ".description");
+        if (v["description"]) wording(v["description"], path + ".description", a.description, a.description_ru);
         if (v["fixed"]) a.fixed = boolean(v["fixed"], path + ".fixed");
         if (v["range"]) {
           const YAML::Node r = v["range"];
@@ -275,7 +291,7 @@ class Loader {
           constant_paths_[c.name] = path + ".value";
         }
         if (v["latex"]) c.latex = scalar(v["latex"], path + ".latex");
-        if (v["description"]) c.description = scalar(v["description"], path + ".description");
+        if (v["description"]) wording(v["description"], path + ".description", c.description, c.description_ru);
       } else if (!v.IsNull()) {
         fail(v, path, "expected a value or a mapping such as {value: 15.04, latex: '\\Omega'}");
       }
@@ -379,6 +395,22 @@ class Loader {
       if (members.empty())
         fail(it->first, path, "'" + name + "' is neither a parameter group nor a parameter");
       for (std::size_t k : members) m_.parameters[k].typical = v;
+    }
+  }
+
+  // The descriptions of the parameter groups: group name -> text (or {en: ..., ru: ...}).
+  void load_descriptions(const YAML::Node& node) {
+    if (!node.IsMap())
+      fail(node, "descriptions", "'descriptions' maps parameter groups to what they are, e.g. {w: drift coefficients}");
+    check_keys(node, "descriptions", {});
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const std::string name = it->first.Scalar();
+      const std::string path = "descriptions." + name;
+      Group* g = nullptr;
+      for (auto& x : m_.groups)
+        if (x.name == name) g = &x;
+      if (!g) fail(it->first, path, "'" + name + "' is not a parameter group");
+      wording(it->second, path, g->description, g->description_ru);
     }
   }
 

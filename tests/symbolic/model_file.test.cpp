@@ -151,6 +151,8 @@ TEST_CASE("the seed model: header, angles and constants", "[symbolic][model_file
   CHECK(m.angles[2].fixed);
   CHECK(m.angles[0].latex == "\\alpha_1");
   CHECK(m.angles[2].description == "azimuth of the outer axis");
+  CHECK(m.angles[2].description_ru == "азимут внешней оси (азимутальная выставка стенда)");
+  CHECK(m.title_ru == "Канал Y ДНГ БИНС на двухосном стенде с горизонтальной внешней осью");
   CHECK(m.program_angles() == std::vector<std::size_t>{0, 1});
 
   REQUIRE(m.constants.size() == 4);
@@ -609,6 +611,40 @@ TEST_CASE("model files: angles", "[symbolic][model_file]") {
       load_model_text(base_with("  B: {fixed: true}\n", "  B: {range: [0, 90]}\n"), "ok.yaml");
   CHECK_FALSE(m.angles[1].fixed);
   CHECK(m.angles[1].max_deg == 90.0);
+}
+
+TEST_CASE("model files: texts in English and Russian", "[symbolic][model_file]") {
+  // One string serves both languages; a mapping gives each its own, or one for both.
+  const Model m = load_model_text(
+      "name: m\ntitle: {en: A stand, ru: Стенд}\nsource: a paper\n"
+      "angles:\n  t: {description: {en: inner axis, ru: 'внутренняя ось'}}\n  u: {description: outer axis}\n"
+      "constants:\n  K: {value: 2, description: {ru: коэффициент}}\n"
+      "parameters:\n  g: [a, b]\n  h: [c]\n"
+      "descriptions:\n  g: {en: drifts, ru: уходы}\n  h: stand errors\n"
+      "measurements:\n  y: a + K*b*sin(t) + c*cos(u)\n",
+      "texts.yaml");
+  CHECK(m.title == "A stand");
+  CHECK(m.title_ru == "Стенд");
+  CHECK(m.source == "a paper");
+  CHECK(m.source_ru == "a paper");
+  CHECK(m.angles[0].description == "inner axis");
+  CHECK(m.angles[0].description_ru == "внутренняя ось");
+  CHECK(m.angles[1].description == "outer axis");
+  CHECK(m.angles[1].description_ru == "outer axis");
+  CHECK(m.constants[0].description == "коэффициент");
+  CHECK(m.constants[0].description_ru == "коэффициент");
+  CHECK(m.groups[0].description == "drifts");
+  CHECK(m.groups[0].description_ru == "уходы");
+  CHECK(m.groups[1].description == "stand errors");
+  CHECK(m.groups[1].description_ru == "stand errors");
+  expect_error(base_with("  t: {latex: '\\theta'}\n", "  t: {description: {en: x, de: y}}\n"),
+               "angles.t.description.de", "unknown key 'de' (expected one of: en, ru)");
+  expect_error(base_with("  t: {latex: '\\theta'}\n", "  t: {description: {}}\n"), "angles.t.description",
+               "expected a text, or a mapping");
+  expect_error(base_with("  t: {latex: '\\theta'}\n", "  t: {description: {en: [x]}}\n"),
+               "angles.t.description.en", "expected a single value");
+  expect_error(kBase + "descriptions:\n  a: a parameter\n", "descriptions.a", "'a' is not a parameter group", 16, 3);
+  expect_error(kBase + "descriptions: [g]\n", "descriptions", "maps parameter groups");
 }
 
 TEST_CASE("model files: latex", "[symbolic][model_file]") {
