@@ -24,12 +24,12 @@
 # literature, e.g. IEEE Std 1293) use more orientations than the six of the classic static
 # test, which gives bias, scale factor and misalignments of a linear model.
 name: accelerometer-triad-six-position
-title: Accelerometer triad on a two-axis stand (six-position test)
-source: stand kinematics; the six-position test (Titterton & Weston, 2004)
+title: {en: Accelerometer triad on a two-axis stand (six-position test), ru: 'Блок акселерометров на двухосном стенде (метод шести положений)'}
+source: {en: 'stand kinematics; the six-position test (Titterton & Weston, 2004)', ru: 'кинематика стенда; метод шести положений (Titterton, Weston, 2004)'}
 
 angles:
-  alpha1: {latex: '\alpha_1', description: rotation about the inner axis}
-  alpha2: {latex: '\alpha_2', description: rotation about the outer (horizontal) axis}
+  alpha1: {latex: '\alpha_1', description: {en: rotation about the inner axis, ru: 'поворот вокруг внутренней оси стенда'}}
+  alpha2: {latex: '\alpha_2', description: {en: rotation about the outer (horizontal) axis, ru: 'поворот вокруг внешней (горизонтальной) оси стенда'}}
 
 parameters:
   b: [bX, bY, bZ]
@@ -80,3 +80,20 @@ noise:
   a_X: 0.0001
   a_Y: 0.0001
   a_Z: 0.0001
+
+descriptions:
+  b:
+    en: 'biases of the accelerometers'
+    ru: 'смещения нуля акселерометров'
+  s:
+    en: 'scale-factor errors of the accelerometers'
+    ru: 'погрешности масштабных коэффициентов акселерометров'
+  m:
+    en: 'misalignments of the accelerometers'' axes'
+    ru: 'перекосы осей чувствительности акселерометров'
+  q:
+    en: 'square-law coefficients'
+    ru: 'коэффициенты квадратичной нелинейности'
+  c:
+    en: 'cubic coefficients'
+    ru: 'коэффициенты кубической нелинейности'

@@ -20,19 +20,19 @@
 # parameters (drifts and stand errors alike), which reproduces eq. (1) term by term; the
 # tests check that every regressor and the known term equal the seed's exactly.
 name: dtg-horizontal-stand-kinematic
-title: DTG channel Y on a horizontally oriented two-axis stand, derived from the geometry
-source: Yegorov & Al-Hussein (2005), eq. (1), derived from the stand kinematics
+title: {en: 'DTG channel Y on a horizontally oriented two-axis stand, derived from the geometry', ru: 'Канал Y ДНГ БИНС на двухосном стенде с горизонтальной внешней осью, выведенный из кинематики стенда'}
+source: {en: 'Yegorov & Al-Hussein (2005), eq. (1), derived from the stand kinematics', ru: 'Yegorov, Al-Hussein (2005), ур. (1), выведено из кинематики стенда'}
 
 angles:
-  alpha1: {latex: '\alpha_1', description: rotation about the inner axis}
-  alpha2: {latex: '\alpha_2', description: rotation about the outer (horizontal) axis}
-  A:      {latex: 'A', description: azimuth of the outer axis, fixed: true}
+  alpha1: {latex: '\alpha_1', description: {en: rotation about the inner axis, ru: 'поворот вокруг внутренней оси стенда'}}
+  alpha2: {latex: '\alpha_2', description: {en: rotation about the outer (horizontal) axis, ru: 'поворот вокруг внешней (горизонтальной) оси стенда'}}
+  A:      {latex: 'A', description: {en: azimuth of the outer axis, ru: 'азимут внешней оси (азимутальная выставка стенда)'}, fixed: true}
 
 constants:
-  Omega: {value: 15.041067, latex: '\Omega', description: 'Earth rate, deg/h'}
-  phi:   {value: 55.75*deg, latex: '\varphi', description: latitude}
-  U_N:   {value: Omega*cos(phi), latex: 'U_N', description: horizontal (north) component of the Earth rate}
-  U_L:   {value: Omega*sin(phi), latex: 'U_L', description: vertical component of the Earth rate}
+  Omega: {value: 15.041067, latex: '\Omega', description: {en: 'Earth rate, deg/h', ru: 'угловая скорость вращения Земли, °/ч'}}
+  phi:   {value: 55.75*deg, latex: '\varphi', description: {en: latitude, ru: 'широта места'}}
+  U_N:   {value: Omega*cos(phi), latex: 'U_N', description: {en: horizontal (north) component of the Earth rate, ru: 'горизонтальная (северная) составляющая угловой скорости вращения Земли'}}
+  U_L:   {value: Omega*sin(phi), latex: 'U_L', description: {en: vertical component of the Earth rate, ru: 'вертикальная составляющая угловой скорости вращения Земли'}}
 
 parameters:
   w:     [w0, wX, wY, wZ, wYZ]
@@ -74,3 +74,11 @@ measurements:
 
 noise:
   I_Y: 0.01
+
+descriptions:
+  w:
+    en: 'drift coefficients of the DTG'
+    ru: 'коэффициенты модели ухода ДНГ'
+  gamma:
+    en: 'stand errors: levelling of the base, non-orthogonality of the axes, mounting misalignment of the instrument'
+    ru: 'погрешности стенда: ошибки горизонтирования основания, неперпендикулярность осей стенда, перекос осей прибора при установке'

@@ -4,19 +4,19 @@
 # inner axis; the channel's input axis lies along the inner axis (vertical at alpha2 = 0).
 # Yu. G. Yegorov, G. Mahmoud Al-Hussein (2005), equation (1).
 name: dtg-horizontal-stand
-title: DTG channel Y on a horizontally oriented two-axis stand
-source: Yegorov & Al-Hussein (2005), eq. (1)
+title: {en: DTG channel Y on a horizontally oriented two-axis stand, ru: 'Канал Y ДНГ БИНС на двухосном стенде с горизонтальной внешней осью'}
+source: {en: 'Yegorov & Al-Hussein (2005), eq. (1)', ru: 'Yegorov, Al-Hussein (2005), ур. (1)'}
 
 angles:
-  alpha1: {latex: '\alpha_1', description: rotation about the inner axis}
-  alpha2: {latex: '\alpha_2', description: rotation about the outer (horizontal) axis}
-  A:      {latex: 'A', description: azimuth of the outer axis, fixed: true}
+  alpha1: {latex: '\alpha_1', description: {en: rotation about the inner axis, ru: 'поворот вокруг внутренней оси стенда'}}
+  alpha2: {latex: '\alpha_2', description: {en: rotation about the outer (horizontal) axis, ru: 'поворот вокруг внешней (горизонтальной) оси стенда'}}
+  A:      {latex: 'A', description: {en: azimuth of the outer axis, ru: 'азимут внешней оси (азимутальная выставка стенда)'}, fixed: true}
 
 constants:
-  Omega: {value: 15.041067, latex: '\Omega', description: 'Earth rate, deg/h'}
-  phi:   {value: 55.75*deg, latex: '\varphi', description: latitude}
-  U_N:   {value: Omega*cos(phi), latex: 'U_N', description: horizontal (north) component of the Earth rate}
-  U_L:   {value: Omega*sin(phi), latex: 'U_L', description: vertical component of the Earth rate}
+  Omega: {value: 15.041067, latex: '\Omega', description: {en: 'Earth rate, deg/h', ru: 'угловая скорость вращения Земли, °/ч'}}
+  phi:   {value: 55.75*deg, latex: '\varphi', description: {en: latitude, ru: 'широта места'}}
+  U_N:   {value: Omega*cos(phi), latex: 'U_N', description: {en: horizontal (north) component of the Earth rate, ru: 'горизонтальная (северная) составляющая угловой скорости вращения Земли'}}
+  U_L:   {value: Omega*sin(phi), latex: 'U_L', description: {en: vertical component of the Earth rate, ru: 'вертикальная составляющая угловой скорости вращения Земли'}}
 
 parameters:
   w:     [w0, wX, wY, wZ, wYZ]
@@ -51,3 +51,11 @@ measurements:
 
 noise:
   I_Y: 0.01
+
+descriptions:
+  w:
+    en: 'drift coefficients of the DTG'
+    ru: 'коэффициенты модели ухода ДНГ'
+  gamma:
+    en: 'stand errors: levelling of the base, non-orthogonality of the axes, mounting misalignment of the instrument'
+    ru: 'погрешности стенда: ошибки горизонтирования основания, неперпендикулярность осей стенда, перекос осей прибора при установке'

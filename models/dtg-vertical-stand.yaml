@@ -25,18 +25,18 @@
 # -sin(2*alpha1)/2); grid programs need 4 values of alpha1 (for that second harmonic) and
 # 3 of alpha2.
 name: dtg-vertical-stand
-title: DTG channel Y on a two-axis stand with a vertical outer axis
-source: stand kinematics, the seed's drift model (Yegorov & Al-Hussein, 2005)
+title: {en: DTG channel Y on a two-axis stand with a vertical outer axis, ru: 'Канал Y ДНГ на двухосном стенде с вертикальной внешней осью'}
+source: {en: 'stand kinematics, the seed''s drift model (Yegorov & Al-Hussein, 2005)', ru: 'кинематика стенда, модель ухода исходной модели (Yegorov, Al-Hussein, 2005)'}
 
 angles:
-  alpha1: {latex: '\alpha_1', description: rotation about the inner (horizontal) axis}
-  alpha2: {latex: '\alpha_2', description: rotation about the outer (vertical) axis}
+  alpha1: {latex: '\alpha_1', description: {en: rotation about the inner (horizontal) axis, ru: 'поворот вокруг внутренней (горизонтальной) оси стенда'}}
+  alpha2: {latex: '\alpha_2', description: {en: rotation about the outer (vertical) axis, ru: 'поворот вокруг внешней (вертикальной) оси стенда'}}
 
 constants:
-  Omega: {value: 15.041067, latex: '\Omega', description: 'Earth rate, deg/h'}
-  phi:   {value: 55.75*deg, latex: '\varphi', description: latitude}
-  U_N:   {value: Omega*cos(phi), latex: 'U_N', description: horizontal (north) component of the Earth rate}
-  U_L:   {value: Omega*sin(phi), latex: 'U_L', description: vertical component of the Earth rate}
+  Omega: {value: 15.041067, latex: '\Omega', description: {en: 'Earth rate, deg/h', ru: 'угловая скорость вращения Земли, °/ч'}}
+  phi:   {value: 55.75*deg, latex: '\varphi', description: {en: latitude, ru: 'широта места'}}
+  U_N:   {value: Omega*cos(phi), latex: 'U_N', description: {en: horizontal (north) component of the Earth rate, ru: 'горизонтальная (северная) составляющая угловой скорости вращения Земли'}}
+  U_L:   {value: Omega*sin(phi), latex: 'U_L', description: {en: vertical component of the Earth rate, ru: 'вертикальная составляющая угловой скорости вращения Земли'}}
 
 parameters:
   w:     [w0, wX, wY, wZ, wYZ]
@@ -75,3 +75,11 @@ measurements:
 
 noise:
   I_Y: 0.01
+
+descriptions:
+  w:
+    en: 'drift coefficients of the DTG'
+    ru: 'коэффициенты модели ухода ДНГ'
+  gamma:
+    en: 'stand errors: levelling of the base, non-orthogonality of the axes, mounting misalignment of the instrument'
+    ru: 'погрешности стенда: ошибки горизонтирования основания, неперпендикулярность осей стенда, перекос осей прибора при установке'

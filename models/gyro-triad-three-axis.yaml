@@ -24,19 +24,19 @@
 # (rank 13). The block decomposition by alpha1 separates [bX, mXY], [bZ, mZY] and
 # [mYX, mYZ] from the rest.
 name: gyro-triad-three-axis
-title: Gyro triad on a three-axis stand (Earth rate)
-source: stand kinematics
+title: {en: Gyro triad on a three-axis stand (Earth rate), ru: 'Блок гироскопов на трёхосном стенде (калибровка по угловой скорости вращения Земли)'}
+source: {en: stand kinematics, ru: 'кинематика стенда'}
 
 angles:
-  alpha1: {latex: '\alpha_1', description: rotation about the inner axis}
-  alpha2: {latex: '\alpha_2', description: rotation about the middle (horizontal) axis}
-  alpha3: {latex: '\alpha_3', description: rotation about the outer (vertical) axis}
+  alpha1: {latex: '\alpha_1', description: {en: rotation about the inner axis, ru: 'поворот вокруг внутренней оси стенда'}}
+  alpha2: {latex: '\alpha_2', description: {en: rotation about the middle (horizontal) axis, ru: 'поворот вокруг средней (горизонтальной) оси стенда'}}
+  alpha3: {latex: '\alpha_3', description: {en: rotation about the outer (vertical) axis, ru: 'поворот вокруг внешней (вертикальной) оси стенда'}}
 
 constants:
-  Omega: {value: 15.041067, latex: '\Omega', description: 'Earth rate, deg/h'}
-  phi:   {value: 55.75*deg, latex: '\varphi', description: latitude}
-  U_N:   {value: Omega*cos(phi), latex: 'U_N', description: horizontal (north) component of the Earth rate}
-  U_L:   {value: Omega*sin(phi), latex: 'U_L', description: vertical component of the Earth rate}
+  Omega: {value: 15.041067, latex: '\Omega', description: {en: 'Earth rate, deg/h', ru: 'угловая скорость вращения Земли, °/ч'}}
+  phi:   {value: 55.75*deg, latex: '\varphi', description: {en: latitude, ru: 'широта места'}}
+  U_N:   {value: Omega*cos(phi), latex: 'U_N', description: {en: horizontal (north) component of the Earth rate, ru: 'горизонтальная (северная) составляющая угловой скорости вращения Земли'}}
+  U_L:   {value: Omega*sin(phi), latex: 'U_L', description: {en: vertical component of the Earth rate, ru: 'вертикальная составляющая угловой скорости вращения Земли'}}
 
 parameters:
   b: [bX, bY, bZ]
@@ -85,3 +85,17 @@ noise:
   W_X: 0.01
   W_Y: 0.01
   W_Z: 0.01
+
+descriptions:
+  b:
+    en: 'biases (constant drifts) of the gyros'
+    ru: 'смещения нуля (постоянные составляющие ухода) гироскопов'
+  s:
+    en: 'scale-factor errors of the gyros'
+    ru: 'погрешности масштабных коэффициентов гироскопов'
+  m:
+    en: 'misalignments of the gyros'' axes'
+    ru: 'перекосы осей чувствительности гироскопов'
+  lev:
+    en: 'stand errors: levelling of the base'
+    ru: 'погрешности стенда: ошибки горизонтирования основания'

@@ -27,19 +27,19 @@
 # errors, 0.5 deg/h for the gyro biases) the linearization drops less than 1e-4 deg/h and
 # 1e-5 g, well below the noise.
 name: strapdown-two-axis
-title: Strapdown block (gyro and accelerometer triads) on a two-axis stand
-source: stand kinematics
+title: {en: Strapdown block (gyro and accelerometer triads) on a two-axis stand, ru: 'Блок чувствительных элементов БИНС (гироскопы и акселерометры) на двухосном стенде'}
+source: {en: stand kinematics, ru: 'кинематика стенда'}
 
 angles:
-  alpha1: {latex: '\alpha_1', description: rotation about the inner axis}
-  alpha2: {latex: '\alpha_2', description: rotation about the outer (horizontal) axis}
-  A:      {latex: 'A', description: azimuth of the outer axis, fixed: true}
+  alpha1: {latex: '\alpha_1', description: {en: rotation about the inner axis, ru: 'поворот вокруг внутренней оси стенда'}}
+  alpha2: {latex: '\alpha_2', description: {en: rotation about the outer (horizontal) axis, ru: 'поворот вокруг внешней (горизонтальной) оси стенда'}}
+  A:      {latex: 'A', description: {en: azimuth of the outer axis, ru: 'азимут внешней оси (азимутальная выставка стенда)'}, fixed: true}
 
 constants:
-  Omega: {value: 15.041067, latex: '\Omega', description: 'Earth rate, deg/h'}
-  phi:   {value: 55.75*deg, latex: '\varphi', description: latitude}
-  U_N:   {value: Omega*cos(phi), latex: 'U_N', description: horizontal (north) component of the Earth rate}
-  U_L:   {value: Omega*sin(phi), latex: 'U_L', description: vertical component of the Earth rate}
+  Omega: {value: 15.041067, latex: '\Omega', description: {en: 'Earth rate, deg/h', ru: 'угловая скорость вращения Земли, °/ч'}}
+  phi:   {value: 55.75*deg, latex: '\varphi', description: {en: latitude, ru: 'широта места'}}
+  U_N:   {value: Omega*cos(phi), latex: 'U_N', description: {en: horizontal (north) component of the Earth rate, ru: 'горизонтальная (северная) составляющая угловой скорости вращения Земли'}}
+  U_L:   {value: Omega*sin(phi), latex: 'U_L', description: {en: vertical component of the Earth rate, ru: 'вертикальная составляющая угловой скорости вращения Земли'}}
 
 parameters:
   bg: [bgX, bgY, bgZ]
@@ -87,3 +87,26 @@ noise:
   F_X: 0.0001
   F_Y: 0.0001
   F_Z: 0.0001
+
+descriptions:
+  bg:
+    en: 'biases (constant drifts) of the gyros'
+    ru: 'смещения нуля (постоянные составляющие ухода) гироскопов'
+  sg:
+    en: 'scale-factor errors of the gyros'
+    ru: 'погрешности масштабных коэффициентов гироскопов'
+  mg:
+    en: 'misalignments of the gyros'' axes'
+    ru: 'перекосы осей чувствительности гироскопов'
+  ba:
+    en: 'biases of the accelerometers'
+    ru: 'смещения нуля акселерометров'
+  sa:
+    en: 'scale-factor errors of the accelerometers'
+    ru: 'погрешности масштабных коэффициентов акселерометров'
+  ma:
+    en: 'misalignments of the accelerometers'' axes'
+    ru: 'перекосы осей чувствительности акселерометров'
+  stand:
+    en: 'stand errors: levelling of the base, non-orthogonality of the axes'
+    ru: 'погрешности стенда: ошибки горизонтирования основания, неперпендикулярность осей стенда'
