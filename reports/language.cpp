@@ -38,22 +38,24 @@ const Table& table() {
       {"fixed_angles", {"fixed angles", "фиксированные углы"}},
       {"angle", {"Angle", "Угол"}},
       {"meaning", {"Meaning", "Смысл"}},
+      {"vector", {"Vector", "Вектор"}},
       {"constant", {"Constant", "Константа"}},
       {"value", {"Value", "Значение"}},
       {"parameter", {"Parameter", "Параметр"}},
       {"group", {"group", "группа"}},
-      {"interest", {"of interest", "оцениваемые"}},
+      {"interest", {"of interest", "целевые"}},
       {"nuisance", {"nuisance", "мешающие"}},
       {"regressor", {"Regressor (harmonic normal form)", "Регрессор (гармоническая нормальная форма)"}},
-      {"known_term", {"Known term", "Известное слагаемое"}},
+      {"known_term", {"Known term", "Известная составляющая"}},
       {"model.intro",
        {"The model has the program angles {}{}. Angles enter in radians. The unknowns are the "
         "parameter vectors below; the known constants are treated symbolically, as independent "
         "quantities that are generically non-zero.",
-        "Модель содержит углы программы {}{}. Углы входят в радианах. Неизвестные "
-        "составляют векторы параметров, приведённые ниже; известные константы рассматриваются "
-        "символьно, как независимые величины, в общем случае отличные от нуля."}},
-      {"model.fixed", {" and the fixed angles {}", " и фиксированные углы {}"}},
+        "Модель содержит {2} {0}{1}. Углы входят в выражения в радианах. Неизвестные "
+        "объединены в векторы параметров, приведённые ниже; известные константы "
+        "рассматриваются символьно, как независимые величины, в общем случае отличные от "
+        "нуля."}},
+      {"model.fixed", {" and the fixed angles {}", " и {1} {0}"}},
       {"model.fixed_at", {"The fixed angle {} is set to {}.", "Фиксированный угол {} принят равным {}."}},
       {"model.equation", {"The measurement equation of channel {}, as written in the model:",
                           "Уравнение измерений канала {} в записи модели:"}},
@@ -66,20 +68,20 @@ const Table& table() {
         "equation arises from the kinematics of the stand. The regressors below are those of "
         "the expansion; the numeric checks compare them with central differences of the exact "
         "measurements.",
-        "Эти уравнения описывают измерения точно. Модель требует линеаризации: harmonid "
+        "Эти уравнения описывают измерения точно. Модель требует линеаризации: программа "
         "заменяет каждое из них разложением Тейлора первого порядка по всем параметрам в "
-        "окрестности нуля, отбрасывая произведения двух и более параметров, --- так уравнение "
-        "измерений получается из кинематики стенда. Приведённые ниже регрессоры относятся к "
+        "окрестности нуля и отбрасывает произведения двух и более параметров: так уравнение "
+        "измерений получают из кинематики стенда. Приведённые ниже регрессоры относятся к "
         "этому разложению; численная проверка сравнивает их с центральными разностями точных "
         "измерений."}},
       {"model.dropped",
        {"With every parameter at $\\pm$ its typical magnitude (random signs, {}), the terms "
         "dropped by the linearization are at most:",
-        "При параметрах, равных по модулю типичным значениям (случайные знаки, {}), "
-        "отброшенные линеаризацией слагаемые не превосходят:"}},
+        "При параметрах, равных по модулю своим типичным значениям (знаки случайные, {}), "
+        "отброшенные при линеаризации слагаемые не превосходят:"}},
       {"dropped.channel", {"Channel", "Канал"}},
       {"dropped.dropped", {"Dropped terms", "Отброшенные слагаемые"}},
-      {"dropped.linear", {"First-order part", "Слагаемые первого порядка"}},
+      {"dropped.linear", {"First-order part", "Линейная часть"}},
       {"dropped.noise", {"Noise", "Шум"}},
       {"model.constants", {"The constants:", "Константы:"}},
       {"regressors.intro",
@@ -109,7 +111,7 @@ const Table& table() {
         "is identified independently of the others.",
         "Сгруппируем слагаемые уравнения измерений по гармоникам первого угла программы ${}$. "
         "Параметры, входящие с одной и той же гармоникой (в одном канале), связаны; связные "
-        "группы образуют блоки. Гармоники разных блоков --- разные функции угла ${}$, поэтому "
+        "группы образуют блоки. Гармоники разных блоков~--- разные функции угла ${}$, поэтому "
         "при достаточном числе различных значений ${}$ измерения разделяются и каждый блок "
         "идентифицируется независимо от остальных."}},
       {"blocks.equation", {"In block form, with the parameters permuted block by block:",
@@ -121,8 +123,8 @@ const Table& table() {
         "(строки) для каждого параметра (столбцы); это функции остальных углов."}},
       {"blocks.count", {"The model decomposes into {}:", "Задача распадается на {}:"}},
       {"blocks.single", {"The model forms a single block:", "Задача образует один блок:"}},
-      {"blocks.one", {"Block {} couples ${}$ through {}.", "Блок {} связывает ${}$ через {}."}},
-      {"blocks.alone", {"Block {} holds ${}$ alone, through {}.", "Блок {} содержит только ${}$, через {}."}},
+      {"blocks.one", {"Block {} couples ${}$ through {}.", "Блок {0} объединяет параметры ${1}$, входящие в измерения с {3} {2}."}},
+      {"blocks.alone", {"Block {} holds ${}$ alone, through {}.", "Блок {0} содержит единственный параметр ${1}$, входящий в измерения с {3} {2}."}},
       {"id.intro",
        {"Over the continuum of positions, the measurements determine exactly the parameter "
         "combinations $\\mathbf{{C}} x$, where $\\mathbf{{C}}$ is the matrix of the coefficients of "
@@ -130,10 +132,10 @@ const Table& table() {
         "products of harmonics are linearly independent functions. Its rank over the field of the "
         "constants is the generic rank of the model (frequency separation criterion).",
         "На континууме положений измерения точно определяют комбинации параметров "
-        "$\\mathbf{{C}} x$, где $\\mathbf{{C}}$ --- матрица коэффициентов гармонической "
+        "$\\mathbf{{C}} x$, где $\\mathbf{{C}}$~--- матрица коэффициентов гармонической "
         "нормальной формы (строки: канал и гармоника; столбцы: параметры), поскольку "
-        "произведения гармоник --- линейно независимые функции. Её ранг над полем констант "
-        "есть ранг модели в общем положении (критерий частотного разделения)."}},
+        "произведения гармоник~--- линейно независимые функции. Её ранг над полем констант "
+        "равен рангу модели в общем положении (критерий частотного разделения)."}},
       {"id.rank", {"The rank is ${}$ of ${}$.", "Ранг равен ${}$ из ${}$."}},
       {"id.identifiable", {"Identifiable: {}.", "Идентифицируемы: {}."}},
       {"id.unidentifiable", {"Not identifiable: {}.", "Не идентифицируемы: {}."}},
@@ -166,11 +168,11 @@ const Table& table() {
       {"id.no_conditions", {"No factor of the constants lowers the rank.",
                             "Ни один множитель констант не понижает ранг."}},
       {"id.factor", {"Factor", "Множитель"}},
-      {"id.rank_when_zero", {"Rank when zero", "Ранг при обращении в нуль"}},
+      {"id.rank_when_zero", {"Rank when zero", "Ранг при равенстве нулю"}},
       {"id.interest_yes", {"Every parameter of interest is identifiable.",
-                           "Все оцениваемые параметры идентифицируемы."}},
+                           "Все целевые параметры идентифицируемы."}},
       {"id.interest_no", {"Not every parameter of interest is identifiable.",
-                          "Не все оцениваемые параметры идентифицируемы."}},
+                          "Не все целевые параметры идентифицируемы."}},
       {"id.gramian",
        {"The integral criterion (the Gramian $\\mathbf{{G}} = (2\\pi)^{{-m}}\\int "
         "\\sum_c h_c h_c^{{\\mathsf T}}\\,dt$ over full turns of the program angles, computed "
@@ -181,30 +183,30 @@ const Table& table() {
         "точно по нормальной форме как $\\mathbf{{C}}^{{\\mathsf T}}\\mathbf{{W}}\\mathbf{{C}}$) имеет ранг "
         "${}$: {}."}},
       {"id.agrees", {"it agrees with frequency separation", "он совпадает с результатом частотного разделения"}},
-      {"id.disagrees", {"it DISAGREES with frequency separation", "он НЕ СОВПАДАЕТ с результатом частотного разделения"}},
+      {"id.disagrees", {"it DISAGREES with frequency separation", "он \\textbf{не совпадает} с результатом частотного разделения"}},
       {"inv.values", {"Every parameter of interest becomes identifiable at ${} = {}$ (degrees): "
                       "the estimates are then invariant to the stand errors that share their "
                       "regressors elsewhere.",
-                      "Все оцениваемые параметры становятся идентифицируемыми при ${} = {}$ "
-                      "(в градусах): оценки тогда инвариантны относительно погрешностей стенда, "
-                      "регрессоры которых в остальных случаях с ними совпадают."}},
+                      "Все целевые параметры становятся идентифицируемыми при ${} = {}$ "
+                      "(в градусах): их оценки тогда инвариантны к тем погрешностям стенда, "
+                      "регрессоры которых при других значениях с ними совпадают."}},
       {"inv.none", {"No value of ${}$ makes every parameter of interest identifiable.",
-                    "Ни при каком значении ${}$ не все оцениваемые параметры идентифицируемы."}},
+                    "Не существует значения ${}$, при котором идентифицируемы все целевые параметры."}},
       {"inv.undecided", {"No value of ${}$ was found that makes every parameter of interest "
                          "identifiable; some candidates could not be decided (see below).",
-                         "Значение ${}$, при котором идентифицируемы все оцениваемые параметры, "
-                         "не найдено; часть кандидатов не удалось проверить (см. ниже)."}},
+                         "Значение ${}$, при котором идентифицируемы все целевые параметры, "
+                         "не найдено; часть кандидатов проверить не удалось (см. ниже)."}},
       {"inv.condition", {"Every parameter of interest becomes identifiable where ${} = 0$, a "
                          "condition that depends on the constants (confirmed exactly on its zero "
                          "set){}.",
-                         "Все оцениваемые параметры становятся идентифицируемыми при ${} = 0$; "
+                         "Все целевые параметры становятся идентифицируемыми при ${} = 0$; "
                          "это условие зависит от констант (проверено точно на множестве его "
                          "нулей){}."}},
       {"inv.at_values", {"{}; at the constants' values ${} = {}$ (degrees)",
                          "{}; при значениях констант ${} = {}$ (в градусах)"}},
       {"id.joint", {"Jointly (two factors at once)", "Совместно (два множителя сразу)"}},
       {"inv.generic", {"The parameters of interest are identifiable for generic ${}$.",
-                       "Оцениваемые параметры идентифицируемы при ${}$ общего положения."}},
+                       "Целевые параметры идентифицируемы при ${}$ общего положения."}},
       {"inv.method",
        {"Method: if $x_p$ is hidden for generic ${0}$, it becomes identifiable at ${0}_0$ only if "
         "the rank of $\\mathbf{{C}}$ without column $p$ drops there; the candidates are the roots "
@@ -212,7 +214,7 @@ const Table& table() {
         "by an exact analysis at ${0}_0$.",
         "Метод: если $x_p$ не идентифицируем при ${0}$ общего положения, он становится "
         "идентифицируемым при ${0}_0$, только если там понижается ранг матрицы $\\mathbf{{C}}$ без "
-        "столбца $p$; кандидаты --- корни по $u = \\tan({0}/2)$ её максимального минора, и каждый "
+        "столбца $p$; кандидаты~--- корни по $u = \\tan({0}/2)$ её максимального минора, и каждый "
         "кандидат подтверждён точным анализом при ${0}_0$."}},
       {"grid.intro",
        {"A grid program measures every combination of a set of values of each program angle. "
@@ -220,14 +222,15 @@ const Table& table() {
         "Сеточная программа содержит все сочетания заданных наборов значений углов программы. "
         "Наименьшее число различных значений, при котором идентифицируемо всё, что "
         "идентифицируемо на континууме:"}},
-      {"grid.minimum", {"${}$: at least ${}$ {}{}.", "${}$: не менее ${}$ {}{}."}},
+      {"grid.minimum", {"${}$: at least ${}$ {}{}.", "${0}$: не менее {4}{3}."}},
       {"grid.proved", {" (proved minimal)", " (минимальность доказана)"}},
       {"grid.reason",
        {"Why no fewer: in channel {}, the terms{} carry ${}$ {} of ${}$ alone (${}$; {} {}); "
         "values fewer than the functions cannot separate them, whatever the values.",
-        "Почему не меньше: в канале {} слагаемые{} несут ${}$ {} только угла ${}$ (${}$; {} {}); "
-        "меньшее число значений не может их разделить ни при каком выборе значений."}},
-      {"grid.constant_in", {"constant in ${}$", "не зависящие от ${}$"}},
+        "Почему не меньше: в канале {0} слагаемые{1} содержат {8} только угла ${4}$ "
+        "(${5}$; {6} {7}); меньшее число значений не позволяет их разделить, как бы ни были "
+        "выбраны значения."}},
+      {"grid.constant_in", {"constant in ${}$", "не зависящие от {}"}},
       {"grid.in", {"in ${}$", "при ${}$"}},
       {"grid.witness", {"Enough: the exact rank is ${}$ with ${} \\in \\{{{}\\}}$ (degrees).",
                         "Достаточно: точный ранг равен ${}$ при ${} \\in \\{{{}\\}}$ (в градусах)."}},
@@ -235,19 +238,19 @@ const Table& table() {
                       "Сетка из этих чисел значений вместе имеет полный ранг (точно, на "
                       "проверочной сетке)."}},
       {"grid.joint_no", {"The grid of these counts together was NOT shown to have full rank.",
-                         "Для сетки из этих чисел значений полный ранг НЕ показан."}},
+                         "Полный ранг сетки с этими числами значений не установлен."}},
       {"grid.joint_short", {"The grid of these counts together (${}$) is not enough: {}.",
                             "Сетки из этих чисел значений вместе (${}$) недостаточно: {}."}},
       {"grid.exact_bound",
        {"Why no fewer: with ${}$ values of ${}$ as indeterminates (the other angles over their "
         "continuum), the exact rank is below ${}$, whatever the values.",
-        "Почему не меньше: при ${}$ значениях ${}$ как независимых переменных (остальные углы на "
-        "континууме) точный ранг меньше ${}$ при любых значениях."}},
+        "Почему не меньше: при {3} ${1}$, рассматриваемых как независимые переменные "
+        "(остальные углы пробегают континуум), точный ранг меньше ${2}$ при любых значениях."}},
       {"grid.pareto",
        {"All program angles together: the minimal grid sizes ({}), those with no smaller grid that "
         "identifies everything identifiable, are {}.",
         "Все углы программы вместе: минимальные размеры сетки ({}), при которых никакая меньшая "
-        "сетка не идентифицирует всё идентифицируемое, --- {}."}},
+        "сетка не идентифицирует всё идентифицируемое,~--- {}."}},
       {"grid.pareto_witness", {"${}$ (${}$ positions): the exact rank is ${}$ with {}",
                                "${}$ (положений: ${}$): точный ранг равен ${}$ при {}"}},
       {"grid.spaced", {" (equally spaced values)", " (равноотстоящие значения)"}},
@@ -256,7 +259,7 @@ const Table& table() {
        {". Minimal: with one value fewer of any angle no grid has full rank (proved).",
         ". Минимальна: при уменьшении числа значений любого угла на одно полного ранга нет ни "
         "при каких значениях (доказано)."}},
-      {"grid.minimal_unproved", {". Its minimality is NOT proved.", ". Её минимальность НЕ доказана."}},
+      {"grid.minimal_unproved", {". Its minimality is NOT proved.", ". Её минимальность не доказана."}},
       {"grid.minimal_trivial", {".", "."}},
       {"grid.smaller_intro", {"Why no smaller grid:", "Почему не меньше:"}},
       {"grid.not_enough", {"${}$ is not enough: {}.", "${}$ недостаточно: {}."}},
@@ -270,12 +273,12 @@ const Table& table() {
        {"with ${0}$ combinations of the values of {1} (the other angles over their continuum), the "
         "${2}$ pairs of a channel and a harmonic of {3} give at most ${4}$ of the ${5}$ directions",
         "сочетаний значений {1}: ${0}$ (остальные углы на континууме), пар «канал, гармоника {3}»: "
-        "${2}$ --- не более ${4}$ из ${5}$ направлений"}},
+        "${2}$~--- не более ${4}$ из ${5}$ направлений"}},
       {"grid.why.per_angle", {"{} has ${}$ values, fewer than the ${}$ it needs whatever the other angles",
                               "у {} значений ${}$, меньше необходимых ${}$ при любых значениях остальных углов"}},
       {"grid.why.exact",
        {"the exact rank of every such grid (its values as indeterminates) is at most ${}$ of ${}$",
-        "точный ранг любой такой сетки (значения --- независимые переменные) не больше ${}$ из ${}$"}},
+        "точный ранг любой такой сетки (значения~--- независимые переменные) не больше ${}$ из ${}$"}},
       {"grid.why.exact_some",
        {"with the values of {} as indeterminates and the other angles over their continuum, the exact "
         "rank is ${}$ of ${}$",
@@ -295,48 +298,49 @@ const Table& table() {
         "$\\max(m,n)\\,\\varepsilon\\,\\sigma_{{\\max}}$ or the bound of the entries' rounding, "
         "whichever is larger; a check whose singular values lie too near the tolerance to decide "
         "is undecided, not failed.",
-        "Каждый символьный вывод выше проверен в арифметике с плавающей точкой при значениях "
-        "констант{} (зерно {}): ранги --- по сингулярному разложению после нормировки столбцов, "
-        "для каждого независимого блока матрицы, с допуском "
-        "$\\max(m,n)\\,\\varepsilon\\,\\sigma_{{\\max}}$ или оценкой погрешности округления "
-        "элементов, смотря что больше; проверка, сингулярные числа которой слишком близки к "
-        "допуску, не решена, а не провалена."}},
+        "Каждый символьный вывод проверен в арифметике с плавающей запятой при значениях "
+        "констант{} (начальное значение генератора псевдослучайных чисел {}). Ранги найдены "
+        "по сингулярному разложению после нормировки столбцов, отдельно для каждого "
+        "независимого блока матрицы, с допуском $\\max(m,n)\\,\\varepsilon\\,\\sigma_{{\\max}}$ "
+        "или оценкой погрешности округления элементов, если она больше. Проверка, сингулярные "
+        "числа которой слишком близки к допуску, считается не решённой, а не проваленной."}},
       {"checks.fixed", {" and {}", " и {}"}},
       {"check", {"Check", "Проверка"}},
       {"result", {"Result", "Результат"}},
       {"passed", {"passed", "пройдена"}},
-      {"failed", {"FAILED", "НЕ ПРОЙДЕНА"}},
+      {"failed", {"FAILED", "не пройдена"}},
       {"undecided", {"undecided", "не решена"}},
       {"figures", {"Figures", "Данные"}},
       {"checks.all", {"All checks passed.", "Все проверки пройдены."}},
       {"checks.undecided", {"No check failed; some could not be decided in floating point.",
-                            "Ни одна проверка не провалена; некоторые не решены в арифметике "
-                            "с плавающей точкой."}},
+                            "Ни одна проверка не провалена; часть проверок в арифметике "
+                            "с плавающей запятой не решена."}},
       {"checks.some", {"SOME CHECKS FAILED: the symbolic and numeric results disagree.",
-                       "НЕКОТОРЫЕ ПРОВЕРКИ НЕ ПРОЙДЕНЫ: символьные и численные результаты расходятся."}},
+                       "Часть проверок не пройдена: символьные и численные результаты расходятся."}},
       {"verdict.yes", {"Verdict: {0} of {1} {2} {3} identifiable; every parameter of interest is.",
-                       "Вывод: {3} {0} из {1} {2}, в том числе все оцениваемые."}},
+                       "Вывод: {3} {0} из {1} {2}, в том числе все целевые."}},
       {"verdict.no", {"Verdict: {0} of {1} {2} {3} identifiable; not every parameter of interest is.",
-                      "Вывод: {3} {0} из {1} {2}; не все оцениваемые параметры идентифицируемы."}},
+                      "Вывод: {3} {0} из {1} {2}; не все целевые параметры идентифицируемы."}},
       {"prog.intro",
        {"The programs are computed for {}. They determine the {} {}{}. "
         "The measurement noise is {}; every standard deviation below is that of the "
         "least-squares estimate from one measurement per position.",
-        "Программы рассчитаны при {}. Они определяют {}: {}{}. "
-        "Шум измерений: {}; все приведённые ниже СКО --- это СКО оценок метода наименьших "
+        "Программы рассчитаны при {0}. Они определяют {5}: {2}{3}. "
+        "Шум измерений: {4}; все приведённые ниже СКО~--- это СКО оценок метода наименьших "
         "квадратов при одном измерении в каждом положении."}},
       {"prog.unavailable", {"No optimal programs were computed for this model: {}.",
                             "Оптимальные программы для этой модели не рассчитаны: {}."}},
       {"prog.step_chosen",
        {"The step is the report's own choice, coarse enough to keep the report quick; "
         "\\texttt{harmonid design} searches a $1^\\circ$ step by default, a superset of these candidates.",
-        "Шаг выбран самим отчётом, достаточно крупный для быстрого расчёта; "
-        "\\texttt{harmonid design} по умолчанию использует шаг $1^\\circ$, то есть более широкое множество кандидатов."}},
+        "Шаг выбран при построении отчёта достаточно крупным, чтобы расчёт был быстрым; "
+        "команда \\texttt{harmonid design} по умолчанию использует шаг $1^\\circ$, т.\\,е. более "
+        "широкое множество кандидатов."}},
       {"prog.no_fixed", {"the model as given", "модели в исходном виде"}},
       {"prog.by_invariance",
        {" (the invariance value found above, at which every parameter of interest is identifiable)",
         " (значение, найденное выше из условия инвариантности: при нём идентифицируемы все "
-        "оцениваемые параметры)"}},
+        "целевые параметры)"}},
       {"prog.hidden", {"; {} are not identifiable there and are not estimated",
                        "; параметры {} при этом не идентифицируемы и не оцениваются"}},
       {"prog.noise_none", {"(none given: 1)", "(не задан: 1)"}},
@@ -347,42 +351,43 @@ const Table& table() {
         "algorithms from deterministic starts and {} {} (seed {}). The efficiency "
         "bound of a program is a certified lower bound on its efficiency against every program "
         "of as many measurements, grid or free.",
-        "Кандидаты: все сочетания значений углов {} с шагом ${}^\\circ$ ({} {}). "
-        "Приближённый оптимум на них найден рандомизированным обменом вершин и подтверждён "
-        "теоремой эквивалентности; точные программы --- алгоритмами обмена из "
-        "детерминированных и {} {} (зерно {}). Граница "
-        "эффективности программы --- гарантированная нижняя оценка её эффективности "
-        "относительно любой программы из того же числа измерений, сеточной или свободной."}},
+        "Кандидаты~--- все сочетания значений углов {0} с шагом ${1}^\\circ$ ({2} {3}). "
+        "Приближённый оптимальный план на них найден рандомизированным обменом вершин и "
+        "подтверждён теоремой эквивалентности; точные программы~--- алгоритмами обмена из "
+        "детерминированных и {7} (начальное значение генератора "
+        "псевдослучайных чисел {6}). Граница эффективности программы~--- гарантированная "
+        "нижняя оценка её эффективности относительно любой программы из того же числа "
+        "измерений, сеточной или свободной."}},
       {"prog.criteria", {"The criteria:", "Критерии:"}},
       {"prog.criterion", {"Criterion", "Критерий"}},
       {"prog.goal", {"Goal", "Цель"}},
       {"crit.D", {"maximize $\\det\\mathbf{M}$, the information on every identifiable coordinate",
-                  "максимум $\\det\\mathbf{M}$ --- информации по всем идентифицируемым координатам"}},
+                  "максимум $\\det\\mathbf{M}$~--- информации по всем идентифицируемым координатам"}},
       {"crit.Ds", {"maximize the determinant of the information on the parameters of interest, "
                    "the others estimated alongside",
-                   "максимум определителя информационной матрицы оцениваемых параметров при "
+                   "максимум определителя информационной матрицы целевых параметров при "
                    "одновременной оценке остальных"}},
       {"crit.A", {"minimize the sum of the scaled variances of the parameters of interest",
-                  "минимум суммы масштабированных дисперсий оцениваемых параметров"}},
+                  "минимум суммы масштабированных дисперсий целевых параметров"}},
       {"crit.E", {"minimize the largest eigenvalue of the scaled covariance of the parameters of interest",
                   "минимум наибольшего собственного значения масштабированной ковариационной "
-                  "матрицы оцениваемых параметров"}},
+                  "матрицы целевых параметров"}},
       {"crit.minimax", {"minimize the largest scaled standard deviation of a parameter of interest",
-                        "минимум наибольшего масштабированного СКО оцениваемого параметра"}},
+                        "минимум наибольшего масштабированного СКО целевого параметра"}},
       {"crit.minimax.name", {"minimax", "минимакс"}},
       {"prog.scaling",
        {"The $A$, $E$ and minimax criteria scale each parameter of interest by the RMS of its "
         "noise-weighted regressor over the candidates, so that parameters of different units "
         "can be compared.",
-        "Критерии $A$, $E$ и минимакс масштабируют каждый оцениваемый параметр "
-        "среднеквадратическим значением его регрессора (с учётом шума) по кандидатам, чтобы "
-        "параметры разных размерностей были сравнимы."}},
+        "В критериях $A$, $E$ и минимаксном каждый целевой параметр масштабирован "
+        "среднеквадратическим значением своего регрессора (с учётом шума) по кандидатам, "
+        "чтобы параметры разных размерностей были сравнимы."}},
       {"prog.table_intro",
        {"The optimal programs of {} {}: the best {} grid and the best free program of "
         "as many positions (repeats allowed), with the standard deviations of the parameters "
         "of interest and the certified efficiency bounds.",
-        "Оптимальные программы из {} {}: лучшая сетка {} и лучшая свободная программа "
-        "из того же числа положений (повторы допускаются), СКО оценок оцениваемых параметров и "
+        "Оптимальные программы из {3}: лучшая сетка {2} и лучшая свободная программа "
+        "из того же числа положений (повторы допускаются), СКО оценок целевых параметров и "
         "гарантированные границы эффективности."}},
       {"prog.program", {"Program", "Программа"}},
       {"prog.bound", {"Bound", "Граница"}},
@@ -393,7 +398,7 @@ const Table& table() {
       {"prog.free_positions",
        {"The positions of the best free programs (degrees; $\\times$: the number of measurements "
         "of a repeated position):",
-        "Положения лучших свободных программ (в градусах; $\\times$ --- число измерений "
+        "Положения лучших свободных программ (в градусах; $\\times$~--- число измерений "
         "повторяющегося положения):"}},
       {"prog.study_title", {"Comparative study", "Сравнительный анализ программ"}},
       {"prog.study",
@@ -406,7 +411,7 @@ const Table& table() {
         "Как в сравнительном анализе статьи, по критерию {}: оптимальные сетки из {} "
         "{} ({}), лучшие свободные программы того же размера и равномерные сетки "
         "(значения через $360^\\circ/n$ от $0^\\circ$). На рис.~\\ref{{fig:study}} показано СКО "
-        "оценки каждого оцениваемого параметра в зависимости от числа положений $N$; в таблице "
+        "оценки каждого целевого параметра в зависимости от числа положений $N$; в таблице "
         "приведены числа, гарантированные границы и эффективность относительно лучшей "
         "свободной программы."}},
       {"prog.vs_free", {"vs free", "к свободной"}},
@@ -421,7 +426,7 @@ const Table& table() {
       {"prog.figure",
        {"Standard deviations of the parameters of interest against the number of positions "
         "({}-optimal programs).\\label{{fig:study}}",
-        "СКО оценок оцениваемых параметров в зависимости от числа положений "
+        "СКО оценок целевых параметров в зависимости от числа положений "
         "(программы, оптимальные по критерию {}).\\label{{fig:study}}"}},
       {"prog.study_notes",
        {"Efficiencies compare the criterion's information function per measurement ($D$: "
@@ -438,7 +443,7 @@ const Table& table() {
       {"prog.approximate",
        {"The approximate optimum that certifies the bounds has {1} {2} and is "
         "itself certified to efficiency {0}.",
-        "Приближённый оптимум, дающий границы, имеет {1} {2}; его собственная "
+        "Приближённый оптимум, по которому получены границы, содержит {3}; его собственная "
         "эффективность подтверждена не ниже {0}."}},
       {"explain.programs",
        {"\\paragraph{{What an efficiency bound certifies.}} Identifiability says what a program "
@@ -452,13 +457,13 @@ const Table& table() {
         "d(x)$ everywhere. So a program's efficiency bound is proved, not estimated: no program "
         "of as many measurements, however found, is better by more than that factor.",
         "\\paragraph{{Что гарантирует граница эффективности.}} Идентифицируемость говорит о "
-        "том, что программа может оценить, критерии --- о том, насколько точно. Информационная "
+        "том, что программа может оценить, критерии~--- о том, насколько точно. Информационная "
         "матрица программы $\\mathbf{{M}} = \\sum_i h(x_i) h(x_i)^{{\\mathsf T}}/\\sigma^2$ "
         "обратна ковариационной матрице оценок метода наименьших квадратов. Если допустить веса "
         "положений-кандидатов (непрерывный план), задача становится вогнутой, и теорема "
         "эквивалентности Кифера--Вольфовица даёт сертификат: для $D$ ни один план из $N$ "
         "измерений не содержит более чем в $\\max_x d(x)/r$ раз больше информации на "
-        "измерение, чем план с функцией чувствительности $d(x) = h(x)^{{\\mathsf "
+        "измерение, чем план с функцией дисперсии $d(x) = h(x)^{{\\mathsf "
         "T}}\\mathbf{{M}}^{{-1}}h(x)$. Поэтому граница эффективности программы доказана, а не "
         "оценена: никакая программа из того же числа измерений не лучше более чем в это число "
         "раз."}},
@@ -515,7 +520,7 @@ const Table& table() {
         "\\paragraph{{Почему работает частотное разделение.}} Функции $1, \\cos t, \\sin t, "
         "\\cos 2t, \\ldots$ линейно независимы, как и их произведения по нескольким углам. "
         "Поэтому регрессоры, различные как функции, всегда можно различить на некотором наборе "
-        "положений, а регрессор, являющийся комбинацией других, --- никогда: ранг матрицы "
+        "положений, а регрессор, являющийся комбинацией других,~--- никогда: ранг матрицы "
         "коэффициентов нормальной формы равен рангу модели по всем положениям, и вычислять "
         "интегралы не нужно."}},
       {"explain.grid",
@@ -534,8 +539,9 @@ const Table& table() {
         "constants; evaluating the same conclusions in floating point at the real constants "
         "guards against errors in the model file and in the software alike.",
         "\\paragraph{{Зачем численная проверка.}} Точная алгебра доказывает результаты для "
-        "констант общего положения; проверка тех же выводов в плавающей точке при реальных "
-        "значениях констант защищает от ошибок и в файле модели, и в программе."}},
+        "констант общего положения; проверка тех же выводов в арифметике с плавающей запятой "
+        "при реальных значениях констант защищает от ошибок как в файле модели, так и в "
+        "программе."}},
   };
   return t;
 }
@@ -572,9 +578,14 @@ const std::map<std::string, Noun>& nouns() {
                                        "идентифицируемых координат", 'f'}},
       {"random start.gen", {"random one", "random ones", "случайной начальной программы",
                             "случайных начальных программ", "случайных начальных программ", 'f'}},
-      {"support point.acc", {"support point", "support points", "точку носителя", "точки носителя",
-                             "точек носителя", 'f'}},
+      {"support point.acc", {"support point", "support points", "точку спектра плана",
+                             "точки спектра плана", "точек спектра плана", 'f'}},
+      {"harmonic.ins", {"harmonic", "harmonics", "гармоникой", "гармониками", "гармониками", 'f'}},  // list label
       {"direction", {"direction", "directions", "направление", "направления", "направлений", 'n'}},
+      {"program angle", {"program angle", "program angles", "угол программы", "углы программы",
+                         "углы программы", 'm'}},  // list label
+      {"fixed angle", {"fixed angle", "fixed angles", "фиксированный угол", "фиксированные углы",
+                       "фиксированные углы", 'm'}},  // list label
       {"combination", {"combination", "combinations", "комбинация", "комбинации", "комбинаций", 'f'}},
   };
   return t;
@@ -591,14 +602,27 @@ const std::string& form(const Noun& w, Lang lang, Plural p) {
   return p == Plural::One ? w.ru_one : p == Plural::Few ? w.ru_few : w.ru_many;
 }
 
-std::string number_word(Lang lang, unsigned long long n, char gender) {
+// The case a numeral takes before the noun `key`: the key's suffix names it (".gen",
+// ".prep", ".ins", ".acc"); a key without one is in the nominative.
+RussianCase case_of(const std::string& key) {
+  const auto ends = [&key](const std::string& x) {
+    return key.size() > x.size() && key.compare(key.size() - x.size(), x.size(), x) == 0;
+  };
+  if (ends(".gen")) return RussianCase::Genitive;
+  if (ends(".prep")) return RussianCase::Prepositional;
+  if (ends(".ins")) return RussianCase::Instrumental;
+  if (ends(".acc")) return RussianCase::Accusative;
+  return RussianCase::Nominative;
+}
+
+// English writes one to nine in words, Russian one to ten (symbolic/plural.h).
+std::string number_word(Lang lang, unsigned long long n, const std::string& key, char gender) {
   static const char* en[] = {"", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine"};
-  static const char* ru[] = {"", "", "", "три", "четыре", "пять", "шесть", "семь", "восемь", "девять"};
-  if (n == 0 || n > 9) return std::to_string(n);
-  if (lang == Lang::En) return en[n];
-  if (n == 1) return gender == 'f' ? "одна" : gender == 'n' ? "одно" : "один";
-  if (n == 2) return gender == 'f' ? "две" : "два";
-  return ru[n];
+  if (lang == Lang::En) return n == 0 || n > 9 ? std::to_string(n) : en[n];
+  return russian_number(n, case_of(key),
+                        gender == 'f'   ? RussianGender::Feminine
+                        : gender == 'n' ? RussianGender::Neuter
+                                        : RussianGender::Masculine);
 }
 
 }  // namespace
@@ -609,7 +633,7 @@ const std::string& noun(Lang lang, const std::string& key, unsigned long long n)
 
 std::string count(Lang lang, const std::string& key, unsigned long long n, bool words) {
   const Noun& w = noun_entry(key);
-  return (words ? number_word(lang, n, w.gender) : std::to_string(n)) + " " + noun(lang, key, n);
+  return (words ? number_word(lang, n, key, w.gender) : std::to_string(n)) + " " + noun(lang, key, n);
 }
 
 const std::string& label(Lang lang, const std::string& key, std::size_t items) {
@@ -662,7 +686,7 @@ std::string check_detail(Lang lang, const std::string& detail) {
     std::vector<std::pair<std::regex, std::string>> v;
     const auto add = [&v](const char* re, const char* ru) { v.emplace_back(std::regex(re), ru); };
     add(R"(^SVD rank (\d+) of (\d+) random positions? \(symbolic (\d+)\), (.+)$)",
-        "ранг по SVD $1 в $2 {2:random position.prep} (символьный $3), $4");
+        "ранг по сингулярному разложению $1 в $2 {2:random position.prep} (символьный $3), $4");
     add(R"(^the model's values make (.+) vanish: rank (\d+) there \(random positions\), generic (\d+); the other checks use (.+)$)",
         "при значениях модели обращается в нуль $1: там ранг $2 (случайные положения), в общем положении $3; "
         "остальные проверки при $4");
@@ -677,7 +701,7 @@ std::string check_detail(Lang lang, const std::string& detail) {
     add(R"(^rank (\d+) where it vanishes \(symbolic (\d+)\), generic (\d+)$)",
         "ранг $1 там, где множитель равен нулю (символьный $2), в общем положении $3");
     add(R"(^every parameter of interest identifiable \(rank (\d+)\)$)",
-        "все оцениваемые параметры идентифицируемы (ранг $1)");
+        "все целевые параметры идентифицируемы (ранг $1)");
     add(R"(^not identifiable there: (.+)$)", "там не идентифицируемы: $1");
     add(R"(^the (\S+) witness grid has rank (\d+) \(symbolic (\d+)\), condition (.+)$)",
         "проверочная сетка $1 имеет ранг $2 (символьный $3), число обусловленности $4");
@@ -702,6 +726,22 @@ std::string check_detail(Lang lang, const std::string& detail) {
   }
   return detail;
 }
+
+std::string decimal_comma(Lang lang, const std::string& tex) {
+  if (lang == Lang::En) return tex;
+  static const std::regex point(R"((^|[^A-Za-z0-9_.\\])(\d+)\.(\d+))");
+  return std::regex_replace(tex, point, "$1$2{,}$3");
+}
+
+std::string numbers_tex(Lang lang, const std::string& tex, bool math) {
+  if (lang == Lang::En) return tex;
+  static const std::regex exponent(R"((^|[^A-Za-z0-9_.\\])(\d+(?:\.\d+)?)e\+?(-?)0*(\d+))");
+  const std::string dollar = math ? "" : "$$";  // "$$" is a literal dollar in the format
+  const std::string s = std::regex_replace(tex, exponent, "$1" + dollar + "$2\\cdot 10^{$3$4}" + dollar);
+  return decimal_comma(lang, s);
+}
+
+const char* number_separator(Lang lang) { return lang == Lang::En ? ",\\ " : ";\\ "; }
 
 Lang parse_lang(const std::string& s) {
   if (s == "en") return Lang::En;

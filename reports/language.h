@@ -23,9 +23,11 @@ const std::string& tr(Lang lang, const std::string& key);
 const std::string& noun(Lang lang, const std::string& key, unsigned long long n);
 
 /// The count and its noun: "1 block", "3 blocks", "21 блок", "5 блоков". With `words`,
-/// 1 to 9 are written out, in Russian in the noun's gender and in the nominative (which is
-/// also the accusative of an inanimate masculine or neuter noun): "два блока", "одно
-/// значение", "две комбинации"; for running text where small numbers read better.
+/// small counts are written out (English one to nine, Russian one to ten), in Russian in the
+/// noun's gender and in the case its key names (".gen": "не менее трёх различных значений",
+/// ".prep": "при двух значениях", ".acc": "одну функцию"; no suffix: the nominative, "два
+/// блока", "одно значение", "две комбинации"); for running text, where a journal writes
+/// small numbers that count things in words.
 std::string count(Lang lang, const std::string& key, unsigned long long n, bool words = false);
 
 /// A list's label: the singular for one item, the plural otherwise ("parameter wX",
@@ -38,5 +40,20 @@ std::string check_name(Lang lang, const std::string& name);
 /// The figures of a numeric check (numeric::Check::detail) in `lang`: the phrases of the
 /// numeric layer translated, the numbers and names kept; plain text, not yet escaped.
 std::string check_detail(Lang lang, const std::string& detail);
+
+/// Numbers as the language writes them, in TeX that fmt or degrees_text produced: English
+/// unchanged; Russian with the decimal comma, "0.01" -> "0{,}01" (the braces keep TeX from
+/// spacing it as punctuation in math; in text they are invisible). Only digits on both sides
+/// of a point make a number, so names and sentences are left alone.
+std::string decimal_comma(Lang lang, const std::string& tex);
+
+/// The same for running text or a table cell that may hold numbers in exponent notation:
+/// in Russian "1.5e-07" becomes "$1{,}5\cdot 10^{-7}$" (with `math`, without the dollars,
+/// for text already inside math); English unchanged.
+std::string numbers_tex(Lang lang, const std::string& tex, bool math = false);
+
+/// The separator of a list of numbers: ",\ " in English; ";\ " in Russian, where the comma
+/// is the decimal sign.
+const char* number_separator(Lang lang);
 
 }  // namespace harmonid::reports

@@ -58,10 +58,10 @@ class Writer {
     std::string s = preamble(L_);
     s += "\\begin{document}\n";
     s += "\\title{" + tr(L_, "title") + "\\\\[0.4em]\\large " +
-         escape_text(m_.title.empty() ? m_.name : m_.title) + "}\n";
+         escape_text(m_.title.empty() ? m_.name : in_language(m_.title, m_.title_ru)) + "}\n";
     s += "\\author{harmonid}\n\\date{}\n\\maketitle\n";
     s += say(L_, "generated", escape_text(m_.name)) + "\n";
-    if (!m_.source.empty()) s += say(L_, "source", escape_text(m_.source)) + "\n";
+    if (!m_.source.empty()) s += say(L_, "source", escape_text(in_language(m_.source, m_.source_ru))) + "\n";
     s += "\n" + summary();
     s += model_section();
     s += regressor_section();
@@ -97,6 +97,27 @@ class Writer {
   std::string param(std::size_t q) const { return tex_.at(m_.parameters[q].name); }
   std::string angle(std::size_t j) const { return tex_.at(m_.angles[j].name); }
   std::string math(const ex& e) const { return latex_math(e, tex_); }
+  // The model's own text as typeset, with the report's decimal sign.
+  std::string source_tex(const std::string& text) const { return decimal_comma(L_, latex_source(text, src_)); }
+  // A description of the model file in the report's language (the English one where the
+  // file gives no Russian).
+  const std::string& in_language(const std::string& en, const std::string& ru) const {
+    return L_ == Lang::Ru && !ru.empty() ? ru : en;
+  }
+  // Between values in degrees in running math: ", " (Russian: "; ", the comma being decimal).
+  const char* value_separator() const { return L_ == Lang::Ru ? ";\\ " : ", "; }
+  // The column of a table's descriptions: in Russian, whose descriptions run longer, one
+  // that breaks its lines.
+  std::string meaning_column(const char* width = "0.55") const {
+    return L_ == Lang::Ru ? std::string(">{\\raggedright\\arraybackslash}p{") + width + "\\linewidth}" : "l";
+  }
+  std::string degrees(double d) const { return decimal_comma(L_, degrees_text(d)); }
+  // Values in degrees to two decimals, as a list inside math.
+  std::string degree_list(const std::vector<double>& ds) const {
+    std::string w;
+    for (double d : ds) w += (w.empty() ? "" : number_separator(L_)) + decimal_comma(L_, fmt::format("{:.2f}", d));
+    return w;
+  }
 
   std::string param_list(const std::vector<std::size_t>& qs) const {
     std::string s;
@@ -147,14 +168,15 @@ class Writer {
     for (const auto& v : a_.invariance) {
       if (v.generic || v.values.empty()) continue;
       std::string vals;
-      for (const auto& x : v.values) vals += (vals.empty() ? "" : ", ") + degrees_text(x.degrees) + "^\\circ";
+      for (const auto& x : v.values) vals += (vals.empty() ? "" : value_separator()) + degrees(x.degrees) + "^\\circ";
       s += "\\item " + say(L_, "inv.values", angle(v.angle), vals) + "\n";
     }
     if (!a_.grid.per_angle.empty()) {
       std::string g;
       for (const auto& mv : a_.grid.per_angle) {
         std::string one = say(L_, "grid.minimum", angle(mv.angle), mv.minimum,
-                              noun(L_, "distinct value.gen", static_cast<unsigned>(mv.minimum)), "");
+                              noun(L_, "distinct value.gen", static_cast<unsigned>(mv.minimum)), "",
+                              count(L_, "distinct value.gen", static_cast<unsigned>(mv.minimum), true));
         if (!one.empty() && one.back() == '.') one.pop_back();
         g += (g.empty() ? "" : "; ") + one;
       }
@@ -233,14 +255,12 @@ class Writer {
     s += "\n" + say(L_, "grid.pareto", axes(), minimal_sizes()) + "\n\\begin{itemize}\n";
     for (const auto& mg : g.minimal) {
       std::string values;
-      for (std::size_t jj = 0; jj < mg.witness.size() && jj < p_.program.size(); ++jj) {
-        std::string w;
-        for (double d : mg.witness[jj]) w += (w.empty() ? "" : ",\\ ") + fmt::format("{:.2f}", d);
-        values += (values.empty() ? "" : ", ") + ("$" + angle(p_.program[jj]) + " \\in \\{" + w + "\\}$");
-      }
+      for (std::size_t jj = 0; jj < mg.witness.size() && jj < p_.program.size(); ++jj)
+        values += (values.empty() ? "" : ", ") +
+                  ("$" + angle(p_.program[jj]) + " \\in \\{" + degree_list(mg.witness[jj]) + "\\}$");
       s += "\\item " + say(L_, "grid.pareto_witness", size_tex(mg.sizes), mg.positions, a_.identifiability.rank, values);
       if (mg.equally_spaced) s += tr(L_, "grid.spaced");
-      if (mg.condition > 0) s += say(L_, "grid.condition", fmt::format("{:.3g}", mg.condition));
+      if (mg.condition > 0) s += say(L_, "grid.condition", numbers_tex(L_, fmt::format("{:.3g}", mg.condition), true));
       s += tr(L_, mg.smaller.empty() ? "grid.minimal_trivial"
                   : mg.proved_minimal ? "grid.minimal_proved"
                                       : "grid.minimal_unproved") +
@@ -267,17 +287,19 @@ class Writer {
     for (std::size_t j = 0; j < m_.angles.size(); ++j)
       if (m_.angles[j].fixed) fixed.push_back(j);
     s += say(L_, "model.intro", angle_list(p_.program),
-             fixed.empty() ? "" : say(L_, "model.fixed", angle_list(fixed))) + "\n";
-    s += "\\begin{center}\\begin{tabular}{>{$}l<{$}l}\\toprule\n\\text{" + tr(L_, "angle") + "} & " +
+             fixed.empty() ? "" : say(L_, "model.fixed", angle_list(fixed), label(L_, "fixed angle", fixed.size())),
+             label(L_, "program angle", p_.program.size())) +
+         "\n";
+    s += "\\begin{center}\\begin{tabular}{>{$}l<{$}" + meaning_column() + "}\\toprule\n\\text{" + tr(L_, "angle") + "} & " +
          tr(L_, "meaning") + "\\\\\\midrule\n";
     for (std::size_t j = 0; j < m_.angles.size(); ++j)
-      s += angle(j) + " & " + escape_text(m_.angles[j].description) + "\\\\\n";
+      s += angle(j) + " & " + escape_text(in_language(m_.angles[j].description, m_.angles[j].description_ru)) + "\\\\\n";
     s += "\\bottomrule\\end{tabular}\\end{center}\n";
     for (const auto& [j, v] : p_.fixed)
-      s += say(L_, "model.fixed_at", "$" + angle(j) + "$", "$" + degrees_text(v.degrees) + "^\\circ$") + "\n";
+      s += say(L_, "model.fixed_at", "$" + angle(j) + "$", "$" + degrees(v.degrees) + "^\\circ$") + "\n";
     for (const auto& ch : m_.channels) {
       s += "\n" + say(L_, "model.equation", "$" + channel_tex(ch.name) + "$") + "\n";
-      s += "\\begin{fit}\\fitmath{" + channel_tex(ch.name) + " = " + latex_source(ch.text, src_) +
+      s += "\\begin{fit}\\fitmath{" + channel_tex(ch.name) + " = " + source_tex(ch.text) +
            "}\\end{fit}\n";
     }
     if (!m_.definitions.empty()) {
@@ -286,7 +308,7 @@ class Writer {
         const std::string lhs = source_name(d.name, src_);
         std::string rhs;
         if (!d.text.empty()) {
-          rhs = latex_source(d.text, src_);
+          rhs = source_tex(d.text);
         } else {
           rhs = "\\begin{bmatrix}";
           for (std::size_t i = 0; i < d.value.rows; ++i) {
@@ -308,19 +330,27 @@ class Writer {
       s += "\\[" + source_name(g.name, src_) + " = \\left[" + v + "\\right]^{\\mathsf T}\\quad\\text{(" +
            tr(L_, interest ? "interest" : "nuisance") + ")}\\]\n";
     }
+    // What the groups are, where the model says.
+    std::string what;
+    for (const auto& g : m_.groups)
+      if (const std::string& d = in_language(g.description, g.description_ru); !d.empty())
+        what += source_name(g.name, src_) + " & " + escape_text(d) + "\\\\\n";
+    if (!what.empty())
+      s += "\\begin{center}\\begin{tabular}{>{$}l<{$}" + meaning_column() + "}\\toprule\n\\text{" + tr(L_, "vector") +
+           "} & " + tr(L_, "meaning") + "\\\\\\midrule\n" + what + "\\bottomrule\\end{tabular}\\end{center}\n";
     if (!m_.constants.empty()) {
-      s += tr(L_, "model.constants") + "\n\\begin{center}\\small\\begin{tabular}{>{$}l<{$}ll}\\toprule\n" +
+      s += tr(L_, "model.constants") + "\n\\begin{center}\\small\\begin{tabular}{>{$}l<{$}l" + meaning_column() + "}\\toprule\n" +
            "\\text{" + tr(L_, "constant") + "} & " + tr(L_, "value") + " & " + tr(L_, "meaning") + "\\\\\\midrule\n";
       for (const auto& c : m_.constants)
         s += tex_.at(c.name) + " & \\texttt{" + escape_text(c.value_text) + "} & " +
-             escape_text(c.description) + "\\\\\n";
+             escape_text(in_language(c.description, c.description_ru)) + "\\\\\n";
       s += "\\bottomrule\\end{tabular}\\end{center}\n";
     }
     return s;
   }
 
   std::string entry_tex(const symbolic::Definition& d, std::size_t i, std::size_t k) const {
-    if (i * d.value.cols + k < d.entry_texts.size()) return latex_source(d.entry_texts[i * d.value.cols + k], src_);
+    if (i * d.value.cols + k < d.entry_texts.size()) return source_tex(d.entry_texts[i * d.value.cols + k]);
     return math(d.value.at(i, k));
   }
 
@@ -412,7 +442,9 @@ class Writer {
       for (std::size_t q : blk.parameters) vec += (vec.empty() ? "" : ", ") + param(q);
       const std::string X = "\\mathbf{X}_{" + std::to_string(b + 1) + "}";
       s += "\\par " + say(L_, blk.parameters.size() == 1 ? "blocks.alone" : "blocks.one", b + 1,
-                         X + " = \\left[" + vec + "\\right]^{\\mathsf T}", hs) + "\n";
+                         X + " = \\left[" + vec + "\\right]^{\\mathsf T}", hs,
+                         label(L_, "harmonic.ins", blk.harmonics.size())) +
+           "\n";
       // Rows: (channel, harmonic of the first angle); columns: the block's parameters;
       // entries: functions of the other angles.
       std::string table = "\\begin{fit}\\fitmath{\\begin{array}{" + std::string(m_.channels.size() > 1 ? "ll" : "l") + "|" +
@@ -473,11 +505,12 @@ class Writer {
     if (id.degenerate_when.empty()) {
       s += tr(L_, "id.no_conditions") + "\n";
     } else {
-      s += tr(L_, id.degenerate_when.size() == 1 ? "id.conditions.one" : "id.conditions") + "\n\\begin{center}\\begin{tabular}{>{$}l<{$}lc}\\toprule\n" +
+      s += tr(L_, id.degenerate_when.size() == 1 ? "id.conditions.one" : "id.conditions") + "\n\\begin{center}\\begin{tabular}{>{$}l<{$}" + meaning_column("0.45") + "c}\\toprule\n" +
            "\\text{" + tr(L_, "id.factor") + "} & " + tr(L_, "meaning") + " & " + tr(L_, "id.rank_when_zero") + "\\\\\\midrule\n";
       for (const auto& c : id.degenerate_when) {
         std::string meaning;
-        if (auto k = m_.find_constant(symbolic::to_model_syntax(c.factor))) meaning = m_.constants[*k].description;
+        if (auto k = m_.find_constant(symbolic::to_model_syntax(c.factor)))
+          meaning = in_language(m_.constants[*k].description, m_.constants[*k].description_ru);
         s += math(c.factor) + " & " + escape_text(meaning) + " & " + std::to_string(c.rank_when_zero) + "\\\\\n";
       }
       for (const auto& c : id.joint_conditions) {
@@ -512,7 +545,7 @@ class Writer {
       }
       for (const auto& ic : v.conditions) {
         std::string vals;
-        for (double d : ic.degrees) vals += (vals.empty() ? "" : ", ") + degrees_text(d) + "^\\circ";
+        for (double d : ic.degrees) vals += (vals.empty() ? "" : value_separator()) + degrees(d) + "^\\circ";
         const std::string closed = ic.closed_form.empty() ? "" : ": \\texttt{" + escape_text(ic.closed_form) + "}";
         s += say(L_, "inv.condition", math(ic.factor),
                  vals.empty() ? closed : say(L_, "inv.at_values", closed, angle(v.angle), vals)) +
@@ -522,7 +555,7 @@ class Writer {
         s += say(L_, v.none_proved ? "inv.none" : "inv.undecided", angle(v.angle)) + "\n";
       } else if (!v.values.empty()) {
         std::string vals;
-        for (const auto& x : v.values) vals += (vals.empty() ? "" : ", ") + degrees_text(x.degrees) + "^\\circ";
+        for (const auto& x : v.values) vals += (vals.empty() ? "" : value_separator()) + degrees(x.degrees) + "^\\circ";
         s += say(L_, "inv.values", angle(v.angle), vals) + "\n\n";
       }
       s += say(L_, "inv.method", angle(v.angle)) + "\n";
@@ -539,32 +572,39 @@ class Writer {
       const auto& mv = a_.grid.per_angle[jj];
       s += "\\item " + say(L_, "grid.minimum", angle(mv.angle), mv.minimum,
                            noun(L_, "distinct value.gen", static_cast<unsigned>(mv.minimum)),
-                           mv.certified ? tr(L_, "grid.proved") : "");
+                           mv.certified ? tr(L_, "grid.proved") : "",
+                           count(L_, "distinct value.gen", static_cast<unsigned>(mv.minimum), true));
       if (mv.exact_bound) {
-        s += " " + say(L_, "grid.exact_bound", mv.lower_bound - 1, angle(mv.angle), a_.identifiability.rank);
+        s += " " + say(L_, "grid.exact_bound", mv.lower_bound - 1, angle(mv.angle), a_.identifiability.rank,
+                       count(L_, "value.prep", static_cast<unsigned>(mv.lower_bound - 1), true));
       } else if (mv.lower_bound > 1 && !mv.witness_parameters.empty()) {
         std::vector<std::string> through;
+        std::vector<std::size_t> constant_in;  // the angles the terms do not depend on
         std::size_t k = 0;
         for (std::size_t i = 0; i < p_.program.size(); ++i) {
           if (i == jj || k >= mv.witness_other.size()) continue;
           const int h = mv.witness_other[k++];
+          if (h == 0) constant_in.push_back(p_.program[i]);
+          if (h == 0 && L_ == Lang::Ru) continue;
           through.push_back(h == 0 ? say(L_, "grid.constant_in", angle(p_.program[i]))
                                    : say(L_, "grid.in", math(symbolic::basis_function(h, m_.angles[p_.program[i]].symbol))));
         }
         std::string t;
         for (const auto& x : through) t += (t.empty() ? "" : ", ") + x;
+        // In Russian the angles the terms do not depend on make one participial phrase,
+        // set off by commas: "слагаемые при $\sin\alpha_2$, не зависящие от $A$, содержат".
+        if (L_ == Lang::Ru && !constant_in.empty())
+          t += ", " + say(L_, "grid.constant_in", angle_list(constant_in)) + ",";
         std::string fs;
         for (int h : mv.witness_harmonics) fs += (fs.empty() ? "" : ",\\ ") + math(symbolic::basis_function(h, m_.angles[mv.angle].symbol));
         s += " " + say(L_, "grid.reason", "$" + channel_tex(m_.channels[mv.witness_channel].name) + "$",
-                       t.empty() ? t : " " + t, mv.lower_bound,
+                       t.empty() || t[0] == ',' ? t : " " + t, mv.lower_bound,
                        noun(L_, "function.acc", static_cast<unsigned>(mv.lower_bound)), angle(mv.angle), fs,
-                       label(L_, "parameters", mv.witness_parameters.size()), param_list(mv.witness_parameters));
+                       label(L_, "parameters", mv.witness_parameters.size()), param_list(mv.witness_parameters),
+                       count(L_, "function.acc", static_cast<unsigned>(mv.lower_bound), true));
       }
-      if (!mv.witness_degrees.empty()) {
-        std::string w;
-        for (double d : mv.witness_degrees) w += (w.empty() ? "" : ",\\ ") + fmt::format("{:.2f}", d);
-        s += " " + say(L_, "grid.witness", a_.identifiability.rank, angle(mv.angle), w);
-      }
+      if (!mv.witness_degrees.empty())
+        s += " " + say(L_, "grid.witness", a_.identifiability.rank, angle(mv.angle), degree_list(mv.witness_degrees));
       s += "\n";
     }
     s += "\\end{itemize}\n" + joint_and_minimal();
@@ -592,13 +632,13 @@ class Writer {
     const ex t = m_.angles[angle_index].symbol;
     std::string rhs;
     for (const auto& [h, c] : r.equals) append_term(rhs, scaled(c, math(symbolic::basis_function(h, t))));
-    return "$" + math(symbolic::basis_function(r.harmonic, t)) + " = " + (rhs.empty() ? "0" : rhs) + "$";
+    return "$" + math(symbolic::basis_function(r.harmonic, t)) + " = " + (rhs.empty() ? "0" : decimal_comma(L_, rhs)) + "$";
   }
 
   std::string direction_tex(const numeric::Direction& d) const {
     std::string s;
     for (const auto& [q, c] : d.terms) append_term(s, scaled(c, param(q)));
-    return "\\mbox{$" + s + "$}";  // one direction is not broken over lines
+    return "\\mbox{$" + decimal_comma(L_, s) + "$}";  // one direction is not broken over lines
   }
 
   // The aliasing rules for equally spaced values: which harmonics coincide or vanish on n
@@ -608,7 +648,7 @@ class Writer {
     std::string at;
     for (const auto& [n, v] : o_.spacing_fixed_deg) {
       const auto j = m_.find_angle(n);
-      if (j) at += (at.empty() ? "" : ", ") + ("$" + angle(*j) + " = " + degrees_text(v) + "^\\circ$");
+      if (j) at += (at.empty() ? "" : ", ") + ("$" + angle(*j) + " = " + degrees(v) + "^\\circ$");
     }
     std::string s = "\n\\paragraph{" + tr(L_, "spacing.title") + "} " + say(L_, "spacing.rule") +
                     (at.empty() ? "" : " " + say(L_, "spacing.at", at)) + "\n";
@@ -621,11 +661,12 @@ class Writer {
       if (last_angle != static_cast<std::size_t>(-1) && last_angle != aa.angle) s += "\\midrule\n";
       last_angle = aa.angle;
       std::string values;
+      const std::string sep = L_ == Lang::Ru ? "; " : ", ";
       if (aa.values_deg.size() <= 6) {
-        for (double v : aa.values_deg) values += (values.empty() ? "" : ", ") + degrees_text(v);
+        for (double v : aa.values_deg) values += (values.empty() ? "" : sep) + degrees(v);
       } else {
-        values = degrees_text(aa.values_deg[0]) + ", " + degrees_text(aa.values_deg[1]) + ", \\ldots, " +
-                 degrees_text(aa.values_deg.back());
+        values = degrees(aa.values_deg[0]) + sep + degrees(aa.values_deg[1]) + sep + "\\ldots" + sep +
+                 degrees(aa.values_deg.back());
       }
       std::string rels;
       for (const auto& hr : aa.relations) rels += (rels.empty() ? "" : "; ") + relation_tex(hr, aa.angle);
@@ -657,14 +698,14 @@ class Writer {
       const auto eq = rest.find(" = ");
       if (eq != std::string::npos)
         if (auto it = tex_.find(rest.substr(0, eq)); it != tex_.end())
-          return words + "$" + it->second + " = " + escape_text(rest.substr(eq + 3)) + "^\\circ$";
+          return words + "$" + it->second + " = " + decimal_comma(L_, escape_text(rest.substr(eq + 3))) + "^\\circ$";
     }
     return escape_text(check_name(L_, name));
   }
 
   // The figures, in the report's language, with the numeric layer's formulas typeset.
   std::string check_detail_tex(const std::string& detail) const {
-    std::string s = escape_text(check_detail(L_, detail));
+    std::string s = numbers_tex(L_, escape_text(check_detail(L_, detail)));
     const std::vector<std::pair<std::string, std::string>> formulas = {
         {escape_text("sigma_min/sigma_max"), "$\\sigma_{\\min}/\\sigma_{\\max}$"},
         {escape_text("|M v|/(|M||v|)"), "$|\\mathbf{M}v|/(|\\mathbf{M}|\\,|v|)$"},
@@ -681,14 +722,14 @@ class Writer {
     std::string s = "\n" + tr(L_, "model.linearized") + "\n";
     if (!checks_ || !checks_->linearization || checks_->linearization->dropped.empty()) return s + "\n";
     const auto& l = *checks_->linearization;
-    s += say(L_, "model.dropped", count(L_, "random position", l.points)) + "\n";
+    s += say(L_, "model.dropped", count(L_, "random position", l.points, L_ == Lang::Ru)) + "\n";
     s += "\\begin{center}\\begin{tabular}{lrrr}\\toprule\n" + tr(L_, "dropped.channel") + " & " +
          tr(L_, "dropped.dropped") + " & " + tr(L_, "dropped.linear") + " & " + tr(L_, "dropped.noise") +
          "\\\\\\midrule\n";
     for (const auto& d : l.dropped)
-      s += "$" + channel_tex(d.channel) + "$ & " + fmt::format("{:.3g}", d.max_dropped) + " & " +
-           fmt::format("{:.3g}", d.max_linear) + " & " + (d.noise ? fmt::format("{:.3g}", *d.noise) : "---") +
-           "\\\\\n";
+      s += "$" + channel_tex(d.channel) + "$ & " + numbers_tex(L_, fmt::format("{:.3g}", d.max_dropped)) + " & " +
+           numbers_tex(L_, fmt::format("{:.3g}", d.max_linear)) + " & " +
+           (d.noise ? numbers_tex(L_, fmt::format("{:.3g}", *d.noise)) : "---") + "\\\\\n";
     s += "\\bottomrule\\end{tabular}\\end{center}\n\n";
     return s;
   }
@@ -700,7 +741,7 @@ class Writer {
     std::string fixed;
     for (const auto& [n, v] : checks_->fixed_angles) {
       auto j = m_.find_angle(n);
-      fixed += (fixed.empty() ? "" : ", ") + ("$" + angle(*j) + fmt::format(" = {:.4f}^\\circ", v) + "$");
+      fixed += (fixed.empty() ? "" : ", ") + ("$" + angle(*j) + decimal_comma(L_, fmt::format(" = {:.4f}^\\circ", v)) + "$");
     }
     s += say(L_, "checks.intro", fixed.empty() ? "" : say(L_, "checks.fixed", fixed), checks_->seed) + "\n";
     s += "{\\small\\begin{longtable}{p{0.26\\linewidth}lp{0.56\\linewidth}}\\toprule\n" + tr(L_, "check") + " & " +

@@ -30,7 +30,7 @@ std::string number3(double x) {
   return fmt::format("{:.{}f}", x, std::min(digits, 12));
 }
 
-std::string ratio(double x) { return std::isfinite(x) && x > 0 ? fmt::format("{:.4f}", x) : "---"; }
+std::string ratio_text(double x) { return std::isfinite(x) && x > 0 ? fmt::format("{:.4f}", x) : "---"; }
 
 std::string criterion_key(CriterionKind k) {
   switch (k) {
@@ -79,6 +79,9 @@ class Writer {
   }
 
   std::string param(std::size_t q) const { return "$" + tex_.at(m_.parameters[q].name) + "$"; }
+  // Numbers with the report's decimal sign.
+  std::string ratio(double x) const { return decimal_comma(L_, ratio_text(x)); }
+  std::string degrees(double d) const { return decimal_comma(L_, degrees_text(d)); }
   std::string angle_tex(const std::string& name) const { return tex_.at(name); }
 
   std::string list(const std::vector<std::string>& v) const {
@@ -102,7 +105,7 @@ class Writer {
   std::string fixed_text() const {
     std::vector<std::string> v;
     for (const auto& [j, val] : s_.analysis->problem.fixed)
-      v.push_back("$" + angle_tex(m_.angles[j].name) + " = " + degrees_text(val.degrees) + "^\\circ$");
+      v.push_back("$" + angle_tex(m_.angles[j].name) + " = " + degrees(val.degrees) + "^\\circ$");
     return list(v);
   }
 
@@ -110,7 +113,7 @@ class Writer {
     std::vector<std::string> v;
     for (std::size_t c = 0; c < s_.noise.size(); ++c) {
       const auto& ch = m_.channels[c];
-      v.push_back(fmt::format("$\\sigma = {:g}$", s_.noise[c]) + (s_.noise.size() > 1 ? " (" + escape_text(ch.name) + ")" : "") +
+      v.push_back(numbers_tex(L_, fmt::format("$\\sigma = {:g}$", s_.noise[c]), true) + (s_.noise.size() > 1 ? " (" + escape_text(ch.name) + ")" : "") +
                   (ch.noise ? "" : " " + tr(L_, "prog.noise_none")));
     }
     return list(v);
@@ -132,7 +135,8 @@ class Writer {
     std::string s =
         say(L_, "prog.intro", fixed.empty() ? tr(L_, "prog.no_fixed") : fixed,
             count(L_, "identifiable coordinate.acc", s_.coordinates.size()), list(coords),
-            hidden.empty() ? "" : say(L_, "prog.hidden", list(hidden)), noise_text()) +
+            hidden.empty() ? "" : say(L_, "prog.hidden", list(hidden)), noise_text(),
+            count(L_, "identifiable coordinate.acc", s_.coordinates.size(), true)) +
         "\n\n";
     std::vector<std::string> angles, sizes;
     for (std::size_t j = 0; j < s_.candidates.angles.size(); ++j) {
@@ -141,10 +145,11 @@ class Writer {
     }
     std::string sz;
     for (const auto& x : sizes) sz += (sz.empty() ? "" : "\\times ") + x;
-    s += say(L_, "prog.candidates", list(angles), degrees_text(s_.step_deg),
+    s += say(L_, "prog.candidates", list(angles), degrees(s_.step_deg),
              "$" + sz + " = " + std::to_string(s_.candidates.size()) + "$", noun(L_, "position", s_.candidates.size()),
              st_.comparison.exchange.starts, noun(L_, "random start.gen", st_.comparison.exchange.starts),
-             st_.comparison.exchange.seed) +
+             st_.comparison.exchange.seed,
+             count(L_, "random start.gen", st_.comparison.exchange.starts, true)) +
          (st_.step_chosen ? " " + tr(L_, "prog.step_chosen") : std::string()) + "\n\n";
     // The criteria.
     s += tr(L_, "prog.criteria") + "\n\\begin{center}\\begin{tabular}{lp{0.72\\linewidth}}\\toprule\n" + tr(L_, "prog.criterion") +
@@ -165,7 +170,7 @@ class Writer {
   // One row of standard deviations of the parameters of interest.
   std::string stds(const ExactDesign& e) const {
     std::string s;
-    for (const auto& x : e.std) s += " & " + (x ? number3(*x) : std::string("---"));
+    for (const auto& x : e.std) s += " & " + (x ? decimal_comma(L_, number3(*x)) : std::string("---"));
     for (std::size_t i = 0; i < s_.hidden_interest.size(); ++i) s += " & ---";
     return s;
   }
@@ -183,7 +188,7 @@ class Writer {
     std::vector<std::string> parts;
     for (std::size_t j = 0; j < e.grid_deg.size(); ++j) {
       std::string v;
-      for (double d : e.grid_deg[j]) v += (v.empty() ? "" : ",\\ ") + degrees_text(d);
+      for (double d : e.grid_deg[j]) v += (v.empty() ? "" : number_separator(L_)) + degrees(d);
       parts.push_back("$" + angle_tex(s_.candidates.angles[j]) + " \\in \\{" + v + "\\}$");
     }
     std::string s;
@@ -195,7 +200,9 @@ class Writer {
     if (st_.criteria.empty()) return "";
     const auto& first = st_.criteria.front();
     const std::size_t n = first.grid.positions_deg.size();
-    std::string s = say(L_, "prog.table_intro", n, noun(L_, "position.gen", n), counts_tex(first.counts)) + "\n";
+    std::string s = say(L_, "prog.table_intro", n, noun(L_, "position.gen", n), counts_tex(first.counts),
+                        count(L_, "position.gen", n, true)) +
+                    "\n";
     s += "\\begin{center}\\small\\begin{tabular}{ll" + std::string(interest_columns(), 'r') + "r}\\toprule\n";
     s += tr(L_, "prog.criterion") + " & " + tr(L_, "prog.program") + std_header() + " & " + tr(L_, "prog.bound") +
          "\\\\\\midrule\n";
@@ -234,7 +241,7 @@ class Writer {
       s += std::to_string(i + 1);
       for (const auto& p : programs) {
         if (i < p.rows.size()) {
-          for (double d : p.rows[i].angles_deg) s += " & " + degrees_text(d);
+          for (double d : p.rows[i].angles_deg) s += " & " + degrees(d);
           s += " & " + (p.rows[i].repeat > 1 ? std::to_string(p.rows[i].repeat) : std::string());
         } else {
           s += std::string(na + 1, '&');
@@ -285,9 +292,10 @@ class Writer {
       s += std::to_string(r.positions) + " & " + grid_values(r.grid) + " & " +
            (r.equal.estimable ? ratio(r.equal_vs_grid) : tr(L_, "prog.rank_lost")) + "\\\\\n";
     s += "\\bottomrule\\end{tabular}\\end{center}\n";
-    s += say(L_, "prog.approximate", fmt::format("{:.8f}", st_.comparison.approximate.efficiency_bound),
+    s += say(L_, "prog.approximate", decimal_comma(L_, fmt::format("{:.8f}", st_.comparison.approximate.efficiency_bound)),
              st_.comparison.approximate.support.size(),
-             noun(L_, "support point.acc", st_.comparison.approximate.support.size())) +
+             noun(L_, "support point.acc", st_.comparison.approximate.support.size()),
+             count(L_, "support point.acc", st_.comparison.approximate.support.size(), true)) +
          "\n";
     return s;
   }
@@ -306,7 +314,8 @@ class Writer {
     s += "\\begin{groupplot}[group style={group size=" + std::to_string(cols) + " by " + std::to_string(plot_rows) +
          ", horizontal sep=1.25cm, vertical sep=1.7cm}, width=0.32\\linewidth, height=0.27\\linewidth, xtick={" + ticks +
          "}, xlabel={$N$}, tick label style={font=\\scriptsize}, label style={font=\\small}, title style={font=\\small}, "
-         "scaled y ticks=base 10:3, every axis plot/.append style={thick, mark size=1.6pt}]\n";
+         "scaled y ticks=base 10:3, every axis plot/.append style={thick, mark size=1.6pt}" +
+         (L_ == Lang::Ru ? ", /pgf/number format/use comma" : "") + "]\n";
     const auto series = [&](const ExactDesign numeric::ComparisonRow::*which, std::size_t i, const std::string& style) {
       std::string coords;
       for (const auto& r : rows) {

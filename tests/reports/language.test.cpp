@@ -34,7 +34,19 @@ TEST_CASE("small counts in words, in the noun's gender", "[reports][language]") 
   CHECK(count(Lang::Ru, "block", 1, true) == "один блок");
   CHECK(count(Lang::Ru, "position", 1, true) == "одно положение");
   CHECK(count(Lang::Ru, "combination", 2, true) == "две комбинации");
+  CHECK(count(Lang::Ru, "block", 10, true) == "десять блоков");
   CHECK(count(Lang::Ru, "block", 12, true) == "12 блоков");
+  CHECK(count(Lang::En, "block", 10, true) == "10 blocks");
+  // The numeral takes the case of the noun's key.
+  CHECK(count(Lang::Ru, "distinct value.gen", 3, true) == "трёх различных значений");
+  CHECK(count(Lang::Ru, "distinct value.gen", 1, true) == "одного различного значения");
+  CHECK(count(Lang::Ru, "value.prep", 2, true) == "двух значениях");
+  CHECK(count(Lang::Ru, "value.prep", 1, true) == "одном значении");
+  CHECK(count(Lang::Ru, "function.acc", 3, true) == "три линейно независимые функции");
+  CHECK(count(Lang::Ru, "function.acc", 1, true) == "одну линейно независимую функцию");
+  CHECK(count(Lang::Ru, "function.acc", 5, true) == "пять линейно независимых функций");
+  CHECK(count(Lang::Ru, "random start.gen", 1, true) == "одной случайной начальной программы");
+  CHECK(count(Lang::Ru, "support point.acc", 4, true) == "четыре точки спектра плана");
   CHECK(count(Lang::En, "block", 2, true) == "two blocks");
   CHECK(count(Lang::En, "block", 1, true) == "one block");
   CHECK(label(Lang::Ru, "parameters", 1) == "параметр");
@@ -61,6 +73,20 @@ TEST_CASE("check figures translated with agreeing nouns", "[reports][language]")
         "ранг 5 там, где множитель равен нулю (символьный 5), в общем положении 7; точка найдена бисекцией (ранг "
         "приводится, но не сравнивается)");
   CHECK(check_detail(Lang::Ru, "SVD rank 8 of 40 random positions (symbolic 8), sigma_min/sigma_max = 0.1") ==
-        "ранг по SVD 8 в 40 случайных положениях (символьный 8), sigma_min/sigma_max = 0.1");
+        "ранг по сингулярному разложению 8 в 40 случайных положениях (символьный 8), sigma_min/sigma_max = 0.1");
   CHECK(check_detail(Lang::En, "1 direction, max 0") == "1 direction, max 0");
+}
+
+TEST_CASE("numbers with the decimal comma in Russian", "[reports][language]") {
+  CHECK(decimal_comma(Lang::Ru, "0.01") == "0{,}01");
+  CHECK(decimal_comma(Lang::Ru, "\\{0.00,\\ 120.50\\}") == "\\{0{,}00,\\ 120{,}50\\}");
+  CHECK(decimal_comma(Lang::Ru, "v1.2 and 3, 4.") == "v1.2 and 3, 4.");  // names and sentences stay
+  CHECK(decimal_comma(Lang::En, "0.01") == "0.01");
+  CHECK(numbers_tex(Lang::Ru, "max = 1.5e-07, cond 3e+03") ==
+        "max = $1{,}5\\cdot 10^{-7}$, cond $3\\cdot 10^{3}$");
+  CHECK(numbers_tex(Lang::Ru, "\\sigma = 2.5e-05", true) == "\\sigma = 2{,}5\\cdot 10^{-5}");
+  CHECK(numbers_tex(Lang::Ru, "the 2x2 grid, x1e3") == "the 2x2 grid, x1e3");
+  CHECK(numbers_tex(Lang::En, "1.5e-07") == "1.5e-07");
+  CHECK(std::string(number_separator(Lang::Ru)) == ";\\ ");
+  CHECK(std::string(number_separator(Lang::En)) == ",\\ ");
 }

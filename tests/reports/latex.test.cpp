@@ -140,7 +140,9 @@ TEST_CASE("the seed report compiles to PDF in English and Russian", "[reports][l
     } else {
       CHECK_THAT(text, Catch::Contains("Ранг равен 8 из 10"));
       CHECK_THAT(text, Catch::Contains("Идентифицируемость"));
-      CHECK_THAT(text, Catch::Contains("не менее 3 различных значений"));
+      CHECK_THAT(text, Catch::Contains("не менее трёх различных значений"));
+      CHECK_THAT(text, Catch::Contains("Канал Y ДНГ БИНС на двухосном стенде"));
+      CHECK_THAT(text, Catch::Contains("азимутальная выставка стенда"));
       CHECK_THAT(text, Catch::Contains("распадается на два блока"));
       CHECK_THAT(text, Catch::Contains("Наложение частот на равномерных значениях"));
       CHECK_THAT(text, Catch::Contains("Оптимальные программы из 18 положений"));
@@ -204,8 +206,8 @@ TEST_CASE("LaTeX: singular and Russian plural forms in real outputs", "[reports]
   CHECK(ru.find("Задача образует один блок:") != std::string::npos);
   CHECK(ru.find("Ненаблюдаемое направление (базис") != std::string::npos);
   CHECK(ru.find("Идентифицируемая комбинация параметров") != std::string::npos);
-  CHECK(ru.find("$t$: не менее $2$ различных значений") != std::string::npos);
-  CHECK(ru.find("слагаемые несут $2$ линейно независимые функции только угла $t$") != std::string::npos);
+  CHECK(ru.find("$t$: не менее двух различных значений") != std::string::npos);
+  CHECK(ru.find("слагаемые содержат две линейно независимые функции только угла $t$") != std::string::npos);
   CHECK(ru.find("1 направление, max") != std::string::npos);
   CHECK(ru.find("1 комбинация, max") != std::string::npos);
   CHECK(ru.find("при 1 значении вместо 2") != std::string::npos);
@@ -219,4 +221,63 @@ TEST_CASE("LaTeX: blocks counted in words", "[reports][latex]") {
   o.lang = reports::Lang::Ru;
   CHECK(reports::analysis_latex(a, nullptr, o).find("Задача распадается на три блока:") != std::string::npos);
   CHECK(reports::analysis_latex(a, nullptr).find("The model decomposes into three blocks:") != std::string::npos);
+}
+
+namespace {
+
+bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+}  // namespace
+
+TEST_CASE("LaTeX: the Russian report of the seed speaks the field's language", "[reports][latex]") {
+  const symbolic::Model& m = testing::seed_model();
+  const symbolic::Analysis a = symbolic::analyze(m);
+  const auto checks = numeric::check_analysis(a, m.constant_values());
+  symbolic::AnalysisOptions ao;
+  ao.fix["A"] = 90;
+  ao.conditions = false;
+  const symbolic::Analysis at90 = symbolic::analyze(m, ao);
+  const numeric::Evaluator ev(a.problem, m.constant_values(), {{"A", 90}});
+  const auto spacing = numeric::equal_spacing_rules(a, ev, {0.01});
+  numeric::StudyRequest request;
+  request.step_deg = 10;
+  request.exchange = {1, 1};
+  const auto study = numeric::program_study(at90, m.constant_values(), request);
+  reports::LatexOptions o;
+  o.lang = reports::Lang::Ru;
+  o.explain = true;
+  o.spacing = &spacing;
+  o.spacing_fixed_deg = {{"A", 90}};
+  o.extra.push_back(reports::programs_section(study, o));
+  const std::string ru = reports::analysis_latex(a, &checks, o);
+  INFO(ru);
+  // The terms of the field, from the model's Russian texts and the report's own.
+  for (const char* term : {"ДНГ", "БИНС", "ухода", "азимутальная выставка", "перекос", "погрешности стенда",
+                           "целевые", "мешающие", "Известная составляющая", "начальное значение генератора",
+                           "с плавающей запятой", "функцией дисперсии", "точек спектра плана",
+                           "Канал Y ДНГ БИНС на двухосном стенде с горизонтальной внешней осью",
+                           "поворот вокруг внутренней оси стенда", "широта места"}) {
+    INFO(term);
+    CHECK(has(ru, term));
+  }
+  // Phrasings a reader rejected, and English left in the Russian text.
+  for (const char* phrase : {"зерно", "в плавающей точке", "с плавающей точкой", "функция чувствительности",
+                             "функцией чувствительности", "НЕ показан", "блок(а", "(а/ов)", "(ов)", "оцениваем",
+                             "Известное слагаемое", "точки носителя", "точек носителя", "несут",
+                             "слагаемые не зависящие", "не менее $", "rotation about", "Earth rate",
+                             "latitude", "DTG channel", "drift coefficients"}) {
+    INFO(phrase);
+    CHECK_FALSE(has(ru, phrase));
+  }
+  // Small counts in words, in the case the sentence governs; participial phrases in commas.
+  CHECK(has(ru, "Задача распадается на два блока"));
+  CHECK(has(ru, "не менее трёх различных значений"));
+  CHECK(has(ru, "слагаемые, не зависящие от $\\alpha_1$, содержат три линейно независимые функции"));
+  CHECK(has(ru, "слагаемые при $\\sin\\alpha_2$ содержат три линейно независимые функции"));
+  // Decimal commas: the noise, the witness grids, the efficiencies.
+  CHECK(has(ru, "\\sigma = 0{,}01"));
+  CHECK_FALSE(has(ru, "\\sigma = 0.01"));
+  CHECK(has(ru, "0{,}00;\\ "));
+  CHECK_FALSE(has(ru, "0.00,\\ "));
+  CHECK(has(ru, "/pgf/number format/use comma"));
 }
