@@ -32,3 +32,5 @@ models=("$build"/bench/models/seed-x{1,2,4,8,16,32}.yaml "$build/bench/models/st
   --benchmark_out="$build/bench/stages.json" --benchmark_out_format=json "${models[@]}"
 "$py" bench/measure.py --build "$build" --runs "$runs" --stages "$build/bench/stages.json" \
   --peer-timeout "${PEER_TIMEOUT:-300}" $( ((quick)) && echo --quick ) --readme bench/README.md
+# design, --compare and the PDF report of every shipped model (appended to the README).
+"$py" bench/shipped.py --build "$build" --runs "$( ((quick)) && echo 1 || echo 3 )" --readme bench/README.md

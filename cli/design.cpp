@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <ostream>
 
@@ -103,10 +104,11 @@ int run_design(const DesignOptions& o, std::ostream& out) {
 
   std::vector<std::string> by_invariance;
   const symbolic::Analysis a = analysis_with_fixed_angles(model, fix, by_invariance);
-  // Three-axis stands have a cube of candidates: the default step keeps their number within
-  // a budget (2 million numbers, the seed's 1 deg step holds 1 million).
+  // Three-axis stands have a cube of candidates, multi-channel models many rows per
+  // candidate: the default step keeps the solver's work within a budget.
   const bool chosen = std::isnan(o.step);
-  const double step = chosen ? numeric::modest_step(a, 1, numeric::kDefaultCandidateEntries) : o.step;
+  const std::size_t rank = std::max<std::size_t>(1, a.identifiability.rank);
+  const double step = chosen ? numeric::modest_step(a, 1, numeric::kDefaultDesignWork / rank) : o.step;
   numeric::DesignSetup setup = numeric::design_setup(a, model.constant_values(set), kind, step);
   setup.step_chosen = chosen;
   setup.fixed_by_invariance = by_invariance;

@@ -93,8 +93,10 @@ struct DesignSetup {
 
 /// Limits the candidate set to keep memory bounded (candidates x channels x r doubles).
 constexpr std::size_t kMaxCandidateEntries = 24u << 20;
-/// The candidate budget of the default step of `design` (modest_step).
-constexpr std::size_t kDefaultCandidateEntries = 2000000;
+/// The budget of the default step of `design`: candidates x channels x r^2 (the work of
+/// one sweep of the approximate solver's sensitivities), 1e7: the seed's 1 deg step,
+/// 5 deg for the accelerometer triad (3 channels, 18 coordinates).
+constexpr std::size_t kDefaultDesignWork = 10000000;
 
 /// Builds the setup. `constants` as from Model::constant_values. Throws InputError when
 /// the analysis leaves a fixed angle symbolic, the step is bad, the candidate set is too
