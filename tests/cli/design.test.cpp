@@ -296,12 +296,16 @@ TEST_CASE("design: a Ds program may leave the nuisance parameters undetermined",
   CHECK(j["special_values"][1]["deg"].get<double>() == 325.75);
   CHECK(j["measurements"] == 6);
   CHECK(j["estimable"] == true);
-  // w0's standard deviation is that of the mean of six measurements, within 1 %.
+  // w0's standard deviation is nearly that of the mean of six measurements: the Ds optimum
+  // gives up about 1 % of it for the other coefficients (the exchange ends within 0.01 of
+  // the best value found, 48.84, and its w0 std within 1.0-1.1 % of sigma/sqrt(6), by
+  // compiler and start).
   const double sigma = 0.01;
   REQUIRE(j["parameters"][0]["name"] == "w0");
   const double w0 = j["parameters"][0]["std"].get<double>();
-  CHECK(w0 <= 1.01 * sigma / std::sqrt(6.0));
+  CHECK(w0 <= 1.02 * sigma / std::sqrt(6.0));
   CHECK(w0 >= sigma / std::sqrt(6.0) * (1 - 1e-9));
+  const double value = j["value"].get<double>();
   for (const auto& p : j["positions"]) {
     const double a2 = p["alpha2"].get<double>();
     CHECK((a2 == 145.75 || a2 == 325.75));
@@ -320,6 +324,16 @@ TEST_CASE("design: a Ds program may leave the nuisance parameters undetermined",
   const json g = json::parse(slurp(o.json));
   CHECK(g["estimable"] == true);
   CHECK(g["design_space"]["values"]["alpha2"] == json::array({145.75, 325.75}));
+
+  // The program of the invariance argument: alpha1 = 0, 120, 240 at both values (a 120 deg
+  // step leaves the search no other choice). w0 is exactly the mean of the six measurements;
+  // the Ds design beats it on the criterion.
+  o.step = 120;
+  REQUIRE(cli::run_design(o, text) == cli::kOk);
+  const json hand = json::parse(slurp(o.json));
+  CHECK(hand["design_space"]["values"]["alpha1"] == json::array({0, 120, 240}));
+  CHECK(hand["parameters"][0]["std"].get<double>() == Approx(sigma / std::sqrt(6.0)).epsilon(1e-9));
+  CHECK(value > hand["value"].get<double>());
 }
 
 // A three-axis stand has a cube of candidates: the default step is chosen by a budget.
