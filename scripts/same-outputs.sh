@@ -6,7 +6,7 @@
 #   bash scripts/same-outputs.sh build/cli/harmonid build/cli/harmonid build/cli/harmonid
 #   bash scripts/same-outputs.sh build/cli/harmonid build-sanitize/cli/harmonid
 set -euo pipefail
-#   bash scripts/same-outputs.sh --skip 'design*' build/cli/harmonid build-sanitize/cli/harmonid
+#   bash scripts/same-outputs.sh --skip 'design*' --skip 'report*' build/cli/harmonid build-sanitize/cli/harmonid
 #
 # --skip GLOB leaves out of the comparison the files whose names match GLOB (diff -x).
 skip=()

@@ -21,13 +21,15 @@ cmake --build build-sanitize -j"$(nproc)"
 ctest --test-dir build-sanitize --output-on-failure -j"$(nproc)" --timeout 1500
 # The two compilers' builds print and write the same bytes: no order of GiNaC's, no
 # floating-point evaluation order and no standard-library random distribution reaches the
-# output. CI (.ci/run) has built build/ with gcc before. The design searches are left out:
-# their exchange steps choose among candidates whose criterion values tie to the last bits,
-# and the two compilers' code does not round those alike, so they may end in different
-# programs of the same efficiency to about 1e-7 (each build alone repeats its own exactly:
-# the outputs.reproducible test).
+# output. CI (.ci/run) has built build/ with gcc before. The design searches are left out,
+# with the reports whose optimal-programs section they fill: their exchange steps (and the
+# approximate solver's, near the boundary where the nuisance parameters drop out) choose
+# among candidates whose criterion values tie to the last bits, and the two compilers' code
+# does not round those alike, so they may end in different programs: on the reports' coarse
+# 10 deg step with 2 starts, of efficiency bounds up to 0.6 % apart (each build alone
+# repeats its own exactly: the outputs.reproducible test).
 if [[ -x build/cli/harmonid ]]; then
-  bash scripts/same-outputs.sh --skip 'design*' build/cli/harmonid build-sanitize/cli/harmonid
+  bash scripts/same-outputs.sh --skip 'design*' --skip 'report*' build/cli/harmonid build-sanitize/cli/harmonid
 else
   echo "sanitize.sh: no gcc build in build/ to compare the outputs with (bash scripts/test.sh makes it)" >&2
 fi
