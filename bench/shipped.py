@@ -10,7 +10,7 @@ Each model's design is a free program of 18 positions at the command's default s
 criterion Ds), `--compare` the comparative study, and the report the PDF in English
 (TeX included). A model with a fixed angle that has no invariance value gets --fix A=90.
 Figures are medians of --runs runs in this invocation: wall time, CPU time (user + system
-of the child) and the targets of the design issue: design <= 2 s, --compare <= 3 s,
+of the child), against the targets: design <= 2 s, --compare <= 3 s,
 report <= 5 s.
 """
 import argparse
