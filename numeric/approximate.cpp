@@ -221,11 +221,9 @@ class Solver {
     // (bound_at). On the seed at A = 90, R = 1e-4 costs 2e-4 of the certificate; 1e-5 is
     // 20 times slower.
     if (o.nuisance_ridge > 0 && crit.kind != CriterionKind::D && !crit.nuisance().empty()) {
-      mean_ = Eigen::MatrixXd::Zero(r_, r_);
-      for (std::size_t x = 0; x < n_; ++x) mean_ += c_.outer(x);
-      mean_ /= static_cast<double>(n_);
+      const Eigen::MatrixXd& mean = uniform_information();
       ridge_ = Eigen::MatrixXd::Zero(r_, r_);
-      for (Eigen::Index i : crit.nuisance()) ridge_(i, i) = o.nuisance_ridge * mean_(i, i);
+      for (Eigen::Index i : crit.nuisance()) ridge_(i, i) = o.nuisance_ridge * mean(i, i);
     }
     const Eigen::Index k = static_cast<Eigen::Index>(nuisance_.size());
     zk_.resize(r_), zl_.resize(r_), pk_.resize(r_), pl_.resize(r_);
@@ -258,7 +256,7 @@ class Solver {
   long exchanges_ = 0, since_refresh_ = 0;
   Eigen::VectorXd zk_, zl_, pk_, pl_, nk_, nl_, qk_, ql_, pki_, pli_, wp_;
   Criterion target_;  // E and minimax: what the A designs approach
-  Eigen::MatrixXd mean_;   // the uniform design's information, when needed
+  Eigen::MatrixXd mean_;   // uniform_information(), once computed
   Eigen::MatrixXd ridge_;  // the nuisance ridge R, or empty
 
   auto rows(std::size_t x) const {
@@ -267,6 +265,17 @@ class Solver {
   }
 
   double log_u(const Eigen::MatrixXd& m) const { return log_utility(crit_, m); }
+
+  // The information per measurement of the uniform design on every candidate, computed
+  // once when first needed.
+  const Eigen::MatrixXd& uniform_information() {
+    if (mean_.size() == 0) {
+      mean_ = Eigen::MatrixXd::Zero(r_, r_);
+      for (std::size_t x = 0; x < n_; ++x) mean_ += c_.outer(x);
+      mean_ /= static_cast<double>(n_);
+    }
+    return mean_;
+  }
 
   // A majorizing matrix near M. u is concave and positively homogeneous, so the
   // supergradient G at any positive definite N bounds every design: u(M') <= tr(G M').
@@ -277,14 +286,10 @@ class Solver {
   // invalid.
   Eigen::MatrixXd bound_at(const Criterion& c, const Eigen::MatrixXd& m) {
     if (utility(c, m) > 0) return bound_matrix(c, m);
-    if (mean_.size() == 0) {
-      mean_ = Eigen::MatrixXd::Zero(r_, r_);
-      for (std::size_t x = 0; x < n_; ++x) mean_ += c_.outer(x);
-      mean_ /= static_cast<double>(n_);
-    }
-    const double scale = m.trace() / std::max(mean_.trace(), 1e-300);
+    const Eigen::MatrixXd& mean = uniform_information();
+    const double scale = m.trace() / std::max(mean.trace(), 1e-300);
     for (double delta : {1e-12, 1e-10, 1e-8, 1e-6, 1e-4}) {
-      const Eigen::MatrixXd n = m + delta * scale * mean_;
+      const Eigen::MatrixXd n = m + delta * scale * mean;
       if (utility(c, n) > 0) return bound_matrix(c, n);
     }
     throw std::logic_error("approximate design: no positive definite information near the design");
@@ -786,7 +791,6 @@ class Solver {
     const Eigen::VectorXd d = sensitivities(c_, a.bound);
     Eigen::Index arg = 0;
     a.max_sensitivity = d.maxCoeff(&arg);
-
     a.argmax = static_cast<std::size_t>(arg);
     a.efficiency_bound = std::min(1.0, a.utility / a.max_sensitivity);
     return a;
@@ -804,9 +808,7 @@ double efficiency_bound(const ApproximateDesign& a, const Eigen::MatrixXd& m) {
   // The bound u(N) <= tr(G N) holds for a singular N too (u(N) <= u(N + delta I) <=
   // tr(G N) + delta tr G for every delta > 0): a design that leaves nuisance parameters
   // undetermined is certified by its utility on the interest.
-  Criterion c = a.criterion;
-  c.strict = false;
-  return std::min(1.0, utility(c, m) / a.max_sensitivity);
+  return std::min(1.0, utility(loose(a.criterion), m) / a.max_sensitivity);
 }
 
 }  // namespace harmonid::numeric

@@ -114,30 +114,22 @@ bool log_det_checked(const Eigen::MatrixXd& m, double& ld) {
   return true;
 }
 
-// The utility of a singular M from the interest covariance V alone.
-bool general_log_utility(const Criterion& c, const Eigen::MatrixXd& m, double& lu) {
-  Eigen::MatrixXd v;
-  if (!general_interest(c, m, v)) return false;
-  if (c.kind == CriterionKind::Ds) {
-    bool ok = false;
-    const double ldv = log_det_spd(v, ok);
-    if (!ok) return false;
-    lu = -ldv / static_cast<double>(c.s());
-    return std::isfinite(lu);
-  }
-  return false;
-}
-
 bool log_utility_of(const Criterion& c, const Eigen::MatrixXd& m_given, double& lu) {
   const Eigen::MatrixXd m = without_rounding(c, m_given);
   Eigen::MatrixXd x, v;
   double ld = 0;
   // D and Ds need determinants only: the fast path of the exchange algorithms.
   if (c.kind == CriterionKind::D || c.kind == CriterionKind::Ds) {
-    if (!log_det_checked(m, ld)) return c.kind == CriterionKind::Ds && !c.strict && general_log_utility(c, m, lu);
+    if (!log_det_checked(m, ld)) {
+      // A singular M whose interest is estimable: Ds is -log det V / s.
+      if (c.kind == CriterionKind::D || c.strict || !general_interest(c, m, v)) return false;
+      bool ok = false;
+      lu = -log_det_spd(v, ok) / static_cast<double>(c.s());
+      return ok && std::isfinite(lu);
+    }
   } else if (!solve_interest(c, m, x, v, &ld)) {
     // A, E and minimax need V only: a singular M whose interest is estimable has one.
-    if (c.kind == CriterionKind::D || c.strict || !general_interest(c, m, v)) return false;
+    if (c.strict || !general_interest(c, m, v)) return false;
   }
   switch (c.kind) {
     case CriterionKind::D:
