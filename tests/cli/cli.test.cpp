@@ -1,9 +1,6 @@
 // The harmonid command run as a user runs it: exit statuses, messages on stderr, and the
 // files and JSON it writes (docs/cli.md, "Exit status").
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <atomic>
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
@@ -14,6 +11,7 @@
 
 #include "cli/analyze.h"
 #include "cli/common.h"
+#include "fixtures/command.h"
 #include "symbolic/errors.h"
 
 namespace {
@@ -22,84 +20,12 @@ namespace fs = std::filesystem;
 
 const std::string kSeedPath = HARMONID_TEST_MODELS "/dtg-horizontal-stand.yaml";
 
-// A temporary directory, removed with everything in it at the end of the test.
-class TempDir {
- public:
-  TempDir() {
-    static std::atomic<int> counter{0};
-    path_ = fs::temp_directory_path() /
-            ("harmonid-cli-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const std::string p = file(name);
-    std::ofstream out(p, std::ios::binary);
-    out << text;
-    return p;
-  }
-  std::size_t entries() const {
-    const auto n = std::distance(fs::directory_iterator(path_), fs::directory_iterator{});
-    return static_cast<std::size_t>(n);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-struct Run {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
-// Runs `harmonid ARGS` (ARGS already quoted for the shell) with the shipped models.
-Run run_harmonid(const std::string& args) {
-  const TempDir tmp;
-  const std::string out = tmp.file("stdout"), err = tmp.file("stderr");
-  const std::string command = "HARMONID_MODELS=" + quoted(HARMONID_TEST_MODELS) + " " +
-                              quoted(HARMONID_EXECUTABLE) + " " + args + " >" + quoted(out) +
-                              " 2>" + quoted(err) + " </dev/null";
-  const int rc = std::system(command.c_str());
-  Run r;
-  r.status = rc != -1 && WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-  r.out = read_file(out);
-  r.err = read_file(err);
-  return r;
-}
-
-// A bad-input failure: status 2, nothing on stdout, one line on stderr holding `fragment`.
-void expect_bad_input(const Run& r, const std::string& fragment) {
-  INFO("stderr: " << r.err);
-  CHECK(r.status == 2);
-  CHECK(r.out.empty());
-  CHECK_THAT(r.err, Catch::StartsWith("harmonid: "));
-  CHECK_THAT(r.err, Catch::Contains(fragment));
-  REQUIRE_FALSE(r.err.empty());
-  CHECK(r.err.find('\n') == r.err.size() - 1);
-}
+using harmonid::testing::expect_bad_input;
+using harmonid::testing::quoted;
+using harmonid::testing::read_file;
+using harmonid::testing::Run;
+using harmonid::testing::run_harmonid;
+using harmonid::testing::TempDir;
 
 const std::string kSmallModel =
     "name: small\n"

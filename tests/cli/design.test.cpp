@@ -2,8 +2,6 @@
 
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -12,6 +10,7 @@
 #include <sstream>
 
 #include "cli/common.h"
+#include "fixtures/command.h"
 #include "fixtures/models.h"
 #include "numeric/design.h"
 #include "numeric/program.h"
@@ -22,44 +21,10 @@ using nlohmann::json;
 
 namespace {
 
-struct Scratch {
-  std::filesystem::path path;
-  Scratch() {
-    static int counter = 0;
-    path = std::filesystem::temp_directory_path() /
-           ("harmonid-design-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    std::filesystem::create_directories(path);
-  }
-  ~Scratch() {
-    std::error_code ec;
-    std::filesystem::remove_all(path, ec);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct Run {
-  int status = -1;
-  std::string out, err;
-};
-
-Run run_harmonid(const std::string& args) {
-  Scratch dir;
-  const std::string so = dir.file("out"), se = dir.file("err");
-  const std::string cmd = std::string(HARMONID_EXECUTABLE) + " " + args + " >" + so + " 2>" + se;
-  const int status = std::system(cmd.c_str());
-  Run r;
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(so);
-  r.err = slurp(se);
-  return r;
-}
+using testing::read_file;
+using testing::Run;
+using testing::run_harmonid;
+using testing::TempDir;
 
 cli::DesignOptions seed_options() {
   cli::DesignOptions o;
@@ -75,7 +40,7 @@ bool has(const std::string& text, const std::string& part) { return text.find(pa
 }  // namespace
 
 TEST_CASE("design: a 3x6 grid as JSON with the keys of the interface", "[cli][design]") {
-  Scratch dir;
+  TempDir dir;
   cli::DesignOptions o = seed_options();
   o.grid = {"alpha1=3", "alpha2=6"};
   o.json = dir.file("d.json");
@@ -83,7 +48,7 @@ TEST_CASE("design: a 3x6 grid as JSON with the keys of the interface", "[cli][de
   std::ostringstream text;
   REQUIRE(cli::run_design(o, text) == cli::kOk);
   CHECK(has(text.str(), "Certified efficiency bound"));
-  const nlohmann::ordered_json j = nlohmann::ordered_json::parse(slurp(o.json));
+  const nlohmann::ordered_json j = nlohmann::ordered_json::parse(read_file(o.json));
   std::vector<std::string> keys;
   for (auto it = j.begin(); it != j.end(); ++it) keys.push_back(it.key());
   const std::vector<std::string> head{"criterion", "positions", "parameters", "value", "efficiency_bound"};
@@ -127,17 +92,17 @@ TEST_CASE("design: a 3x6 grid as JSON with the keys of the interface", "[cli][de
 }
 
 TEST_CASE("design: free programs, the same output for the same seed", "[cli][design]") {
-  Scratch dir;
+  TempDir dir;
   cli::DesignOptions o = seed_options();
   o.positions = 12;
   o.criterion = "D";
   o.json = dir.file("a.json");
   std::ostringstream text;
   REQUIRE(cli::run_design(o, text) == cli::kOk);
-  const std::string first = slurp(o.json);
+  const std::string first = read_file(o.json);
   o.json = dir.file("b.json");
   REQUIRE(cli::run_design(o, text) == cli::kOk);
-  CHECK(slurp(o.json) == first);
+  CHECK(read_file(o.json) == first);
   const json j = json::parse(first);
   CHECK(j["criterion"] == "D");
   CHECK(j["design_space"]["kind"] == "free");
@@ -156,10 +121,10 @@ TEST_CASE("design: a fixed angle without --fix takes its invariance value", "[cl
   o.json = "-";
   std::ostringstream text;
   // The JSON goes to standard output; the text stream stays empty.
-  Scratch dir;
+  TempDir dir;
   o.json = dir.file("inv.json");
   REQUIRE(cli::run_design(o, text) == cli::kOk);
-  const json j = json::parse(slurp(o.json));
+  const json j = json::parse(read_file(o.json));
   CHECK(j["fixed"]["A"] == 90);
   CHECK(j["fixed_by_invariance"] == json::array({"A"}));
   CHECK(has(text.str(), "an invariance value"));
@@ -167,7 +132,7 @@ TEST_CASE("design: a fixed angle without --fix takes its invariance value", "[cl
 
 TEST_CASE("design --compare: grids, free programs and equally spaced grids side by side",
           "[cli][design]") {
-  Scratch dir;
+  TempDir dir;
   cli::DesignOptions o = seed_options();
   o.compare = true;
   o.criterion = "D";
@@ -177,7 +142,7 @@ TEST_CASE("design --compare: grids, free programs and equally spaced grids side 
   std::ostringstream text;
   REQUIRE(cli::run_design(o, text) == cli::kOk);
   CHECK(has(text.str(), "Equally spaced grids"));
-  const json j = json::parse(slurp(o.json));
+  const json j = json::parse(read_file(o.json));
   REQUIRE(j["rows"].size() == 4);
   const std::vector<int> sizes{9, 12, 15, 18};
   for (std::size_t i = 0; i < 4; ++i) {
@@ -227,20 +192,20 @@ TEST_CASE("design: bad input is exit status 2 with a one-line message", "[cli][d
 }
 
 TEST_CASE("design: the executable writes the program CSV and JSON to standard output", "[cli][design]") {
-  Scratch dir;
+  TempDir dir;
   const Run r = run_harmonid("design dtg-horizontal-stand --fix A=90 --step 10 --starts 2 --positions 10 --out " +
                              dir.file("p.csv") + " --json -");
   INFO(r.err);
   REQUIRE(r.status == 0);
   const json j = json::parse(r.out);
   CHECK(j["measurements"] == 10);
-  const std::string csv = slurp(dir.file("p.csv"));
+  const std::string csv = read_file(dir.file("p.csv"));
   CHECK(csv.rfind("alpha1,alpha2,A", 0) == 0);
 }
 
 // Each position measures every channel: an accelerometer triad's position gives three rows.
 TEST_CASE("design: a multi-channel model counts every channel of a position", "[cli][design]") {
-  Scratch dir;
+  TempDir dir;
   cli::DesignOptions o;
   o.model = testing::shipped_model_path("accelerometer-triad-six-position");
   o.step = 15;
@@ -251,7 +216,7 @@ TEST_CASE("design: a multi-channel model counts every channel of a position", "[
   o.out = dir.file("p.csv");
   std::ostringstream text;
   REQUIRE(cli::run_design(o, text) == cli::kOk);
-  const json j = json::parse(slurp(o.json));
+  const json j = json::parse(read_file(o.json));
   CHECK(j["measurements"] == 6);
   CHECK(j["estimable"] == true);
   CHECK(j["efficiency_bound"].get<double>() > 0);
@@ -271,8 +236,8 @@ TEST_CASE("design: a multi-channel model counts every channel of a position", "[
   o.grid = {"alpha1=2", "alpha2=5"};
   o.out.clear();
   REQUIRE(cli::run_design(o, text) == cli::kOk);
-  CHECK(json::parse(slurp(o.json))["measurements"] == 10);
-  CHECK(json::parse(slurp(o.json))["estimable"] == true);
+  CHECK(json::parse(read_file(o.json))["measurements"] == 10);
+  CHECK(json::parse(read_file(o.json))["estimable"] == true);
 }
 
 // At A = 90 every stand-error regressor carries U_L sin(alpha2) + U_N cos(alpha2), which
@@ -280,7 +245,7 @@ TEST_CASE("design: a multi-channel model counts every channel of a position", "[
 // axis). Six positions there identify all five drift coefficients; the nuisance parameters
 // are not estimable and need not be (Ds).
 TEST_CASE("design: a Ds program may leave the nuisance parameters undetermined", "[cli][design]") {
-  Scratch dir;
+  TempDir dir;
   cli::DesignOptions o = seed_options();
   o.positions = 6;
   o.criterion = "Ds";
@@ -290,7 +255,7 @@ TEST_CASE("design: a Ds program may leave the nuisance parameters undetermined",
   REQUIRE(cli::run_design(o, text) == cli::kOk);
   INFO(text.str());
   CHECK(has(text.str(), "alpha2 = 145.75"));
-  const json j = json::parse(slurp(o.json));
+  const json j = json::parse(read_file(o.json));
   REQUIRE(j["special_values"].size() == 2);
   CHECK(j["special_values"][0]["deg"].get<double>() == 145.75);
   CHECK(j["special_values"][1]["deg"].get<double>() == 325.75);
@@ -321,7 +286,7 @@ TEST_CASE("design: a Ds program may leave the nuisance parameters undetermined",
   o.grid = {"alpha1=3", "alpha2=2"};
   o.out.clear();
   REQUIRE(cli::run_design(o, text) == cli::kOk);
-  const json g = json::parse(slurp(o.json));
+  const json g = json::parse(read_file(o.json));
   CHECK(g["estimable"] == true);
   CHECK(g["design_space"]["values"]["alpha2"] == json::array({145.75, 325.75}));
 
@@ -330,7 +295,7 @@ TEST_CASE("design: a Ds program may leave the nuisance parameters undetermined",
   // the Ds design beats it on the criterion.
   o.step = 120;
   REQUIRE(cli::run_design(o, text) == cli::kOk);
-  const json hand = json::parse(slurp(o.json));
+  const json hand = json::parse(read_file(o.json));
   CHECK(hand["design_space"]["values"]["alpha1"] == json::array({0, 120, 240}));
   CHECK(hand["parameters"][0]["std"].get<double>() == Approx(sigma / std::sqrt(6.0)).epsilon(1e-9));
   CHECK(value > hand["value"].get<double>());

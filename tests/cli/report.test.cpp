@@ -2,8 +2,6 @@
 
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -12,6 +10,7 @@
 #include <sstream>
 
 #include "cli/common.h"
+#include "fixtures/command.h"
 #include "symbolic/errors.h"
 
 using namespace harmonid;
@@ -19,30 +18,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Scratch {
-  fs::path path;
-  Scratch() {
-    static int counter = 0;
-    path = fs::temp_directory_path() / ("harmonid-report-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    fs::create_directories(path);
-  }
-  ~Scratch() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using harmonid::testing::read_file;
+using harmonid::testing::TempDir;
 
 bool has(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
 
-cli::ReportOptions seed_options(const Scratch& dir, const std::string& name) {
+cli::ReportOptions seed_options(const TempDir& dir, const std::string& name) {
   cli::ReportOptions o;
   o.model = "dtg-horizontal-stand";
   o.output = dir.file(name);
@@ -54,11 +35,11 @@ cli::ReportOptions seed_options(const Scratch& dir, const std::string& name) {
 }  // namespace
 
 TEST_CASE("report: the seed's LaTeX with the aliasing rules and the optimal programs", "[cli][report]") {
-  Scratch dir;
+  TempDir dir;
   const cli::ReportOptions o = seed_options(dir, "seed.tex");
   std::ostringstream out;
   REQUIRE(cli::run_report(o, out) == cli::kOk);
-  const std::string tex = slurp(o.output);
+  const std::string tex = read_file(o.output);
   CHECK(has(tex, "\\paragraph{Aliasing of equally spaced values.}"));
   CHECK(has(tex, "The figures are for $A = 90^\\circ$."));
   CHECK(has(tex, "\\section{Optimal programs}"));
@@ -72,20 +53,20 @@ TEST_CASE("report: the seed's LaTeX with the aliasing rules and the optimal prog
   none.programs = false;
   none.output = dir.file("none.tex");
   REQUIRE(cli::run_report(none, out) == cli::kOk);
-  const std::string without = slurp(none.output);
+  const std::string without = read_file(none.output);
   CHECK_FALSE(has(without, "\\section{Optimal programs}"));
   CHECK(has(without, "Aliasing of equally spaced values"));
 }
 
 TEST_CASE("report: the criteria asked for, at a given azimuth", "[cli][report]") {
-  Scratch dir;
+  TempDir dir;
   cli::ReportOptions o = seed_options(dir, "a.tex");
   o.fix = {"A=270"};
   o.criteria = {"A", "minimax"};
   o.lang = "ru";
   std::ostringstream out;
   REQUIRE(cli::run_report(o, out) == cli::kOk);
-  const std::string tex = slurp(o.output);
+  const std::string tex = read_file(o.output);
   CHECK(has(tex, "\\section{Оптимальные программы идентификации}"));
   CHECK(has(tex, "минимакс & "));
   CHECK(has(tex, "$A$ & "));
@@ -94,17 +75,12 @@ TEST_CASE("report: the criteria asked for, at a given azimuth", "[cli][report]")
 }
 
 TEST_CASE("report: bad options are exit status 2 and write nothing", "[cli][report]") {
-  Scratch dir;
+  TempDir dir;
   const std::string out = dir.file("r.tex");
   for (const std::string args : {"--criteria X", "--compare Q", "--step 400", "--step -2", "--starts -1", "--lang de"}) {
     INFO(args);
-    const std::string cmd = std::string(HARMONID_EXECUTABLE) + " report dtg-horizontal-stand " + args + " -o " + out +
-                            " >" + dir.file("o") + " 2>" + dir.file("e");
-    const int status = std::system(cmd.c_str());
-    CHECK(WIFEXITED(status));
-    CHECK(WEXITSTATUS(status) == 2);
-    const std::string err = slurp(dir.file("e"));
-    CHECK(std::count(err.begin(), err.end(), '\n') == 1);
+    harmonid::testing::expect_bad_input(
+        harmonid::testing::run_harmonid("report dtg-horizontal-stand " + args + " -o " + out), "");
     CHECK_FALSE(fs::exists(out));
   }
 }

@@ -1,7 +1,5 @@
 #include "cli/simulate.h"
 
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <cstdio>
@@ -11,6 +9,7 @@
 #include <sstream>
 
 #include "cli/common.h"
+#include "fixtures/command.h"
 #include "cli/estimate.h"
 #include "symbolic/errors.h"
 
@@ -23,30 +22,8 @@ const std::string kModels = HARMONID_TEST_MODELS;
 const std::string kProgram = kModels + "/programs/dtg-3x6.csv";
 const std::string kTruth = kModels + "/truth/dtg-horizontal-stand.yaml";
 
-struct TempDir {
-  std::filesystem::path path;
-  TempDir() {
-    path = std::filesystem::temp_directory_path() /
-           ("harmonid-sim-" + std::to_string(::getpid()) + "-" + std::to_string(counter()++));
-    std::filesystem::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path, ec);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-  static int& counter() {
-    static int c = 0;
-    return c;
-  }
-};
-
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using harmonid::testing::read_file;
+using harmonid::testing::TempDir;
 
 cli::SimulateOptions seed_options() {
   cli::SimulateOptions o;
@@ -66,14 +43,12 @@ const json& find(const json& list, const std::string& name) {
   return none;
 }
 
-// Runs the installed command line; returns the exit status, stdout in `out`, stderr in `err`.
-int run_command(const std::string& args, std::string& out, std::string& err, const TempDir& dir) {
-  const std::string so = dir.file("stdout"), se = dir.file("stderr");
-  const std::string cmd = std::string(HARMONID_EXECUTABLE) + " " + args + " >" + so + " 2>" + se;
-  const int status = std::system(cmd.c_str());
-  out = read(so);
-  err = read(se);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+// Runs the command line; returns the exit status, stdout in `out`, stderr in `err`.
+int run_command(const std::string& args, std::string& out, std::string& err) {
+  const harmonid::testing::Run r = harmonid::testing::run_harmonid(args);
+  out = r.out;
+  err = r.err;
+  return r.status;
 }
 
 }  // namespace
@@ -85,7 +60,7 @@ TEST_CASE("simulate writes its JSON and text", "[cli][simulate]") {
   o.seed = 17;
   std::ostringstream text;
   CHECK(cli::run_simulate(o, text) == cli::kOk);
-  const json j = json::parse(read(o.json));
+  const json j = json::parse(read_file(o.json));
   CHECK(j["model"] == "dtg-horizontal-stand");
   CHECK(j["fixed"]["A"] == 90);
   CHECK(j["trials"] == 200);
@@ -119,7 +94,7 @@ TEST_CASE("simulate at A = 60: hidden drift is a negative verdict, omission show
   o.json = dir.file("sim.json");
   std::ostringstream text2;
   CHECK(cli::run_simulate(o, text2) == cli::kOk);
-  const json j = json::parse(read(o.json));
+  const json j = json::parse(read_file(o.json));
   const json& w0 = find(j["parameters"], "w0");
   CHECK(w0["measures"] == "w0 - U_N/2*gP");
   CHECK(w0["predicted_bias"].get<double>() > 0);  // gP < 0 in the truth
@@ -144,7 +119,7 @@ TEST_CASE("simulate --write-data gives data that estimate reads back", "[cli][si
   e.json = dir.file("est.json");
   std::ostringstream etext;
   CHECK(cli::run_estimate(e, etext) == cli::kOk);
-  const json sim = json::parse(read(o.json)), est = json::parse(read(e.json));
+  const json sim = json::parse(read_file(o.json)), est = json::parse(read_file(e.json));
   CHECK(est["fixed"]["A"] == 90);  // written into the data file
   CHECK(est["dof"] == 10);
   CHECK(est["residuals"].size() == 18);
@@ -184,17 +159,17 @@ TEST_CASE("the command line: exit 2 with one line for bad input, JSON alone on '
   std::string out, err;
   CHECK(run_command("simulate dtg-horizontal-stand --program " + kProgram + " --truth " + bad +
                         " --fix A=90",
-                    out, err, dir) == 2);
+                    out, err) == 2);
   CHECK(err == "harmonid: " + bad + ":2:5: wX: 'fast' is not a number: unknown name 'fast'\n");
   CHECK(run_command("simulate dtg-horizontal-stand --program " + kProgram + " --truth " + kTruth +
                         " --fix A=90 --trials 20 --json -",
-                    out, err, dir) == 0);
+                    out, err) == 0);
   CHECK(json::parse(out)["trials"] == 20);
   CHECK(run_command("estimate dtg-horizontal-stand --program-data " + kModels +
                         "/programs/dtg-3x6-data.csv --json -",
-                    out, err, dir) == 0);
+                    out, err) == 0);
   CHECK(json::parse(out)["rank"] == 8);
-  CHECK(run_command("estimate dtg-horizontal-stand --program-data " + kProgram, out, err, dir) ==
+  CHECK(run_command("estimate dtg-horizontal-stand --program-data " + kProgram, out, err) ==
         2);
 }
 
@@ -214,5 +189,5 @@ TEST_CASE("the shipped data file is what its documented command writes", "[cli][
       if (line.empty() || line[0] != '#') out += line + "\n";
     return out;
   };
-  CHECK(body(read(o.write_data)) == body(read(kModels + "/programs/dtg-3x6-data.csv")));
+  CHECK(body(read_file(o.write_data)) == body(read_file(kModels + "/programs/dtg-3x6-data.csv")));
 }

@@ -1,7 +1,5 @@
 #include "cli/verify.h"
 
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -22,49 +20,10 @@ namespace {
 
 const std::string kPrograms = std::string(HARMONID_TEST_MODELS) + "/programs/";
 
-struct Scratch {
-  std::filesystem::path path;
-  Scratch() {
-    static int counter = 0;
-    path = std::filesystem::temp_directory_path() /
-           ("harmonid-verify-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    std::filesystem::create_directories(path);
-  }
-  ~Scratch() {
-    std::error_code ec;
-    std::filesystem::remove_all(path, ec);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(file(name)) << text;
-    return file(name);
-  }
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct Run {
-  int status = -1;
-  std::string out, err;
-};
-
-// Runs the harmonid executable with `args`.
-Run run_harmonid(const std::string& args) {
-  Scratch dir;
-  const std::string so = dir.file("out"), se = dir.file("err");
-  const std::string cmd = std::string(HARMONID_EXECUTABLE) + " " + args + " >" + so + " 2>" + se;
-  const int status = std::system(cmd.c_str());
-  Run r;
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(so);
-  r.err = slurp(se);
-  return r;
-}
+using testing::read_file;
+using testing::Run;
+using testing::run_harmonid;
+using testing::TempDir;
 
 Run verify(const std::string& program, const std::string& more = "--fix A=90") {
   return run_harmonid("verify dtg-horizontal-stand --program " + program + " " + more);
@@ -175,7 +134,7 @@ TEST_CASE("verify: 4 equal steps of alpha2 from 0 fail and say why", "[cli][veri
 }
 
 TEST_CASE("verify: too few values, and a fixed angle from the program", "[cli][verify]") {
-  Scratch dir;
+  TempDir dir;
   const std::string two = dir.write("two.csv",
                                     "alpha1,alpha2,A\n0,0,90\n180,0,90\n0,120,90\n180,120,90\n"
                                     "0,240,90\n180,240,90\n");
@@ -192,12 +151,12 @@ TEST_CASE("verify: too few values, and a fixed angle from the program", "[cli][v
 }
 
 TEST_CASE("verify: --json OUT writes a file and still prints the text", "[cli][verify]") {
-  Scratch dir;
+  TempDir dir;
   const std::string out = dir.file("v.json");
   const Run r = verify(kPrograms + "dtg-3x5.csv", "--fix A=90 --json " + out);
   CHECK(r.status == 0);
   CHECK(has(r.out, "Verdict:"));
-  const json v = json::parse(slurp(out));
+  const json v = json::parse(read_file(out));
   CHECK(v["positions"] == 15);
   // An output that cannot be written is bad input, and nothing is left behind.
   const Run bad =
@@ -206,7 +165,7 @@ TEST_CASE("verify: --json OUT writes a file and still prints the text", "[cli][v
 }
 
 TEST_CASE("verify: bad input exits 2 with a one-line message naming the place", "[cli][verify]") {
-  Scratch dir;
+  TempDir dir;
   struct Case {
     std::string args, expect;
   };
@@ -260,7 +219,7 @@ TEST_CASE("verify: run_verify without argv", "[cli][verify]") {
 }
 
 TEST_CASE("verify: relations that hide a parameter only together", "[cli][verify]") {
-  Scratch dir;
+  TempDir dir;
   const std::string model =
       dir.write("together.yaml",
                 "name: together\nangles:\n  t: {}\nparameters:\n  p: [a, b, c]\n"
