@@ -741,7 +741,7 @@ std::string numbers_tex(Lang lang, const std::string& tex, bool math) {
   return decimal_comma(lang, s);
 }
 
-const char* number_separator(Lang lang) { return lang == Lang::En ? ",\\ " : ";\\ "; }
+const char* number_separator(Lang lang) { return lang == Lang::En ? ",\\allowbreak\\ " : ";\\allowbreak\\ "; }
 
 Lang parse_lang(const std::string& s) {
   if (s == "en") return Lang::En;

@@ -52,8 +52,8 @@ std::string decimal_comma(Lang lang, const std::string& tex);
 /// for text already inside math); English unchanged.
 std::string numbers_tex(Lang lang, const std::string& tex, bool math = false);
 
-/// The separator of a list of numbers: ",\ " in English; ";\ " in Russian, where the comma
-/// is the decimal sign.
+/// The separator of a list of numbers in math, where a line may break: ",\ " in English;
+/// ";\ " in Russian, where the comma is the decimal sign.
 const char* number_separator(Lang lang);
 
 }  // namespace harmonid::reports

@@ -106,10 +106,10 @@ class Writer {
   }
   // Between values in degrees in running math: ", " (Russian: "; ", the comma being decimal).
   const char* value_separator() const { return L_ == Lang::Ru ? ";\\ " : ", "; }
-  // The column of a table's descriptions: in Russian, whose descriptions run longer, one
-  // that breaks its lines.
+  // The column of a table's descriptions: one that breaks its lines, since a model's
+  // descriptions may be of any length.
   std::string meaning_column(const char* width = "0.55") const {
-    return L_ == Lang::Ru ? std::string(">{\\raggedright\\arraybackslash}p{") + width + "\\linewidth}" : "l";
+    return std::string(">{\\raggedright\\arraybackslash}p{") + width + "\\linewidth}";
   }
   std::string degrees(double d) const { return decimal_comma(L_, degrees_text(d)); }
   // Values in degrees to two decimals, as a list inside math.
@@ -372,10 +372,13 @@ class Writer {
     s += say(L_, "regressors.intro", p_.free_fixed.empty() ? "" : tr(L_, "regressors.fixed")) + "\n";
     for (std::size_t ch = 0; ch < m_.channels.size(); ++ch) {
       if (m_.channels.size() > 1) s += "\\subsection*{$" + channel_tex(m_.channels[ch].name) + "$}\n";
+      // The header is text in a column of math: a \\multicolumn of its own, so that it breaks.
       s += std::string("\\begin{longtable}{>{$}l<{$} >{\\raggedright\\arraybackslash$}p{0.78\\linewidth}<{$}}\\toprule\n") +
-           "\\text{" + tr(L_, "parameter") + "} & \\text{" + tr(L_, "regressor") + "}\\\\\\midrule\\endhead\n";
+           "\\text{" + tr(L_, "parameter") + "} & \\multicolumn{1}{>{\\raggedright\\arraybackslash}p{0.78\\linewidth}}{" +
+           tr(L_, "regressor") + "}\\\\\\midrule\\endhead\n";
       for (std::size_t q = 0; q < m_.parameters.size(); ++q) s += param(q) + " & " + form_tex(q, ch) + "\\\\\n";
-      s += "\\midrule\n\\text{" + tr(L_, "known_term") + "} & " + known_tex(ch) + "\\\\\n";
+      // The label on a line of its own: it is longer than any parameter's symbol.
+      s += "\\midrule\n\\multicolumn{2}{l}{" + tr(L_, "known_term") + ":}\\\\*\n & " + known_tex(ch) + "\\\\\n";
       s += "\\bottomrule\\end{longtable}\n";
     }
     if (o_.explain) s += say(L_, "explain.separation") + "\n";
@@ -439,10 +442,11 @@ class Writer {
       for (std::size_t i = 0; i < blk.harmonics.size(); ++i)
         hs += (i ? ", " : "") + ("$" + math(symbolic::basis_function(blk.harmonics[i], m_.angles[first].symbol)) + "$");
       std::string vec;
-      for (std::size_t q : blk.parameters) vec += (vec.empty() ? "" : ", ") + param(q);
+      // Plain brackets, not \\left[ \\right]: a long block's vector then breaks after a comma.
+      for (std::size_t q : blk.parameters) vec += (vec.empty() ? "" : ",\\allowbreak\\ ") + param(q);
       const std::string X = "\\mathbf{X}_{" + std::to_string(b + 1) + "}";
       s += "\\par " + say(L_, blk.parameters.size() == 1 ? "blocks.alone" : "blocks.one", b + 1,
-                         X + " = \\left[" + vec + "\\right]^{\\mathsf T}", hs,
+                         X + " = [" + vec + "]^{\\mathsf T}", hs,
                          label(L_, "harmonic.ins", blk.harmonics.size())) +
            "\n";
       // Rows: (channel, harmonic of the first angle); columns: the block's parameters;
@@ -652,7 +656,7 @@ class Writer {
     }
     std::string s = "\n\\paragraph{" + tr(L_, "spacing.title") + "} " + say(L_, "spacing.rule") +
                     (at.empty() ? "" : " " + say(L_, "spacing.at", at)) + "\n";
-    s += "{\\small\\begin{longtable}{>{$}c<{$}>{$}c<{$}p{0.19\\linewidth}p{0.24\\linewidth}p{0.35\\linewidth}}\\toprule\n";
+    s += "{\\small\\begin{longtable}{>{$}c<{$}>{$}c<{$}>{\\raggedright\\arraybackslash}p{0.19\\linewidth}>{\\raggedright\\arraybackslash}p{0.24\\linewidth}>{\\raggedright\\arraybackslash}p{0.35\\linewidth}}\\toprule\n";
     s += "\\text{" + tr(L_, "angle") + "} & n & " + tr(L_, "spacing.values") + " & " + tr(L_, "spacing.relations") + " & " +
          tr(L_, "spacing.hidden") + "\\\\\\midrule\\endhead\n";
     std::size_t last_angle = static_cast<std::size_t>(-1);
@@ -744,7 +748,7 @@ class Writer {
       fixed += (fixed.empty() ? "" : ", ") + ("$" + angle(*j) + decimal_comma(L_, fmt::format(" = {:.4f}^\\circ", v)) + "$");
     }
     s += say(L_, "checks.intro", fixed.empty() ? "" : say(L_, "checks.fixed", fixed), checks_->seed) + "\n";
-    s += "{\\small\\begin{longtable}{p{0.26\\linewidth}lp{0.56\\linewidth}}\\toprule\n" + tr(L_, "check") + " & " +
+    s += "{\\small\\begin{longtable}{>{\\raggedright\\arraybackslash}p{0.26\\linewidth}l>{\\raggedright\\arraybackslash}p{0.56\\linewidth}}\\toprule\n" + tr(L_, "check") + " & " +
          tr(L_, "result") + " & " + tr(L_, "figures") + "\\\\\\midrule\\endhead\n";
     for (const auto& c : checks_->checks)
       s += check_name_tex(c.name) + " & " + (c.passed      ? tr(L_, "passed")

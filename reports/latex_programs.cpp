@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include "reports/format.h"
@@ -31,6 +32,117 @@ std::string number3(double x) {
 }
 
 std::string ratio_text(double x) { return std::isfinite(x) && x > 0 ? fmt::format("{:.4f}", x) : "---"; }
+
+// About how wide a cell's LaTeX is when set in \small, in points: a command (\omega,
+// \times) counts as one character, braces and math shifts as none.
+double cell_width_pt(const std::string& tex) {
+  std::size_t chars = 0;
+  for (std::size_t i = 0; i < tex.size(); ++i) {
+    const char c = tex[i];
+    if (c == '\\') {
+      std::size_t j = i + 1;
+      while (j < tex.size() && std::isalpha(static_cast<unsigned char>(tex[j]))) ++j;
+      chars += 1;
+      i = j > i + 1 ? j - 1 : j;
+    } else if (c == '{' || c == '}' || c == '$' || c == '^' || c == '_') {
+      continue;
+    } else if ((static_cast<unsigned char>(c) & 0xC0) != 0x80) {  // one per UTF-8 character
+      ++chars;
+    }
+  }
+  return 5.2 * static_cast<double>(chars) + 12.0;  // 12 pt: the column's two \tabcolsep
+}
+
+// A table with a column per parameter, split into as many tables as the text width needs:
+// each part repeats the leading columns, and the trailing ones close the last part.
+struct WideTable {
+  std::string lead_spec;  // the leading columns' alignment, e.g. "ll"
+  std::vector<std::string> lead_header, data_header, tail_header;
+  struct Row {
+    Row(std::vector<std::string> l, std::vector<std::string> d, std::vector<std::string> t, std::string sp = "",
+        bool g = false)
+        : lead(std::move(l)), data(std::move(d)), tail(std::move(t)), span(std::move(sp)), gap(g) {}
+    std::vector<std::string> lead, data, tail;
+    std::string span;  // when not empty: one cell over the data and trailing columns
+    bool gap = false;  // a little space before the row
+  };
+  std::vector<Row> rows;
+
+  std::string render() const {
+    static constexpr double kWidth = 440;  // of the 459 pt text width
+    const auto widths = [&](auto pick, std::size_t n, const std::vector<std::string>& header) {
+      std::vector<double> w(n, 0);
+      for (std::size_t i = 0; i < n; ++i) {
+        if (i < header.size()) w[i] = cell_width_pt(header[i]);
+        for (const auto& r : rows)
+          if (r.span.empty() && i < pick(r).size()) w[i] = std::max(w[i], cell_width_pt(pick(r)[i]));
+      }
+      return w;
+    };
+    const std::vector<double> lw = widths([](const Row& r) -> const auto& { return r.lead; }, lead_header.size(), lead_header);
+    const std::vector<double> dw = widths([](const Row& r) -> const auto& { return r.data; }, data_header.size(), data_header);
+    const std::vector<double> tw = widths([](const Row& r) -> const auto& { return r.tail; }, tail_header.size(), tail_header);
+    double lead = 0, tail = 0;
+    for (double w : lw) lead += w;
+    for (double w : tw) tail += w;
+    const std::size_t n = dw.size();
+    // Greedy parts, then as many parts of equal size where they fit.
+    std::vector<std::size_t> cuts{0};
+    while (cuts.back() < n) {
+      std::size_t j = cuts.back();
+      double w = lead;
+      double rest = lead + tail;
+      for (std::size_t k = j; k < n; ++k) rest += dw[k];
+      if (rest <= kWidth) { cuts.push_back(n); break; }
+      do w += dw[j++];
+      while (j < n && w + dw[j] <= kWidth);
+      if (j == n && w + tail > kWidth && j - cuts.back() > 1) --j;  // the last part holds the tail
+      cuts.push_back(j);
+    }
+    const std::size_t parts = cuts.size() - 1;
+    if (parts > 1) {
+      std::vector<std::size_t> even{0};
+      for (std::size_t p = 1; p <= parts; ++p) even.push_back((n * p + parts - 1) / parts);
+      bool fits = true;
+      for (std::size_t p = 0; p < parts && fits; ++p) {
+        double w = lead + (p + 1 == parts ? tail : 0);
+        for (std::size_t k = even[p]; k < even[p + 1]; ++k) w += dw[k];
+        fits = w <= kWidth;
+      }
+      if (fits) cuts = even;
+    }
+    std::string s = "\\begin{center}\\small\n";
+    for (std::size_t p = 0; p + 1 < cuts.size(); ++p) {
+      const bool last = p + 2 == cuts.size();
+      const std::size_t a = cuts[p], b = cuts[p + 1];
+      const std::size_t cols = b - a + (last ? tail_header.size() : 0);
+      if (p) s += "\\par\\medskip\n";
+      s += "\\begin{tabular}{" + lead_spec + std::string(cols, 'r') + "}\\toprule\n";
+      const auto line = [&](const std::vector<std::string>& l, const std::vector<std::string>& d,
+                            const std::vector<std::string>& t) {
+        std::string x;
+        for (std::size_t i = 0; i < l.size(); ++i) x += (i ? " & " : "") + l[i];
+        for (std::size_t k = a; k < b; ++k) x += " & " + (k < d.size() ? d[k] : std::string());
+        if (last)
+          for (const auto& c : t) x += " & " + c;
+        return x + "\\\\\n";
+      };
+      s += line(lead_header, data_header, tail_header) + "\\midrule\n";
+      for (const auto& r : rows) {
+        if (r.gap) s += "\\addlinespace\n";
+        if (r.span.empty()) {
+          s += line(r.lead, r.data, r.tail);
+        } else {
+          std::string x;
+          for (std::size_t i = 0; i < r.lead.size(); ++i) x += (i ? " & " : "") + r.lead[i];
+          s += x + " & \\multicolumn{" + std::to_string(cols) + "}{l}{" + r.span + "}\\\\\n";
+        }
+      }
+      s += "\\bottomrule\\end{tabular}\n";
+    }
+    return s + "\\end{center}\n";
+  }
+};
 
 std::string criterion_key(CriterionKind k) {
   switch (k) {
@@ -168,21 +280,19 @@ class Writer {
   }
 
   // One row of standard deviations of the parameters of interest.
-  std::string stds(const ExactDesign& e) const {
-    std::string s;
-    for (const auto& x : e.std) s += " & " + (x ? decimal_comma(L_, number3(*x)) : std::string("---"));
-    for (std::size_t i = 0; i < s_.hidden_interest.size(); ++i) s += " & ---";
+  std::vector<std::string> stds(const ExactDesign& e) const {
+    std::vector<std::string> s;
+    for (const auto& x : e.std) s.push_back(x ? decimal_comma(L_, number3(*x)) : std::string("---"));
+    for (std::size_t i = 0; i < s_.hidden_interest.size(); ++i) s.push_back("---");
     return s;
   }
 
-  std::string std_header() const {
-    std::string s;
-    for (std::size_t q : s_.interest_parameters) s += " & " + param(q);
-    for (std::size_t q : s_.hidden_interest) s += " & " + param(q);
+  std::vector<std::string> std_header() const {
+    std::vector<std::string> s;
+    for (std::size_t q : s_.interest_parameters) s.push_back(param(q));
+    for (std::size_t q : s_.hidden_interest) s.push_back(param(q));
     return s;
   }
-
-  std::size_t interest_columns() const { return s_.interest_parameters.size() + s_.hidden_interest.size(); }
 
   std::string grid_values(const ExactDesign& e) const {
     std::vector<std::string> parts;
@@ -203,16 +313,13 @@ class Writer {
     std::string s = say(L_, "prog.table_intro", n, noun(L_, "position.gen", n), counts_tex(first.counts),
                         count(L_, "position.gen", n, true)) +
                     "\n";
-    s += "\\begin{center}\\small\\begin{tabular}{ll" + std::string(interest_columns(), 'r') + "r}\\toprule\n";
-    s += tr(L_, "prog.criterion") + " & " + tr(L_, "prog.program") + std_header() + " & " + tr(L_, "prog.bound") +
-         "\\\\\\midrule\n";
+    WideTable t{"ll", {tr(L_, "prog.criterion"), tr(L_, "prog.program")}, std_header(), {tr(L_, "prog.bound")}, {}};
     for (const auto& c : st_.criteria) {
       const std::string k = criterion_tex(c.setup.criterion.kind);
-      s += k + " & " + say(L_, "prog.grid", counts_tex(c.counts)) + stds(c.grid) + " & " + ratio(c.grid.efficiency_bound) +
-           "\\\\\n";
-      s += " & " + tr(L_, "prog.free") + stds(c.free) + " & " + ratio(c.free.efficiency_bound) + "\\\\\n";
+      t.rows.push_back({{k, say(L_, "prog.grid", counts_tex(c.counts))}, stds(c.grid), {ratio(c.grid.efficiency_bound)}});
+      t.rows.push_back({{"", tr(L_, "prog.free")}, stds(c.free), {ratio(c.free.efficiency_bound)}});
     }
-    s += "\\bottomrule\\end{tabular}\\end{center}\n";
+    s += t.render();
     // Values of the grids.
     s += tr(L_, "prog.values") + "\n\\begin{itemize}\n";
     for (const auto& c : st_.criteria)
@@ -267,26 +374,23 @@ class Writer {
          "\n";
     s += plot();
     // The table: one row per size and kind of program.
-    s += "\\begin{center}\\small\\begin{tabular}{rl" + std::string(interest_columns(), 'r') + "rr}\\toprule\n";
-    s += "$N$ & " + tr(L_, "prog.program") + std_header() + " & " + tr(L_, "prog.bound") + " & " + tr(L_, "prog.vs_free") +
-         "\\\\\\midrule\n";
+    WideTable t{"rl", {"$N$", tr(L_, "prog.program")}, std_header(), {tr(L_, "prog.bound"), tr(L_, "prog.vs_free")}, {}};
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const auto& r = rows[i];
-      if (i) s += "\\addlinespace\n";
-      s += std::to_string(r.positions) + " & " + tr(L_, "prog.optimal_grid") + stds(r.grid) + " & " +
-           ratio(r.grid.efficiency_bound) + " & " + ratio(r.grid_vs_free) + "\\\\\n";
-      s += " & " + tr(L_, "prog.best_free") + stds(r.free) + " & " + ratio(r.free.efficiency_bound) + " & 1\\\\\n";
+      const std::string n = std::to_string(r.positions);
+      t.rows.push_back({{n, tr(L_, "prog.optimal_grid")}, stds(r.grid),
+                        {ratio(r.grid.efficiency_bound), ratio(r.grid_vs_free)}, "", i > 0});
+      t.rows.push_back({{"", tr(L_, "prog.best_free")}, stds(r.free), {ratio(r.free.efficiency_bound), "1"}});
       if (r.equal.estimable)
-        s += " & " + tr(L_, "prog.equal_grid") + stds(r.equal) + " & " + ratio(r.equal.efficiency_bound) + " & " +
-             ratio(r.equal_vs_free) + "\\\\\n";
+        t.rows.push_back({{"", tr(L_, "prog.equal_grid")}, stds(r.equal),
+                          {ratio(r.equal.efficiency_bound), ratio(r.equal_vs_free)}});
       else
-        s += " & " + tr(L_, "prog.equal_grid") + " & \\multicolumn{" + std::to_string(interest_columns() + 2) + "}{l}{" +
-             tr(L_, "prog.rank_lost") + "}\\\\\n";
+        t.rows.push_back({{"", tr(L_, "prog.equal_grid")}, {}, {}, tr(L_, "prog.rank_lost")});
     }
-    s += "\\bottomrule\\end{tabular}\\end{center}\n";
+    s += t.render();
     s += tr(L_, "prog.study_notes") + "\n";
     // The optimal grids' values and the equally spaced grids against the best grids.
-    s += "\\begin{center}\\small\\begin{tabular}{rlr}\\toprule\n$N$ & " + tr(L_, "prog.grid_values") + " & " +
+    s += "\\begin{center}\\small\\begin{tabular}{r>{\\raggedright\\arraybackslash}p{0.55\\linewidth}>{\\raggedright\\arraybackslash}p{0.3\\linewidth}}\\toprule\n$N$ & " + tr(L_, "prog.grid_values") + " & " +
          tr(L_, "prog.equal_vs_grid") + "\\\\\\midrule\n";
     for (const auto& r : rows)
       s += std::to_string(r.positions) + " & " + grid_values(r.grid) + " & " +

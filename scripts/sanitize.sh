@@ -18,7 +18,8 @@ fi
 cmake --build build-sanitize -j"$(nproc)"
 # A sanitizer report aborts (exit status 134 through the shell) rather than exiting with 1,
 # which the tests would read as harmonid's negative verdict.
-ctest --test-dir build-sanitize --output-on-failure -j"$(nproc)" --timeout 1500
+# Not the reports' typesetting (label layout): TeX's line breaking is the same in any build.
+ctest --test-dir build-sanitize --output-on-failure -j"$(nproc)" --timeout 1500 -LE layout
 # The two compilers' builds print and write the same bytes: no order of GiNaC's, no
 # floating-point evaluation order and no standard-library random distribution reaches the
 # output. CI (.ci/run) has built build/ with gcc before. The design searches are left out,

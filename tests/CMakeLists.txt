@@ -43,6 +43,23 @@ if(HARMONID_PYTHON)
            COMMAND ${HARMONID_PYTHON} -B ${CMAKE_CURRENT_SOURCE_DIR}/models/derivations/run_all.py)
 endif()
 
+# Every shipped model's report fits the page in both languages: no line, formula or table
+# wider than the text by more than 3 pt (scripts/report-layout.sh typesets it and reads TeX's
+# log). Typesetting is the same in a sanitizer build, whose run leaves these out (label
+# layout).
+find_program(HARMONID_PDFLATEX pdflatex)
+if(HARMONID_PDFLATEX)
+  file(GLOB HARMONID_SHIPPED_MODELS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/models/*.yaml)
+  foreach(model ${HARMONID_SHIPPED_MODELS})
+    get_filename_component(name ${model} NAME_WE)
+    foreach(lang en ru)
+      add_test(NAME report.layout.${name}.${lang}
+               COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/report-layout.sh $<TARGET_FILE:harmonid> ${model} ${lang})
+      set_tests_properties(report.layout.${name}.${lang} PROPERTIES LABELS layout TIMEOUT 300)
+    endforeach()
+  endforeach()
+endif()
+
 # The installed package works for a project of its own: scripts/consumer.sh installs this
 # build into a scratch prefix and builds tests/consumer against it (find_package(harmonid),
 # harmonid::numeric, the seed's rank 8 of 10), with this build's compiler and launcher. Not in

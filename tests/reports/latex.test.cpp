@@ -277,7 +277,7 @@ TEST_CASE("LaTeX: the Russian report of the seed speaks the field's language", "
   // Decimal commas: the noise, the witness grids, the efficiencies.
   CHECK(has(ru, "\\sigma = 0{,}01"));
   CHECK_FALSE(has(ru, "\\sigma = 0.01"));
-  CHECK(has(ru, "0{,}00;\\ "));
-  CHECK_FALSE(has(ru, "0.00,\\ "));
+  CHECK(has(ru, "0{,}00;\\allowbreak\\ "));
+  CHECK_FALSE(has(ru, "0.00,\\allowbreak"));
   CHECK(has(ru, "/pgf/number format/use comma"));
 }
