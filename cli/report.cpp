@@ -69,6 +69,7 @@ int run_report(const ReportOptions& o, std::ostream& out) {
     // Constants without values: the report says what was derived, without the numeric part.
   }
   reports::LatexOptions lo;
+  lo.set = set;
   lo.lang = lang;
   lo.explain = o.explain;
 

@@ -97,3 +97,10 @@ descriptions:
   c:
     en: 'cubic coefficients'
     ru: 'коэффициенты кубической нелинейности'
+
+units:
+  b: {en: 'g', ru: 'g'}
+  s: {en: 'dimensionless', ru: 'безразмерная'}
+  m: {en: 'rad', ru: 'рад'}
+  q: {en: '1/g', ru: '1/g'}
+  c: {en: '1/g²', ru: '1/g²'}

@@ -33,10 +33,10 @@ angles:
   alpha3: {latex: '\alpha_3', description: {en: rotation about the outer (vertical) axis, ru: 'поворот вокруг внешней (вертикальной) оси стенда'}}
 
 constants:
-  Omega: {value: 15.041067, latex: '\Omega', description: {en: 'Earth rate, deg/h', ru: 'угловая скорость вращения Земли, °/ч'}}
+  Omega: {value: 15.041067, latex: '\Omega', unit: {en: 'deg/h', ru: '°/ч'}, description: {en: Earth rate, ru: 'угловая скорость вращения Земли'}}
   phi:   {value: 55.75*deg, latex: '\varphi', description: {en: latitude, ru: 'широта места'}}
-  U_N:   {value: Omega*cos(phi), latex: 'U_N', description: {en: horizontal (north) component of the Earth rate, ru: 'горизонтальная (северная) составляющая угловой скорости вращения Земли'}}
-  U_L:   {value: Omega*sin(phi), latex: 'U_L', description: {en: vertical component of the Earth rate, ru: 'вертикальная составляющая угловой скорости вращения Земли'}}
+  U_N:   {value: Omega*cos(phi), latex: 'U_N', unit: {en: 'deg/h', ru: '°/ч'}, description: {en: horizontal (north) component of the Earth rate, ru: 'горизонтальная (северная) составляющая угловой скорости вращения Земли'}}
+  U_L:   {value: Omega*sin(phi), latex: 'U_L', unit: {en: 'deg/h', ru: '°/ч'}, description: {en: vertical component of the Earth rate, ru: 'вертикальная составляющая угловой скорости вращения Земли'}}
 
 parameters:
   b: [bX, bY, bZ]
@@ -99,3 +99,9 @@ descriptions:
   lev:
     en: 'stand errors: levelling of the base'
     ru: 'погрешности стенда: ошибки горизонтирования основания'
+
+units:
+  b: {en: 'deg/h', ru: '°/ч'}
+  s: {en: 'dimensionless', ru: 'безразмерная'}
+  m: {en: 'rad', ru: 'рад'}
+  lev: {en: 'rad', ru: 'рад'}

@@ -84,6 +84,8 @@ const Table& table() {
       {"dropped.linear", {"First-order part", "Линейная часть"}},
       {"dropped.noise", {"Noise", "Шум"}},
       {"model.constants", {"The constants:", "Константы:"}},
+      {"model.units", {"Units of the parameters: {}.", "Единицы измерения параметров: {}."}},
+      {"model.set", {"given with --set", "задано в --set"}},
       {"regressors.intro",
        {"Multiplying out the measurement equation gives each parameter's coefficient, its "
         "regressor, written here exactly as a sum of products of $1$, $\\cos k t$ and $\\sin k t$ "

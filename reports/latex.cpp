@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <optional>
 
 #include "reports/format.h"
 #include "reports/latex_math.h"
@@ -52,6 +54,11 @@ class Writer {
     for (const auto& g : m_.groups) src_.vectors.insert(g.name);
     for (const auto& d : m_.definitions) (d.value.is_scalar() ? src_.scalars : src_.matrices).insert(d.name);
     for (const auto& ch : m_.channels) src_.symbols[ch.name] = channel_tex(ch.name);
+    try {
+      values_ = m_.constant_values(o.set);
+    } catch (const InputError&) {
+      // A constant without a value: the table shows the values as written only.
+    }
   }
 
   std::string document() {
@@ -85,6 +92,7 @@ class Writer {
   Lang L_;
   TexNames tex_;
   SourceNames src_;
+  std::optional<std::map<std::string, double>> values_;  // the constants' numbers, when all have one
 
   // I_Y -> I_{Y}; other names as the symbol table has them.
   static std::string channel_tex(const std::string& n) {
@@ -338,15 +346,55 @@ class Writer {
     if (!what.empty())
       s += "\\begin{center}\\begin{tabular}{>{$}l<{$}" + meaning_column() + "}\\toprule\n\\text{" + tr(L_, "vector") +
            "} & " + tr(L_, "meaning") + "\\\\\\midrule\n" + what + "\\bottomrule\\end{tabular}\\end{center}\n";
+    s += units_text();
     if (!m_.constants.empty()) {
-      s += tr(L_, "model.constants") + "\n\\begin{center}\\small\\begin{tabular}{>{$}l<{$}l" + meaning_column() + "}\\toprule\n" +
-           "\\text{" + tr(L_, "constant") + "} & " + tr(L_, "value") + " & " + tr(L_, "meaning") + "\\\\\\midrule\n";
+      s += tr(L_, "model.constants") + "\n\\begin{center}\\small\\begin{tabular}{>{$}l<{$}" + meaning_column("0.36") +
+           meaning_column("0.44") + "}\\toprule\n" + "\\text{" + tr(L_, "constant") + "} & " + tr(L_, "value") + " & " +
+           tr(L_, "meaning") + "\\\\\\midrule\n";
       for (const auto& c : m_.constants)
-        s += tex_.at(c.name) + " & \\texttt{" + escape_text(c.value_text) + "} & " +
-             escape_text(in_language(c.description, c.description_ru)) + "\\\\\n";
+        s += tex_.at(c.name) + " & " + constant_value(c) + " & " + escape_text(in_language(c.description, c.description_ru)) +
+             "\\\\\n";
       s += "\\bottomrule\\end{tabular}\\end{center}\n";
     }
     return s;
+  }
+
+  // A constant's value as the file writes it, typeset, and where it is computed from other
+  // constants (or given with --set) the number it comes to; then its unit.
+  std::string constant_value(const symbolic::Constant& c) const {
+    const std::string& unit = in_language(c.unit, c.unit_ru);
+    const std::string with_unit = unit.empty() ? "" : "~" + escape_text(unit);
+    if (auto it = o_.set.find(c.name); it != o_.set.end())
+      return "$" + decimal_comma(L_, fmt::format("{:.6g}", it->second)) + "$" + with_unit + " (" + tr(L_, "model.set") + ")";
+    if (c.value_text.empty()) return "---";
+    std::string v = "$" + source_tex(c.value_text);
+    bool derived = false;
+    for (const auto& k : m_.constants) derived = derived || (k.name != c.name && c.value.has(k.symbol));
+    if (derived && values_) {
+      if (auto it = values_->find(c.name); it != values_->end())
+        v += " = " + decimal_comma(L_, fmt::format("{:.4g}", it->second));
+    }
+    return v + "$" + with_unit;
+  }
+
+  // The parameters' units, those with the same unit together.
+  std::string units_text() const {
+    std::vector<std::pair<std::string, std::vector<std::size_t>>> by_unit;
+    for (std::size_t q = 0; q < m_.parameters.size(); ++q) {
+      const std::string& u = in_language(m_.parameters[q].unit, m_.parameters[q].unit_ru);
+      if (u.empty()) continue;
+      auto it = std::find_if(by_unit.begin(), by_unit.end(), [&](const auto& e) { return e.first == u; });
+      if (it == by_unit.end()) by_unit.push_back({u, {q}});
+      else it->second.push_back(q);
+    }
+    if (by_unit.empty()) return "";
+    std::string list;
+    for (const auto& [u, qs] : by_unit) {
+      std::string ps;
+      for (std::size_t q : qs) ps += (ps.empty() ? "" : ",\\allowbreak\\ ") + param(q);
+      list += (list.empty() ? "" : "; ") + ("$" + ps + "$ --- " + escape_text(u));
+    }
+    return say(L_, "model.units", list) + "\n\n";
   }
 
   std::string entry_tex(const symbolic::Definition& d, std::size_t i, std::size_t k) const {

@@ -31,6 +31,8 @@ struct LatexOptions {
   /// (numeric::equal_spacing_rules), computed with the fixed angles at `spacing_fixed_deg`.
   const std::vector<numeric::EqualSpacingRule>* spacing = nullptr;
   std::map<std::string, double> spacing_fixed_deg;
+  /// Values replacing the model file's constants (--set), shown in the table of constants.
+  std::map<std::string, double> set;
 };
 
 std::string analysis_latex(const symbolic::Analysis& a, const numeric::NumericChecks* checks,

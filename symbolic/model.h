@@ -52,6 +52,8 @@ struct Constant {
   std::string latex;
   std::string description;
   std::string description_ru;
+  std::string unit;         ///< e.g. deg/h (the `unit` key); empty when not given
+  std::string unit_ru;
   std::string value_text;   ///< as written; empty when no value is given
   GiNaC::ex value;          ///< expression in other constants, pi, deg; empty when none
   GiNaC::realsymbol symbol;
@@ -63,6 +65,8 @@ struct Parameter {
   std::string latex;
   bool interest = true;
   std::optional<double> typical;  ///< a typical magnitude (the `typical:` map)
+  std::string unit;               ///< e.g. deg/h/g (the `units:` map); empty when not given
+  std::string unit_ru;
   GiNaC::realsymbol symbol;
 };
 

@@ -97,7 +97,7 @@ class Loader {
     if (!root.IsMap()) fail(root, "", "a model file must be a YAML mapping of keys");
     check_keys(root, "",
                {"name", "title", "source", "angles", "constants", "parameters", "interest", "latex",
-                "definitions", "measurements", "noise", "linearize", "typical", "descriptions"});
+                "definitions", "measurements", "noise", "linearize", "typical", "descriptions", "units"});
     m_.file = file_;
     m_.limits = limits_;
     load_header(root);
@@ -109,6 +109,7 @@ class Loader {
     if (root["linearize"]) m_.linearize = boolean(root["linearize"], "linearize");
     if (root["typical"]) load_typical(root["typical"]);
     if (root["descriptions"]) load_descriptions(root["descriptions"]);
+    if (root["units"]) load_units(root["units"]);
     load_constant_values();
     if (root["definitions"]) load_definitions(root["definitions"]);
     load_measurements(require(root, "measurements", ""));
@@ -284,7 +285,7 @@ class Loader {
         constant_nodes_[c.name] = v;
         constant_paths_[c.name] = path;
       } else if (v.IsMap()) {
-        check_keys(v, path, {"value", "latex", "description"});
+        check_keys(v, path, {"value", "latex", "description", "unit"});
         if (v["value"]) {
           c.value_text = scalar(v["value"], path + ".value");
           constant_nodes_[c.name] = v["value"];
@@ -292,6 +293,7 @@ class Loader {
         }
         if (v["latex"]) c.latex = scalar(v["latex"], path + ".latex");
         if (v["description"]) wording(v["description"], path + ".description", c.description, c.description_ru);
+        if (v["unit"]) wording(v["unit"], path + ".unit", c.unit, c.unit_ru);
       } else if (!v.IsNull()) {
         fail(v, path, "expected a value or a mapping such as {value: 15.04, latex: '\\Omega'}");
       }
@@ -411,6 +413,36 @@ class Loader {
         if (x.name == name) g = &x;
       if (!g) fail(it->first, path, "'" + name + "' is not a parameter group");
       wording(it->second, path, g->description, g->description_ru);
+    }
+  }
+
+  // The units of the parameters: group or parameter name -> unit (or {en: ..., ru: ...}); a
+  // parameter's own entry wins over its group's.
+  void load_units(const YAML::Node& node) {
+    if (!node.IsMap())
+      fail(node, "units", "'units' maps parameters (or groups) to their units, e.g. {w: deg/h}");
+    check_keys(node, "units", {});
+    std::vector<bool> own(m_.parameters.size(), false);
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const std::string name = it->first.Scalar();
+      const std::string path = "units." + name;
+      std::string en, ru;
+      wording(it->second, path, en, ru);
+      if (auto k = m_.find_parameter(name)) {
+        m_.parameters[*k].unit = en;
+        m_.parameters[*k].unit_ru = ru;
+        own[*k] = true;
+        continue;
+      }
+      const Group* g = nullptr;
+      for (const auto& x : m_.groups)
+        if (x.name == name) g = &x;
+      if (!g) fail(it->first, path, "'" + name + "' is neither a parameter group nor a parameter");
+      for (std::size_t k : g->members)
+        if (!own[k]) {
+          m_.parameters[k].unit = en;
+          m_.parameters[k].unit_ru = ru;
+        }
     }
   }
 

@@ -87,6 +87,6 @@ TEST_CASE("numbers with the decimal comma in Russian", "[reports][language]") {
   CHECK(numbers_tex(Lang::Ru, "\\sigma = 2.5e-05", true) == "\\sigma = 2{,}5\\cdot 10^{-5}");
   CHECK(numbers_tex(Lang::Ru, "the 2x2 grid, x1e3") == "the 2x2 grid, x1e3");
   CHECK(numbers_tex(Lang::En, "1.5e-07") == "1.5e-07");
-  CHECK(std::string(number_separator(Lang::Ru)) == ";\\ ");
-  CHECK(std::string(number_separator(Lang::En)) == ",\\ ");
+  CHECK(std::string(number_separator(Lang::Ru)) == ";\\allowbreak\\ ");
+  CHECK(std::string(number_separator(Lang::En)) == ",\\allowbreak\\ ");
 }
