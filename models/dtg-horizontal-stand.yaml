@@ -59,3 +59,41 @@ descriptions:
   gamma:
     en: 'stand errors: levelling of the base, non-orthogonality of the axes, mounting misalignment of the instrument'
     ru: 'погрешности стенда: ошибки горизонтирования основания, неперпендикулярность осей стенда, перекос осей прибора при установке'
+
+# The paper's statements, each checked by `harmonid analyze` against harmonid's own results
+# (docs/model-format.md, "Claims"). The modulation statements and the invariance follow
+# eq. (3) in the text; the sufficient conditions and the program sizes are the conclusions.
+claims:
+  - {kind: modulation, parameters: [w0], by: [], where: {en: 'text after eq. (3)', ru: 'текст после ур. (3)'}}
+  - {kind: modulation, parameters: [wY], by: [alpha2], where: {en: 'text after eq. (3)', ru: 'текст после ур. (3)'}}
+  - {kind: modulation, parameters: [gP], by: [A], where: {en: 'text after eq. (3)', ru: 'текст после ур. (3)'}}
+  - {kind: modulation, parameters: [er1, er3], by: [alpha2, A], where: {en: 'text after eq. (3)', ru: 'текст после ур. (3)'}}
+  - {kind: modulation, parameters: [wX, wZ, wYZ], by: [alpha1, alpha2], where: {en: 'text after eq. (3)', ru: 'текст после ур. (3)'}}
+  - {kind: modulation, parameters: [PsiX, PsiZ], by: [alpha1, alpha2, A], where: {en: 'text after eq. (3)', ru: 'текст после ур. (3)'}}
+  - {kind: block, name: X2, parameters: [w0, wY, er1, er3, gP], where: {en: 'eq. (3)', ru: 'ур. (3)'}}
+  - {kind: block, name: X3, parameters: [wX, PsiX, PsiZ, wZ, wYZ], where: {en: 'eq. (3)', ru: 'ур. (3)'}}
+  - kind: invariance
+    angle: A
+    value: 90
+    to: [A, er3, gP]
+    where: {en: 'text after eq. (3)', ru: 'текст после ур. (3)'}
+  - kind: values
+    angle: alpha1
+    count: 3
+    at: {A: 90}
+    where: {en: conclusions, ru: выводы}
+  - kind: values
+    angle: alpha2
+    count: 6
+    at: {A: 90}
+    note: {en: the information of the measurement matrices used fully, ru: 'при полном учёте информационных свойств матриц измерений'}
+    where: {en: conclusions, ru: выводы}
+  - kind: values
+    angle: alpha2
+    counts: [3, 4, 5]
+    at: {A: 90}
+    note: {en: suboptimal programs, ru: субоптимальные программы}
+    where: {en: conclusions, ru: выводы}
+  - {kind: program, positions: 18, at: {A: 90}, where: {en: conclusions, ru: выводы}}
+  - {kind: program, positions: 12, at: {A: 90}, where: {en: conclusions, ru: выводы}}
+  - {kind: program, positions: 9, at: {A: 90}, where: {en: conclusions, ru: выводы}}

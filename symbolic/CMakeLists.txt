@@ -22,6 +22,7 @@ set(HARMONID_SYMBOLIC_SOURCES
 set(HARMONID_SYMBOLIC_HEADERS
   analysis.h
   canonical.h
+  claim.h
   coefficient_field.h
   decomposition.h
   errors.h

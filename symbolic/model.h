@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "symbolic/claim.h"
 #include "symbolic/errors.h"
 
 namespace harmonid::symbolic {
@@ -120,6 +121,7 @@ struct Model {
   std::vector<Definition> definitions;
   std::vector<Channel> channels;
   bool linearize = false;  ///< channels replaced by their first-order expansion at x = 0
+  std::vector<Claim> claims;  ///< the source's checkable statements (`claims:`), in order
   Limits limits;  ///< the bounds it was loaded with, kept for the analyses
 
   std::optional<std::size_t> find_angle(const std::string& name) const;

@@ -97,7 +97,7 @@ class Loader {
     if (!root.IsMap()) fail(root, "", "a model file must be a YAML mapping of keys");
     check_keys(root, "",
                {"name", "title", "source", "angles", "constants", "parameters", "interest", "latex",
-                "definitions", "measurements", "noise", "linearize", "typical", "descriptions"});
+                "definitions", "measurements", "noise", "linearize", "typical", "descriptions", "claims"});
     m_.file = file_;
     m_.limits = limits_;
     load_header(root);
@@ -113,6 +113,7 @@ class Loader {
     if (root["definitions"]) load_definitions(root["definitions"]);
     load_measurements(require(root, "measurements", ""));
     if (root["noise"]) load_noise(root["noise"]);
+    if (root["claims"]) load_claims(root["claims"]);
     extract_regressors(m_, limits_);  // affine and trigonometric, or an InputError
     return std::move(m_);
   }
@@ -658,6 +659,181 @@ class Loader {
         out.entries.push_back(entry(v[i][j], p + "[" + std::to_string(j) + "]"));
     }
     return out;
+  }
+
+  // The source's claims (symbolic/claim.h): a list of mappings, each with its `kind`, the
+  // source's `where`, and the keys of that kind; nothing else.
+  void load_claims(const YAML::Node& node) {
+    if (!node.IsSequence() || node.size() == 0)
+      fail(node, "claims", "'claims' is a list of the source's statements, e.g. [{kind: block, parameters: [w0, wY], where: eq. (3)}]");
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const std::string path = "claims[" + std::to_string(i) + "]";
+      const YAML::Node c = node[i];
+      if (!c.IsMap()) fail(c, path, "a claim is a mapping such as {kind: values, angle: alpha2, count: 6, where: p. 3}");
+      Claim cl;
+      cl.line = at(c, path).line;
+      const std::string kind = scalar(require(c, "kind", path), path + ".kind");
+      static const std::map<std::string, std::set<std::string>> keys = {
+          {"modulation", {"parameters", "by"}},
+          {"block", {"name", "parameters"}},
+          {"invariance", {"angle", "value", "to"}},
+          {"values", {"angle", "count", "counts", "sense"}},
+          {"program", {"positions"}},
+      };
+      const auto k = keys.find(kind);
+      if (k == keys.end())
+        fail(c["kind"], path + ".kind",
+             "unknown kind '" + kind + "' (expected one of: block, invariance, modulation, program, values)");
+      std::set<std::string> allowed = k->second;
+      allowed.insert({"kind", "where", "note"});
+      if (kind != "invariance") allowed.insert("at");
+      check_keys(c, path, allowed);
+      wording(require(c, "where", path), path + ".where", cl.where, cl.where_ru);
+      if (c["note"]) wording(c["note"], path + ".note", cl.note, cl.note_ru);
+      if (c["at"]) cl.at = claim_fixed_angles(c["at"], path + ".at");
+      if (kind == "modulation") {
+        cl.kind = Claim::Kind::modulation;
+        cl.parameters = claim_parameters(require(c, "parameters", path), path + ".parameters");
+        const YAML::Node by = require(c, "by", path);
+        if (!by.IsSequence()) fail(by, path + ".by", "'by' is a list of angles, [] for none");
+        cl.angles = claim_angles(by, path + ".by", false);
+      } else if (kind == "block") {
+        cl.kind = Claim::Kind::block;
+        if (c["name"]) {
+          cl.name = scalar(c["name"], path + ".name");
+          if (!is_identifier(cl.name))
+            fail(c["name"], path + ".name", "'" + cl.name + "' is not a valid name (letters, digits and '_', not starting with a digit)");
+        }
+        cl.parameters = claim_parameters(require(c, "parameters", path), path + ".parameters");
+      } else if (kind == "invariance") {
+        cl.kind = Claim::Kind::invariance;
+        const YAML::Node a = require(c, "angle", path);
+        cl.angle = claim_angle(a, path + ".angle");
+        if (!m_.angles[cl.angle].fixed)
+          fail(a, path + ".angle", "'" + m_.angles[cl.angle].name + "' is a program angle; invariance is a value of a fixed angle");
+        cl.value_deg = number(require(c, "value", path), path + ".value");
+        const YAML::Node to = require(c, "to", path);
+        if (!to.IsSequence() || to.size() == 0)
+          fail(to, path + ".to", "'to' lists what the estimates are invariant to: the angle itself (its setting) or parameters, e.g. [A, er3, gP]");
+        for (std::size_t j = 0; j < to.size(); ++j) {
+          const std::string tp = path + ".to[" + std::to_string(j) + "]";
+          const std::string name = scalar(to[j], tp);
+          if (auto p = m_.find_parameter(name))
+            cl.invariant_parameters.push_back(*p);
+          else if (name == m_.angles[cl.angle].name)
+            cl.invariant_angles.push_back(cl.angle);
+          else
+            fail(to[j], tp, "'" + name + "' is neither a parameter nor the angle '" + m_.angles[cl.angle].name + "'");
+        }
+      } else if (kind == "values") {
+        cl.kind = Claim::Kind::values;
+        const YAML::Node a = require(c, "angle", path);
+        cl.angle = claim_angle(a, path + ".angle");
+        if (m_.angles[cl.angle].fixed)
+          fail(a, path + ".angle", "'" + m_.angles[cl.angle].name + "' is a fixed angle; values are counted for a program angle");
+        if (c["count"] && c["counts"]) fail(c["counts"], path + ".counts", "give 'count' or 'counts', not both");
+        if (c["count"]) {
+          cl.counts.push_back(claim_count(c["count"], path + ".count"));
+        } else if (c["counts"]) {
+          const YAML::Node l = c["counts"];
+          if (!l.IsSequence() || l.size() == 0) fail(l, path + ".counts", "'counts' is a list of numbers of values, e.g. [3, 4, 5]");
+          for (std::size_t j = 0; j < l.size(); ++j) {
+            const int n = claim_count(l[j], path + ".counts[" + std::to_string(j) + "]");
+            if (!cl.counts.empty() && n <= cl.counts.back())
+              fail(l[j], path + ".counts[" + std::to_string(j) + "]", "the counts must increase");
+            cl.counts.push_back(n);
+          }
+        } else {
+          fail(c, path, "missing required key '" + path + ".count' (or '" + path + ".counts')");
+        }
+        if (c["sense"]) {
+          const std::string s = scalar(c["sense"], path + ".sense");
+          if (s == "sufficient")
+            cl.sense = Claim::Sense::sufficient;
+          else if (s == "minimal")
+            cl.sense = Claim::Sense::minimal;
+          else
+            fail(c["sense"], path + ".sense", "expected sufficient or minimal, not '" + s + "'");
+        }
+        claim_every_fixed_angle(c, cl, path);
+      } else {
+        cl.kind = Claim::Kind::program;
+        const YAML::Node n = require(c, "positions", path);
+        cl.positions = static_cast<std::size_t>(claim_count(n, path + ".positions"));
+        claim_every_fixed_angle(c, cl, path);
+      }
+      m_.claims.push_back(std::move(cl));
+    }
+  }
+
+  std::size_t claim_angle(const YAML::Node& n, const std::string& path) const {
+    const std::string name = scalar(n, path);
+    auto a = m_.find_angle(name);
+    if (!a) fail(n, path, "'" + name + "' is not an angle of this model");
+    return *a;
+  }
+
+  std::vector<std::size_t> claim_angles(const YAML::Node& l, const std::string& path, bool nonempty) const {
+    if (!l.IsSequence() || (nonempty && l.size() == 0)) fail(l, path, "expected a list of angles, e.g. [alpha1, alpha2]");
+    std::vector<std::size_t> out;
+    for (std::size_t j = 0; j < l.size(); ++j) {
+      const std::string p = path + "[" + std::to_string(j) + "]";
+      const std::size_t a = claim_angle(l[j], p);
+      if (std::find(out.begin(), out.end(), a) != out.end()) fail(l[j], p, "'" + m_.angles[a].name + "' is listed twice");
+      out.push_back(a);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
+  // A list of parameters and groups (a group stands for its members), each at most once.
+  std::vector<std::size_t> claim_parameters(const YAML::Node& l, const std::string& path) const {
+    if (!l.IsSequence() || l.size() == 0) fail(l, path, "expected a list of parameters or groups, e.g. [w0, wY]");
+    std::vector<std::size_t> out;
+    for (std::size_t j = 0; j < l.size(); ++j) {
+      const std::string p = path + "[" + std::to_string(j) + "]";
+      const std::string name = scalar(l[j], p);
+      std::vector<std::size_t> members;
+      for (const auto& g : m_.groups)
+        if (g.name == name) members = g.members;
+      if (auto k = m_.find_parameter(name)) members = {*k};
+      if (members.empty()) fail(l[j], p, "'" + name + "' is neither a parameter nor a parameter group");
+      for (std::size_t k : members) {
+        if (std::find(out.begin(), out.end(), k) != out.end())
+          fail(l[j], p, "'" + m_.parameters[k].name + "' is listed twice");
+        out.push_back(k);
+      }
+    }
+    return out;
+  }
+
+  int claim_count(const YAML::Node& n, const std::string& path) const {
+    const double d = number(n, path);
+    if (!(d >= 1) || d > 100000 || d != std::floor(d)) fail(n, path, "expected a whole number from 1 to 100000");
+    return static_cast<int>(d);
+  }
+
+  std::map<std::string, double> claim_fixed_angles(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsMap()) fail(n, path, "'at' maps fixed angles to their values in degrees, e.g. {A: 90}");
+    std::map<std::string, double> out;
+    std::set<std::string> seen;
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      const std::string name = scalar_key(it->first, path);
+      const std::string p = join(path, name);
+      if (!seen.insert(name).second) fail(it->first, p, "duplicate key '" + name + "'");
+      auto a = m_.find_angle(name);
+      if (!a || !m_.angles[*a].fixed) fail(it->first, p, "'" + name + "' is not a fixed angle of this model");
+      out[name] = number(it->second, p);
+    }
+    return out;
+  }
+
+  // Claims about numbers of values and positions are checked on programs, which need every
+  // fixed angle at a value.
+  void claim_every_fixed_angle(const YAML::Node& c, const Claim& cl, const std::string& path) const {
+    for (const auto& a : m_.angles)
+      if (a.fixed && !cl.at.count(a.name))
+        fail(c, path, "a program is set up at one value of each fixed angle: give '" + a.name + "' in 'at', e.g. at: {" + a.name + ": 90}");
   }
 
   void load_measurements(const YAML::Node& node) {
