@@ -4,6 +4,7 @@ set(HARMONID_NUMERIC_SOURCES
   aliasing.cpp
   approximate.cpp
   checks.cpp
+  claims.cpp
   criteria.cpp
   design.cpp
   estimate.cpp
@@ -20,6 +21,7 @@ set(HARMONID_NUMERIC_HEADERS
   aliasing.h
   approximate.h
   checks.h
+  claims.h
   criteria.h
   design.h
   estimate.h

@@ -1,0 +1,191 @@
+#include "numeric/claims.h"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <string>
+
+#include "fixtures/command.h"
+#include "fixtures/models.h"
+#include "symbolic/model_file.h"
+
+namespace {
+
+using namespace harmonid;
+using numeric::ClaimCheck;
+using numeric::ClaimReason;
+using numeric::ClaimVerdict;
+
+const numeric::ClaimChecks& seed_checks() {
+  static const symbolic::Analysis a = symbolic::analyze(testing::seed_model());
+  static const numeric::ClaimChecks c = numeric::check_claims(a, testing::seed_model().constant_values(), 1);
+  return c;
+}
+
+const ClaimCheck& check_of(std::size_t i) {
+  REQUIRE(i < seed_checks().checks.size());
+  return seed_checks().checks[i];
+}
+
+// The full spacing finding for n values from the start (half: from half a step).
+bool spaced(const ClaimCheck& k, int n, bool half) {
+  for (const auto& s : k.spacing)
+    if (s.count == n && (s.offset_deg != 0) == half) return s.full_rank;
+  FAIL("no spacing finding for " << n << " values");
+  return false;
+}
+
+std::string names(const symbolic::Model& m, const std::vector<std::size_t>& ps) {
+  std::string s;
+  for (std::size_t p : ps) s += (s.empty() ? "" : ",") + m.parameters[p].name;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("the seed paper's claims: modulation, blocks and invariance", "[numeric][claims][seed]") {
+  const symbolic::Model& m = testing::seed_model();
+  REQUIRE(m.claims.size() == 15);
+  REQUIRE(seed_checks().checks.size() == 15);
+  // The six modulation statements after eq. (3) are the modulation table's.
+  for (std::size_t i = 0; i < 6; ++i) {
+    INFO("claim " << i);
+    CHECK(m.claims[i].kind == symbolic::Claim::Kind::modulation);
+    CHECK(check_of(i).verdict == ClaimVerdict::confirmed);
+    CHECK(check_of(i).modulation.empty());
+  }
+  // X2 and X3 are the blocks of frequency separation in alpha1, A left symbolic.
+  for (std::size_t i : {6u, 7u}) {
+    const ClaimCheck& k = check_of(i);
+    CHECK(k.verdict == ClaimVerdict::confirmed);
+    CHECK(k.reason == ClaimReason::block_same);
+    REQUIRE(k.separating_angle);
+    CHECK(m.angles[*k.separating_angle].name == "alpha1");
+    REQUIRE(k.blocks.size() == 1);
+  }
+  CHECK(check_of(6).blocks[0].harmonics == std::vector<int>{0});
+  CHECK(check_of(7).blocks[0].harmonics.size() == 2);
+  // A = 90 deg: an invariance value (90 and 270 found), er3 and gP drop out, and the
+  // measurement is stationary in A there.
+  const ClaimCheck& inv = check_of(8);
+  CHECK(inv.verdict == ClaimVerdict::confirmed);
+  CHECK(inv.value_found);
+  REQUIRE(inv.invariance_values.size() == 2);
+  CHECK(inv.invariance_values[0] == Approx(90));
+  CHECK(inv.invariance_values[1] == Approx(270));
+  CHECK(names(m, inv.vanishing) == "er3,gP");
+  CHECK(inv.not_vanishing.empty());
+  CHECK(inv.stationary);
+  CHECK(inv.rank_at_value == 8);
+}
+
+TEST_CASE("the seed paper's claims: values of the angles and program sizes", "[numeric][claims][seed]") {
+  // Three values of alpha1: the proved minimum, and three equally spaced ones work.
+  const ClaimCheck& a1 = check_of(9);
+  CHECK(a1.verdict == ClaimVerdict::confirmed);
+  CHECK(a1.minimum == 3);
+  CHECK(a1.certified);
+  CHECK(a1.highest_harmonic == 1);
+  CHECK(spaced(a1, 3, false));
+  CHECK(a1.fixed_deg.at("A") == 90);
+
+  // Six values of alpha2 suffice, but three well-chosen ones are the minimum; no three
+  // equally spaced ones work, four do from 45 deg only, five always (2K+1, K = 2).
+  const ClaimCheck& six = check_of(10);
+  CHECK(six.verdict == ClaimVerdict::refined);
+  CHECK(six.reason == ClaimReason::values_fewer_suffice);
+  CHECK(six.minimum == 3);
+  CHECK(six.lower_bound == 3);
+  CHECK(six.certified);
+  CHECK(six.witness_deg.size() == 3);
+  CHECK(six.highest_harmonic == 2);
+  CHECK_FALSE(spaced(six, 3, false));
+  CHECK_FALSE(spaced(six, 3, true));
+  CHECK_FALSE(spaced(six, 4, false));
+  CHECK(spaced(six, 4, true));
+  CHECK(spaced(six, 5, false));
+  CHECK(spaced(six, 6, false));
+
+  // Three, four or five: three is the minimum, but three must be chosen.
+  const ClaimCheck& sub = check_of(11);
+  CHECK(sub.verdict == ClaimVerdict::refined);
+  CHECK(sub.reason == ClaimReason::values_chosen);
+
+  // 18 positions: 3 x 6 and 6 x 3 identify, the equally spaced 3 x 6 from 0 deg among them.
+  const ClaimCheck& p18 = check_of(12);
+  CHECK(p18.verdict == ClaimVerdict::confirmed);
+  REQUIRE(p18.grids.size() == 2);
+  CHECK(p18.grids[0].sizes == std::vector<int>{3, 6});
+  CHECK(p18.grids[1].sizes == std::vector<int>{6, 3});
+  REQUIRE(!p18.grids[0].spaced.empty());
+  CHECK(p18.grids[0].spaced[0].offsets_deg == std::vector<double>{0, 0});
+  CHECK(p18.grids[0].spaced[0].identifies);
+  CHECK(p18.minimal_grid == std::vector<int>{3, 3});
+  CHECK(p18.minimal_positions == 9);
+
+  // 12 positions: the equally spaced 3 x 4 grid loses rank from 0 deg (sin 2 alpha2
+  // vanishes there) and identifies from 45 deg.
+  const ClaimCheck& p12 = check_of(13);
+  CHECK(p12.verdict == ClaimVerdict::confirmed);
+  const auto g34 = std::find_if(p12.grids.begin(), p12.grids.end(),
+                                [](const numeric::GridFinding& g) { return g.sizes == std::vector<int>{3, 4}; });
+  REQUIRE(g34 != p12.grids.end());
+  bool from0 = true, from45 = false;
+  for (const auto& sp : g34->spaced) {
+    if (sp.offsets_deg[1] == 0) from0 = from0 && sp.identifies;
+    if (sp.offsets_deg[1] == Approx(45)) from45 = from45 || sp.identifies;
+  }
+  CHECK_FALSE(from0);
+  CHECK(from45);
+
+  // 9 positions: the proved minimal 3 x 3 grid, but no equally spaced one.
+  const ClaimCheck& p9 = check_of(14);
+  CHECK(p9.verdict == ClaimVerdict::refined);
+  CHECK(p9.reason == ClaimReason::program_chosen_values);
+  REQUIRE(p9.grids.size() == 1);
+  CHECK(p9.grids[0].sizes == std::vector<int>{3, 3});
+  CHECK(p9.minimal_proved);
+  for (const auto& sp : p9.grids[0].spaced) CHECK_FALSE(sp.identifies);
+  CHECK(seed_checks().count(ClaimVerdict::confirmed) + seed_checks().count(ClaimVerdict::refined) == 15);
+}
+
+TEST_CASE("false claims are not confirmed, and a block that splits is refined", "[numeric][claims]") {
+  // The seed's model with claims that its analysis contradicts.
+  std::string text = testing::read_file(testing::shipped_model_path("dtg-horizontal-stand"));
+  text = text.substr(0, text.find("\nclaims:"));
+  text +=
+      "\nclaims:\n"
+      "  - {kind: modulation, parameters: [wY], by: [alpha1, alpha2], where: x}\n"
+      "  - {kind: block, parameters: [w0, wX], where: x}\n"
+      "  - {kind: block, name: X3, parameters: [wX, PsiX, PsiZ, wZ, wYZ], at: {A: 90}, where: x}\n"
+      "  - {kind: invariance, angle: A, value: 45, to: [A, er3], where: x}\n"
+      "  - {kind: values, angle: alpha2, count: 2, at: {A: 90}, where: x}\n"
+      "  - {kind: values, angle: alpha1, count: 4, sense: minimal, at: {A: 90}, where: x}\n"
+      "  - {kind: program, positions: 8, at: {A: 90}, where: x}\n";
+  const symbolic::Model m = symbolic::load_model_text(text, "false.yaml");
+  const symbolic::Analysis a = symbolic::analyze(m);
+  const auto c = numeric::check_claims(a, m.constant_values(), 1);
+  REQUIRE(c.checks.size() == 7);
+  CHECK(c.checks[0].verdict == ClaimVerdict::not_confirmed);
+  REQUIRE(c.checks[0].modulation.size() == 1);
+  CHECK(c.checks[0].modulation[0].found.size() == 1);
+  CHECK(c.checks[1].verdict == ClaimVerdict::not_confirmed);
+  CHECK(c.checks[1].reason == ClaimReason::block_crosses);
+  // At A = 90 X3 splits into [wX, PsiZ] and [wZ, wYZ, PsiX].
+  CHECK(c.checks[2].verdict == ClaimVerdict::refined);
+  CHECK(c.checks[2].reason == ClaimReason::block_splits);
+  CHECK(c.checks[2].blocks.size() == 2);
+  // A = 45: not an invariance value, er3's regressor stays, UB is not stationary.
+  CHECK(c.checks[3].verdict == ClaimVerdict::not_confirmed);
+  CHECK_FALSE(c.checks[3].value_found);
+  CHECK(c.checks[3].not_vanishing.size() == 1);
+  CHECK_FALSE(c.checks[3].stationary);
+  CHECK(c.checks[4].verdict == ClaimVerdict::not_confirmed);
+  CHECK(c.checks[4].reason == ClaimReason::values_too_few);
+  CHECK(c.checks[5].verdict == ClaimVerdict::not_confirmed);
+  CHECK(c.checks[5].reason == ClaimReason::values_not_minimal);
+  // 8 positions: 1 x 8, 2 x 4, 4 x 2, 8 x 1 all fall short of the 3 x 3 grid.
+  CHECK(c.checks[6].verdict == ClaimVerdict::not_confirmed);
+  CHECK(c.checks[6].reason == ClaimReason::program_no_grid);
+  CHECK(c.checks[6].short_sizes == 4);
+}
