@@ -6,6 +6,8 @@
 
 #include "cli/common.h"
 #include "numeric/checks.h"
+#include "numeric/claims.h"
+#include "reports/claims.h"
 #include "reports/json.h"
 #include "reports/latex.h"
 #include "reports/pdf.h"
@@ -45,15 +47,28 @@ int run_analyze(const AnalyzeOptions& o, std::ostream& out) {
       skipped = std::string("not checked numerically: ") + e.what();
     }
   }
+  // The source's claims, each checked against the results (they need the constants' values).
+  std::optional<numeric::ClaimChecks> claims;
+  std::string claims_skipped;
+  if (!model.claims.empty()) {
+    try {
+      claims = numeric::check_claims(a, model.constant_values(set), o.seed);
+    } catch (const InputError& e) {
+      claims_skipped = std::string("claims not checked: ") + e.what();
+    }
+  }
   const numeric::NumericChecks* c = checks ? &*checks : nullptr;
   if (!o.json.empty()) {
     nlohmann::json j = reports::analysis_json(a, c);
     if (!skipped.empty()) j["numeric_checks_skipped"] = skipped;
+    if (claims) j["claims"] = reports::claims_json(model, *claims);
+    if (!claims_skipped.empty()) j["claims_skipped"] = claims_skipped;
     reports::write_output(o.json, j.dump(2) + "\n");
   }
   if (!o.latex.empty() || !o.pdf.empty()) {
     reports::LatexOptions lo;
     lo.lang = lang;
+    if (claims) lo.claims = &*claims;
     const std::string latex = reports::analysis_latex(a, c, lo);
     if (!o.latex.empty()) reports::write_output(o.latex, latex);
     if (!o.pdf.empty()) reports::write_output(o.pdf, reports::compile_pdf(latex, o.pdf));
@@ -61,6 +76,8 @@ int run_analyze(const AnalyzeOptions& o, std::ostream& out) {
   if (o.json != "-") {
     out << reports::analysis_text(a, c);
     if (!skipped.empty()) out << skipped << "\n";
+    if (claims) out << reports::claims_text(model, *claims);
+    if (!claims_skipped.empty()) out << claims_skipped << "\n";
   }
   return c && !c->all_passed() ? kInternal : kOk;
 }

@@ -10,6 +10,7 @@
 #include "cli/common.h"
 #include "numeric/aliasing.h"
 #include "numeric/checks.h"
+#include "numeric/claims.h"
 #include "numeric/design.h"
 #include "numeric/evaluator.h"
 #include "reports/latex.h"
@@ -71,6 +72,16 @@ int run_report(const ReportOptions& o, std::ostream& out) {
   reports::LatexOptions lo;
   lo.lang = lang;
   lo.explain = o.explain;
+  // The source's claims with their verdicts: a section of their own.
+  std::optional<numeric::ClaimChecks> claims;
+  if (!model.claims.empty()) {
+    try {
+      claims = numeric::check_claims(a, model.constant_values(set), o.seed);
+      lo.claims = &*claims;
+    } catch (const InputError&) {
+      // Constants without values: the claims need them, as the numeric part does.
+    }
+  }
 
   // The numeric layer's part: aliasing of equally spaced values and the optimal programs,
   // with every fixed angle at its value (given, or the first invariance value). A model

@@ -1,5 +1,6 @@
 # The layer's files, listed: a new file joins the target by being named here.
 set(HARMONID_REPORTS_SOURCES
+  claims.cpp
   design.cpp
   estimate.cpp
   format.cpp
@@ -16,6 +17,7 @@ set(HARMONID_REPORTS_SOURCES
   verify.cpp
 )
 set(HARMONID_REPORTS_HEADERS
+  claims.h
   design.h
   estimate.h
   format.h

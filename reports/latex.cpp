@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "reports/claims.h"
 #include "reports/format.h"
 #include "reports/latex_math.h"
 #include "reports/latex_source.h"
@@ -71,6 +72,7 @@ class Writer {
     s += invariance_section();
     s += grid_section();
     for (const auto& e : o_.extra) s += "\\section{" + e.title + "}\n" + e.body + "\n";
+    if (o_.claims) s += claims_latex(m_, *o_.claims, L_);
     s += checks_section();
     s += "\\end{document}\n";
     return s;

@@ -11,6 +11,7 @@
 
 #include "numeric/aliasing.h"
 #include "numeric/checks.h"
+#include "numeric/claims.h"
 #include "reports/language.h"
 #include "symbolic/analysis.h"
 
@@ -31,6 +32,9 @@ struct LatexOptions {
   /// (numeric::equal_spacing_rules), computed with the fixed angles at `spacing_fixed_deg`.
   const std::vector<numeric::EqualSpacingRule>* spacing = nullptr;
   std::map<std::string, double> spacing_fixed_deg;
+  /// The source's claims with their verdicts (numeric::check_claims): the section
+  /// "Correspondence with the source", before the numeric verification.
+  const numeric::ClaimChecks* claims = nullptr;
 };
 
 std::string analysis_latex(const symbolic::Analysis& a, const numeric::NumericChecks* checks,

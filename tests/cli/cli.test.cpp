@@ -242,6 +242,29 @@ TEST_CASE("harmonid analyze --json -: valid JSON on standard output", "[cli]") {
   CHECK(j["min_distinct_values"]["alpha2"] == 3);
 }
 
+TEST_CASE("harmonid analyze: the source's claims in the text and the JSON", "[cli][claims]") {
+  // The seed states its paper's claims: one command checks them all.
+  const Run r = run_harmonid("analyze dtg-horizontal-stand --fix A=90 --json -");
+  INFO("stderr: " << r.err);
+  REQUIRE(r.status == 0);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  REQUIRE(j["claims"].is_array());
+  REQUIRE(j["claims"].size() == 15);
+  CHECK(j["claims"][10]["verdict"] == "refined");
+  CHECK(j["claims"][10]["figures"]["minimum"] == 3);
+  // The claims are checked at their own fixed angles, whatever --fix says: the modulation by
+  // A is confirmed although the analysis fixes A.
+  CHECK(j["claims"][2]["verdict"] == "confirmed");
+  const Run t = run_harmonid("analyze dtg-horizontal-stand");
+  CHECK_THAT(t.out, Catch::Contains("\nClaims of the source: 15 claims: 12 confirmed, 3 refined, 0 not confirmed."));
+  CHECK_THAT(t.out, Catch::Contains("[refined] conclusions: 6 values of alpha2 suffice"));
+  // A model without claims says nothing of them.
+  const Run n = run_harmonid("analyze dtg-vertical-stand --json -");
+  REQUIRE(n.status == 0);
+  CHECK_FALSE(nlohmann::json::parse(n.out).contains("claims"));
+  CHECK(run_harmonid("analyze dtg-vertical-stand").out.find("Claims") == std::string::npos);
+}
+
 TEST_CASE("harmonid analyze --json OUT: writes the file whole", "[cli]") {
   const TempDir tmp;
   const std::string out = tmp.file("analysis.json");

@@ -12,6 +12,7 @@
 #include "fixtures/models.h"
 #include "numeric/aliasing.h"
 #include "numeric/checks.h"
+#include "numeric/claims.h"
 #include "numeric/design.h"
 #include "numeric/evaluator.h"
 #include "reports/latex_programs.h"
@@ -117,9 +118,11 @@ TEST_CASE("the seed report compiles to PDF in English and Russian", "[reports][l
   request.step_deg = 10;
   request.exchange = {1, 1};
   const auto study = numeric::program_study(at90, m.constant_values(), request);
+  const auto claims = numeric::check_claims(a, m.constant_values(), 1);
   for (const auto lang : {reports::Lang::En, reports::Lang::Ru}) {
     reports::LatexOptions o;
     o.lang = lang;
+    o.claims = &claims;
     o.spacing = &spacing;
     o.spacing_fixed_deg = {{"A", 90}};
     o.extra.push_back(reports::programs_section(study, o));
@@ -137,6 +140,8 @@ TEST_CASE("the seed report compiles to PDF in English and Russian", "[reports][l
       CHECK_THAT(text, Catch::Contains("The optimal programs of 18 positions"));
       CHECK_THAT(text, Catch::Contains("Comparative study"));
       CHECK_THAT(text, Catch::Contains("rank lost"));
+      CHECK_THAT(text, Catch::Contains("Correspondence with the source"));
+      CHECK_THAT(text, Catch::Contains("not from 0°"));
     } else {
       CHECK_THAT(text, Catch::Contains("Ранг равен 8 из 10"));
       CHECK_THAT(text, Catch::Contains("Идентифицируемость"));
@@ -147,6 +152,8 @@ TEST_CASE("the seed report compiles to PDF in English and Russian", "[reports][l
       CHECK_THAT(text, Catch::Contains("Наложение частот на равномерных значениях"));
       CHECK_THAT(text, Catch::Contains("Оптимальные программы из 18 положений"));
       CHECK_THAT(text, Catch::Contains("Сравнительный анализ программ"));
+      CHECK_THAT(text, Catch::Contains("Соответствие источнику"));
+      CHECK_THAT(text, Catch::Contains("уточнено"));
     }
   }
 }
