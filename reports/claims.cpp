@@ -284,15 +284,15 @@ std::string reason_key(ClaimReason r) {
   return "";
 }
 
-// "6 values", "3, 4 or 5 values" (genitive in Russian, after достаточно).
-std::string counts_phrase(const Writer& w, const std::vector<int>& counts) {
-  if (counts.size() == 1) return w.count("value.gen", static_cast<unsigned long long>(counts[0]));
+// "6 values", "3, 4 or 5 values", in the case `key` names.
+std::string counts_phrase(const Writer& w, const std::vector<int>& counts, const std::string& key) {
+  if (counts.size() == 1) return w.count(key, static_cast<unsigned long long>(counts[0]));
   std::vector<std::string> s;
   for (int n : counts) s.push_back(std::to_string(n));
   const std::string last = s.back();
   s.pop_back();
   return Writer::join(s, ", ") + " " + phrase(w.lang(), "or") + " " + last + " " +
-         noun(w.lang(), "value.gen", static_cast<unsigned long long>(counts.back()));
+         noun(w.lang(), key, static_cast<unsigned long long>(counts.back()));
 }
 
 // The claim itself, made from its terms.
@@ -322,8 +322,10 @@ std::string statement(const Writer& w, const Model& m, const Claim& c) {
       break;
     }
     case Claim::Kind::values:
-      s = w.say(c.sense == Claim::Sense::minimal ? "c.values.min" : "c.values", counts_phrase(w, c.counts),
-                w.angle(c.angle));
+      // Russian: "достаточно шести значений" (genitive), "необходимо шесть значений" (accusative).
+      s = c.sense == Claim::Sense::minimal
+              ? w.say("c.values.min", counts_phrase(w, c.counts, "value"), w.angle(c.angle))
+              : w.say("c.values", counts_phrase(w, c.counts, "value.gen"), w.angle(c.angle));
       break;
     case Claim::Kind::program:
       s = w.say("c.program", w.count("position.gen", c.positions, false));

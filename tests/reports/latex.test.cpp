@@ -141,7 +141,7 @@ TEST_CASE("the seed report compiles to PDF in English and Russian", "[reports][l
       CHECK_THAT(text, Catch::Contains("Comparative study"));
       CHECK_THAT(text, Catch::Contains("rank lost"));
       CHECK_THAT(text, Catch::Contains("Correspondence with the source"));
-      CHECK_THAT(text, Catch::Contains("not from 0°"));
+      CHECK_THAT(text, Catch::Contains("three well-chosen values suffice"));
     } else {
       CHECK_THAT(text, Catch::Contains("Ранг равен 8 из 10"));
       CHECK_THAT(text, Catch::Contains("Идентифицируемость"));
