@@ -11,6 +11,7 @@
 
 #include "numeric/aliasing.h"
 #include "numeric/checks.h"
+#include "numeric/claims.h"
 #include "reports/language.h"
 #include "symbolic/analysis.h"
 
@@ -33,6 +34,9 @@ struct LatexOptions {
   std::map<std::string, double> spacing_fixed_deg;
   /// Values replacing the model file's constants (--set), shown in the table of constants.
   std::map<std::string, double> set;
+  /// The source's claims with their verdicts (numeric::check_claims): the section
+  /// "Correspondence with the source", before the numeric verification.
+  const numeric::ClaimChecks* claims = nullptr;
 };
 
 std::string analysis_latex(const symbolic::Analysis& a, const numeric::NumericChecks* checks,
