@@ -131,6 +131,17 @@ std::string shortfall_text(const symbolic::Analysis& a, const symbolic::GridShor
       return fmt::format("with the values of {} as indeterminates and the other angles over their continuum, "
                          "the exact rank is {} of {}{}",
                          angle_list(a, s.counted, false), s.at_most, s.needed, block_text(a, s));
+    case Proof::values:
+      if (s.groups > 0)
+        return fmt::format("for each of the {} of {} of the values of {}, this grid is proved short on the copies "
+                           "of the channels (by the proofs of its own grid search){}",
+                           plural(s.combinations, "choice"), s.sizes[s.angle], names[s.angle],
+                           s.groups == s.combinations
+                               ? std::string()
+                               : fmt::format(", or the choice alone has exact rank at most {} of {}", s.at_most, s.needed));
+      return fmt::format("every choice of {} of the values of {} ({}, the other angles over their continuum) has "
+                         "exact rank at most {} of {}",
+                         s.sizes[s.angle], names[s.angle], plural(s.combinations, "choice"), s.at_most, s.needed);
     case Proof::none:
       break;
   }

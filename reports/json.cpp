@@ -37,6 +37,19 @@ Json analysis_json(const symbolic::Analysis& a, const numeric::NumericChecks* ch
   for (const auto& [angle, v] : p.fixed) fixed[m.angles[angle].name] = degrees_json(v.degrees);
   j["fixed"] = fixed;
   j["program_angles"] = names;
+  if (const auto d = m.discrete_angle()) {  // only for a model with mountings
+    Json da = Json::object();
+    Json v = Json::array();
+    for (double x : m.angles[*d].values_deg) v.push_back(degrees_json(x));
+    Json copies = Json::array();
+    for (const auto& ch : m.channels) copies.push_back(ch.name);
+    da["values"] = v;
+    da["channels"] = copies;
+    da["channels_per_position"] = m.channels_per_position();
+    Json o = Json::object();
+    o[m.angles[*d].name] = da;
+    j["discrete_angles"] = o;
+  }
 
   Json params = Json::array();
   for (std::size_t q = 0; q < m.parameters.size(); ++q) {
@@ -161,6 +174,13 @@ Json analysis_json(const symbolic::Analysis& a, const numeric::NumericChecks* ch
     Json wh = Json::array();
     for (int h : mv.witness_harmonics) wh.push_back(harmonic_name(h, angle));
     reason["functions"] = wh;
+    if (mv.discrete) {  // the bound is by exhaustion over the choices of values
+      Json v = Json::array();
+      for (double d : m.angles[mv.angle].values_deg) v.push_back(degrees_json(d));
+      e["values"] = v;
+      reason = Json::object();
+      reason["fewer_values_rank_at_most"] = mv.short_rank;
+    }
     e["reason"] = reason;
     e["exact_bound"] = mv.exact_bound;
     grid[angle] = e;
@@ -176,7 +196,7 @@ Json analysis_json(const symbolic::Analysis& a, const numeric::NumericChecks* ch
     return o;
   };
   auto shortfall_json = [&](const symbolic::GridShortfall& sf) {
-    static const char* const kinds[] = {"none", "counting", "per_angle", "exact"};
+    static const char* const kinds[] = {"none", "counting", "per_angle", "exact", "values"};
     Json o;
     o["sizes"] = sizes_json(sf.sizes);
     o["proved"] = sf.proved();

@@ -284,6 +284,31 @@ const Table& table() {
         "rank is ${}$ of ${}$",
         "при значениях {} как независимых переменных (остальные углы на континууме) точный ранг "
         "равен ${}$ из ${}$"}},
+      {"grid.why.values",
+       {"every choice of ${0}$ of the values of {1} (${2}$ choices, the other angles over their continuum) has "
+        "exact rank at most ${3}$ of ${4}$",
+        "любой выбор ${0}$ значений {1} (вариантов: ${2}$; остальные углы на континууме) даёт точный ранг "
+        "не больше ${3}$ из ${4}$"}},
+      {"grid.why.values_grid",
+       {"for each of the ${0}$ choices of ${1}$ values of {2}, this grid is proved short on the copies of the "
+        "channels (by the proofs of its own grid search)",
+        "для каждого из вариантов выбора ${1}$ значений {2} (их ${0}$) такая сетка на копиях каналов заведомо "
+        "недостаточна (по доказательствам её собственного перебора сеток)"}},
+      {"grid.why.values_rest",
+       {", or the choice alone has exact rank at most ${}$ of ${}$",
+        " либо сам выбор даёт точный ранг не больше ${}$ из ${}$"}},
+      {"grid.values_bound",
+       {"Every choice of ${}$ of its ${}$ values (the other angles over their continuum) has exact rank at "
+        "most ${}$, below ${}$.",
+        "Любой выбор ${}$ из ${}$ его значений (остальные углы на континууме) даёт точный ранг не больше "
+        "${}$, меньше ${}$."}},
+      {"model.discrete",
+       {"The angle {} takes only the values {} (mountings of the instrument block): a position gives it one "
+        "of them, and the channels below are measured at that value; the analysis holds one copy of each "
+        "channel per value, the value substituted exactly.",
+        "Угол {} принимает лишь значения {} (положения установки блока приборов): в каждой позиции он "
+        "равен одному из них, и каналы ниже измеряются при этом значении; анализ содержит по копии каждого "
+        "канала на значение, с точной подстановкой значения."}},
       {"grid.why.none", {"the rank is ${}$ of ${}$ at random grids of this size, not proved for every grid",
                          "ранг ${}$ из ${}$ на случайных сетках этого размера; для всех сеток не доказано"}},
       {"grid.summary", {"Minimal grids ({}): {}.", "Минимальные сетки ({}): {}."}},

@@ -88,6 +88,12 @@ class Writer {
 
   // I_Y -> I_{Y}; other names as the symbol table has them.
   static std::string channel_tex(const std::string& n) {
+    // A mounting copy (W_X@M=90): the written channel at the discrete angle's value.
+    if (const auto at = n.find('@'); at != std::string::npos && n.find('=', at) != std::string::npos) {
+      const auto eq = n.find('=', at);
+      return channel_tex(n.substr(0, at)) + "\\big|_{" + name_math(n.substr(at + 1, eq - at - 1)) + "=" +
+             name_math(n.substr(eq + 1)) + "^\\circ}";
+    }
     const auto u = n.find('_');
     if (u != std::string::npos && u > 0 && u + 1 < n.size() && n.find('_', u + 1) == std::string::npos)
       return (u == 1 ? n.substr(0, 1) : name_math(n.substr(0, u))) + "_{" + name_math(n.substr(u + 1)) + "}";
@@ -233,6 +239,12 @@ class Writer {
       case Proof::exact:
         if (sf.counted.size() == p_.program.size()) return say(L_, "grid.why.exact", sf.at_most, sf.needed) + block;
         return say(L_, "grid.why.exact_some", angles_of(sf.counted, false), sf.at_most, sf.needed) + block;
+      case Proof::values:
+        if (sf.groups > 0)
+          return say(L_, "grid.why.values_grid", sf.combinations, sf.sizes[sf.angle], "$" + angle(p_.program[sf.angle]) + "$") +
+                 (sf.groups == sf.combinations ? "" : say(L_, "grid.why.values_rest", sf.at_most, sf.needed));
+        return say(L_, "grid.why.values", sf.sizes[sf.angle], "$" + angle(p_.program[sf.angle]) + "$", sf.combinations,
+                   sf.at_most, sf.needed);
       case Proof::none:
         break;
     }
@@ -297,9 +309,16 @@ class Writer {
     s += "\\bottomrule\\end{tabular}\\end{center}\n";
     for (const auto& [j, v] : p_.fixed)
       s += say(L_, "model.fixed_at", "$" + angle(j) + "$", "$" + degrees(v.degrees) + "^\\circ$") + "\n";
+    if (const auto d = m_.discrete_angle()) {
+      std::string v;
+      for (double x : m_.angles[*d].values_deg) v += (v.empty() ? "" : value_separator()) + degrees(x) + "^\\circ";
+      s += say(L_, "model.discrete", "$" + angle(*d) + "$", "$" + v + "$") + "\n";
+    }
     for (const auto& ch : m_.channels) {
-      s += "\n" + say(L_, "model.equation", "$" + channel_tex(ch.name) + "$") + "\n";
-      s += "\\begin{fit}\\fitmath{" + channel_tex(ch.name) + " = " + source_tex(ch.text) +
+      if (ch.mounting && ch.mounting->value != 0) continue;  // the copies share the written equation
+      const std::string& name = ch.mounting ? ch.base : ch.name;
+      s += "\n" + say(L_, "model.equation", "$" + channel_tex(name) + "$") + "\n";
+      s += "\\begin{fit}\\fitmath{" + channel_tex(name) + " = " + source_tex(ch.text) +
            "}\\end{fit}\n";
     }
     if (!m_.definitions.empty()) {
@@ -574,7 +593,11 @@ class Writer {
                            noun(L_, "distinct value.gen", static_cast<unsigned>(mv.minimum)),
                            mv.certified ? tr(L_, "grid.proved") : "",
                            count(L_, "distinct value.gen", static_cast<unsigned>(mv.minimum), true));
-      if (mv.exact_bound) {
+      if (mv.discrete) {
+        if (mv.lower_bound > 1)
+          s += " " + say(L_, "grid.values_bound", mv.lower_bound - 1, m_.angles[mv.angle].values_deg.size(),
+                         mv.short_rank, a_.identifiability.rank);
+      } else if (mv.exact_bound) {
         s += " " + say(L_, "grid.exact_bound", mv.lower_bound - 1, angle(mv.angle), a_.identifiability.rank,
                        count(L_, "value.prep", static_cast<unsigned>(mv.lower_bound - 1), true));
       } else if (mv.lower_bound > 1 && !mv.witness_parameters.empty()) {
@@ -584,6 +607,7 @@ class Writer {
         for (std::size_t i = 0; i < p_.program.size(); ++i) {
           if (i == jj || k >= mv.witness_other.size()) continue;
           const int h = mv.witness_other[k++];
+          if (m_.angles[p_.program[i]].discrete()) continue;  // its values are the channels' copies
           if (h == 0) constant_in.push_back(p_.program[i]);
           if (h == 0 && L_ == Lang::Ru) continue;
           through.push_back(h == 0 ? say(L_, "grid.constant_in", angle(p_.program[i]))

@@ -61,6 +61,13 @@ std::string analysis_text(const symbolic::Analysis& a, const numeric::NumericChe
   for (std::size_t j : p.free_fixed) fixed.push_back(m.angles[j].name + " left symbolic");
   line(fmt::format("Program angles: {}{}", names.empty() ? "none" : list_text(names, ", "),
                    fixed.empty() ? "" : "; fixed: " + list_text(fixed, ", ")));
+  if (const auto d = m.discrete_angle()) {
+    std::vector<std::string> v;
+    for (double x : m.angles[*d].values_deg) v.push_back(degrees_text(x));
+    line(fmt::format("Discrete angle {}: values {} deg; a position takes one of them and measures that "
+                     "value's copy of each channel ({} channels of {} per position)",
+                     m.angles[*d].name, list_text(v, ", "), m.channels_per_position(), m.channels.size()));
+  }
   std::vector<std::string> interest;
   for (const auto& q : m.parameters)
     if (q.interest) interest.push_back(q.name);
@@ -207,11 +214,18 @@ std::string analysis_text(const symbolic::Analysis& a, const numeric::NumericChe
         if (i == jj) continue;
         if (k < mv.witness_other.size()) {
           const int h = mv.witness_other[k++];
+          if (m.angles[p.program[i]].discrete()) continue;  // its values are the channels' copies
           through.push_back(h == 0 ? "constant in " + names[i] : "in " + harmonic_name(h, names[i]));
         }
       }
       line(fmt::format("  {}: {}{}", angle, mv.minimum, mv.certified ? " (proved minimal)" : ""));
-      if (mv.exact_bound) {
+      if (mv.discrete) {
+        if (mv.lower_bound > 1)
+          line(fmt::format("    at least {}: every choice of {} of its {} values (the other angles over their "
+                           "continuum) has exact rank at most {}, below {}",
+                           mv.lower_bound, mv.lower_bound - 1, m.angles[mv.angle].values_deg.size(),
+                           mv.short_rank, id.rank));
+      } else if (mv.exact_bound) {
         line(fmt::format("    at least {}: with {} values of {} as indeterminates (the other angles over "
                          "their continuum) the exact rank is below {}",
                          mv.lower_bound, mv.lower_bound - 1, angle, id.rank));

@@ -34,8 +34,13 @@ std::vector<Block> decompose(const Problem& p, const CoefficientMatrix& c) {
   std::map<std::pair<std::size_t, int>, std::size_t> first;
   std::vector<std::set<int>> harmonics(np);
   std::vector<bool> used(np, false);
+  // The separating angle: the first continuous program angle (a discrete angle has no
+  // harmonics; its values are the channels' copies, already apart).
+  std::optional<std::size_t> sep;
+  for (std::size_t i = 0; i < p.program.size() && !sep; ++i)
+    if (!p.model->angles[p.program[i]].discrete()) sep = i;
   for (std::size_t r = 0; r < c.field.size(); ++r) {
-    const int h = p.program.empty() ? 0 : c.row_key[r][0];
+    const int h = sep ? c.row_key[r][*sep] : 0;
     const auto group = std::make_pair(c.row_channel[r], h);
     for (std::size_t q = 0; q < np; ++q) {
       if (c.field[r][q].is_zero()) continue;
@@ -57,7 +62,7 @@ std::vector<Block> decompose(const Problem& p, const CoefficientMatrix& c) {
     auto it = by_root.find(root);
     if (it == by_root.end()) {
       Block b;
-      if (!p.program.empty()) b.angle = p.program[0];
+      if (sep) b.angle = p.program[*sep];
       it = by_root.emplace(root, b).first;
       order.push_back(root);
     }

@@ -1308,8 +1308,10 @@ class Search {
 
 }  // namespace
 
-GridConditions grid_conditions(const Problem& p, const CoefficientMatrix& c,
-                               const Identifiability& id, unsigned seed) {
+namespace {
+
+GridConditions continuous_grid_conditions(const Problem& p, const CoefficientMatrix& c,
+                                          const Identifiability& id, unsigned seed) {
   GridConditions out;
   const std::size_t np = p.parameter_count();
   const std::size_t r = id.rank;
@@ -1477,6 +1479,322 @@ GridConditions grid_conditions(const Problem& p, const CoefficientMatrix& c,
         std::sort(d.begin(), d.end());
         out.joint_witness.push_back(d);
       }
+    }
+  }
+  return out;
+}
+
+// The rows of the copies of the channels for the values in `mask` of the discrete angle
+// (program index dj), and the problem without that angle: the continuous angles' own grid
+// search on them.
+struct Choice {
+  unsigned mask = 0;
+  std::size_t count = 0;  // values chosen
+  Problem problem;
+  CoefficientMatrix matrix;
+  Identifiability id;
+  GridConditions grid;
+};
+
+bool chosen(const Problem& p, std::size_t ch, unsigned mask) {
+  const auto& m = p.model->channels[ch].mounting;
+  return !m || ((mask >> m->value) & 1U);
+}
+
+void restrict_to(const Problem& p, const CoefficientMatrix& c, std::size_t dj, Choice& out) {
+  out.problem = p;
+  out.problem.program.erase(out.problem.program.begin() + static_cast<std::ptrdiff_t>(dj));
+  for (std::size_t ch = 0; ch < p.reg.channels.size(); ++ch) {
+    if (chosen(p, ch, out.mask)) continue;
+    for (auto& f : out.problem.reg.channels[ch].form) f.terms.clear();
+    out.problem.reg.channels[ch].known_form.terms.clear();
+  }
+  for (std::size_t row = 0; row < c.field.size(); ++row) {
+    if (!chosen(p, c.row_channel[row], out.mask)) continue;
+    out.matrix.row_channel.push_back(c.row_channel[row]);
+    HarmonicKey key = c.row_key[row];
+    key.erase(key.begin() + static_cast<std::ptrdiff_t>(dj));
+    out.matrix.row_key.push_back(key);
+    out.matrix.trig.push_back(c.trig[row]);
+    out.matrix.field.push_back(c.field[row]);
+    out.matrix.row_scale.push_back(c.row_scale[row]);
+  }
+}
+
+// The largest exact rank (modulo the random point) of a grid of the continuous `sizes` at
+// random values, over the choices of `count` values of the discrete angle.
+std::size_t random_grid_rank(const std::vector<Choice>& choices, std::size_t count, const std::vector<int>& sizes,
+                             std::size_t r, RandomRationals& rnd) {
+  std::size_t best = 0;
+  for (const Choice& ch : choices) {
+    if (ch.count != count) continue;
+    const Problem& p = ch.problem;
+    const CoefficientMatrix& c = ch.matrix;
+    const std::size_t np = p.parameter_count();
+    const ExMatrix u = at_random_point(p, c, rnd);
+    std::vector<std::vector<AngleValue>> vals(p.program.size());
+    for (std::size_t jj = 0; jj < p.program.size(); ++jj)
+      for (const auto& t : rnd.distinct(sizes[jj]))
+        vals[jj].push_back(angle_value_half_tangent(t, max_harmonic(p.reg, p.program[jj])));
+    std::size_t positions = 1;
+    for (const auto& v : vals) positions *= v.size();
+    if (positions * p.reg.channels.size() > 200000) continue;
+    ExMatrix m;
+    std::vector<std::size_t> idx(p.program.size(), 0);
+    for (std::size_t pos = 0; pos < positions; ++pos) {
+      for (std::size_t chn = 0; chn < p.reg.channels.size(); ++chn) {
+        std::vector<ex> line(np, 0);
+        bool any = false;
+        for (std::size_t row = 0; row < c.field.size(); ++row) {
+          if (c.row_channel[row] != chn) continue;
+          ex f = 1;
+          for (std::size_t jj = 0; jj < p.program.size(); ++jj) f *= phi(c.row_key[row][jj], vals[jj][idx[jj]]);
+          for (std::size_t q = 0; q < np; ++q)
+            if (!u[row][q].is_zero()) line[q] += u[row][q] * f, any = true;
+        }
+        if (any) m.push_back(line);
+      }
+      for (std::size_t jj = 0; jj < idx.size(); ++jj) {
+        if (++idx[jj] < vals[jj].size()) break;
+        idx[jj] = 0;
+      }
+    }
+    best = std::max(best, rank_at_most(m, np, r));
+  }
+  return best;
+}
+
+std::vector<int> with_count(std::vector<int> sizes, std::size_t dj, std::size_t count) {
+  sizes.insert(sizes.begin() + static_cast<std::ptrdiff_t>(dj), static_cast<int>(count));
+  return sizes;
+}
+
+// A continuous choice's shortfall in the indices of the whole program.
+GridShortfall lifted(GridShortfall s, std::size_t dj, std::size_t count, std::size_t continuous) {
+  s.sizes = with_count(s.sizes, dj, count);
+  const bool all = s.counted.size() == continuous;
+  for (auto& j : s.counted)
+    if (j >= dj) ++j;
+  if (s.angle >= dj && s.proof == GridShortfall::Proof::per_angle) ++s.angle;
+  // Counted over every continuous angle, the groups are the copies of the channels: as
+  // many positions of the grid times the channels of one position.
+  if (s.proof == GridShortfall::Proof::counting && all && count > 0 && s.groups % count == 0) {
+    s.counted.insert(std::lower_bound(s.counted.begin(), s.counted.end(), dj), dj);
+    s.combinations *= count;
+    s.groups /= count;
+  }
+  return s;
+}
+
+// Whether the continuous sizes `n` are proved short on a choice's copies: some minimal grid
+// of the choice has a smaller size proved short that is at least n in every angle.
+bool proved_short_on(const GridConditions& g, const std::vector<int>& n) {
+  for (const MinimalGrid& mg : g.minimal)
+    for (const GridShortfall& sf : mg.smaller) {
+      if (!sf.proved() || sf.sizes.size() != n.size()) continue;
+      bool covers = true;
+      for (std::size_t i = 0; i < n.size(); ++i) covers = covers && n[i] <= sf.sizes[i];
+      if (covers) return true;
+    }
+  return false;
+}
+
+std::size_t binomial(std::size_t n, std::size_t m) {
+  std::size_t b = 1;
+  for (std::size_t i = 1; i <= m; ++i) b = b * (n - m + i) / i;
+  return b;
+}
+
+// Every choice of `count` of the discrete angle's `k` values is short with the continuous
+// sizes `rest`: over the continuum of the other angles (its exact rank), or with those sizes
+// proved short on its copies (`groups` counts those). Writes the proof into `sf`.
+bool every_short(const std::vector<Choice>& choices, std::size_t count, const std::vector<int>& rest,
+                 const std::vector<std::size_t>& best_short, std::size_t k, std::size_t dj, GridShortfall& sf) {
+  std::size_t by_grid = 0;
+  for (const Choice& other : choices) {
+    if (other.count != count) continue;
+    if (!proved_short_on(other.grid, rest)) return false;
+    ++by_grid;
+  }
+  sf.proof = GridShortfall::Proof::values;
+  sf.angle = dj;
+  sf.at_most = best_short[count];
+  sf.rank_seen = best_short[count];
+  sf.combinations = binomial(k, count);
+  sf.groups = by_grid;
+  sf.counted = {dj};
+  return true;
+}
+
+}  // namespace
+
+GridConditions grid_conditions(const Problem& p, const CoefficientMatrix& c,
+                               const Identifiability& id, unsigned seed) {
+  const auto d = p.model->discrete_angle();
+  if (!d) return continuous_grid_conditions(p, c, id, seed);
+  const std::size_t dj = static_cast<std::size_t>(std::find(p.program.begin(), p.program.end(), *d) - p.program.begin());
+  const Angle& angle = p.model->angles[*d];
+  const std::size_t k = angle.values_deg.size();
+  const std::size_t r = id.rank;
+  const unsigned all = (1U << k) - 1;
+  RandomRationals rnd(seed + 7919);
+
+  // Every choice of values: its exact rank over the continuum of the other angles, and the
+  // continuous grid search where that is the model's rank.
+  std::vector<Choice> choices;
+  std::vector<std::size_t> best_short(k + 1, 0);  // the largest short rank per count
+  for (unsigned mask = 1; mask <= all; ++mask) {
+    Choice ch;
+    ch.mask = mask;
+    for (std::size_t i = 0; i < k; ++i) ch.count += (mask >> i) & 1U;
+    restrict_to(p, c, dj, ch);
+    ch.id = mask == all ? id : identify(ch.problem, ch.matrix, false);
+    if (ch.id.rank < r) {
+      best_short[ch.count] = std::max(best_short[ch.count], ch.id.rank);
+      continue;
+    }
+    ch.grid = continuous_grid_conditions(ch.problem, ch.matrix, ch.id, seed);
+    if (ch.problem.program.empty()) {  // the discrete angle alone: one position per value
+      ch.grid.minimal.assign(1, MinimalGrid{});
+      ch.grid.minimal.front().proved_minimal = true;
+      ch.grid.search_complete = true;
+    }
+    choices.push_back(std::move(ch));
+  }
+  const Choice& whole = choices.back();  // every value: the model's own rank
+  auto full_rank_choices = [&](std::size_t count) {
+    std::size_t n = 0;
+    for (const Choice& ch : choices) n += ch.count == count;
+    return n;
+  };
+  auto values_of = [&](unsigned mask) {
+    std::vector<double> v;
+    for (std::size_t i = 0; i < k; ++i)
+      if ((mask >> i) & 1U) v.push_back(angle.values_deg[i]);
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+
+  GridConditions out;
+  out.per_angle = whole.grid.per_angle;
+  // Their groups' harmonics of the other angles gain the discrete angle's (always 0).
+  for (std::size_t cj = 0; cj < out.per_angle.size(); ++cj) {
+    auto& w = out.per_angle[cj].witness_other;
+    const std::size_t self = cj + (cj >= dj ? 1 : 0);
+    const std::size_t slot = dj < self ? dj : dj - 1;
+    if (!w.empty() && slot <= w.size()) w.insert(w.begin() + static_cast<std::ptrdiff_t>(slot), 0);
+  }
+  MinimumValues mv;
+  mv.angle = *d;
+  mv.discrete = true;
+  mv.certified = true;
+  mv.minimum = static_cast<int>(k);
+  for (const Choice& ch : choices)
+    if (static_cast<int>(ch.count) < mv.minimum || (static_cast<int>(ch.count) == mv.minimum && mv.witness_degrees.empty())) {
+      mv.minimum = static_cast<int>(ch.count);
+      mv.witness_degrees = values_of(ch.mask);
+    }
+  mv.lower_bound = mv.minimum;
+  mv.short_rank = best_short[static_cast<std::size_t>(mv.minimum) - 1];
+  out.per_angle.insert(out.per_angle.begin() + static_cast<std::ptrdiff_t>(dj), mv);
+  out.caps = with_count(whole.grid.caps, dj, k);
+  out.search_complete = true;
+  for (const Choice& ch : choices) {
+    out.search_complete = out.search_complete && ch.grid.search_complete;
+    out.sizes_tested += ch.grid.sizes_tested;
+    if (out.search_note.empty()) out.search_note = ch.grid.search_note;
+  }
+
+  // The Pareto set over (count, continuous sizes).
+  struct Candidate {
+    const Choice* choice;
+    const MinimalGrid* grid;
+    std::vector<int> sizes;
+  };
+  std::vector<Candidate> cands;
+  for (const Choice& ch : choices)
+    for (const MinimalGrid& g : ch.grid.minimal) cands.push_back({&ch, &g, with_count(g.sizes, dj, ch.count)});
+  auto below = [](const std::vector<int>& a, const std::vector<int>& b) {  // a <= b, a != b
+    bool strict = false;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if (a[i] > b[i]) return false;
+      strict = strict || a[i] < b[i];
+    }
+    return strict;
+  };
+  for (std::size_t i = 0; i < cands.size(); ++i) {
+    bool dominated = false;
+    for (std::size_t j = 0; j < cands.size() && !dominated; ++j)
+      dominated = below(cands[j].sizes, cands[i].sizes) || (j < i && cands[j].sizes == cands[i].sizes);
+    if (dominated) continue;
+    const Candidate& cd = cands[i];
+    MinimalGrid mg = *cd.grid;
+    mg.sizes = cd.sizes;
+    mg.positions = cd.grid->positions * cd.choice->count;
+    mg.witness.insert(mg.witness.begin() + static_cast<std::ptrdiff_t>(dj), values_of(cd.choice->mask));
+    mg.smaller.clear();
+    mg.proved_minimal = true;
+    const std::size_t n = cd.choice->count;
+    std::size_t cont = 0;  // index among the continuous angles
+    for (std::size_t jj = 0; jj < mg.sizes.size(); ++jj) {
+      if (jj != dj) ++cont;
+      if (mg.sizes[jj] <= 1) continue;
+      GridShortfall sf;
+      sf.sizes = mg.sizes;
+      --sf.sizes[jj];
+      sf.needed = r;
+      auto every_choice_short = [&](std::size_t count, const std::vector<int>& rest) {
+        return every_short(choices, count, rest, best_short, k, dj, sf);
+      };
+      if (jj == dj) {
+        if (!every_choice_short(n - 1, cd.grid->sizes))
+          sf.rank_seen = random_grid_rank(choices, n - 1, cd.grid->sizes, r, rnd);
+      } else {
+        // The witness's choice proves its own size short; the other choices of n values
+        // must be short over the continuum.
+        const GridShortfall* own = nullptr;
+        for (const auto& s : cd.grid->smaller) {
+          std::vector<int> want = cd.grid->sizes;
+          --want[cont - 1];
+          if (s.sizes == want) own = &s;
+        }
+        std::vector<int> rest = cd.grid->sizes;
+        --rest[cont - 1];
+        if (own && own->proved() && full_rank_choices(n) == 1) {
+          sf = lifted(*own, dj, n, rest.size());
+        } else if (!every_choice_short(n, rest)) {
+          sf.rank_seen = random_grid_rank(choices, n, rest, r, rnd);
+        }
+      }
+      mg.proved_minimal = mg.proved_minimal && sf.proved();
+      mg.smaller.push_back(sf);
+    }
+    out.minimal.push_back(std::move(mg));
+  }
+  std::stable_sort(out.minimal.begin(), out.minimal.end(), [](const MinimalGrid& a, const MinimalGrid& b) {
+    return a.positions != b.positions ? a.positions < b.positions : a.sizes < b.sizes;
+  });
+
+  // The grid of the per-angle minima.
+  std::vector<int> minima;
+  for (const auto& m : out.per_angle) minima.push_back(m.minimum);
+  for (const auto& mg : out.minimal)
+    if (mg.sizes == minima) {
+      out.joint = true;
+      out.joint_witness = mg.witness;
+    }
+  if (!out.joint) {
+    if (static_cast<std::size_t>(mv.minimum) == k) {
+      out.joint_shortfall = lifted(whole.grid.joint_shortfall, dj, k, whole.problem.program.size());
+    } else {
+      GridShortfall& js = out.joint_shortfall;
+      js.sizes = minima;
+      js.needed = r;
+      std::vector<int> rest = minima;
+      rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(dj));
+      const auto count = static_cast<std::size_t>(mv.minimum);
+      if (!every_short(choices, count, rest, best_short, k, dj, js))
+        js.rank_seen = random_grid_rank(choices, count, rest, r, rnd);
     }
   }
   return out;

@@ -34,6 +34,15 @@
 //  - otherwise short at random points only: not proved.
 // A minimal size is proved minimal when every size with one value fewer of one angle is
 // proved insufficient (more values never lose rank, so all smaller sizes are then too).
+//
+// A discrete angle (a mounting, Angle::values) has no harmonics: its values are copies of
+// the channels. A grid takes a set S of its values; S identifies the model when the rows of
+// its copies have rank C (exact), and the sizes of the continuous angles are then searched
+// as above on those rows alone. The Pareto set is over (|S|, n) for every such S; a size
+// with one value fewer of the discrete angle is proved short when every choice of that many
+// values has a short exact rank (the other angles over their continuum), and one with one
+// value fewer of a continuous angle when the other choices are short so and the witness's
+// choice has the proof above.
 #pragma once
 
 #include <vector>
@@ -56,6 +65,10 @@ struct MinimumValues {
   HarmonicKey witness_other;               ///< harmonics of the other program angles
   std::vector<std::size_t> witness_parameters;
   std::vector<int> witness_harmonics;      ///< harmonics of this angle spanned there
+  /// A discrete angle: the bound is by exhaustion, each choice of lower_bound - 1 of its
+  /// values (the other angles over their continuum) has exact rank at most `short_rank`.
+  bool discrete = false;
+  std::size_t short_rank = 0;
 };
 
 /// Why a grid size cannot identify the model, or that this is not proved.
@@ -65,6 +78,7 @@ struct GridShortfall {
     counting,   ///< too few rows for the block: sum_g min(combinations, rank C_g) < rank
     per_angle,  ///< fewer values of an angle than its proved lower bound L_j
     exact,      ///< the exact rank with the values as indeterminates is short
+    values,     ///< a discrete angle: every choice of this many of its values is short
   };
   std::vector<int> sizes;      ///< values per program angle
   Proof proof = Proof::none;
@@ -77,7 +91,7 @@ struct GridShortfall {
   std::vector<std::size_t> counted;
   std::size_t combinations = 0;       ///< counting: N_S, the product of their counts
   std::size_t groups = 0;             ///< counting: the groups g of the block
-  std::size_t angle = 0;              ///< per_angle: program index of the angle
+  std::size_t angle = 0;              ///< per_angle, values: program index of the angle
   int lower_bound = 0;                ///< per_angle: L_j
   bool proved() const { return proof != Proof::none; }
 };

@@ -30,6 +30,32 @@ std::vector<std::size_t> Model::program_angles() const {
   return out;
 }
 
+std::optional<std::size_t> Angle::value_index(double degrees) const {
+  for (std::size_t i = 0; i < values_deg.size(); ++i) {
+    const double d = std::remainder(degrees - values_deg[i], 360.0);
+    if (std::fabs(d) < 1e-9) return i;
+  }
+  return std::nullopt;
+}
+
+std::optional<std::size_t> Model::discrete_angle() const {
+  for (std::size_t i = 0; i < angles.size(); ++i)
+    if (angles[i].discrete()) return i;
+  return std::nullopt;
+}
+
+std::size_t Model::channels_per_position() const {
+  const auto d = discrete_angle();
+  return d ? channels.size() / angles[*d].values_deg.size() : channels.size();
+}
+
+bool Model::measures_at(std::size_t c, double degrees) const {
+  const auto& m = channels[c].mounting;
+  if (!m) return true;
+  const auto i = angles[m->angle].value_index(degrees);
+  return i && *i == m->value;
+}
+
 std::map<std::string, double> Model::constant_values(
     const std::map<std::string, double>& overrides) const {
   // Substitute until no constant symbol is left; the loader rejected cycles, so at most

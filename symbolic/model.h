@@ -44,7 +44,15 @@ struct Angle {
   bool fixed = false;       ///< keeps one value for a whole program
   double min_deg = 0.0;     ///< range of the stand, degrees
   double max_deg = 360.0;
+  /// A discrete program angle (a mounting of the instrument block): the only values a
+  /// program may give it, degrees, in the order written; empty for a continuous angle.
+  std::vector<double> values_deg;
+  std::vector<GiNaC::numeric> values_exact;  ///< the same values, exact (rational degrees)
   GiNaC::realsymbol symbol;
+
+  bool discrete() const { return !values_deg.empty(); }
+  /// The index of `degrees` in values_deg (modulo 360 deg, to 1e-9 deg), if it is one.
+  std::optional<std::size_t> value_index(double degrees) const;
 };
 
 struct Constant {
@@ -103,6 +111,16 @@ struct Channel {
   std::optional<double> noise;  ///< standard deviation
   int line = 0;              ///< where the expression is written (1-based; 0 unknown)
   int column = 0;
+  /// A model with a discrete angle holds one copy of each written channel per value of
+  /// it, that value substituted exactly: `base` names the written channel, `mounting` the
+  /// discrete angle and the index of the value (the copy measures only at positions that
+  /// give the angle that value). Empty for a model without discrete angles.
+  std::string base;
+  struct Mounting {
+    std::size_t angle = 0;  ///< index into Model::angles
+    std::size_t value = 0;  ///< index into its values_deg
+  };
+  std::optional<Mounting> mounting;
 };
 
 struct Model {
@@ -128,6 +146,17 @@ struct Model {
 
   /// Indices of the program (non-fixed) angles, in declaration order.
   std::vector<std::size_t> program_angles() const;
+
+  /// The discrete angle (one with `values`), if the model has one.
+  std::optional<std::size_t> discrete_angle() const;
+
+  /// The channels measured at one position: every channel, divided by the number of
+  /// values of the discrete angle (each position picks one copy of each written channel).
+  std::size_t channels_per_position() const;
+
+  /// Whether channel `c` measures at a position that gives the discrete angle
+  /// `degrees` (always true for a channel that is no mounting copy).
+  bool measures_at(std::size_t c, double degrees) const;
 
   /// Numeric values of the constants (radians for angles inside expressions), with
   /// `overrides` (name -> value) replacing written values. Throws InputError when a

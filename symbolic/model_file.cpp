@@ -113,6 +113,7 @@ class Loader {
     if (root["definitions"]) load_definitions(root["definitions"]);
     load_measurements(require(root, "measurements", ""));
     if (root["noise"]) load_noise(root["noise"]);
+    expand_mountings();
     extract_regressors(m_, limits_);  // affine and trigonometric, or an InputError
     return std::move(m_);
   }
@@ -245,7 +246,7 @@ class Loader {
       const YAML::Node v = it->second;
       if (v && !v.IsNull()) {
         if (!v.IsMap()) fail(v, path, "expected a mapping such as {latex: '\\alpha_1'}");
-        check_keys(v, path, {"latex", "description", "fixed", "range"});
+        check_keys(v, path, {"latex", "description", "fixed", "range", "values"});
         if (v["latex"]) a.latex = scalar(v["latex"], path + ".latex");
         if (v["description"]) wording(v["description"], path + ".description", a.description, a.description_ru);
         if (v["fixed"]) a.fixed = boolean(v["fixed"], path + ".fixed");
@@ -258,9 +259,72 @@ class Loader {
           if (!(a.min_deg < a.max_deg))
             fail(r, path + ".range", "the range's minimum must be below its maximum");
         }
+        if (v["values"]) load_values(v["values"], path + ".values", a);
       }
       scope_[a.name] = Value::scalar(a.symbol);
       m_.angles.push_back(std::move(a));
+    }
+  }
+
+  // The values of a discrete angle (the mountings of the block): exact numbers of degrees,
+  // distinct modulo 360, within the range, on a program angle, one such angle per model.
+  static constexpr std::size_t kMaxValues = 8;
+  std::vector<std::string> value_texts_;  // as written, for the copies' channel names
+
+  void load_values(const YAML::Node& n, const std::string& path, Angle& a) {
+    if (a.fixed)
+      fail(n, path, "a fixed angle keeps one value for a whole program; values are for a program angle");
+    for (const auto& other : m_.angles)
+      if (other.discrete())
+        fail(n, path, "only one angle may have values; '" + other.name + "' has them already");
+    if (!n.IsSequence() || n.size() < 2)
+      fail(n, path, "values is a list of at least two angles in degrees, such as [0, 90, 180]");
+    if (n.size() > kMaxValues)
+      fail(n, path, "at most " + std::to_string(kMaxValues) + " values, not " + std::to_string(n.size()));
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const std::string p = path + "[" + std::to_string(i) + "]";
+      const std::string s = scalar(n[i], p);
+      GiNaC::numeric exact;
+      bool ok = false;
+      try {
+        const Value v = evaluate_expression(s, {}, limits_);
+        if (v.is_scalar() && GiNaC::is_a<GiNaC::numeric>(v.entries[0])) {
+          exact = GiNaC::ex_to<GiNaC::numeric>(v.entries[0]);
+          ok = exact.is_rational();
+        }
+      } catch (const ExpressionError&) {
+      }
+      if (!ok) fail(n[i], p, "expected a rational number of degrees, not '" + s + "'");
+      const double d = exact.to_double();
+      if (d < a.min_deg - 1e-9 || d > a.max_deg + 1e-9)
+        fail(n[i], p, "the value " + s + " is outside the angle's range");
+      if (const auto k = a.value_index(d))
+        fail(n[i], p, "the value " + s + " is given twice (as " + path + "[" + std::to_string(*k) + "], modulo 360 deg)");
+      a.values_deg.push_back(d);
+      a.values_exact.push_back(exact);
+      value_texts_.push_back(s);
+    }
+  }
+
+  // One copy of each written channel per value of the discrete angle, value by value, the
+  // value substituted exactly (90 deg gives sin 1, cos 0; 30 deg gives cos sqrt(3)/2).
+  void expand_mountings() {
+    const auto d = m_.discrete_angle();
+    if (!d) return;
+    const Angle& a = m_.angles[*d];
+    std::vector<Channel> written = std::move(m_.channels);
+    m_.channels.clear();
+    for (std::size_t i = 0; i < a.values_deg.size(); ++i) {
+      const GiNaC::ex value = a.values_exact[i] * GiNaC::Pi / 180;
+      for (const Channel& w : written) {
+        Channel ch = w;
+        ch.base = w.name;
+        ch.name = w.name + "@" + a.name + "=" + value_texts_[i];
+        ch.expression = w.expression.subs(a.symbol == value);
+        if (m_.linearize) ch.exact = w.exact.subs(a.symbol == value);
+        ch.mounting = Channel::Mounting{*d, i};
+        m_.channels.push_back(std::move(ch));
+      }
     }
   }
 

@@ -165,6 +165,10 @@ Problem prepare(const Model& model, const Regressors& reg,
     p.fixed.emplace(j, v);
     if (v.exact_degrees) p.atoms.collect_degrees(*v.exact_degrees);
   }
+  // The values of a discrete angle are in the channels' copies (model_file.cpp), kept
+  // exact as a fixed angle's value is.
+  if (const auto d = model.discrete_angle())
+    for (const auto& v : model.angles[*d].values_exact) p.atoms.collect_degrees(v);
   for (const auto& ch : p.reg.channels) {
     for (const auto& f : ch.form)
       for (const auto& [k, c] : f.terms) p.atoms.collect(c, model);

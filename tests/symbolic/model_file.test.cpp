@@ -699,3 +699,51 @@ TEST_CASE("model files: reading files", "[symbolic][model_file]") {
   }
   fs::remove(path);
 }
+
+namespace {
+
+// A table with a discrete angle M: `m` is M's mapping in the file.
+std::string mounted(const std::string& m, const std::string& more_angles = "") {
+  return "name: mounted\nangles:\n  t: {}\n  M: " + m + "\n" + more_angles +
+         "parameters:\n  p: [a, b]\nmeasurements:\n  y: a*cos(t + M) + b*sin(M)\n";
+}
+
+}  // namespace
+
+TEST_CASE("model file: a discrete angle's values", "[symbolic][model_file][mountings]") {
+  const Model m = load_model_text(mounted("{values: [0, 90, 22.5]}"), "ok.yaml");
+  const auto j = m.find_angle("M");
+  REQUIRE(j);
+  CHECK(m.discrete_angle() == j);
+  CHECK(m.angles[*j].values_deg == std::vector<double>{0, 90, 22.5});
+  CHECK(m.angles[*j].values_exact[2] == GiNaC::numeric(45, 2));
+  CHECK(m.angles[*j].value_index(450) == std::optional<std::size_t>(1));
+  CHECK(!m.angles[*j].value_index(45));
+  // One copy of the channel per value, the value substituted exactly.
+  REQUIRE(m.channels.size() == 3);
+  CHECK(m.channels_per_position() == 1);
+  CHECK(m.channels[1].name == "y@M=90");
+  CHECK(m.channels[1].base == "y");
+  const GiNaC::ex t = angle(m, "t"), a = parameter(m, "a"), b = parameter(m, "b");
+  CHECK(GiNaC::expand(m.channels[1].expression - (-a * GiNaC::sin(t) + b)).is_zero());
+  CHECK(GiNaC::expand(m.channels[0].expression - a * GiNaC::cos(t)).is_zero());
+  CHECK(m.measures_at(1, 90));
+  CHECK(!m.measures_at(1, 0));
+}
+
+TEST_CASE("model file: bad values of a discrete angle", "[symbolic][model_file][mountings]") {
+  expect_error(mounted("{values: []}"), "angles.M.values", "at least two angles in degrees");
+  expect_error(mounted("{values: [0]}"), "angles.M.values", "at least two angles in degrees");
+  expect_error(mounted("{values: 90}"), "angles.M.values", "at least two angles in degrees");
+  expect_error(mounted("{values: [0, north]}"), "angles.M.values[1]", "expected a rational number of degrees, not 'north'");
+  expect_error(mounted("{values: [0, pi]}"), "angles.M.values[1]", "expected a rational number of degrees");
+  expect_error(mounted("{values: [0, [90]]}"), "angles.M.values[1]", "expected a single value");
+  expect_error(mounted("{values: [0, 90, 360]}"), "angles.M.values[2]", "is given twice (as angles.M.values[0]");
+  expect_error(mounted("{values: [0, 90, 90]}"), "angles.M.values[2]", "is given twice");
+  expect_error(mounted("{values: [0, 200], range: [0, 180]}"), "angles.M.values[1]", "outside the angle's range");
+  expect_error(mounted("{values: [0, 90], fixed: true}"), "angles.M.values", "values are for a program angle");
+  expect_error(mounted("{values: [0, 90]}", "  K: {values: [0, 180]}\n"), "angles.K.values",
+               "only one angle may have values; 'M' has them already");
+  expect_error(mounted("{values: [0, 10, 20, 30, 40, 50, 60, 70, 80]}"), "angles.M.values", "at most 8 values");
+  expect_error(mounted("{value: [0, 90]}"), "angles.M.value", "unknown key 'value'");
+}
