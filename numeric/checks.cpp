@@ -148,13 +148,23 @@ class Checker {
         if (!f.terms.empty()) ++n;
       widest = std::max(widest, n);
     }
-    return std::max<std::size_t>(40, 4 * widest);
+    // A position of a model with a discrete angle measures one copy of the channels:
+    // as many positions per value as a continuous model needs.
+    const auto d = p_.model->discrete_angle();
+    const std::size_t copies = d ? p_.model->angles[*d].values_deg.size() : 1;
+    return copies * std::max<std::size_t>(40, 4 * widest);
   }
 
+  // Random positions; a discrete angle takes its values in turn, so that every copy of the
+  // channels is measured (the stacked regressor over all values is the model's).
   std::vector<Position> random_positions(std::size_t n) {
     std::vector<Position> out(n, Position(p_.program.size()));
-    for (auto& pos : out)
-      for (auto& t : pos) t = gen_.uniform(-M_PI, M_PI);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < p_.program.size(); ++j) {
+        out[i][j] = gen_.uniform(-M_PI, M_PI);
+        const auto& a = p_.model->angles[p_.program[j]];
+        if (a.discrete()) out[i][j] = radians(a.values_deg[i % a.values_deg.size()]);
+      }
     return out;
   }
 
@@ -626,6 +636,16 @@ class Checker {
           for (std::size_t jj = 0; jj < p_.program.size(); ++jj) {
             const auto& angle = a_.model->angles[p_.program[jj]];
             const double span = std::min(360.0, angle.max_deg - angle.min_deg);
+            if (angle.discrete()) {  // a random choice of that many of its values
+              std::vector<double> pool = angle.values_deg;
+              for (int i = 0; i < sf.sizes[jj] && !pool.empty(); ++i) {
+                const auto k = static_cast<std::size_t>(rnd.uniform(0.0, static_cast<double>(pool.size())));
+                const std::size_t at = std::min(k, pool.size() - 1);
+                values[jj].push_back(pool[at]);
+                pool.erase(pool.begin() + static_cast<std::ptrdiff_t>(at));
+              }
+              continue;
+            }
             for (int i = 0; i < sf.sizes[jj]; ++i) values[jj].push_back(angle.min_deg + rnd.uniform(0.0, span));
           }
           const RankResult rs = grid_rank(ev, values);
@@ -687,7 +707,13 @@ class Checker {
     // Equally spaced 2K+1 values per angle integrate products of degree 2K exactly.
     std::vector<std::vector<double>> values;
     std::size_t count = 1;
+    // A discrete angle: each of its values once; the exact Gramian sums over the copies,
+    // so the quadrature weight counts the continuous angles' values only.
     for (std::size_t j : p_.program) {
+      if (a_.model->angles[j].discrete()) {
+        values.push_back(a_.model->angles[j].values_deg);
+        continue;
+      }
       const int n = 2 * symbolic::max_harmonic(p_.reg, j) + 1;
       std::vector<double> v;
       for (int i = 0; i < n; ++i) v.push_back(360.0 * i / n);

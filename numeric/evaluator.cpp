@@ -74,6 +74,13 @@ Evaluator::Evaluator(const symbolic::Problem& problem, const GiNaC::exmap& value
     kmax_.push_back(symbolic::max_harmonic(p.reg, j));
     kmax_total_ += kmax_.back();
   }
+  if (const auto d = p.model->discrete_angle()) {
+    discrete_ = &p.model->angles[*d];
+    discrete_index_ = static_cast<std::size_t>(
+        std::find(p.program.begin(), p.program.end(), *d) - p.program.begin());
+    for (const auto& ch : p.model->channels)
+      copy_value_.push_back(ch.mounting ? std::optional<std::size_t>(ch.mounting->value) : std::nullopt);
+  }
   for (std::size_t c = 0; c < channels_; ++c) {
     const auto& ch = p.reg.channels[c];
     for (std::size_t q = 0; q <= parameters_; ++q) {
@@ -144,6 +151,16 @@ void Evaluator::accumulate(const Position& t, Eigen::Ref<Eigen::MatrixXd> h,
   for (Eigen::Index c = 0; c < h.rows(); ++c)
     for (Eigen::Index q = 0; q < h.cols(); ++q)
       if (std::fabs(h(c, q)) <= mh(c, q)) h(c, q) = 0;
+  if (discrete_) {
+    const auto at = discrete_->value_index(t[discrete_index_] * 180.0 / M_PI);
+    for (std::size_t c = 0; c < copy_value_.size(); ++c) {
+      if (!copy_value_[c] || (at && *at == *copy_value_[c])) continue;
+      const auto r = static_cast<Eigen::Index>(c);
+      h.row(r).setZero();
+      mh.row(r).setZero();
+      u(r) = 0;
+    }
+  }
   if (bound) bound->middleRows(row, h.rows()) = mh;
 }
 

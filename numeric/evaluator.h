@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -36,7 +37,9 @@ class Evaluator {
   std::size_t parameters() const { return parameters_; }
   std::size_t angles() const { return kmax_.size(); }
 
-  /// h_{c,p} at one position: a channels x parameters matrix.
+  /// h_{c,p} at one position: a channels x parameters matrix. A mounting copy of a channel
+  /// (symbolic::Channel::mounting) measures only at positions that give the discrete angle
+  /// its value; its row (and known term) is zero elsewhere.
   Eigen::MatrixXd regressors(const Position& t) const;
   /// The known terms u_c at one position.
   Eigen::VectorXd known(const Position& t) const;
@@ -76,6 +79,12 @@ class Evaluator {
   int kmax_total_ = 0;
   double cancellation_ = 1;
   std::vector<Term> terms_;
+  // A model with a discrete angle: its index in the position and, per channel, the value
+  // index of the copy (none for a channel that measures everywhere). A copy's row is zero
+  // at a position that gives the angle another value.
+  const symbolic::Angle* discrete_ = nullptr;
+  std::size_t discrete_index_ = 0;
+  std::vector<std::optional<std::size_t>> copy_value_;
 
   void tables(const Position& t, std::vector<std::vector<double>>& tab) const;
   void accumulate(const Position& t, Eigen::Ref<Eigen::MatrixXd> h, Eigen::Ref<Eigen::VectorXd> u,

@@ -151,6 +151,12 @@ Estimator make_estimator(const symbolic::Model& model, const std::vector<Positio
                          const EstimatorOptions& options) {
   if (repeat.size() != positions.size())
     throw std::invalid_argument("one repeat count per position is needed");
+  // A position of a model with mountings measures one copy of the channels; the data's
+  // columns and the residual's degrees of freedom would have to follow that.
+  if (const auto d = model.discrete_angle())
+    throw InputError(Place{model.file, "angles." + model.angles[*d].name + ".values", 0, 0},
+                     "simulate and estimate do not take a model with a discrete angle (mountings); "
+                     "verify and design do");
   for (const auto& [name, v] : options.set)
     if (!model.find_constant(name))
       throw InputError(Place{model.file, "--set " + name, 0, 0},

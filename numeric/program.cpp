@@ -235,6 +235,11 @@ Program parse_program_csv(const std::string& text_in, const std::string& file,
         if (v < a.min_deg - 1e-9 || v > a.max_deg + 1e-9)
           throw InputError(p, fmt::format("{} = {} deg is outside the stand's range [{}, {}]", a.name,
                                           cells[i], a.min_deg, a.max_deg));
+        if (a.discrete() && !a.value_index(v)) {
+          std::string allowed;
+          for (double d : a.values_deg) allowed += fmt::format("{}{:g}", allowed.empty() ? "" : ", ", d);
+          throw InputError(p, fmt::format("{} = {} deg is not one of its values ({})", a.name, cells[i], allowed));
+        }
         row.angles_deg[c.index] = v;
       } else if (c.kind == kFixed) {
         const auto& a = model.angles[c.index];
