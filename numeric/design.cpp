@@ -24,7 +24,16 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-bool full_circle(const symbolic::Angle& a) { return a.max_deg - a.min_deg >= 360 - 1e-9; }
+bool full_circle(const symbolic::Angle& a) { return a.max_deg - a.min_deg >= 360 - 1e-9 && !a.discrete(); }
+
+// A random value of an angle, degrees: within its range, or one of a discrete angle's
+// values (the same draw either way, so the other angles' draws do not move).
+double random_value(const symbolic::Angle& an, Random& gen) {
+  const double u = full_circle(an) || an.discrete() ? gen.uniform(0, 360) : gen.uniform(an.min_deg, an.max_deg);
+  if (!an.discrete()) return u;
+  const auto k = an.values_deg.size();
+  return an.values_deg[std::min(k - 1, static_cast<std::size_t>(u / 360.0 * static_cast<double>(k)))];
+}
 
 double clean(double deg) {
   const double r = std::round(deg * 1e9) / 1e9;
@@ -567,6 +576,17 @@ RowMatrix grid_rows(const DesignSetup& s, const Eigen::MatrixXd& t) {
     for (std::size_t x = 0; x < n; ++x)
       h(static_cast<Eigen::Index>(x * c.channels + term.channel), static_cast<Eigen::Index>(term.parameter)) += f[x];
   }
+  // A mounting copy of a channel measures only at candidates of its value.
+  const symbolic::Model& m = s.model();
+  if (const auto d = m.discrete_angle()) {
+    const auto& program = s.analysis->problem.program;
+    const auto dj = static_cast<std::size_t>(std::find(program.begin(), program.end(), *d) - program.begin());
+    for (std::size_t x = 0; x < n; ++x) {
+      const double deg = c.position_deg(x)[dj];
+      for (std::size_t ch = 0; ch < c.channels; ++ch)
+        if (!m.measures_at(ch, deg)) h.row(static_cast<Eigen::Index>(x * c.channels + ch)).setZero();
+    }
+  }
   RowMatrix z = h * s.projector.transpose();
   for (Eigen::Index i = 0; i < z.rows(); ++i) z.row(i) /= s.noise[static_cast<std::size_t>(i) % c.channels];
   return z;
@@ -576,7 +596,7 @@ RowMatrix grid_rows(const DesignSetup& s, const Eigen::MatrixXd& t) {
 // gives as many rows as the model has channels; D needs every identifiable coordinate
 // determined, the other criteria those of interest only.
 std::string too_few(const DesignSetup& s, std::size_t n) {
-  const std::size_t ch = s.candidates.channels;
+  const std::size_t ch = s.model().channels_per_position();
   const bool d = s.criterion.kind == CriterionKind::D;
   const std::size_t need = d ? s.candidates.dimension() : s.interest_coordinates.size();
   const std::string what = d ? count_en(need, "identifiable coordinate", "identifiable coordinates")
@@ -595,6 +615,9 @@ void check_counts(const DesignSetup& s, const std::vector<std::size_t>& counts) 
   for (std::size_t j = 0; j < counts.size(); ++j) {
     const Place at{"", fmt::format("--grid {}={}", c.angles[j], counts[j]), 0, 0};
     if (counts[j] == 0) throw InputError(at, "a count must be at least 1");
+    if (counts[j] > c.values_deg[j].size() && s.model().angles[s.analysis->problem.program[j]].discrete())
+      throw InputError(at, fmt::format("more values than the {} of {}",
+                                       count_en(c.values_deg[j].size(), "value", "values"), c.angles[j]));
     if (counts[j] > c.values_deg[j].size())
       throw InputError(at, fmt::format("more values than the {} of {} on the {} deg step",
                                        count_en(c.values_deg[j].size(), "candidate value", "candidate values"),
@@ -644,13 +667,14 @@ std::vector<double> nuisance_zeros(const DesignSetup& s, std::size_t j) {
     if (std::find(s.interest_coordinates.begin(), s.interest_coordinates.end(), i) == s.interest_coordinates.end())
       nuisance.push_back(i);
   if (nuisance.empty() || s.interest_coordinates.empty()) return {};
+  if (m.angles[program[j]].discrete()) return {};  // its values are all candidates already
   Random gen(19700101 + j);
   constexpr int kSamples = 5;
   std::vector<std::vector<double>> others(kSamples);
   for (auto& o : others)
     for (std::size_t k : program) {
       const symbolic::Angle& an = m.angles[k];
-      o.push_back(full_circle(an) ? gen.uniform(0, 360) : gen.uniform(an.min_deg, an.max_deg));
+      o.push_back(random_value(an, gen));
     }
   const std::size_t ch = s.noise.size();
   Eigen::MatrixXd weight(static_cast<Eigen::Index>(kSamples * ch), static_cast<Eigen::Index>(nuisance.size()));
@@ -709,13 +733,18 @@ std::vector<double> nuisance_zeros(const DesignSetup& s, std::size_t j) {
 std::size_t fewest_positions(const DesignSetup& s) {
   const std::size_t need = s.criterion.kind == CriterionKind::D ? s.candidates.dimension()
                                                                 : s.interest_coordinates.size();
-  const std::size_t ch = std::max<std::size_t>(1, s.candidates.channels);
+  const std::size_t ch = std::max<std::size_t>(1, s.model().channels_per_position());
   return std::max<std::size_t>(1, (need + ch - 1) / ch);
 }
 
 std::vector<double> candidate_values(const symbolic::Angle& a, double step) {
   const Place at{"", fmt::format("--step {}", step), 0, 0};
   if (!(step > 0) || !std::isfinite(step)) throw InputError(at, "the step must be a positive number of degrees");
+  if (a.discrete()) {  // its own values, whatever the step
+    std::vector<double> v = a.values_deg;
+    std::sort(v.begin(), v.end());
+    return v;
+  }
   const bool circle = full_circle(a);
   const double span = circle ? 360.0 : a.max_deg - a.min_deg;
   if (span / step > 1e6) throw InputError(at, "more than 1000000 values of " + a.name + " on this step");
@@ -730,6 +759,11 @@ std::vector<double> candidate_values(const symbolic::Angle& a, double step) {
 
 std::vector<double> equally_spaced_values(const symbolic::Angle& a, std::size_t n) {
   std::vector<double> v;
+  if (a.discrete()) {  // n of its values, spread evenly over their list
+    const std::vector<double> all = candidate_values(a, 1);
+    for (std::size_t k = 0; k < n && k < all.size(); ++k) v.push_back(all[k * all.size() / n]);
+    return v;
+  }
   for (std::size_t k = 0; k < n; ++k) {
     if (full_circle(a))
       v.push_back(clean(a.min_deg + 360.0 * static_cast<double>(k) / static_cast<double>(n)));
@@ -820,7 +854,7 @@ DesignSetup design_setup(const symbolic::Analysis& a, const std::map<std::string
     for (auto& pos : probe)
       for (std::size_t j : p.program) {
         const symbolic::Angle& an = m.angles[j];
-        pos.push_back(full_circle(an) ? gen.uniform(0, 360) : gen.uniform(an.min_deg, an.max_deg));
+        pos.push_back(random_value(an, gen));
       }
     Eigen::MatrixXd bound;
     const Eigen::MatrixXd rows = s.rows(probe, &bound);

@@ -226,6 +226,13 @@ std::string header_text(const DesignSetup& s) {
                    fmt::format("{}", fmt::join(sizes, " x ")), degrees_text(s.step_deg),
                    count_en(s.candidates.size(), "position", "positions"),
                    s.step_chosen ? "; the finest step within the default budget (--step sets another)" : "");
+  if (const auto d = m.discrete_angle()) {
+    std::vector<std::string> v;
+    for (double x : m.angles[*d].values_deg) v.push_back(degrees_text(x));
+    o += fmt::format("  {} takes its values {} deg (mountings), whatever the step; a position measures its "
+                     "mounting's copy of each channel\n",
+                     m.angles[*d].name, list_text(v));
+  }
   if (!s.special_values.empty()) {
     std::vector<std::string> sv;
     for (const auto& [angle, deg] : s.special_values) sv.push_back(fmt::format("{} = {}", angle, degrees_text(deg)));

@@ -263,14 +263,31 @@ TEST_CASE("mountings: verify takes M per row and checks its values", "[models][m
   CHECK(numeric::parse_program_csv("t,M\n0,360\n", "p.csv", d).rows.size() == 1);
 }
 
-TEST_CASE("mountings: the command line verifies with M", "[models][mountings][cli]") {
+TEST_CASE("mountings: the command line verifies and designs with M", "[models][mountings][cli]") {
   testing::TempDir dir;
   const std::string model = testing::quoted(test_model("gyro-triad-table-discrete"));
   const std::string bad = dir.write("bad.csv", "t,M\n0,0\n90,30\n");
   testing::expect_bad_input(testing::run_harmonid("verify " + model + " --program " + testing::quoted(bad)),
                             "bad.csv:3", "M = 30 deg is not one of its values");
-  const std::string good = dir.write("good.csv", "t,M\n0,0\n120,0\n240,0\n0,90\n120,90\n240,90\n");
-  const testing::Run v = testing::run_harmonid("verify " + model + " --program " + testing::quoted(good) + " --json -");
+
+  const std::string out = dir.file("designed.csv");
+  const testing::Run r = testing::run_harmonid("design " + model + " --positions 6 --criterion D --step 30 --out " +
+                                               testing::quoted(out) + " --json -");
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  std::set<double> mounts;
+  for (const auto& p : j["positions"]) mounts.insert(p["M"].get<double>());
+  CHECK(mounts.size() >= 2);
+  for (double mv : mounts) CHECK((mv == 0 || mv == 90));
+  const testing::Run v = testing::run_harmonid("verify " + model + " --program " + testing::quoted(out) + " --json -");
   REQUIRE(v.status == 0);
   CHECK(nlohmann::json::parse(v.out)["rank"] == 14);
+
+  const testing::Run g = testing::run_harmonid("design " + model + " --grid t=3,M=2 --criterion D --step 30 --json -");
+  REQUIRE(g.status == 0);
+  std::set<double> gm;
+  for (const auto& p : nlohmann::json::parse(g.out)["positions"]) gm.insert(p["M"].get<double>());
+  CHECK(gm.size() == 2);
+  testing::expect_bad_input(testing::run_harmonid("design " + model + " --grid t=3,M=3 --criterion D --step 30"),
+                            "--grid M=3", "more values than the 2 values of M");
 }
