@@ -16,6 +16,7 @@
 #include "reports/json.h"
 #include "symbolic/analysis.h"
 #include "symbolic/model_file.h"
+#include "symbolic/printing.h"
 
 using namespace harmonid;
 using harmonid::testing::shipped_model_path;
@@ -207,7 +208,8 @@ TEST_CASE("library: every shipped model gives a report", "[models][library][repo
   std::filesystem::create_directories(dir);
   for (const std::string name : {"dtg-horizontal-stand-kinematic", "dtg-two-channel",
                                  "dtg-vertical-stand", "gyro-triad-three-axis",
-                                 "accelerometer-triad-six-position", "strapdown-two-axis"}) {
+                                 "accelerometer-triad-six-position", "strapdown-two-axis",
+                                 "gyro-triad-single-axis-mountings"}) {
     INFO(name);
     cli::ReportOptions o;
     o.model = name;
@@ -243,4 +245,53 @@ TEST_CASE("library: the README's example of a new stand works as described", "[m
   CHECK(k[0]["term"] == "cos(alpha1)");
   CHECK(k[0]["coefficient"] == "-1");
   CHECK(j["linearization"]["dropped"][0]["max_dropped"].get<double>() < 1e-3);
+}
+
+TEST_CASE("library: gyro triad on a single-axis table in three mountings", "[models][library][mountings]") {
+  const Loaded l = analyze_shipped("gyro-triad-single-axis-mountings");
+  const Json& j = l.json;
+  checks_pass(j);
+  CHECK(j["discrete_angles"]["M"]["values"] == Json({0, 120, 240}));
+  CHECK(j["discrete_angles"]["M"]["channels_per_position"] == 3);
+  // The same stand with the three faces written out as channel sets: the turns of the cube
+  // about its diagonal by 120 and 240 deg are the cyclic permutations of its axes.
+  std::ifstream in(shipped_model_path("gyro-triad-single-axis-mountings"));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  auto replace = [&text](const std::string& what, const std::string& with) {
+    const auto at = text.find(what);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, what.size(), with);
+  };
+  replace("name: gyro-triad-single-axis-mountings", "name: written-out");
+  replace("values: [0, 120, 240], ", "");
+  replace("* rot([1, 1, 1], M)\n", "\n  R1: eye(3)\n  R2: [[0, 0, 1], [1, 0, 0], [0, 1, 0]]\n  R3: R2 * R2\n");
+  replace("  W: N * transpose(P) * Omega_L + b\n",
+          "  W1: N * transpose(P * R1) * Omega_L + b\n  W2: N * transpose(P * R2) * Omega_L + b\n"
+          "  W3: N * transpose(P * R3) * Omega_L + b\n");
+  replace("  W_X: entry(W, 1)\n  W_Y: entry(W, 2)\n  W_Z: entry(W, 3)\n",
+          "  W1_X: entry(W1, 1)\n  W1_Y: entry(W1, 2)\n  W1_Z: entry(W1, 3)\n"
+          "  W2_X: entry(W2, 1)\n  W2_Y: entry(W2, 2)\n  W2_Z: entry(W2, 3)\n"
+          "  W3_X: entry(W3, 1)\n  W3_Y: entry(W3, 2)\n  W3_Z: entry(W3, 3)\n");
+  replace("noise:\n  W_X: 0.01\n  W_Y: 0.01\n  W_Z: 0.01\n", "");
+  const symbolic::Model written = symbolic::load_model_text(text, "written-out.yaml");
+  const symbolic::Analysis w = symbolic::analyze(written);
+  CHECK(j["rank"] == w.identifiability.rank);
+  CHECK(j["rank"] == 14);
+  CHECK(j["null_space"].empty());
+  std::vector<std::string> factors;
+  for (const auto& c : w.identifiability.degenerate_when) factors.push_back(symbolic::to_model_syntax(c.factor));
+  CHECK(strings(j["degenerate_when"]) == factors);
+  const std::vector<std::string> deg = strings(j["degenerate_when"]);
+  CHECK(std::set<std::string>(deg.begin(), deg.end()) == std::set<std::string>{"U_N", "U_L"});
+  for (const auto& c : j["conditions"]) {
+    INFO(c.dump());
+    CHECK(c["rank_when_zero"] == (c["factor"] == "U_L" ? 13 : 11));
+  }
+  // A grid needs every mounting: one face alone leaves the vertical gyro's bias and scale
+  // factor merged, and two faces leave the third axis's pair merged.
+  CHECK(j["grid_conditions"]["per_angle"]["M"]["minimum"] == 3);
+  CHECK(j["grid_conditions"]["per_angle"]["M"]["certified"] == true);
+  CHECK(j["grid_conditions"]["per_angle"]["t"]["minimum"] == w.grid.per_angle[0].minimum);
 }
