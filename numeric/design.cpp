@@ -1130,21 +1130,30 @@ std::vector<std::vector<std::size_t>> comparison_grids(const symbolic::Analysis&
   const symbolic::Model& m = *a.model;
   if (per.empty()) throw InputError(Place{m.file, "angles", 0, 0}, "the model has no program angle");
   std::vector<std::size_t> base(per.size());
+  // The compared sizes grow in the last program angle; a discrete angle's count is bounded
+  // by its values, so the last continuous one where there is one.
+  std::size_t last = per.size() - 1;
+  for (std::size_t j = per.size(); j-- > 0;)
+    if (!m.angles[a.problem.program[j]].discrete()) {
+      last = j;
+      break;
+    }
   // The minimal grid that identifies with fewest positions (min_distinct_values); the
   // per-angle minima where the search found none.
   const auto& minimal = a.grid.minimal;
   for (std::size_t j = 0; j < per.size(); ++j) {
     base[j] = static_cast<std::size_t>(std::max(1, minimal.empty() ? per[j].minimum : minimal.front().sizes[j]));
-    if (j < counts.size() && counts[j] > 0 && j + 1 < per.size()) base[j] = counts[j];
+    if (j < counts.size() && counts[j] > 0 && j != last) base[j] = counts[j];
   }
-  const std::size_t last = base.size() - 1, first = base[last];
+  const std::size_t first = base[last];
   const std::size_t top = last < counts.size() && counts[last] > 0 ? counts[last] : first + 3;
   const std::string& name = m.angles[a.problem.program[last]].name;
   if (top < first)
     throw InputError(Place{"", fmt::format("--grid {}={}", name, top), 0, 0},
                      fmt::format("a grid needs at least {} of {}", count_en(first, "value", "values"), name));
   std::size_t others = 1;
-  for (std::size_t j = 0; j < last; ++j) others *= base[j];
+  for (std::size_t j = 0; j < base.size(); ++j)
+    if (j != last) others *= base[j];
   std::size_t from = first, to = top;
   while (others * from < min_positions) ++from, ++to;  // too few positions for the coordinates
   std::vector<std::vector<std::size_t>> grids;
