@@ -147,27 +147,53 @@ void compare(const std::vector<std::string>& values) {
   for (std::size_t k = 0; k < ar.blocks.size(); ++k) CHECK(ad.blocks[k].parameters == ar.blocks[k].parameters);
   CHECK(ad.gramian.rank == ar.gramian.rank);
 
-  // Grids: the reference measures every mounting at each position, the discrete grid with
-  // every value of M; one mounting alone (the other angles over their continuum) is short.
+  // Grids. A grid of the discrete model takes a set S of the values of M; the reference
+  // written for S alone (its channel sets measured at every position) has S's rank and,
+  // where that is full, the fewest values of t for S. The discrete model's fewest values of
+  // M and its Pareto set over (t, M) follow from those references.
   const std::size_t dj = 1;  // M is the second program angle
   const auto& mv = ad.grid.per_angle.at(dj);
   CHECK(mv.discrete);
   CHECK(mv.certified);
-  CHECK(mv.minimum == static_cast<int>(values.size()));
-  CHECK(mv.short_rank < idd.rank);
-  for (std::size_t v = 0; v < values.size(); ++v) {  // each mounting alone, from its own rows
-    symbolic::Model one = symbolic::load_model_text(
-        replaced(reference_text({values[v]}), "name: reference", "name: one"), "one.yaml");
-    CHECK(symbolic::analyze(one).identifiability.rank <= mv.short_rank);
+  std::set<std::vector<int>> reachable;  // (t, |S|) of every S of full rank
+  int fewest = static_cast<int>(values.size()) + 1;
+  std::size_t short_rank = 0;
+  std::vector<std::size_t> short_by_count(values.size() + 1, 0);
+  for (unsigned mask = 1; mask < (1U << values.size()); ++mask) {
+    std::vector<std::string> sub;
+    for (std::size_t i = 0; i < values.size(); ++i)
+      if ((mask >> i) & 1U) sub.push_back(values[i]);
+    const symbolic::Model ms = symbolic::load_model_text(
+        replaced(reference_text(sub), "name: reference", "name: subset"), "subset.yaml");
+    const symbolic::Analysis as = symbolic::analyze(ms);
+    const int n = static_cast<int>(sub.size());
+    if (as.identifiability.rank < idd.rank) {
+      short_by_count[sub.size()] = std::max(short_by_count[sub.size()], as.identifiability.rank);
+      continue;
+    }
+    fewest = std::min(fewest, n);
+    for (const auto& g : as.grid.minimal) reachable.insert({g.sizes[0], n});
   }
+  short_rank = fewest > 1 ? short_by_count[static_cast<std::size_t>(fewest) - 1] : 0;
+  CHECK(mv.minimum == fewest);
+  CHECK(mv.short_rank == short_rank);
+  std::set<std::vector<int>> pareto;
+  for (const auto& a : reachable) {
+    bool dominated = false;
+    for (const auto& b : reachable) dominated = dominated || (b != a && b[0] <= a[0] && b[1] <= a[1]);
+    if (!dominated) pareto.insert(a);
+  }
+  std::set<std::vector<int>> found;
+  for (const auto& g : ad.grid.minimal) {
+    found.insert(g.sizes);
+    REQUIRE(g.witness.size() == 2);
+    CHECK(g.witness[dj].size() == static_cast<std::size_t>(g.sizes[dj]));
+    CHECK(g.positions == static_cast<std::size_t>(g.sizes[0] * g.sizes[1]));
+  }
+  CHECK(found == pareto);
+  // With every value, the reference's own grid.
   REQUIRE(!ar.grid.minimal.empty());
-  REQUIRE(!ad.grid.minimal.empty());
-  const auto& gd = ad.grid.minimal.front();
-  CHECK(gd.sizes == std::vector<int>{ar.grid.minimal.front().sizes[0], static_cast<int>(values.size())});
-  CHECK(gd.positions == ar.grid.minimal.front().positions * values.size());
-  CHECK(gd.proved_minimal == ar.grid.minimal.front().proved_minimal);
-  REQUIRE(gd.witness.size() == 2);
-  CHECK(gd.witness[dj].size() == values.size());
+  CHECK(reachable.count({ar.grid.minimal.front().sizes[0], static_cast<int>(values.size())}) == 1);
 
   // harmonid's own numeric confirmation of the discrete analysis.
   const numeric::NumericChecks checks = numeric::check_analysis(ad, d.constant_values(), 1);
@@ -286,7 +312,8 @@ TEST_CASE("mountings: the command line verifies and designs with M", "[models][m
   const testing::Run g = testing::run_harmonid("design " + model + " --grid t=3,M=2 --criterion D --step 30 --json -");
   REQUIRE(g.status == 0);
   std::set<double> gm;
-  for (const auto& p : nlohmann::json::parse(g.out)["positions"]) gm.insert(p["M"].get<double>());
+  const auto gj = nlohmann::json::parse(g.out);
+  for (const auto& p : gj["positions"]) gm.insert(p["M"].get<double>());
   CHECK(gm.size() == 2);
   testing::expect_bad_input(testing::run_harmonid("design " + model + " --grid t=3,M=3 --criterion D --step 30"),
                             "--grid M=3", "more values than the 2 values of M");

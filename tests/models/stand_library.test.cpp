@@ -289,9 +289,18 @@ TEST_CASE("library: gyro triad on a single-axis table in three mountings", "[mod
     INFO(c.dump());
     CHECK(c["rank_when_zero"] == (c["factor"] == "U_L" ? 13 : 11));
   }
-  // A grid needs every mounting: one face alone leaves the vertical gyro's bias and scale
-  // factor merged, and two faces leave the third axis's pair merged.
-  CHECK(j["grid_conditions"]["per_angle"]["M"]["minimum"] == 3);
+  // One face alone leaves the vertical gyro's bias and scale factor merged (rank 9, as the
+  // block Z up of derivations/triad_mountings.py); two faces over the continuum of t
+  // identify everything, as the first two channel sets written out do.
+  CHECK(j["grid_conditions"]["per_angle"]["M"]["minimum"] == 2);
   CHECK(j["grid_conditions"]["per_angle"]["M"]["certified"] == true);
+  CHECK(j["grid_conditions"]["per_angle"]["M"]["reason"]["fewer_values_rank_at_most"] == 9);
+  replace("  W3_X: entry(W3, 1)\n  W3_Y: entry(W3, 2)\n  W3_Z: entry(W3, 3)\n", "");
+  replace("name: written-out", "name: two-faces");
+  CHECK(symbolic::analyze(symbolic::load_model_text(text, "two-faces.yaml")).identifiability.rank == 14);
   CHECK(j["grid_conditions"]["per_angle"]["t"]["minimum"] == w.grid.per_angle[0].minimum);
+  // Every face at each of 2 values of t, or 3 values of t in two faces.
+  CHECK(grid_sizes(j) == std::vector<std::string>{"2x3", "3x2"});
+  CHECK(j["minimal_grids"][0]["proved_minimal"].get<bool>());
+  CHECK(j["minimal_grids"][1]["proved_minimal"].get<bool>());
 }

@@ -725,8 +725,14 @@ TEST_CASE("model file: a discrete angle's values", "[symbolic][model_file][mount
   CHECK(m.channels[1].name == "y@M=90");
   CHECK(m.channels[1].base == "y");
   const GiNaC::ex t = angle(m, "t"), a = parameter(m, "a"), b = parameter(m, "b");
-  CHECK(GiNaC::expand(m.channels[1].expression - (-a * GiNaC::sin(t) + b)).is_zero());
-  CHECK(GiNaC::expand(m.channels[0].expression - a * GiNaC::cos(t)).is_zero());
+  CHECK(!m.channels[1].expression.has(angle(m, "M")));
+  for (double tv : {0.3, 1.7, -2.9}) {  // y at M = 90 deg is -a sin(t) + b
+    const GiNaC::exmap at{{t, tv}, {a, 0.7}, {b, -1.3}};
+    const GiNaC::ex d = GiNaC::evalf((m.channels[1].expression - (-a * GiNaC::sin(t) + b)).subs(at));
+    CHECK(std::fabs(GiNaC::ex_to<GiNaC::numeric>(d).to_double()) < 1e-12);
+    const GiNaC::ex d0 = GiNaC::evalf((m.channels[0].expression - a * GiNaC::cos(t)).subs(at));
+    CHECK(std::fabs(GiNaC::ex_to<GiNaC::numeric>(d0).to_double()) < 1e-12);
+  }
   CHECK(m.measures_at(1, 90));
   CHECK(!m.measures_at(1, 0));
 }
