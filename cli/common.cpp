@@ -9,8 +9,6 @@
 #include <filesystem>
 #include <regex>
 
-#include <fmt/format.h>
-
 #include "symbolic/errors.h"
 #include "symbolic/expression.h"
 #include "symbolic/model_file.h"
@@ -112,32 +110,6 @@ void check_constants(const symbolic::Model& m, const std::map<std::string, doubl
     if (!m.find_constant(name))
       throw InputError(Place{m.file, "--set " + name, 0, 0},
                        "'" + name + "' is not a constant of the model " + m.name);
-}
-
-symbolic::Analysis analysis_with_fixed_angles(const symbolic::Model& m, std::map<std::string, double> fix,
-                                              std::vector<std::string>& by_invariance,
-                                              const symbolic::Analysis* with_fix) {
-  symbolic::AnalysisOptions ao;
-  ao.fix = fix;
-  ao.conditions = false;
-  const symbolic::Analysis first = with_fix ? symbolic::Analysis() : symbolic::analyze(m, ao);
-  const symbolic::Analysis& a = with_fix ? *with_fix : first;
-  if (a.problem.free_fixed.empty()) return with_fix ? symbolic::analyze(m, ao) : first;
-  for (std::size_t j : a.problem.free_fixed) {
-    const std::string& name = m.angles[j].name;
-    const symbolic::Invariance* inv = nullptr;
-    for (const auto& v : a.invariance)
-      if (v.angle == j) inv = &v;
-    if (!inv || inv->values.empty())
-      throw InputError(Place{"", "--fix", 0, 0},
-                       fmt::format("a design needs a value of the fixed angle {}: give --fix {}=DEG{}", name,
-                                   name, inv && inv->generic ? "" : " (the analysis finds no value at which every "
-                                                                     "parameter of interest is identifiable)"));
-    fix[name] = inv->values.front().degrees;
-    by_invariance.push_back(name);
-  }
-  ao.fix = fix;
-  return symbolic::analyze(m, ao);
 }
 
 }  // namespace harmonid::cli

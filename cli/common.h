@@ -47,13 +47,4 @@ void add_model_options(CLI::App* cmd, std::vector<std::string>& fix, std::vector
 /// Checks that every --set names a constant of the model.
 void check_constants(const symbolic::Model& m, const std::map<std::string, double>& set);
 
-/// The analysis with every fixed angle given a value: from `fix`, else the first invariance
-/// value of the angle (at which every parameter of interest is identifiable), whose name is
-/// then added to `by_invariance`. `with_fix`, when given, is the analysis already made with
-/// `fix` (its invariance values are used). Throws InputError when a fixed angle has no such
-/// value.
-symbolic::Analysis analysis_with_fixed_angles(const symbolic::Model& m, std::map<std::string, double> fix,
-                                              std::vector<std::string>& by_invariance,
-                                              const symbolic::Analysis* with_fix = nullptr);
-
 }  // namespace harmonid::cli

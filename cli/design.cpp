@@ -10,6 +10,7 @@
 
 #include "cli/common.h"
 #include "numeric/design.h"
+#include "numeric/fixed_angles.h"
 #include "numeric/program.h"
 #include "reports/design.h"
 #include "reports/output.h"
@@ -102,8 +103,8 @@ int run_design(const DesignOptions& o, std::ostream& out) {
     throw InputError(Place{"", fmt::format("--starts {}", o.starts), 0, 0}, "expected 0 to 100000 random starts");
   const std::vector<std::size_t> counts = grid ? parse_grid(model, o.grid, o.compare) : std::vector<std::size_t>{};
 
-  std::vector<std::string> by_invariance;
-  const symbolic::Analysis a = analysis_with_fixed_angles(model, fix, by_invariance);
+  const numeric::FixedAngleAnalysis fixed = numeric::analysis_with_fixed_angles(model, fix);
+  const symbolic::Analysis& a = fixed.analysis;
   // Three-axis stands have a cube of candidates, multi-channel models many rows per
   // candidate: the default step keeps the solver's work within a budget.
   const bool chosen = std::isnan(o.step);
@@ -111,7 +112,7 @@ int run_design(const DesignOptions& o, std::ostream& out) {
   const double step = chosen ? numeric::modest_step(a, 1, numeric::kDefaultDesignWork / rank) : o.step;
   numeric::DesignSetup setup = numeric::design_setup(a, model.constant_values(set), kind, step);
   setup.step_chosen = chosen;
-  setup.fixed_by_invariance = by_invariance;
+  setup.fixed_by_invariance = fixed.by_invariance;
   numeric::ExchangeOptions eo;
   eo.seed = o.seed;
   eo.starts = o.starts;

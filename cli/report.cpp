@@ -2,38 +2,16 @@
 
 #include <CLI/CLI.hpp>
 
-#include <fmt/format.h>
-
-#include <optional>
 #include <ostream>
 
 #include "cli/common.h"
-#include "numeric/aliasing.h"
-#include "numeric/checks.h"
-#include "numeric/design.h"
-#include "numeric/evaluator.h"
-#include "reports/latex.h"
-#include "reports/latex_programs.h"
-#include "reports/output.h"
-#include "reports/pdf.h"
+#include "numeric/criteria.h"
+#include "numeric/report_study.h"
+#include "reports/language.h"
+#include "reports/report.h"
 #include "symbolic/analysis.h"
 
 namespace harmonid::cli {
-
-namespace {
-bool ends_with(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-}  // namespace
-
-void write_latex_output(const std::string& path, const std::string& latex) {
-  if (ends_with(path, ".tex"))
-    reports::write_output(path, latex);
-  else if (ends_with(path, ".pdf"))
-    reports::write_output(path, reports::compile_pdf(latex, path));
-  else
-    throw InputError(Place{path, "", 0, 0}, "the report must be a .pdf or a .tex file");
-}
 
 void setup_report(CLI::App& app, ReportOptions& o) {
   CLI::App* cmd = app.add_subcommand("report", "Write the derivation report (PDF or LaTeX)");
@@ -53,7 +31,7 @@ void setup_report(CLI::App& app, ReportOptions& o) {
 
 int run_report(const ReportOptions& o, std::ostream& out) {
   const reports::Lang lang = reports::parse_lang(o.lang);
-  if (!ends_with(o.output, ".tex") && !ends_with(o.output, ".pdf"))
+  if (!reports::is_report_path(o.output))
     throw InputError(Place{o.output, "", 0, 0}, "the report must be a .pdf or a .tex file");
   const symbolic::Model model = load_model(o.model);
   symbolic::AnalysisOptions ao;
@@ -62,68 +40,18 @@ int run_report(const ReportOptions& o, std::ostream& out) {
   const auto set = parse_assignments(o.set, "--set");
   check_constants(model, set);
   const symbolic::Analysis a = symbolic::analyze(model, ao);
-  std::optional<numeric::NumericChecks> checks;
-  try {
-    checks = numeric::check_analysis(a, model.constant_values(set), o.seed);
-  } catch (const InputError&) {
-    // Constants without values: the report says what was derived, without the numeric part.
-  }
-  reports::LatexOptions lo;
-  lo.lang = lang;
-  lo.explain = o.explain;
-
-  // The numeric layer's part: aliasing of equally spaced values and the optimal programs,
-  // with every fixed angle at its value (given, or the first invariance value). A model
-  // whose constants lack values, or whose fixed angle has no such value, gets neither.
-  std::vector<numeric::EqualSpacingRule> spacing;
-  std::optional<symbolic::Analysis> fixed;
-  std::optional<numeric::ProgramStudy> study;
-  std::vector<std::string> by_invariance;
-  numeric::StudyRequest request;
-  request.criteria.clear();
-  for (const auto& c : o.criteria) request.criteria.push_back(numeric::parse_criterion(c));
-  if (request.criteria.empty()) throw InputError(Place{"", "--criteria", 0, 0}, "give at least one criterion");
-  request.compare = numeric::parse_criterion(o.compare);
-  request.step_deg = o.step;
-  if (o.starts < 0 || o.starts > 1000)
-    throw InputError(Place{"", fmt::format("--starts {}", o.starts), 0, 0}, "expected 0 to 1000 random starts");
-  request.exchange.starts = o.starts;
-  request.exchange.seed = o.seed;
-  if (checks && !a.problem.program.empty()) {
-    try {
-      fixed = analysis_with_fixed_angles(model, ao.fix, by_invariance, &a);
-    } catch (const InputError&) {
-      fixed.reset();
-    }
-  }
-  if (fixed) {
-    const auto constants = model.constant_values(set);
-    // The angles the analysis leaves symbolic, at the values the programs use.
-    std::map<std::string, double> free_fixed;
-    for (std::size_t j : a.problem.free_fixed) free_fixed[model.angles[j].name] = fixed->problem.fixed.at(j).degrees;
-    const numeric::Evaluator ev(a.problem, constants, free_fixed);
-    std::vector<double> noise;
-    for (const auto& ch : model.channels) noise.push_back(ch.noise && *ch.noise > 0 ? *ch.noise : 1.0);
-    spacing = numeric::equal_spacing_rules(a, ev, noise);
-    lo.spacing = &spacing;
-    lo.spacing_fixed_deg = free_fixed;
-    if (o.programs) {
-      if (!(o.step >= 0) || o.step > 360)
-        throw InputError(Place{"", fmt::format("--step {}", o.step), 0, 0}, "the step must be positive");
-      try {
-        study = numeric::program_study(*fixed, constants, request);
-        study->compare_setup.fixed_by_invariance = by_invariance;
-        lo.extra.push_back(reports::programs_section(*study, lo));
-      } catch (const InputError& e) {
-        // Said in the report, not hidden: e.g. a candidate set too large for an explicit --step.
-        if (o.step > 0) throw;
-        lo.extra.push_back(reports::programs_unavailable(e.what(), lo));
-      }
-    }
-  }
-  write_latex_output(o.output, reports::analysis_latex(a, checks ? &*checks : nullptr, lo));
+  numeric::ReportStudyOptions so;
+  so.criteria.clear();
+  for (const auto& c : o.criteria) so.criteria.push_back(numeric::parse_criterion(c));
+  so.compare = numeric::parse_criterion(o.compare);
+  so.step_deg = o.step;
+  so.starts = o.starts;
+  so.seed = o.seed;
+  so.programs = o.programs;
+  const numeric::ReportStudy study = numeric::report_study(model, a, ao.fix, set, so);
+  reports::write_report(o.output, reports::report_latex(a, study, lang, o.explain));
   out << "Wrote " << o.output << "\n";
-  return checks && !checks->all_passed() ? kInternal : kOk;
+  return study.checks && !study.checks->all_passed() ? kInternal : kOk;
 }
 
 }  // namespace harmonid::cli

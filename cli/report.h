@@ -36,8 +36,4 @@ struct ReportOptions {
 void setup_report(CLI::App& app, ReportOptions& options);
 int run_report(const ReportOptions& options, std::ostream& out);
 
-/// Writes `latex` to `path`: a .tex file as it is, a .pdf through TeX. Throws InputError
-/// for another extension.
-void write_latex_output(const std::string& path, const std::string& latex);
-
 }  // namespace harmonid::cli

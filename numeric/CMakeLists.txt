@@ -8,10 +8,12 @@ set(HARMONID_NUMERIC_SOURCES
   design.cpp
   estimate.cpp
   evaluator.cpp
+  fixed_angles.cpp
   least_squares.cpp
   linearization.cpp
   program.cpp
   rank.cpp
+  report_study.cpp
   simulate.cpp
   truth.cpp
   verify.cpp
@@ -24,10 +26,12 @@ set(HARMONID_NUMERIC_HEADERS
   design.h
   estimate.h
   evaluator.h
+  fixed_angles.h
   least_squares.h
   linearization.h
   program.h
   rank.h
+  report_study.h
   simulate.h
   truth.h
   verify.h

@@ -11,6 +11,7 @@ set(HARMONID_REPORTS_SOURCES
   latex_source.cpp
   output.cpp
   pdf.cpp
+  report.cpp
   simulate.cpp
   text.cpp
   verify.cpp
@@ -27,6 +28,7 @@ set(HARMONID_REPORTS_HEADERS
   latex_source.h
   output.h
   pdf.h
+  report.h
   simulate.h
   text.h
   verify.h

@@ -1,0 +1,62 @@
+#include "numeric/report_study.h"
+
+#include <fmt/format.h>
+
+#include "numeric/evaluator.h"
+#include "numeric/fixed_angles.h"
+#include "symbolic/errors.h"
+
+namespace harmonid::numeric {
+
+ReportStudy report_study(const symbolic::Model& model, const symbolic::Analysis& a,
+                         const std::map<std::string, double>& fix, const std::map<std::string, double>& set,
+                         const ReportStudyOptions& o) {
+  if (o.criteria.empty()) throw InputError(Place{"", "--criteria", 0, 0}, "give at least one criterion");
+  if (o.starts < 0 || o.starts > 1000)
+    throw InputError(Place{"", fmt::format("--starts {}", o.starts), 0, 0}, "expected 0 to 1000 random starts");
+  ReportStudy out;
+  try {
+    out.checks = check_analysis(a, model.constant_values(set), o.seed);
+  } catch (const InputError&) {
+    // Constants without values: the report says what was derived, without the numeric part.
+  }
+  StudyRequest request;
+  request.criteria = o.criteria;
+  request.compare = o.compare;
+  request.step_deg = o.step_deg;
+  request.exchange.starts = o.starts;
+  request.exchange.seed = o.seed;
+  std::vector<std::string> by_invariance;
+  if (out.checks && !a.problem.program.empty()) {
+    try {
+      FixedAngleAnalysis f = analysis_with_fixed_angles(model, fix, &a);
+      out.fixed = std::make_unique<const symbolic::Analysis>(std::move(f.analysis));
+      by_invariance = std::move(f.by_invariance);
+    } catch (const InputError&) {
+      out.fixed.reset();
+    }
+  }
+  if (!out.fixed) return out;
+  const symbolic::Analysis& fixed = *out.fixed;
+  const auto constants = model.constant_values(set);
+  for (std::size_t j : a.problem.free_fixed) out.spacing_fixed_deg[model.angles[j].name] = fixed.problem.fixed.at(j).degrees;
+  const Evaluator ev(a.problem, constants, out.spacing_fixed_deg);
+  std::vector<double> noise;
+  for (const auto& ch : model.channels) noise.push_back(ch.noise && *ch.noise > 0 ? *ch.noise : 1.0);
+  out.spacing = equal_spacing_rules(a, ev, noise);
+  if (o.programs) {
+    if (!(o.step_deg >= 0) || o.step_deg > 360)
+      throw InputError(Place{"", fmt::format("--step {}", o.step_deg), 0, 0}, "the step must be positive");
+    try {
+      out.study = program_study(fixed, constants, request);
+      out.study->compare_setup.fixed_by_invariance = by_invariance;
+    } catch (const InputError& e) {
+      // Said in the report, not hidden: e.g. a candidate set too large for an explicit --step.
+      if (o.step_deg > 0) throw;
+      out.programs_unavailable = e.what();
+    }
+  }
+  return out;
+}
+
+}  // namespace harmonid::numeric

@@ -1,0 +1,54 @@
+// The numeric part of the derivation report (`harmonid report`): the checks of the analysis
+// at the constants' values, the aliasing rules of equally spaced values, and the optimal
+// programs with their comparative study. The fixed angles the analysis leaves symbolic take
+// the values of numeric/fixed_angles.h. A model whose constants lack values gets none of
+// them; one whose fixed angle has no such value gets the checks only.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "numeric/aliasing.h"
+#include "numeric/checks.h"
+#include "numeric/criteria.h"
+#include "numeric/design.h"
+#include "symbolic/analysis.h"
+#include "symbolic/model.h"
+
+namespace harmonid::numeric {
+
+struct ReportStudyOptions {
+  std::vector<CriterionKind> criteria = {CriterionKind::D, CriterionKind::Ds};  ///< of the program tables
+  CriterionKind compare = CriterionKind::Ds;  ///< of the comparative study
+  double step_deg = 0;  ///< candidates' step, degrees; 0: chosen (StudyRequest::step_deg)
+  int starts = 8;       ///< random starts of the exchange algorithms, 0 to 1000
+  unsigned seed = 1;
+  bool programs = true;  ///< the optimal programs and the study
+};
+
+struct ReportStudy {
+  std::optional<NumericChecks> checks;  ///< none when the constants lack values
+  /// With every fixed angle at a value (given, or the first invariance value); the study
+  /// refers to it, so it stays where it is when the struct moves.
+  std::unique_ptr<const symbolic::Analysis> fixed;
+  /// The aliasing rules of equally spaced values, when `fixed` is there, computed with the
+  /// angles the analysis leaves symbolic at `spacing_fixed_deg`.
+  std::optional<std::vector<EqualSpacingRule>> spacing;
+  std::map<std::string, double> spacing_fixed_deg;
+  std::optional<ProgramStudy> study;
+  /// Why the programs are missing when they were asked for and `fixed` is there (e.g. a
+  /// candidate set too large for the chosen step); empty otherwise.
+  std::string programs_unavailable;
+};
+
+/// The report's numeric work on the analysis `a` of `model`, made with the fixed angles'
+/// values `fix` (degrees), the constants' values overridden by `set`. InputError for options out of range,
+/// and when programs of an explicit step cannot be computed.
+ReportStudy report_study(const symbolic::Model& model, const symbolic::Analysis& a,
+                         const std::map<std::string, double>& fix, const std::map<std::string, double>& set,
+                         const ReportStudyOptions& o);
+
+}  // namespace harmonid::numeric

@@ -1,0 +1,44 @@
+#include "reports/report.h"
+
+#include "reports/latex.h"
+#include "reports/latex_programs.h"
+#include "reports/output.h"
+#include "reports/pdf.h"
+#include "symbolic/errors.h"
+
+namespace harmonid::reports {
+
+namespace {
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+}  // namespace
+
+std::string report_latex(const symbolic::Analysis& a, const numeric::ReportStudy& study, Lang lang,
+                         bool explain) {
+  LatexOptions lo;
+  lo.lang = lang;
+  lo.explain = explain;
+  if (study.spacing) {
+    lo.spacing = &*study.spacing;
+    lo.spacing_fixed_deg = study.spacing_fixed_deg;
+  }
+  if (study.study)
+    lo.extra.push_back(programs_section(*study.study, lo));
+  else if (!study.programs_unavailable.empty())
+    lo.extra.push_back(programs_unavailable(study.programs_unavailable, lo));
+  return analysis_latex(a, study.checks ? &*study.checks : nullptr, lo);
+}
+
+bool is_report_path(const std::string& path) { return ends_with(path, ".tex") || ends_with(path, ".pdf"); }
+
+void write_report(const std::string& path, const std::string& latex) {
+  if (ends_with(path, ".tex"))
+    write_output(path, latex);
+  else if (ends_with(path, ".pdf"))
+    write_output(path, compile_pdf(latex, path));
+  else
+    throw InputError(Place{path, "", 0, 0}, "the report must be a .pdf or a .tex file");
+}
+
+}  // namespace harmonid::reports
