@@ -111,7 +111,36 @@ if(HARMONID_SANITIZE)
   target_link_options(harmonid_algebra INTERFACE
                       $<INSTALL_INTERFACE:-fsanitize=${HARMONID_SANITIZE}>)
 endif()
-message(STATUS "harmonid: static dependencies ${HARMONID_STATIC_LINKED}, benchmarks ${HARMONID_BENCH}")
+
+# The Python module (python/): pybind11 and Python's headers. Debian's /usr/bin/python3 unless
+# a virtual environment is active or Python3_EXECUTABLE is given. Not in sanitizer or fuzzing
+# builds by default: an instrumented extension needs the sanitizers' runtime preloaded into
+# the interpreter.
+# A build directory configured before the option had HARMONID_PYTHON as the tests' interpreter.
+get_property(HARMONID_PYTHON_TYPE CACHE HARMONID_PYTHON PROPERTY TYPE)
+if(HARMONID_PYTHON_TYPE STREQUAL "FILEPATH")
+  unset(HARMONID_PYTHON CACHE)
+endif()
+if(NOT DEFINED HARMONID_PYTHON OR HARMONID_PYTHON)
+  if(NOT DEFINED Python3_EXECUTABLE AND NOT DEFINED ENV{VIRTUAL_ENV} AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python of the module and its tests")
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+  if(Python3_FOUND)
+    find_package(pybind11 2.6 CONFIG QUIET)
+  endif()
+endif()
+set(HARMONID_PYTHON_DEFAULT OFF)
+if(pybind11_FOUND AND NOT HARMONID_SANITIZE AND NOT HARMONID_FUZZ)
+  set(HARMONID_PYTHON_DEFAULT ON)
+endif()
+option(HARMONID_PYTHON "Build the Python module harmonid (python/; default: when pybind11 is installed)"
+       ${HARMONID_PYTHON_DEFAULT})
+if(HARMONID_PYTHON AND NOT pybind11_FOUND)
+  message(FATAL_ERROR "HARMONID_PYTHON needs pybind11 and Python 3 with its headers (Debian: pybind11-dev python3-dev)")
+endif()
+message(STATUS "harmonid: static dependencies ${HARMONID_STATIC_LINKED}, benchmarks ${HARMONID_BENCH}, "
+               "Python module ${HARMONID_PYTHON}")
 
 function(harmonid_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
@@ -148,6 +177,17 @@ add_subdirectory(symbolic)
 add_subdirectory(numeric)
 add_subdirectory(reports)
 add_subdirectory(cli)
+# The Python module is a shared library that links the layers' libraries, so their code is
+# position-independent; without interposition of their own functions (GCC assumes it for
+# -fPIC) they are compiled as for the program alone.
+if(HARMONID_PYTHON)
+  set_target_properties(harmonid_symbolic harmonid_numeric harmonid_reports PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    set_property(TARGET harmonid_symbolic harmonid_numeric harmonid_reports APPEND PROPERTY
+                 COMPILE_OPTIONS -fno-semantic-interposition)
+  endif()
+  add_subdirectory(python)
+endif()
 
 # The helper targets are part of what the layers link, so they are exported with them: with
 # static dependencies their archives by absolute path (the package is used on the machine it

@@ -3,25 +3,28 @@
 # project of its own, against the installation: find_package(harmonid), harmonid::numeric,
 # the seed's exact analysis from the installed model (rank 8 of 10 parameters). Fails on any
 # error, and if the installed package names the source or build tree, or lacks a header of
-# a layer or a file of models/.
+# a layer or a file of models/. With --python PY (a build with the Python module), the
+# installed module must import with PY from the installation's site directory and analyze a
+# model only the installation has.
 #
-#   bash scripts/consumer.sh [--config CFG] [--compiler CXX] [--launcher L] [--generator G] BUILD WORK
+#   bash scripts/consumer.sh [--config CFG] [--compiler CXX] [--launcher L] [--generator G] [--python PY] BUILD WORK
 #
 # The options are the main build's (CTest's consumer.find_package passes them), so the
 # consumer compiles with the same compiler and ccache. WORK is emptied first.
 set -euo pipefail
-config="" compiler="" launcher="" generator=""
+config="" compiler="" launcher="" generator="" python=""
 while [[ $# -gt 2 ]]; do
   case $1 in
     --config) config=$2 ;;
     --compiler) compiler=$2 ;;
     --launcher) launcher=$2 ;;
     --generator) generator=$2 ;;
+    --python) python=$2 ;;
     *) echo "consumer.sh: unknown option $1" >&2; exit 2 ;;
   esac
   shift 2
 done
-[[ $# -eq 2 ]] || { echo "usage: consumer.sh [--config CFG] [--compiler CXX] [--launcher L] [--generator G] BUILD WORK" >&2; exit 2; }
+[[ $# -eq 2 ]] || { echo "usage: consumer.sh [--config CFG] [--compiler CXX] [--launcher L] [--generator G] [--python PY] BUILD WORK" >&2; exit 2; }
 src=$(cd "$(dirname "$0")/.." && pwd)
 build=$(cd "$1" && pwd)
 work=$2
@@ -68,4 +71,22 @@ consumer=$(find "$work/build" -name harmonid_consumer -type f -perm -u+x -print 
 cp "$prefix/share/harmonid/models/dtg-horizontal-stand.yaml" "$prefix/share/harmonid/models/installed-only.yaml"
 (cd "$work" && env -u HARMONID_MODELS "$prefix/bin/harmonid" analyze installed-only --no-checks \
    > "$work/analyze.txt") || fail "the installed harmonid did not find a model of its installation"
+
+# The installed Python module: found by PY in the installation's site directory, free of
+# paths into the source or build tree, and finding the installation's models.
+if [[ -n $python ]]; then
+  init=$(find "$prefix" -path '*/harmonid/__init__.py' -print -quit)
+  [[ -n $init ]] || fail "no Python package harmonid under $prefix"
+  site=$(dirname "$(dirname "$init")")
+  if grep -rlF -e "$src" -e "$build" --include='*.py' "$site/harmonid"; then
+    fail "the installed Python files above name the source or build tree"
+  fi
+  (cd "$work" && env -u HARMONID_MODELS PYTHONPATH="$site" "$python" -c '
+import sys, harmonid
+assert harmonid.__file__.startswith(sys.argv[1]), harmonid.__file__
+a = harmonid.load("installed-only").analyze(checks=False)
+assert (a.rank, len(a.parameters)) == (8, 10), (a.rank, len(a.parameters))
+print("the installed module:", harmonid.__file__, "rank", a.rank)' "$site/harmonid") ||
+    fail "the installed Python module did not analyze a model of its installation"
+fi
 echo "consumer.sh: the installed package builds, links and analyzes the seed"

@@ -4,7 +4,8 @@
 # (-fno-sanitize-recover=all), and the executable the tests run is instrumented too. The same
 # build holds the libFuzzer targets (fuzz/), which scripts/fuzz.sh then runs. Last, the clang
 # build must write exactly what the gcc build in build/ writes for every shipped model
-# (scripts/outputs.sh).
+# (scripts/outputs.sh). The Python module is left out: an instrumented extension would need
+# the sanitizers' runtime preloaded into the interpreter.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/sanitizer-options.sh
@@ -12,7 +13,7 @@ if [[ ! -f build-sanitize/CMakeCache.txt ]]; then
   launcher=()
   command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
   cmake -S . -B build-sanitize -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-        -DHARMONID_SANITIZE=address,undefined -DHARMONID_FUZZ=ON -DHARMONID_BENCH=OFF \
+        -DHARMONID_SANITIZE=address,undefined -DHARMONID_FUZZ=ON -DHARMONID_BENCH=OFF -DHARMONID_PYTHON=OFF \
         "${launcher[@]}" >/dev/null
 fi
 cmake --build build-sanitize -j"$(nproc)"

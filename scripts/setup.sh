@@ -10,7 +10,9 @@ packages=(build-essential cmake pkg-config
           texlive-latex-base texlive-latex-recommended texlive-pictures texlive-lang-cyrillic
           texlive-fonts-recommended cm-super latexmk poppler-utils
           python3 python3-sympy python3-yaml time
-          clang libclang-rt-dev)
+          clang libclang-rt-dev
+          pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest
+          jupyter-nbconvert python3-ipykernel python3-nbformat python3-matplotlib)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -21,11 +21,12 @@ catch_discover_tests(harmonid_tests)
 # The benchmark inputs: the generated scaling family analyzes with every numeric check
 # passed, and the sympy peer agrees with harmonid (bench/check.py).
 # The system's interpreter first: python3-sympy and python3-yaml are Debian packages.
-find_program(HARMONID_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
-find_program(HARMONID_PYTHON NAMES python3)
-if(HARMONID_PYTHON)
+# (HARMONID_PYTHON3: HARMONID_PYTHON is the option of the Python module.)
+find_program(HARMONID_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(HARMONID_PYTHON3 NAMES python3)
+if(HARMONID_PYTHON3)
   add_test(NAME bench.inputs
-           COMMAND ${HARMONID_PYTHON} ${PROJECT_SOURCE_DIR}/bench/check.py $<TARGET_FILE:harmonid>
+           COMMAND ${HARMONID_PYTHON3} ${PROJECT_SOURCE_DIR}/bench/check.py $<TARGET_FILE:harmonid>
                    ${CMAKE_CURRENT_BINARY_DIR}/bench-models)
 endif()
 
@@ -38,20 +39,26 @@ add_test(NAME outputs.reproducible
                  $<TARGET_FILE:harmonid> $<TARGET_FILE:harmonid>)
 # The expectations of tests/models/new_geometries.test.cpp, derived from the physics in
 # sympy without harmonid (tests/models/derivations/run_all.py asserts them).
-if(HARMONID_PYTHON)
+if(HARMONID_PYTHON3)
   add_test(NAME models.derivations
-           COMMAND ${HARMONID_PYTHON} -B ${CMAKE_CURRENT_SOURCE_DIR}/models/derivations/run_all.py)
+           COMMAND ${HARMONID_PYTHON3} -B ${CMAKE_CURRENT_SOURCE_DIR}/models/derivations/run_all.py)
 endif()
 
 # The installed package works for a project of its own: scripts/consumer.sh installs this
 # build into a scratch prefix and builds tests/consumer against it (find_package(harmonid),
 # harmonid::numeric, the seed's rank 8 of 10), with this build's compiler and launcher. Not in
 # fuzzing builds, whose libraries need libFuzzer's runtime in whatever links them.
+# With the Python module, the installed module must import and analyze too.
 if(NOT HARMONID_FUZZ)
+  set(HARMONID_CONSUMER_PYTHON)
+  if(HARMONID_PYTHON)
+    set(HARMONID_CONSUMER_PYTHON --python "${Python3_EXECUTABLE}")
+  endif()
   add_test(NAME consumer.find_package
            COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/consumer.sh
                    --config "$<CONFIG>" --compiler "${CMAKE_CXX_COMPILER}"
                    --launcher "${CMAKE_CXX_COMPILER_LAUNCHER}" --generator "${CMAKE_GENERATOR}"
+                   ${HARMONID_CONSUMER_PYTHON}
                    ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/consumer)
   set_tests_properties(consumer.find_package PROPERTIES TIMEOUT 300)
 endif()

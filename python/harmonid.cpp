@@ -1,0 +1,271 @@
+// The extension module harmonid._harmonid: the library layers for Python. Each call takes a
+// model and plain values and returns what the command's --json writes (reports/*.h), as
+// text that harmonid/__init__.py parses, so the Python fields are the command's. The work
+// is the command's functions below cli/: symbolic::analyze, numeric::verify_program,
+// numeric::analysis_with_fixed_angles with numeric::run_design, numeric::report_study with
+// reports::report_latex.
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "numeric/checks.h"
+#include "numeric/criteria.h"
+#include "numeric/design.h"
+#include "numeric/fixed_angles.h"
+#include "numeric/least_squares.h"
+#include "numeric/program.h"
+#include "numeric/report_study.h"
+#include "numeric/verify.h"
+#include "reports/design.h"
+#include "reports/json.h"
+#include "reports/language.h"
+#include "reports/report.h"
+#include "reports/verify.h"
+#include "symbolic/analysis.h"
+#include "symbolic/errors.h"
+#include "symbolic/model.h"
+#include "symbolic/model_file.h"
+
+namespace py = pybind11;
+using namespace harmonid;
+
+namespace {
+
+using Values = std::map<std::string, double>;
+
+// GiNaC's expressions share reference counts without locks (its numbers 0 and 1 are shared
+// by every expression): one call at a time, with the GIL released so that other Python
+// threads run meanwhile, and a model is destroyed under the same lock.
+std::mutex& engine() {
+  static std::mutex m;
+  return m;
+}
+
+class Call {
+ public:
+  Call() : lock_(engine()) {}
+
+ private:
+  py::gil_scoped_release release_;  // released before the lock is taken, taken back after it is let go
+  std::lock_guard<std::mutex> lock_;
+};
+
+struct LockedDelete {
+  void operator()(symbolic::Model* m) const {
+    std::lock_guard<std::mutex> lock(engine());
+    delete m;
+  }
+};
+using ModelHolder = std::unique_ptr<symbolic::Model, LockedDelete>;
+
+// As the command finds a model (cli/common.cpp, resolve_model), in `models_dir`.
+std::string resolve_model(const std::string& model, const std::string& models_dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_regular_file(model, ec)) return model;
+  static const std::regex name("[A-Za-z0-9_-]+");
+  if (std::regex_match(model, name)) {
+    const fs::path shipped = fs::path(models_dir) / (model + ".yaml");
+    if (fs::is_regular_file(shipped, ec)) return shipped.string();
+    throw InputError(Place{model, "", 0, 0},
+                     "no such model file, and no shipped model of that name (see 'harmonid models')");
+  }
+  throw InputError(Place{model, "", 0, 0}, "no such model file");
+}
+
+// As the command checks --set (cli/common.cpp, check_constants).
+void check_constants(const symbolic::Model& m, const Values& set) {
+  for (const auto& [name, v] : set)
+    if (!m.find_constant(name))
+      throw InputError(Place{m.file, "--set " + name, 0, 0},
+                       "'" + name + "' is not a constant of the model " + m.name);
+}
+
+// `harmonid analyze --json`: the analysis and, unless `checks` is false, its numeric checks.
+std::string analyze_json(const symbolic::Model& m, const Values& fix, const Values& set, unsigned seed,
+                         bool checks) {
+  Call call;
+  check_constants(m, set);
+  symbolic::AnalysisOptions ao;
+  ao.fix = fix;
+  ao.seed = seed;
+  const symbolic::Analysis a = symbolic::analyze(m, ao);
+  std::optional<numeric::NumericChecks> c;
+  std::string skipped;
+  if (checks) {
+    try {
+      c = numeric::check_analysis(a, m.constant_values(set), seed);
+    } catch (const InputError& e) {
+      skipped = std::string("not checked numerically: ") + e.what();
+    }
+  }
+  reports::Json j = reports::analysis_json(a, c ? &*c : nullptr);
+  if (!skipped.empty()) j["numeric_checks_skipped"] = skipped;
+  return j.dump(2);
+}
+
+// `harmonid verify --json` of a program CSV: a file (`is_path`) or its text.
+std::string verify_json(const symbolic::Model& m, const std::string& program, bool is_path, const Values& fix,
+                        const Values& set) {
+  Call call;
+  check_constants(m, set);
+  const numeric::Program p =
+      is_path ? numeric::read_program_csv(program, m) : numeric::parse_program_csv(program, "<program>", m);
+  symbolic::AnalysisOptions ao;
+  ao.fix = numeric::fixed_angle_values(m, p, fix);
+  const symbolic::Analysis a = symbolic::analyze(m, ao);
+  const numeric::Verification v = numeric::verify_program(a, p, m.constant_values(set));
+  return reports::verify_json(v).dump(2);
+}
+
+// `harmonid design --json` of a grid (a count per program angle) or of `positions` free
+// positions; `step` NaN chooses the step as the command does.
+std::string design_json(const symbolic::Model& m, const Values& fix, const Values& set, const std::string& criterion,
+                        long positions, const std::map<std::string, long>& grid, double step, unsigned seed,
+                        int starts) {
+  Call call;
+  check_constants(m, set);
+  const numeric::CriterionKind kind = numeric::parse_criterion(criterion);
+  const bool free = positions >= 0;
+  if (free == !grid.empty())
+    throw InputError(Place{"", "design", 0, 0}, "give the design space: grid={NAME: COUNT, ...} (a count per "
+                                                "program angle) or positions=N, not both");
+  if (free && positions == 0) throw InputError(Place{"", "positions=0", 0, 0}, "a program needs at least one position");
+  if (starts < 0 || starts > 100000)
+    throw InputError(Place{"", fmt::format("starts={}", starts), 0, 0}, "expected 0 to 100000 random starts");
+  const auto program = m.program_angles();
+  std::vector<std::size_t> counts;
+  if (!free) {
+    counts.assign(program.size(), 0);
+    for (const auto& [name, count] : grid) {
+      const Place at{"", fmt::format("grid {}={}", name, count), 0, 0};
+      const auto j = m.find_angle(name);
+      if (!j || m.angles[*j].fixed)
+        throw InputError(at, fmt::format("'{}' is not a program angle of {}", name, m.name));
+      if (count < 1 || count > 1000000) throw InputError(at, "a count must be a positive integer");
+      for (std::size_t k = 0; k < program.size(); ++k)
+        if (program[k] == *j) counts[k] = static_cast<std::size_t>(count);
+    }
+    for (std::size_t k = 0; k < program.size(); ++k)
+      if (counts[k] == 0)
+        throw InputError(Place{"", "grid", 0, 0},
+                         fmt::format("no count for the program angle '{}'", m.angles[program[k]].name));
+  }
+  const numeric::FixedAngleAnalysis f = numeric::analysis_with_fixed_angles(m, fix);
+  const symbolic::Analysis& a = f.analysis;
+  const bool chosen = std::isnan(step);
+  const std::size_t rank = std::max<std::size_t>(1, a.identifiability.rank);
+  numeric::DesignSetup setup = numeric::design_setup(
+      a, m.constant_values(set), kind, chosen ? numeric::modest_step(a, 1, numeric::kDefaultDesignWork / rank) : step);
+  setup.step_chosen = chosen;
+  setup.fixed_by_invariance = f.by_invariance;
+  numeric::DesignRequest request;
+  request.grid = counts;
+  request.positions = free ? static_cast<std::size_t>(positions) : 0;
+  request.exchange.seed = seed;
+  request.exchange.starts = starts;
+  const numeric::DesignResult r = numeric::run_design(setup, request);
+  return reports::design_json(setup, r).dump(2);
+}
+
+// `harmonid report -o PATH`; false when a numeric check failed (the command's exit status 3).
+bool report(const symbolic::Model& m, const std::string& path, const Values& fix, const Values& set, unsigned seed,
+            const std::string& lang, bool explain, const std::vector<std::string>& criteria,
+            const std::string& compare, double step, int starts, bool programs) {
+  Call call;
+  const reports::Lang l = reports::parse_lang(lang);
+  if (!reports::is_report_path(path))
+    throw InputError(Place{path, "", 0, 0}, "the report must be a .pdf or a .tex file");
+  check_constants(m, set);
+  symbolic::AnalysisOptions ao;
+  ao.fix = fix;
+  ao.seed = seed;
+  const symbolic::Analysis a = symbolic::analyze(m, ao);
+  numeric::ReportStudyOptions o;
+  o.criteria.clear();
+  for (const auto& c : criteria) o.criteria.push_back(numeric::parse_criterion(c));
+  o.compare = numeric::parse_criterion(compare);
+  o.step_deg = step;
+  o.starts = starts;
+  o.seed = seed;
+  o.programs = programs;
+  const numeric::ReportStudy study = numeric::report_study(m, a, fix, set, o);
+  reports::write_report(path, reports::report_latex(a, study, l, explain));
+  return !study.checks || study.checks->all_passed();
+}
+
+ModelHolder load_file(const std::string& model, const std::string& models_dir) {
+  Call call;
+  return ModelHolder(new symbolic::Model(symbolic::load_model_file(resolve_model(model, models_dir))));
+}
+
+ModelHolder load_text(const std::string& text, const std::string& file) {
+  Call call;
+  return ModelHolder(new symbolic::Model(symbolic::load_model_text(text, file)));
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_harmonid, mod) {
+  mod.doc() = "harmonid's library layers; use the package harmonid";
+  // Bad input: the one line the command prints after "harmonid: ".
+  py::register_exception<InputError>(mod, "InputError", PyExc_ValueError);
+
+  py::class_<symbolic::Model, ModelHolder>(mod, "Model")
+      .def_readonly("name", &symbolic::Model::name)
+      .def_readonly("title", &symbolic::Model::title)
+      .def_readonly("file", &symbolic::Model::file)
+      .def_property_readonly("angles",
+                             [](const symbolic::Model& m) {
+                               std::vector<std::string> out;
+                               for (const auto& a : m.angles) out.push_back(a.name);
+                               return out;
+                             })
+      .def_property_readonly("program_angles",
+                             [](const symbolic::Model& m) {
+                               std::vector<std::string> out;
+                               for (std::size_t j : m.program_angles()) out.push_back(m.angles[j].name);
+                               return out;
+                             })
+      .def_property_readonly("fixed_angles",
+                             [](const symbolic::Model& m) {
+                               std::vector<std::string> out;
+                               for (const auto& a : m.angles)
+                                 if (a.fixed) out.push_back(a.name);
+                               return out;
+                             })
+      .def_property_readonly("parameters",
+                             [](const symbolic::Model& m) {
+                               std::vector<std::string> out;
+                               for (const auto& p : m.parameters) out.push_back(p.name);
+                               return out;
+                             })
+      .def_property_readonly("constants", [](const symbolic::Model& m) {
+        std::vector<std::string> out;
+        for (const auto& c : m.constants) out.push_back(c.name);
+        return out;
+      });
+
+  mod.def("load_file", &load_file, py::arg("model"), py::arg("models_dir"));
+  mod.def("load_text", &load_text, py::arg("text"), py::arg("file"));
+  mod.def("analyze_json", &analyze_json, py::arg("model"), py::arg("fix"), py::arg("set"), py::arg("seed"),
+          py::arg("checks"));
+  mod.def("verify_json", &verify_json, py::arg("model"), py::arg("program"), py::arg("is_path"), py::arg("fix"),
+          py::arg("set"));
+  mod.def("design_json", &design_json, py::arg("model"), py::arg("fix"), py::arg("set"), py::arg("criterion"),
+          py::arg("positions"), py::arg("grid"), py::arg("step"), py::arg("seed"), py::arg("starts"));
+  mod.def("report", &report, py::arg("model"), py::arg("path"), py::arg("fix"), py::arg("set"), py::arg("seed"),
+          py::arg("lang"), py::arg("explain"), py::arg("criteria"), py::arg("compare"), py::arg("step"),
+          py::arg("starts"), py::arg("programs"));
+}

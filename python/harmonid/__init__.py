@@ -1,0 +1,226 @@
+"""harmonid for Python: the analysis, verification, design and report of a calibration model.
+
+    import harmonid
+    m = harmonid.load("dtg-horizontal-stand")     # a shipped model, a path, or YAML text
+    a = m.analyze(fix={"A": 90})                  # the fields of `harmonid analyze --json`
+    a.rank, a.blocks, a.null_space                # attribute access; a.json is the dict
+    m.verify([{"alpha1": 0, "alpha2": 0}, ...])   # `verify`: a CSV path, dicts or an array
+    d = m.design(positions=18, criterion="D")     # `design`: d.positions is an array
+    m.report("seed.pdf", lang="ru")               # `report`
+
+The results are what the command writes with --json (docs/cli.md, "JSON output"): the same
+functions compute them and the same writer makes them. Bad input raises harmonid.InputError
+(a ValueError) with the one-line message the command prints.
+"""
+
+import json as _json
+import math as _math
+import os as _os
+
+import numpy as _np
+
+from . import _config
+from ._harmonid import InputError
+from . import _harmonid
+
+__all__ = ["InputError", "Model", "Result", "load", "models", "models_directory"]
+
+
+def models_directory():
+    """Where shipped models are found by name, as the command looks: $HARMONID_MODELS, else
+    the installation's share/harmonid/models, else the source tree's models/."""
+    env = _os.environ.get("HARMONID_MODELS")
+    if env:
+        return env
+    here = _os.path.dirname(_os.path.abspath(__file__))
+    for d in _config.MODELS_DIRS:
+        d = d if _os.path.isabs(d) else _os.path.normpath(_os.path.join(here, d))
+        if _os.path.isdir(d):
+            return d
+    return "models"
+
+
+def models():
+    """The names of the shipped models (`harmonid models`)."""
+    d = models_directory()
+    return sorted(f[:-5] for f in _os.listdir(d) if f.endswith(".yaml"))
+
+
+class Result:
+    """A JSON object of the command with attribute access: r.rank is r.json["rank"]. Nested
+    objects are Results too, lists stay lists; r["key"] works for any key."""
+
+    def __init__(self, data):
+        self.__dict__["json"] = data
+
+    def __getattr__(self, name):
+        try:
+            return _wrap(self.json[name])
+        except KeyError:
+            raise AttributeError(name) from None
+
+    def __getitem__(self, key):
+        return _wrap(self.json[key])
+
+    def __contains__(self, key):
+        return key in self.json
+
+    def __setattr__(self, name, value):
+        raise AttributeError("results are read-only")
+
+    def __dir__(self):
+        return list(self.json.keys())
+
+    def keys(self):
+        return self.json.keys()
+
+    def __repr__(self):
+        return "harmonid.Result(" + ", ".join(self.json.keys()) + ")"
+
+
+def _wrap(v):
+    if isinstance(v, dict):
+        return Result(v)
+    if isinstance(v, list):
+        return [_wrap(x) for x in v]
+    return v
+
+
+def _values(d, what):
+    out = {}
+    for k, v in (d or {}).items():
+        try:
+            out[str(k)] = float(v)
+        except (TypeError, ValueError):
+            raise InputError(f"{what} {k}={v}: the value is not a number") from None
+        if not _math.isfinite(out[str(k)]):
+            raise InputError(f"{what} {k}={v}: the value is not a finite number")
+    return out
+
+
+def _number(x):
+    return repr(float(x))
+
+
+class Model:
+    """A loaded model. name, title, file, angles, program_angles, fixed_angles, parameters
+    and constants describe it; analyze, verify, design and report run the commands."""
+
+    def __init__(self, native):
+        self._m = native
+
+    name = property(lambda self: self._m.name)
+    title = property(lambda self: self._m.title)
+    file = property(lambda self: self._m.file)
+    angles = property(lambda self: self._m.angles)
+    program_angles = property(lambda self: self._m.program_angles)
+    fixed_angles = property(lambda self: self._m.fixed_angles)
+    parameters = property(lambda self: self._m.parameters)
+    constants = property(lambda self: self._m.constants)
+
+    def __repr__(self):
+        return f"harmonid.Model({self.name!r})"
+
+    def analyze(self, fix=None, set=None, seed=1, checks=True):
+        """`harmonid analyze --json`: fix gives fixed angles values in degrees, set overrides
+        constants; checks=False skips the numeric confirmation (--no-checks)."""
+        text = _harmonid.analyze_json(self._m, _values(fix, "--fix"), _values(set, "--set"), int(seed),
+                                      bool(checks))
+        return Result(_json.loads(text))
+
+    def program_csv(self, program, repeat=None):
+        """The program CSV text of a list of dicts (columns by name: program angles, fixed
+        angles, repeat) or of an array whose columns are the program angles in order
+        (degrees), with `repeat` per row if given."""
+        if isinstance(program, _np.ndarray) or (isinstance(program, (list, tuple)) and program
+                                                and not isinstance(program[0], dict)):
+            a = _np.asarray(program, dtype=float)
+            if a.ndim == 1 and len(self.program_angles) == 1:
+                a = a.reshape(-1, 1)
+            if a.ndim != 2 or a.shape[1] != len(self.program_angles):
+                raise InputError(f"<program>: an array of programs needs one column per program angle "
+                                 f"({', '.join(self.program_angles)}), not the shape {a.shape}")
+            rows = [dict(zip(self.program_angles, r)) for r in a.tolist()]
+        else:
+            rows = [dict(r) for r in program]
+        if repeat is not None:
+            reps = _np.asarray(repeat).reshape(-1).tolist()
+            if len(reps) != len(rows):
+                raise InputError(f"<program>: {len(reps)} repeats for {len(rows)} positions")
+            for r, n in zip(rows, reps):
+                r["repeat"] = n
+        columns = []
+        for r in rows:
+            for k in r:
+                if k not in columns:
+                    columns.append(k)
+        lines = [",".join(columns)]
+        for r in rows:
+            cells = []
+            for k in columns:
+                v = r.get(k, "")
+                if k == "repeat" and isinstance(v, (int, _np.integer)):
+                    cells.append(str(int(v)))
+                elif isinstance(v, (int, float, _np.number)) and not isinstance(v, bool):
+                    cells.append(_number(v))
+                else:
+                    cells.append(str(v))
+            lines.append(",".join(cells))
+        return "\n".join(lines) + "\n"
+
+    def verify(self, program, fix=None, set=None, repeat=None):
+        """`harmonid verify --json`: program is a CSV path, a list of dicts or an array (see
+        program_csv)."""
+        if isinstance(program, (str, _os.PathLike)):
+            text, is_path = _os.fspath(program), True
+        else:
+            text, is_path = self.program_csv(program, repeat), False
+        out = _harmonid.verify_json(self._m, text, is_path, _values(fix, "--fix"), _values(set, "--set"))
+        return Result(_json.loads(out))
+
+    def design(self, positions=None, grid=None, criterion="Ds", step=None, fix=None, set=None, seed=1,
+               starts=8):
+        """`harmonid design --json` of `positions` free positions or of a grid
+        ({angle: count}); the result's positions is an array (one row per position, columns
+        program_angles, degrees) and repeat its repeats; the JSON's list is in .json."""
+        if positions is not None and (isinstance(positions, bool) or int(positions) != positions
+                                      or positions < 0):
+            raise InputError(f"positions={positions}: expected a number of positions")
+        grid = {str(k): int(v) for k, v in (grid or {}).items()}
+        text = _harmonid.design_json(self._m, _values(fix, "--fix"), _values(set, "--set"), str(criterion),
+                                     -1 if positions is None else int(positions), grid,
+                                     _math.nan if step is None else float(step), int(seed), int(starts))
+        return Design(_json.loads(text), self.program_angles)
+
+    def report(self, path, fix=None, set=None, lang="en", explain=False, criteria=("D", "Ds"), compare="Ds",
+               step=0, starts=8, programs=True, seed=1):
+        """`harmonid report -o PATH`: a .pdf (through TeX) or a .tex file. Returns whether
+        every numeric check passed."""
+        return _harmonid.report(self._m, _os.fspath(path), _values(fix, "--fix"), _values(set, "--set"),
+                                int(seed), str(lang), bool(explain), [str(c) for c in criteria], str(compare),
+                                float(step), int(starts), bool(programs))
+
+
+class Design(Result):
+    """A design: the JSON fields, with positions as an (N, k) array of degrees in the order of
+    program_angles and repeat as an array of N counts."""
+
+    def __init__(self, data, angles):
+        super().__init__(data)
+        rows = data.get("positions", [])
+        self.__dict__["positions"] = _np.array([[p[a] for a in angles] for p in rows], dtype=float).reshape(
+            len(rows), len(angles))
+        self.__dict__["repeat"] = _np.array([p.get("repeat", 1) for p in rows], dtype=int)
+        self.__dict__["angles"] = list(angles)
+
+
+def load(source):
+    """A model: the name of a shipped model (see models()), a path to a model file, or the
+    YAML text of one (any string with a line break)."""
+    if isinstance(source, _os.PathLike):
+        source = _os.fspath(source)
+    if not isinstance(source, str):
+        raise TypeError("harmonid.load takes a model name, a path or YAML text")
+    if "\n" in source:
+        return Model(_harmonid.load_text(source, "<string>"))
+    return Model(_harmonid.load_file(source, models_directory()))
