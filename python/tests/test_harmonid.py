@@ -197,3 +197,19 @@ def test_report_is_the_commands(tmp_path):
     status, _, err = run("report", SEED, "--lang", "ru", "--no-programs", "-o", str(theirs))
     assert status == 0, err
     assert ours.read_bytes() == theirs.read_bytes()
+
+
+def test_threads_get_the_results_of_one_thread():
+    from concurrent.futures import ThreadPoolExecutor
+    m = harmonid.load(SEED)
+    want = m.analyze(fix={"A": 90}).json
+    def work(i):
+        # Models are loaded, analyzed and destroyed in every thread at once.
+        other = harmonid.load(MODELS[i % len(MODELS)])
+        return m.analyze(fix={"A": 90}).json, other.analyze(checks=False).rank
+    with ThreadPoolExecutor(4) as pool:
+        results = list(pool.map(work, range(12)))
+    assert all(r[0] == want for r in results)
+    ranks = {MODELS[i % len(MODELS)]: r[1] for i, r in enumerate(results)}
+    for name, rank in ranks.items():
+        assert rank == harmonid.load(name).analyze(checks=False).rank
