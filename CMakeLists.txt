@@ -186,7 +186,6 @@ if(HARMONID_PYTHON)
     set_property(TARGET harmonid_symbolic harmonid_numeric harmonid_reports APPEND PROPERTY
                  COMPILE_OPTIONS -fno-semantic-interposition)
   endif()
-  add_subdirectory(python)
 endif()
 
 # The helper targets are part of what the layers link, so they are exported with them: with
@@ -218,6 +217,10 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/ DESTINATION ${HARMONID_INSTALL_M
 if(HARMONID_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+# After enable_testing(): the module's tests are CTest tests too.
+if(HARMONID_PYTHON)
+  add_subdirectory(python)
 endif()
 if(HARMONID_BENCH)
   find_package(benchmark REQUIRED)
