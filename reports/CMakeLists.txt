@@ -12,6 +12,7 @@ set(HARMONID_REPORTS_SOURCES
   latex_source.cpp
   output.cpp
   pdf.cpp
+  report.cpp
   simulate.cpp
   text.cpp
   verify.cpp
@@ -29,6 +30,7 @@ set(HARMONID_REPORTS_HEADERS
   latex_source.h
   output.h
   pdf.h
+  report.h
   simulate.h
   text.h
   verify.h
