@@ -189,6 +189,9 @@ add_subdirectory(cli)
 # -fPIC) they are compiled as for the program alone.
 if(HARMONID_PYTHON)
   set_target_properties(harmonid_symbolic harmonid_numeric harmonid_reports PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  if(TARGET harmonid_fmt_compiled)
+    set_target_properties(harmonid_fmt_compiled PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  endif()
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     set_property(TARGET harmonid_symbolic harmonid_numeric harmonid_reports APPEND PROPERTY
                  COMPILE_OPTIONS -fno-semantic-interposition)
