@@ -647,6 +647,28 @@ TEST_CASE("model files: texts in English and Russian", "[symbolic][model_file]")
   expect_error(kBase + "descriptions: [g]\n", "descriptions", "maps parameter groups");
 }
 
+TEST_CASE("model files: units of constants and parameters", "[symbolic][model_file]") {
+  // A group's unit reaches its members; a parameter's own entry wins, before or after it.
+  for (const std::string units : {"units:\n  g: deg/h\n  b: {en: deg/h/g, ru: °/ч/g}\n",
+                                  "units:\n  b: {en: deg/h/g, ru: °/ч/g}\n  g: deg/h\n"}) {
+    INFO(units);
+    const Model m = load_model_text(base_with("  K: {value: 2}\n", "  K: {value: 2, unit: {en: g, ru: g}}\n") + units,
+                                    "units.yaml");
+    CHECK(m.constants[0].unit == "g");
+    CHECK(m.constants[1].unit.empty());
+    CHECK(m.parameters[0].unit == "deg/h");
+    CHECK(m.parameters[0].unit_ru == "deg/h");
+    CHECK(m.parameters[1].unit == "deg/h/g");
+    CHECK(m.parameters[1].unit_ru == "°/ч/g");
+    CHECK(m.parameters[2].unit.empty());
+  }
+  expect_error(kBase + "units:\n  z: rad\n", "units.z", "'z' is neither a parameter group nor a parameter", 16, 3);
+  expect_error(kBase + "units: [g]\n", "units", "maps parameters (or groups) to their units");
+  expect_error(kBase + "units:\n  g: {de: x}\n", "units.g.de", "unknown key 'de'");
+  expect_error(base_with("  K: {value: 2}\n", "  K: {value: 2, unit: [x]}\n"), "constants.K.unit",
+               "expected a single value");
+}
+
 TEST_CASE("model files: latex", "[symbolic][model_file]") {
   expect_error(kBase + "latex:\n  zz: 'x'\n", "latex.zz",
                "'zz' is not a parameter, angle or constant", 16, 3);
