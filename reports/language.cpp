@@ -371,6 +371,13 @@ const Table& table() {
       {"prog.hidden", {"; {} are not identifiable there and are not estimated",
                        "; параметры {} при этом не идентифицируемы и не оцениваются"}},
       {"prog.noise_none", {"(none given: 1)", "(не задан: 1)"}},
+      {"prog.special",
+       {"The candidates also hold the values where every nuisance regressor vanishes whatever the "
+        "other angles, {}: there the parameters of interest are measured free of the nuisance "
+        "parameters, which the criteria other than $D$ may use.",
+        "Кандидаты дополнены значениями, при которых регрессоры всех мешающих параметров "
+        "обращаются в нуль при любых остальных углах, {}: в этих положениях целевые параметры "
+        "измеряются без влияния мешающих, чем могут воспользоваться критерии, отличные от $D$."}},
       {"prog.candidates",
        {"Candidate positions: every combination of the values of {} on a ${}^\\circ$ step "
         "({} {}). The approximate optimum on them is found by a randomized vertex "

@@ -263,6 +263,11 @@ class Writer {
              st_.comparison.exchange.seed,
              count(L_, "random start.gen", st_.comparison.exchange.starts, true)) +
          (st_.step_chosen ? " " + tr(L_, "prog.step_chosen") : std::string()) + "\n\n";
+    if (!s_.special_values.empty()) {
+      std::vector<std::string> sv;
+      for (const auto& [a, deg] : s_.special_values) sv.push_back("$" + tex_.at(a) + " = " + degrees(deg) + "^\\circ$");
+      s += say(L_, "prog.special", list(sv)) + "\n\n";
+    }
     // The criteria.
     s += tr(L_, "prog.criteria") + "\n\\begin{center}\\begin{tabular}{lp{0.72\\linewidth}}\\toprule\n" + tr(L_, "prog.criterion") +
          " & " + tr(L_, "prog.goal") + "\\\\\\midrule\n";

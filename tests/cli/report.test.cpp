@@ -43,6 +43,8 @@ TEST_CASE("report: the seed's LaTeX with the aliasing rules and the optimal prog
   CHECK(has(tex, "\\paragraph{Aliasing of equally spaced values.}"));
   CHECK(has(tex, "The figures are for $A = 90^\\circ$."));
   CHECK(has(tex, "\\section{Optimal programs}"));
+  // The Ds study's candidates gain the values where every stand error drops out: said.
+  CHECK(has(tex, "vanishes whatever the other angles, $\\alpha_2 = 145.75^\\circ$ and $\\alpha_2 = 325.75^\\circ$"));
   CHECK(has(tex, "on a $10^\\circ$ step"));
   CHECK(has(tex, "\\begin{groupplot}"));
   CHECK(has(tex, "\\nextgroupplot[title={$\\omega_{YZ}$}"));
