@@ -7,6 +7,8 @@ set(HARMONID_NUMERIC_SOURCES
   claims.cpp
   criteria.cpp
   design.cpp
+  design_setup.cpp
+  design_study.cpp
   estimate.cpp
   evaluator.cpp
   fixed_angles.cpp
