@@ -97,6 +97,7 @@ class Checker {
 
   NumericChecks run() {
     if (!on_condition_.empty()) at_model_constants();
+    else off_special_point();
     const Evaluator ev(p_, constants_, out_.fixed_angles);
     Eigen::MatrixXd bound;
     const Eigen::MatrixXd m = ev.matrix(random_positions(positions_needed()), &bound);
@@ -685,6 +686,58 @@ class Checker {
                fmt::format("with {} instead of {}: rank {} < {}", count_en(fewer[jj].size(), "value", "values"),
                            g.joint_witness[jj].size(), rf.rank, a_.identifiability.rank));
     }
+  }
+
+  // The identifiable parameters can also change at special values of the constants where
+  // the rank does not: a hidden direction turns away from a parameter (K = 1 in
+  // p0 (1 + cos t) + p1 (1 + K cos t) + 2 p2 makes p2 identifiable, the rank staying 2).
+  // The symbolic conclusions are generic. Where the model's values are such a point and
+  // values moved 1-2 % off them agree with the symbolic result, this check says so with its
+  // figures and the others run at the moved values; a disagreement there too is left to the
+  // generic checks to report. Its draws are its own, so that the other checks' are the same
+  // whether it runs or not.
+  void off_special_point() {
+    Random probe(out_.seed * 0x9e3779b97f4a7c15ULL + 0x5851f42d4c957f2dULL);
+    const auto identifiable_at = [&](const std::map<std::string, double>& constants, RankResult& rr) {
+      std::vector<Position> positions(positions_needed(), Position(p_.program.size()));
+      for (std::size_t i = 0; i < positions.size(); ++i)
+        for (std::size_t j = 0; j < p_.program.size(); ++j) {
+          const auto& an = p_.model->angles[p_.program[j]];
+          positions[i][j] = an.discrete() ? radians(an.values_deg[i % an.values_deg.size()]) : probe.uniform(-M_PI, M_PI);
+        }
+      const Evaluator ev(p_, constants, out_.fixed_angles);
+      rr = rank_at(ev, positions);
+      std::string more, fewer;
+      bool decided = rr.rank == a_.identifiability.rank;
+      for (std::size_t q = 0; q < p_.parameter_count(); ++q) {
+        if (rr.near_singular_column[q]) decided = false;
+        else if (rr.identifiable[q] && !a_.identifiability.identifiable[q]) more += (more.empty() ? "" : ", ") + parameter_name(q);
+        else if (!rr.identifiable[q] && a_.identifiability.identifiable[q]) fewer += (fewer.empty() ? "" : ", ") + parameter_name(q);
+      }
+      return std::make_tuple(decided, more, fewer);
+    };
+    RankResult at_model, moved_rr;
+    const auto [decided, more, fewer] = identifiable_at(constants_, at_model);
+    if (!decided || (more.empty() && fewer.empty())) return;
+    std::map<std::string, double> moved = constants_;
+    for (auto& [name, v] : moved) {
+      const double nudge = probe.uniform(0.01, 0.02);
+      v = v == 0 ? nudge : v * (1 + nudge);
+    }
+    const auto [decided2, more2, fewer2] = identifiable_at(moved, moved_rr);
+    if (!decided2 || !more2.empty() || !fewer2.empty()) return;
+    std::string values;
+    for (const auto& [name, v] : moved) values += fmt::format("{}{} = {:.6g}", values.empty() ? "" : ", ", name, v);
+    std::string what;
+    if (!more.empty()) what += "identifiable as well: " + more;
+    if (!fewer.empty()) what += (what.empty() ? "" : "; ") + std::string("not identifiable: ") + fewer;
+    add("constants at a special point", true,
+        fmt::format("at the model's values the SVD finds, at the same rank {}, {} (a special point of the "
+                    "constants: the symbolic result is generic, and holds at {}, where the other checks run)",
+                    at_model.rank, what, values));
+    constants_ = moved;
+    out_.constants = constants_;
+    for (const auto& c : a_.model->constants) values_[c.symbol] = GiNaC::numeric(constants_.at(c.name));
   }
 
   void at_model_constants() {

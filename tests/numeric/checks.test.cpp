@@ -63,3 +63,34 @@ TEST_CASE("checks: an undecided check is no disagreement", "[numeric][checks]") 
   c.checks.push_back({"null space", false, "1e-3"});
   CHECK_FALSE(c.all_passed());
 }
+
+// Generically (K free) p0 (1 + cos t) + p1 (1 + K cos t) + 2 p2 hides the direction
+// (-K, 1, (K - 1)/2): p2 is not identifiable. At K = 1 the direction is (-1, 1, 0) and p2 is,
+// at the same rank 2. Found by fuzzing: the generic verdict stands, and the checks say that
+// the model's values are a special point, and check the rest off it.
+TEST_CASE("checks: constants at a special point of the identifiable set, the rank unchanged",
+          "[numeric][checks]") {
+  for (const char* k : {"1", "3"}) {
+    INFO("K = " << k);
+    const symbolic::Model m = symbolic::load_model_text(
+        std::string("name: special\nangles:\n  t: {}\nconstants:\n  K: ") + k +
+            "\nparameters:\n  p: [p0, p1, p2, p3]\nmeasurements:\n"
+            "  y0: 'p0 + p0*cos(t) + p1*(1 + K*cos(t)) + p2 + p2'\n  y1: '0'\n",
+        "special.yaml");
+    const symbolic::Analysis a = symbolic::analyze(m);
+    REQUIRE(a.identifiability.rank == 2);
+    CHECK_FALSE(a.identifiability.identifiable[2]);
+    const auto c = numeric::check_analysis(a, m.constant_values());
+    for (const auto& x : c.checks) INFO(x.name << ": " << x.detail);
+    CHECK(c.all_passed());
+    const numeric::Check* s = find_check(c, "constants at a special point");
+    if (std::string(k) == "1") {
+      REQUIRE(s != nullptr);
+      CHECK_THAT(s->detail, Catch::Contains("identifiable as well: p2"));
+      CHECK(c.constants.at("K") > 1.005);  // the other checks ran off the special point
+    } else {
+      CHECK(s == nullptr);
+      CHECK(c.constants.at("K") == 3);
+    }
+  }
+}
