@@ -487,6 +487,36 @@ class Checker {
         for (Eigen::Index j = 0; j < mat.cols(); ++j) bound.col(j).array() += 1e-10 * m0.col(j).norm();
       }
       const RankResult rr = numeric_rank(mat, bound);
+      // The symbolic rank on the condition is generic in the constants that the condition
+      // leaves free; the model's values may be a special point of them that lowers it further
+      // (K = 1 in p1 (1 + K cos A) where cos A + 1 vanishes). Where the condition does not
+      // involve the constants, values moved 1-2 % off the model's decide: the symbolic rank
+      // there is a confirmation, and the lower rank at the model's values is said.
+      bool in_constants = false;
+      for (const auto& c : a_.model->constants) in_constants = in_constants || f.has(c.symbol);
+      for (const auto& at : atoms) in_constants = in_constants || (at.constant && f.has(at.tangent));
+      if (!inexact && !in_constants && rr.rank_max < cond.rank_when_zero) {
+        Random probe(out_.seed * 0x9e3779b97f4a7c15ULL + 0x2545f4914f6cdd1dULL);
+        GiNaC::exmap moved;
+        std::string values;
+        for (const auto& c : a_.model->constants) {
+          const double v = constants_.at(c.name), nudge = probe.uniform(0.01, 0.02);
+          const double w = v == 0 ? nudge : v * (1 + nudge);
+          moved[c.symbol] = exact_rational(w);
+          values += fmt::format("{}{} = {:.6g}", values.empty() ? "" : ", ", c.name, w);
+        }
+        const Evaluator ev2(p_, moved, fixed);
+        Eigen::MatrixXd bound2;
+        const Eigen::MatrixXd mat2 = ev2.matrix(positions, &bound2);
+        const RankResult rr2 = numeric_rank(mat2, bound2);
+        if (rr2.rank == cond.rank_when_zero) {
+          add(name, true,
+              fmt::format("rank {} where it vanishes (symbolic {}), generic {}, at {}; at the model's values of "
+                          "the constants, a special point of them, rank {}",
+                          rr2.rank, cond.rank_when_zero, a_.identifiability.rank, values, rr.rank));
+          continue;
+        }
+      }
       // At a point placed by bisection the figure is reported, not asserted: such a point is
       // on the condition only to rounding, and the exact decision is the symbolic one.
       if (inexact)

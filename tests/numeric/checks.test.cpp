@@ -94,3 +94,20 @@ TEST_CASE("checks: constants at a special point of the identifiable set, the ran
     }
   }
 }
+
+// p1 (1 + K cos A) and p0 (cos^3 A + 1): on the condition cos A + 1 = 0 the symbolic rank is
+// 1 (p1 (1 - K) remains for a generic K); the model's K = 1 is a special point where it is 0.
+// Found by fuzzing: the check confirms the generic rank off that point and says so.
+TEST_CASE("checks: constants at a special point of a condition's rank", "[numeric][checks]") {
+  const symbolic::Model m = symbolic::load_model_text(
+      "name: special\nangles:\n  t: {}\n  u: {}\n  A: {fixed: true}\nconstants:\n  K: 1\n"
+      "parameters:\n  p: [p0, p1]\nmeasurements:\n  y0: 'p1*(1 + K*cos(A))'\n  y1: 'p0*cos(A)^3 + p0'\n",
+      "special.yaml");
+  const symbolic::Analysis a = symbolic::analyze(m);
+  const auto c = numeric::check_analysis(a, m.constant_values());
+  for (const auto& x : c.checks) INFO(x.name << ": " << x.detail);
+  CHECK(c.all_passed());
+  const numeric::Check* k = find_check(c, "condition cos(A) + 1");
+  REQUIRE(k != nullptr);
+  CHECK_THAT(k->detail, Catch::Contains("a special point of them, rank 0"));
+}
