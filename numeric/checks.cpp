@@ -81,10 +81,7 @@ class Checker {
     // says so with its figures, and the others run at the values moved off the condition.
     on_condition_ = vanishing_conditions(a, constants);
     if (!on_condition_.empty()) {
-      for (auto& [name, v] : constants_) {
-        const double nudge = gen_.uniform(0.01, 0.02);
-        v = v == 0 ? nudge : v * (1 + nudge);
-      }
+      constants_ = moved_off(constants_, gen_);
       out_.constants = constants_;
     }
     for (std::size_t j : p_.free_fixed)  // exact as a rational number of degrees
@@ -156,13 +153,30 @@ class Checker {
     return copies * std::max<std::size_t>(40, 4 * widest);
   }
 
+  // The constants moved 1-2 % off `constants` (off a special point of them), in the map's order.
+  static std::map<std::string, double> moved_off(std::map<std::string, double> constants, Random& gen) {
+    for (auto& [name, v] : constants) {
+      const double nudge = gen.uniform(0.01, 0.02);
+      v = v == 0 ? nudge : v * (1 + nudge);
+    }
+    return constants;
+  }
+
+  // "K = 1.01, L = 0.203": constants' values for a check's detail.
+  static std::string constants_text(const std::map<std::string, double>& constants) {
+    std::string s;
+    for (const auto& [name, v] : constants) s += fmt::format("{}{} = {:.6g}", s.empty() ? "" : ", ", name, v);
+    return s;
+  }
+
   // Random positions; a discrete angle takes its values in turn, so that every copy of the
   // channels is measured (the stacked regressor over all values is the model's).
-  std::vector<Position> random_positions(std::size_t n) {
+  std::vector<Position> random_positions(std::size_t n) { return random_positions(n, gen_); }
+  std::vector<Position> random_positions(std::size_t n, Random& gen) const {
     std::vector<Position> out(n, Position(p_.program.size()));
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t j = 0; j < p_.program.size(); ++j) {
-        out[i][j] = gen_.uniform(-M_PI, M_PI);
+        out[i][j] = gen.uniform(-M_PI, M_PI);
         const auto& a = p_.model->angles[p_.program[j]];
         if (a.discrete()) out[i][j] = radians(a.values_deg[i % a.values_deg.size()]);
       }
@@ -497,14 +511,10 @@ class Checker {
       for (const auto& at : atoms) in_constants = in_constants || (at.constant && f.has(at.tangent));
       if (!inexact && !in_constants && rr.rank_max < cond.rank_when_zero) {
         Random probe(out_.seed * 0x9e3779b97f4a7c15ULL + 0x2545f4914f6cdd1dULL);
+        const std::map<std::string, double> off = moved_off(constants_, probe);
         GiNaC::exmap moved;
-        std::string values;
-        for (const auto& c : a_.model->constants) {
-          const double v = constants_.at(c.name), nudge = probe.uniform(0.01, 0.02);
-          const double w = v == 0 ? nudge : v * (1 + nudge);
-          moved[c.symbol] = exact_rational(w);
-          values += fmt::format("{}{} = {:.6g}", values.empty() ? "" : ", ", c.name, w);
-        }
+        for (const auto& c : a_.model->constants) moved[c.symbol] = exact_rational(off.at(c.name));
+        const std::string values = constants_text(off);
         const Evaluator ev2(p_, moved, fixed);
         Eigen::MatrixXd bound2;
         const Eigen::MatrixXd mat2 = ev2.matrix(positions, &bound2);
@@ -729,14 +739,8 @@ class Checker {
   void off_special_point() {
     Random probe(out_.seed * 0x9e3779b97f4a7c15ULL + 0x5851f42d4c957f2dULL);
     const auto identifiable_at = [&](const std::map<std::string, double>& constants, RankResult& rr) {
-      std::vector<Position> positions(positions_needed(), Position(p_.program.size()));
-      for (std::size_t i = 0; i < positions.size(); ++i)
-        for (std::size_t j = 0; j < p_.program.size(); ++j) {
-          const auto& an = p_.model->angles[p_.program[j]];
-          positions[i][j] = an.discrete() ? radians(an.values_deg[i % an.values_deg.size()]) : probe.uniform(-M_PI, M_PI);
-        }
       const Evaluator ev(p_, constants, out_.fixed_angles);
-      rr = rank_at(ev, positions);
+      rr = rank_at(ev, random_positions(positions_needed(), probe));
       std::string more, fewer;
       bool decided = rr.rank == a_.identifiability.rank;
       for (std::size_t q = 0; q < p_.parameter_count(); ++q) {
@@ -749,15 +753,10 @@ class Checker {
     RankResult at_model, moved_rr;
     const auto [decided, more, fewer] = identifiable_at(constants_, at_model);
     if (!decided || (more.empty() && fewer.empty())) return;
-    std::map<std::string, double> moved = constants_;
-    for (auto& [name, v] : moved) {
-      const double nudge = probe.uniform(0.01, 0.02);
-      v = v == 0 ? nudge : v * (1 + nudge);
-    }
+    const std::map<std::string, double> moved = moved_off(constants_, probe);
     const auto [decided2, more2, fewer2] = identifiable_at(moved, moved_rr);
     if (!decided2 || !more2.empty() || !fewer2.empty()) return;
-    std::string values;
-    for (const auto& [name, v] : moved) values += fmt::format("{}{} = {:.6g}", values.empty() ? "" : ", ", name, v);
+    const std::string values = constants_text(moved);
     std::string what;
     if (!more.empty()) what += "identifiable as well: " + more;
     if (!fewer.empty()) what += (what.empty() ? "" : "; ") + std::string("not identifiable: ") + fewer;
@@ -776,9 +775,7 @@ class Checker {
       factors += (factors.empty() ? "" : ", ") + symbolic::to_model_syntax(a_.identifiability.degenerate_when[k].factor);
     const Evaluator ev(p_, model_constants_, out_.fixed_angles);
     const RankResult rr = rank_at(ev, random_positions(positions_needed()));
-    std::string moved;
-    for (const auto& [name, v] : constants_)
-      if (v != model_constants_.at(name)) moved += fmt::format("{}{} = {:.6g}", moved.empty() ? "" : ", ", name, v);
+    const std::string moved = constants_text(constants_);  // moved_off changes every one
     add_rank("constants on a condition", rr.rank < a_.identifiability.rank,
              rr.rank_min < a_.identifiability.rank, rr,
              fmt::format("the model's values make {} vanish: rank {} there (random positions), "
