@@ -88,3 +88,10 @@ units:
   w0: {en: 'deg/h', ru: '°/ч'}
   wYZ: {en: 'deg/h/g²', ru: '°/ч/g²'}
   gamma: {en: 'rad', ru: 'рад'}
+
+# What the report's position table shows at each position besides the errors it excites
+# (docs/model-format.md, "Quantities"), taken at the nominal geometry (parameters zero).
+quantities:
+  e_Y: {value: 'col(P, 2)', latex: '\mathbf{e}_Y', description: {en: 'the input axis (east, north, up)', ru: 'ось чувствительности (восток, север, вверх)'}}
+  U_Y: {value: 'dot(col(P, 2), Omega_L)', latex: 'U_Y', unit: {en: 'deg/h', ru: '°/ч'}, description: {en: the Earth rate along the input axis, ru: 'проекция угловой скорости вращения Земли на ось чувствительности'}}
+  g_Y: {value: gY, latex: 'g_Y', unit: {en: g, ru: g}, description: {en: gravity along the input axis, ru: 'проекция ускорения силы тяжести на ось чувствительности'}}

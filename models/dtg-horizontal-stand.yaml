@@ -66,6 +66,14 @@ units:
   wYZ: {en: 'deg/h/g²', ru: '°/ч/g²'}
   gamma: {en: 'rad', ru: 'рад'}
 
+# What the report's position table shows at each position besides the errors it excites
+# (docs/model-format.md, "Quantities"): the input axis in the local frame and the Earth rate
+# and gravity along it.
+quantities:
+  e_Y: {value: ['sin(alpha2)*cos(A)', '-sin(alpha2)*sin(A)', 'cos(alpha2)'], latex: '\mathbf{e}_Y', description: {en: 'the input axis (east, north, up)', ru: 'ось чувствительности (восток, север, вверх)'}}
+  U_Y: {value: UB, latex: 'U_Y', unit: {en: 'deg/h', ru: '°/ч'}, description: {en: the Earth rate along the input axis, ru: 'проекция угловой скорости вращения Земли на ось чувствительности'}}
+  g_Y: {value: -cos(alpha2), latex: 'g_Y', unit: {en: g, ru: g}, description: {en: gravity along the input axis, ru: 'проекция ускорения силы тяжести на ось чувствительности'}}
+
 # The paper's statements, each checked by `harmonid analyze` against harmonid's own results
 # (docs/model-format.md, "Claims"). The modulation statements and the invariance follow
 # eq. (3) in the text; the sufficient conditions and the program sizes are the conclusions.

@@ -14,6 +14,7 @@ set(HARMONID_NUMERIC_SOURCES
   fixed_angles.cpp
   least_squares.cpp
   linearization.cpp
+  positions.cpp
   program.cpp
   rank.cpp
   report_study.cpp
@@ -33,6 +34,7 @@ set(HARMONID_NUMERIC_HEADERS
   fixed_angles.h
   least_squares.h
   linearization.h
+  positions.h
   program.h
   rank.h
   report_study.h

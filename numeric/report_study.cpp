@@ -58,6 +58,12 @@ ReportStudy report_study(const symbolic::Model& model, const symbolic::Analysis&
     try {
       out.study = program_study(fixed, constants, request);
       out.study->compare_setup.fixed_by_invariance = by_invariance;
+      if (!out.study->criteria.empty()) {
+        const CriterionPrograms& c = out.study->criteria.front();
+        out.positions_of_grid = c.grid.estimable || !c.free.estimable;
+        const ExactDesign& e = out.positions_of_grid ? c.grid : c.free;
+        if (!e.positions_deg.empty()) out.positions = position_table(fixed, constants, e.positions_deg);
+      }
     } catch (const InputError& e) {
       // Said in the report, not hidden: e.g. a candidate set too large for an explicit --step.
       if (o.step_deg > 0) throw;

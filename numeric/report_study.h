@@ -16,6 +16,7 @@
 #include "numeric/claims.h"
 #include "numeric/criteria.h"
 #include "numeric/design.h"
+#include "numeric/positions.h"
 #include "symbolic/analysis.h"
 #include "symbolic/model.h"
 
@@ -44,6 +45,10 @@ struct ReportStudy {
   std::optional<std::vector<EqualSpacingRule>> spacing;
   std::map<std::string, double> spacing_fixed_deg;
   std::optional<ProgramStudy> study;
+  /// The position table of the program the report recommends: the first criterion's best
+  /// grid (its best free program when no grid estimates). With `study`.
+  std::optional<PositionTable> positions;
+  bool positions_of_grid = true;  ///< the table is of the grid, not of the free program
   /// Why the programs are missing when they were asked for and `fixed` is there (e.g. a
   /// candidate set too large for the chosen step); empty otherwise.
   std::string programs_unavailable;

@@ -143,6 +143,30 @@ Json analysis_json(const symbolic::Analysis& a, const numeric::NumericChecks* ch
     e["generic"] = v.generic;
     e["none_proved"] = v.none_proved;
     if (!v.notes.empty()) e["notes"] = v.notes;
+    // Both halves of the invariance at each value: the regressors that vanish there, and
+    // the derivatives of the known terms and the regressors in the angle.
+    Json effects = Json::array();
+    for (std::size_t i = 0; i < v.effects.size() && i < v.values.size(); ++i) {
+      const auto& f = v.effects[i];
+      Json vanishing = Json::array();
+      for (std::size_t q : f.vanishing) vanishing.push_back(m.parameters[q].name);
+      Json chs = Json::array();
+      for (std::size_t ch = 0; ch < f.channels.size(); ++ch) {
+        const auto& c = f.channels[ch];
+        Json slopes = Json::object();
+        for (const auto& [q, h] : c.slopes_at) slopes[m.parameters[q].name] = to_model_syntax(h);
+        chs.push_back({{"channel", m.channels[ch].name},
+                       {"known_slope", to_model_syntax(c.known_slope)},
+                       {"known_slope_at", to_model_syntax(c.known_slope_at)},
+                       {"known_curvature_at", to_model_syntax(c.known_curvature_at)},
+                       {"regressor_slopes_at", slopes}});
+      }
+      effects.push_back({{"degrees", degrees_json(v.values[i].degrees)},
+                         {"vanishing", vanishing},
+                         {"first_order_free", f.first_order_free()},
+                         {"channels", chs}});
+    }
+    if (!effects.empty()) e["effects"] = effects;
     inv.push_back(e);
   }
   j["invariance"] = inv;

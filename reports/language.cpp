@@ -192,6 +192,65 @@ const Table& table() {
                       "Все целевые параметры становятся идентифицируемыми при ${} = {}$ "
                       "(в градусах): их оценки тогда инвариантны к тем погрешностям стенда, "
                       "регрессоры которых при других значениях с ними совпадают."}},
+      {"inv.at", {"At ${}$.", "При ${}$."}},
+      {"inv.vanish", {"The regressors of {} vanish at every position: these parameters do not "
+                      "enter the measurements there, and the estimates are free of them.",
+                      "Регрессоры {} обращаются в нуль во всех положениях: эти параметры не "
+                      "входят в измерения, и оценки от них не зависят."}},
+      {"inv.setting",
+       {"Both halves of the invariance follow from the derivatives in ${0}$. An error $\\delta {0}$ "
+        "in setting ${0}$ changes a channel's measurement $y$ by "
+        "\\[\\delta y = \\frac{{\\partial u}}{{\\partial {0}}}\\,\\delta {0} + \\sum_p "
+        "\\frac{{\\partial h_p}}{{\\partial {0}}}\\,x_p\\,\\delta {0} + \\frac12\\,"
+        "\\frac{{\\partial^2 u}}{{\\partial {0}^2}}\\,\\delta {0}^2 + \\dots,\\] where $u$ is "
+        "the known term and $h_p$ are the regressors (the derivatives below are computed from "
+        "the normal form).",
+        "Обе стороны инвариантности следуют из производных по ${0}$. Ошибка $\\delta {0}$ "
+        "установки ${0}$ изменяет измерение $y$ канала на "
+        "\\[\\delta y = \\frac{{\\partial u}}{{\\partial {0}}}\\,\\delta {0} + \\sum_p "
+        "\\frac{{\\partial h_p}}{{\\partial {0}}}\\,x_p\\,\\delta {0} + \\frac12\\,"
+        "\\frac{{\\partial^2 u}}{{\\partial {0}^2}}\\,\\delta {0}^2 + \\dots,\\] где $u$~--- "
+        "известная составляющая, $h_p$~--- регрессоры (производные ниже вычислены по нормальной "
+        "форме)."}},
+      {"inv.second_order",
+       {"In channel ${0}$ the derivative of the known term, $\\partial u/\\partial {1} = {2}$, "
+        "vanishes at ${3}$ at every position, so the setting error enters only at second order: "
+        "through its products with the parameters, which are small, and through its square:",
+        "В канале ${0}$ производная известной составляющей $\\partial u/\\partial {1} = {2}$ "
+        "обращается в нуль при ${3}$ во всех положениях, поэтому ошибка установки входит в "
+        "измерение лишь во втором порядке малости: через произведения с параметрами, которые "
+        "малы, и через свой квадрат:"}},
+      {"inv.no_slope",
+       {"In channel ${0}$ the known term does not depend on ${1}$; the setting error enters "
+        "through the regressors only:",
+        "В канале ${0}$ известная составляющая не зависит от ${1}$; ошибка установки входит "
+        "только через регрессоры:"}},
+      {"inv.first_order",
+       {"In channel ${0}$ the derivative of the known term, $\\partial u/\\partial {1} = {2}$, "
+        "does not vanish at ${3}$ (it is ${4}$ there): the setting error enters at first order,",
+        "В канале ${0}$ производная известной составляющей $\\partial u/\\partial {1} = {2}$ "
+        "не обращается в нуль при ${3}$ (там она равна ${4}$): ошибка установки входит в "
+        "измерение в первом порядке,"}},
+      {"s.positions", {"Positions of the program", "Положения программы"}},
+      {"pos.grid", {"the {}-optimal grid {}", "{}-оптимальной сетки {}"}},
+      {"pos.free", {"the best {}-optimal free program of {} positions", "наилучшей {}-оптимальной свободной программы из {} положений"}},
+      {"pos.intro",
+       {"The positions of {} above, one row each, with what a calibration table gives for "
+        "them: the physics of each position, and the errors it excites.",
+        "Положения {} (см. выше), по одному в строке, с тем, что даёт для них таблица "
+        "калибровки: физика каждого положения и возбуждаемые им погрешности."}},
+      {"pos.quantities", {"At each position: {}.", "В каждом положении: {}."}},
+      {"pos.known", {"The known term $u$ of the measurement at each position.",
+                     "Известная составляющая $u$ измерения в каждом положении."}},
+      {"pos.marks",
+       {"A mark shows that the parameter's regressor is non-zero at the position: the position "
+        "excites that error, and only the positions that excite it carry information on it. "
+        "The last row ($\\Sigma$) counts the measurements that excite each parameter.",
+        "Отметка означает, что регрессор параметра в этом положении отличен от нуля: положение "
+        "возбуждает эту погрешность, и информацию о ней несут только такие положения. Последняя "
+        "строка ($\\Sigma$)~--- число измерений, возбуждающих каждый параметр."}},
+      {"pos.never", {"No position of the program excites {}: the program carries no information on them.",
+                     "Ни одно положение программы не возбуждает {}: программа не несёт о них информации."}},
       {"inv.none", {"No value of ${}$ makes every parameter of interest identifiable.",
                     "Не существует значения ${}$, при котором идентифицируемы все целевые параметры."}},
       {"inv.undecided", {"No value of ${}$ was found that makes every parameter of interest "

@@ -633,7 +633,45 @@ class Writer {
         s += say(L_, "inv.values", angle(v.angle), vals) + "\n\n";
       }
       s += say(L_, "inv.method", angle(v.angle)) + "\n";
+      if (!v.effects.empty()) s += "\n" + say(L_, "inv.setting", angle(v.angle)) + "\n";
+      for (std::size_t i = 0; i < v.effects.size() && i < v.values.size(); ++i)
+        s += invariance_effect_tex(v.angle, v.values[i].degrees, v.effects[i]);
       for (const auto& n : v.notes) s += "\n\\textit{" + escape_text(n) + "}\n";
+    }
+    return s;
+  }
+
+  // Both halves of the invariance at one value: the regressors that vanish there, and the
+  // order at which an error in setting the angle enters each channel (computed derivatives).
+  std::string invariance_effect_tex(std::size_t j, double deg, const symbolic::InvarianceEffect& e) const {
+    const std::string A = angle(j);
+    const std::string at = A + " = " + degrees(deg) + "^\\circ";
+    std::string s = "\n\\textbf{" + say(L_, "inv.at", at) + "}\n";
+    if (!e.vanishing.empty()) {
+      std::string names;
+      for (std::size_t i = 0; i < e.vanishing.size(); ++i)
+        names += (i == 0 ? "" : i + 1 == e.vanishing.size() ? " " + tr(L_, "and") + " " : ", ") + "$" + param(e.vanishing[i]) + "$";
+      s += say(L_, "inv.vanish", names) + "\n";
+    }
+    for (std::size_t ch = 0; ch < e.channels.size(); ++ch) {
+      const auto& c = e.channels[ch];
+      const std::string y = channel_tex(m_.channels[ch].name);
+      const std::string dA = "\\delta " + A;
+      if (!c.known_slope_at.is_zero()) {
+        s += say(L_, "inv.first_order", y, A, math(c.known_slope), at, math(c.known_slope_at)) + "\n";
+        s += "\\begin{fit}\\fitmath{\\delta " + y + " = \\left(" + math(c.known_slope_at) + "\\right)" + dA +
+             " + O(" + dA + "\\,x, " + dA + "^2)}\\end{fit}\n";
+        continue;
+      }
+      std::string sum;
+      for (const auto& [q, h] : c.slopes_at) append_term(sum, term(h, param(q)));
+      std::string rhs;
+      if (!sum.empty()) rhs = dA + "\\left(" + sum + "\\right)";
+      if (!c.known_curvature_at.is_zero())
+        rhs += std::string(rhs.empty() ? "" : " + ") + "\\tfrac12\\," + dA + "^2\\left(" + math(c.known_curvature_at) + "\\right)";
+      rhs += std::string(rhs.empty() ? "" : " + ") + "O(" + dA + "^2 x, " + dA + "^3)";
+      s += say(L_, c.known_slope.is_zero() ? "inv.no_slope" : "inv.second_order", y, A, math(c.known_slope), at) + "\n";
+      s += "\\begin{fit}\\fitmath{\\delta " + y + " = " + rhs + "}\\end{fit}\n";
     }
     return s;
   }

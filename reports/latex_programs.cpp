@@ -449,12 +449,118 @@ class Writer {
     s += "\\caption{" + say(L_, "prog.figure", criterion_tex(s_.criterion.kind)) + "}\n\\end{figure}\n";
     return s;
   }
+
+ public:
+  // The position table of the first criterion's program: its quantities, and which
+  // parameters each position excites.
+  LatexSection positions(const numeric::PositionTable& t, bool of_grid) const {
+    LatexSection out;
+    out.title = tr(L_, "s.positions");
+    const auto& c = st_.criteria.front();
+    const DesignSetup& cs = c.setup;
+    const std::string program =
+        of_grid ? say(L_, "pos.grid", criterion_tex(cs.criterion.kind), counts_tex(c.counts))
+                : say(L_, "pos.free", criterion_tex(cs.criterion.kind), std::to_string(c.free.positions_deg.size()));
+    std::string& b = out.body;
+    b += say(L_, "pos.intro", program) + "\n";
+    bool repeats = false;
+    for (const auto& r : t.rows) repeats = repeats || r.repeats > 1;
+    // Both tables lead with the position's number and angles (and its repeats).
+    WideTable base;
+    base.lead_spec = "r";
+    base.lead_header.push_back("");
+    for (const auto& a : cs.candidates.angles) {
+      base.lead_spec += "r";
+      base.lead_header.push_back("$" + angle_tex(a) + "$");
+    }
+    if (repeats) {
+      base.lead_spec += "r";
+      base.lead_header.push_back("$\\times$");
+    }
+    const auto lead = [&](std::size_t i) {
+      const auto& r = t.rows[i];
+      std::vector<std::string> l{std::to_string(i + 1)};
+      for (double d : r.degrees) l.push_back(degrees(d));
+      if (repeats) l.push_back(r.repeats > 1 ? std::to_string(r.repeats) : "");
+      return l;
+    };
+
+    // The physics of each position: the model's quantities, or the known terms.
+    const bool known = m_.quantities.empty() && m_.channels.size() <= 3;
+    WideTable physics = base;
+    std::vector<std::string> described;
+    for (const auto& q : m_.quantities) {
+      const std::string sym = q.latex.empty() ? "\\mathrm{" + escape_text(q.name) + "}" : q.latex;
+      physics.data_header.push_back("$" + sym + "$");
+      const std::string unit = L_ == Lang::Ru && !q.unit_ru.empty() ? q.unit_ru : q.unit;
+      const std::string what = L_ == Lang::Ru && !q.description_ru.empty() ? q.description_ru : q.description;
+      std::string d = "$" + sym + "$";
+      if (!what.empty()) d += "~--- " + escape_text(what);
+      if (!unit.empty()) d += " (" + escape_text(unit) + ")";
+      described.push_back(d);
+    }
+    if (known)
+      for (const auto& ch : m_.channels)
+        physics.data_header.push_back(m_.channels.size() > 1 ? "$u_{" + escape_text(ch.name) + "}$" : "$u$");
+    for (std::size_t i = 0; i < t.rows.size(); ++i) {
+      const auto& r = t.rows[i];
+      std::vector<std::string> data;
+      for (const auto& v : r.quantities) {
+        std::string cell;
+        for (double x : v) cell += (cell.empty() ? "" : number_separator(L_)) + number(x);
+        data.push_back(v.size() > 1 ? "$(" + cell + ")$" : "$" + cell + "$");
+      }
+      if (known)
+        for (double x : r.known) data.push_back("$" + number(x) + "$");
+      physics.rows.emplace_back(lead(i), data, std::vector<std::string>{});
+    }
+    if (!described.empty()) b += say(L_, "pos.quantities", list(described)) + "\n" + physics.render();
+    else if (known) b += tr(L_, "pos.known") + "\n" + physics.render();
+
+    // The errors each position excites.
+    WideTable marks = base;
+    for (std::size_t q = 0; q < m_.parameters.size(); ++q) marks.data_header.push_back(param(q));
+    std::vector<std::size_t> count(m_.parameters.size(), 0);
+    for (std::size_t i = 0; i < t.rows.size(); ++i) {
+      const auto& r = t.rows[i];
+      std::vector<std::string> data;
+      for (std::size_t q = 0; q < r.excited.size(); ++q) {
+        data.push_back(r.excited[q] ? "$\\checkmark$" : "");
+        if (r.excited[q]) count[q] += r.repeats;
+      }
+      marks.rows.emplace_back(lead(i), data, std::vector<std::string>{});
+    }
+    std::vector<std::string> last{"$\\Sigma$"};
+    last.resize(marks.lead_header.size());
+    std::vector<std::string> counts;
+    for (std::size_t k : count) counts.push_back(std::to_string(k));
+    marks.rows.emplace_back(last, counts, std::vector<std::string>{}, "", true);
+    b += tr(L_, "pos.marks") + "\n" + marks.render();
+    std::vector<std::string> never;
+    for (std::size_t q = 0; q < t.never_excited.size(); ++q)
+      if (t.never_excited[q]) never.push_back(param(q));
+    if (!never.empty()) b += say(L_, "pos.never", list(never)) + "\n";
+    return out;
+  }
+
+ private:
+  // A figure of a position table: four significant digits, the report's decimal sign.
+  std::string number(double x) const {
+    if (!std::isfinite(x)) return "\\text{---}";
+    if (x == 0) return "0";
+    return decimal_comma(L_, fmt::format("{:.4g}", x));
+  }
 };
 
 }  // namespace
 
 LatexSection programs_section(const numeric::ProgramStudy& study, const LatexOptions& options) {
   return Writer(study, options).section();
+}
+
+LatexSection positions_section(const numeric::ProgramStudy& study, const numeric::PositionTable& table, bool of_grid,
+                               const LatexOptions& options) {
+  return Writer(study, options).positions(table, of_grid);
 }
 
 LatexSection programs_unavailable(const std::string& reason, const LatexOptions& options) {

@@ -6,11 +6,17 @@
 #pragma once
 
 #include "numeric/design.h"
+#include "numeric/positions.h"
 #include "reports/latex.h"
 
 namespace harmonid::reports {
 
 LatexSection programs_section(const numeric::ProgramStudy& study, const LatexOptions& options);
+
+/// The position table of the program the report recommends (numeric::ReportStudy::positions):
+/// each position's quantities (Model::quantities) and the parameters it excites.
+LatexSection positions_section(const numeric::ProgramStudy& study, const numeric::PositionTable& table, bool of_grid,
+                               const LatexOptions& options);
 
 /// The section when the programs could not be computed, with the reason.
 LatexSection programs_unavailable(const std::string& reason, const LatexOptions& options);

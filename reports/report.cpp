@@ -25,8 +25,11 @@ std::string report_latex(const symbolic::Analysis& a, const numeric::ReportStudy
     lo.spacing = &*study.spacing;
     lo.spacing_fixed_deg = study.spacing_fixed_deg;
   }
-  if (study.study)
+  if (study.study) {
     lo.extra.push_back(programs_section(*study.study, lo));
+    if (study.positions && !study.study->criteria.empty())
+      lo.extra.push_back(positions_section(*study.study, *study.positions, study.positions_of_grid, lo));
+  }
   else if (!study.programs_unavailable.empty())
     lo.extra.push_back(programs_unavailable(study.programs_unavailable, lo));
   return analysis_latex(a, study.checks ? &*study.checks : nullptr, lo);

@@ -198,7 +198,38 @@ std::string analysis_text(const symbolic::Analysis& a, const numeric::NumericChe
                ? fmt::format("  no value of {} makes every parameter of interest identifiable (proved)", angle)
                : fmt::format("  no value of {} was found that makes every parameter of interest "
                              "identifiable; some could not be decided (see the notes)", angle));
-    for (const auto& n : v.notes) line("  note: " + n);
+    for (std::size_t i = 0; i < v.effects.size() && i < v.values.size(); ++i) {
+      const auto& e = v.effects[i];
+      const std::string at = fmt::format("{} = {}", angle, degrees_text(v.values[i].degrees));
+      if (!e.vanishing.empty()) {
+        std::vector<std::string> ps;
+        for (std::size_t q : e.vanishing) ps.push_back(m.parameters[q].name);
+        line(fmt::format("  at {}: the regressors of {} vanish (they do not enter the measurements)", at,
+                         list_text(ps, ", ")));
+      }
+      for (std::size_t ch = 0; ch < e.channels.size(); ++ch) {
+        const auto& c = e.channels[ch];
+        const std::string y = m.channels[ch].name;
+        if (!c.known_slope_at.is_zero()) {
+          line(fmt::format("  at {}: d{}/d{} = {} (the known term's slope): an error in setting {} enters {} "
+                           "at first order", at, y, angle, to_model_syntax(c.known_slope_at), angle, y));
+          continue;
+        }
+        std::string rhs;
+        std::vector<std::string> terms;
+        for (const auto& [q, h] : c.slopes_at)
+          terms.push_back(GiNaC::is_a<GiNaC::add>(h) ? "(" + to_model_syntax(h) + ")*" + m.parameters[q].name
+                                                     : to_model_syntax(h * m.parameters[q].symbol));
+        if (!terms.empty()) rhs = "d" + angle + "*(" + join(terms, " + ") + ")";
+        if (!c.known_curvature_at.is_zero())
+          rhs += (rhs.empty() ? "" : " + ") + fmt::format("d{}^2/2*({})", angle, to_model_syntax(c.known_curvature_at));
+        // "+ -" as "-"
+        for (std::size_t at_minus; (at_minus = rhs.find("+ -")) != std::string::npos;) rhs.replace(at_minus, 3, "- ");
+        line(fmt::format("  at {}: the known term of {} is stationary in {}: an error d{} in setting it enters at "
+                         "second order only, d{} = {}{}", at, y, angle, angle, y, rhs.empty() ? "" : rhs + " + ",
+                         fmt::format("O(d{}^2*x, d{}^3)", angle, angle)));
+      }
+    }
   }
 
   // Grid programs.

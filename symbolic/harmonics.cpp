@@ -328,6 +328,18 @@ ex basis_product(const HarmonicKey& key, const std::vector<ex>& angles) {
   return r;
 }
 
+TrigPoly derivative(const TrigPoly& p, std::size_t j) {
+  TrigPoly out;
+  for (const auto& [k, c] : p.terms) {
+    const int h = k[j];
+    if (h == 0) continue;
+    HarmonicKey key = k;
+    key[j] = -h;  // cos kt -> sin kt and back
+    out.terms.emplace(key, -h * c);  // -k c for cos kt, +k c for sin kt (h = -k)
+  }
+  return out;
+}
+
 ex to_expression(const TrigPoly& p, const std::vector<ex>& angles) {
   GiNaC::exvector terms;
   for (const auto& [k, c] : p.terms) terms.push_back(c * basis_product(k, angles));

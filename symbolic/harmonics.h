@@ -61,6 +61,8 @@ TrigPoly multiply(const TrigPoly& a, const TrigPoly& b);
 void add_scaled(TrigPoly& a, const TrigPoly& b, const GiNaC::ex& s);
 /// Expands the coefficients and removes the zero ones.
 void canonicalize(TrigPoly& p);
+/// The derivative with respect to angle `j`: d/dt cos kt = -k sin kt, d/dt sin kt = k cos kt.
+TrigPoly derivative(const TrigPoly& p, std::size_t j);
 
 /// The expression of a basis element phi_h(t).
 GiNaC::ex basis_function(int h, const GiNaC::ex& t);

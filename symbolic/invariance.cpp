@@ -33,6 +33,44 @@ bool interest_identifiable_fast(const Problem& p, const CoefficientMatrix& c) {
 
 }  // namespace
 
+bool InvarianceEffect::first_order_free() const {
+  for (const auto& c : channels)
+    if (!c.known_slope_at.is_zero()) return false;
+  return true;
+}
+
+InvarianceEffect invariance_effect(const Problem& p, std::size_t j, const AngleValue& v) {
+  InvarianceEffect e;
+  const std::vector<ex>& angles = p.reg.angles;
+  const std::size_t np = p.parameter_count();
+  auto at = [&](TrigPoly f) {
+    substitute(f, j, v);
+    for (auto& [k, c] : f.terms) c = GiNaC::normal(c);
+    TrigPoly out;
+    for (auto& [k, c] : f.terms)
+      if (!c.is_zero()) out.terms.emplace(k, c);
+    return out;
+  };
+  std::vector<bool> generic(np, false), there(np, false);
+  for (const auto& ch : p.reg.channels) {
+    InvarianceEffect::Channel c;
+    const TrigPoly slope = derivative(ch.known_form, j);
+    c.known_slope = to_expression(slope, angles);
+    c.known_slope_at = to_expression(at(slope), angles);
+    c.known_curvature_at = to_expression(at(derivative(slope, j)), angles);
+    for (std::size_t q = 0; q < np; ++q) {
+      generic[q] = generic[q] || !ch.form[q].is_zero();
+      there[q] = there[q] || !at(ch.form[q]).is_zero();
+      const TrigPoly h = at(derivative(ch.form[q], j));
+      if (!h.is_zero()) c.slopes_at.emplace_back(q, to_expression(h, angles));
+    }
+    e.channels.push_back(std::move(c));
+  }
+  for (std::size_t q = 0; q < np; ++q)
+    if (generic[q] && !there[q]) e.vanishing.push_back(q);
+  return e;
+}
+
 bool interest_identifiable(const Problem& p, const Identifiability& id) {
   for (std::size_t q = 0; q < p.parameter_count(); ++q)
     if (p.model->parameters[q].interest && !id.identifiable[q]) return false;
@@ -237,6 +275,7 @@ std::vector<Invariance> invariance(const Problem& p, const CoefficientMatrix& c,
       }
       std::sort(inv.values.begin(), inv.values.end(),
                 [](const AngleValue& a, const AngleValue& b) { return a.degrees < b.degrees; });
+      for (const AngleValue& v : inv.values) inv.effects.push_back(invariance_effect(p, j, v));
       const ex A = p.reg.angles[j];
       const std::string name = p.model->angles[j].name;
       for (const ex& f : factors) {

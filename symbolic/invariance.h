@@ -27,10 +27,33 @@ struct InvarianceCondition {
   bool at_values = true;   ///< the constants' values were all known
 };
 
+/// What a confirmed value A0 does besides making the interest identifiable: the two halves
+/// of the invariance. The regressors that vanish at A0 (at every position, in every
+/// channel) take their parameters out of the measurements, so the estimates are free of
+/// them. And an error dA in setting the angle changes each channel's measurement by
+///   dy = u'(A0) dA + sum_p h_p'(A0) x_p dA + u''(A0) dA^2 / 2 + O(dA^2 x, dA^3),
+/// u the known term and h_p the regressors; where u'(A0) = 0 at every position the setting
+/// error enters only at second order: through the products dA x_p with the (small)
+/// parameters, and through dA^2.
+struct InvarianceEffect {
+  std::vector<std::size_t> vanishing;  ///< regressors non-zero for generic A, zero at A0
+  struct Channel {
+    GiNaC::ex known_slope;         ///< du/dA for generic values, in all the angles
+    GiNaC::ex known_slope_at;      ///< du/dA at A0, in the remaining angles
+    GiNaC::ex known_curvature_at;  ///< d2u/dA2 at A0
+    /// dh_p/dA at A0 for the parameters where it does not vanish, in declaration order.
+    std::vector<std::pair<std::size_t, GiNaC::ex>> slopes_at;
+  };
+  std::vector<Channel> channels;
+  /// u'(A0) = 0 in every channel: a setting error enters at second order only.
+  bool first_order_free() const;
+};
+
 struct Invariance {
   std::size_t angle = 0;
   bool generic = false;            ///< interest already identifiable for generic values
   std::vector<AngleValue> values;  ///< confirmed, in increasing degrees in [0, 360)
+  std::vector<InvarianceEffect> effects;  ///< one per value, in the same order
   std::vector<InvarianceCondition> conditions;  ///< values that depend on the constants
   std::vector<std::string> notes;  ///< candidates that could not be confirmed exactly
   /// No value exists (every candidate was refuted exactly); false when some could not be
@@ -40,6 +63,9 @@ struct Invariance {
 
 std::vector<Invariance> invariance(const Problem& p, const CoefficientMatrix& c,
                                    const Identifiability& id);
+
+/// The effect of the value `v` of the free fixed angle `angle` (see InvarianceEffect).
+InvarianceEffect invariance_effect(const Problem& p, std::size_t angle, const AngleValue& v);
 
 /// Whether every parameter of interest is identifiable.
 bool interest_identifiable(const Problem& p, const Identifiability& id);

@@ -99,6 +99,21 @@ struct Value {
   std::string shape() const { return std::to_string(rows) + "x" + std::to_string(cols); }
 };
 
+/// A quantity a report's position table shows at each position (`quantities:`), e.g. the
+/// Earth rate and gravity along an instrument axis, or the axis itself: an expression in the
+/// angles and constants, a scalar or a column; parameters in it are taken at zero (the
+/// nominal geometry).
+struct Quantity {
+  std::string name;
+  std::string text;  ///< as written
+  std::string latex;
+  std::string description;
+  std::string description_ru;
+  std::string unit;
+  std::string unit_ru;
+  Value value;
+};
+
 struct Definition {
   std::string name;
   std::string text;  ///< as written (a scalar) or empty for a matrix written as rows
@@ -144,6 +159,7 @@ struct Model {
   std::vector<Channel> channels;
   bool linearize = false;  ///< channels replaced by their first-order expansion at x = 0
   std::vector<Claim> claims;  ///< the source's checkable statements (`claims:`), in order
+  std::vector<Quantity> quantities;  ///< shown per position in the reports (`quantities:`)
   Limits limits;  ///< the bounds it was loaded with, kept for the analyses
 
   std::optional<std::size_t> find_angle(const std::string& name) const;

@@ -98,7 +98,7 @@ class Loader {
     check_keys(root, "",
                {"name", "title", "source", "angles", "constants", "parameters", "interest", "latex",
                 "definitions", "measurements", "noise", "linearize", "typical", "descriptions", "units",
-                "claims"});
+                "claims", "quantities"});
     m_.file = file_;
     m_.limits = limits_;
     load_header(root);
@@ -116,6 +116,7 @@ class Loader {
     load_measurements(require(root, "measurements", ""));
     if (root["noise"]) load_noise(root["noise"]);
     if (root["claims"]) load_claims(root["claims"]);
+    if (root["quantities"]) load_quantities(root["quantities"]);
     expand_mountings();
     extract_regressors(m_, limits_);  // affine and trigonometric, or an InputError
     return std::move(m_);
@@ -963,6 +964,37 @@ class Loader {
       ch.line = p.line;
       ch.column = p.column;
       m_.channels.push_back(std::move(ch));
+    }
+  }
+
+  // Quantities for the position table: a mapping of new names to {value, latex,
+  // description, unit}; the value is a scalar or a column of at most 6 entries.
+  void load_quantities(const YAML::Node& node) {
+    if (!node.IsMap()) fail(node, "quantities", "'quantities' maps names to {value, latex, description, unit}");
+    check_keys(node, "quantities", {});
+    if (node.size() > 16) fail(node, "quantities", "at most 16 quantities");
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      Quantity q;
+      q.name = it->first.Scalar();
+      const std::string path = "quantities." + q.name;
+      claim(q.name, it->first, path);
+      const YAML::Node v = it->second;
+      if (!v.IsMap()) fail(v, path, "a quantity is a mapping with a 'value' and optional latex, description, unit");
+      check_keys(v, path, {"value", "latex", "description", "unit"});
+      const YAML::Node value = require(v, "value", path);
+      if (value.IsSequence()) {  // a column written as a list, as a definition may be
+        q.value = matrix(value, path + ".value");
+      } else {
+        q.text = scalar(value, path + ".value");
+        q.value = expression(value, path + ".value", scope_);
+      }
+      if (!q.value.is_scalar() && q.value.cols != 1)
+        fail(value, path + ".value", "a quantity is a scalar or a column, not a " + q.value.shape() + " matrix");
+      if (q.value.rows > 6) fail(value, path + ".value", "a quantity's column has at most 6 entries");
+      if (v["latex"]) q.latex = scalar(v["latex"], path + ".latex");
+      if (v["description"]) wording(v["description"], path + ".description", q.description, q.description_ru);
+      if (v["unit"]) wording(v["unit"], path + ".unit", q.unit, q.unit_ru);
+      m_.quantities.push_back(std::move(q));
     }
   }
 

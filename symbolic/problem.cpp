@@ -43,8 +43,6 @@ int max_harmonic(const Regressors& reg, std::size_t j) {
   return m;
 }
 
-namespace {
-
 void substitute(TrigPoly& p, std::size_t j, const AngleValue& v) {
   TrigPoly out;
   for (const auto& [k, c] : p.terms) {
@@ -61,8 +59,6 @@ void substitute(TrigPoly& p, std::size_t j, const AngleValue& v) {
   canonicalize(out);
   p = std::move(out);
 }
-
-}  // namespace
 
 AngleValue angle_value_half_tangent(const GiNaC::numeric& u0, int max_k) {
   AngleValue v;

@@ -78,6 +78,9 @@ Problem prepare(const Model& model, const Regressors& reg,
 /// The largest |k| of cos(k t), sin(k t) of angle `j` in the regressors and known terms.
 int max_harmonic(const Regressors& reg, std::size_t j);
 
+/// The form with angle `j` given a value (a table of at least its highest harmonic).
+void substitute(TrigPoly& p, std::size_t j, const AngleValue& v);
+
 /// The same problem with one more fixed angle given a value (a table of at least
 /// max_harmonic entries).
 Problem with_fixed_value(const Problem& p, std::size_t angle, const AngleValue& v);

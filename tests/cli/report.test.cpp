@@ -76,6 +76,32 @@ TEST_CASE("report: the criteria asked for, at a given azimuth", "[cli][report]")
   CHECK_FALSE(has(tex, "значение, найденное выше"));  // the azimuth was given
 }
 
+TEST_CASE("report: both halves of the invariance and the position table, en and ru", "[cli][report]") {
+  TempDir dir;
+  for (const std::string lang : {"en", "ru"}) {
+    cli::ReportOptions o = seed_options(dir, "seed-" + lang + ".tex");
+    o.lang = lang;
+    std::ostringstream out;
+    REQUIRE(cli::run_report(o, out) == cli::kOk);
+    const std::string tex = read_file(o.output);
+    const bool en = lang == "en";
+    // The regressors of er3 and gP vanish at A = 90 deg; the known term is stationary there,
+    // with its second derivative U_N sin(alpha2) computed.
+    CHECK(has(tex, en ? "The regressors of $\\varepsilon_{r3}$ and $\\gamma_P$ vanish at every position"
+                      : "Регрессоры $\\varepsilon_{r3}$ и $\\gamma_P$ обращаются в нуль во всех положениях"));
+    CHECK(has(tex, en ? "enters only at second order" : "лишь во втором порядке малости"));
+    CHECK(has(tex, "\\tfrac12\\,\\delta A^2\\left(U_{N}\\sin\\alpha_2\\right)"));
+    // The position table of the D-optimal 3 x 6 grid, with the quantities and the marks.
+    CHECK(has(tex, en ? "\\section{Positions of the program}" : "\\section{Положения программы}"));
+    CHECK(has(tex, en ? "the $D$-optimal grid $3\\times 6$" : "$D$-оптимальной сетки $3\\times 6$"));
+    CHECK(has(tex, "$\\mathbf{e}_Y$ & $U_Y$ & $g_Y$"));
+    CHECK(has(tex, "$\\checkmark$"));
+    CHECK(has(tex, en ? "No position of the program excites $\\varepsilon_{r3}$ and $\\gamma_P$"
+                      : "Ни одно положение программы не возбуждает $\\varepsilon_{r3}$ и $\\gamma_P$"));
+    if (en) CHECK(tex.find("\\section{Optimal programs}") < tex.find("\\section{Positions of the program}"));
+  }
+}
+
 TEST_CASE("report: bad options are exit status 2 and write nothing", "[cli][report]") {
   TempDir dir;
   const std::string out = dir.file("r.tex");

@@ -45,7 +45,23 @@ TEST_CASE("analyze JSON at generic azimuth", "[reports][json]") {
   CHECK(j["fixed"].empty());
   CHECK(j["rank"] == 8);
   CHECK(j["interest_identifiable"] == false);
-  CHECK(j["invariance"] == reports::Json::parse(R"([{"angle": "A", "values": [90, 270], "generic": false, "none_proved": false}])"));
+  reports::Json inv = j["invariance"];
+  REQUIRE(inv.size() == 1);
+  // Both halves of the invariance at each value: er3 and gP drop out, and the known term is
+  // stationary in A (its slope -U_N cos(A) sin(alpha2) vanishes), its curvature U_N sin(alpha2).
+  const reports::Json effects = inv[0]["effects"];
+  inv[0].erase("effects");
+  CHECK(inv == reports::Json::parse(R"([{"angle": "A", "values": [90, 270], "generic": false, "none_proved": false}])"));
+  REQUIRE(effects.size() == 2);
+  CHECK(effects[0]["degrees"] == 90);
+  CHECK(effects[0]["vanishing"] == reports::Json::parse(R"(["er3", "gP"])"));
+  CHECK(effects[0]["first_order_free"] == true);
+  CHECK(effects[0]["channels"][0]["known_slope"] == "-U_N*cos(A)*sin(alpha2)");
+  CHECK(effects[0]["channels"][0]["known_slope_at"] == "0");
+  CHECK(effects[0]["channels"][0]["known_curvature_at"] == "U_N*sin(alpha2)");
+  CHECK(effects[0]["channels"][0]["regressor_slopes_at"] ==
+        reports::Json::parse(R"j({"er3": "U_N*cos(alpha2)", "gP": "U_N", "PsiX": "-U_N*sin(alpha1)", "PsiZ": "U_N*cos(alpha1)"})j"));
+  CHECK(effects[1]["channels"][0]["known_curvature_at"] == "-U_N*sin(alpha2)");
   const auto& combos = j["identifiable_combinations"];
   REQUIRE(combos.size() == 2);
   CHECK(combos[0] == reports::Json::parse(R"j({"w0": "1", "gP": "-U_N*cos(A)"})j"));

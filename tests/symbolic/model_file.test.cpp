@@ -669,6 +669,27 @@ TEST_CASE("model files: units of constants and parameters", "[symbolic][model_fi
                "expected a single value");
 }
 
+TEST_CASE("model files: quantities for the position table", "[symbolic][model_file]") {
+  const Model m = load_model_text(kBase + "quantities:\n  e: {value: [cos(t), sin(t), 0], latex: '\\mathbf{e}'}\n"
+                                          "  u: {value: K*cos(t - B) + a, unit: {en: g, ru: g}, description: {en: x, ru: y}}\n",
+                                  "q.yaml");
+  REQUIRE(m.quantities.size() == 2);
+  CHECK(m.quantities[0].value.rows == 3);
+  CHECK(m.quantities[0].latex == "\\mathbf{e}");
+  CHECK(m.quantities[1].value.is_scalar());
+  CHECK(m.quantities[1].text == "K*cos(t - B) + a");
+  CHECK(m.quantities[1].unit_ru == "g");
+  CHECK(m.quantities[1].description_ru == "y");
+  expect_error(kBase + "quantities: [a]\n", "quantities", "maps names to");
+  expect_error(kBase + "quantities:\n  q: cos(t)\n", "quantities.q", "a quantity is a mapping");
+  expect_error(kBase + "quantities:\n  q: {latex: x}\n", "quantities.q", "missing required key 'quantities.q.value'");
+  expect_error(kBase + "quantities:\n  q: {value: t, colour: red}\n", "quantities.q.colour", "unknown key 'colour'");
+  expect_error(kBase + "quantities:\n  q: {value: '[[1, 2], [3, 4]]'}\n", "quantities.q.value", "not a 2x2 matrix");
+  expect_error(kBase + "quantities:\n  q: {value: [1, 2, 3, 4, 5, 6, 7]}\n", "quantities.q.value", "at most 6 entries");
+  expect_error(kBase + "quantities:\n  a: {value: t}\n", "quantities.a", "already defined");
+  expect_error(kBase + "quantities:\n  q: {value: cos(zz)}\n", "quantities.q.value", "zz");
+}
+
 TEST_CASE("model files: latex", "[symbolic][model_file]") {
   expect_error(kBase + "latex:\n  zz: 'x'\n", "latex.zz",
                "'zz' is not a parameter, angle or constant", 16, 3);

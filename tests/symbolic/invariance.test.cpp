@@ -1,0 +1,148 @@
+// Both halves of the invariance (symbolic::invariance_effect): the regressors that vanish at
+// an invariance value, and the derivatives of the known term and the regressors in the
+// fixed angle there, checked against central differences of the model's own expressions
+// evaluated in floating point at random positions.
+#include "symbolic/invariance.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "fixtures/models.h"
+#include "symbolic/analysis.h"
+#include "symbolic/model_file.h"
+
+using namespace harmonid::symbolic;
+using GiNaC::ex;
+
+namespace {
+
+double value(const ex& e, const GiNaC::exmap& at) {
+  const ex v = GiNaC::evalf(e.subs(at));
+  REQUIRE(GiNaC::is_a<GiNaC::numeric>(v));
+  return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+}
+
+// Every effect of every invariance value of `m` against finite differences: returns the
+// number of values checked.
+int check_effects(const Model& m) {
+  const Analysis a = analyze(m);
+  const auto constants = m.constant_values();
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> turn(0, 2 * M_PI);
+  int checked = 0;
+  for (const auto& inv : a.invariance) {
+    REQUIRE(inv.effects.size() == inv.values.size());
+    const ex A = m.angles[inv.angle].symbol;
+    for (std::size_t i = 0; i < inv.values.size(); ++i) {
+      const InvarianceEffect& e = inv.effects[i];
+      REQUIRE(e.channels.size() == m.channels.size());
+      const double a0 = inv.values[i].degrees * M_PI / 180, h = 1e-4;
+      for (int trial = 0; trial < 6; ++trial) {
+        GiNaC::exmap at;
+        for (const auto& c : m.constants) at[c.symbol] = constants.at(c.name);
+        for (std::size_t j = 0; j < m.angles.size(); ++j) {
+          if (j == inv.angle) continue;
+          auto f = a.problem.fixed.find(j);  // a fixed angle with its value stays there
+          at[m.angles[j].symbol] = f != a.problem.fixed.end() ? f->second.degrees * M_PI / 180 : turn(gen);
+        }
+        auto with = [&](double x) {
+          GiNaC::exmap w = at;
+          w[A] = x;
+          return w;
+        };
+        for (std::size_t ch = 0; ch < m.channels.size(); ++ch) {
+          const auto& cr = a.problem.reg.channels[ch];
+          const auto& c = e.channels[ch];
+          const double up = value(cr.known, with(a0 + h)), mid = value(cr.known, with(a0)),
+                       down = value(cr.known, with(a0 - h));
+          const double scale = 1 + std::fabs(mid);
+          CHECK(value(c.known_slope_at, at) == Approx((up - down) / (2 * h)).margin(1e-6 * scale));
+          CHECK(value(c.known_slope, with(a0)) == Approx((up - down) / (2 * h)).margin(1e-6 * scale));
+          CHECK(value(c.known_curvature_at, at) == Approx((up - 2 * mid + down) / (h * h)).margin(1e-4 * scale));
+          for (std::size_t q = 0; q < m.parameters.size(); ++q) {
+            const double d = (value(cr.regressor[q], with(a0 + h)) - value(cr.regressor[q], with(a0 - h))) / (2 * h);
+            double s = 0;
+            for (const auto& [p, slope] : c.slopes_at)
+              if (p == q) s = value(slope, at);
+            CHECK(s == Approx(d).margin(1e-6 * scale));
+          }
+        }
+        // A vanishing regressor is zero at A0 in every channel.
+        for (std::size_t q : e.vanishing)
+          for (std::size_t ch = 0; ch < m.channels.size(); ++ch)
+            CHECK(std::fabs(value(a.problem.reg.channels[ch].regressor[q], with(a0))) < 1e-12);
+      }
+      // ... and not for generic values of the angle.
+      for (std::size_t q : e.vanishing) {
+        bool somewhere = false;
+        for (const auto& cr : a.problem.reg.channels) somewhere = somewhere || !cr.regressor[q].is_zero();
+        CHECK(somewhere);
+      }
+      ++checked;
+    }
+  }
+  return checked;
+}
+
+}  // namespace
+
+TEST_CASE("invariance effects: the seed at A = 90 and 270 deg", "[symbolic][invariance]") {
+  const Model& m = harmonid::testing::seed_model();
+  const Analysis a = analyze(m);
+  REQUIRE(a.invariance.size() == 1);
+  const Invariance& inv = a.invariance[0];
+  REQUIRE(inv.values.size() == 2);
+  REQUIRE(inv.effects.size() == 2);
+  for (const auto& e : inv.effects) {
+    // The stand errors er3 and gP drop out of the measurement ...
+    std::vector<std::string> names;
+    for (std::size_t q : e.vanishing) names.push_back(m.parameters[q].name);
+    CHECK(names == std::vector<std::string>{"er3", "gP"});
+    // ... and the known term U_L cos(alpha2) - U_N sin(alpha2) sin(A) is stationary in A: an
+    // azimuth setting error enters at second order only.
+    CHECK(e.first_order_free());
+    CHECK_FALSE(e.channels[0].known_slope.is_zero());
+    CHECK_FALSE(e.channels[0].known_curvature_at.is_zero());
+  }
+  CHECK(check_effects(m) == 2);
+}
+
+TEST_CASE("invariance effects agree with finite differences on every model with a value",
+          "[symbolic][invariance][property]") {
+  int values = 0;
+  for (const char* name : {"dtg-horizontal-stand-kinematic", "dtg-two-channel", "dtg-vertical-stand",
+                           "strapdown-two-axis"})
+    values += check_effects(load_model_file(harmonid::testing::shipped_model_path(name)));
+  values += check_effects(load_model_text(R"(name: inv
+angles: {t: {}, A: {fixed: true}}
+constants: {k: {value: 3}}
+parameters: {p: [p0, p1, p2, p3]}
+interest: [p0]
+measurements: {y: p0*sin(t) + k*cos(A)*sin(t)*p1 + cos(2*t)*p2 + sin(A)*cos(2*t)*p3 + k*sin(t + A)}
+)", "inv.yaml"));
+  CHECK(values >= 4);
+}
+
+TEST_CASE("invariance effects: a value where the setting error enters at first order",
+          "[symbolic][invariance]") {
+  // w0 shares gP's regressor cos(A) unless cos(A) = 0; the Earth-rate term U cos(t + A) has
+  // the slope -U sin(t + A), -U cos(t) at A = 90 deg: not stationary.
+  const Model m = load_model_text(R"(name: first-order
+angles: {t: {}, A: {fixed: true}}
+constants: {U: {value: 2}}
+parameters: {x: [w0, gP]}
+interest: [w0]
+measurements: {y: w0 + cos(A)*gP + U*cos(t + A)}
+)", "first-order.yaml");
+  const Analysis a = analyze(m);
+  REQUIRE(a.invariance.size() == 1);
+  REQUIRE(a.invariance[0].values.size() == 2);
+  const InvarianceEffect& e = a.invariance[0].effects[0];
+  CHECK(a.invariance[0].values[0].degrees == Approx(90));
+  CHECK_FALSE(e.first_order_free());
+  REQUIRE(e.vanishing.size() == 1);
+  CHECK(m.parameters[e.vanishing[0]].name == "gP");
+  CHECK(check_effects(m) == 2);
+}
