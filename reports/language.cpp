@@ -1,5 +1,6 @@
 #include "reports/language.h"
 
+#include <cctype>
 #include <map>
 #include <regex>
 #include <stdexcept>
@@ -788,18 +789,76 @@ std::string check_detail(Lang lang, const std::string& detail) {
   return detail;
 }
 
+namespace {
+
+bool identifier_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '\\';
+}
+bool digit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
+
+// The digits from `at` on: the end of the run.
+std::size_t digits_end(const std::string& s, std::size_t at) {
+  while (at < s.size() && digit(s[at])) ++at;
+  return at;
+}
+
+}  // namespace
+
 std::string decimal_comma(Lang lang, const std::string& tex) {
   if (lang == Lang::En) return tex;
-  static const std::regex point(R"((^|[^A-Za-z0-9_.\\])(\d+)\.(\d+))");
-  return std::regex_replace(tex, point, "$1$2{,}$3");
+  // A number starts with a digit after no letter, digit, '_', '.' or backslash.
+  std::string out;
+  for (std::size_t i = 0; i < tex.size();) {
+    if (!digit(tex[i]) || (i > 0 && identifier_char(tex[i - 1]))) {
+      out += tex[i++];
+      continue;
+    }
+    const std::size_t e = digits_end(tex, i);
+    out.append(tex, i, e - i);
+    if (e + 1 < tex.size() && tex[e] == '.' && digit(tex[e + 1])) {
+      const std::size_t f = digits_end(tex, e + 1);
+      out += "{,}";
+      out.append(tex, e + 1, f - e - 1);
+      i = f;
+    } else {
+      i = e;
+    }
+  }
+  return out;
 }
 
 std::string numbers_tex(Lang lang, const std::string& tex, bool math) {
   if (lang == Lang::En) return tex;
-  static const std::regex exponent(R"((^|[^A-Za-z0-9_.\\])(\d+(?:\.\d+)?)e\+?(-?)0*(\d+))");
-  const std::string dollar = math ? "" : "$$";  // "$$" is a literal dollar in the format
-  const std::string s = std::regex_replace(tex, exponent, "$1" + dollar + "$2\\cdot 10^{$3$4}" + dollar);
-  return decimal_comma(lang, s);
+  // "1.5e-07" -> "1.5\cdot 10^{-7}", a number as decimal_comma finds them.
+  std::string out;
+  for (std::size_t i = 0; i < tex.size();) {
+    if (!digit(tex[i]) || (i > 0 && identifier_char(tex[i - 1]))) {
+      out += tex[i++];
+      continue;
+    }
+    std::size_t e = digits_end(tex, i);
+    if (e + 1 < tex.size() && tex[e] == '.' && digit(tex[e + 1])) e = digits_end(tex, e + 1);
+    std::size_t x = e;
+    if (x < tex.size() && tex[x] == 'e') {
+      ++x;
+      if (x < tex.size() && tex[x] == '+') ++x;
+      const bool minus = x < tex.size() && tex[x] == '-';
+      if (minus) ++x;
+      const std::size_t end = digits_end(tex, x);
+      if (end > x) {
+        std::size_t first = x;
+        while (first + 1 < end && tex[first] == '0') ++first;  // 07 -> 7, 00 -> 0
+        const std::string dollar = math ? "" : "$";
+        out += dollar + tex.substr(i, e - i) + "\\cdot 10^{" + (minus ? "-" : "") + tex.substr(first, end - first) +
+               "}" + dollar;
+        i = end;
+        continue;
+      }
+    }
+    out.append(tex, i, e - i);
+    i = e;
+  }
+  return decimal_comma(lang, out);
 }
 
 const char* number_separator(Lang lang) { return lang == Lang::En ? ",\\allowbreak\\ " : ";\\allowbreak\\ "; }

@@ -87,6 +87,12 @@ TEST_CASE("numbers with the decimal comma in Russian", "[reports][language]") {
   CHECK(numbers_tex(Lang::Ru, "\\sigma = 2.5e-05", true) == "\\sigma = 2{,}5\\cdot 10^{-5}");
   CHECK(numbers_tex(Lang::Ru, "the 2x2 grid, x1e3") == "the 2x2 grid, x1e3");
   CHECK(numbers_tex(Lang::En, "1.5e-07") == "1.5e-07");
+  // A number begins after anything but a letter, digit, '_', '.' or backslash; its exponent
+  // loses its leading zeros but keeps one digit.
+  CHECK(decimal_comma(Lang::Ru, "1.5.2 (2.25) x_1.5 \\1.5 -3.75") == "1{,}5.2 (2{,}25) x_1.5 \\1.5 -3{,}75");
+  CHECK(decimal_comma(Lang::Ru, "12.") == "12.");
+  CHECK(numbers_tex(Lang::Ru, "1e+00; 2.50e-10, 7e") == "$1\\cdot 10^{0}$; $2{,}50\\cdot 10^{-10}$, 7e");
+  CHECK(numbers_tex(Lang::Ru, "0.5") == "0{,}5");
   CHECK(std::string(number_separator(Lang::Ru)) == ";\\allowbreak\\ ");
   CHECK(std::string(number_separator(Lang::En)) == ",\\allowbreak\\ ");
 }
