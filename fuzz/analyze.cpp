@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "numeric/checks.h"
+#include "reports/checks.h"
 #include "symbolic/analysis.h"
 #include "symbolic/model_file.h"
 
@@ -93,7 +94,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (!c.all_passed()) {
       std::fprintf(stderr, "symbolic and numeric results disagree on\n%s\n", text.c_str());
       for (const auto& k : c.checks)
-        if (!k.passed) std::fprintf(stderr, "  %s: %s\n", k.name.c_str(), k.detail.c_str());
+        if (!k.passed) std::fprintf(stderr, "  %s: %s\n", k.name.c_str(), reports::check_detail(k).c_str());
       std::abort();
     }
   } catch (const InputError& e) {

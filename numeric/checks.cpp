@@ -10,7 +10,6 @@
 
 #include "numeric/evaluator.h"
 #include "numeric/rank.h"
-#include "symbolic/plural.h"
 #include "symbolic/printing.h"
 #include "symbolic/random.h"
 
@@ -127,10 +126,10 @@ class Checker {
     for (const auto& [n, v] : out_.fixed_angles) fixed[n] = v;
     out_.linearization = check_linearization(*a_.model, constants_, fixed, out_.seed);
     const auto& l = *out_.linearization;
-    add("linearization", l.derivatives_agree,
-        fmt::format("regressors against central differences of the exact measurement at {}: "
-                    "largest relative difference {:.2e}",
-                    count_en(l.derivative_points, "position", "positions"), l.derivative_error));
+    CheckFigures f;
+    f.positions = l.derivative_points;
+    f.difference = l.derivative_error;
+    add(CheckKind::linearization, "linearization", l.derivatives_agree, std::move(f));
   }
 
   // n generic positions span the row functions of channel c once n >= their dimension, at
@@ -162,13 +161,6 @@ class Checker {
     return constants;
   }
 
-  // "K = 1.01, L = 0.203": constants' values for a check's detail.
-  static std::string constants_text(const std::map<std::string, double>& constants) {
-    std::string s;
-    for (const auto& [name, v] : constants) s += fmt::format("{}{} = {:.6g}", s.empty() ? "" : ", ", name, v);
-    return s;
-  }
-
   // Random positions; a discrete angle takes its values in turn, so that every copy of the
   // channels is measured (the stacked regressor over all values is the model's).
   std::vector<Position> random_positions(std::size_t n) { return random_positions(n, gen_); }
@@ -183,27 +175,35 @@ class Checker {
     return out;
   }
 
-  void add(const std::string& name, bool ok, const std::string& detail) {
-    out_.checks.push_back({name, ok, detail});
+  void add(CheckKind kind, const std::string& name, bool ok, CheckFigures figures, bool undecided = false) {
+    Check c;
+    c.kind = kind;
+    c.name = name;
+    c.passed = ok;
+    c.undecided = undecided;
+    c.figures = std::move(figures);
+    out_.checks.push_back(std::move(c));
   }
 
   // A rank comparison against the symbolic result: passed, or undecided when the singular
   // values leave the expected outcome possible, else failed.
-  void add_rank(const std::string& name, bool ok, bool possible, const RankResult& rr,
-                const std::string& detail) {
-    Check c{name, ok, detail};
-    if (!ok && possible) {
-      c.undecided = true;
-      c.detail += fmt::format("; undecided: within the rounding of the entries (tolerance {:.2g}, "
-                              "a factor {:g} either way) ranks {} to {} are possible",
-                              rr.tolerance, kRankGap, rr.rank_min, rr.rank_max);
-    }
-    out_.checks.push_back(std::move(c));
+  void add_rank(CheckKind kind, const std::string& name, bool ok, bool possible, const RankResult& rr,
+                CheckFigures figures) {
+    if (!ok && possible) figures.span = RankSpan{rr.tolerance, kRankGap, rr.rank_min, rr.rank_max};
+    add(kind, name, ok, std::move(figures), !ok && possible);
   }
-  void add_rank_equal(const std::string& name, const RankResult& rr, std::size_t expected,
-                      const std::string& detail) {
-    add_rank(name, rr.rank == expected, rr.rank_min <= expected && expected <= rr.rank_max, rr,
-             detail);
+  void add_rank_equal(CheckKind kind, const std::string& name, const RankResult& rr, std::size_t expected,
+                      CheckFigures figures) {
+    add_rank(kind, name, rr.rank == expected, rr.rank_min <= expected && expected <= rr.rank_max, rr,
+             std::move(figures));
+  }
+
+  // The figures of a rank against the symbolic one.
+  static CheckFigures rank_figures(std::size_t rank, std::size_t symbolic) {
+    CheckFigures f;
+    f.rank = rank;
+    f.symbolic = symbolic;
+    return f;
   }
 
   RankResult grid_rank(const Evaluator& ev, const std::vector<std::vector<double>>& values) {
@@ -222,27 +222,26 @@ class Checker {
 
   void generic_rank(const RankResult& rr) {
     const std::size_t r = a_.identifiability.rank;
-    add_rank_equal("generic rank", rr, r,
-                   fmt::format("SVD rank {} of {} (symbolic {}), sigma_min/sigma_max = {:.3g}", rr.rank,
-                               count_en(positions_needed(), "random position", "random positions"), r,
-                               rr.rank ? rr.kept(static_cast<Eigen::Index>(rr.rank) - 1) / rr.singular_values(0)
-                                       : 0.0));
+    CheckFigures f = rank_figures(rr.rank, r);
+    f.positions = positions_needed();
+    f.sigma_ratio = rr.rank ? rr.kept(static_cast<Eigen::Index>(rr.rank) - 1) / rr.singular_values(0) : 0.0;
+    add_rank_equal(CheckKind::generic_rank, "generic rank", rr, r, std::move(f));
     // A near-singular column (numeric/rank.h) neither confirms nor contradicts: within
     // rounding, it could be either.
-    std::string differ, open;
+    CheckFigures ids;
     for (std::size_t q = 0; q < p_.parameter_count(); ++q) {
       if (rr.near_singular_column[q]) {
-        if (!a_.identifiability.identifiable[q]) open += (open.empty() ? "" : ", ") + parameter_name(q);
+        if (!a_.identifiability.identifiable[q]) ids.near_singular.push_back(parameter_name(q));
       } else if (rr.identifiable[q] != a_.identifiability.identifiable[q]) {
-        differ += (differ.empty() ? "" : ", ") + parameter_name(q);
+        ids.parameters.push_back(parameter_name(q));
       }
     }
-    Check c{"identifiable parameters", differ.empty() && open.empty(),
-            differ.empty() ? (open.empty() ? "numeric and symbolic agree for every parameter"
-                                           : "near-singular, so undecided, for " + open)
-                           : "they disagree for " + differ};
-    c.undecided = differ.empty() && !open.empty();
-    out_.checks.push_back(std::move(c));
+    // Disagreeing parameters are the figure of a failed check; the near-singular ones then
+    // add nothing.
+    if (!ids.parameters.empty()) ids.near_singular.clear();
+    const bool ok = ids.parameters.empty() && ids.near_singular.empty();
+    const bool open = ids.parameters.empty() && !ids.near_singular.empty();
+    add(CheckKind::identifiable_parameters, "identifiable parameters", ok, std::move(ids), open);
   }
 
   void null_space(const Eigen::MatrixXd& m) {
@@ -260,9 +259,10 @@ class Checker {
       const double denom = mnorm * std::sqrt(x2);
       if (denom > 0) worst = std::max(worst, mx.norm() / denom);
     }
-    add("null space", worst < 1e-9,
-        fmt::format("{}, max |M v|/(|M||v|) = {:.2g}",
-                    count_en(a_.identifiability.null_space.size(), "direction", "directions"), worst));
+    CheckFigures f;
+    f.count = a_.identifiability.null_space.size();
+    f.residual = worst;
+    add(CheckKind::null_space, "null space", worst < 1e-9, std::move(f));
   }
 
   void combinations(const Eigen::MatrixXd& m, const RankResult& r2) {
@@ -279,9 +279,10 @@ class Checker {
         worst = std::max(worst, std::fabs(c.dot(v)) / (c.norm() * v.norm()));
       }
     }
-    add("identifiable combinations", worst < 1e-8,
-        fmt::format("{}, max |c.v|/(|c||v|) over numeric null directions = {:.2g}",
-                    count_en(a_.identifiability.combinations.size(), "combination", "combinations"), worst));
+    CheckFigures f;
+    f.count = a_.identifiability.combinations.size();
+    f.residual = worst;
+    add(CheckKind::combinations, "identifiable combinations", worst < 1e-8, std::move(f));
   }
 
   void conditions() {
@@ -312,7 +313,10 @@ class Checker {
       return v;
     };
     for (const auto& cond : a_.identifiability.degenerate_when) {
-      const std::string name = "condition " + symbolic::to_model_syntax(cond.factor);
+      const std::string factor_text = symbolic::to_model_syntax(cond.factor);
+      const std::string name = "condition " + factor_text;
+      CheckFigures figures;
+      figures.subject = factor_text;
       const ex f = cond.field_factor;
       GiNaC::exmap consts = exact;
       std::map<std::size_t, ex> us = u_values;
@@ -476,7 +480,7 @@ class Checker {
         solved = inexact = true;
       }
       if (!solved) {
-        add(name, false, "could not place a numeric point on the condition");
+        add(CheckKind::condition_unplaced, name, false, figures);
         continue;
       }
       std::map<std::size_t, symbolic::AngleValue> fixed = special;
@@ -514,33 +518,52 @@ class Checker {
         const std::map<std::string, double> off = moved_off(constants_, probe);
         GiNaC::exmap moved;
         for (const auto& c : a_.model->constants) moved[c.symbol] = exact_rational(off.at(c.name));
-        const std::string values = constants_text(off);
         const Evaluator ev2(p_, moved, fixed);
         Eigen::MatrixXd bound2;
         const Eigen::MatrixXd mat2 = ev2.matrix(positions, &bound2);
         const RankResult rr2 = numeric_rank(mat2, bound2);
         if (rr2.rank == cond.rank_when_zero) {
-          add(name, true,
-              fmt::format("rank {} where it vanishes (symbolic {}), generic {}, at {}; at the model's values of "
-                          "the constants, a special point of them, rank {}",
-                          rr2.rank, cond.rank_when_zero, a_.identifiability.rank, values, rr.rank));
+          CheckFigures moved_figures = figures;
+          moved_figures.rank = rr2.rank;
+          moved_figures.symbolic = cond.rank_when_zero;
+          moved_figures.generic = a_.identifiability.rank;
+          moved_figures.constants = off;
+          moved_figures.rank_at_model = rr.rank;
+          add(CheckKind::condition_moved, name, true, std::move(moved_figures));
           continue;
         }
       }
       // At a point placed by bisection the figure is reported, not asserted: such a point is
       // on the condition only to rounding, and the exact decision is the symbolic one.
+      figures.rank = rr.rank;
+      figures.symbolic = cond.rank_when_zero;
+      figures.generic = a_.identifiability.rank;
       if (inexact)
-        add(name, true,
-            fmt::format("rank {} where it vanishes (symbolic {}), generic {}; the point is placed by "
-                        "bisection (reported, not compared)",
-                        rr.rank, cond.rank_when_zero, a_.identifiability.rank));
+        add(CheckKind::condition_bisection, name, true, std::move(figures));
       else
-        add_rank_equal(name, rr, cond.rank_when_zero,
-                       fmt::format("rank {} where it vanishes (symbolic {}), generic {}", rr.rank,
-                                   cond.rank_when_zero, a_.identifiability.rank));
+        add_rank_equal(CheckKind::condition, name, rr, cond.rank_when_zero, std::move(figures));
     }
   }
 
+
+  // The parameters of interest at an invariance point: those not identifiable there (the
+  // check fails), else those near-singular (undecided), else the rank (passed).
+  CheckFigures interest_figures(const RankResult& rr) const {
+    CheckFigures f;
+    for (std::size_t q = 0; q < p_.parameter_count(); ++q) {
+      if (!a_.model->parameters[q].interest) continue;
+      if (rr.near_singular_column[q]) f.near_singular.push_back(parameter_name(q));
+      else if (!rr.identifiable[q]) f.parameters.push_back(parameter_name(q));
+    }
+    if (!f.parameters.empty()) f.near_singular.clear();
+    if (f.parameters.empty() && f.near_singular.empty()) f.rank = rr.rank;
+    return f;
+  }
+  void add_interest(CheckKind kind, const std::string& name, CheckFigures f) {
+    const bool ok = f.parameters.empty() && f.near_singular.empty();
+    const bool open = f.parameters.empty() && !f.near_singular.empty();
+    add(kind, name, ok, std::move(f), open);
+  }
 
   void invariance() {
     for (const auto& inv : a_.invariance) {
@@ -550,20 +573,10 @@ class Checker {
         fixed[angle] = v.degrees;
         const Evaluator ev(p_, constants_, fixed);
         const RankResult rr = rank_at(ev, random_positions(positions_needed()));
-        std::string missing, open;
-        for (std::size_t q = 0; q < p_.parameter_count(); ++q) {
-          if (!a_.model->parameters[q].interest) continue;
-          if (rr.near_singular_column[q])
-            open += (open.empty() ? "" : ", ") + parameter_name(q);
-          else if (!rr.identifiable[q])
-            missing += (missing.empty() ? "" : ", ") + parameter_name(q);
-        }
-        Check c{fmt::format("invariance {} = {:g}", angle, v.degrees), missing.empty() && open.empty(),
-                !missing.empty() ? "not identifiable there: " + missing
-                : !open.empty()  ? "near-singular there, so undecided: " + open
-                                 : fmt::format("every parameter of interest identifiable (rank {})", rr.rank)};
-        c.undecided = missing.empty() && !open.empty();
-        out_.checks.push_back(std::move(c));
+        CheckFigures f = interest_figures(rr);
+        f.subject = angle;
+        f.degrees = v.degrees;
+        add_interest(CheckKind::invariance, fmt::format("invariance {} = {:g}", angle, v.degrees), std::move(f));
       }
     }
   }
@@ -576,7 +589,8 @@ class Checker {
       const std::size_t j = inv.angle;
       const std::string angle = a_.model->angles[j].name;
       for (const auto& ic : inv.conditions) {
-        const std::string name = "invariance " + symbolic::to_model_syntax(ic.factor);
+        const std::string factor_text = symbolic::to_model_syntax(ic.factor);
+        const std::string name = "invariance " + factor_text;
         const ex& f = ic.field_factor;
         GiNaC::exmap consts;
         for (const auto& c : a_.model->constants) consts[c.symbol] = exact_rational(constants_.at(c.name));
@@ -605,7 +619,9 @@ class Checker {
           break;
         }
         if (!placed) {
-          add(name, true, "no point of the condition could be placed exactly; not checked");
+          CheckFigures figures;
+          figures.subject = factor_text;
+          add(CheckKind::invariance_unplaced, name, true, std::move(figures));
           continue;
         }
         std::map<std::size_t, symbolic::AngleValue> fixed;
@@ -616,21 +632,9 @@ class Checker {
         }
         const Evaluator ev(p_, consts, fixed);
         const RankResult rr = rank_at(ev, random_positions(positions_needed()));
-        std::string missing, open;
-        for (std::size_t q = 0; q < p_.parameter_count(); ++q) {
-          if (!a_.model->parameters[q].interest) continue;
-          if (rr.near_singular_column[q])
-            open += (open.empty() ? "" : ", ") + parameter_name(q);
-          else if (!rr.identifiable[q])
-            missing += (missing.empty() ? "" : ", ") + parameter_name(q);
-        }
-        Check c{name, missing.empty() && open.empty(),
-                !missing.empty() ? "not identifiable there: " + missing
-                : !open.empty()  ? "near-singular there, so undecided: " + open
-                                 : fmt::format("every parameter of interest identifiable where it vanishes (rank {})",
-                                               rr.rank)};
-        c.undecided = missing.empty() && !open.empty();
-        out_.checks.push_back(std::move(c));
+        CheckFigures figures = interest_figures(rr);
+        figures.subject = factor_text;
+        add_interest(CheckKind::invariance_condition, name, std::move(figures));
       }
     }
   }
@@ -664,9 +668,10 @@ class Checker {
     std::vector<std::vector<int>> seen;
     for (const auto& mg : g.minimal) {
       const RankResult rr = grid_rank(ev, mg.witness);
-      add_rank_equal("minimal grid " + sizes_text(mg.sizes), rr, r,
-          fmt::format("the {} witness grid has rank {} (symbolic {}), condition {:.3g}", sizes_text(mg.sizes),
-                      rr.rank, r, rr.condition_number));
+      CheckFigures f = rank_figures(rr.rank, r);
+      f.sizes = mg.sizes;
+      f.condition_number = rr.condition_number;
+      add_rank_equal(CheckKind::minimal_grid, "minimal grid " + sizes_text(mg.sizes), rr, r, std::move(f));
       for (const auto& sf : mg.smaller) {
         if (!sf.proved() || std::find(seen.begin(), seen.end(), sf.sizes) != seen.end()) continue;
         seen.push_back(sf.sizes);
@@ -695,11 +700,11 @@ class Checker {
         }
         // A reading of full rank that rounding could explain (the smallest rank compatible
         // with the singular values is short) leaves the check undecided.
-        Check c{"short grid " + sizes_text(sf.sizes), most < r, ""};
-        c.undecided = most >= r && most_min < r;
-        c.detail =
-            fmt::format("random {} grids reach rank {} of {} at most ({} grids)", sizes_text(sf.sizes), most, r, grids);
-        out_.checks.push_back(std::move(c));
+        CheckFigures sf_figures = rank_figures(most, r);
+        sf_figures.sizes = sf.sizes;
+        sf_figures.count = grids;
+        add(CheckKind::short_grid, "short grid " + sizes_text(sf.sizes), most < r, std::move(sf_figures),
+            most >= r && most_min < r);
       }
     }
   }
@@ -711,20 +716,22 @@ class Checker {
     minimal_grids(ev);
     if (!g.joint) return;
     const RankResult rr = grid_rank(ev, g.joint_witness);
-    std::string sizes;
-    for (const auto& v : g.joint_witness) sizes += (sizes.empty() ? "" : "x") + std::to_string(v.size());
-    add_rank_equal("grid witness", rr, a_.identifiability.rank,
-                   fmt::format("the {} witness grid has rank {} (symbolic {}), condition {:.3g}", sizes,
-                               rr.rank, a_.identifiability.rank, rr.condition_number));
+    CheckFigures f = rank_figures(rr.rank, a_.identifiability.rank);
+    for (const auto& v : g.joint_witness) f.sizes.push_back(static_cast<int>(v.size()));
+    f.condition_number = rr.condition_number;
+    add_rank_equal(CheckKind::grid_witness, "grid witness", rr, a_.identifiability.rank, std::move(f));
     for (std::size_t jj = 0; jj < p_.program.size(); ++jj) {
       if (!g.per_angle[jj].certified || g.joint_witness[jj].size() < 2) continue;
       auto fewer = g.joint_witness;
       fewer[jj].pop_back();
       const RankResult rf = grid_rank(ev, fewer);
-      add_rank("grid minimum " + a_.model->angles[p_.program[jj]].name,
-               rf.rank < a_.identifiability.rank, rf.rank_min < a_.identifiability.rank, rf,
-               fmt::format("with {} instead of {}: rank {} < {}", count_en(fewer[jj].size(), "value", "values"),
-                           g.joint_witness[jj].size(), rf.rank, a_.identifiability.rank));
+      CheckFigures fm = rank_figures(rf.rank, a_.identifiability.rank);
+      fm.subject = a_.model->angles[p_.program[jj]].name;
+      fm.count = fewer[jj].size();
+      fm.instead_of = g.joint_witness[jj].size();
+      const std::string name = "grid minimum " + fm.subject;
+      add_rank(CheckKind::grid_minimum, name, rf.rank < a_.identifiability.rank,
+               rf.rank_min < a_.identifiability.rank, rf, std::move(fm));
     }
   }
 
@@ -741,12 +748,12 @@ class Checker {
     const auto identifiable_at = [&](const std::map<std::string, double>& constants, RankResult& rr) {
       const Evaluator ev(p_, constants, out_.fixed_angles);
       rr = rank_at(ev, random_positions(positions_needed(), probe));
-      std::string more, fewer;
+      std::vector<std::string> more, fewer;
       bool decided = rr.rank == a_.identifiability.rank;
       for (std::size_t q = 0; q < p_.parameter_count(); ++q) {
         if (rr.near_singular_column[q]) decided = false;
-        else if (rr.identifiable[q] && !a_.identifiability.identifiable[q]) more += (more.empty() ? "" : ", ") + parameter_name(q);
-        else if (!rr.identifiable[q] && a_.identifiability.identifiable[q]) fewer += (fewer.empty() ? "" : ", ") + parameter_name(q);
+        else if (rr.identifiable[q] && !a_.identifiability.identifiable[q]) more.push_back(parameter_name(q));
+        else if (!rr.identifiable[q] && a_.identifiability.identifiable[q]) fewer.push_back(parameter_name(q));
       }
       return std::make_tuple(decided, more, fewer);
     };
@@ -756,31 +763,28 @@ class Checker {
     const std::map<std::string, double> moved = moved_off(constants_, probe);
     const auto [decided2, more2, fewer2] = identifiable_at(moved, moved_rr);
     if (!decided2 || !more2.empty() || !fewer2.empty()) return;
-    const std::string values = constants_text(moved);
-    std::string what;
-    if (!more.empty()) what += "identifiable as well: " + more;
-    if (!fewer.empty()) what += (what.empty() ? "" : "; ") + std::string("not identifiable: ") + fewer;
-    add("constants at a special point", true,
-        fmt::format("at the model's values the SVD finds, at the same rank {}, {} (a special point of the "
-                    "constants: the symbolic result is generic, and holds at {}, where the other checks run)",
-                    at_model.rank, what, values));
+    CheckFigures f;
+    f.rank = at_model.rank;
+    f.more = more;
+    f.fewer = fewer;
+    f.constants = moved;
+    add(CheckKind::special_point, "constants at a special point", true, std::move(f));
     constants_ = moved;
     out_.constants = constants_;
     for (const auto& c : a_.model->constants) values_[c.symbol] = GiNaC::numeric(constants_.at(c.name));
   }
 
   void at_model_constants() {
-    std::string factors;
+    CheckFigures f;
     for (std::size_t k : on_condition_)
-      factors += (factors.empty() ? "" : ", ") + symbolic::to_model_syntax(a_.identifiability.degenerate_when[k].factor);
+      f.factors.push_back(symbolic::to_model_syntax(a_.identifiability.degenerate_when[k].factor));
     const Evaluator ev(p_, model_constants_, out_.fixed_angles);
     const RankResult rr = rank_at(ev, random_positions(positions_needed()));
-    const std::string moved = constants_text(constants_);  // moved_off changes every one
-    add_rank("constants on a condition", rr.rank < a_.identifiability.rank,
-             rr.rank_min < a_.identifiability.rank, rr,
-             fmt::format("the model's values make {} vanish: rank {} there (random positions), "
-                         "generic {}; the other checks use {}",
-                         factors, rr.rank, a_.identifiability.rank, moved));
+    f.rank = rr.rank;
+    f.generic = a_.identifiability.rank;
+    f.constants = constants_;  // moved_off changes every one
+    add_rank(CheckKind::on_condition, "constants on a condition", rr.rank < a_.identifiability.rank,
+             rr.rank_min < a_.identifiability.rank, rr, std::move(f));
   }
 
   void gramian(const Evaluator& ev) {
@@ -834,13 +838,14 @@ class Checker {
         1e-10 + 1024 * std::numeric_limits<double>::epsilon() *
                     (ev.cancellation() + g_mag.norm() / std::max(1e-300, g_sym.norm()));
     const bool exact_agree = a_.gramian.rank == a_.identifiability.rank;
-    add_rank("Gramian", diff < tol && exact_agree && rr.rank == a_.gramian.rank,
-             diff < tol && exact_agree && rr.rank_min <= a_.gramian.rank &&
-                 a_.gramian.rank <= rr.rank_max,
-             rr,
-             fmt::format("quadrature vs exact: relative difference {:.2g}; rank {} (exact {}, "
-                         "frequency separation {})",
-                         diff, rr.rank, a_.gramian.rank, a_.identifiability.rank));
+    CheckFigures f;
+    f.difference = diff;
+    f.rank = rr.rank;
+    f.exact = a_.gramian.rank;
+    f.symbolic = a_.identifiability.rank;
+    add_rank(CheckKind::gramian, "Gramian", diff < tol && exact_agree && rr.rank == a_.gramian.rank,
+             diff < tol && exact_agree && rr.rank_min <= a_.gramian.rank && a_.gramian.rank <= rr.rank_max, rr,
+             std::move(f));
   }
 };
 

@@ -1,5 +1,6 @@
 # The layer's files, listed: a new file joins the target by being named here.
 set(HARMONID_REPORTS_SOURCES
+  checks.cpp
   claims.cpp
   design.cpp
   estimate.cpp
@@ -18,6 +19,7 @@ set(HARMONID_REPORTS_SOURCES
   verify.cpp
 )
 set(HARMONID_REPORTS_HEADERS
+  checks.h
   claims.h
   design.h
   estimate.h

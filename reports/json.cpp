@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "reports/checks.h"
 #include "reports/format.h"
 #include "symbolic/printing.h"
 
@@ -264,11 +265,7 @@ Json analysis_json(const symbolic::Analysis& a, const numeric::NumericChecks* ch
   j["gramian_rank"] = a.gramian.rank;
   if (checks) {
     Json cs = Json::array();
-    for (const auto& c : checks->checks)
-      cs.push_back({{"name", c.name},
-                    {"passed", c.passed},
-                    {"outcome", c.passed ? "passed" : c.undecided ? "undecided" : "failed"},
-                    {"detail", c.detail}});
+    for (const auto& c : checks->checks) cs.push_back(Json(check_json(c)));
     Json e;
     e["seed"] = checks->seed;
     Json fa = Json::object();

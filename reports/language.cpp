@@ -2,9 +2,7 @@
 
 #include <cctype>
 #include <map>
-#include <regex>
 #include <stdexcept>
-#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -616,6 +614,7 @@ const std::map<std::string, Noun>& nouns() {
       {"parameters", {"parameter", "parameters", "параметр", "параметры", "параметры", 'm'}},  // list label
       {"is identifiable", {"is", "are", "идентифицируем", "идентифицируемы", "идентифицируемы", 'm'}},
       {"position", {"position", "positions", "положение", "положения", "положений", 'n'}},
+      {"position.prep", {"position", "positions", "положении", "положениях", "положениях", 'n'}},
       {"position.gen", {"position", "positions", "положения", "положений", "положений", 'n'}},
       {"random position", {"random position", "random positions", "случайное положение",
                            "случайных положения", "случайных положений", 'n'}},
@@ -700,93 +699,6 @@ std::string count(Lang lang, const std::string& key, unsigned long long n, bool 
 
 const std::string& label(Lang lang, const std::string& key, std::size_t items) {
   return form(noun_entry(key), lang, items == 1 ? Plural::One : Plural::Many);
-}
-
-std::string check_name(Lang lang, const std::string& name) {
-  if (lang == Lang::En) return name;
-  static const std::vector<std::pair<std::string, std::string>> prefixes = {
-      {"generic rank", "ранг в общем положении"},
-      {"constants on a condition", "константы на условии"},
-      {"identifiable parameters", "идентифицируемые параметры"},
-      {"null space", "ядро"},
-      {"identifiable combinations", "идентифицируемые комбинации"},
-      {"condition", "условие"},
-      {"invariance", "инвариантность"},
-      {"grid witness", "проверочная сетка"},
-      {"grid minimum", "минимум значений"},
-      {"minimal grid", "минимальная сетка"},
-      {"short grid", "недостаточная сетка"},
-      {"Gramian", "грамиан"},
-      {"linearization", "линеаризация"}};
-  for (const auto& [en, ru] : prefixes)
-    if (name.compare(0, en.size(), en) == 0) return ru + name.substr(en.size());
-  return name;
-}
-
-std::string check_detail(Lang lang, const std::string& detail) {
-  if (lang == Lang::En) return detail;
-  // The remarks that numeric/checks.cpp appends to a figure, translated apart from it.
-  static const std::vector<std::tuple<std::string, std::regex, std::string>> remarks = {
-      {"; undecided: ",
-       std::regex(R"(^within the rounding of the entries \(tolerance (\S+), a factor (\S+) either way\) ranks (\d+) to (\d+) are possible$)"),
-       "; не решено: в пределах округления элементов (допуск $1, множитель $2 в обе стороны) возможны ранги "
-       "от $3 до $4"},
-      {"; the point is placed by ", std::regex(R"(^bisection \(reported, not compared\)$)"),
-       "; точка найдена бисекцией (ранг приводится, но не сравнивается)"},
-  };
-  for (const auto& [mark, re, ru] : remarks) {
-    const std::size_t at = detail.find(mark);
-    if (at == std::string::npos) continue;
-    const std::string rest = detail.substr(at + mark.size());
-    std::smatch m;
-    if (!std::regex_match(rest, m, re)) continue;
-    return check_detail(lang, detail.substr(0, at)) + m.format(ru);
-  }
-  // The figures of numeric/checks.cpp, phrase by phrase; anything else stays as it is. In a
-  // translation, {k:noun} is the form of `noun` that agrees with the number of group k.
-  static const std::vector<std::pair<std::regex, std::string>> phrases = [] {
-    std::vector<std::pair<std::regex, std::string>> v;
-    const auto add = [&v](const char* re, const char* ru) { v.emplace_back(std::regex(re), ru); };
-    add(R"(^SVD rank (\d+) of (\d+) random positions? \(symbolic (\d+)\), (.+)$)",
-        "ранг по сингулярному разложению $1 в $2 {2:random position.prep} (символьный $3), $4");
-    add(R"(^the model's values make (.+) vanish: rank (\d+) there \(random positions\), generic (\d+); the other checks use (.+)$)",
-        "при значениях модели обращается в нуль $1: там ранг $2 (случайные положения), в общем положении $3; "
-        "остальные проверки при $4");
-    add(R"(^numeric and symbolic agree for every parameter$)",
-        "численный и символьный результаты совпадают для всех параметров");
-    add(R"(^they disagree for (.+)$)", "расходятся для $1");
-    add(R"(^(\d+) directions?, max (.+)$)", "$1 {1:direction}, max $2");
-    add(R"(^(\d+) combinations?, max (\S+) over numeric null directions = (.+)$)",
-        "$1 {1:combination}, max $2 по численным направлениям ядра = $3");
-    add(R"(^could not place a numeric point on the condition$)",
-        "не удалось найти численную точку на условии");
-    add(R"(^rank (\d+) where it vanishes \(symbolic (\d+)\), generic (\d+)$)",
-        "ранг $1 там, где множитель равен нулю (символьный $2), в общем положении $3");
-    add(R"(^every parameter of interest identifiable \(rank (\d+)\)$)",
-        "все целевые параметры идентифицируемы (ранг $1)");
-    add(R"(^not identifiable there: (.+)$)", "там не идентифицируемы: $1");
-    add(R"(^the (\S+) witness grid has rank (\d+) \(symbolic (\d+)\), condition (.+)$)",
-        "проверочная сетка $1 имеет ранг $2 (символьный $3), число обусловленности $4");
-    add(R"(^with (\d+) values? instead of (\d+): rank (\d+) < (\d+)$)", "при $1 {1:value.prep} вместо $2: ранг $3 < $4");
-    add(R"(^random (\S+) grids reach rank (\d+) of (\d+) at most \((\d+) grids\)$)",
-        "случайные сетки $1 достигают ранга не более $2 из $3 (проверено сеток: $4)");
-    add(R"(^quadrature vs exact: relative difference (\S+); rank (\d+) \(exact (\d+), frequency separation (\d+)\)$)",
-        "квадратура и точный расчёт: относительное расхождение $1; ранг $2 (точный $3, частотное разделение $4)");
-    return v;
-  }();
-  static const std::regex agree(R"(\{(\d):([^}]+)\})");
-  for (const auto& [re, ru] : phrases) {
-    std::smatch m;
-    if (!std::regex_match(detail, m, re)) continue;
-    std::string t = ru;
-    std::smatch a;
-    while (std::regex_search(t, a, agree)) {
-      const std::string number = m[static_cast<std::size_t>(std::stoi(a[1].str()))].str();
-      t = a.prefix().str() + noun(lang, a[2].str(), std::stoull(number)) + a.suffix().str();
-    }
-    return m.format(t);
-  }
-  return detail;
 }
 
 namespace {

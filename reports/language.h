@@ -34,13 +34,6 @@ std::string count(Lang lang, const std::string& key, unsigned long long n, bool 
 /// "parameters wX, wZ"; "параметр", "параметры").
 const std::string& label(Lang lang, const std::string& key, std::size_t items);
 
-/// The name of a numeric check ("generic rank", "condition U_L", ...) in `lang`.
-std::string check_name(Lang lang, const std::string& name);
-
-/// The figures of a numeric check (numeric::Check::detail) in `lang`: the phrases of the
-/// numeric layer translated, the numbers and names kept; plain text, not yet escaped.
-std::string check_detail(Lang lang, const std::string& detail);
-
 /// Numbers as the language writes them, in TeX that fmt or degrees_text produced: English
 /// unchanged; Russian with the decimal comma, "0.01" -> "0{,}01" (the braces keep TeX from
 /// spacing it as punctuation in math; in text they are invisible). Only digits on both sides

@@ -7,6 +7,7 @@
 #include <map>
 #include <optional>
 
+#include "reports/checks.h"
 #include "reports/claims.h"
 #include "reports/format.h"
 #include "reports/latex_math.h"
@@ -766,33 +767,21 @@ class Writer {
     return s;
   }
 
-  // "condition U_L" -> "condition $U_L$", "invariance A = 90" -> "invariance $A = 90^\circ$",
-  // "grid minimum alpha1" -> "grid minimum $\alpha_1$", the words in the report's language.
-  std::string check_name_tex(const std::string& name) const {
-    for (const std::string prefix : {"condition ", "invariance ", "grid minimum "}) {
-      if (name.compare(0, prefix.size(), prefix) != 0) continue;
-      const std::string rest = name.substr(prefix.size());
-      const std::string words = escape_text(check_name(L_, prefix.substr(0, prefix.size() - 1))) + " ";
-      if (auto it = tex_.find(rest); it != tex_.end()) return words + "$" + it->second + "$";
-      const auto eq = rest.find(" = ");
-      if (eq != std::string::npos)
-        if (auto it = tex_.find(rest.substr(0, eq)); it != tex_.end())
-          return words + "$" + it->second + " = " + decimal_comma(L_, escape_text(rest.substr(eq + 3))) + "^\\circ$";
-    }
-    return escape_text(check_name(L_, name));
-  }
-
-  // The figures, in the report's language, with the numeric layer's formulas typeset.
-  std::string check_detail_tex(const std::string& detail) const {
-    std::string s = numbers_tex(L_, escape_text(check_detail(L_, detail)));
-    const std::vector<std::pair<std::string, std::string>> formulas = {
-        {escape_text("sigma_min/sigma_max"), "$\\sigma_{\\min}/\\sigma_{\\max}$"},
-        {escape_text("|M v|/(|M||v|)"), "$|\\mathbf{M}v|/(|\\mathbf{M}|\\,|v|)$"},
-        {escape_text("|c.v|/(|c||v|)"), "$|c \\cdot v|/(|c|\\,|v|)$"}};
-    for (const auto& [raw, tex] : formulas)
-      for (std::size_t at = s.find(raw); at != std::string::npos; at = s.find(raw, at + tex.size()))
-        s.replace(at, raw.size(), tex);
-    return s;
+  // How the checks' names and figures are typeset: a name of the model as everywhere in the
+  // report, a factor (in model syntax) as the condition or invariance factor it is.
+  CheckStyle check_style() const {
+    CheckStyle st;
+    st.lang = L_;
+    st.tex = [this](const std::string& text) -> std::string {
+      if (auto it = tex_.find(text); it != tex_.end()) return it->second;
+      for (const auto& c : a_.identifiability.degenerate_when)
+        if (symbolic::to_model_syntax(c.factor) == text) return math(c.factor);
+      for (const auto& v : a_.invariance)
+        for (const auto& ic : v.conditions)
+          if (symbolic::to_model_syntax(ic.factor) == text) return math(ic.factor);
+      return name_math(text);
+    };
+    return st;
   }
 
   // With `linearize`: what the expansion does, and the size of what it dropped.
@@ -825,11 +814,12 @@ class Writer {
     s += say(L_, "checks.intro", fixed.empty() ? "" : say(L_, "checks.fixed", fixed), checks_->seed) + "\n";
     s += "{\\small\\begin{longtable}{>{\\raggedright\\arraybackslash}p{0.26\\linewidth}l>{\\raggedright\\arraybackslash}p{0.56\\linewidth}}\\toprule\n" + tr(L_, "check") + " & " +
          tr(L_, "result") + " & " + tr(L_, "figures") + "\\\\\\midrule\\endhead\n";
+    const CheckStyle style = check_style();
     for (const auto& c : checks_->checks)
-      s += check_name_tex(c.name) + " & " + (c.passed      ? tr(L_, "passed")
-                                            : c.undecided ? tr(L_, "undecided")
-                                                          : "\\textbf{" + tr(L_, "failed") + "}") + " & " +
-           check_detail_tex(c.detail) + "\\\\\n";
+      s += check_name(c, style) + " & " + (c.passed      ? tr(L_, "passed")
+                                          : c.undecided ? tr(L_, "undecided")
+                                                        : "\\textbf{" + tr(L_, "failed") + "}") + " & " +
+           check_detail(c, style) + "\\\\\n";
     s += "\\bottomrule\\end{longtable}}\n";
     s += "\\textbf{" +
          tr(L_, !checks_->all_passed() ? "checks.some" : checks_->undecided() ? "checks.undecided" : "checks.all") +

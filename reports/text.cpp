@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "reports/checks.h"
 #include "reports/format.h"
 #include "symbolic/plural.h"
 #include "symbolic/printing.h"
@@ -286,8 +287,8 @@ std::string analysis_text(const symbolic::Analysis& a, const numeric::NumericChe
     line(fmt::format("Checked numerically (seed {}{})", checks->seed,
                      vals.empty() ? "" : "; " + list_text(vals, ", ")));
     for (const auto& c : checks->checks)
-      line(fmt::format("  [{}] {}: {}", c.passed ? "ok" : c.undecided ? "undecided" : "FAILED", c.name,
-                       c.detail));
+      line(fmt::format("  [{}] {}: {}", c.passed ? "ok" : c.undecided ? "undecided" : "FAILED", check_name(c),
+                       check_detail(c)));
     if (!checks->all_passed()) line("  THE SYMBOLIC AND NUMERIC RESULTS DISAGREE");
     else if (checks->undecided())
       line(fmt::format("  {} check{} undecided in floating point (no disagreement)", checks->undecided(),

@@ -24,6 +24,7 @@
 #include "numeric/verify.h"
 #include "symbolic/analysis.h"
 #include "symbolic/model_file.h"
+#include "reports/checks.h"
 
 using namespace harmonid;
 
@@ -198,7 +199,7 @@ void compare(const std::vector<std::string>& values) {
   // harmonid's own numeric confirmation of the discrete analysis.
   const numeric::NumericChecks checks = numeric::check_analysis(ad, d.constant_values(), 1);
   for (const auto& c : checks.checks) {
-    INFO(c.name << ": " << c.detail);
+    INFO(c.name << ": " << harmonid::reports::check_detail(c));
     CHECK((c.passed || c.undecided));
   }
 }

@@ -38,6 +38,7 @@
 #include "numeric/evaluator.h"
 #include "symbolic/analysis.h"
 #include "symbolic/model_file.h"
+#include "reports/checks.h"
 
 using namespace harmonid;
 
@@ -362,7 +363,7 @@ void check_identifiable(const Run& r, const std::vector<std::string>& unidentifi
 
 void checks_pass(const Run& r) {
   for (const auto& c : r.checks.checks) {
-    INFO(c.name << ": " << c.detail);
+    INFO(c.name << ": " << harmonid::reports::check_detail(c));
     CHECK(c.passed);
   }
 }
@@ -584,8 +585,8 @@ TEST_CASE("geometry: a regressor that vanishes at the constants' values", "[mode
   for (const auto& c : r.checks.checks)
     if (c.name == "constants on a condition") {
       flagged = true;
-      INFO(c.detail);
-      CHECK_THAT(c.detail, Catch::Contains("rank 1 there"));
+      INFO(harmonid::reports::check_detail(c));
+      CHECK_THAT(harmonid::reports::check_detail(c), Catch::Contains("rank 1 there"));
     }
   CHECK(flagged);
 }

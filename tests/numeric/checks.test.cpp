@@ -4,6 +4,7 @@
 
 #include "fixtures/models.h"
 #include "symbolic/model_file.h"
+#include "reports/checks.h"
 
 using namespace harmonid;
 
@@ -21,7 +22,7 @@ TEST_CASE("checks: the seed, every check passed", "[numeric][checks][seed]") {
   const symbolic::Analysis a = symbolic::analyze(testing::seed_model());
   const auto c = numeric::check_analysis(a, testing::seed_model().constant_values());
   for (const auto& k : c.checks) {
-    INFO(k.name << ": " << k.detail);
+    INFO(k.name << ": " << harmonid::reports::check_detail(k));
     CHECK(k.passed);
     CHECK_FALSE(k.undecided);
   }
@@ -40,7 +41,7 @@ TEST_CASE("checks: 30 copies of the seed channel (300 parameters) agree with the
   REQUIRE(a.gramian.rank == 240);
   const auto c = numeric::check_analysis(a, m.constant_values());
   for (const auto& k : c.checks) {
-    INFO(k.name << ": " << k.detail);
+    INFO(k.name << ": " << harmonid::reports::check_detail(k));
     CHECK(k.passed);
   }
   CHECK(c.all_passed());
@@ -49,18 +50,18 @@ TEST_CASE("checks: 30 copies of the seed channel (300 parameters) agree with the
     INFO(name);
     CHECK(find_check(c, name) != nullptr);
   }
-  CHECK_THAT(find_check(c, "Gramian")->detail, Catch::Contains("rank 240 (exact 240"));
+  CHECK(find_check(c, "Gramian")->figures.rank == 240u);
+  CHECK(find_check(c, "Gramian")->figures.exact == 240u);
+  CHECK_THAT(harmonid::reports::check_detail(*find_check(c, "Gramian")), Catch::Contains("rank 240 (exact 240"));
 }
 
 TEST_CASE("checks: an undecided check is no disagreement", "[numeric][checks]") {
   numeric::NumericChecks c;
-  c.checks.push_back({"generic rank", true, "rank 2"});
-  numeric::Check open{"Gramian", false, "rank 3"};
-  open.undecided = true;
-  c.checks.push_back(open);
+  c.checks.push_back({numeric::CheckKind::generic_rank, "generic rank", true, false, {}});
+  c.checks.push_back({numeric::CheckKind::gramian, "Gramian", false, true, {}});
   CHECK(c.all_passed());
   CHECK(c.undecided() == 1);
-  c.checks.push_back({"null space", false, "1e-3"});
+  c.checks.push_back({numeric::CheckKind::null_space, "null space", false, false, {}});
   CHECK_FALSE(c.all_passed());
 }
 
@@ -81,12 +82,15 @@ TEST_CASE("checks: constants at a special point of the identifiable set, the ran
     REQUIRE(a.identifiability.rank == 2);
     CHECK_FALSE(a.identifiability.identifiable[2]);
     const auto c = numeric::check_analysis(a, m.constant_values());
-    for (const auto& x : c.checks) INFO(x.name << ": " << x.detail);
+    for (const auto& x : c.checks) INFO(x.name << ": " << harmonid::reports::check_detail(x));
     CHECK(c.all_passed());
     const numeric::Check* s = find_check(c, "constants at a special point");
     if (std::string(k) == "1") {
       REQUIRE(s != nullptr);
-      CHECK_THAT(s->detail, Catch::Contains("identifiable as well: p2"));
+      CHECK(s->kind == numeric::CheckKind::special_point);
+      CHECK(s->figures.more == std::vector<std::string>{"p2"});
+      CHECK(s->figures.fewer.empty());
+      CHECK_THAT(harmonid::reports::check_detail(*s), Catch::Contains("identifiable as well: p2"));
       CHECK(c.constants.at("K") > 1.005);  // the other checks ran off the special point
     } else {
       CHECK(s == nullptr);
@@ -105,9 +109,12 @@ TEST_CASE("checks: constants at a special point of a condition's rank", "[numeri
       "special.yaml");
   const symbolic::Analysis a = symbolic::analyze(m);
   const auto c = numeric::check_analysis(a, m.constant_values());
-  for (const auto& x : c.checks) INFO(x.name << ": " << x.detail);
+  for (const auto& x : c.checks) INFO(x.name << ": " << harmonid::reports::check_detail(x));
   CHECK(c.all_passed());
   const numeric::Check* k = find_check(c, "condition cos(A) + 1");
   REQUIRE(k != nullptr);
-  CHECK_THAT(k->detail, Catch::Contains("a special point of them, rank 0"));
+  CHECK(k->kind == numeric::CheckKind::condition_moved);
+  CHECK(k->figures.rank_at_model == 0u);
+  CHECK(k->figures.rank == k->figures.symbolic);
+  CHECK_THAT(harmonid::reports::check_detail(*k), Catch::Contains("a special point of them, rank 0"));
 }

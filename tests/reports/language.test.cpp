@@ -55,28 +55,6 @@ TEST_CASE("small counts in words, in the noun's gender", "[reports][language]") 
   CHECK_THROWS(noun(Lang::En, "no such noun", 1));
 }
 
-TEST_CASE("check figures translated with agreeing nouns", "[reports][language]") {
-  CHECK(check_detail(Lang::Ru, "1 direction, max |M v|/(|M||v|) = 1e-17") ==
-        "1 направление, max |M v|/(|M||v|) = 1e-17");
-  CHECK(check_detail(Lang::Ru, "2 directions, max |M v|/(|M||v|) = 0") == "2 направления, max |M v|/(|M||v|) = 0");
-  CHECK(check_detail(Lang::Ru, "1 combination, max |c.v|/(|c||v|) over numeric null directions = 3e-17") ==
-        "1 комбинация, max |c.v|/(|c||v|) по численным направлениям ядра = 3e-17");
-  CHECK(check_detail(Lang::Ru, "with 1 value instead of 2: rank 1 < 2") == "при 1 значении вместо 2: ранг 1 < 2");
-  // The remarks after a figure are translated apart from it.
-  CHECK(check_detail(Lang::Ru, "the 2x2 witness grid has rank 2 (symbolic 3), condition 1; undecided: within the "
-                               "rounding of the entries (tolerance 7.8e-13, a factor 1000 either way) ranks 2 to 3 "
-                               "are possible") ==
-        "проверочная сетка 2x2 имеет ранг 2 (символьный 3), число обусловленности 1; не решено: в пределах "
-        "округления элементов (допуск 7.8e-13, множитель 1000 в обе стороны) возможны ранги от 2 до 3");
-  CHECK(check_detail(Lang::Ru, "rank 5 where it vanishes (symbolic 5), generic 7; the point is placed by bisection "
-                               "(reported, not compared)") ==
-        "ранг 5 там, где множитель равен нулю (символьный 5), в общем положении 7; точка найдена бисекцией (ранг "
-        "приводится, но не сравнивается)");
-  CHECK(check_detail(Lang::Ru, "SVD rank 8 of 40 random positions (symbolic 8), sigma_min/sigma_max = 0.1") ==
-        "ранг по сингулярному разложению 8 в 40 случайных положениях (символьный 8), sigma_min/sigma_max = 0.1");
-  CHECK(check_detail(Lang::En, "1 direction, max 0") == "1 direction, max 0");
-}
-
 TEST_CASE("numbers with the decimal comma in Russian", "[reports][language]") {
   CHECK(decimal_comma(Lang::Ru, "0.01") == "0{,}01");
   CHECK(decimal_comma(Lang::Ru, "\\{0.00,\\ 120.50\\}") == "\\{0{,}00,\\ 120{,}50\\}");

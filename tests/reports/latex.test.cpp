@@ -215,8 +215,8 @@ TEST_CASE("LaTeX: singular and Russian plural forms in real outputs", "[reports]
   CHECK(ru.find("Идентифицируемая комбинация параметров") != std::string::npos);
   CHECK(ru.find("$t$: не менее двух различных значений") != std::string::npos);
   CHECK(ru.find("слагаемые содержат две линейно независимые функции только угла $t$") != std::string::npos);
-  CHECK(ru.find("1 направление, max") != std::string::npos);
-  CHECK(ru.find("1 комбинация, max") != std::string::npos);
+  CHECK(ru.find("1 направление, наибольшее") != std::string::npos);
+  CHECK(ru.find("1 комбинация, наибольшее") != std::string::npos);
   CHECK(ru.find("при 1 значении вместо 2") != std::string::npos);
   CHECK(en.find("the terms  carry") == std::string::npos);
 }

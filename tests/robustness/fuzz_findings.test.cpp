@@ -7,6 +7,7 @@
 #include "numeric/checks.h"
 #include "symbolic/analysis.h"
 #include "symbolic/model_file.h"
+#include "reports/checks.h"
 
 using namespace harmonid;
 
@@ -25,7 +26,7 @@ numeric::NumericChecks checked(const std::string& text, unsigned seed = 1) {
   const symbolic::Analysis a = symbolic::analyze(m, o);
   numeric::NumericChecks c = numeric::check_analysis(a, m.constant_values(), seed);
   for (const auto& k : c.checks) {
-    INFO(k.name << ": " << k.detail);
+    INFO(k.name << ": " << harmonid::reports::check_detail(k));
     CHECK(k.passed);
   }
   return c;
@@ -52,7 +53,7 @@ TEST_CASE("fuzz finding: the model's constants on a condition", "[robustness][fu
               "  p: [p0, p1]\nmeasurements:\n  y0: '0 + p0 + p0*sin(1*t)*K + p1 + p1*sin(1*t)'\n  y1: '0'\n");
   REQUIRE(!c.checks.empty());
   CHECK(c.checks.front().name == "constants on a condition");
-  CHECK_THAT(c.checks.front().detail, Catch::Contains("make K-1 vanish: rank 1 there") ||
+  CHECK_THAT(harmonid::reports::check_detail(c.checks.front()), Catch::Contains("make K-1 vanish: rank 1 there") ||
                                           Catch::Contains("vanish: rank 1 there"));
   CHECK(c.constants.at("K") != 1.0);
 }

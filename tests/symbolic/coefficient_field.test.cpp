@@ -12,6 +12,7 @@
 #include "symbolic/model_file.h"
 #include "symbolic/printing.h"
 #include "symbolic/random.h"
+#include "reports/checks.h"
 
 using namespace harmonid::symbolic;
 using GiNaC::ex;
@@ -21,7 +22,7 @@ namespace {
 void all_checks_pass(const Analysis& a, const Model& m, unsigned seed = 1) {
   const auto checks = harmonid::numeric::check_analysis(a, m.constant_values(), seed);
   for (const auto& c : checks.checks) {
-    INFO(c.name << ": " << c.detail);
+    INFO(c.name << ": " << harmonid::reports::check_detail(c));
     CHECK(c.passed);
   }
 }
@@ -117,7 +118,7 @@ measurements: {y: 'b + (U_N*sin(theta) - U_L*cos(theta))*cos(t)*s + U_N*cos(thet
   auto values = m.constant_values({{"theta", 55.75 * M_PI / 180}});
   const auto checks = harmonid::numeric::check_analysis(a, values, 1);
   for (const auto& c : checks.checks) {
-    INFO(c.name << ": " << c.detail);
+    INFO(c.name << ": " << harmonid::reports::check_detail(c));
     CHECK(c.passed);
   }
   CHECK(checks.checks.front().name == "constants on a condition");
@@ -222,7 +223,7 @@ measurements: {y: 'a*cos(t) + c*(U_N*cos(T) - U_L*sin(T))*sin(t)'}
   const auto checks = harmonid::numeric::check_analysis(a, m.constant_values(), 1);
   CHECK(checks.checks.front().name == "constants on a condition");
   for (const auto& c : checks.checks) {
-    INFO(c.name << ": " << c.detail);
+    INFO(c.name << ": " << harmonid::reports::check_detail(c));
     CHECK(c.passed);
   }
 }

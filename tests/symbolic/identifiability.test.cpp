@@ -12,6 +12,7 @@
 #include "symbolic/analysis.h"
 #include "symbolic/model_file.h"
 #include "symbolic/printing.h"
+#include "reports/checks.h"
 
 using namespace harmonid::symbolic;
 using GiNaC::ex;
@@ -72,7 +73,7 @@ TEST_CASE("random models: symbolic results hold numerically", "[symbolic][identi
     CHECK(a.gramian.rank == a.identifiability.rank);
     const auto checks = harmonid::numeric::check_analysis(a, m.constant_values(), 1 + trial);
     for (const auto& c : checks.checks) {
-      INFO(c.name << ": " << c.detail);
+      INFO(c.name << ": " << harmonid::reports::check_detail(c));
       CHECK(c.passed);
     }
     // The null space annihilates the regressors at fresh random positions.
@@ -165,7 +166,7 @@ measurements:
   for (unsigned seed = 1; seed <= 6; ++seed) {
     const auto checks = harmonid::numeric::check_analysis(a, m.constant_values(), seed);
     for (const auto& c : checks.checks) {
-      INFO("seed " << seed << ", " << c.name << ": " << c.detail);
+      INFO("seed " << seed << ", " << c.name << ": " << harmonid::reports::check_detail(c));
       CHECK(c.passed);
     }
   }
