@@ -1,9 +1,8 @@
 #include "reports/language.h"
 
+#include <cctype>
 #include <map>
-#include <regex>
 #include <stdexcept>
-#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -674,6 +673,7 @@ const std::map<std::string, Noun>& nouns() {
       {"parameters", {"parameter", "parameters", "параметр", "параметры", "параметры", 'm'}},  // list label
       {"is identifiable", {"is", "are", "идентифицируем", "идентифицируемы", "идентифицируемы", 'm'}},
       {"position", {"position", "positions", "положение", "положения", "положений", 'n'}},
+      {"position.prep", {"position", "positions", "положении", "положениях", "положениях", 'n'}},
       {"position.gen", {"position", "positions", "положения", "положений", "положений", 'n'}},
       {"random position", {"random position", "random positions", "случайное положение",
                            "случайных положения", "случайных положений", 'n'}},
@@ -760,105 +760,76 @@ const std::string& label(Lang lang, const std::string& key, std::size_t items) {
   return form(noun_entry(key), lang, items == 1 ? Plural::One : Plural::Many);
 }
 
-std::string check_name(Lang lang, const std::string& name) {
-  if (lang == Lang::En) return name;
-  static const std::vector<std::pair<std::string, std::string>> prefixes = {
-      {"generic rank", "ранг в общем положении"},
-      {"constants on a condition", "константы на условии"},
-      {"identifiable parameters", "идентифицируемые параметры"},
-      {"null space", "ядро"},
-      {"identifiable combinations", "идентифицируемые комбинации"},
-      {"condition", "условие"},
-      {"invariance", "инвариантность"},
-      {"grid witness", "проверочная сетка"},
-      {"grid minimum", "минимум значений"},
-      {"minimal grid", "минимальная сетка"},
-      {"short grid", "недостаточная сетка"},
-      {"Gramian", "грамиан"},
-      {"linearization", "линеаризация"}};
-  for (const auto& [en, ru] : prefixes)
-    if (name.compare(0, en.size(), en) == 0) return ru + name.substr(en.size());
-  return name;
+namespace {
+
+bool identifier_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '\\';
+}
+bool digit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
+
+// The digits from `at` on: the end of the run.
+std::size_t digits_end(const std::string& s, std::size_t at) {
+  while (at < s.size() && digit(s[at])) ++at;
+  return at;
 }
 
-std::string check_detail(Lang lang, const std::string& detail) {
-  if (lang == Lang::En) return detail;
-  // The remarks that numeric/checks.cpp appends to a figure, translated apart from it.
-  static const std::vector<std::tuple<std::string, std::regex, std::string>> remarks = {
-      {"; undecided: ",
-       std::regex(R"(^within the rounding of the entries \(tolerance (\S+), a factor (\S+) either way\) ranks (\d+) to (\d+) are possible$)"),
-       "; не решено: в пределах округления элементов (допуск $1, множитель $2 в обе стороны) возможны ранги "
-       "от $3 до $4"},
-      {"; the point is placed by ", std::regex(R"(^bisection \(reported, not compared\)$)"),
-       "; точка найдена бисекцией (ранг приводится, но не сравнивается)"},
-  };
-  for (const auto& [mark, re, ru] : remarks) {
-    const std::size_t at = detail.find(mark);
-    if (at == std::string::npos) continue;
-    const std::string rest = detail.substr(at + mark.size());
-    std::smatch m;
-    if (!std::regex_match(rest, m, re)) continue;
-    return check_detail(lang, detail.substr(0, at)) + m.format(ru);
-  }
-  // The figures of numeric/checks.cpp, phrase by phrase; anything else stays as it is. In a
-  // translation, {k:noun} is the form of `noun` that agrees with the number of group k.
-  static const std::vector<std::pair<std::regex, std::string>> phrases = [] {
-    std::vector<std::pair<std::regex, std::string>> v;
-    const auto add = [&v](const char* re, const char* ru) { v.emplace_back(std::regex(re), ru); };
-    add(R"(^SVD rank (\d+) of (\d+) random positions? \(symbolic (\d+)\), (.+)$)",
-        "ранг по сингулярному разложению $1 в $2 {2:random position.prep} (символьный $3), $4");
-    add(R"(^the model's values make (.+) vanish: rank (\d+) there \(random positions\), generic (\d+); the other checks use (.+)$)",
-        "при значениях модели обращается в нуль $1: там ранг $2 (случайные положения), в общем положении $3; "
-        "остальные проверки при $4");
-    add(R"(^numeric and symbolic agree for every parameter$)",
-        "численный и символьный результаты совпадают для всех параметров");
-    add(R"(^they disagree for (.+)$)", "расходятся для $1");
-    add(R"(^(\d+) directions?, max (.+)$)", "$1 {1:direction}, max $2");
-    add(R"(^(\d+) combinations?, max (\S+) over numeric null directions = (.+)$)",
-        "$1 {1:combination}, max $2 по численным направлениям ядра = $3");
-    add(R"(^could not place a numeric point on the condition$)",
-        "не удалось найти численную точку на условии");
-    add(R"(^rank (\d+) where it vanishes \(symbolic (\d+)\), generic (\d+)$)",
-        "ранг $1 там, где множитель равен нулю (символьный $2), в общем положении $3");
-    add(R"(^every parameter of interest identifiable \(rank (\d+)\)$)",
-        "все целевые параметры идентифицируемы (ранг $1)");
-    add(R"(^not identifiable there: (.+)$)", "там не идентифицируемы: $1");
-    add(R"(^the (\S+) witness grid has rank (\d+) \(symbolic (\d+)\), condition (.+)$)",
-        "проверочная сетка $1 имеет ранг $2 (символьный $3), число обусловленности $4");
-    add(R"(^with (\d+) values? instead of (\d+): rank (\d+) < (\d+)$)", "при $1 {1:value.prep} вместо $2: ранг $3 < $4");
-    add(R"(^random (\S+) grids reach rank (\d+) of (\d+) at most \((\d+) grids\)$)",
-        "случайные сетки $1 достигают ранга не более $2 из $3 (проверено сеток: $4)");
-    add(R"(^quadrature vs exact: relative difference (\S+); rank (\d+) \(exact (\d+), frequency separation (\d+)\)$)",
-        "квадратура и точный расчёт: относительное расхождение $1; ранг $2 (точный $3, частотное разделение $4)");
-    return v;
-  }();
-  static const std::regex agree(R"(\{(\d):([^}]+)\})");
-  for (const auto& [re, ru] : phrases) {
-    std::smatch m;
-    if (!std::regex_match(detail, m, re)) continue;
-    std::string t = ru;
-    std::smatch a;
-    while (std::regex_search(t, a, agree)) {
-      const std::string number = m[static_cast<std::size_t>(std::stoi(a[1].str()))].str();
-      t = a.prefix().str() + noun(lang, a[2].str(), std::stoull(number)) + a.suffix().str();
-    }
-    return m.format(t);
-  }
-  return detail;
-}
+}  // namespace
 
 std::string decimal_comma(Lang lang, const std::string& tex) {
   if (lang == Lang::En) return tex;
-  static const std::regex point(R"((^|[^A-Za-z0-9_.\\])(\d+)\.(\d+))");
-  return std::regex_replace(tex, point, "$1$2{,}$3");
+  // A number starts with a digit after no letter, digit, '_', '.' or backslash.
+  std::string out;
+  for (std::size_t i = 0; i < tex.size();) {
+    if (!digit(tex[i]) || (i > 0 && identifier_char(tex[i - 1]))) {
+      out += tex[i++];
+      continue;
+    }
+    const std::size_t e = digits_end(tex, i);
+    out.append(tex, i, e - i);
+    if (e + 1 < tex.size() && tex[e] == '.' && digit(tex[e + 1])) {
+      const std::size_t f = digits_end(tex, e + 1);
+      out += "{,}";
+      out.append(tex, e + 1, f - e - 1);
+      i = f;
+    } else {
+      i = e;
+    }
+  }
+  return out;
 }
 
 std::string numbers_tex(Lang lang, const std::string& tex, bool math) {
   if (lang == Lang::En) return tex;
-  static const std::regex exponent(R"((^|[^A-Za-z0-9_.\\])(\d+(?:\.\d+)?)e\+?(-?)0*(\d+))");
-  const std::string dollar = math ? "" : "$$";  // "$$" is a literal dollar in the format
-  const std::string s = std::regex_replace(tex, exponent, "$1" + dollar + "$2\\cdot 10^{$3$4}" + dollar);
-  return decimal_comma(lang, s);
+  // "1.5e-07" -> "1.5\cdot 10^{-7}", a number as decimal_comma finds them.
+  std::string out;
+  for (std::size_t i = 0; i < tex.size();) {
+    if (!digit(tex[i]) || (i > 0 && identifier_char(tex[i - 1]))) {
+      out += tex[i++];
+      continue;
+    }
+    std::size_t e = digits_end(tex, i);
+    if (e + 1 < tex.size() && tex[e] == '.' && digit(tex[e + 1])) e = digits_end(tex, e + 1);
+    std::size_t x = e;
+    if (x < tex.size() && tex[x] == 'e') {
+      ++x;
+      if (x < tex.size() && tex[x] == '+') ++x;
+      const bool minus = x < tex.size() && tex[x] == '-';
+      if (minus) ++x;
+      const std::size_t end = digits_end(tex, x);
+      if (end > x) {
+        std::size_t first = x;
+        while (first + 1 < end && tex[first] == '0') ++first;  // 07 -> 7, 00 -> 0
+        const std::string dollar = math ? "" : "$";
+        out += dollar + tex.substr(i, e - i) + "\\cdot 10^{" + (minus ? "-" : "") + tex.substr(first, end - first) +
+               "}" + dollar;
+        i = end;
+        continue;
+      }
+    }
+    out.append(tex, i, e - i);
+    i = e;
+  }
+  return decimal_comma(lang, out);
 }
 
 const char* number_separator(Lang lang) { return lang == Lang::En ? ",\\allowbreak\\ " : ";\\allowbreak\\ "; }
