@@ -19,6 +19,7 @@ set(HARMONID_NUMERIC_SOURCES
   report_study.cpp
   simulate.cpp
   truth.cpp
+  worked_calibration.cpp
   verify.cpp
 )
 set(HARMONID_NUMERIC_HEADERS
@@ -38,6 +39,7 @@ set(HARMONID_NUMERIC_HEADERS
   report_study.h
   simulate.h
   truth.h
+  worked_calibration.h
   verify.h
 )
 add_library(harmonid_numeric ${HARMONID_NUMERIC_SOURCES} ${HARMONID_NUMERIC_HEADERS})

@@ -4,6 +4,7 @@
 
 #include "numeric/evaluator.h"
 #include "numeric/fixed_angles.h"
+#include "numeric/truth.h"
 #include "symbolic/errors.h"
 
 namespace harmonid::numeric {
@@ -63,6 +64,14 @@ ReportStudy report_study(const symbolic::Model& model, const symbolic::Analysis&
       if (o.step_deg > 0) throw;
       out.programs_unavailable = e.what();
     }
+  }
+  if (out.study && !o.truth_file.empty() && !out.study->comparison.rows.empty()) {
+    const Truth truth = read_truth_file(o.truth_file, model);
+    const ComparisonRow& largest = out.study->comparison.rows.back();
+    const bool equal = largest.equal.estimable;
+    const Program program = equal ? design_program(out.study->compare_setup, largest.equal)
+                                  : design_program(out.study->criteria.front().setup, out.study->criteria.front().grid);
+    out.worked = worked_calibration(model, a, program, equal, truth, set, o.seed);
   }
   return out;
 }

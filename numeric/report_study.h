@@ -2,7 +2,8 @@
 // at the constants' values, the aliasing rules of equally spaced values, and the optimal
 // programs with their comparative study. The fixed angles the analysis leaves symbolic take
 // the values of numeric/fixed_angles.h. A model whose constants lack values gets none of
-// them; one whose fixed angle has no such value gets the checks only.
+// them; one whose fixed angle has no such value gets the checks only. With a truth file, the
+// worked calibration of numeric/worked_calibration.h on a program of the study.
 #pragma once
 
 #include <map>
@@ -16,6 +17,7 @@
 #include "numeric/claims.h"
 #include "numeric/criteria.h"
 #include "numeric/design.h"
+#include "numeric/worked_calibration.h"
 #include "symbolic/analysis.h"
 #include "symbolic/model.h"
 
@@ -28,6 +30,8 @@ struct ReportStudyOptions {
   int starts = 8;       ///< random starts of the exchange algorithms, 0 to 1000
   unsigned seed = 1;
   bool programs = true;  ///< the optimal programs and the study
+  /// The model's true values (numeric/truth.h) for the worked calibration; empty: none.
+  std::string truth_file;
 };
 
 struct ReportStudy {
@@ -47,6 +51,10 @@ struct ReportStudy {
   /// Why the programs are missing when they were asked for and `fixed` is there (e.g. a
   /// candidate set too large for the chosen step); empty otherwise.
   std::string programs_unavailable;
+  /// The worked calibration, when a truth file was given and the study has a program: the
+  /// study's equally spaced grid of its largest size, or that size's first optimal grid
+  /// when the equally spaced one loses rank; simulated with the seed of the options.
+  std::optional<WorkedCalibration> worked;
 };
 
 /// The report's numeric work on the analysis `a` of `model`, made with the fixed angles'
