@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
 #include <ostream>
 
 #include "cli/common.h"
@@ -29,11 +30,20 @@ void setup_report(CLI::App& app, ReportOptions& o) {
   cmd->add_flag("!--no-programs", o.programs, "Leave out the optimal-programs section");
 }
 
+std::string truth_file_of(const std::string& model_file) {
+  namespace fs = std::filesystem;
+  const fs::path p(model_file);
+  const fs::path truth = p.parent_path() / "truth" / (p.stem().string() + ".yaml");
+  std::error_code ec;
+  return fs::is_regular_file(truth, ec) ? truth.string() : std::string();
+}
+
 int run_report(const ReportOptions& o, std::ostream& out) {
   const reports::Lang lang = reports::parse_lang(o.lang);
   if (!reports::is_report_path(o.output))
     throw InputError(Place{o.output, "", 0, 0}, "the report must be a .pdf or a .tex file");
-  const symbolic::Model model = load_model(o.model);
+  const std::string model_file = resolve_model(o.model);
+  const symbolic::Model model = load_model(model_file);
   symbolic::AnalysisOptions ao;
   ao.fix = parse_assignments(o.fix, "--fix");
   ao.seed = o.seed;
@@ -48,6 +58,7 @@ int run_report(const ReportOptions& o, std::ostream& out) {
   so.starts = o.starts;
   so.seed = o.seed;
   so.programs = o.programs;
+  so.truth_file = truth_file_of(model_file);
   const numeric::ReportStudy study = numeric::report_study(model, a, ao.fix, set, so);
   reports::write_report(o.output, reports::report_latex(a, study, lang, o.explain));
   out << "Wrote " << o.output << "\n";

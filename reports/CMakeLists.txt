@@ -9,6 +9,7 @@ set(HARMONID_REPORTS_SOURCES
   latex.cpp
   latex_math.cpp
   latex_programs.cpp
+  latex_worked.cpp
   latex_source.cpp
   output.cpp
   pdf.cpp
@@ -27,6 +28,7 @@ set(HARMONID_REPORTS_HEADERS
   latex.h
   latex_math.h
   latex_programs.h
+  latex_worked.h
   latex_source.h
   output.h
   pdf.h

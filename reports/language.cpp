@@ -546,6 +546,69 @@ const Table& table() {
       {"spacing.nothing", {"full rank", "полный ранг"}},
       {"spacing.lost", {"rank {}; hidden: {}", "ранг {}; ненаблюдаемы: {}"}},
       {"spacing.jointly", {"only jointly", "только совместно"}},
+      {"s.worked", {"Worked calibration", "Модельный пример калибровки"}},
+      {"worked.intro",
+       {"A calibration simulated on the true values of the model's truth file {0}, every stand "
+        "error among them: the program is {1}, {2}, at {3}: {4}, measured once each, in the "
+        "lexicographic order of {5}, with the model's noise {6}, drawn by harmonid's own generator "
+        "(SplitMix64, Box--Muller) from the seed {7}. The parameters are then estimated from these "
+        "measurements alone, as from measured data.",
+        "Калибровка промоделирована при истинных значениях параметров из файла {0}, в том числе "
+        "при ненулевых погрешностях стенда. Программа~--- {1}, {2}, при {3}: {4}, каждое "
+        "измеряется один раз, в лексикографическом порядке {5}; шум измерений задан моделью, {6}, и "
+        "получен собственным генератором harmonid (SplitMix64, преобразование Бокса--Мюллера) с "
+        "начальным значением {7}. Затем параметры оцениваются только по этим измерениям, как по "
+        "реальным данным."}},
+      {"worked.equal", {"the equally spaced {} grid of the comparative study",
+                        "равномерная сетка {} из сравнительного анализа программ"}},
+      {"worked.optimal", {"the optimal {} grid of the first criterion above (the equally spaced one loses rank)",
+                          "оптимальная сетка {} по первому из критериев выше (равномерная теряет ранг)"}},
+      {"worked.commands", {"The same figures come from the commands", "Те же результаты дают команды"}},
+      {"worked.files",
+       {"with \\texttt{P.csv} the program above (in that order) and \\texttt{T.yaml} the truth file.",
+        "где \\texttt{P.csv}~--- приведённая программа (в том же порядке), \\texttt{T.yaml}~--- файл "
+        "истинных значений."}},
+      {"worked.table",
+       {"The true values, the least-squares estimates with their standard deviations $\\hat\\sigma$ "
+        "(from the residuals) and the error in units of the standard deviation:",
+        "Истинные значения, оценки метода наименьших квадратов с их СКО $\\hat\\sigma$ (по остаткам) "
+        "и ошибки оценок в долях СКО:"}},
+      {"worked.true", {"True value", "Истинное значение"}},
+      {"worked.estimate", {"Estimate", "Оценка"}},
+      {"worked.not_estimated", {"not identifiable here", "не идентифицируем"}},
+      {"worked.fit",
+       {"Rank {0}, {1} degrees of freedom; the noise estimated from the residuals is {2} (the "
+        "model's: {3}). The largest error is {4} standard deviations ({5}); the residuals, in units of "
+        "the model's noise, are in Figure~\\ref{{fig:residuals}}.",
+        "Ранг {0}, число степеней свободы {1}; СКО шума, оценённое по остаткам, равно {2} (в модели "
+        "{3}). Наибольшая ошибка составляет {4} СКО (параметр {5}); остатки в долях СКО шума "
+        "модели показаны на рис.~\\ref{{fig:residuals}}."}},
+      {"worked.figure",
+       {"Residuals of the worked calibration in units of the model's noise, $e_i/\\sigma$, against "
+        "the number $i$ of the position.\\label{{fig:residuals}}",
+        "Остатки модельной калибровки в долях СКО шума модели, $e_i/\\sigma$, в зависимости от "
+        "номера положения $i$.\\label{{fig:residuals}}"}},
+      {"worked.bias_title", {"The bias that the invariance avoids.",
+                             "Смещение, которого позволяет избежать инвариантность."}},
+      {"worked.bias",
+       {"At {0} the regressors of {1} vanish identically (every coefficient of their normal form "
+        "is zero at that value): these parameters are not seen there and may be left out of the "
+        "model. At other values they are seen. The same program at {2}, simulated with the true "
+        "stand errors present and estimated with {3} left out, biases the estimates of the "
+        "parameters of interest as the table shows: $b$ is the exact bias of an estimate for the "
+        "true values, $\\bar e$ the mean error over {4} simulated runs (seed {5}), $\\sigma$ the "
+        "standard deviation of one estimate. At {0} the same omission biases nothing.",
+        "При {0} регрессоры {1} тождественно равны нулю (все коэффициенты их нормальной формы "
+        "при этом значении нулевые): эти параметры здесь не проявляются, и их можно исключить "
+        "из модели. При других значениях они проявляются. Та же программа при {2}, "
+        "промоделированная при истинных погрешностях стенда и обработанная без {3}, даёт "
+        "смещённые оценки целевых параметров (см. таблицу): $b$~--- точное смещение оценки при "
+        "истинных значениях, $\\bar e$~--- средняя ошибка по {4} модельным реализациям "
+        "(начальное значение генератора {5}), $\\sigma$~--- СКО одной оценки. При {0} такое же "
+        "исключение параметров смещения не вносит."}},
+      {"worked.bias_max",
+       {"The largest bias at {0} is {1} standard deviations ({2}); at {3} it is {4}.",
+        "Наибольшее смещение при {0} составляет {1} СКО (параметр {2}), при {3}~--- {4} СКО."}},
       {"explain.identifiability",
        {"\\paragraph{{What identifiability means.}} A parameter is identifiable when no two "
         "different values of it (whatever the other parameters) produce the same measurements. "

@@ -2,6 +2,7 @@
 
 #include "reports/latex.h"
 #include "reports/latex_programs.h"
+#include "reports/latex_worked.h"
 #include "reports/output.h"
 #include "reports/pdf.h"
 #include "symbolic/errors.h"
@@ -29,6 +30,7 @@ std::string report_latex(const symbolic::Analysis& a, const numeric::ReportStudy
     lo.extra.push_back(programs_section(*study.study, lo));
   else if (!study.programs_unavailable.empty())
     lo.extra.push_back(programs_unavailable(study.programs_unavailable, lo));
+  if (study.worked) lo.extra.push_back(worked_section(*a.model, *study.worked, lo));
   return analysis_latex(a, study.checks ? &*study.checks : nullptr, lo);
 }
 

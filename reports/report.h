@@ -11,7 +11,8 @@
 
 namespace harmonid::reports {
 
-/// The report's LaTeX: `a` with the checks, rules and programs of `study`.
+/// The report's LaTeX: `a` with the checks, rules and programs of `study`, and its worked
+/// calibration when it has one.
 std::string report_latex(const symbolic::Analysis& a, const numeric::ReportStudy& study, Lang lang,
                          bool explain);
 

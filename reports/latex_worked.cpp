@@ -1,0 +1,257 @@
+#include "reports/latex_worked.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include "reports/format.h"
+#include "reports/latex_math.h"
+
+namespace harmonid::reports {
+
+namespace {
+
+template <class... Args>
+std::string say(Lang lang, const std::string& key, Args&&... args) {
+  return fmt::format(fmt::runtime(tr(lang, key)), std::forward<Args>(args)...);
+}
+
+// A number as math, to `digits` significant digits: plain decimals from 1e-4 to 1e6, else
+// m \cdot 10^{e}.
+std::string number_math(double x, int digits = 6) {
+  if (!std::isfinite(x)) return "\\mbox{---}";
+  std::string s = fmt::format("{:.{}g}", x, digits);
+  const auto e = s.find('e');
+  if (e == std::string::npos) return s == "-0" ? "0" : s;
+  const int exponent = std::stoi(s.substr(e + 1));
+  std::string mantissa = s.substr(0, e);
+  return (mantissa == "1" ? "" : mantissa + "\\cdot ") + "10^{" + std::to_string(exponent) + "}";
+}
+
+// x with `decimals` digits after the point, never "-0.00".
+std::string fixed_text(double x, int decimals) {
+  if (!std::isfinite(x)) return "\\mbox{---}";
+  std::string s = fmt::format("{:.{}f}", x, std::max(0, decimals));
+  if (s.front() == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
+  return s;
+}
+
+// The decimals that show `std` to two significant digits.
+int decimals_of(double std) {
+  if (!(std > 0) || !std::isfinite(std)) return 4;
+  return std::clamp(1 - static_cast<int>(std::floor(std::log10(std))), 0, 12);
+}
+
+std::string list_text(Lang L, const std::vector<std::string>& v) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (i) s += i + 1 == v.size() ? " " + tr(L, "and") + " " : ", ";
+    s += v[i];
+  }
+  return s;
+}
+
+std::string join(const std::vector<std::string>& v, const std::string& sep) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : sep) + x;
+  return s;
+}
+
+// A file name in typewriter type that may break after a slash or a hyphen.
+std::string breakable_tt(const std::string& name) {
+  std::string s;
+  for (char c : escape_text(name)) {
+    s += c;
+    if (c == '/' || c == '-') s += "\\allowbreak{}";
+  }
+  return "\\texttt{" + s + "}";
+}
+
+class Worked {
+ public:
+  Worked(const symbolic::Model& m, const numeric::WorkedCalibration& w, const LatexOptions& o)
+      : m_(m), w_(w), L_(o.lang), tex_(tex_names(m)) {}
+
+  LatexSection section() const {
+    LatexSection out;
+    out.title = tr(L_, "s.worked");
+    out.body = intro() + table() + residual_plot() + bias() + "\n";
+    return out;
+  }
+
+ private:
+  const symbolic::Model& m_;
+  const numeric::WorkedCalibration& w_;
+  Lang L_;
+  TexNames tex_;
+
+  std::string param(std::size_t q) const { return "$" + tex_.at(m_.parameters[q].name) + "$"; }
+  std::string math(const std::string& tex) const { return "$" + decimal_comma(L_, tex) + "$"; }
+  std::string angle_value(const std::string& name, double deg) const {
+    return "$" + tex_.at(name) + " = " + decimal_comma(L_, degrees_text(deg)) + "^\\circ$";
+  }
+  std::string params(const std::vector<std::size_t>& qs) const {
+    std::vector<std::string> v;
+    for (std::size_t q : qs) v.push_back(param(q));
+    return list_text(L_, v);
+  }
+
+  std::string intro() const {
+    const numeric::Program& p = w_.program;
+    // The grid's values per angle, from its positions.
+    std::vector<std::string> values, counts;
+    for (std::size_t j = 0; j < p.angles.size(); ++j) {
+      std::set<double> vs;
+      for (const auto& r : p.rows) vs.insert(r.angles_deg[j]);
+      std::string t;
+      for (double d : vs) t += (t.empty() ? "" : number_separator(L_)) + decimal_comma(L_, degrees_text(d));
+      values.push_back("$" + tex_.at(p.angles[j]) + " \\in \\{" + t + "\\}$");
+      counts.push_back(std::to_string(vs.size()));
+    }
+    std::string size;
+    for (const auto& c : counts) size += (size.empty() ? "" : "\\times ") + c;
+    size = "$" + size + "$";
+    const std::string program =
+        w_.equally_spaced ? say(L_, "worked.equal", size) : say(L_, "worked.optimal", size);
+    std::vector<std::string> fixed, order, noise;
+    for (const auto& [name, deg] : p.fixed_deg) fixed.push_back(angle_value(name, deg));
+    for (const auto& a : p.angles) order.push_back(tex_.at(a));
+    const numeric::Estimator& e = w_.run.estimator;
+    for (std::size_t c = 0; c < e.noise.size(); ++c)
+      noise.push_back("$\\sigma = " + decimal_comma(L_, number_math(e.noise[c], 4)) + "$" +
+                      (e.noise.size() > 1 ? " (" + escape_text(m_.channels[c].name) + ")" : ""));
+    const std::string truth = "truth/" + std::filesystem::path(w_.truth.file).filename().string();
+    std::string s = say(L_, "worked.intro", breakable_tt(truth), program, list_text(L_, values),
+                        list_text(L_, fixed), count(L_, "position", w_.run.positions), "$(" + join(order, ", ") + ")$",
+                        list_text(L_, noise), w_.seed) +
+                    "\n\n";
+    s += tr(L_, "worked.commands") + "\n\\begin{flushleft}\\small\\ttfamily\n";
+    const std::string model = escape_text(m_.name);
+    // "-{}-": two hyphens, not the dash the fonts' ligature makes of them.
+    s += "harmonid simulate " + model + " -{}-program P.csv -{}-truth T.yaml\\\\\n";
+    s += "\\hspace*{2em}-{}-trials 1 -{}-seed " + std::to_string(w_.seed) + " -{}-write-data D.csv\\\\\n";
+    s += "harmonid estimate " + model + " -{}-program-data D.csv\n\\end{flushleft}\n";
+    s += tr(L_, "worked.files") + "\n\n";
+    return s;
+  }
+
+  std::string table() const {
+    const numeric::Estimate& est = w_.estimate;
+    std::string s = tr(L_, "worked.table") + "\n\\begin{center}\\small\\begin{tabular}{lrrr}\\toprule\n";
+    s += tr(L_, "parameter") + " & " + tr(L_, "worked.true") + " & " + tr(L_, "worked.estimate") +
+         " & $(\\hat x - x)/\\hat\\sigma$\\\\\\midrule\n";
+    double worst = -1;
+    std::size_t worst_q = 0;
+    for (std::size_t q = 0; q < m_.parameters.size(); ++q) {
+      const auto& pe = est.parameters[q];
+      const double truth = w_.truth.values[q];
+      s += param(q) + " & " + math(number_math(truth)) + " & ";
+      if (std::isnan(pe.value)) {
+        s += "\\multicolumn{2}{r}{" + tr(L_, "worked.not_estimated") + "}\\\\\n";
+        continue;
+      }
+      const int d = decimals_of(pe.std);
+      const double z = (pe.value - truth) / pe.std;
+      s += math(fixed_text(pe.value, d) + " \\pm " + fixed_text(pe.std, d)) + " & " + math(fixed_text(z, 2)) + "\\\\\n";
+      if (std::isfinite(z) && std::fabs(z) > worst) {
+        worst = std::fabs(z);
+        worst_q = q;
+      }
+    }
+    s += "\\bottomrule\\end{tabular}\\end{center}\n";
+    std::string sigma, model_sigma;
+    for (std::size_t c = 0; c < est.channel_sigma.size(); ++c) {
+      sigma += (sigma.empty() ? "" : "; ") + math(number_math(est.channel_sigma[c], 3));
+      model_sigma += (model_sigma.empty() ? "" : "; ") + math(number_math(est.estimator.noise[c], 4));
+    }
+    s += say(L_, "worked.fit", est.estimator.reduced.rank, est.dof, sigma, model_sigma,
+             worst >= 0 ? math(fixed_text(worst, 2)) : std::string("---"), worst >= 0 ? param(worst_q) : std::string()) +
+         "\n";
+    return s;
+  }
+
+  std::string residual_plot() const {
+    const numeric::Estimate& est = w_.estimate;
+    const std::size_t nc = est.estimator.noise.size();
+    double top = 3;
+    for (const auto& r : est.residuals)
+      for (std::size_t c = 0; c < nc; ++c) top = std::max(top, std::ceil(std::fabs(r.residuals[c] / est.estimator.noise[c])));
+    const std::size_t n = est.residuals.size();
+    std::string s = "\\begin{figure}[htbp]\\centering\n\\begin{tikzpicture}\n\\begin{axis}[width=0.8\\linewidth, "
+                    "height=0.3\\linewidth, xmin=0.5, xmax=" + fmt::format("{}", n + 0.5) +
+                    fmt::format(", ymin={0}, ymax={1}", -top, top) +
+                    ", xlabel={$i$}, ylabel={$e_i/\\sigma$}, scaled y ticks=false, scaled x ticks=false, ymajorgrids, "
+                    "tick label style={font=\\scriptsize}, label style={font=\\small}" +
+                    (L_ == Lang::Ru ? std::string(", /pgf/number format/use comma") : std::string()) +
+                    (nc > 1 ? ", legend style={font=\\scriptsize}, legend pos=outer north east" : "") + "]\n";
+    static const char* styles[] = {"blue, mark=*", "red, mark=square*", "black!60, mark=triangle*", "teal, mark=diamond*"};
+    for (std::size_t c = 0; c < nc; ++c) {
+      std::string coords;
+      for (std::size_t i = 0; i < n; ++i)
+        coords += fmt::format("({},{:.4f})", i + 1, est.residuals[i].residuals[c] / est.estimator.noise[c]);
+      s += "\\addplot[ycomb, thick, mark size=1.6pt, " + std::string(styles[c % 4]) + "] coordinates {" + coords + "};\n";
+      if (nc > 1) s += "\\addlegendentry{$" + tex_channel(c) + "$}\n";
+    }
+    s += "\\end{axis}\n\\end{tikzpicture}\n\\caption{" + say(L_, "worked.figure") + "}\n\\end{figure}\n";
+    return s;
+  }
+
+  std::string tex_channel(std::size_t c) const { return "\\mathrm{" + escape_text(m_.channels[c].name) + "}"; }
+
+  std::string bias() const {
+    if (!w_.bias) return "";
+    const numeric::InvarianceBias& b = *w_.bias;
+    const std::string& name = m_.angles[b.angle].name;
+    const std::string at_v = angle_value(name, b.invariance_deg), at_w = angle_value(name, b.off.angle_deg);
+    std::string s = "\n\\paragraph{" + tr(L_, "worked.bias_title") + "} " +
+                    say(L_, "worked.bias", at_v, params(b.vanishing), at_w, params(b.omitted), numeric::kBiasTrials,
+                        w_.seed) +
+                    "\n";
+    s += "\\begin{center}\\small\\begin{tabular}{lrrrrrrr}\\toprule\n & \\multicolumn{4}{c}{" + at_w +
+         "} & \\multicolumn{3}{c}{" + at_v + "}\\\\\\cmidrule(lr){2-5}\\cmidrule(lr){6-8}\n" + tr(L_, "parameter") +
+         " & $\\sigma$ & $b$ & $\\bar e$ & $b/\\sigma$ & $\\sigma$ & $b$ & $b/\\sigma$\\\\\\midrule\n";
+    double worst_w = -1, worst_v = 0;
+    std::size_t worst_q = 0;
+    for (std::size_t q = 0; q < m_.parameters.size(); ++q) {
+      if (!m_.parameters[q].interest) continue;
+      s += param(q);
+      for (const numeric::BiasRun* r : {&b.off, &b.at}) {
+        const auto& ps = r->simulation.parameters[q];
+        const bool off = r == &b.off;
+        if (!ps.stats) {
+          s += off ? " & \\multicolumn{4}{c}{---}" : " & \\multicolumn{3}{c}{---}";
+          continue;
+        }
+        const auto& st = *ps.stats;
+        const int d = decimals_of(st.predicted_std) + 1;
+        const double ratio = st.program_bias / st.predicted_std;
+        s += " & " + math(fixed_text(st.predicted_std, d)) + " & " + math(fixed_text(st.program_bias, d));
+        if (off) s += " & " + math(fixed_text(st.mean_error, d));
+        s += " & " + math(fixed_text(ratio, 2));
+        if (off && std::fabs(ratio) > worst_w) {
+          worst_w = std::fabs(ratio);
+          worst_q = q;
+        }
+        if (!off) worst_v = std::max(worst_v, std::fabs(ratio));
+      }
+      s += "\\\\\n";
+    }
+    s += "\\bottomrule\\end{tabular}\\end{center}\n";
+    if (worst_w >= 0)
+      s += say(L_, "worked.bias_max", at_w, math(fixed_text(worst_w, 2)), param(worst_q), at_v, math(fixed_text(worst_v, 2))) +
+           "\n";
+    return s;
+  }
+};
+
+}  // namespace
+
+LatexSection worked_section(const symbolic::Model& model, const numeric::WorkedCalibration& w,
+                            const LatexOptions& options) {
+  return Worked(model, w, options).section();
+}
+
+}  // namespace harmonid::reports

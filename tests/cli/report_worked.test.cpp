@@ -1,0 +1,198 @@
+// The report's teaching material: the worked calibration of a model with a truth file, as
+// the commands simulate and estimate compute it, and the appendix of exercises.
+#include <catch2/catch.hpp>
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "cli/common.h"
+#include "cli/report.h"
+#include "fixtures/command.h"
+#include "numeric/program.h"
+#include "numeric/report_study.h"
+#include "symbolic/analysis.h"
+
+using namespace harmonid;
+using nlohmann::json;
+
+namespace {
+
+using harmonid::testing::quoted;
+using harmonid::testing::read_file;
+using harmonid::testing::run_harmonid;
+using harmonid::testing::TempDir;
+
+const std::string kModels = HARMONID_TEST_MODELS;
+const std::string kTruth = kModels + "/truth/dtg-horizontal-stand.yaml";
+
+bool has(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
+
+cli::ReportOptions seed_options(const TempDir& dir, const std::string& name) {
+  cli::ReportOptions o;
+  o.model = "dtg-horizontal-stand";
+  o.output = dir.file(name);
+  o.step = 10;  // a coarse candidate grid keeps the test short
+  o.starts = 1;
+  return o;
+}
+
+// The report's numeric work with the options of seed_options, for the figures to compare.
+struct SeedStudy {
+  symbolic::Model model = cli::load_model("dtg-horizontal-stand");
+  symbolic::Analysis analysis = symbolic::analyze(model);
+  numeric::ReportStudy study;
+  SeedStudy() {
+    numeric::ReportStudyOptions so;
+    so.step_deg = 10;
+    so.starts = 1;
+    so.truth_file = cli::truth_file_of(cli::resolve_model("dtg-horizontal-stand"));
+    study = numeric::report_study(model, analysis, {}, {}, so);
+  }
+};
+
+// As the report writes a figure: `decimals` after the point, never "-0.00", in math.
+std::string fixed(double x, int decimals) {
+  std::string s = fmt::format("{:.{}f}", x, decimals);
+  if (s.front() == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
+  return s;
+}
+int decimals_of(double std) { return 1 - static_cast<int>(std::floor(std::log10(std))); }
+
+const json& find(const json& list, const std::string& name) {
+  for (const auto& p : list)
+    if (p["name"] == name) return p;
+  FAIL("no " << name);
+  static json none;
+  return none;
+}
+
+}  // namespace
+
+TEST_CASE("report: the seed's worked calibration is what simulate and estimate give", "[cli][report][worked]") {
+  TempDir dir;
+  const cli::ReportOptions o = seed_options(dir, "seed.tex");
+  std::ostringstream out;
+  REQUIRE(cli::run_report(o, out) == cli::kOk);
+  const std::string tex = read_file(o.output);
+  REQUIRE(has(tex, "\\section{Worked calibration}"));
+  CHECK(tex.find("\\section{Optimal programs}") < tex.find("\\section{Worked calibration}"));
+  CHECK(has(tex, "the equally spaced $3\\times 6$ grid of the comparative study"));
+  CHECK(has(tex, "from the seed 1."));
+  CHECK(has(tex, "\\label{fig:residuals}"));
+  CHECK(has(tex, "scaled y ticks=false"));
+
+  const SeedStudy seed;
+  REQUIRE(seed.study.worked);
+  const numeric::WorkedCalibration& w = *seed.study.worked;
+  // The program is the shipped 3 x 6 grid, at the invariance value A = 90 deg.
+  std::set<std::vector<double>> grid, shipped;
+  for (const auto& r : w.program.rows) grid.insert(r.angles_deg);
+  for (const auto& r : numeric::read_program_csv(kModels + "/programs/dtg-3x6.csv", seed.model).rows)
+    shipped.insert(r.angles_deg);
+  CHECK(grid == shipped);
+  CHECK(w.program.fixed_deg.at("A") == 90);
+
+  // One trial of simulate, written as data, then estimate: the report's table holds its figures.
+  const std::string program = dir.write("P.csv", numeric::program_csv(w.program));
+  const std::string data = dir.file("D.csv");
+  const auto sim = run_harmonid("simulate dtg-horizontal-stand --program " + quoted(program) + " --truth " +
+                                quoted(kTruth) + " --trials 1 --seed 1 --write-data " + quoted(data));
+  REQUIRE(sim.status == 0);
+  const auto est = run_harmonid("estimate dtg-horizontal-stand --program-data " + quoted(data) + " --json -");
+  REQUIRE(est.status == 0);
+  const json e = json::parse(est.out);
+  std::size_t estimated = 0;
+  for (const auto& p : e["parameters"]) {
+    if (p["estimate"].is_null()) continue;
+    ++estimated;
+    const double value = p["estimate"], std = p["std"];
+    const int d = decimals_of(std);
+    INFO(p["name"]);
+    CHECK(has(tex, "$" + fixed(value, d) + " \\pm " + fixed(std, d) + "$"));
+    const double truth = w.truth.values[*seed.model.find_parameter(p["name"])];
+    CHECK(has(tex, "$" + fixed((value - truth) / std, 2) + "$"));
+  }
+  CHECK(estimated == 8);  // er3 and gP are not identifiable at A = 90 deg
+  CHECK(has(tex, fmt::format("Rank 8, {} degrees of freedom", e["dof"].get<int>())));
+
+  // The bias the invariance avoids: er3 and gP vanish at A = 90 deg; omitted at A = 60 deg
+  // they bias w0 and wY by more than their standard deviation, at A = 90 deg by nothing.
+  REQUIRE(w.bias);
+  const numeric::InvarianceBias& b = *w.bias;
+  CHECK(b.invariance_deg == 90);
+  CHECK(b.off.angle_deg == 60);
+  std::vector<std::string> omitted;
+  for (std::size_t q : b.omitted) omitted.push_back(seed.model.parameters[q].name);
+  CHECK(omitted == std::vector<std::string>{"er3", "gP"});
+  CHECK(has(tex, "the regressors of $\\varepsilon_{r3}$ and $\\gamma_P$ vanish identically"));
+  numeric::Program at60 = w.program;
+  at60.fixed_deg["A"] = 60;
+  const std::string program60 = dir.write("P60.csv", numeric::program_csv(at60));
+  const auto s60 = run_harmonid("simulate dtg-horizontal-stand --program " + quoted(program60) + " --truth " +
+                                quoted(kTruth) + " --omit er3,gP --trials 1000 --seed 1 --json -");
+  REQUIRE(s60.status == 0);
+  const json j60 = json::parse(s60.out);
+  std::size_t biased = 0;
+  for (const auto& p : j60["parameters"]) {
+    if (!p["interest"].get<bool>()) continue;
+    const std::size_t q = *seed.model.find_parameter(p["name"]);
+    const auto& mine = *b.off.simulation.parameters[q].stats;
+    const double bias = p["program_bias"], std = p["predicted_std"], mean_error = p["mean_error"];
+    INFO(p["name"]);
+    CHECK(mine.program_bias == Approx(bias).margin(1e-15));
+    CHECK(mine.mean_error == Approx(mean_error).margin(1e-15));
+    const int d = decimals_of(std) + 1;
+    CHECK(has(tex, "$" + fixed(mean_error, d) + "$"));
+    CHECK(has(tex, "$" + fixed(bias / std, 2) + "$"));
+    if (std::fabs(bias / std) > 1) ++biased;
+    const auto& at90 = *b.at.simulation.parameters[q].stats;
+    CHECK(std::fabs(at90.program_bias / at90.predicted_std) < 1);
+    CHECK(std::fabs(at90.mean_error / at90.predicted_std) < 1);
+  }
+  CHECK(biased == 2);  // w0 and wY
+  CHECK(has(tex, "; at $A = 90^\\circ$ it is $0.00$."));
+
+  // Russian: the same section, with the decimal comma.
+  cli::ReportOptions ru = o;
+  ru.lang = "ru";
+  ru.output = dir.file("ru.tex");
+  REQUIRE(cli::run_report(ru, out) == cli::kOk);
+  const std::string rtex = read_file(ru.output);
+  CHECK(has(rtex, "\\section{Модельный пример калибровки}"));
+  CHECK(has(rtex, "равномерная сетка $3\\times 6$ из сравнительного анализа программ"));
+  CHECK(has(rtex, "/pgf/number format/use comma"));
+  const auto& w0 = find(e["parameters"], "w0");
+  const int d = decimals_of(w0["std"]);
+  std::string w0_ru;
+  for (char c : fixed(w0["estimate"], d) + " \\pm " + fixed(w0["std"], d)) w0_ru += c == '.' ? std::string("{,}") : std::string(1, c);
+  CHECK(has(rtex, "$" + w0_ru + "$"));
+  CHECK(has(rtex, "Смещение, которого позволяет избежать инвариантность."));
+
+  // Without the programs there is no program to simulate: no section, no error.
+  cli::ReportOptions none = o;
+  none.programs = false;
+  none.output = dir.file("none.tex");
+  REQUIRE(cli::run_report(none, out) == cli::kOk);
+  CHECK_FALSE(has(read_file(none.output), "Worked calibration"));
+}
+
+TEST_CASE("report: a model without a truth file has no worked calibration", "[cli][report][worked]") {
+  TempDir dir;
+  CHECK(cli::truth_file_of(cli::resolve_model("accelerometer-triad-six-position")).empty());
+  CHECK_FALSE(cli::truth_file_of(cli::resolve_model("dtg-horizontal-stand")).empty());
+  cli::ReportOptions o;
+  o.model = "accelerometer-triad-six-position";
+  o.output = dir.file("acc.tex");
+  o.step = 10;
+  o.starts = 1;
+  std::ostringstream out;
+  REQUIRE(cli::run_report(o, out) == cli::kOk);
+  const std::string tex = read_file(o.output);
+  CHECK(has(tex, "\\section{Optimal programs}"));
+  CHECK_FALSE(has(tex, "Worked calibration"));
+}
