@@ -28,6 +28,7 @@ void setup_report(CLI::App& app, ReportOptions& o) {
   cmd->add_option("--step", o.step, "Angular step of the candidate positions, degrees (default 2, coarser when the candidates would be too many)");
   cmd->add_option("--starts", o.starts, "Random starts of the exchange algorithms (default 8)");
   cmd->add_flag("!--no-programs", o.programs, "Leave out the optimal-programs section");
+  cmd->add_flag("--exercises", o.exercises, "Add an appendix of exercises with their answers");
 }
 
 std::string truth_file_of(const std::string& model_file) {
@@ -60,7 +61,7 @@ int run_report(const ReportOptions& o, std::ostream& out) {
   so.programs = o.programs;
   so.truth_file = truth_file_of(model_file);
   const numeric::ReportStudy study = numeric::report_study(model, a, ao.fix, set, so);
-  reports::write_report(o.output, reports::report_latex(a, study, lang, o.explain));
+  reports::write_report(o.output, reports::report_latex(a, study, lang, o.explain, o.exercises));
   out << "Wrote " << o.output << "\n";
   return study.checks && !study.checks->all_passed() ? kInternal : kOk;
 }

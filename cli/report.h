@@ -1,4 +1,5 @@
-// harmonid report MODEL [--fix ...] [--set ...] [--lang en|ru] [--explain] -o REPORT.pdf|REPORT.tex
+// harmonid report MODEL [--fix ...] [--set ...] [--lang en|ru] [--explain] [--exercises]
+//                 -o REPORT.pdf|REPORT.tex
 //
 // The derivation report: the whole chain from the measurement model to the conclusions,
 // typeset, every conclusion checked numerically.
@@ -31,6 +32,8 @@ struct ReportOptions {
   double step = 0;
   int starts = 8;
   bool programs = true;
+  /// The appendix of exercises with their answers, computed from the model.
+  bool exercises = false;
 };
 
 /// The truth file of a model file for the report's worked calibration: truth/NAME.yaml

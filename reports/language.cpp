@@ -609,6 +609,46 @@ const Table& table() {
       {"worked.bias_max",
        {"The largest bias at {0} is {1} standard deviations ({2}); at {3} it is {4}.",
         "Наибольшее смещение при {0} составляет {1} СКО (параметр {2}), при {3}~--- {4} СКО."}},
+      {"s.exercises", {"Exercises", "Упражнения"}},
+      {"ex.intro",
+       {"The answers are computed by harmonid from the model, as are the results of the sections above.",
+        "Ответы вычислены программой harmonid по модели, как и результаты предыдущих разделов."}},
+      {"ex.answers", {"Answers", "Ответы"}},
+      {"ex.invariance.q",
+       {"Find the values of the fixed angle ${}$ at which every parameter of interest is identifiable.",
+        "Найдите значения фиксированного угла ${}$, при которых идентифицируемы все целевые параметры."}},
+      {"ex.invariance.q2",
+       {"What becomes of the regressors there?", "Что происходит при этом с регрессорами?"}},
+      {"ex.invariance.a", {"${} = {}$.", "${} = {}$."}},
+      {"ex.invariance.vanish",
+       {"At ${0} = {1}^\\circ$ the regressors of {2} vanish identically, so the parameters of "
+        "interest no longer share their directions.",
+        "При ${0} = {1}^\\circ$ регрессоры {2} тождественно равны нулю, и целевые параметры больше "
+        "с ними не смешиваются."}},
+      {"ex.spacing.q",
+       {"Show that {0} of ${1}$ from $0^\\circ$, ${1} \\in \\{{{2}\\}}$, whatever the other angles, "
+        "do not determine every identifiable parameter, although the proved minimum number of "
+        "values of ${1}$ is {3}. Which direction is hidden?",
+        "Покажите, что {0} угла ${1}$ от $0^\\circ$, ${1} \\in \\{{{2}\\}}$, при любых значениях "
+        "остальных углов не определяют всех идентифицируемых параметров, хотя доказанное "
+        "минимальное число значений ${1}$ равно {3}. Какое направление ненаблюдаемо?"}},
+      {"ex.spacing.a",
+       {"On these values {0}: the rank falls from {2} to {1}, and {3} is hidden.",
+        "На этих значениях {0}: ранг снижается с {2} до {1}, ненаблюдаемо направление {3}."}},
+      {"ex.constants.q", {"Compute {} for {}.", "Вычислите {} при {}."}},
+      {"ex.constants.a", {"{}.", "{}."}},
+      {"ex.minimum.q",
+       {"How many distinct values of each program angle does a grid program need at least to "
+        "determine every identifiable parameter?",
+        "Какое наименьшее число различных значений каждого угла программы необходимо сеточной "
+        "программе, чтобы определить все идентифицируемые параметры?"}},
+      {"ex.minimum.item", {"${}$: {}", "${}$~--- {}"}},
+      {"ex.minimum.a",
+       {"{}. Each minimum is proved (with one value fewer the rank falls short whatever the "
+        "values, and the section on sufficient conditions gives values that reach it).",
+        "{}. Каждый минимум доказан (при меньшем числе значений ранг недостаточен при любых "
+        "значениях, а значения, при которых он достигается, приведены в разделе о достаточных "
+        "условиях)."}},
       {"explain.identifiability",
        {"\\paragraph{{What identifiability means.}} A parameter is identifiable when no two "
         "different values of it (whatever the other parameters) produce the same measurements. "

@@ -82,6 +82,8 @@ class Writer {
     for (const auto& e : o_.extra) s += "\\section{" + e.title + "}\n" + e.body + "\n";
     if (o_.claims) s += claims_latex(m_, *o_.claims, L_);
     s += checks_section();
+    if (!o_.appendix.empty()) s += "\\appendix\n";
+    for (const auto& e : o_.appendix) s += "\\section{" + e.title + "}\n" + e.body + "\n";
     s += "\\end{document}\n";
     return s;
   }

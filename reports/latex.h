@@ -28,6 +28,8 @@ struct LatexOptions {
   Lang lang = Lang::En;
   bool explain = false;  ///< teaching text between the steps
   std::vector<LatexSection> extra;
+  /// Appendices, after the numeric verification (e.g. the exercises).
+  std::vector<LatexSection> appendix;
   /// The aliasing rules of equally spaced values for the grid section
   /// (numeric::equal_spacing_rules), computed with the fixed angles at `spacing_fixed_deg`.
   const std::vector<numeric::EqualSpacingRule>* spacing = nullptr;

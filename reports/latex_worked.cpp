@@ -7,8 +7,12 @@
 #include <filesystem>
 #include <set>
 
+#include "numeric/aliasing.h"
 #include "reports/format.h"
 #include "reports/latex_math.h"
+#include "reports/latex_source.h"
+#include "symbolic/errors.h"
+#include "symbolic/harmonics.h"
 
 namespace harmonid::reports {
 
@@ -247,7 +251,172 @@ class Worked {
   }
 };
 
+// The exercises whose answers the analysis gives for the model.
+class Exercises {
+ public:
+  Exercises(const symbolic::Analysis& a, const numeric::ReportStudy& st, const LatexOptions& o)
+      : a_(a), st_(st), m_(*a.model), L_(o.lang), tex_(tex_names(m_)) {
+    src_.symbols = tex_;
+    for (const auto& g : m_.groups) src_.vectors.insert(g.name);
+    for (const auto& d : m_.definitions) (d.value.is_scalar() ? src_.scalars : src_.matrices).insert(d.name);
+  }
+
+  std::optional<LatexSection> section() const {
+    std::vector<std::pair<std::string, std::string>> items;  // question, answer
+    invariance(items);
+    spacing(items);
+    constants(items);
+    minimum(items);
+    if (items.empty()) return std::nullopt;
+    LatexSection out;
+    out.title = tr(L_, "s.exercises");
+    std::string& b = out.body;
+    b += tr(L_, "ex.intro") + "\n\\begin{enumerate}\n";
+    for (const auto& [q, ans] : items) b += "\\item " + q + "\n";
+    b += "\\end{enumerate}\n\\subsection*{" + tr(L_, "ex.answers") + "}\n\\begin{enumerate}\n";
+    for (const auto& [q, ans] : items) b += "\\item " + ans + "\n";
+    b += "\\end{enumerate}\n";
+    return out;
+  }
+
+ private:
+  const symbolic::Analysis& a_;
+  const numeric::ReportStudy& st_;
+  const symbolic::Model& m_;
+  Lang L_;
+  TexNames tex_;
+  SourceNames src_;
+
+  std::string param(std::size_t q) const { return "$" + tex_.at(m_.parameters[q].name) + "$"; }
+  std::string angle(std::size_t j) const { return tex_.at(m_.angles[j].name); }
+  std::string degrees(double d) const { return decimal_comma(L_, degrees_text(d)); }
+
+  void invariance(std::vector<std::pair<std::string, std::string>>& items) const {
+    for (const auto& inv : a_.invariance) {
+      if (inv.generic || inv.values.empty()) continue;
+      std::string vals;
+      for (const auto& v : inv.values) vals += (vals.empty() ? "" : number_separator(L_)) + degrees(v.degrees) + "^\\circ";
+      std::string q = say(L_, "ex.invariance.q", angle(inv.angle));
+      std::string ans = say(L_, "ex.invariance.a", angle(inv.angle), vals);
+      // What vanishes there, from the analysis the report made at the first value.
+      if (st_.fixed) {
+        const auto it = st_.fixed->problem.fixed.find(inv.angle);
+        if (it != st_.fixed->problem.fixed.end() &&
+            std::fabs(numeric::reduce_degrees(it->second.degrees) - numeric::reduce_degrees(inv.values.front().degrees)) < 1e-9) {
+          const auto vanishing = numeric::vanishing_parameters(*st_.fixed);
+          if (!vanishing.empty()) {
+            std::vector<std::string> ps;
+            for (std::size_t p : vanishing) ps.push_back(param(p));
+            q += " " + tr(L_, "ex.invariance.q2");
+            ans += " " + say(L_, "ex.invariance.vanish", angle(inv.angle), degrees(inv.values.front().degrees), list_text(L_, ps));
+          }
+        }
+      }
+      items.emplace_back(q, ans);
+    }
+  }
+
+  std::string direction(const numeric::Direction& d) const {
+    std::string s;
+    for (const auto& [q, c] : d.terms) {
+      const double r = std::round(c);
+      const std::string t = std::fabs(c - r) <= 1e-9 * std::max(1.0, std::fabs(c)) ? fmt::format("{:g}", r) : fmt::format("{:.4g}", c);
+      const std::string x = tex_.at(m_.parameters[q].name);
+      append_term(s, t == "1" ? x : t == "-1" ? "-" + x : t + "\\," + x);
+    }
+    return "$" + decimal_comma(L_, s) + "$";
+  }
+
+  std::string relation(const numeric::HarmonicRelation& r, std::size_t j) const {
+    const GiNaC::ex t = m_.angles[j].symbol;
+    std::string rhs;
+    for (const auto& [h, c] : r.equals) {
+      const double rr = std::round(c);
+      const std::string k = std::fabs(c - rr) <= 1e-9 * std::max(1.0, std::fabs(c)) ? fmt::format("{:g}", rr) : fmt::format("{:.4g}", c);
+      const std::string f = latex_math(symbolic::basis_function(h, t), tex_);
+      append_term(rhs, k == "1" ? f : k == "-1" ? "-" + f : k + "\\," + f);
+    }
+    return "$" + latex_math(symbolic::basis_function(r.harmonic, t), tex_) + " = " + (rhs.empty() ? "0" : decimal_comma(L_, rhs)) + "$";
+  }
+
+  void spacing(std::vector<std::pair<std::string, std::string>>& items) const {
+    if (!st_.spacing || !st_.fixed) return;
+    for (const auto& r : *st_.spacing) {
+      if (r.full_rank || r.offset_deg != 0) continue;
+      const auto& aa = r.aliasing;
+      std::vector<numeric::Direction> hidden;
+      for (const auto& hr : aa.relations) hidden.insert(hidden.end(), hr.hidden.begin(), hr.hidden.end());
+      hidden.insert(hidden.end(), aa.hidden_together.begin(), aa.hidden_together.end());
+      if (hidden.empty() || aa.relations.empty()) continue;
+      std::string values;
+      for (double v : aa.values_deg) values += (values.empty() ? "" : number_separator(L_)) + degrees(v);
+      int minimum = 1;
+      for (const auto& mv : a_.grid.per_angle)
+        if (mv.angle == aa.angle) minimum = mv.lower_bound;
+      std::vector<std::string> rels, dirs;
+      for (const auto& hr : aa.relations) rels.push_back(relation(hr, aa.angle));
+      for (const auto& d : hidden) dirs.push_back(direction(d));
+      items.emplace_back(
+          say(L_, "ex.spacing.q", count(L_, "equally spaced value", r.count, true), angle(aa.angle), values, minimum),
+          say(L_, "ex.spacing.a", list_text(L_, rels), aa.rank, st_.fixed->identifiability.rank, list_text(L_, dirs)));
+      return;  // one is enough
+    }
+  }
+
+  void constants(std::vector<std::pair<std::string, std::string>>& items) const {
+    std::map<std::string, double> values;
+    try {
+      values = m_.constant_values(st_.set);
+    } catch (const InputError&) {
+      return;
+    }
+    std::vector<std::string> asked, given, answers;
+    std::set<std::string> givens;
+    for (const auto& c : m_.constants) {
+      if (c.value_text.empty() || st_.set.count(c.name)) continue;
+      bool derived = false;
+      for (const auto& k : m_.constants)
+        if (k.name != c.name && c.value.has(k.symbol)) {
+          derived = true;
+          givens.insert(k.name);
+        }
+      if (!derived) continue;
+      const std::string& unit = L_ == Lang::Ru && !c.unit_ru.empty() ? c.unit_ru : c.unit;
+      asked.push_back("$" + tex_.at(c.name) + " = " + decimal_comma(L_, latex_source(c.value_text, src_)) + "$");
+      answers.push_back("$" + tex_.at(c.name) + " = " + decimal_comma(L_, number_math(values.at(c.name), 6)) + "$" +
+                        (unit.empty() ? "" : "~" + escape_text(unit)));
+    }
+    if (asked.empty()) return;
+    for (const auto& c : m_.constants) {
+      if (!givens.count(c.name)) continue;
+      bool derived = false;
+      for (const auto& k : m_.constants) derived = derived || (k.name != c.name && c.value.has(k.symbol));
+      if (derived) continue;  // asked for itself
+      const std::string& unit = L_ == Lang::Ru && !c.unit_ru.empty() ? c.unit_ru : c.unit;
+      const std::string v = st_.set.count(c.name) ? number_math(st_.set.at(c.name), 8) : latex_source(c.value_text, src_);
+      given.push_back("$" + tex_.at(c.name) + " = " + decimal_comma(L_, v) + "$" + (unit.empty() ? "" : "~" + escape_text(unit)));
+    }
+    items.emplace_back(say(L_, "ex.constants.q", list_text(L_, asked), list_text(L_, given)),
+                       say(L_, "ex.constants.a", list_text(L_, answers)));
+  }
+
+  void minimum(std::vector<std::pair<std::string, std::string>>& items) const {
+    std::vector<std::string> parts;
+    for (const auto& mv : a_.grid.per_angle) {
+      if (!mv.certified || mv.discrete) return;  // only when every minimum is proved
+      parts.push_back(say(L_, "ex.minimum.item", angle(mv.angle), mv.minimum));
+    }
+    if (parts.empty()) return;
+    items.emplace_back(tr(L_, "ex.minimum.q"), say(L_, "ex.minimum.a", list_text(L_, parts)));
+  }
+};
+
 }  // namespace
+
+std::optional<LatexSection> exercises_section(const symbolic::Analysis& a, const numeric::ReportStudy& study,
+                                              const LatexOptions& options) {
+  return Exercises(a, study, options).section();
+}
 
 LatexSection worked_section(const symbolic::Model& model, const numeric::WorkedCalibration& w,
                             const LatexOptions& options) {

@@ -16,7 +16,7 @@ bool ends_with(const std::string& s, const std::string& tail) {
 }  // namespace
 
 std::string report_latex(const symbolic::Analysis& a, const numeric::ReportStudy& study, Lang lang,
-                         bool explain) {
+                         bool explain, bool exercises) {
   LatexOptions lo;
   lo.lang = lang;
   lo.explain = explain;
@@ -31,6 +31,8 @@ std::string report_latex(const symbolic::Analysis& a, const numeric::ReportStudy
   else if (!study.programs_unavailable.empty())
     lo.extra.push_back(programs_unavailable(study.programs_unavailable, lo));
   if (study.worked) lo.extra.push_back(worked_section(*a.model, *study.worked, lo));
+  if (exercises)
+    if (auto e = exercises_section(a, study, lo)) lo.appendix.push_back(std::move(*e));
   return analysis_latex(a, study.checks ? &*study.checks : nullptr, lo);
 }
 

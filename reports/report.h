@@ -11,10 +11,10 @@
 
 namespace harmonid::reports {
 
-/// The report's LaTeX: `a` with the checks, rules and programs of `study`, and its worked
-/// calibration when it has one.
+/// The report's LaTeX: `a` with the checks, rules and programs of `study`, its worked
+/// calibration when it has one, and with `exercises` the appendix of exercises.
 std::string report_latex(const symbolic::Analysis& a, const numeric::ReportStudy& study, Lang lang,
-                         bool explain);
+                         bool explain, bool exercises = false);
 
 /// Writes `latex` to `path` as it is (.tex) or compiled through TeX (.pdf); InputError for
 /// any other name.

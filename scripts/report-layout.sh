@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Typesets one model's report in one language, as `harmonid report` does, and fails on every
 # line, formula or table wider than the text by more than LIMIT points (TeX's "Overfull
-# \hbox"), printing each with the report's source lines it comes from.
+# \hbox"), printing each with the report's source lines it comes from. The report is the
+# fullest one: with the appendix of exercises.
 #   scripts/report-layout.sh HARMONID MODEL LANG [LIMIT=3]
 set -euo pipefail
 harmonid=$1 model=$2 lang=$3 limit=${4:-3}
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-"$harmonid" report "$model" --lang "$lang" -o "$dir/report.tex" >/dev/null
+"$harmonid" report "$model" --lang "$lang" --exercises -o "$dir/report.tex" >/dev/null
 cd "$dir"
 for pass in 1 2; do  # the second pass settles the long tables' column widths
   if ! pdflatex -interaction=nonstopmode -halt-on-error report.tex >/dev/null 2>&1; then

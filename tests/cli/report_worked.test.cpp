@@ -195,4 +195,59 @@ TEST_CASE("report: a model without a truth file has no worked calibration", "[cl
   const std::string tex = read_file(o.output);
   CHECK(has(tex, "\\section{Optimal programs}"));
   CHECK_FALSE(has(tex, "Worked calibration"));
+  CHECK_FALSE(has(tex, "\\appendix"));  // no exercises unless asked for
+}
+
+TEST_CASE("report --exercises: the answers are the analysis' figures", "[cli][report][exercises]") {
+  TempDir dir;
+  cli::ReportOptions o = seed_options(dir, "ex.tex");
+  o.exercises = true;
+  std::ostringstream out;
+  REQUIRE(cli::run_report(o, out) == cli::kOk);
+  const std::string tex = read_file(o.output);
+  REQUIRE(has(tex, "\\appendix\n\\section{Exercises}"));
+  const std::string answers = tex.substr(tex.find("\\subsection*{Answers}"));
+  const SeedStudy seed;
+  const symbolic::Analysis& a = seed.analysis;
+  // The invariance values of A.
+  REQUIRE(a.invariance.size() == 1);
+  std::string values;
+  for (const auto& v : a.invariance[0].values) values += (values.empty() ? "" : ",\\allowbreak\\ ") + fmt::format("{:g}^\\circ", v.degrees);
+  CHECK(values == "90^\\circ,\\allowbreak\\ 270^\\circ");
+  CHECK(has(answers, "\\item $A = " + values + "$."));
+  CHECK(has(answers, "the regressors of $\\varepsilon_{r3}$ and $\\gamma_P$ vanish identically"));
+  // The first equally spaced grid from 0 that loses rank, and what it hides.
+  const numeric::EqualSpacingRule* lost = nullptr;
+  for (const auto& r : *seed.study.spacing)
+    if (!lost && !r.full_rank && r.offset_deg == 0) lost = &r;
+  REQUIRE(lost);
+  CHECK(lost->count == 3);
+  CHECK(has(tex, "Show that three equally spaced values of $\\alpha_2$ from $0^\\circ$"));
+  CHECK(has(answers, fmt::format("the rank falls from {} to {}", seed.study.fixed->identifiability.rank, lost->aliasing.rank)));
+  CHECK(has(answers, "$\\omega_Z - 2\\,\\omega_{YZ}$ is hidden"));
+  // The derived constants at the model's values, with their units.
+  const auto constants = seed.model.constant_values();
+  CHECK(has(answers, fmt::format("$U_{{N}} = {:.6g}$~deg/h", constants.at("U_N"))));
+  CHECK(has(answers, fmt::format("$U_{{L}} = {:.6g}$~deg/h", constants.at("U_L"))));
+  // The proved minimum numbers of values.
+  std::string minimum;
+  for (const auto& mv : a.grid.per_angle) {
+    REQUIRE(mv.certified);
+    minimum += (minimum.empty() ? "" : " and ") + fmt::format("${}$: {}", mv.angle == 0 ? "\\alpha_1" : "\\alpha_2", mv.minimum);
+  }
+  CHECK(has(answers, "\\item " + minimum + ". Each minimum is proved"));
+
+  o.lang = "ru";
+  o.output = dir.file("ex-ru.tex");
+  REQUIRE(cli::run_report(o, out) == cli::kOk);
+  const std::string ru = read_file(o.output);
+  CHECK(has(ru, "\\section{Упражнения}"));
+  CHECK(has(ru, "\\subsection*{Ответы}"));
+  std::string un = fmt::format("{:.6g}", constants.at("U_N"));
+  un.replace(un.find('.'), 1, "{,}");
+  CHECK(has(ru, "$U_{N} = " + un + "$~°/ч"));
+  CHECK(has(ru, "\\item $A = 90^\\circ;\\allowbreak\\ 270^\\circ$."));
+  CHECK(has(ru, "Покажите, что три равноотстоящих значения угла $\\alpha_2$"));
+  CHECK(has(ru, fmt::format("\\item $\\alpha_1$~--- {} и $\\alpha_2$~--- {}. Каждый минимум доказан",
+                            a.grid.per_angle[0].minimum, a.grid.per_angle[1].minimum)));
 }
