@@ -2,12 +2,12 @@
 
 #include <CLI/CLI.hpp>
 
-#include <filesystem>
 #include <ostream>
 
 #include "cli/common.h"
 #include "numeric/criteria.h"
 #include "numeric/report_study.h"
+#include "numeric/truth.h"
 #include "reports/language.h"
 #include "reports/report.h"
 #include "symbolic/analysis.h"
@@ -31,13 +31,6 @@ void setup_report(CLI::App& app, ReportOptions& o) {
   cmd->add_flag("--exercises", o.exercises, "Add an appendix of exercises with their answers");
 }
 
-std::string truth_file_of(const std::string& model_file) {
-  namespace fs = std::filesystem;
-  const fs::path p(model_file);
-  const fs::path truth = p.parent_path() / "truth" / (p.stem().string() + ".yaml");
-  std::error_code ec;
-  return fs::is_regular_file(truth, ec) ? truth.string() : std::string();
-}
 
 int run_report(const ReportOptions& o, std::ostream& out) {
   const reports::Lang lang = reports::parse_lang(o.lang);
@@ -59,7 +52,7 @@ int run_report(const ReportOptions& o, std::ostream& out) {
   so.starts = o.starts;
   so.seed = o.seed;
   so.programs = o.programs;
-  so.truth_file = truth_file_of(model_file);
+  so.truth_file = numeric::truth_file_beside(model_file);
   const numeric::ReportStudy study = numeric::report_study(model, a, ao.fix, set, so);
   reports::write_report(o.output, reports::report_latex(a, study, lang, o.explain, o.exercises));
   out << "Wrote " << o.output << "\n";

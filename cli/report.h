@@ -36,10 +36,6 @@ struct ReportOptions {
   bool exercises = false;
 };
 
-/// The truth file of a model file for the report's worked calibration: truth/NAME.yaml
-/// beside it (models/truth/dtg-horizontal-stand.yaml for the shipped seed); empty when
-/// there is none.
-std::string truth_file_of(const std::string& model_file);
 
 void setup_report(CLI::App& app, ReportOptions& options);
 int run_report(const ReportOptions& options, std::ostream& out);

@@ -110,6 +110,15 @@ Truth parse_truth(const std::string& text, const std::string& file, const symbol
   return t;
 }
 
+std::string truth_file_beside(const std::string& model_file) {
+  namespace fs = std::filesystem;
+  if (model_file.empty()) return "";
+  const fs::path p(model_file);
+  const fs::path truth = p.parent_path() / "truth" / (p.stem().string() + ".yaml");
+  std::error_code ec;
+  return fs::is_regular_file(truth, ec) ? truth.string() : std::string();
+}
+
 Truth read_truth_file(const std::string& path, const symbolic::Model& model) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))

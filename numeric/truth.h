@@ -25,6 +25,10 @@ struct Truth {
   std::vector<std::string> defaulted(const symbolic::Model& m) const;
 };
 
+/// The truth file that belongs to a model file: truth/NAME.yaml beside it
+/// (models/truth/dtg-horizontal-stand.yaml for the shipped seed); empty when there is none.
+std::string truth_file_beside(const std::string& model_file);
+
 /// Reads a truth file for `model`.
 Truth read_truth_file(const std::string& path, const symbolic::Model& model);
 /// The same from text; `file` is the name used in messages.

@@ -27,6 +27,7 @@
 #include "numeric/least_squares.h"
 #include "numeric/program.h"
 #include "numeric/report_study.h"
+#include "numeric/truth.h"
 #include "numeric/verify.h"
 #include "reports/claims.h"
 #include "reports/design.h"
@@ -192,7 +193,7 @@ std::string design_json(const symbolic::Model& m, const Values& fix, const Value
 // `harmonid report -o PATH`; false when a numeric check failed (the command's exit status 3).
 bool report(const symbolic::Model& m, const std::string& path, const Values& fix, const Values& set, unsigned seed,
             const std::string& lang, bool explain, const std::vector<std::string>& criteria,
-            const std::string& compare, double step, int starts, bool programs) {
+            const std::string& compare, double step, int starts, bool programs, bool exercises) {
   Call call;
   const reports::Lang l = reports::parse_lang(lang);
   if (!reports::is_report_path(path))
@@ -210,8 +211,9 @@ bool report(const symbolic::Model& m, const std::string& path, const Values& fix
   o.starts = starts;
   o.seed = seed;
   o.programs = programs;
+  o.truth_file = numeric::truth_file_beside(m.file);
   const numeric::ReportStudy study = numeric::report_study(m, a, fix, set, o);
-  reports::write_report(path, reports::report_latex(a, study, l, explain));
+  reports::write_report(path, reports::report_latex(a, study, l, explain, exercises));
   return !study.checks || study.checks->all_passed();
 }
 
@@ -277,5 +279,5 @@ PYBIND11_MODULE(_harmonid, mod) {
           py::arg("positions"), py::arg("grid"), py::arg("step"), py::arg("seed"), py::arg("starts"));
   mod.def("report", &report, py::arg("model"), py::arg("path"), py::arg("fix"), py::arg("set"), py::arg("seed"),
           py::arg("lang"), py::arg("explain"), py::arg("criteria"), py::arg("compare"), py::arg("step"),
-          py::arg("starts"), py::arg("programs"));
+          py::arg("starts"), py::arg("programs"), py::arg("exercises"));
 }

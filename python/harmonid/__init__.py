@@ -193,12 +193,12 @@ class Model:
         return Design(_json.loads(text), self.program_angles)
 
     def report(self, path, fix=None, set=None, lang="en", explain=False, criteria=("D", "Ds"), compare="Ds",
-               step=0, starts=8, programs=True, seed=1):
+               step=0, starts=8, programs=True, seed=1, exercises=False):
         """`harmonid report -o PATH`: a .pdf (through TeX) or a .tex file. Returns whether
         every numeric check passed."""
         return _harmonid.report(self._m, _os.fspath(path), _values(fix, "--fix"), _values(set, "--set"),
                                 int(seed), str(lang), bool(explain), [str(c) for c in criteria], str(compare),
-                                float(step), int(starts), bool(programs))
+                                float(step), int(starts), bool(programs), bool(exercises))
 
 
 class Design(Result):

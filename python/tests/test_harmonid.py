@@ -199,6 +199,17 @@ def test_report_is_the_commands(tmp_path):
     assert ours.read_bytes() == theirs.read_bytes()
 
 
+def test_report_with_the_worked_calibration_and_exercises_is_the_command(tmp_path):
+    m = harmonid.load(SEED)
+    ours, theirs = tmp_path / "ours.tex", tmp_path / "theirs.tex"
+    assert m.report(ours, step=10, starts=1, exercises=True) is True
+    status, _, err = run("report", SEED, "--step", "10", "--starts", "1", "--exercises", "-o", str(theirs))
+    assert status == 0, err
+    assert "\\section{Worked calibration}" in ours.read_text()
+    assert "\\section{Exercises}" in ours.read_text()
+    assert ours.read_bytes() == theirs.read_bytes()
+
+
 def test_threads_get_the_results_of_one_thread():
     from concurrent.futures import ThreadPoolExecutor
     m = harmonid.load(SEED)

@@ -15,6 +15,7 @@
 #include "fixtures/command.h"
 #include "numeric/program.h"
 #include "numeric/report_study.h"
+#include "numeric/truth.h"
 #include "symbolic/analysis.h"
 
 using namespace harmonid;
@@ -50,7 +51,7 @@ struct SeedStudy {
     numeric::ReportStudyOptions so;
     so.step_deg = 10;
     so.starts = 1;
-    so.truth_file = cli::truth_file_of(cli::resolve_model("dtg-horizontal-stand"));
+    so.truth_file = numeric::truth_file_beside(cli::resolve_model("dtg-horizontal-stand"));
     study = numeric::report_study(model, analysis, {}, {}, so);
   }
 };
@@ -183,8 +184,8 @@ TEST_CASE("report: the seed's worked calibration is what simulate and estimate g
 
 TEST_CASE("report: a model without a truth file has no worked calibration", "[cli][report][worked]") {
   TempDir dir;
-  CHECK(cli::truth_file_of(cli::resolve_model("accelerometer-triad-six-position")).empty());
-  CHECK_FALSE(cli::truth_file_of(cli::resolve_model("dtg-horizontal-stand")).empty());
+  CHECK(numeric::truth_file_beside(cli::resolve_model("accelerometer-triad-six-position")).empty());
+  CHECK_FALSE(numeric::truth_file_beside(cli::resolve_model("dtg-horizontal-stand")).empty());
   cli::ReportOptions o;
   o.model = "accelerometer-triad-six-position";
   o.output = dir.file("acc.tex");
