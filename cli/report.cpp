@@ -7,6 +7,7 @@
 #include "cli/common.h"
 #include "numeric/criteria.h"
 #include "numeric/report_study.h"
+#include "numeric/truth.h"
 #include "reports/language.h"
 #include "reports/report.h"
 #include "symbolic/analysis.h"
@@ -27,13 +28,16 @@ void setup_report(CLI::App& app, ReportOptions& o) {
   cmd->add_option("--step", o.step, "Angular step of the candidate positions, degrees (default 2, coarser when the candidates would be too many)");
   cmd->add_option("--starts", o.starts, "Random starts of the exchange algorithms (default 8)");
   cmd->add_flag("!--no-programs", o.programs, "Leave out the optimal-programs section");
+  cmd->add_flag("--exercises", o.exercises, "Add an appendix of exercises with their answers");
 }
+
 
 int run_report(const ReportOptions& o, std::ostream& out) {
   const reports::Lang lang = reports::parse_lang(o.lang);
   if (!reports::is_report_path(o.output))
     throw InputError(Place{o.output, "", 0, 0}, "the report must be a .pdf or a .tex file");
-  const symbolic::Model model = load_model(o.model);
+  const std::string model_file = resolve_model(o.model);
+  const symbolic::Model model = load_model(model_file);
   symbolic::AnalysisOptions ao;
   ao.fix = parse_assignments(o.fix, "--fix");
   ao.seed = o.seed;
@@ -48,8 +52,9 @@ int run_report(const ReportOptions& o, std::ostream& out) {
   so.starts = o.starts;
   so.seed = o.seed;
   so.programs = o.programs;
+  so.truth_file = numeric::truth_file_beside(model_file);
   const numeric::ReportStudy study = numeric::report_study(model, a, ao.fix, set, so);
-  reports::write_report(o.output, reports::report_latex(a, study, lang, o.explain));
+  reports::write_report(o.output, reports::report_latex(a, study, lang, o.explain, o.exercises));
   out << "Wrote " << o.output << "\n";
   return study.checks && !study.checks->all_passed() ? kInternal : kOk;
 }
