@@ -3,6 +3,7 @@
 set(HARMONID_NUMERIC_SOURCES
   aliasing.cpp
   approximate.cpp
+  continuum.cpp
   checks.cpp
   claims.cpp
   criteria.cpp

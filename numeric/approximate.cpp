@@ -773,7 +773,7 @@ class Solver {
     Eigen::Index arg = 0;
     a.max_sensitivity = d.maxCoeff(&arg);
     a.argmax = static_cast<std::size_t>(arg);
-    a.efficiency_bound = std::min(1.0, a.utility / a.max_sensitivity);
+    a.efficiency_bound_candidates = a.efficiency_bound = std::min(1.0, a.utility / a.max_sensitivity);
     return a;
   }
 
@@ -792,7 +792,7 @@ class Solver {
     Eigen::Index arg = 0;
     a.max_sensitivity = d.maxCoeff(&arg);
     a.argmax = static_cast<std::size_t>(arg);
-    a.efficiency_bound = std::min(1.0, a.utility / a.max_sensitivity);
+    a.efficiency_bound_candidates = a.efficiency_bound = std::min(1.0, a.utility / a.max_sensitivity);
     return a;
   }
 };
@@ -808,6 +808,11 @@ double efficiency_bound(const ApproximateDesign& a, const Eigen::MatrixXd& m) {
   // The bound u(N) <= tr(G N) holds for a singular N too (u(N) <= u(N + delta I) <=
   // tr(G N) + delta tr G for every delta > 0): a design that leaves nuisance parameters
   // undetermined is certified by its utility on the interest.
+  const double bound = a.continuum.obtained ? a.continuum.max_sensitivity : a.max_sensitivity;
+  return std::min(1.0, utility(loose(a.criterion), m) / bound);
+}
+
+double efficiency_bound_candidates(const ApproximateDesign& a, const Eigen::MatrixXd& m) {
   return std::min(1.0, utility(loose(a.criterion), m) / a.max_sensitivity);
 }
 

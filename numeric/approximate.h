@@ -76,6 +76,20 @@ struct ApproximateOptions {
   double nuisance_ridge = 0;
 };
 
+/// The bound on max_x tr(G H(x)^T H(x)) over every position of the stand.
+struct ContinuumBound {
+  bool obtained = false;          ///< false: the budget did not reach a bound (reason says why)
+  double max_sensitivity = 0;     ///< the rigorous upper bound on the maximum over the continuum
+  double largest_found = 0;       ///< the largest value evaluated (a lower bound on it)
+  std::vector<double> argmax_deg; ///< where
+  std::vector<int> degrees;       ///< n_j = 2 K_j per program angle
+  long evaluations = 0;
+  double seconds = 0;             ///< wall time of the bound (varies from run to run)
+  bool tight = false;             ///< max_sensitivity <= largest_found (1 + tolerance)
+  double tolerance = 0;
+  std::string reason;             ///< why not obtained or not tight
+};
+
 struct ApproximateDesign {
   Criterion criterion;               ///< with the q of the certificate (E, minimax)
   std::vector<std::size_t> support;  ///< candidate indices, increasing
@@ -85,7 +99,13 @@ struct ApproximateDesign {
   Eigen::MatrixXd bound;             ///< G
   double max_sensitivity = 0;        ///< max_x tr(G H_x^T H_x)
   std::size_t argmax = 0;            ///< where
-  double efficiency_bound = 0;       ///< utility / max_sensitivity, at most 1
+  /// The certified efficiency, at most 1: utility / continuum.max_sensitivity, against every
+  /// design over the continuum of positions, where that bound was obtained; else (and from
+  /// approximate_design itself, which knows only the candidates) efficiency_bound_candidates.
+  double efficiency_bound = 0;
+  double efficiency_bound_candidates = 0;  ///< utility / max_sensitivity, at most 1
+  /// The bound on the sensitivity over the continuum (design.h's approximate_optimum).
+  ContinuumBound continuum;
   int rounds = 0;
   long exchanges = 0;
 };
@@ -95,7 +115,10 @@ ApproximateDesign approximate_design(const Candidates& c, const Criterion& crit,
                                      const ApproximateOptions& o = {});
 
 /// The certified efficiency of a design with per-measurement information `m` against the
-/// best approximate design: u(m) / a.max_sensitivity, at most 1.
+/// best approximate design over the continuum of positions: u(m) / a.continuum.max_sensitivity
+/// where that bound was obtained, else efficiency_bound_candidates; at most 1.
 double efficiency_bound(const ApproximateDesign& a, const Eigen::MatrixXd& m);
+/// The same against the best approximate design on the candidates: u(m) / a.max_sensitivity.
+double efficiency_bound_candidates(const ApproximateDesign& a, const Eigen::MatrixXd& m);
 
 }  // namespace harmonid::numeric

@@ -1,6 +1,7 @@
 // The exact designs (numeric/design.h): the exchange searches for free programs and for
 // grids, efficient rounding of the approximate optimum, and the evaluation of a program.
 #include "numeric/design.h"
+#include "numeric/continuum.h"
 
 #include <fmt/format.h>
 
@@ -614,7 +615,13 @@ ApproximateDesign approximate_optimum(const DesignSetup& s, std::uint64_t seed) 
   ApproximateOptions o;
   o.seed = seed;
   if (!s.special_values.empty()) o.nuisance_ridge = 1e-4;
-  return approximate_design(s.candidates, s.criterion, o);
+  ApproximateDesign a = approximate_design(s.candidates, s.criterion, o);
+  const auto t0 = std::chrono::steady_clock::now();
+  a.continuum = continuum_max_sensitivity(s, a.bound);
+  a.continuum.seconds = seconds_since(t0);
+  if (a.continuum.obtained)
+    a.efficiency_bound = std::min(1.0, a.utility / std::max(a.continuum.max_sensitivity, a.max_sensitivity));
+  return a;
 }
 
 double approximate_value(const DesignSetup& s, const ApproximateDesign& a, std::size_t n) {
@@ -634,6 +641,7 @@ ExactDesign evaluate_design(const DesignSetup& s, const std::vector<std::vector<
   e.estimable = e.utility > 0;
   e.value = e.estimable ? criterion_value(exact, e.information) : kNaN;
   e.efficiency_bound = e.estimable ? efficiency_bound(approx, e.information / n) : 0.0;
+  e.efficiency_bound_candidates = e.estimable ? efficiency_bound_candidates(approx, e.information / n) : 0.0;
   e.std = interest_std(s, e.information);
   return e;
 }
@@ -774,6 +782,13 @@ DesignResult run_design(const DesignSetup& s, const DesignRequest& r) {
       out.equally_spaced_vs_best = out.equally_spaced->utility / out.design.utility;
   } else {
     out.design = free_design(s, r.positions, out.approximate, r.exchange);
+    if (r.resolution_deg > 0) {
+      ExactDesign refined = refine_design(s, out.design, out.approximate, r.resolution_deg, &out.refinement);
+      if (out.refinement.refined) {
+        out.candidate_design = std::move(out.design);
+        out.design = std::move(refined);
+      }
+    }
   }
   out.seconds_exact = seconds_since(t0);
   out.measurements = out.design.positions_deg.size();

@@ -24,10 +24,15 @@
 //  - grid programs with n_j values of program angle j, every combination measured: exchange
 //    of one value of one angle at a time (it moves prod_{k != j} n_k positions at once),
 //    from equally spaced and random value sets.
-// Every exact design is certified against the approximate optimum on the same candidates
-// (approximate.h): efficiency_bound = u(M/N) / max_x tr(G H_x^T H_x) <= the efficiency
-// against every design of N measurements, grids included (a grid cannot beat the free
-// optimum, so its bound also says how much the grid structure costs).
+// Every exact design is certified with the approximate optimum on the candidates
+// (approximate.h) and its majorizing matrix G: efficiency_bound_candidates =
+// u(M/N) / max_x tr(G H_x^T H_x) over the candidates, and efficiency_bound = u(M/N) / D with
+// D a rigorous bound on max_x tr(G H(x)^T H(x)) over the continuum of positions
+// (continuum.h), a lower bound on the efficiency against every design of N measurements at
+// any angles, grids included (a grid cannot beat the free optimum, so its bound also says
+// how much the grid structure costs). Free programs are then refined off the candidates
+// (continuum.h: local ascent in every position's angles, rounded to the stand's resolution,
+// kept only where no worse).
 #pragma once
 
 #include <Eigen/Dense>
@@ -117,7 +122,10 @@ struct ExactDesign {
   bool estimable = false;                          ///< D: M positive definite; else the interest estimable
   double utility = 0;                              ///< u(M / N)
   double value = 0;                                ///< criterion_value(M); NaN if singular
-  double efficiency_bound = 0;                     ///< against the approximate optimum
+  /// Against every design over the continuum (efficiency_bound_candidates where the
+  /// continuum bound was not obtained, ApproximateDesign::continuum).
+  double efficiency_bound = 0;
+  double efficiency_bound_candidates = 0;          ///< against the optimum on the candidates
   std::vector<std::optional<double>> std;          ///< per DesignSetup::interest_parameters
 };
 
@@ -150,16 +158,32 @@ ExactDesign grid_design(const DesignSetup& s, const std::vector<std::size_t>& co
 ExactDesign equally_spaced_grid(const DesignSetup& s, const std::vector<std::size_t>& counts,
                                 const ApproximateDesign& approx);
 
-/// The approximate optimum on the setup's candidates.
+/// The approximate optimum on the setup's candidates, with the bound on its sensitivity over
+/// the continuum of positions (continuum_max_sensitivity) and the certificate from it.
 ApproximateDesign approximate_optimum(const DesignSetup& s, std::uint64_t seed);
 
 /// The criterion value of the approximate design scaled to n measurements.
 double approximate_value(const DesignSetup& s, const ApproximateDesign& a, std::size_t n);
 
+/// What the refinement of a free program's positions off the candidates did (refine_design).
+struct Refinement {
+  double resolution_deg = 0;     ///< 0: not refined (candidates only)
+  bool refined = false;          ///< the rounded refined program replaced the candidate one
+  double utility_candidates = 0; ///< u(M/N) of the candidate program
+  double utility_continuous = 0; ///< after the local ascent, before rounding
+  double utility_rounded = 0;    ///< after rounding to the resolution
+  std::size_t moved = 0;         ///< positions that left the candidate program
+  int sweeps = 0;
+  std::string note;              ///< why the candidate program was kept
+};
+
 struct DesignRequest {
   std::vector<std::size_t> grid;  ///< counts per program angle; empty for a free program
   std::size_t positions = 0;      ///< free programs
   ExchangeOptions exchange;
+  /// Free programs: refine the positions off the candidates and round their angles to
+  /// multiples of this many degrees (refine_design); 0: the candidate program as found.
+  double resolution_deg = 0.01;
 };
 
 struct DesignResult {
@@ -168,6 +192,10 @@ struct DesignResult {
   ExactDesign design;
   ApproximateDesign approximate;
   double approximate_value = 0;               ///< n * M(xi)
+  /// Free programs: the refinement (resolution 0 when not asked for) and, where it replaced
+  /// it, the candidate program the exchange found.
+  Refinement refinement;
+  std::optional<ExactDesign> candidate_design;
   std::optional<ExactDesign> equally_spaced;  ///< grid requests
   /// Grid requests: u(equally spaced) / u(best grid found).
   std::optional<double> equally_spaced_vs_best;

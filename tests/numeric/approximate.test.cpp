@@ -73,7 +73,10 @@ TEST_CASE("the equivalence theorem at the D optimum: max d = r, attained on the 
   const double r = static_cast<double>(c.dimension());
   const Eigen::MatrixXd minv = a.information.inverse();
   const Eigen::VectorXd d = numeric::sensitivities(c, minv);
-  CHECK(r / d.maxCoeff() == Approx(a.efficiency_bound).epsilon(1e-9));
+  CHECK(r / d.maxCoeff() == Approx(a.efficiency_bound_candidates).epsilon(1e-9));
+  // Over the continuum the bound is lower: the candidates miss the peaks between them.
+  CHECK(a.efficiency_bound <= a.efficiency_bound_candidates);
+  CHECK(a.efficiency_bound > 0.999);
   CHECK(d.maxCoeff() < r * (1 + 1e-5));
   for (std::size_t i = 0; i < a.support.size(); ++i)
     if (a.weights[i] > 1e-3) CHECK(d(static_cast<Eigen::Index>(a.support[i])) == Approx(r).epsilon(1e-4));

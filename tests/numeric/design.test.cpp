@@ -273,7 +273,11 @@ TEST_CASE("random models: row space confirmed, designs certified", "[numeric][de
     CHECK(s->design.coordinates.size() == s->analysis.identifiability.rank);
     CHECK(s->design.projection_residual < 1e-9);
     const auto approx = numeric::approximate_optimum(s->design, 1);
-    CHECK(approx.efficiency_bound > 1 - 1e-4);
+    // On a 6 deg step the candidates' optimum certifies itself on the candidates; over the
+    // continuum it may be beaten (the bound against the continuum is the lower one).
+    CHECK(approx.efficiency_bound_candidates > 1 - 1e-4);
+    CHECK(approx.efficiency_bound <= approx.efficiency_bound_candidates);
+    CHECK(approx.continuum.obtained);
     const auto e = numeric::free_design(s->design, s->design.coordinates.size() + 2, approx, {1, 2});
     CHECK(e.estimable);
     CHECK(e.efficiency_bound > 0);
