@@ -74,6 +74,10 @@ void setup_design(CLI::App& app, DesignOptions& o) {
   cmd->add_option("--json", o.json, "Write JSON to OUT ('-' for standard output)");
   cmd->add_option("--seed", o.seed, "Seed of the random starts and exchanges");
   cmd->add_option("--starts", o.starts, "Random starts of the exchange algorithm (default 8)");
+  cmd->add_option("--resolution", o.resolution,
+                  "Free programs: refine the positions off the candidates and round their angles to multiples "
+                  "of DEG degrees, what the stand can set (default 0.01; 0: the candidate program)")
+      ->each([&o](const std::string&) { o.resolution_given = true; });
   cmd->add_flag("--compare", o.compare, "The comparative study of grid, free and equally spaced "
                                         "programs against the number of positions");
   cmd->add_flag("--timing", o.timing, "Also print the wall time of the search (which differs from "
@@ -101,6 +105,16 @@ int run_design(const DesignOptions& o, std::ostream& out) {
     throw InputError(Place{"", "--positions 0", 0, 0}, "a program needs at least one position");
   if (o.starts < 0 || o.starts > 100000)
     throw InputError(Place{"", fmt::format("--starts {}", o.starts), 0, 0}, "expected 0 to 100000 random starts");
+  const bool resolution = o.resolution_given || !std::isnan(o.resolution);
+  if (resolution) {
+    const Place at{"", fmt::format("--resolution {}", o.resolution), 0, 0};
+    if (!std::isfinite(o.resolution) || o.resolution < 0 || o.resolution >= 360)
+      throw InputError(at, "the resolution must be 0 (positions on the candidates) or a number of degrees "
+                           "above 0 and below 360");
+    if (!free)
+      throw InputError(at, "--resolution refines free programs (--positions); grids and the study stay on the "
+                           "candidates");
+  }
   const std::vector<std::size_t> counts = grid ? parse_grid(model, o.grid, o.compare) : std::vector<std::size_t>{};
 
   const numeric::FixedAngleAnalysis fixed = numeric::analysis_with_fixed_angles(model, fix);
@@ -129,6 +143,7 @@ int run_design(const DesignOptions& o, std::ostream& out) {
   request.grid = counts;
   request.positions = free ? static_cast<std::size_t>(o.positions) : 0;
   request.exchange = eo;
+  if (resolution) request.resolution_deg = o.resolution;
   const numeric::DesignResult r = numeric::run_design(setup, request);
   if (!o.out.empty())
     reports::write_output(o.out, numeric::program_csv(numeric::design_program(setup, r.design)));

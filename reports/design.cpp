@@ -111,7 +111,31 @@ Json summary_json(const DesignSetup& s, const ExactDesign& e) {
   j["parameters"] = parameters_json(s, e);
   j["value"] = e.estimable ? number_or_null(e.value) : Json(nullptr);
   j["efficiency_bound"] = e.efficiency_bound;
+  j["efficiency_bound_candidates"] = e.efficiency_bound_candidates;
   j["estimable"] = e.estimable;
+  return j;
+}
+
+// What efficiency_bound is against, and the bound on the sensitivity over the continuum.
+Json certificate_json(const DesignSetup& s, const numeric::ApproximateDesign& a) {
+  const auto& c = a.continuum;
+  Json j;
+  j["efficiency_bound_against"] = c.obtained ? "continuum" : "candidates";
+  j["max_sensitivity_candidates"] = a.max_sensitivity;
+  j["max_sensitivity_bound"] = c.obtained ? Json(c.max_sensitivity) : Json(nullptr);
+  j["max_sensitivity_largest_found"] = c.obtained ? Json(c.largest_found) : Json(nullptr);
+  Json at = Json::object();
+  for (std::size_t k = 0; k < c.argmax_deg.size() && k < s.candidates.angles.size(); ++k)
+    at[s.candidates.angles[k]] = c.argmax_deg[k];
+  j["largest_found_at"] = at;
+  Json deg = Json::object();
+  for (std::size_t k = 0; k < c.degrees.size() && k < s.candidates.angles.size(); ++k)
+    deg[s.candidates.angles[k]] = c.degrees[k];
+  j["sensitivity_degrees"] = deg;
+  j["evaluations"] = c.evaluations;
+  j["tolerance"] = c.tolerance;
+  j["tight"] = c.tight;
+  j["reason"] = c.reason.empty() ? Json(nullptr) : Json(c.reason);
   return j;
 }
 
@@ -119,6 +143,8 @@ Json approximate_json(const DesignSetup& s, const numeric::ApproximateDesign& a,
   Json j;
   j["value"] = number_or_null(numeric::approximate_value(s, a, n));
   j["efficiency_bound"] = a.efficiency_bound;
+  j["efficiency_bound_candidates"] = a.efficiency_bound_candidates;
+  j["continuum"] = certificate_json(s, a);
   j["max_sensitivity_at"] = Json::object();
   const auto at = s.candidates.position_deg(a.argmax);
   for (std::size_t k = 0; k < at.size(); ++k) j["max_sensitivity_at"][s.candidates.angles[k]] = degrees_json(at[k]);
@@ -257,6 +283,39 @@ std::string noise_text(const DesignSetup& s) {
   return list_text(n);
 }
 
+
+std::string certificate_text(const numeric::ApproximateDesign& a, double bound, double candidates,
+                             std::size_t measurements) {
+  const auto& c = a.continuum;
+  const std::string n = count_en(measurements, "measurement", "measurements");
+  if (!c.obtained)
+    return fmt::format("Certified efficiency bound: {:.6f} (against the best approximate design on the candidates "
+                       "only; the bound over the continuum of positions was not obtained: {})\n",
+                       bound, c.reason);
+  std::string o = fmt::format("Certified efficiency bound: {:.6f} (against every design of {} over the continuum of "
+                              "positions; {:.6f} against the best approximate design on the candidates)\n",
+                              bound, n, candidates);
+  if (!c.tight) o += fmt::format("  The bound over the continuum is not as tight as asked: {}\n", c.reason);
+  return o;
+}
+
+std::string refinement_text(const numeric::DesignResult& r) {
+  if (!r.request.grid.empty()) return "";
+  const auto& f = r.refinement;
+  if (!(f.resolution_deg > 0)) return "Positions: on the candidates (--resolution 0)\n";
+  if (!f.refined)
+    return fmt::format("Positions: kept on the candidates ({}; refined off them to {:g} deg, u {:.6g} against "
+                       "{:.6g})\n",
+                       f.note, f.resolution_deg, f.utility_rounded, f.utility_candidates);
+  if (f.moved == 0)
+    return fmt::format("Positions: the candidate program; the local ascent off the candidates (to {:g} deg) did not "
+                       "improve it\n",
+                       f.resolution_deg);
+  return fmt::format("Positions: refined off the candidates and rounded to {:g} deg ({} of {} moved; u(M/N) {:.6g}, "
+                     "the candidate program's {:.6g})\n",
+                     f.resolution_deg, f.moved, r.measurements, f.utility_rounded, f.utility_candidates);
+}
+
 }  // namespace
 
 std::string design_text(const DesignSetup& s, const numeric::DesignResult& r, bool timing) {
@@ -282,13 +341,16 @@ std::string design_text(const DesignSetup& s, const numeric::DesignResult& r, bo
     o += fmt::format("  {:<{}}  not identifiable\n", s.model().parameters[q].name, width);
   o += "\n";
   o += fmt::format("Criterion value ({}): {}\n", numeric::criterion_name(s.criterion.kind), value_text(e));
-  o += fmt::format("Certified efficiency bound: {:.6f} (against the best approximate design on the candidates, "
-                   "so against every program of {})\n",
-                   e.efficiency_bound, count_en(r.measurements, "measurement", "measurements"));
-  o += fmt::format("Approximate optimum: value {:.6g} for {}, {}, certified efficiency {:.8f}\n",
+  o += certificate_text(r.approximate, e.efficiency_bound, e.efficiency_bound_candidates, r.measurements);
+  o += refinement_text(r);
+  o += fmt::format("Approximate optimum: value {:.6g} for {}, {}, certified efficiency {:.8f} {}\n",
                    r.approximate_value, count_en(r.measurements, "measurement", "measurements"),
                    count_en(r.approximate.support.size(), "support point", "support points"),
-                   r.approximate.efficiency_bound);
+                   r.approximate.efficiency_bound,
+                   r.approximate.continuum.obtained
+                       ? fmt::format("over the continuum ({:.8f} on the candidates)",
+                                     r.approximate.efficiency_bound_candidates)
+                       : "on the candidates");
   if (r.equally_spaced) {
     const auto& q = *r.equally_spaced;
     o += fmt::format("Equally spaced grid ({}): value {}, efficiency bound {:.6f}", grid_values_text(s, q.grid_deg),
@@ -313,6 +375,27 @@ Json design_json(const DesignSetup& s, const numeric::DesignResult& r) {
   j["parameters"] = parameters_json(s, r.design);
   j["value"] = r.design.estimable ? number_or_null(r.design.value) : Json(nullptr);
   j["efficiency_bound"] = r.design.efficiency_bound;
+  j["efficiency_bound_candidates"] = r.design.efficiency_bound_candidates;
+  j["efficiency_bound_against"] = r.approximate.continuum.obtained ? "continuum" : "candidates";
+  {
+    const auto& f = r.refinement;
+    Json rf;
+    rf["resolution_deg"] = f.resolution_deg;
+    rf["refined"] = f.refined;
+    rf["moved"] = f.moved;
+    rf["sweeps"] = f.sweeps;
+    rf["utility_candidates"] = f.utility_candidates;
+    rf["utility_continuous"] = f.utility_continuous;
+    rf["utility_rounded"] = f.utility_rounded;
+    rf["note"] = !r.request.grid.empty() ? Json("grid programs stay on the candidates")
+                 : f.note.empty()        ? Json(nullptr)
+                                         : Json(f.note);
+    if (r.candidate_design) {
+      rf["candidate_value"] = number_or_null(r.candidate_design->value);
+      rf["candidate_efficiency_bound"] = r.candidate_design->efficiency_bound;
+    }
+    j["refinement"] = rf;
+  }
   j["seed"] = r.request.exchange.seed;
   j["starts"] = r.request.exchange.starts;
   j["measurements"] = r.measurements;
@@ -363,7 +446,8 @@ std::string comparison_text(const DesignSetup& s, const numeric::Comparison& c, 
   table("Optimal grids", &ComparisonRow::grid);
   table("Best free programs", &ComparisonRow::free);
   table("Equally spaced grids", &ComparisonRow::equal);
-  o += "\nEfficiencies (u(M) per measurement; the bound is against the best approximate design)\n";
+  o += fmt::format("\nEfficiencies (u(M) per measurement; the bound is against the best approximate design {})\n",
+                   c.approximate.continuum.obtained ? "over the continuum of positions" : "on the candidates");
   o += fmt::format("  {:>4}  {:>14}  {:>14}  {:>14}\n", "N", "grid / free", "equal / free", "equal / grid");
   for (const auto& row : c.rows)
     o += fmt::format("  {:>4}  {:>14}  {:>14}  {:>14}\n", row.positions, ratio_text(true, row.grid_vs_free),
@@ -372,7 +456,11 @@ std::string comparison_text(const DesignSetup& s, const numeric::Comparison& c, 
   o += "\nGrid values of the optimal grids\n";
   for (const auto& row : c.rows)
     o += fmt::format("  {:>4}  {}\n", row.positions, grid_values_text(s, row.grid.grid_deg));
-  o += fmt::format("\nApproximate optimum: certified efficiency {:.8f}, {}\n", c.approximate.efficiency_bound,
+  o += fmt::format("\nApproximate optimum: certified efficiency {:.8f} {}, {}\n", c.approximate.efficiency_bound,
+                   c.approximate.continuum.obtained
+                       ? fmt::format("over the continuum ({:.8f} on the candidates)",
+                                     c.approximate.efficiency_bound_candidates)
+                       : "on the candidates (" + c.approximate.continuum.reason + ")",
                    count_en(c.approximate.support.size(), "support point", "support points"));
   o += fmt::format("Seed {}, {}", c.exchange.seed,
                    count_en(static_cast<unsigned>(c.exchange.starts), "random start", "random starts"));

@@ -179,6 +179,12 @@ TEST_CASE("design: bad input is exit status 2 with a one-line message", "[cli][d
       // At the equator U_L vanishes and the rank drops: a design of the generic model would
       // invert a singular information matrix.
       {"--positions 18 --set phi=0", "< 8, the generic rank"},
+      {"--positions 18 --resolution -1", "--resolution -1: the resolution must be 0"},
+      {"--positions 18 --resolution 360", "--resolution 360"},
+      {"--positions 18 --resolution nan", "--resolution nan"},
+      {"--positions 18 --resolution inf", "--resolution inf"},
+      {"--positions 18 --resolution x", "--resolution"},
+      {"--grid alpha1=3,alpha2=6 --resolution 0.1", "refines free programs"},
   };
   for (const auto& [args, message] : cases) {
     const Run r = run_harmonid(base + args);
@@ -312,4 +318,54 @@ TEST_CASE("design: a three-axis stand at the default step", "[cli][design]") {
   CHECK(j["step"].get<double>() >= 1);
   CHECK(j["measurements"] == 12);
   CHECK(j["estimable"] == true);
+}
+
+TEST_CASE("design: the certificate over the continuum and the refined positions", "[cli][design][continuum]") {
+  TempDir dir;
+  cli::DesignOptions o = seed_options();
+  o.positions = 18;
+  o.criterion = "D";
+  o.resolution = 0.5;
+  o.json = dir.file("d.json");
+  std::ostringstream text;
+  REQUIRE(cli::run_design(o, text) == cli::kOk);
+  const json j = json::parse(read_file(o.json));
+  CHECK(j["efficiency_bound_against"] == "continuum");
+  CHECK(j["efficiency_bound"].get<double>() <= j["efficiency_bound_candidates"].get<double>());
+  CHECK(j["efficiency_bound"].get<double>() > 0.99);
+  CHECK(j["approximate"]["continuum"]["tight"] == true);
+  CHECK(j["approximate"]["continuum"]["max_sensitivity_bound"].get<double>() >=
+        j["approximate"]["continuum"]["max_sensitivity_candidates"].get<double>());
+  CHECK(j["refinement"]["resolution_deg"] == 0.5);
+  CHECK(j["refinement"]["refined"] == true);
+  CHECK(j["refinement"]["utility_rounded"].get<double>() >= j["refinement"]["utility_candidates"].get<double>());
+  // Every angle a multiple of the resolution, and some off the 5 deg candidates.
+  int off = 0, measurements = 0;
+  for (const auto& p : j["positions"]) {
+    measurements += p["repeat"].get<int>();
+    for (const char* a : {"alpha1", "alpha2"}) {
+      const double v = p[a].get<double>();
+      CHECK(std::fabs(v * 2 - std::round(v * 2)) < 1e-9);
+      if (std::fabs(v / 5 - std::round(v / 5)) > 1e-9) ++off;
+    }
+  }
+  CHECK(measurements == 18);
+  CHECK(off > 0);
+  CHECK(has(text.str(), "over the continuum of positions"));
+  CHECK(has(text.str(), "refined off the candidates and rounded to 0.5 deg"));
+
+  // --resolution 0: the candidate program, as before.
+  o.resolution = 0;
+  std::ostringstream text0;
+  REQUIRE(cli::run_design(o, text0) == cli::kOk);
+  const json k = json::parse(read_file(o.json));
+  CHECK(k["refinement"]["refined"] == false);
+  CHECK(k["refinement"]["resolution_deg"] == 0);
+  for (const auto& p : k["positions"])
+    for (const char* a : {"alpha1", "alpha2"}) {
+      const double v = p[a].get<double>();
+      CHECK(std::fabs(v / 5 - std::round(v / 5)) < 1e-9);
+    }
+  CHECK(k["value"].get<double>() <= j["value"].get<double>());
+  CHECK(has(text0.str(), "on the candidates (--resolution 0)"));
 }
