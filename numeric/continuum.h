@@ -69,7 +69,7 @@ class RowField {
 };
 
 struct ContinuumOptions {
-  double tolerance = 2e-6;          ///< stop when the bound is within this of the largest value
+  double tolerance = 1e-5;          ///< stop when the bound is within this of the largest value
   long max_evaluations = 4000000;   ///< budget of evaluations of d and its gradient
 };
 

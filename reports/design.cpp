@@ -362,8 +362,10 @@ std::string design_text(const DesignSetup& s, const numeric::DesignResult& r, bo
   o += fmt::format("Seed {}, {}", r.request.exchange.seed,
                    count_en(static_cast<unsigned>(r.request.exchange.starts), "random start", "random starts"));
   if (timing)
-    o += fmt::format("; {:.3g} s (approximate {:.3g} s, exchange {:.3g} s)", r.seconds_approximate + r.seconds_exact,
-                     r.seconds_approximate, r.seconds_exact);
+    o += fmt::format("; {:.3g} s (approximate {:.3g} s, of which the bound over the continuum {:.3g} s; exchange "
+                     "and refinement {:.3g} s)",
+                     r.seconds_approximate + r.seconds_exact, r.seconds_approximate, r.approximate.continuum.seconds,
+                     r.seconds_exact);
   o += "\n";
   return o;
 }

@@ -121,7 +121,10 @@ TEST_CASE("for y = p0 + p1 cos t + p2 sin t equally spaced designs are D-optimal
     INFO(numeric::criterion_name(k));
     for (std::size_t n : {3, 4, 5, 7}) {
       const auto eq = numeric::equally_spaced_grid(s->design, {n}, approx);
-      CHECK(eq.efficiency_bound > 1 - 1e-5);
+      CHECK(eq.efficiency_bound_candidates > 1 - 1e-5);
+      // Over the continuum the bound on the sensitivity is within its tolerance, 1e-5.
+      CHECK(eq.efficiency_bound > 1 - 2e-5);
+      CHECK(eq.efficiency_bound <= eq.efficiency_bound_candidates);
       CHECK(eq.efficiency_bound <= 1);
       // Noise 0.5: var(p0) = 0.25 / n, var(p1) = var(p2) = 0.5 / n.
       CHECK(*eq.std[0] == Approx(std::sqrt(0.25 / static_cast<double>(n))).epsilon(1e-9));
