@@ -25,6 +25,7 @@ set(HARMONID_NUMERIC_SOURCES
 set(HARMONID_NUMERIC_HEADERS
   aliasing.h
   approximate.h
+  continuum.h
   checks.h
   claims.h
   criteria.h

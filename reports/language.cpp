@@ -384,14 +384,18 @@ const Table& table() {
         "exchange and certified by the equivalence theorem; the exact programs by exchange "
         "algorithms from deterministic starts and {} {} (seed {}). The efficiency "
         "bound of a program is a certified lower bound on its efficiency against every program "
-        "of as many measurements, grid or free.",
+        "of as many measurements, grid or free, at any angles of the stand: the largest value of "
+        "the variance function over the continuum of positions, not only on the candidates, is "
+        "bounded by Bernstein's inequality for trigonometric polynomials.",
         "Кандидаты~--- все сочетания значений углов {0} с шагом ${1}^\\circ$ ({2} {3}). "
         "Приближённый оптимальный план на них найден рандомизированным обменом вершин и "
         "подтверждён теоремой эквивалентности; точные программы~--- алгоритмами обмена из "
         "детерминированных и {7} (начальное значение генератора "
         "псевдослучайных чисел {6}). Граница эффективности программы~--- гарантированная "
         "нижняя оценка её эффективности относительно любой программы из того же числа "
-        "измерений, сеточной или свободной."}},
+        "измерений, сеточной или свободной, при любых углах стенда: наибольшее значение функции "
+        "дисперсии на всём континууме положений, а не только на кандидатах, оценено сверху "
+        "неравенством Бернштейна для тригонометрических многочленов."}},
       {"prog.criteria", {"The criteria:", "Критерии:"}},
       {"prog.criterion", {"Criterion", "Критерий"}},
       {"prog.goal", {"Goal", "Цель"}},
