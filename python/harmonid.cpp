@@ -140,10 +140,11 @@ std::string verify_json(const symbolic::Model& m, const std::string& program, bo
 }
 
 // `harmonid design --json` of a grid (a count per program angle) or of `positions` free
-// positions; `step` NaN chooses the step as the command does.
+// positions; `step` NaN chooses the step as the command does; `resolution` as --resolution
+// where `resolution_given`.
 std::string design_json(const symbolic::Model& m, const Values& fix, const Values& set, const std::string& criterion,
                         long positions, const std::map<std::string, long>& grid, double step, unsigned seed,
-                        int starts) {
+                        int starts, bool resolution_given, double resolution) {
   Call call;
   check_constants(m, set);
   const numeric::CriterionKind kind = numeric::parse_criterion(criterion);
@@ -154,6 +155,13 @@ std::string design_json(const symbolic::Model& m, const Values& fix, const Value
   if (free && positions == 0) throw InputError(Place{"", "positions=0", 0, 0}, "a program needs at least one position");
   if (starts < 0 || starts > 100000)
     throw InputError(Place{"", fmt::format("starts={}", starts), 0, 0}, "expected 0 to 100000 random starts");
+  if (resolution_given) {
+    const Place at{"", fmt::format("resolution={}", resolution), 0, 0};
+    if (!std::isfinite(resolution) || resolution < 0 || resolution >= 360)
+      throw InputError(at, "the resolution must be 0 (positions on the candidates) or a number of degrees "
+                           "above 0 and below 360");
+    if (!free) throw InputError(at, "resolution refines free programs (positions=N); grids stay on the candidates");
+  }
   const auto program = m.program_angles();
   std::vector<std::size_t> counts;
   if (!free) {
@@ -185,6 +193,7 @@ std::string design_json(const symbolic::Model& m, const Values& fix, const Value
   request.positions = free ? static_cast<std::size_t>(positions) : 0;
   request.exchange.seed = seed;
   request.exchange.starts = starts;
+  if (resolution_given) request.resolution_deg = resolution;
   const numeric::DesignResult r = numeric::run_design(setup, request);
   return reports::design_json(setup, r).dump(2);
 }
@@ -274,7 +283,8 @@ PYBIND11_MODULE(_harmonid, mod) {
   mod.def("verify_json", &verify_json, py::arg("model"), py::arg("program"), py::arg("is_path"), py::arg("fix"),
           py::arg("set"));
   mod.def("design_json", &design_json, py::arg("model"), py::arg("fix"), py::arg("set"), py::arg("criterion"),
-          py::arg("positions"), py::arg("grid"), py::arg("step"), py::arg("seed"), py::arg("starts"));
+          py::arg("positions"), py::arg("grid"), py::arg("step"), py::arg("seed"), py::arg("starts"),
+          py::arg("resolution_given"), py::arg("resolution"));
   mod.def("report", &report, py::arg("model"), py::arg("path"), py::arg("fix"), py::arg("set"), py::arg("seed"),
           py::arg("lang"), py::arg("explain"), py::arg("criteria"), py::arg("compare"), py::arg("step"),
           py::arg("starts"), py::arg("programs"));

@@ -179,17 +179,20 @@ class Model:
         return Result(_json.loads(out))
 
     def design(self, positions=None, grid=None, criterion="Ds", step=None, fix=None, set=None, seed=1,
-               starts=8):
+               starts=8, resolution=None):
         """`harmonid design --json` of `positions` free positions or of a grid
         ({angle: count}); the result's positions is an array (one row per position, columns
-        program_angles, degrees) and repeat its repeats; the JSON's list is in .json."""
+        program_angles, degrees) and repeat its repeats; the JSON's list is in .json.
+        `resolution` is --resolution (free programs: degrees the refined angles are rounded
+        to, 0.01 when None; 0 keeps the candidate program)."""
         if positions is not None and (isinstance(positions, bool) or int(positions) != positions
                                       or positions < 0):
             raise InputError(f"positions={positions}: expected a number of positions")
         grid = {str(k): int(v) for k, v in (grid or {}).items()}
         text = _harmonid.design_json(self._m, _values(fix, "--fix"), _values(set, "--set"), str(criterion),
                                      -1 if positions is None else int(positions), grid,
-                                     _math.nan if step is None else float(step), int(seed), int(starts))
+                                     _math.nan if step is None else float(step), int(seed), int(starts),
+                                     resolution is not None, _math.nan if resolution is None else float(resolution))
         return Design(_json.loads(text), self.program_angles)
 
     def report(self, path, fix=None, set=None, lang="en", explain=False, criteria=("D", "Ds"), compare="Ds",

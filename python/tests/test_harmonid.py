@@ -181,6 +181,20 @@ def test_design_returns_arrays_of_the_commands_program():
     assert v.rank == 8
 
 
+def test_design_resolution_is_the_commands():
+    m = harmonid.load(SEED)
+    d = m.design(positions=18, criterion="D", fix={"A": 90}, resolution=0.5, step=5)
+    cli = run_json("design", SEED, "--positions", "18", "--criterion", "D", "--fix", "A=90", "--resolution", "0.5",
+                   "--step", "5")
+    assert d.json == cli
+    assert d.json["refinement"]["resolution_deg"] == 0.5
+    assert np.all(np.abs(d.positions * 2 - np.round(d.positions * 2)) < 1e-9)
+    for bad in (-1, 360, float("nan")):
+        with pytest.raises(harmonid.InputError) as e:
+            m.design(positions=18, criterion="D", fix={"A": 90}, resolution=bad)
+        assert "resolution" in str(e.value)
+
+
 def test_design_grid_and_the_fixed_angle_by_invariance():
     m = harmonid.load(SEED)
     d = m.design(grid={"alpha1": 3, "alpha2": 4}, criterion="Ds")
