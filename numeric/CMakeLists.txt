@@ -3,6 +3,7 @@
 set(HARMONID_NUMERIC_SOURCES
   aliasing.cpp
   approximate.cpp
+  continuum.cpp
   checks.cpp
   claims.cpp
   criteria.cpp
@@ -26,6 +27,7 @@ set(HARMONID_NUMERIC_SOURCES
 set(HARMONID_NUMERIC_HEADERS
   aliasing.h
   approximate.h
+  continuum.h
   checks.h
   claims.h
   criteria.h

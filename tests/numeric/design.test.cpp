@@ -121,7 +121,10 @@ TEST_CASE("for y = p0 + p1 cos t + p2 sin t equally spaced designs are D-optimal
     INFO(numeric::criterion_name(k));
     for (std::size_t n : {3, 4, 5, 7}) {
       const auto eq = numeric::equally_spaced_grid(s->design, {n}, approx);
-      CHECK(eq.efficiency_bound > 1 - 1e-5);
+      CHECK(eq.efficiency_bound_candidates > 1 - 1e-5);
+      // Over the continuum the bound on the sensitivity is within its tolerance, 1e-5.
+      CHECK(eq.efficiency_bound > 1 - 2e-5);
+      CHECK(eq.efficiency_bound <= eq.efficiency_bound_candidates);
       CHECK(eq.efficiency_bound <= 1);
       // Noise 0.5: var(p0) = 0.25 / n, var(p1) = var(p2) = 0.5 / n.
       CHECK(*eq.std[0] == Approx(std::sqrt(0.25 / static_cast<double>(n))).epsilon(1e-9));
@@ -273,7 +276,11 @@ TEST_CASE("random models: row space confirmed, designs certified", "[numeric][de
     CHECK(s->design.coordinates.size() == s->analysis.identifiability.rank);
     CHECK(s->design.projection_residual < 1e-9);
     const auto approx = numeric::approximate_optimum(s->design, 1);
-    CHECK(approx.efficiency_bound > 1 - 1e-4);
+    // On a 6 deg step the candidates' optimum certifies itself on the candidates; over the
+    // continuum it may be beaten (the bound against the continuum is the lower one).
+    CHECK(approx.efficiency_bound_candidates > 1 - 1e-4);
+    CHECK(approx.efficiency_bound <= approx.efficiency_bound_candidates);
+    CHECK(approx.continuum.obtained);
     const auto e = numeric::free_design(s->design, s->design.coordinates.size() + 2, approx, {1, 2});
     CHECK(e.estimable);
     CHECK(e.efficiency_bound > 0);
