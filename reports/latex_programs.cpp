@@ -535,7 +535,10 @@ class Writer {
     std::vector<std::string> counts;
     for (std::size_t k : count) counts.push_back(std::to_string(k));
     marks.rows.emplace_back(last, counts, std::vector<std::string>{}, "", true);
-    b += tr(L_, "pos.marks") + "\n" + marks.render();
+    // Narrower column gaps than the width estimate assumes: the marks' columns fit with room.
+    std::string table = marks.render();
+    table.replace(0, std::string("\\begin{center}").size(), "\\begin{center}\\setlength{\\tabcolsep}{4pt}");
+    b += tr(L_, "pos.marks") + "\n" + table;
     std::vector<std::string> never;
     for (std::size_t q = 0; q < t.never_excited.size(); ++q)
       if (t.never_excited[q]) never.push_back(param(q));
