@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -498,6 +499,16 @@ class Writer {
     return s + "\\end{itemize}\n";
   }
 
+  // A block's name from the source as a vector: X2 as X_2 in bold, others upright.
+  static std::string source_block_tex(const std::string& name) {
+    std::size_t k = name.size();
+    while (k > 0 && std::isdigit(static_cast<unsigned char>(name[k - 1]))) --k;
+    const std::string head = name.substr(0, k), digits = name.substr(k);
+    if (head.size() == 1 && std::isalpha(static_cast<unsigned char>(head[0])) && !digits.empty())
+      return "\\mathbf{" + head + "}_{" + digits + "}";
+    return "\\mathrm{" + escape_text(name) + "}";
+  }
+
   std::string block_section() const {
     std::string s = "\\section{" + tr(L_, "s.blocks") + "}\n";
     if (a_.blocks.empty() || !a_.blocks[0].angle) return s;
@@ -517,11 +528,23 @@ class Writer {
       std::string vec;
       // Plain brackets, not \\left[ \\right]: a long block's vector then breaks after a comma.
       for (std::size_t q : blk.parameters) vec += (vec.empty() ? "" : ",\\allowbreak\\ ") + param(q);
-      const std::string X = "\\mathbf{X}_{" + std::to_string(b + 1) + "}";
+      // The source's name of the block, where one of its claims names exactly these
+      // parameters (the seed's X2 and X3); else the block's number.
+      std::string X = "\\mathbf{X}_{" + std::to_string(b + 1) + "}", named;
+      for (const auto& c : m_.claims) {
+        if (c.kind != symbolic::Claim::Kind::block || c.name.empty()) continue;
+        std::vector<std::size_t> a = c.parameters, z = blk.parameters;
+        std::sort(a.begin(), a.end());
+        std::sort(z.begin(), z.end());
+        if (a != z) continue;
+        X = source_block_tex(c.name);
+        named = say(L_, "blocks.source_name", escape_text(in_language(c.where, c.where_ru)));
+        break;
+      }
       s += "\\par " + say(L_, blk.parameters.size() == 1 ? "blocks.alone" : "blocks.one", b + 1,
                          X + " = [" + vec + "]^{\\mathsf T}", hs,
                          label(L_, "harmonic.ins", blk.harmonics.size())) +
-           "\n";
+           named + "\n";
       // Rows: (channel, harmonic of the first angle); columns: the block's parameters;
       // entries: functions of the other angles.
       std::string table = "\\begin{fit}\\fitmath{\\begin{array}{" + std::string(m_.channels.size() > 1 ? "ll" : "l") + "|" +
