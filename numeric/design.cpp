@@ -755,11 +755,11 @@ ExactDesign grid_design(const DesignSetup& s, const std::vector<std::size_t>& co
 }
 
 ExactDesign equally_spaced_grid(const DesignSetup& s, const std::vector<std::size_t>& counts,
-                                const ApproximateDesign& approx) {
+                                const ApproximateDesign& approx, bool half_step) {
   const auto& p = s.analysis->problem;
   std::vector<std::vector<double>> values;
   for (std::size_t j = 0; j < counts.size(); ++j)
-    values.push_back(equally_spaced_values(s.model().angles[p.program[j]], counts[j]));
+    values.push_back(equally_spaced_values(s.model().angles[p.program[j]], counts[j], half_step));
   ExactDesign e = evaluate_design(s, grid_positions(values), approx);
   e.grid_deg = values;
   return e;

@@ -57,7 +57,7 @@ namespace harmonid::numeric {
 std::vector<double> candidate_values(const symbolic::Angle& a, double step_deg);
 
 /// Equally spaced values: min + k 360/n on the full circle, else min .. max in n - 1 steps.
-std::vector<double> equally_spaced_values(const symbolic::Angle& a, std::size_t n);
+std::vector<double> equally_spaced_values(const symbolic::Angle& a, std::size_t n, bool half_step = false);
 
 /// One identifiable coordinate eta_i = t^T theta.
 struct Coordinate {
@@ -155,8 +155,10 @@ ExactDesign grid_design(const DesignSetup& s, const std::vector<std::size_t>& co
                         const ApproximateDesign& approx, const ExchangeOptions& o = {});
 
 /// The grid of equally spaced values (equally_spaced_values) with these counts.
+/// With `half_step`, every full-circle angle starts half a step on, at 180/n deg (the seed's
+/// 45, 135, 225, 315 for four values of alpha2, where from 0 the term sin 2 alpha2 vanishes).
 ExactDesign equally_spaced_grid(const DesignSetup& s, const std::vector<std::size_t>& counts,
-                                const ApproximateDesign& approx);
+                                const ApproximateDesign& approx, bool half_step = false);
 
 /// The approximate optimum on the setup's candidates, with the bound on its sensitivity over
 /// the continuum of positions (continuum_max_sensitivity) and the certificate from it.
@@ -213,6 +215,9 @@ struct ComparisonRow {
   double grid_vs_free = 0;   ///< u(grid) / u(free)
   double equal_vs_free = 0;  ///< 0 when the equally spaced grid is singular
   double equal_vs_grid = 0;
+  ExactDesign equal_half;         ///< the equally spaced grid from half a step
+  double equal_half_vs_free = 0;  ///< 0 when it is singular
+  double equal_half_vs_grid = 0;
 };
 
 struct Comparison {

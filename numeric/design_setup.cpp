@@ -182,7 +182,7 @@ std::vector<double> candidate_values(const symbolic::Angle& a, double step) {
   return v;
 }
 
-std::vector<double> equally_spaced_values(const symbolic::Angle& a, std::size_t n) {
+std::vector<double> equally_spaced_values(const symbolic::Angle& a, std::size_t n, bool half_step) {
   std::vector<double> v;
   if (a.discrete()) {  // n of its values, spread evenly over their list
     const std::vector<double> all = candidate_values(a, 1);
@@ -191,7 +191,7 @@ std::vector<double> equally_spaced_values(const symbolic::Angle& a, std::size_t 
   }
   for (std::size_t k = 0; k < n; ++k) {
     if (full_circle(a))
-      v.push_back(clean(a.min_deg + 360.0 * static_cast<double>(k) / static_cast<double>(n)));
+      v.push_back(clean(a.min_deg + 360.0 * (static_cast<double>(k) + (half_step ? 0.5 : 0.0)) / static_cast<double>(n)));
     else
       v.push_back(clean(n == 1 ? a.min_deg
                                : a.min_deg + (a.max_deg - a.min_deg) * static_cast<double>(k) /

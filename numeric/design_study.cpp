@@ -35,6 +35,9 @@ Comparison compare_designs(const DesignSetup& s, const std::vector<std::vector<s
     row.grid_vs_free = row.grid.utility / row.free.utility;
     row.equal_vs_free = row.equal.utility / row.free.utility;
     row.equal_vs_grid = row.equal.utility / row.grid.utility;
+    row.equal_half = equally_spaced_grid(s, counts, out.approximate, true);
+    row.equal_half_vs_free = row.equal_half.utility / row.free.utility;
+    row.equal_half_vs_grid = row.equal_half.utility / row.grid.utility;
     out.rows.push_back(std::move(row));
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -448,13 +448,16 @@ std::string comparison_text(const DesignSetup& s, const numeric::Comparison& c, 
   table("Optimal grids", &ComparisonRow::grid);
   table("Best free programs", &ComparisonRow::free);
   table("Equally spaced grids", &ComparisonRow::equal);
+  table("Equally spaced grids from half a step", &ComparisonRow::equal_half);
   o += fmt::format("\nEfficiencies (u(M) per measurement; the bound is against the best approximate design {})\n",
                    c.approximate.continuum.obtained ? "over the continuum of positions" : "on the candidates");
-  o += fmt::format("  {:>4}  {:>14}  {:>14}  {:>14}\n", "N", "grid / free", "equal / free", "equal / grid");
+  o += fmt::format("  {:>4}  {:>14}  {:>14}  {:>14}  {:>14}\n", "N", "grid / free", "equal / free", "equal / grid",
+                   "half / grid");
   for (const auto& row : c.rows)
-    o += fmt::format("  {:>4}  {:>14}  {:>14}  {:>14}\n", row.positions, ratio_text(true, row.grid_vs_free),
+    o += fmt::format("  {:>4}  {:>14}  {:>14}  {:>14}  {:>14}\n", row.positions, ratio_text(true, row.grid_vs_free),
                      ratio_text(row.equal.estimable, row.equal_vs_free),
-                     ratio_text(row.equal.estimable, row.equal_vs_grid));
+                     ratio_text(row.equal.estimable, row.equal_vs_grid),
+                     ratio_text(row.equal_half.estimable, row.equal_half_vs_grid));
   o += "\nGrid values of the optimal grids\n";
   for (const auto& row : c.rows)
     o += fmt::format("  {:>4}  {}\n", row.positions, grid_values_text(s, row.grid.grid_deg));
@@ -490,6 +493,9 @@ Json comparison_json(const DesignSetup& s, const numeric::Comparison& c) {
     r["grid_vs_free"] = row.grid_vs_free;
     r["equal_vs_free"] = row.equal_vs_free;
     r["equal_vs_grid"] = row.equal_vs_grid;
+    r["equally_spaced_half"] = summary_json(s, row.equal_half);
+    r["equal_half_vs_free"] = row.equal_half_vs_free;
+    r["equal_half_vs_grid"] = row.equal_half_vs_grid;
     rows.push_back(r);
   }
   j["rows"] = rows;

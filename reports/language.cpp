@@ -125,6 +125,7 @@ const Table& table() {
       {"blocks.count", {"The model decomposes into {}:", "Задача распадается на {}:"}},
       {"blocks.single", {"The model forms a single block:", "Задача образует один блок:"}},
       {"blocks.one", {"Block {} couples ${}$ through {}.", "Блок {0} объединяет параметры ${1}$, входящие в измерения с {3} {2}."}},
+      {"blocks.source_name", {" The name is the source's ({}).", " Обозначение~--- как в источнике ({})."}},
       {"blocks.alone", {"Block {} holds ${}$ alone, through {}.", "Блок {0} содержит единственный параметр ${1}$, входящий в измерения с {3} {2}."}},
       {"id.intro",
        {"Over the continuum of positions, the measurements determine exactly the parameter "
@@ -500,13 +501,15 @@ const Table& table() {
       {"prog.study",
        {"As in the paper's comparative study, under the {} criterion: the optimal grids of {} "
         "{} ({}), the best free programs of the same sizes, and the equally spaced "
-        "grids (values $360^\\circ/n$ apart from $0^\\circ$). Figure~\\ref{{fig:study}} shows "
+        "grids (values $360^\\circ/n$ apart from $0^\\circ$, and from half a step, $180^\\circ/n$: "
+        "the two give different harmonics their chance to vanish). Figure~\\ref{{fig:study}} shows "
         "the standard deviation of each parameter of interest against the number of positions "
         "$N$; the table gives the figures, the certified bounds and the efficiency against the "
         "best free program.",
         "Как в сравнительном анализе статьи, по критерию {}: оптимальные сетки из {} "
         "{} ({}), лучшие свободные программы того же размера и равномерные сетки "
-        "(значения через $360^\\circ/n$ от $0^\\circ$). На рис.~\\ref{{fig:study}} показано СКО "
+        "(значения через $360^\\circ/n$ от $0^\\circ$, а также от полушага, $180^\\circ/n$: при "
+        "этих сдвигах обращаются в нуль разные гармоники). На рис.~\\ref{{fig:study}} показано СКО "
         "оценки каждого целевого параметра в зависимости от числа положений $N$; в таблице "
         "приведены числа, гарантированные границы и эффективность относительно лучшей "
         "свободной программы."}},
@@ -514,9 +517,12 @@ const Table& table() {
       {"prog.optimal_grid", {"optimal grid", "оптимальная сетка"}},
       {"prog.best_free", {"best free", "лучшая свободная"}},
       {"prog.equal_grid", {"equally spaced", "равномерная"}},
+      {"prog.equal_half", {"from half a step", "от полушага"}},
+      {"prog.equal_half_vs_grid", {"From half a step vs optimal", "От полушага к оптимальной"}},
       {"prog.optimal_grids", {"optimal grids", "оптимальные сетки"}},
       {"prog.best_frees", {"best free programs", "лучшие свободные программы"}},
       {"prog.equal_grids", {"equally spaced grids", "равномерные сетки"}},
+      {"prog.equal_halves", {"equally spaced from half a step", "равномерные от полушага"}},
       {"prog.rank_lost", {"rank lost (aliasing)", "ранг потерян (наложение частот)"}},
       {"prog.std_axis", {"standard deviation", "СКО"}},
       {"prog.figure",

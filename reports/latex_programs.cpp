@@ -391,15 +391,21 @@ class Writer {
                           {ratio(r.equal.efficiency_bound), ratio(r.equal_vs_free)}});
       else
         t.rows.push_back({{"", tr(L_, "prog.equal_grid")}, {}, {}, tr(L_, "prog.rank_lost")});
+      if (r.equal_half.estimable)
+        t.rows.push_back({{"", tr(L_, "prog.equal_half")}, stds(r.equal_half),
+                          {ratio(r.equal_half.efficiency_bound), ratio(r.equal_half_vs_free)}});
+      else
+        t.rows.push_back({{"", tr(L_, "prog.equal_half")}, {}, {}, tr(L_, "prog.rank_lost")});
     }
     s += t.render();
     s += tr(L_, "prog.study_notes") + "\n";
     // The optimal grids' values and the equally spaced grids against the best grids.
-    s += "\\begin{center}\\small\\begin{tabular}{r>{\\raggedright\\arraybackslash}p{0.55\\linewidth}>{\\raggedright\\arraybackslash}p{0.3\\linewidth}}\\toprule\n$N$ & " + tr(L_, "prog.grid_values") + " & " +
-         tr(L_, "prog.equal_vs_grid") + "\\\\\\midrule\n";
+    s += "\\begin{center}\\small\\begin{tabular}{r>{\\raggedright\\arraybackslash}p{0.45\\linewidth}>{\\raggedright\\arraybackslash}p{0.2\\linewidth}>{\\raggedright\\arraybackslash}p{0.2\\linewidth}}\\toprule\n$N$ & " + tr(L_, "prog.grid_values") + " & " +
+         tr(L_, "prog.equal_vs_grid") + " & " + tr(L_, "prog.equal_half_vs_grid") + "\\\\\\midrule\n";
     for (const auto& r : rows)
       s += std::to_string(r.positions) + " & " + grid_values(r.grid) + " & " +
-           (r.equal.estimable ? ratio(r.equal_vs_grid) : tr(L_, "prog.rank_lost")) + "\\\\\n";
+           (r.equal.estimable ? ratio(r.equal_vs_grid) : tr(L_, "prog.rank_lost")) + " & " +
+           (r.equal_half.estimable ? ratio(r.equal_half_vs_grid) : tr(L_, "prog.rank_lost")) + "\\\\\n";
     s += "\\bottomrule\\end{tabular}\\end{center}\n";
     s += say(L_, "prog.approximate", decimal_comma(L_, fmt::format("{:.8f}", st_.comparison.approximate.efficiency_bound)),
              st_.comparison.approximate.support.size(),
@@ -440,12 +446,14 @@ class Writer {
       s += series(&numeric::ComparisonRow::grid, i, "blue, mark=*");
       s += series(&numeric::ComparisonRow::free, i, "red, dashed, mark=square*");
       s += series(&numeric::ComparisonRow::equal, i, "black!60, dotted, mark=triangle*");
+      s += series(&numeric::ComparisonRow::equal_half, i, "teal, dashdotted, mark=diamond*");
     }
     s += "\\end{groupplot}\n";
     // The legend, below the plots.
     s += "\\end{tikzpicture}\n\n\\medskip\n{\\small \\textcolor{blue}{$\\bullet$ ---} " + tr(L_, "prog.optimal_grids") +
          "\\quad \\textcolor{red}{$\\blacksquare$ -\\,-} " + tr(L_, "prog.best_frees") +
-         "\\quad \\textcolor{black!60}{$\\blacktriangle$ $\\cdots$} " + tr(L_, "prog.equal_grids") + "}\n";
+         "\\quad \\textcolor{black!60}{$\\blacktriangle$ $\\cdots$} " + tr(L_, "prog.equal_grids") +
+         "\\quad \\textcolor{teal}{$\\blacklozenge$ -$\\cdot$-} " + tr(L_, "prog.equal_halves") + "}\n";
     s += "\\caption{" + say(L_, "prog.figure", criterion_tex(s_.criterion.kind)) + "}\n\\end{figure}\n";
     return s;
   }

@@ -319,6 +319,14 @@ TEST_CASE("the comparative study of the seed: sizes, grids against free programs
   CHECK(c.rows[2].equal.estimable);
   CHECK(c.rows[3].equal.estimable);
   CHECK(c.rows[3].equal_vs_grid < 1);
+  // From half a step: 3 values of alpha2 (60, 180, 300) still alias, sin 2 alpha2 = sin alpha2;
+  // 4 values (45, 135, 225, 315) no longer lose sin 2 alpha2 and identify everything.
+  CHECK_FALSE(c.rows[0].equal_half.estimable);
+  CHECK(c.rows[1].equal_half.estimable);
+  CHECK(c.rows[1].equal_half.grid_deg[1] == std::vector<double>{45, 135, 225, 315});
+  CHECK(c.rows[1].equal_half.grid_deg[0] == std::vector<double>{60, 180, 300});
+  CHECK(c.rows[1].equal_half_vs_grid <= 1 + 1e-12);
+  CHECK(c.rows[1].equal_half_vs_free > 0);
 }
 
 TEST_CASE("the program study reuses the comparison for its criterion", "[numeric][design][seed]") {
