@@ -4,7 +4,6 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <cmath>
 #include <ostream>
 
@@ -17,44 +16,6 @@
 #include "symbolic/analysis.h"
 
 namespace harmonid::cli {
-
-namespace {
-
-std::string program_angle_list(const symbolic::Model& m) {
-  std::string s;
-  for (std::size_t j : m.program_angles()) s += (s.empty() ? "" : ", ") + m.angles[j].name;
-  return s;
-}
-
-// --grid NAME=COUNT items: one positive integer per program angle (all of them unless
-// `partial`), in the model's order of program angles; 0 where not given.
-std::vector<std::size_t> parse_grid(const symbolic::Model& m, const std::vector<std::string>& items,
-                                    bool partial) {
-  const auto counts = parse_assignments(items, "--grid");
-  const auto program = m.program_angles();
-  std::vector<std::size_t> out(program.size(), 0);
-  for (const auto& [name, value] : counts) {
-    const Place at{"", fmt::format("--grid {}={}", name, value), 0, 0};
-    const auto j = m.find_angle(name);
-    if (!j)
-      throw InputError(at, fmt::format("'{}' is not an angle of {} (program angles: {})", name, m.name,
-                                       program_angle_list(m)));
-    if (m.angles[*j].fixed)
-      throw InputError(at, fmt::format("'{}' is a fixed angle: it keeps one value (give it with --fix)", name));
-    if (!(value >= 1) || value != std::floor(value) || value > 1e6)
-      throw InputError(at, "a count must be a positive integer");
-    for (std::size_t k = 0; k < program.size(); ++k)
-      if (program[k] == *j) out[k] = static_cast<std::size_t>(value);
-  }
-  if (!partial)
-    for (std::size_t k = 0; k < program.size(); ++k)
-      if (out[k] == 0)
-        throw InputError(Place{"", "--grid", 0, 0},
-                         fmt::format("no count for the program angle '{}'", m.angles[program[k]].name));
-  return out;
-}
-
-}  // namespace
 
 void setup_design(CLI::App& app, DesignOptions& o) {
   CLI::App* cmd = app.add_subcommand("design", "Optimal measurement programs for noise suppression, "
@@ -115,18 +76,13 @@ int run_design(const DesignOptions& o, std::ostream& out) {
       throw InputError(at, "--resolution refines free programs (--positions); grids and the study stay on the "
                            "candidates");
   }
-  const std::vector<std::size_t> counts = grid ? parse_grid(model, o.grid, o.compare) : std::vector<std::size_t>{};
+  const std::vector<std::size_t> counts =
+      grid ? numeric::grid_counts(model, parse_assignments(o.grid, "--grid"), o.compare, "--grid")
+           : std::vector<std::size_t>{};
 
   const numeric::FixedAngleAnalysis fixed = numeric::analysis_with_fixed_angles(model, fix);
   const symbolic::Analysis& a = fixed.analysis;
-  // Three-axis stands have a cube of candidates, multi-channel models many rows per
-  // candidate: the default step keeps the solver's work within a budget.
-  const bool chosen = std::isnan(o.step);
-  const std::size_t rank = std::max<std::size_t>(1, a.identifiability.rank);
-  const double step = chosen ? numeric::modest_step(a, 1, numeric::kDefaultDesignWork / rank) : o.step;
-  numeric::DesignSetup setup = numeric::design_setup(a, model.constant_values(set), kind, step);
-  setup.step_chosen = chosen;
-  setup.fixed_by_invariance = fixed.by_invariance;
+  const numeric::DesignSetup setup = numeric::design_setup(fixed, model.constant_values(set), kind, o.step);
   numeric::ExchangeOptions eo;
   eo.seed = o.seed;
   eo.starts = o.starts;

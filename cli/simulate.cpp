@@ -47,13 +47,7 @@ int run_simulate(const SimulateOptions& o, std::ostream& out) {
   so.seed = o.seed;
   const numeric::Simulation s = numeric::simulate(model, program, truth, so);
 
-  if (!o.write_data.empty()) {
-    const std::string header =
-        "# Measurements simulated by harmonid simulate (the first trial): model " + model.name +
-        ", program " + o.program + ", truth " + o.truth + ", seed " + std::to_string(o.seed) + "\n";
-    reports::write_output(
-        o.write_data, header + numeric::program_csv(numeric::first_trial_data(s, program), true));
-  }
+  if (!o.write_data.empty()) reports::write_output(o.write_data, numeric::first_trial_csv(s, program));
   if (!o.json.empty()) reports::write_output(o.json, reports::simulate_json(s).dump(2) + "\n");
   if (o.json != "-") out << reports::simulate_text(s);
   return s.interest_estimated ? kOk : kNegative;

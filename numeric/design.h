@@ -46,6 +46,7 @@
 #include "numeric/approximate.h"
 #include "numeric/criteria.h"
 #include "numeric/evaluator.h"
+#include "numeric/fixed_angles.h"
 #include "numeric/program.h"
 #include "symbolic/analysis.h"
 
@@ -108,6 +109,20 @@ constexpr std::size_t kDefaultDesignWork = 10000000;
 /// large, or no parameter of interest is identifiable (criteria other than D).
 DesignSetup design_setup(const symbolic::Analysis& a, const std::map<std::string, double>& constants,
                          CriterionKind criterion, double step_deg);
+
+/// The setup of `harmonid design` (and of its Python twin): design_setup on the analysis with
+/// every fixed angle at a value (`f`, which must outlive the setup), at `step_deg`, or, when it
+/// is NaN, at the default step modest_step(a, 1, kDefaultDesignWork / rank) (step_chosen);
+/// the angles fixed by invariance recorded.
+DesignSetup design_setup(const FixedAngleAnalysis& f, const std::map<std::string, double>& constants,
+                         CriterionKind criterion, double step_deg);
+
+/// The counts of grid programs, one per program angle in the model's order, from NAME=COUNT
+/// assignments (`option` names them in messages: "--grid"); 0 where not given when
+/// `partial`. Throws InputError for a name that is not a program angle, a count that is not a
+/// positive integer (at most 1e6), and, unless `partial`, a program angle without a count.
+std::vector<std::size_t> grid_counts(const symbolic::Model& m, const std::map<std::string, double>& counts,
+                                     bool partial, const std::string& option);
 
 /// The fewest positions whose measurements can determine what the criterion needs: every
 /// identifiable coordinate (D) or those of interest (the others; the nuisance parameters

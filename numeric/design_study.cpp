@@ -98,6 +98,46 @@ double modest_step(const symbolic::Analysis& a, double finest, std::size_t entri
   return step;
 }
 
+DesignSetup design_setup(const FixedAngleAnalysis& f, const std::map<std::string, double>& constants,
+                         CriterionKind criterion, double step_deg) {
+  const symbolic::Analysis& a = f.analysis;
+  // Three-axis stands have a cube of candidates, multi-channel models many rows per
+  // candidate: the default step keeps the solver's work within a budget.
+  const bool chosen = std::isnan(step_deg);
+  const std::size_t rank = std::max<std::size_t>(1, a.identifiability.rank);
+  DesignSetup s =
+      design_setup(a, constants, criterion, chosen ? modest_step(a, 1, kDefaultDesignWork / rank) : step_deg);
+  s.step_chosen = chosen;
+  s.fixed_by_invariance = f.by_invariance;
+  return s;
+}
+
+std::vector<std::size_t> grid_counts(const symbolic::Model& m, const std::map<std::string, double>& counts,
+                                     bool partial, const std::string& option) {
+  const auto program = m.program_angles();
+  std::string names;
+  for (std::size_t j : program) names += (names.empty() ? "" : ", ") + m.angles[j].name;
+  std::vector<std::size_t> out(program.size(), 0);
+  for (const auto& [name, value] : counts) {
+    const Place at{"", fmt::format("{} {}={}", option, name, value), 0, 0};
+    const auto j = m.find_angle(name);
+    if (!j)
+      throw InputError(at, fmt::format("'{}' is not an angle of {} (program angles: {})", name, m.name, names));
+    if (m.angles[*j].fixed)
+      throw InputError(at, fmt::format("'{}' is a fixed angle: it keeps one value (give it with --fix)", name));
+    if (!(value >= 1) || value != std::floor(value) || value > 1e6)
+      throw InputError(at, "a count must be a positive integer");
+    for (std::size_t k = 0; k < program.size(); ++k)
+      if (program[k] == *j) out[k] = static_cast<std::size_t>(value);
+  }
+  if (!partial)
+    for (std::size_t k = 0; k < program.size(); ++k)
+      if (out[k] == 0)
+        throw InputError(Place{"", option, 0, 0},
+                         fmt::format("no count for the program angle '{}'", m.angles[program[k]].name));
+  return out;
+}
+
 ProgramStudy program_study(const symbolic::Analysis& a, const std::map<std::string, double>& constants,
                            const StudyRequest& r) {
   const auto t0 = std::chrono::steady_clock::now();

@@ -168,4 +168,11 @@ Program first_trial_data(const Simulation& s, const Program& program) {
   return d;
 }
 
+std::string first_trial_csv(const Simulation& s, const Program& program) {
+  const std::string header = "# Measurements simulated by harmonid simulate (the first trial): model " +
+                             s.estimator.model->name + ", program " + s.program_file + ", truth " + s.truth.file +
+                             ", seed " + std::to_string(s.seed) + "\n";
+  return header + program_csv(first_trial_data(s, program), true);
+}
+
 }  // namespace harmonid::numeric

@@ -89,4 +89,8 @@ Simulation simulate(const symbolic::Model& model, const Program& program, const 
 /// the fixed angles' values as columns, a column per channel.
 Program first_trial_data(const Simulation& s, const Program& program);
 
+/// `simulate --write-data`: the first trial as a data CSV (program_csv with the data, 17
+/// significant digits) under a comment naming the model, the program, the truth and the seed.
+std::string first_trial_csv(const Simulation& s, const Program& program);
+
 }  // namespace harmonid::numeric

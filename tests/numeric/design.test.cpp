@@ -345,3 +345,35 @@ TEST_CASE("a modest step for quick studies", "[numeric][design][seed]") {
   CHECK(numeric::modest_step(testing::seed_at_90(), 1, 2000000) == 1);
   CHECK(numeric::modest_step(testing::seed_at_90(), 2, 10) == 45);     // nothing fits: the coarsest
 }
+
+TEST_CASE("grid counts from NAME=COUNT, in the order of the program angles", "[numeric][design][seed]") {
+  const symbolic::Model& m = testing::seed_model();
+  CHECK(numeric::grid_counts(m, {{"alpha2", 6}, {"alpha1", 3}}, false, "--grid") == std::vector<std::size_t>{3, 6});
+  CHECK(numeric::grid_counts(m, {{"alpha2", 5}}, true, "--grid") == std::vector<std::size_t>{0, 5});
+  CHECK(numeric::grid_counts(m, {}, true, "--grid") == std::vector<std::size_t>{0, 0});
+  CHECK_THROWS_WITH(numeric::grid_counts(m, {{"alpha2", 5}}, false, "--grid"),
+                    "--grid: no count for the program angle 'alpha1'");
+  CHECK_THROWS_WITH(numeric::grid_counts(m, {{"beta", 3}}, true, "--grid"),
+                    "--grid beta=3: 'beta' is not an angle of dtg-horizontal-stand (program angles: alpha1, alpha2)");
+  CHECK_THROWS_WITH(numeric::grid_counts(m, {{"A", 3}}, true, "--grid"), Catch::Contains("'A' is a fixed angle"));
+  for (double bad : {0.0, -2.0, 2.5, 2e6, std::nan("")})
+    CHECK_THROWS_WITH(numeric::grid_counts(m, {{"alpha1", bad}}, true, "--grid"),
+                      Catch::EndsWith("a count must be a positive integer"));
+}
+
+TEST_CASE("the command's design setup: the default step and the angles fixed by invariance",
+          "[numeric][design][seed]") {
+  const symbolic::Model& m = testing::seed_model();
+  const numeric::FixedAngleAnalysis f = numeric::analysis_with_fixed_angles(m, {});
+  REQUIRE(f.by_invariance == std::vector<std::string>{"A"});
+  const numeric::DesignSetup chosen = numeric::design_setup(f, m.constant_values(), CriterionKind::Ds, std::nan(""));
+  CHECK(chosen.step_chosen);
+  CHECK(chosen.fixed_by_invariance == std::vector<std::string>{"A"});
+  // One channel, eight coordinates: the 1 deg candidates (360 x 360) times 8 x 8 fit 1e7.
+  CHECK(chosen.step_deg == numeric::modest_step(f.analysis, 1, numeric::kDefaultDesignWork / 8));
+  CHECK(chosen.step_deg == 1);
+  const numeric::DesignSetup given = numeric::design_setup(f, m.constant_values(), CriterionKind::Ds, 10);
+  CHECK_FALSE(given.step_chosen);
+  CHECK(given.step_deg == 10);
+  CHECK(given.candidates.values_deg[0].size() == 36);
+}

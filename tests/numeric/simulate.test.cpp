@@ -213,3 +213,16 @@ TEST_CASE("simulate rejects bad options", "[numeric][simulate]") {
   CHECK_THROWS_WITH(numeric::simulate(seed_model(), program_3x6(), truth(), o),
                     Catch::EndsWith(".yaml: " "--set nope: 'nope' is not a constant of the model dtg-horizontal-stand"));
 }
+
+TEST_CASE("the first trial as a data file names what it was simulated from", "[numeric][simulate]") {
+  const numeric::Simulation s = run(90, 1, 5);
+  const std::string csv = numeric::first_trial_csv(s, program_3x6());
+  const std::string first = csv.substr(0, csv.find('\n'));
+  CHECK(first == "# Measurements simulated by harmonid simulate (the first trial): model dtg-horizontal-stand, "
+                 "program " + program_3x6().file + ", truth " + truth().file + ", seed 5");
+  const numeric::Program back =
+      numeric::parse_program_csv(csv, "D.csv", seed_model(), numeric::DataColumns::Required);
+  REQUIRE(back.rows.size() == 18);
+  for (std::size_t i = 0; i < back.rows.size(); ++i)
+    CHECK(back.rows[i].data[0] == s.first_trial(static_cast<Eigen::Index>(i)));
+}
