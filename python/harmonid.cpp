@@ -2,13 +2,14 @@
 // model and plain values and returns what the command's --json writes (reports/*.h), as
 // text that harmonid/__init__.py parses, so the Python fields are the command's. The work
 // is the command's functions below cli/: symbolic::analyze, numeric::verify_program,
-// numeric::analysis_with_fixed_angles with numeric::run_design, numeric::report_study with
-// reports::report_latex.
+// numeric::analysis_with_fixed_angles with numeric::run_design or numeric::compare_designs,
+// numeric::simulate, numeric::estimate, numeric::report_study with reports::report_latex.
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -23,17 +24,22 @@
 #include "numeric/claims.h"
 #include "numeric/criteria.h"
 #include "numeric/design.h"
+#include "numeric/estimate.h"
 #include "numeric/fixed_angles.h"
 #include "numeric/least_squares.h"
 #include "numeric/program.h"
 #include "numeric/report_study.h"
+#include "numeric/simulate.h"
 #include "numeric/truth.h"
 #include "numeric/verify.h"
 #include "reports/claims.h"
 #include "reports/design.h"
+#include "reports/estimate.h"
 #include "reports/json.h"
 #include "reports/language.h"
+#include "reports/output.h"
 #include "reports/report.h"
+#include "reports/simulate.h"
 #include "reports/verify.h"
 #include "symbolic/analysis.h"
 #include "symbolic/errors.h"
@@ -95,6 +101,12 @@ void check_constants(const symbolic::Model& m, const Values& set) {
                        "'" + name + "' is not a constant of the model " + m.name);
 }
 
+// As the command checks --starts.
+void check_starts(int starts) {
+  if (starts < 0 || starts > 100000)
+    throw InputError(Place{"", fmt::format("starts={}", starts), 0, 0}, "expected 0 to 100000 random starts");
+}
+
 // `harmonid analyze --json`: the analysis and, unless `checks` is false, its numeric checks.
 std::string analyze_json(const symbolic::Model& m, const Values& fix, const Values& set, unsigned seed,
                          bool checks) {
@@ -144,8 +156,8 @@ std::string verify_json(const symbolic::Model& m, const std::string& program, bo
 // positions; `step` NaN chooses the step as the command does; `resolution` as --resolution
 // where `resolution_given`.
 std::string design_json(const symbolic::Model& m, const Values& fix, const Values& set, const std::string& criterion,
-                        long positions, const std::map<std::string, long>& grid, double step, unsigned seed,
-                        int starts, bool resolution_given, double resolution) {
+                        long positions, const Values& grid, double step, unsigned seed, int starts,
+                        bool resolution_given, double resolution) {
   Call call;
   check_constants(m, set);
   const numeric::CriterionKind kind = numeric::parse_criterion(criterion);
@@ -154,8 +166,7 @@ std::string design_json(const symbolic::Model& m, const Values& fix, const Value
     throw InputError(Place{"", "design", 0, 0}, "give the design space: grid={NAME: COUNT, ...} (a count per "
                                                 "program angle) or positions=N, not both");
   if (free && positions == 0) throw InputError(Place{"", "positions=0", 0, 0}, "a program needs at least one position");
-  if (starts < 0 || starts > 100000)
-    throw InputError(Place{"", fmt::format("starts={}", starts), 0, 0}, "expected 0 to 100000 random starts");
+  check_starts(starts);
   if (resolution_given) {
     const Place at{"", fmt::format("resolution={}", resolution), 0, 0};
     if (!std::isfinite(resolution) || resolution < 0 || resolution >= 360)
@@ -163,32 +174,10 @@ std::string design_json(const symbolic::Model& m, const Values& fix, const Value
                            "above 0 and below 360");
     if (!free) throw InputError(at, "resolution refines free programs (positions=N); grids stay on the candidates");
   }
-  const auto program = m.program_angles();
-  std::vector<std::size_t> counts;
-  if (!free) {
-    counts.assign(program.size(), 0);
-    for (const auto& [name, count] : grid) {
-      const Place at{"", fmt::format("grid {}={}", name, count), 0, 0};
-      const auto j = m.find_angle(name);
-      if (!j || m.angles[*j].fixed)
-        throw InputError(at, fmt::format("'{}' is not a program angle of {}", name, m.name));
-      if (count < 1 || count > 1000000) throw InputError(at, "a count must be a positive integer");
-      for (std::size_t k = 0; k < program.size(); ++k)
-        if (program[k] == *j) counts[k] = static_cast<std::size_t>(count);
-    }
-    for (std::size_t k = 0; k < program.size(); ++k)
-      if (counts[k] == 0)
-        throw InputError(Place{"", "grid", 0, 0},
-                         fmt::format("no count for the program angle '{}'", m.angles[program[k]].name));
-  }
+  const std::vector<std::size_t> counts =
+      free ? std::vector<std::size_t>{} : numeric::grid_counts(m, grid, false, "--grid");
   const numeric::FixedAngleAnalysis f = numeric::analysis_with_fixed_angles(m, fix);
-  const symbolic::Analysis& a = f.analysis;
-  const bool chosen = std::isnan(step);
-  const std::size_t rank = std::max<std::size_t>(1, a.identifiability.rank);
-  numeric::DesignSetup setup = numeric::design_setup(
-      a, m.constant_values(set), kind, chosen ? numeric::modest_step(a, 1, numeric::kDefaultDesignWork / rank) : step);
-  setup.step_chosen = chosen;
-  setup.fixed_by_invariance = f.by_invariance;
+  const numeric::DesignSetup setup = numeric::design_setup(f, m.constant_values(set), kind, step);
   numeric::DesignRequest request;
   request.grid = counts;
   request.positions = free ? static_cast<std::size_t>(positions) : 0;
@@ -197,6 +186,67 @@ std::string design_json(const symbolic::Model& m, const Values& fix, const Value
   if (resolution_given) request.resolution_deg = resolution;
   const numeric::DesignResult r = numeric::run_design(setup, request);
   return reports::design_json(setup, r).dump(2);
+}
+
+// `harmonid design --compare --json`: the study of grid, free and equally spaced programs
+// over the sizes of numeric::comparison_grids, from the counts given in `grid` (any angles).
+std::string compare_json(const symbolic::Model& m, const Values& fix, const Values& set, const std::string& criterion,
+                         const Values& grid, double step, unsigned seed, int starts) {
+  Call call;
+  check_constants(m, set);
+  const numeric::CriterionKind kind = numeric::parse_criterion(criterion);
+  check_starts(starts);
+  const std::vector<std::size_t> counts =
+      grid.empty() ? std::vector<std::size_t>{} : numeric::grid_counts(m, grid, true, "--grid");
+  const numeric::FixedAngleAnalysis f = numeric::analysis_with_fixed_angles(m, fix);
+  const numeric::DesignSetup setup = numeric::design_setup(f, m.constant_values(set), kind, step);
+  numeric::ExchangeOptions eo;
+  eo.seed = seed;
+  eo.starts = starts;
+  const numeric::Comparison c = numeric::compare_designs(setup, numeric::comparison_grids(f.analysis, counts), eo);
+  return reports::comparison_json(setup, c).dump(2);
+}
+
+// The estimator's options as the commands read them: --fix, --set (checked), --omit.
+numeric::EstimatorOptions estimator_options(const symbolic::Model& m, const Values& fix, const Values& set,
+                                            const std::vector<std::string>& omit) {
+  check_constants(m, set);
+  numeric::EstimatorOptions eo;
+  eo.fix = fix;
+  eo.set = set;
+  eo.omit = omit;
+  return eo;
+}
+
+// `harmonid simulate --json`: the program and the truth are files (`*_is_path`) or their
+// text (named <program> and <truth>); `write_data` as --write-data (empty: none).
+std::string simulate_json(const symbolic::Model& m, const std::string& program, bool program_is_path,
+                          const std::string& truth, bool truth_is_path, const Values& fix, const Values& set,
+                          const std::vector<std::string>& omit, long long trials, std::uint64_t seed,
+                          const std::string& write_data) {
+  Call call;
+  const auto columns = numeric::DataColumns::Optional;
+  const numeric::Program p = program_is_path ? numeric::read_program_csv(program, m, columns)
+                                             : numeric::parse_program_csv(program, "<program>", m, columns);
+  const numeric::Truth t = truth_is_path ? numeric::read_truth_file(truth, m) : numeric::parse_truth(truth, "<truth>", m);
+  numeric::SimulateOptions so;
+  so.estimator = estimator_options(m, fix, set, omit);
+  so.trials = static_cast<std::size_t>(std::max(0LL, trials));  // below 1: the numeric layer's message
+  so.seed = seed;
+  const numeric::Simulation s = numeric::simulate(m, p, t, so);
+  if (!write_data.empty()) reports::write_output(write_data, numeric::first_trial_csv(s, p));
+  return reports::simulate_json(s).dump(2);
+}
+
+// `harmonid estimate --json` of a data CSV: a file (`is_path`) or its text (named <data>).
+std::string estimate_json(const symbolic::Model& m, const std::string& data, bool is_path, const Values& fix,
+                          const Values& set, const std::vector<std::string>& omit) {
+  Call call;
+  const auto columns = numeric::DataColumns::Required;
+  const numeric::Program d =
+      is_path ? numeric::read_program_csv(data, m, columns) : numeric::parse_program_csv(data, "<data>", m, columns);
+  const numeric::Estimate e = numeric::estimate(m, d, estimator_options(m, fix, set, omit));
+  return reports::estimate_json(e).dump(2);
 }
 
 // `harmonid report -o PATH`; false when a numeric check failed (the command's exit status 3).
@@ -272,9 +322,15 @@ PYBIND11_MODULE(_harmonid, mod) {
                                for (const auto& p : m.parameters) out.push_back(p.name);
                                return out;
                              })
-      .def_property_readonly("constants", [](const symbolic::Model& m) {
+      .def_property_readonly("constants",
+                             [](const symbolic::Model& m) {
+                               std::vector<std::string> out;
+                               for (const auto& c : m.constants) out.push_back(c.name);
+                               return out;
+                             })
+      .def_property_readonly("channels", [](const symbolic::Model& m) {
         std::vector<std::string> out;
-        for (const auto& c : m.constants) out.push_back(c.name);
+        for (const auto& c : m.channels) out.push_back(c.name);
         return out;
       });
 
@@ -287,6 +343,13 @@ PYBIND11_MODULE(_harmonid, mod) {
   mod.def("design_json", &design_json, py::arg("model"), py::arg("fix"), py::arg("set"), py::arg("criterion"),
           py::arg("positions"), py::arg("grid"), py::arg("step"), py::arg("seed"), py::arg("starts"),
           py::arg("resolution_given"), py::arg("resolution"));
+  mod.def("compare_json", &compare_json, py::arg("model"), py::arg("fix"), py::arg("set"), py::arg("criterion"),
+          py::arg("grid"), py::arg("step"), py::arg("seed"), py::arg("starts"));
+  mod.def("simulate_json", &simulate_json, py::arg("model"), py::arg("program"), py::arg("program_is_path"),
+          py::arg("truth"), py::arg("truth_is_path"), py::arg("fix"), py::arg("set"), py::arg("omit"),
+          py::arg("trials"), py::arg("seed"), py::arg("write_data"));
+  mod.def("estimate_json", &estimate_json, py::arg("model"), py::arg("data"), py::arg("is_path"), py::arg("fix"),
+          py::arg("set"), py::arg("omit"));
   mod.def("report", &report, py::arg("model"), py::arg("path"), py::arg("fix"), py::arg("set"), py::arg("seed"),
           py::arg("lang"), py::arg("explain"), py::arg("criteria"), py::arg("compare"), py::arg("step"),
           py::arg("starts"), py::arg("programs"), py::arg("exercises"));

@@ -1,4 +1,5 @@
-"""harmonid for Python: the analysis, verification, design and report of a calibration model.
+"""harmonid for Python: the analysis, verification, design, simulation, estimation and report of a
+calibration model.
 
     import harmonid
     m = harmonid.load("dtg-horizontal-stand")     # a shipped model, a path, or YAML text
@@ -6,6 +7,9 @@
     a.rank, a.blocks, a.null_space                # attribute access; a.json is the dict
     m.verify([{"alpha1": 0, "alpha2": 0}, ...])   # `verify`: a CSV path, dicts or an array
     d = m.design(positions=18, criterion="D")     # `design`: d.positions is an array
+    m.compare(grid={"alpha1": 3, "alpha2": 6})    # `design --compare`
+    s = m.simulate("p.csv", "truth.yaml", fix={"A": 90})  # `simulate`: truth a path or a dict
+    e = m.estimate("data.csv")                    # `estimate`: a data CSV, dicts or an array
     m.report("seed.pdf", lang="ru")               # `report`
 
 The results are what the command writes with --json (docs/cli.md, "JSON output"): the same
@@ -16,6 +20,7 @@ functions compute them and the same writer makes them. Bad input raises harmonid
 import json as _json
 import math as _math
 import os as _os
+import re as _re
 
 import numpy as _np
 
@@ -23,7 +28,7 @@ from . import _config
 from ._harmonid import InputError
 from . import _harmonid
 
-__all__ = ["InputError", "Model", "Result", "load", "models", "models_directory"]
+__all__ = ["Design", "Estimate", "InputError", "Model", "Result", "load", "models", "models_directory"]
 
 
 def models_directory():
@@ -102,9 +107,80 @@ def _number(x):
     return repr(float(x))
 
 
+def _table_csv(table, columns, name, need, repeat):
+    """CSV text of a list of dicts or of an array with the given columns, named `name` in
+    messages."""
+    if isinstance(table, _np.ndarray) or (isinstance(table, (list, tuple)) and table
+                                          and not isinstance(table[0], dict)):
+        a = _np.asarray(table, dtype=float)
+        if a.ndim == 1 and len(columns) == 1:
+            a = a.reshape(-1, 1)
+        if a.ndim != 2 or a.shape[1] != len(columns):
+            raise InputError(f"{name}: {need} ({', '.join(columns)}), not the shape {a.shape}")
+        rows = [dict(zip(columns, r)) for r in a.tolist()]
+    else:
+        rows = [dict(r) for r in table]
+    if repeat is not None:
+        reps = _np.asarray(repeat).reshape(-1).tolist()
+        if len(reps) != len(rows):
+            raise InputError(f"{name}: {len(reps)} repeats for {len(rows)} positions")
+        for r, n in zip(rows, reps):
+            r["repeat"] = n
+    names = []
+    for r in rows:
+        for k in r:
+            if k not in names:
+                names.append(k)
+    lines = [",".join(names)]
+    for r in rows:
+        cells = []
+        for k in names:
+            v = r.get(k, "")
+            if k == "repeat" and isinstance(v, (int, _np.integer)):
+                cells.append(str(int(v)))
+            elif isinstance(v, (int, float, _np.number)) and not isinstance(v, bool):
+                cells.append(_number(v))
+            else:
+                cells.append(str(v))
+        lines.append(",".join(cells))
+    return "\n".join(lines) + "\n"
+
+
+def _truth_yaml(truth):
+    """The truth file text of a dict {parameter: value}: a value is a number, an expression
+    without names (a string) or, for a group, a list of them."""
+    def value(v):
+        if isinstance(v, (list, tuple, _np.ndarray)):
+            return "[" + ", ".join(value(x) for x in v) + "]"
+        if isinstance(v, (int, float, _np.number)) and not isinstance(v, bool):
+            return _number(v)
+        return _json.dumps(str(v))
+    lines = []
+    for k, v in truth.items():
+        k = str(k)
+        lines.append(f"{k if _re.fullmatch(r'[A-Za-z_][A-Za-z0-9_]*', k) else _json.dumps(k)}: {value(v)}")
+    return "\n".join(lines) + "\n"
+
+
+def _names(omit):
+    """--omit: names (or groups) as a list or one comma-separated string."""
+    if omit is None:
+        return []
+    if isinstance(omit, str):
+        return omit.split(",") if omit else []
+    return [str(x) for x in omit]
+
+
+def _seed(seed):
+    if isinstance(seed, bool) or int(seed) != seed or seed < 0:
+        raise InputError(f"seed={seed}: expected a non-negative integer")
+    return int(seed)
+
+
 class Model:
-    """A loaded model. name, title, file, angles, program_angles, fixed_angles, parameters
-    and constants describe it; analyze, verify, design and report run the commands."""
+    """A loaded model. name, title, file, angles, program_angles, fixed_angles, parameters,
+    constants and channels describe it; analyze, verify, design, compare, simulate, estimate
+    and report run the commands."""
 
     def __init__(self, native):
         self._m = native
@@ -117,6 +193,7 @@ class Model:
     fixed_angles = property(lambda self: self._m.fixed_angles)
     parameters = property(lambda self: self._m.parameters)
     constants = property(lambda self: self._m.constants)
+    channels = property(lambda self: self._m.channels)
 
     def __repr__(self):
         return f"harmonid.Model({self.name!r})"
@@ -132,41 +209,16 @@ class Model:
         """The program CSV text of a list of dicts (columns by name: program angles, fixed
         angles, repeat) or of an array whose columns are the program angles in order
         (degrees), with `repeat` per row if given."""
-        if isinstance(program, _np.ndarray) or (isinstance(program, (list, tuple)) and program
-                                                and not isinstance(program[0], dict)):
-            a = _np.asarray(program, dtype=float)
-            if a.ndim == 1 and len(self.program_angles) == 1:
-                a = a.reshape(-1, 1)
-            if a.ndim != 2 or a.shape[1] != len(self.program_angles):
-                raise InputError(f"<program>: an array of programs needs one column per program angle "
-                                 f"({', '.join(self.program_angles)}), not the shape {a.shape}")
-            rows = [dict(zip(self.program_angles, r)) for r in a.tolist()]
-        else:
-            rows = [dict(r) for r in program]
-        if repeat is not None:
-            reps = _np.asarray(repeat).reshape(-1).tolist()
-            if len(reps) != len(rows):
-                raise InputError(f"<program>: {len(reps)} repeats for {len(rows)} positions")
-            for r, n in zip(rows, reps):
-                r["repeat"] = n
-        columns = []
-        for r in rows:
-            for k in r:
-                if k not in columns:
-                    columns.append(k)
-        lines = [",".join(columns)]
-        for r in rows:
-            cells = []
-            for k in columns:
-                v = r.get(k, "")
-                if k == "repeat" and isinstance(v, (int, _np.integer)):
-                    cells.append(str(int(v)))
-                elif isinstance(v, (int, float, _np.number)) and not isinstance(v, bool):
-                    cells.append(_number(v))
-                else:
-                    cells.append(str(v))
-            lines.append(",".join(cells))
-        return "\n".join(lines) + "\n"
+        return _table_csv(program, self.program_angles, "<program>", "an array of programs needs one column per "
+                          "program angle", repeat)
+
+    def data_csv(self, data, repeat=None):
+        """The data CSV text (a program with one column per channel) of a list of dicts
+        (columns by name: program angles, fixed angles, channels, repeat) or of an array whose
+        columns are the program angles in order (degrees), then the channels in the order of
+        `channels`, with `repeat` per row if given (a row of r repeats holds their mean)."""
+        return _table_csv(data, self.program_angles + self.channels, "<data>", "an array of data needs one column "
+                          "per program angle and channel", repeat)
 
     def verify(self, program, fix=None, set=None, repeat=None):
         """`harmonid verify --json`: program is a CSV path, a list of dicts or an array (see
@@ -188,12 +240,59 @@ class Model:
         if positions is not None and (isinstance(positions, bool) or int(positions) != positions
                                       or positions < 0):
             raise InputError(f"positions={positions}: expected a number of positions")
-        grid = {str(k): int(v) for k, v in (grid or {}).items()}
         text = _harmonid.design_json(self._m, _values(fix, "--fix"), _values(set, "--set"), str(criterion),
-                                     -1 if positions is None else int(positions), grid,
+                                     -1 if positions is None else int(positions), _values(grid, "--grid"),
                                      _math.nan if step is None else float(step), int(seed), int(starts),
                                      resolution is not None, _math.nan if resolution is None else float(resolution))
         return Design(_json.loads(text), self.program_angles)
+
+    def compare(self, grid=None, criterion="Ds", step=None, fix=None, set=None, seed=1, starts=8):
+        """`harmonid design --compare --json`: the study of the best grid, the best free
+        program of as many positions and the equally spaced grid over a range of sizes.
+        `grid` ({angle: count}, any of the program angles) sets the counts as --grid does:
+        every angle but the last at its given or minimal count, the last from its minimum up
+        to its count (its minimum + 3 when not given)."""
+        text = _harmonid.compare_json(self._m, _values(fix, "--fix"), _values(set, "--set"), str(criterion),
+                                      _values(grid, "--grid"), _math.nan if step is None else float(step),
+                                      _seed(seed), int(starts))
+        return Result(_json.loads(text))
+
+    def simulate(self, program, truth, trials=1000, seed=1, fix=None, set=None, omit=None, repeat=None,
+                 write_data=None):
+        """`harmonid simulate --json`: `trials` Monte Carlo calibrations of the program (a CSV
+        path, a list of dicts or an array, as for verify) with the true values `truth` (a
+        truth YAML path, or a dict {parameter: value}, a group's value a list); `omit` leaves
+        parameters (or groups) out of the estimator; `write_data` writes the first trial's
+        measurements as a data CSV (--write-data)."""
+        if isinstance(program, (str, _os.PathLike)):
+            program_text, program_is_path = _os.fspath(program), True
+        else:
+            program_text, program_is_path = self.program_csv(program, repeat), False
+        if isinstance(truth, (str, _os.PathLike)):
+            truth_text, truth_is_path = _os.fspath(truth), True
+        elif isinstance(truth, dict):
+            truth_text, truth_is_path = _truth_yaml(truth), False
+        else:
+            raise TypeError("the truth is a path to a truth file or a dict {parameter: value}")
+        if isinstance(trials, bool) or int(trials) != trials:
+            raise InputError(f"trials={trials}: expected a number of trials")
+        out = _harmonid.simulate_json(self._m, program_text, program_is_path, truth_text, truth_is_path,
+                                      _values(fix, "--fix"), _values(set, "--set"), _names(omit), int(trials),
+                                      _seed(seed), "" if write_data is None else _os.fspath(write_data))
+        return Result(_json.loads(out))
+
+    def estimate(self, data, fix=None, set=None, omit=None, repeat=None):
+        """`harmonid estimate --json`: least-squares estimates from measured data, a data CSV
+        path, a list of dicts or an array (see data_csv); `omit` leaves parameters (or groups)
+        out of the estimator. The result's residuals is an array (one row per data row, one
+        column per channel); the JSON's list is in .json."""
+        if isinstance(data, (str, _os.PathLike)):
+            text, is_path = _os.fspath(data), True
+        else:
+            text, is_path = self.data_csv(data, repeat), False
+        out = _harmonid.estimate_json(self._m, text, is_path, _values(fix, "--fix"), _values(set, "--set"),
+                                      _names(omit))
+        return Estimate(_json.loads(out), self.channels)
 
     def report(self, path, fix=None, set=None, lang="en", explain=False, criteria=("D", "Ds"), compare="Ds",
                step=0, starts=8, programs=True, seed=1, exercises=False):
@@ -215,6 +314,18 @@ class Design(Result):
             len(rows), len(angles))
         self.__dict__["repeat"] = _np.array([p.get("repeat", 1) for p in rows], dtype=int)
         self.__dict__["angles"] = list(angles)
+
+
+class Estimate(Result):
+    """Estimates from data: the JSON fields, with residuals as an (N, c) array, one row per row
+    of the data in order and one column per channel in the order of the model's channels, in
+    the channels' units."""
+
+    def __init__(self, data, channels):
+        super().__init__(data)
+        rows = data.get("residuals", [])
+        self.__dict__["residuals"] = _np.array([[r[c] for c in channels] for r in rows], dtype=float).reshape(
+            len(rows), len(channels))
 
 
 def load(source):

@@ -238,3 +238,182 @@ def test_threads_get_the_results_of_one_thread():
     ranks = {MODELS[i % len(MODELS)]: r[1] for i, r in enumerate(results)}
     for name, rank in ranks.items():
         assert rank == harmonid.load(name).analyze(checks=False).rank
+
+
+TRUTH = os.path.join(SOURCE, "models", "truth", SEED + ".yaml")
+PROGRAM = os.path.join(PROGRAMS, "dtg-3x6.csv")
+DATA = os.path.join(PROGRAMS, "dtg-3x6-data.csv")
+TRIAD = "accelerometer-triad-six-position"
+TRIAD_PROGRAM = os.path.join(PROGRAMS, "accelerometer-six-position.csv")
+
+
+def without(j, *keys):
+    return {k: v for k, v in j.items() if k not in keys}
+
+
+def truth_of(sim):
+    """The true values a simulation used, as a dict: those the truth file names."""
+    return {p["name"]: p["true"] for p in sim["parameters"] if p["name"] not in sim["truth"]["defaulted"]}
+
+
+def test_simulate_is_the_commands():
+    m = harmonid.load(SEED)
+    cli = run_json("simulate", SEED, "--program", PROGRAM, "--truth", TRUTH, "--fix", "A=90", "--trials", "200",
+                   "--seed", "7")
+    s = m.simulate(PROGRAM, TRUTH, trials=200, seed=7, fix={"A": 90})
+    assert s.json == cli
+    assert s.trials == 200 and s.seed == 7
+    assert s.interest_estimated and s.consistent
+    # The program as rows, the truth as a dict: only the names of the inputs differ.
+    truth = truth_of(cli)
+    assert len(truth) == len(m.parameters)
+    from_rows = m.simulate(program_rows(PROGRAM), truth, trials=200, seed=7, fix={"A": 90})
+    assert from_rows.program == "<program>" and from_rows.truth.file == "<truth>"
+    assert without(from_rows.json, "program", "truth") == without(cli, "program", "truth")
+    assert from_rows.truth.defaulted == cli["truth"]["defaulted"]
+    # The defaults are the command's: 1000 trials, seed 1.
+    assert m.simulate(PROGRAM, TRUTH, fix={"A": 90}).json == run_json("simulate", SEED, "--program", PROGRAM,
+                                                                      "--truth", TRUTH, "--fix", "A=90")
+
+
+def test_simulate_omit_at_a_generic_azimuth_is_the_commands():
+    m = harmonid.load(SEED)
+    cli = run_json("simulate", SEED, "--program", PROGRAM, "--truth", TRUTH, "--fix", "A=60", "--omit", "er3,gP",
+                   "--trials", "300")
+    for omit in ("er3,gP", ["er3", "gP"]):
+        s = m.simulate(PROGRAM, TRUTH, trials=300, fix={"A": 60}, omit=omit)
+        assert s.json == cli
+    w0 = next(p for p in s.parameters if p.name == "w0")
+    assert w0.status == "estimated" and w0.predicted_bias != 0
+
+
+def test_simulate_writes_the_shipped_data_file(tmp_path, monkeypatch):
+    # models/programs/dtg-3x6-data.csv is the first trial of the command in docs/cli.md.
+    monkeypatch.chdir(SOURCE)
+    out = tmp_path / "data.csv"
+    m = harmonid.load(SEED)
+    m.simulate("models/programs/dtg-3x6.csv", "models/truth/dtg-horizontal-stand.yaml", trials=1, seed=1,
+               fix={"A": 90}, write_data=out)
+    with open(DATA, "rb") as f:
+        assert out.read_bytes() == f.read()
+
+
+def test_estimate_is_the_commands():
+    m = harmonid.load(SEED)
+    cli = run_json("estimate", SEED, "--program-data", DATA)
+    e = m.estimate(DATA)
+    assert e.json == cli
+    assert e.rank == 8 and e.dof == 10
+    assert e.residuals.shape == (18, 1)
+    assert np.array_equal(e.residuals[:, 0], [r["I_Y"] for r in cli["residuals"]])
+    # The same data as dicts (with A and I_Y columns) and as an array (A from fix): the
+    # same figures; the lines of the residuals are those of the text written.
+    rows = program_rows(DATA)
+    array = np.array([[r["alpha1"], r["alpha2"], r["I_Y"]] for r in rows])
+    for got in (m.estimate(rows), m.estimate(array, fix={"A": 90})):
+        assert got.data == "<data>"
+        assert without(got.json, "data", "residuals") == without(cli, "data", "residuals")
+        assert [without(r, "line") for r in got.json["residuals"]] == [without(r, "line") for r in cli["residuals"]]
+        assert np.array_equal(got.residuals, e.residuals)
+    w0 = next(p for p in e.parameters if p.name == "w0")
+    truth = truth_of(run_json("simulate", SEED, "--program", PROGRAM, "--truth", TRUTH, "--fix", "A=90",
+                              "--trials", "1"))
+    assert abs(w0.estimate - truth["w0"]) < 3 * w0.std
+
+
+def test_simulate_and_estimate_a_three_channel_model(tmp_path):
+    m = harmonid.load(TRIAD)
+    assert m.channels == ["a_X", "a_Y", "a_Z"]
+    # True values for every parameter; the bias group as a list.
+    truth = {"b": [1e-3, -2e-3, 1.5e-3]}
+    for i, name in enumerate(p for p in m.parameters if not p.startswith("b")):
+        truth[name] = (-1) ** i * 1e-4 * (i + 1)
+    path = tmp_path / "truth.yaml"
+    path.write_text("".join(f"{k}: {v!r}\n" for k, v in truth.items()))
+    data = tmp_path / "data.csv"
+    cli = run_json("simulate", TRIAD, "--program", TRIAD_PROGRAM, "--truth", str(path), "--trials", "100",
+                   "--seed", "3", "--write-data", str(data))
+    ours = tmp_path / "ours.csv"
+    s = m.simulate(TRIAD_PROGRAM, path, trials=100, seed=3, write_data=ours)
+    assert s.json == cli
+    assert ours.read_bytes() == data.read_bytes()
+    from_dict = m.simulate(TRIAD_PROGRAM, truth, trials=100, seed=3)
+    assert without(from_dict.json, "truth") == without(cli, "truth")
+    assert list(s.noise.keys()) == m.channels
+    # Six positions give s_i + c_i only: the command's exit status 1, here the verdict.
+    assert s.interest_estimated is False
+    assert {p.name: p.status for p in s.parameters}["sX"] == "not identifiable"
+
+    cli_e = run_json("estimate", TRIAD, "--program-data", str(data))
+    e = m.estimate(data)
+    assert e.json == cli_e
+    rows = program_rows(str(data))
+    assert e.residuals.shape == (len(rows), 3)
+    array = np.array([[r[c] for c in m.program_angles + m.channels] for r in rows])
+    from_array = m.estimate(array)
+    assert without(from_array.json, "data", "residuals") == without(cli_e, "data", "residuals")
+    assert np.array_equal(from_array.residuals, e.residuals)
+
+
+def test_compare_is_the_commands():
+    m = harmonid.load(SEED)
+    cli = run_json("design", SEED, "--compare", "--grid", "alpha2=5", "--step", "10", "--starts", "2")
+    c = m.compare(grid={"alpha2": 5}, step=10, starts=2)
+    assert c.json == cli
+    # alpha1 at its minimum, 3; alpha2 from its minimum, 3, up to the 5 given.
+    assert [r.counts.json for r in c.rows] == [{"alpha1": 3, "alpha2": n} for n in (3, 4, 5)]
+    assert all(r.grid_vs_free <= 1 + 1e-12 for r in c.rows)
+
+
+def test_compare_a_three_channel_model():
+    m = harmonid.load(TRIAD)
+    cli = run_json("design", TRIAD, "--compare", "--criterion", "D", "--step", "30", "--starts", "1")
+    c = m.compare(criterion="D", step=30, starts=1)
+    assert c.json == cli
+    assert len(c.rows) >= 4
+
+
+def test_bad_input_to_simulate_estimate_and_compare_is_the_commands(tmp_path):
+    m = harmonid.load(SEED)
+    # A truth file with a name that is not a parameter; the same as a dict, named <truth>.
+    bad = tmp_path / "truth.yaml"
+    bad.write_text("w0: 0.5\nnope: 1.0\n")
+    want = cli_message("simulate", SEED, "--program", PROGRAM, "--truth", str(bad), "--fix", "A=90")
+    assert "nope" in want
+    with pytest.raises(harmonid.InputError) as e:
+        m.simulate(PROGRAM, bad, fix={"A": 90})
+    assert str(e.value) == want
+    with pytest.raises(harmonid.InputError) as e:
+        m.simulate(PROGRAM, {"w0": 0.5, "nope": 1.0}, fix={"A": 90})
+    assert str(e.value) == want.replace(str(bad), "<truth>")
+
+    for args, kwargs in ((("--trials", "0"), {"trials": 0}), (("--omit", "nope"), {"omit": "nope"}),
+                         (("--set", "nope=1"), {"set": {"nope": 1}})):
+        with pytest.raises(harmonid.InputError) as e:
+            m.simulate(PROGRAM, TRUTH, fix={"A": 90}, **kwargs)
+        assert str(e.value) == cli_message("simulate", SEED, "--program", PROGRAM, "--truth", TRUTH, "--fix",
+                                           "A=90", *args)
+
+    # Data with a column that is not a channel, and data without the channel.
+    rows = program_rows(DATA)
+    for bad_rows in ([dict(r, I_X=0.0) for r in rows], [without(r, "I_Y") for r in rows]):
+        path = tmp_path / "data.csv"
+        path.write_text(m.data_csv(bad_rows))
+        want = cli_message("estimate", SEED, "--program-data", str(path))
+        with pytest.raises(harmonid.InputError) as e:
+            m.estimate(bad_rows)
+        assert str(e.value) == want.replace(str(path), "<data>")
+        with pytest.raises(harmonid.InputError) as e:
+            m.estimate(path)
+        assert str(e.value) == want
+    with pytest.raises(harmonid.InputError) as e:
+        m.estimate(np.zeros((4, 2)), fix={"A": 90})
+    assert str(e.value).startswith("<data>: ") and "alpha1, alpha2, I_Y" in str(e.value)
+
+    for grid, cli_grid in (({"beta": 3}, "beta=3"), ({"A": 3}, "A=3"), ({"alpha2": 0}, "alpha2=0")):
+        with pytest.raises(harmonid.InputError) as e:
+            m.compare(grid=grid)
+        assert str(e.value) == cli_message("design", SEED, "--compare", "--grid", cli_grid)
+    with pytest.raises(harmonid.InputError) as e:
+        m.compare(criterion="Q")
+    assert str(e.value) == cli_message("design", SEED, "--compare", "--criterion", "Q")
