@@ -26,6 +26,15 @@
 name: accelerometer-triad-six-position
 title: {en: Accelerometer triad on a two-axis stand (six-position test), ru: 'Блок акселерометров на двухосном стенде (метод шести положений)'}
 source: {en: 'stand kinematics; the six-position test (Titterton & Weston, 2004)', ru: 'кинематика стенда; метод шести положений (Titterton, Weston, 2004)'}
+references:
+  - authors: {en: 'D. H. Titterton, J. L. Weston', ru: 'D. H. Titterton, J. L. Weston'}
+    title: Strapdown Inertial Navigation Technology
+    where: {en: '2nd ed. The Institution of Electrical Engineers, Stevenage, UK', ru: '2-е изд. The Institution of Electrical Engineers, Stevenage, UK'}
+    year: 2004
+  - authors: IEEE Aerospace and Electronic Systems Society
+    title: 'IEEE Std 1293-1998: IEEE Standard Specification Format Guide and Test Procedure for Linear, Single-Axis, Nongyroscopic Accelerometers'
+    where: {en: 'IEEE, New York', ru: 'IEEE, Нью-Йорк'}
+    year: 1999
 
 angles:
   alpha1: {latex: '\alpha_1', description: {en: rotation about the inner axis, ru: 'поворот вокруг внутренней оси стенда'}}
@@ -97,6 +106,25 @@ descriptions:
   c:
     en: 'cubic coefficients'
     ru: 'коэффициенты кубической нелинейности'
+  # each parameter's own description, for the report's glossary
+  bX: {en: 'bias of accelerometer X', ru: 'смещение нуля акселерометра X'}
+  bY: {en: 'bias of accelerometer Y', ru: 'смещение нуля акселерометра Y'}
+  bZ: {en: 'bias of accelerometer Z', ru: 'смещение нуля акселерометра Z'}
+  sX: {en: 'scale-factor error of accelerometer X', ru: 'погрешность масштабного коэффициента акселерометра X'}
+  sY: {en: 'scale-factor error of accelerometer Y', ru: 'погрешность масштабного коэффициента акселерометра Y'}
+  sZ: {en: 'scale-factor error of accelerometer Z', ru: 'погрешность масштабного коэффициента акселерометра Z'}
+  mXY: {en: 'misalignment of accelerometer X towards Y (its sensitivity to the specific force along Y)', ru: 'перекос оси чувствительности акселерометра X к оси Y (чувствительность к кажущемуся ускорению по оси Y)'}
+  mXZ: {en: 'misalignment of accelerometer X towards Z (its sensitivity to the specific force along Z)', ru: 'перекос оси чувствительности акселерометра X к оси Z (чувствительность к кажущемуся ускорению по оси Z)'}
+  mYX: {en: 'misalignment of accelerometer Y towards X (its sensitivity to the specific force along X)', ru: 'перекос оси чувствительности акселерометра Y к оси X (чувствительность к кажущемуся ускорению по оси X)'}
+  mYZ: {en: 'misalignment of accelerometer Y towards Z (its sensitivity to the specific force along Z)', ru: 'перекос оси чувствительности акселерометра Y к оси Z (чувствительность к кажущемуся ускорению по оси Z)'}
+  mZX: {en: 'misalignment of accelerometer Z towards X (its sensitivity to the specific force along X)', ru: 'перекос оси чувствительности акселерометра Z к оси X (чувствительность к кажущемуся ускорению по оси X)'}
+  mZY: {en: 'misalignment of accelerometer Z towards Y (its sensitivity to the specific force along Y)', ru: 'перекос оси чувствительности акселерометра Z к оси Y (чувствительность к кажущемуся ускорению по оси Y)'}
+  qX: {en: 'square-law coefficient of accelerometer X', ru: 'коэффициент квадратичной нелинейности акселерометра X'}
+  qY: {en: 'square-law coefficient of accelerometer Y', ru: 'коэффициент квадратичной нелинейности акселерометра Y'}
+  qZ: {en: 'square-law coefficient of accelerometer Z', ru: 'коэффициент квадратичной нелинейности акселерометра Z'}
+  cX: {en: 'cubic coefficient of accelerometer X', ru: 'коэффициент кубической нелинейности акселерометра X'}
+  cY: {en: 'cubic coefficient of accelerometer Y', ru: 'коэффициент кубической нелинейности акселерометра Y'}
+  cZ: {en: 'cubic coefficient of accelerometer Z', ru: 'коэффициент кубической нелинейности акселерометра Z'}
 
 units:
   b: {en: 'g', ru: 'g'}

@@ -22,6 +22,13 @@
 name: dtg-horizontal-stand-kinematic
 title: {en: 'DTG channel Y on a horizontally oriented two-axis stand, derived from the geometry', ru: 'Канал Y ДНГ БИНС на двухосном стенде с горизонтальной внешней осью, выведенный из кинематики стенда'}
 source: {en: 'Yegorov & Al-Hussein (2005), eq. (1), derived from the stand kinematics', ru: 'Yegorov, Al-Hussein (2005), ур. (1), выведено из кинематики стенда'}
+references:
+  - authors: {en: 'Yu. G. Yegorov, G. Mahmoud Al-Hussein', ru: 'Ю. Г. Егоров, Г. Махмуд Аль-Хусейн'}
+    title:
+      en: 'Identifiability conditions of instrumental errors of a strapdown inertial navigation system on dynamically tuned gyroscopes'
+      ru: 'Условия идентифицируемости инструментальных погрешностей бесплатформенной инерциальной навигационной системы на динамически настраиваемых гироскопах'
+    where: {en: 'Vestnik MGTU im. N. E. Baumana, Ser. Priborostroenie (Herald of the Bauman Moscow State Technical University, Instrument Engineering)', ru: 'Вестник МГТУ им. Н. Э. Баумана. Сер. Приборостроение'}
+    year: 2005
 
 angles:
   alpha1: {latex: '\alpha_1', description: {en: rotation about the inner axis, ru: 'поворот вокруг внутренней оси стенда'}}
@@ -82,6 +89,17 @@ descriptions:
   gamma:
     en: 'stand errors: levelling of the base, non-orthogonality of the axes, mounting misalignment of the instrument'
     ru: 'погрешности стенда: ошибки горизонтирования основания, неперпендикулярность осей стенда, перекос осей прибора при установке'
+  # each parameter's own description, for the report's glossary
+  w0: {en: 'drift independent of acceleration (bias)', ru: 'уход ДНГ, не зависящий от ускорения (постоянная составляющая)'}
+  wX: {en: 'g-sensitive drift coefficient along X', ru: 'коэффициент ухода ДНГ, пропорционального ускорению по оси X'}
+  wY: {en: 'g-sensitive drift coefficient along Y', ru: 'коэффициент ухода ДНГ, пропорционального ускорению по оси Y'}
+  wZ: {en: 'g-sensitive drift coefficient along Z', ru: 'коэффициент ухода ДНГ, пропорционального ускорению по оси Z'}
+  wYZ: {en: 'g²-sensitive (anisoelastic) drift coefficient, of gY gZ', ru: 'коэффициент ухода ДНГ, пропорционального квадрату ускорения (анизоэластичного), при gY gZ'}
+  er1: {en: 'levelling error of the stand base about the outer axis', ru: 'погрешность стенда: ошибка выставки основания по горизонтали вокруг внешней оси'}
+  er3: {en: 'levelling error of the stand base about the horizontal axis normal to the outer axis', ru: 'погрешность стенда: ошибка выставки основания по горизонтали вокруг горизонтальной оси, перпендикулярной внешней'}
+  gP: {en: 'non-orthogonality of the stand axes (the inner axis to the outer)', ru: 'погрешность стенда: неортогональность осей стенда (перекос внутренней оси относительно внешней)'}
+  PsiX: {en: 'mounting misalignment of the instrument on the stand about its X axis', ru: 'перекос ДНГ при установке на стенде вокруг оси X'}
+  PsiZ: {en: 'mounting misalignment of the instrument on the stand about its Z axis', ru: 'перекос ДНГ при установке на стенде вокруг оси Z'}
 
 units:
   w: {en: 'deg/h/g', ru: '°/ч/g'}

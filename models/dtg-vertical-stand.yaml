@@ -27,6 +27,13 @@
 name: dtg-vertical-stand
 title: {en: DTG channel Y on a two-axis stand with a vertical outer axis, ru: 'Канал Y ДНГ на двухосном стенде с вертикальной внешней осью'}
 source: {en: 'stand kinematics, the seed''s drift model (Yegorov & Al-Hussein, 2005)', ru: 'кинематика стенда, модель ухода исходной модели (Yegorov, Al-Hussein, 2005)'}
+references:
+  - authors: {en: 'Yu. G. Yegorov, G. Mahmoud Al-Hussein', ru: 'Ю. Г. Егоров, Г. Махмуд Аль-Хусейн'}
+    title:
+      en: 'Identifiability conditions of instrumental errors of a strapdown inertial navigation system on dynamically tuned gyroscopes'
+      ru: 'Условия идентифицируемости инструментальных погрешностей бесплатформенной инерциальной навигационной системы на динамически настраиваемых гироскопах'
+    where: {en: 'Vestnik MGTU im. N. E. Baumana, Ser. Priborostroenie (Herald of the Bauman Moscow State Technical University, Instrument Engineering)', ru: 'Вестник МГТУ им. Н. Э. Баумана. Сер. Приборостроение'}
+    year: 2005
 
 angles:
   alpha1: {latex: '\alpha_1', description: {en: rotation about the inner (horizontal) axis, ru: 'поворот вокруг внутренней (горизонтальной) оси стенда'}}
@@ -83,6 +90,17 @@ descriptions:
   gamma:
     en: 'stand errors: levelling of the base, non-orthogonality of the axes, mounting misalignment of the instrument'
     ru: 'погрешности стенда: ошибки горизонтирования основания, неперпендикулярность осей стенда, перекос осей прибора при установке'
+  # each parameter's own description, for the report's glossary
+  w0: {en: 'drift independent of acceleration (bias)', ru: 'уход ДНГ, не зависящий от ускорения (постоянная составляющая)'}
+  wX: {en: 'g-sensitive drift coefficient along X', ru: 'коэффициент ухода ДНГ, пропорционального ускорению по оси X'}
+  wY: {en: 'g-sensitive drift coefficient along Y', ru: 'коэффициент ухода ДНГ, пропорционального ускорению по оси Y'}
+  wZ: {en: 'g-sensitive drift coefficient along Z', ru: 'коэффициент ухода ДНГ, пропорционального ускорению по оси Z'}
+  wYZ: {en: 'g²-sensitive (anisoelastic) drift coefficient, of gY gZ', ru: 'коэффициент ухода ДНГ, пропорционального квадрату ускорения (анизоэластичного), при gY gZ'}
+  e1: {en: 'levelling error of the stand base about east', ru: 'погрешность стенда: ошибка выставки основания по горизонтали вокруг оси, направленной на восток'}
+  e2: {en: 'levelling error of the stand base about north', ru: 'погрешность стенда: ошибка выставки основания по горизонтали вокруг оси, направленной на север'}
+  gP: {en: 'non-orthogonality of the stand axes: the inner axis tilted out of the horizontal plane', ru: 'погрешность стенда: неортогональность осей стенда (наклон внутренней оси к горизонтальной плоскости)'}
+  PsiX: {en: 'mounting misalignment of the instrument on the stand about its X axis', ru: 'перекос ДНГ при установке на стенде вокруг оси X'}
+  PsiZ: {en: 'mounting misalignment of the instrument on the stand about its Z axis', ru: 'перекос ДНГ при установке на стенде вокруг оси Z'}
 
 units:
   w: {en: 'deg/h/g', ru: '°/ч/g'}

@@ -21,7 +21,12 @@
 # of t in two of them (2 x 2 is proved short for every choice of two mountings).
 name: gyro-triad-single-axis-mountings
 title: {en: Gyro triad on a single-axis table in three mountings (Earth rate), ru: 'Блок гироскопов на одноосном поворотном столе в трёх положениях установки (калибровка по угловой скорости вращения Земли)'}
-source: {en: stand kinematics, ru: 'кинематика стенда'}
+source: {en: 'stand kinematics; the gyro error model of Titterton & Weston (2004)', ru: 'кинематика стенда; модель погрешностей гироскопов по Titterton, Weston (2004)'}
+references:
+  - authors: {en: 'D. H. Titterton, J. L. Weston', ru: 'D. H. Titterton, J. L. Weston'}
+    title: Strapdown Inertial Navigation Technology
+    where: {en: '2nd ed. The Institution of Electrical Engineers, Stevenage, UK', ru: '2-е изд. The Institution of Electrical Engineers, Stevenage, UK'}
+    year: 2004
 
 angles:
   t: {latex: 't', description: {en: rotation of the table about its vertical axis, ru: 'поворот стола вокруг вертикальной оси'}}
@@ -90,3 +95,18 @@ descriptions:
   lev:
     en: 'stand errors: levelling of the table'
     ru: 'погрешности стенда: ошибки горизонтирования стола'
+  # each parameter's own description, for the report's glossary
+  bX: {en: 'bias (constant drift) of gyro X', ru: 'смещение нуля (постоянная составляющая ухода) гироскопа X'}
+  bY: {en: 'bias (constant drift) of gyro Y', ru: 'смещение нуля (постоянная составляющая ухода) гироскопа Y'}
+  bZ: {en: 'bias (constant drift) of gyro Z', ru: 'смещение нуля (постоянная составляющая ухода) гироскопа Z'}
+  sX: {en: 'scale-factor error of gyro X', ru: 'погрешность масштабного коэффициента гироскопа X'}
+  sY: {en: 'scale-factor error of gyro Y', ru: 'погрешность масштабного коэффициента гироскопа Y'}
+  sZ: {en: 'scale-factor error of gyro Z', ru: 'погрешность масштабного коэффициента гироскопа Z'}
+  mXY: {en: 'misalignment of gyro X towards Y (its sensitivity to the rate about Y)', ru: 'перекос оси чувствительности гироскопа X к оси Y (чувствительность к угловой скорости вокруг оси Y)'}
+  mXZ: {en: 'misalignment of gyro X towards Z (its sensitivity to the rate about Z)', ru: 'перекос оси чувствительности гироскопа X к оси Z (чувствительность к угловой скорости вокруг оси Z)'}
+  mYX: {en: 'misalignment of gyro Y towards X (its sensitivity to the rate about X)', ru: 'перекос оси чувствительности гироскопа Y к оси X (чувствительность к угловой скорости вокруг оси X)'}
+  mYZ: {en: 'misalignment of gyro Y towards Z (its sensitivity to the rate about Z)', ru: 'перекос оси чувствительности гироскопа Y к оси Z (чувствительность к угловой скорости вокруг оси Z)'}
+  mZX: {en: 'misalignment of gyro Z towards X (its sensitivity to the rate about X)', ru: 'перекос оси чувствительности гироскопа Z к оси X (чувствительность к угловой скорости вокруг оси X)'}
+  mZY: {en: 'misalignment of gyro Z towards Y (its sensitivity to the rate about Y)', ru: 'перекос оси чувствительности гироскопа Z к оси Y (чувствительность к угловой скорости вокруг оси Y)'}
+  l1: {en: 'levelling error of the table about east', ru: 'погрешность стенда: ошибка выставки стола по горизонтали вокруг оси, направленной на восток'}
+  l2: {en: 'levelling error of the table about north', ru: 'погрешность стенда: ошибка выставки стола по горизонтали вокруг оси, направленной на север'}

@@ -25,7 +25,12 @@
 # [mYX, mYZ] from the rest.
 name: gyro-triad-three-axis
 title: {en: Gyro triad on a three-axis stand (Earth rate), ru: 'Блок гироскопов на трёхосном стенде (калибровка по угловой скорости вращения Земли)'}
-source: {en: stand kinematics, ru: 'кинематика стенда'}
+source: {en: 'stand kinematics; the gyro error model of Titterton & Weston (2004)', ru: 'кинематика стенда; модель погрешностей гироскопов по Titterton, Weston (2004)'}
+references:
+  - authors: {en: 'D. H. Titterton, J. L. Weston', ru: 'D. H. Titterton, J. L. Weston'}
+    title: Strapdown Inertial Navigation Technology
+    where: {en: '2nd ed. The Institution of Electrical Engineers, Stevenage, UK', ru: '2-е изд. The Institution of Electrical Engineers, Stevenage, UK'}
+    year: 2004
 
 angles:
   alpha1: {latex: '\alpha_1', description: {en: rotation about the inner axis, ru: 'поворот вокруг внутренней оси стенда'}}
@@ -99,6 +104,21 @@ descriptions:
   lev:
     en: 'stand errors: levelling of the base'
     ru: 'погрешности стенда: ошибки горизонтирования основания'
+  # each parameter's own description, for the report's glossary
+  bX: {en: 'bias (constant drift) of gyro X', ru: 'смещение нуля (постоянная составляющая ухода) гироскопа X'}
+  bY: {en: 'bias (constant drift) of gyro Y', ru: 'смещение нуля (постоянная составляющая ухода) гироскопа Y'}
+  bZ: {en: 'bias (constant drift) of gyro Z', ru: 'смещение нуля (постоянная составляющая ухода) гироскопа Z'}
+  sX: {en: 'scale-factor error of gyro X', ru: 'погрешность масштабного коэффициента гироскопа X'}
+  sY: {en: 'scale-factor error of gyro Y', ru: 'погрешность масштабного коэффициента гироскопа Y'}
+  sZ: {en: 'scale-factor error of gyro Z', ru: 'погрешность масштабного коэффициента гироскопа Z'}
+  mXY: {en: 'misalignment of gyro X towards Y (its sensitivity to the rate about Y)', ru: 'перекос оси чувствительности гироскопа X к оси Y (чувствительность к угловой скорости вокруг оси Y)'}
+  mXZ: {en: 'misalignment of gyro X towards Z (its sensitivity to the rate about Z)', ru: 'перекос оси чувствительности гироскопа X к оси Z (чувствительность к угловой скорости вокруг оси Z)'}
+  mYX: {en: 'misalignment of gyro Y towards X (its sensitivity to the rate about X)', ru: 'перекос оси чувствительности гироскопа Y к оси X (чувствительность к угловой скорости вокруг оси X)'}
+  mYZ: {en: 'misalignment of gyro Y towards Z (its sensitivity to the rate about Z)', ru: 'перекос оси чувствительности гироскопа Y к оси Z (чувствительность к угловой скорости вокруг оси Z)'}
+  mZX: {en: 'misalignment of gyro Z towards X (its sensitivity to the rate about X)', ru: 'перекос оси чувствительности гироскопа Z к оси X (чувствительность к угловой скорости вокруг оси X)'}
+  mZY: {en: 'misalignment of gyro Z towards Y (its sensitivity to the rate about Y)', ru: 'перекос оси чувствительности гироскопа Z к оси Y (чувствительность к угловой скорости вокруг оси Y)'}
+  e1: {en: 'levelling error of the stand base about east', ru: 'погрешность стенда: ошибка выставки основания по горизонтали вокруг оси, направленной на восток'}
+  e2: {en: 'levelling error of the stand base about north', ru: 'погрешность стенда: ошибка выставки основания по горизонтали вокруг оси, направленной на север'}
 
 units:
   b: {en: 'deg/h', ru: '°/ч'}

@@ -28,7 +28,18 @@
 # 1e-5 g, well below the noise.
 name: strapdown-two-axis
 title: {en: Strapdown block (gyro and accelerometer triads) on a two-axis stand, ru: 'Блок чувствительных элементов БИНС (гироскопы и акселерометры) на двухосном стенде'}
-source: {en: stand kinematics, ru: 'кинематика стенда'}
+source: {en: 'the seed''s stand kinematics (Yegorov & Al-Hussein, 2005); the error models of the triads of Titterton & Weston (2004)', ru: 'кинематика стенда исходной модели (Yegorov, Al-Hussein, 2005); модели погрешностей триад по Titterton, Weston (2004)'}
+references:
+  - authors: {en: 'Yu. G. Yegorov, G. Mahmoud Al-Hussein', ru: 'Ю. Г. Егоров, Г. Махмуд Аль-Хусейн'}
+    title:
+      en: 'Identifiability conditions of instrumental errors of a strapdown inertial navigation system on dynamically tuned gyroscopes'
+      ru: 'Условия идентифицируемости инструментальных погрешностей бесплатформенной инерциальной навигационной системы на динамически настраиваемых гироскопах'
+    where: {en: 'Vestnik MGTU im. N. E. Baumana, Ser. Priborostroenie (Herald of the Bauman Moscow State Technical University, Instrument Engineering)', ru: 'Вестник МГТУ им. Н. Э. Баумана. Сер. Приборостроение'}
+    year: 2005
+  - authors: {en: 'D. H. Titterton, J. L. Weston', ru: 'D. H. Titterton, J. L. Weston'}
+    title: Strapdown Inertial Navigation Technology
+    where: {en: '2nd ed. The Institution of Electrical Engineers, Stevenage, UK', ru: '2-е изд. The Institution of Electrical Engineers, Stevenage, UK'}
+    year: 2004
 
 angles:
   alpha1: {latex: '\alpha_1', description: {en: rotation about the inner axis, ru: 'поворот вокруг внутренней оси стенда'}}
@@ -110,6 +121,34 @@ descriptions:
   stand:
     en: 'stand errors: levelling of the base, non-orthogonality of the axes'
     ru: 'погрешности стенда: ошибки горизонтирования основания, неперпендикулярность осей стенда'
+  # each parameter's own description, for the report's glossary
+  bgX: {en: 'bias (constant drift) of gyro X', ru: 'смещение нуля (постоянная составляющая ухода) гироскопа X'}
+  bgY: {en: 'bias (constant drift) of gyro Y', ru: 'смещение нуля (постоянная составляющая ухода) гироскопа Y'}
+  bgZ: {en: 'bias (constant drift) of gyro Z', ru: 'смещение нуля (постоянная составляющая ухода) гироскопа Z'}
+  sgX: {en: 'scale-factor error of gyro X', ru: 'погрешность масштабного коэффициента гироскопа X'}
+  sgY: {en: 'scale-factor error of gyro Y', ru: 'погрешность масштабного коэффициента гироскопа Y'}
+  sgZ: {en: 'scale-factor error of gyro Z', ru: 'погрешность масштабного коэффициента гироскопа Z'}
+  mgXY: {en: 'misalignment of gyro X towards Y (its sensitivity to the rate about Y)', ru: 'перекос оси чувствительности гироскопа X к оси Y (чувствительность к угловой скорости вокруг оси Y)'}
+  mgXZ: {en: 'misalignment of gyro X towards Z (its sensitivity to the rate about Z)', ru: 'перекос оси чувствительности гироскопа X к оси Z (чувствительность к угловой скорости вокруг оси Z)'}
+  mgYX: {en: 'misalignment of gyro Y towards X (its sensitivity to the rate about X)', ru: 'перекос оси чувствительности гироскопа Y к оси X (чувствительность к угловой скорости вокруг оси X)'}
+  mgYZ: {en: 'misalignment of gyro Y towards Z (its sensitivity to the rate about Z)', ru: 'перекос оси чувствительности гироскопа Y к оси Z (чувствительность к угловой скорости вокруг оси Z)'}
+  mgZX: {en: 'misalignment of gyro Z towards X (its sensitivity to the rate about X)', ru: 'перекос оси чувствительности гироскопа Z к оси X (чувствительность к угловой скорости вокруг оси X)'}
+  mgZY: {en: 'misalignment of gyro Z towards Y (its sensitivity to the rate about Y)', ru: 'перекос оси чувствительности гироскопа Z к оси Y (чувствительность к угловой скорости вокруг оси Y)'}
+  baX: {en: 'bias of accelerometer X', ru: 'смещение нуля акселерометра X'}
+  baY: {en: 'bias of accelerometer Y', ru: 'смещение нуля акселерометра Y'}
+  baZ: {en: 'bias of accelerometer Z', ru: 'смещение нуля акселерометра Z'}
+  saX: {en: 'scale-factor error of accelerometer X', ru: 'погрешность масштабного коэффициента акселерометра X'}
+  saY: {en: 'scale-factor error of accelerometer Y', ru: 'погрешность масштабного коэффициента акселерометра Y'}
+  saZ: {en: 'scale-factor error of accelerometer Z', ru: 'погрешность масштабного коэффициента акселерометра Z'}
+  maXY: {en: 'misalignment of accelerometer X towards Y (its sensitivity to the specific force along Y)', ru: 'перекос оси чувствительности акселерометра X к оси Y (чувствительность к кажущемуся ускорению по оси Y)'}
+  maXZ: {en: 'misalignment of accelerometer X towards Z (its sensitivity to the specific force along Z)', ru: 'перекос оси чувствительности акселерометра X к оси Z (чувствительность к кажущемуся ускорению по оси Z)'}
+  maYX: {en: 'misalignment of accelerometer Y towards X (its sensitivity to the specific force along X)', ru: 'перекос оси чувствительности акселерометра Y к оси X (чувствительность к кажущемуся ускорению по оси X)'}
+  maYZ: {en: 'misalignment of accelerometer Y towards Z (its sensitivity to the specific force along Z)', ru: 'перекос оси чувствительности акселерометра Y к оси Z (чувствительность к кажущемуся ускорению по оси Z)'}
+  maZX: {en: 'misalignment of accelerometer Z towards X (its sensitivity to the specific force along X)', ru: 'перекос оси чувствительности акселерометра Z к оси X (чувствительность к кажущемуся ускорению по оси X)'}
+  maZY: {en: 'misalignment of accelerometer Z towards Y (its sensitivity to the specific force along Y)', ru: 'перекос оси чувствительности акселерометра Z к оси Y (чувствительность к кажущемуся ускорению по оси Y)'}
+  er1: {en: 'levelling error of the stand base about the outer axis', ru: 'погрешность стенда: ошибка выставки основания по горизонтали вокруг внешней оси'}
+  er3: {en: 'levelling error of the stand base about the horizontal axis normal to the outer axis', ru: 'погрешность стенда: ошибка выставки основания по горизонтали вокруг горизонтальной оси, перпендикулярной внешней'}
+  gP: {en: 'non-orthogonality of the stand axes (the inner axis to the outer)', ru: 'погрешность стенда: неортогональность осей стенда (перекос внутренней оси относительно внешней)'}
 
 units:
   bg: {en: 'deg/h', ru: '°/ч'}

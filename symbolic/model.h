@@ -76,6 +76,8 @@ struct Parameter {
   std::optional<double> typical;  ///< a typical magnitude (the `typical:` map)
   std::string unit;               ///< e.g. deg/h/g (the `units:` map); empty when not given
   std::string unit_ru;
+  std::string description;        ///< what the parameter is (the `descriptions` map); empty when not given
+  std::string description_ru;
   GiNaC::realsymbol symbol;
 };
 
@@ -143,12 +145,25 @@ struct Channel {
   std::optional<Mounting> mounting;
 };
 
+/// One entry of the reference list (`references:`): the first is the source the report
+/// cites as [1]. Each field is a text in English and Russian; `year` may be empty.
+struct Reference {
+  std::string authors;
+  std::string authors_ru;
+  std::string title;
+  std::string title_ru;
+  std::string where;     ///< the journal, publisher or series, with volume and pages
+  std::string where_ru;
+  std::string year;
+};
+
 struct Model {
   std::string name;
   std::string title;
   std::string title_ru;
   std::string source;
   std::string source_ru;
+  std::vector<Reference> references;  ///< the reference list, the source first (`references:`)
   std::string file;  ///< where it was loaded from
 
   std::vector<Angle> angles;

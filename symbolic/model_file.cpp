@@ -98,7 +98,7 @@ class Loader {
     check_keys(root, "",
                {"name", "title", "source", "angles", "constants", "parameters", "interest", "latex",
                 "definitions", "measurements", "noise", "linearize", "typical", "descriptions", "units",
-                "claims", "quantities"});
+                "claims", "quantities", "references"});
     m_.file = file_;
     m_.limits = limits_;
     load_header(root);
@@ -234,6 +234,7 @@ class Loader {
       fail(name, "name", "a model name may hold only letters, digits, '-' and '_'");
     if (root["title"]) wording(root["title"], "title", m_.title, m_.title_ru);
     if (root["source"]) wording(root["source"], "source", m_.source, m_.source_ru);
+    if (root["references"]) load_references(root["references"]);
   }
 
   void load_angles(const YAML::Node& node) {
@@ -467,19 +468,48 @@ class Loader {
     }
   }
 
-  // The descriptions of the parameter groups: group name -> text (or {en: ..., ru: ...}).
+  // What the parameter groups and the parameters are: group or parameter name -> text (or
+  // {en: ..., ru: ...}).
   void load_descriptions(const YAML::Node& node) {
     if (!node.IsMap())
-      fail(node, "descriptions", "'descriptions' maps parameter groups to what they are, e.g. {w: drift coefficients}");
+      fail(node, "descriptions",
+           "'descriptions' maps parameter groups and parameters to what they are, e.g. {w: drift coefficients}");
     check_keys(node, "descriptions", {});
     for (auto it = node.begin(); it != node.end(); ++it) {
       const std::string name = it->first.Scalar();
       const std::string path = "descriptions." + name;
+      if (auto k = m_.find_parameter(name)) {
+        wording(it->second, path, m_.parameters[*k].description, m_.parameters[*k].description_ru);
+        continue;
+      }
       Group* g = nullptr;
       for (auto& x : m_.groups)
         if (x.name == name) g = &x;
-      if (!g) fail(it->first, path, "'" + name + "' is not a parameter group");
+      if (!g) fail(it->first, path, "'" + name + "' is neither a parameter group nor a parameter");
       wording(it->second, path, g->description, g->description_ru);
+    }
+  }
+
+  // The reference list: a list of {authors, title, where, year}, the source first.
+  void load_references(const YAML::Node& node) {
+    if (!node.IsSequence() || node.size() == 0)
+      fail(node, "references",
+           "'references' is a list of entries such as {authors: ..., title: ..., where: ..., year: 2005}");
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const YAML::Node r = node[i];
+      const std::string path = "references[" + std::to_string(i) + "]";
+      if (!r.IsMap()) fail(r, path, "a reference is a mapping with 'authors' and 'title', and optional 'where' and 'year'");
+      check_keys(r, path, {"authors", "title", "where", "year"});
+      Reference ref;
+      wording(require(r, "authors", path), path + ".authors", ref.authors, ref.authors_ru);
+      wording(require(r, "title", path), path + ".title", ref.title, ref.title_ru);
+      if (r["where"]) wording(r["where"], path + ".where", ref.where, ref.where_ru);
+      if (r["year"]) {
+        ref.year = scalar(r["year"], path + ".year");
+        static const std::regex year("[0-9]{4}");
+        if (!std::regex_match(ref.year, year)) fail(r["year"], path + ".year", "a year is four digits, not '" + ref.year + "'");
+      }
+      m_.references.push_back(std::move(ref));
     }
   }
 

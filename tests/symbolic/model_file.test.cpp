@@ -643,8 +643,65 @@ TEST_CASE("model files: texts in English and Russian", "[symbolic][model_file]")
                "expected a text, or a mapping");
   expect_error(base_with("  t: {latex: '\\theta'}\n", "  t: {description: {en: [x]}}\n"),
                "angles.t.description.en", "expected a single value");
-  expect_error(kBase + "descriptions:\n  a: a parameter\n", "descriptions.a", "'a' is not a parameter group", 16, 3);
-  expect_error(kBase + "descriptions: [g]\n", "descriptions", "maps parameter groups");
+  expect_error(kBase + "descriptions:\n  z: a parameter\n", "descriptions.z",
+               "'z' is neither a parameter group nor a parameter", 16, 3);
+  expect_error(kBase + "descriptions:\n  t: an angle\n", "descriptions.t", "neither a parameter group nor a parameter");
+  expect_error(kBase + "descriptions: [g]\n", "descriptions", "maps parameter groups and parameters");
+  expect_error(kBase + "descriptions:\n  a: {en: x, fr: y}\n", "descriptions.a.fr", "unknown key 'fr'");
+  expect_error(kBase + "descriptions:\n  a: one\n  a: two\n", "descriptions.a", "duplicate key 'a'");
+}
+
+TEST_CASE("model files: descriptions of parameters beside their groups'", "[symbolic][model_file]") {
+  // A parameter's own description, in either order with its group's; the group keeps its own.
+  for (const std::string d : {"descriptions:\n  g: drifts\n  b: {en: g-sensitive drift, ru: уход}\n",
+                              "descriptions:\n  b: {en: g-sensitive drift, ru: уход}\n  g: drifts\n"}) {
+    INFO(d);
+    const Model m = load_model_text(kBase + d, "descriptions.yaml");
+    CHECK(m.groups[0].description == "drifts");
+    CHECK(m.parameters[0].description.empty());
+    CHECK(m.parameters[1].description == "g-sensitive drift");
+    CHECK(m.parameters[1].description_ru == "уход");
+    CHECK(m.parameters[2].description.empty());
+  }
+  // The shipped seed describes every parameter in both languages.
+  const Model seed = load_model_text(seed_text(), "seed.yaml");
+  for (const auto& p : seed.parameters) {
+    INFO(p.name);
+    CHECK_FALSE(p.description.empty());
+    CHECK_FALSE(p.description_ru.empty());
+    CHECK(p.description != p.description_ru);
+  }
+}
+
+TEST_CASE("model files: the reference list", "[symbolic][model_file]") {
+  const Model m = load_model_text(
+      kBase + "references:\n"
+              "  - {authors: {en: 'A. Author', ru: 'А. Автор'}, title: A paper, where: {en: A journal, ru: Журнал}, year: 2005}\n"
+              "  - {authors: B. Writer, title: {en: A book}}\n",
+      "references.yaml");
+  REQUIRE(m.references.size() == 2);
+  CHECK(m.references[0].authors == "A. Author");
+  CHECK(m.references[0].authors_ru == "А. Автор");
+  CHECK(m.references[0].title_ru == "A paper");
+  CHECK(m.references[0].where_ru == "Журнал");
+  CHECK(m.references[0].year == "2005");
+  CHECK(m.references[1].where.empty());
+  CHECK(m.references[1].year.empty());
+  // The seed's source is the paper, in both languages.
+  const Model seed = load_model_text(seed_text(), "seed.yaml");
+  REQUIRE_FALSE(seed.references.empty());
+  CHECK(seed.references[0].year == "2005");
+  CHECK_THAT(seed.references[0].authors, Catch::Contains("Yegorov"));
+  CHECK_THAT(seed.references[0].authors_ru, Catch::Contains("Егоров"));
+
+  expect_error(kBase + "references: a paper\n", "references", "'references' is a list", 15, 13);
+  expect_error(kBase + "references: []\n", "references", "'references' is a list");
+  expect_error(kBase + "references:\n  - a paper\n", "references[0]", "a reference is a mapping");
+  expect_error(kBase + "references:\n  - {title: T}\n", "references[0]", "missing required key 'references[0].authors'");
+  expect_error(kBase + "references:\n  - {authors: A, title: T, pages: 3}\n", "references[0].pages", "unknown key 'pages'");
+  expect_error(kBase + "references:\n  - {authors: A, title: T, year: 05}\n", "references[0].year",
+               "a year is four digits, not '05'");
+  expect_error(kBase + "references:\n  - {authors: A, title: [T]}\n", "references[0].title", "expected a single value");
 }
 
 TEST_CASE("model files: units of constants and parameters", "[symbolic][model_file]") {
