@@ -26,15 +26,6 @@
 name: accelerometer-triad-six-position
 title: {en: Accelerometer triad on a two-axis stand (six-position test), ru: 'Блок акселерометров на двухосном стенде (метод шести положений)'}
 source: {en: 'stand kinematics; the six-position test (Titterton & Weston, 2004)', ru: 'кинематика стенда; метод шести положений (Titterton, Weston, 2004)'}
-references:
-  - authors: {en: 'D. H. Titterton, J. L. Weston', ru: 'D. H. Titterton, J. L. Weston'}
-    title: Strapdown Inertial Navigation Technology
-    where: {en: '2nd ed. The Institution of Electrical Engineers, Stevenage, UK', ru: '2-е изд. The Institution of Electrical Engineers, Stevenage, UK'}
-    year: 2004
-  - authors: IEEE Aerospace and Electronic Systems Society
-    title: 'IEEE Std 1293-1998: IEEE Standard Specification Format Guide and Test Procedure for Linear, Single-Axis, Nongyroscopic Accelerometers'
-    where: {en: 'IEEE, New York', ru: 'IEEE, Нью-Йорк'}
-    year: 1999
 
 angles:
   alpha1: {latex: '\alpha_1', description: {en: rotation about the inner axis, ru: 'поворот вокруг внутренней оси стенда'}}
@@ -132,3 +123,15 @@ units:
   m: {en: 'rad', ru: 'рад'}
   q: {en: '1/g', ru: '1/g'}
   c: {en: '1/g²', ru: '1/g²'}
+
+# The works the model comes from, the source first: the report's reference list, which
+# cites the first as [1] (docs/model-format.md, "References").
+references:
+  - authors: {en: 'D. H. Titterton, J. L. Weston', ru: 'D. H. Titterton, J. L. Weston'}
+    title: Strapdown Inertial Navigation Technology
+    where: {en: '2nd ed. The Institution of Electrical Engineers, Stevenage, UK', ru: '2-е изд. The Institution of Electrical Engineers, Stevenage, UK'}
+    year: 2004
+  - authors: IEEE Aerospace and Electronic Systems Society
+    title: 'IEEE Std 1293-1998: IEEE Standard Specification Format Guide and Test Procedure for Linear, Single-Axis, Nongyroscopic Accelerometers'
+    where: {en: 'IEEE, New York', ru: 'IEEE, Нью-Йорк'}
+    year: 1999

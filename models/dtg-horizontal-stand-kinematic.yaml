@@ -22,13 +22,6 @@
 name: dtg-horizontal-stand-kinematic
 title: {en: 'DTG channel Y on a horizontally oriented two-axis stand, derived from the geometry', ru: 'Канал Y ДНГ БИНС на двухосном стенде с горизонтальной внешней осью, выведенный из кинематики стенда'}
 source: {en: 'Yegorov & Al-Hussein (2005), eq. (1), derived from the stand kinematics', ru: 'Yegorov, Al-Hussein (2005), ур. (1), выведено из кинематики стенда'}
-references:
-  - authors: {en: 'Yu. G. Yegorov, G. Mahmoud Al-Hussein', ru: 'Ю. Г. Егоров, Г. Махмуд Аль-Хусейн'}
-    title:
-      en: 'Identifiability conditions of instrumental errors of a strapdown inertial navigation system on dynamically tuned gyroscopes'
-      ru: 'Условия идентифицируемости инструментальных погрешностей бесплатформенной инерциальной навигационной системы на динамически настраиваемых гироскопах'
-    where: {en: 'Vestnik MGTU im. N. E. Baumana, Ser. Priborostroenie (Herald of the Bauman Moscow State Technical University, Instrument Engineering)', ru: 'Вестник МГТУ им. Н. Э. Баумана. Сер. Приборостроение'}
-    year: 2005
 
 angles:
   alpha1: {latex: '\alpha_1', description: {en: rotation about the inner axis, ru: 'поворот вокруг внутренней оси стенда'}}
@@ -113,3 +106,13 @@ quantities:
   e_Y: {value: 'col(P, 2)', latex: '\mathbf{e}_Y', description: {en: 'the input axis (east, north, up)', ru: 'ось чувствительности (восток, север, вверх)'}}
   U_Y: {value: 'dot(col(P, 2), Omega_L)', latex: 'U_Y', unit: {en: 'deg/h', ru: '°/ч'}, description: {en: the Earth rate along the input axis, ru: 'проекция угловой скорости вращения Земли на ось чувствительности'}}
   g_Y: {value: gY, latex: 'g_Y', unit: {en: g, ru: g}, description: {en: gravity along the input axis, ru: 'проекция ускорения силы тяжести на ось чувствительности'}}
+
+# The works the model comes from, the source first: the report's reference list, which
+# cites the first as [1] (docs/model-format.md, "References").
+references:
+  - authors: {en: 'Yu. G. Yegorov, G. Mahmoud Al-Hussein', ru: 'Ю. Г. Егоров, Г. Махмуд Аль-Хусейн'}
+    title:
+      en: 'Identifiability conditions of instrumental errors of a strapdown inertial navigation system on dynamically tuned gyroscopes'
+      ru: 'Условия идентифицируемости инструментальных погрешностей бесплатформенной инерциальной навигационной системы на динамически настраиваемых гироскопах'
+    where: {en: 'Vestnik MGTU im. N. E. Baumana, Ser. Priborostroenie (Herald of the Bauman Moscow State Technical University, Instrument Engineering)', ru: 'Вестник МГТУ им. Н. Э. Баумана. Сер. Приборостроение'}
+    year: 2005

@@ -6,13 +6,6 @@
 name: dtg-horizontal-stand
 title: {en: DTG channel Y on a horizontally oriented two-axis stand, ru: 'Канал Y ДНГ БИНС на двухосном стенде с горизонтальной внешней осью'}
 source: {en: 'Yegorov & Al-Hussein (2005), eq. (1)', ru: 'Yegorov, Al-Hussein (2005), ур. (1)'}
-references:
-  - authors: {en: 'Yu. G. Yegorov, G. Mahmoud Al-Hussein', ru: 'Ю. Г. Егоров, Г. Махмуд Аль-Хусейн'}
-    title:
-      en: 'Identifiability conditions of instrumental errors of a strapdown inertial navigation system on dynamically tuned gyroscopes'
-      ru: 'Условия идентифицируемости инструментальных погрешностей бесплатформенной инерциальной навигационной системы на динамически настраиваемых гироскопах'
-    where: {en: 'Vestnik MGTU im. N. E. Baumana, Ser. Priborostroenie (Herald of the Bauman Moscow State Technical University, Instrument Engineering)', ru: 'Вестник МГТУ им. Н. Э. Баумана. Сер. Приборостроение'}
-    year: 2005
 
 angles:
   alpha1: {latex: '\alpha_1', description: {en: rotation about the inner axis, ru: 'поворот вокруг внутренней оси стенда'}}
@@ -129,3 +122,13 @@ claims:
   - {kind: program, positions: 18, at: {A: 90}, where: {en: conclusions, ru: выводы}}
   - {kind: program, positions: 12, at: {A: 90}, where: {en: conclusions, ru: выводы}}
   - {kind: program, positions: 9, at: {A: 90}, where: {en: conclusions, ru: выводы}}
+
+# The works the model comes from, the source first: the report's reference list, which
+# cites the first as [1] (docs/model-format.md, "References").
+references:
+  - authors: {en: 'Yu. G. Yegorov, G. Mahmoud Al-Hussein', ru: 'Ю. Г. Егоров, Г. Махмуд Аль-Хусейн'}
+    title:
+      en: 'Identifiability conditions of instrumental errors of a strapdown inertial navigation system on dynamically tuned gyroscopes'
+      ru: 'Условия идентифицируемости инструментальных погрешностей бесплатформенной инерциальной навигационной системы на динамически настраиваемых гироскопах'
+    where: {en: 'Vestnik MGTU im. N. E. Baumana, Ser. Priborostroenie (Herald of the Bauman Moscow State Technical University, Instrument Engineering)', ru: 'Вестник МГТУ им. Н. Э. Баумана. Сер. Приборостроение'}
+    year: 2005

@@ -19,13 +19,6 @@
 name: dtg-two-channel
 title: {en: Both channels of a DTG on a horizontally oriented two-axis stand, ru: 'Оба канала ДНГ на двухосном стенде с горизонтальной внешней осью'}
 source: {en: 'the seed''s stand kinematics (Yegorov & Al-Hussein, 2005), two channels', ru: 'кинематика стенда исходной модели (Yegorov, Al-Hussein, 2005), два канала'}
-references:
-  - authors: {en: 'Yu. G. Yegorov, G. Mahmoud Al-Hussein', ru: 'Ю. Г. Егоров, Г. Махмуд Аль-Хусейн'}
-    title:
-      en: 'Identifiability conditions of instrumental errors of a strapdown inertial navigation system on dynamically tuned gyroscopes'
-      ru: 'Условия идентифицируемости инструментальных погрешностей бесплатформенной инерциальной навигационной системы на динамически настраиваемых гироскопах'
-    where: {en: 'Vestnik MGTU im. N. E. Baumana, Ser. Priborostroenie (Herald of the Bauman Moscow State Technical University, Instrument Engineering)', ru: 'Вестник МГТУ им. Н. Э. Баумана. Сер. Приборостроение'}
-    year: 2005
 
 angles:
   alpha1: {latex: '\alpha_1', description: {en: rotation about the inner axis, ru: 'поворот вокруг внутренней оси стенда'}}
@@ -119,3 +112,13 @@ units:
   d0: {en: 'deg/h', ru: '°/ч'}
   dYZ: {en: 'deg/h/g²', ru: '°/ч/g²'}
   gamma: {en: 'rad', ru: 'рад'}
+
+# The works the model comes from, the source first: the report's reference list, which
+# cites the first as [1] (docs/model-format.md, "References").
+references:
+  - authors: {en: 'Yu. G. Yegorov, G. Mahmoud Al-Hussein', ru: 'Ю. Г. Егоров, Г. Махмуд Аль-Хусейн'}
+    title:
+      en: 'Identifiability conditions of instrumental errors of a strapdown inertial navigation system on dynamically tuned gyroscopes'
+      ru: 'Условия идентифицируемости инструментальных погрешностей бесплатформенной инерциальной навигационной системы на динамически настраиваемых гироскопах'
+    where: {en: 'Vestnik MGTU im. N. E. Baumana, Ser. Priborostroenie (Herald of the Bauman Moscow State Technical University, Instrument Engineering)', ru: 'Вестник МГТУ им. Н. Э. Баумана. Сер. Приборостроение'}
+    year: 2005

@@ -27,13 +27,6 @@
 name: dtg-vertical-stand
 title: {en: DTG channel Y on a two-axis stand with a vertical outer axis, ru: 'Канал Y ДНГ на двухосном стенде с вертикальной внешней осью'}
 source: {en: 'stand kinematics, the seed''s drift model (Yegorov & Al-Hussein, 2005)', ru: 'кинематика стенда, модель ухода исходной модели (Yegorov, Al-Hussein, 2005)'}
-references:
-  - authors: {en: 'Yu. G. Yegorov, G. Mahmoud Al-Hussein', ru: 'Ю. Г. Егоров, Г. Махмуд Аль-Хусейн'}
-    title:
-      en: 'Identifiability conditions of instrumental errors of a strapdown inertial navigation system on dynamically tuned gyroscopes'
-      ru: 'Условия идентифицируемости инструментальных погрешностей бесплатформенной инерциальной навигационной системы на динамически настраиваемых гироскопах'
-    where: {en: 'Vestnik MGTU im. N. E. Baumana, Ser. Priborostroenie (Herald of the Bauman Moscow State Technical University, Instrument Engineering)', ru: 'Вестник МГТУ им. Н. Э. Баумана. Сер. Приборостроение'}
-    year: 2005
 
 angles:
   alpha1: {latex: '\alpha_1', description: {en: rotation about the inner (horizontal) axis, ru: 'поворот вокруг внутренней (горизонтальной) оси стенда'}}
@@ -107,3 +100,13 @@ units:
   w0: {en: 'deg/h', ru: '°/ч'}
   wYZ: {en: 'deg/h/g²', ru: '°/ч/g²'}
   gamma: {en: 'rad', ru: 'рад'}
+
+# The works the model comes from, the source first: the report's reference list, which
+# cites the first as [1] (docs/model-format.md, "References").
+references:
+  - authors: {en: 'Yu. G. Yegorov, G. Mahmoud Al-Hussein', ru: 'Ю. Г. Егоров, Г. Махмуд Аль-Хусейн'}
+    title:
+      en: 'Identifiability conditions of instrumental errors of a strapdown inertial navigation system on dynamically tuned gyroscopes'
+      ru: 'Условия идентифицируемости инструментальных погрешностей бесплатформенной инерциальной навигационной системы на динамически настраиваемых гироскопах'
+    where: {en: 'Vestnik MGTU im. N. E. Baumana, Ser. Priborostroenie (Herald of the Bauman Moscow State Technical University, Instrument Engineering)', ru: 'Вестник МГТУ им. Н. Э. Баумана. Сер. Приборостроение'}
+    year: 2005

@@ -22,11 +22,6 @@
 name: gyro-triad-single-axis-mountings
 title: {en: Gyro triad on a single-axis table in three mountings (Earth rate), ru: 'Блок гироскопов на одноосном поворотном столе в трёх положениях установки (калибровка по угловой скорости вращения Земли)'}
 source: {en: 'stand kinematics; the gyro error model of Titterton & Weston (2004)', ru: 'кинематика стенда; модель погрешностей гироскопов по Titterton, Weston (2004)'}
-references:
-  - authors: {en: 'D. H. Titterton, J. L. Weston', ru: 'D. H. Titterton, J. L. Weston'}
-    title: Strapdown Inertial Navigation Technology
-    where: {en: '2nd ed. The Institution of Electrical Engineers, Stevenage, UK', ru: '2-е изд. The Institution of Electrical Engineers, Stevenage, UK'}
-    year: 2004
 
 angles:
   t: {latex: 't', description: {en: rotation of the table about its vertical axis, ru: 'поворот стола вокруг вертикальной оси'}}
@@ -110,3 +105,11 @@ descriptions:
   mZY: {en: 'misalignment of gyro Z towards Y (its sensitivity to the rate about Y)', ru: 'перекос оси чувствительности гироскопа Z к оси Y (чувствительность к угловой скорости вокруг оси Y)'}
   l1: {en: 'levelling error of the table about east', ru: 'погрешность стенда: ошибка выставки стола по горизонтали вокруг оси, направленной на восток'}
   l2: {en: 'levelling error of the table about north', ru: 'погрешность стенда: ошибка выставки стола по горизонтали вокруг оси, направленной на север'}
+
+# The works the model comes from, the source first: the report's reference list, which
+# cites the first as [1] (docs/model-format.md, "References").
+references:
+  - authors: {en: 'D. H. Titterton, J. L. Weston', ru: 'D. H. Titterton, J. L. Weston'}
+    title: Strapdown Inertial Navigation Technology
+    where: {en: '2nd ed. The Institution of Electrical Engineers, Stevenage, UK', ru: '2-е изд. The Institution of Electrical Engineers, Stevenage, UK'}
+    year: 2004

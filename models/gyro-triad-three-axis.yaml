@@ -26,11 +26,6 @@
 name: gyro-triad-three-axis
 title: {en: Gyro triad on a three-axis stand (Earth rate), ru: 'Блок гироскопов на трёхосном стенде (калибровка по угловой скорости вращения Земли)'}
 source: {en: 'stand kinematics; the gyro error model of Titterton & Weston (2004)', ru: 'кинематика стенда; модель погрешностей гироскопов по Titterton, Weston (2004)'}
-references:
-  - authors: {en: 'D. H. Titterton, J. L. Weston', ru: 'D. H. Titterton, J. L. Weston'}
-    title: Strapdown Inertial Navigation Technology
-    where: {en: '2nd ed. The Institution of Electrical Engineers, Stevenage, UK', ru: '2-е изд. The Institution of Electrical Engineers, Stevenage, UK'}
-    year: 2004
 
 angles:
   alpha1: {latex: '\alpha_1', description: {en: rotation about the inner axis, ru: 'поворот вокруг внутренней оси стенда'}}
@@ -125,3 +120,11 @@ units:
   s: {en: 'dimensionless', ru: 'безразмерная'}
   m: {en: 'rad', ru: 'рад'}
   lev: {en: 'rad', ru: 'рад'}
+
+# The works the model comes from, the source first: the report's reference list, which
+# cites the first as [1] (docs/model-format.md, "References").
+references:
+  - authors: {en: 'D. H. Titterton, J. L. Weston', ru: 'D. H. Titterton, J. L. Weston'}
+    title: Strapdown Inertial Navigation Technology
+    where: {en: '2nd ed. The Institution of Electrical Engineers, Stevenage, UK', ru: '2-е изд. The Institution of Electrical Engineers, Stevenage, UK'}
+    year: 2004

@@ -29,17 +29,6 @@
 name: strapdown-two-axis
 title: {en: Strapdown block (gyro and accelerometer triads) on a two-axis stand, ru: 'Блок чувствительных элементов БИНС (гироскопы и акселерометры) на двухосном стенде'}
 source: {en: 'the seed''s stand kinematics (Yegorov & Al-Hussein, 2005); the error models of the triads of Titterton & Weston (2004)', ru: 'кинематика стенда исходной модели (Yegorov, Al-Hussein, 2005); модели погрешностей триад по Titterton, Weston (2004)'}
-references:
-  - authors: {en: 'Yu. G. Yegorov, G. Mahmoud Al-Hussein', ru: 'Ю. Г. Егоров, Г. Махмуд Аль-Хусейн'}
-    title:
-      en: 'Identifiability conditions of instrumental errors of a strapdown inertial navigation system on dynamically tuned gyroscopes'
-      ru: 'Условия идентифицируемости инструментальных погрешностей бесплатформенной инерциальной навигационной системы на динамически настраиваемых гироскопах'
-    where: {en: 'Vestnik MGTU im. N. E. Baumana, Ser. Priborostroenie (Herald of the Bauman Moscow State Technical University, Instrument Engineering)', ru: 'Вестник МГТУ им. Н. Э. Баумана. Сер. Приборостроение'}
-    year: 2005
-  - authors: {en: 'D. H. Titterton, J. L. Weston', ru: 'D. H. Titterton, J. L. Weston'}
-    title: Strapdown Inertial Navigation Technology
-    where: {en: '2nd ed. The Institution of Electrical Engineers, Stevenage, UK', ru: '2-е изд. The Institution of Electrical Engineers, Stevenage, UK'}
-    year: 2004
 
 angles:
   alpha1: {latex: '\alpha_1', description: {en: rotation about the inner axis, ru: 'поворот вокруг внутренней оси стенда'}}
@@ -158,3 +147,17 @@ units:
   sa: {en: 'dimensionless', ru: 'безразмерная'}
   ma: {en: 'rad', ru: 'рад'}
   stand: {en: 'rad', ru: 'рад'}
+
+# The works the model comes from, the source first: the report's reference list, which
+# cites the first as [1] (docs/model-format.md, "References").
+references:
+  - authors: {en: 'Yu. G. Yegorov, G. Mahmoud Al-Hussein', ru: 'Ю. Г. Егоров, Г. Махмуд Аль-Хусейн'}
+    title:
+      en: 'Identifiability conditions of instrumental errors of a strapdown inertial navigation system on dynamically tuned gyroscopes'
+      ru: 'Условия идентифицируемости инструментальных погрешностей бесплатформенной инерциальной навигационной системы на динамически настраиваемых гироскопах'
+    where: {en: 'Vestnik MGTU im. N. E. Baumana, Ser. Priborostroenie (Herald of the Bauman Moscow State Technical University, Instrument Engineering)', ru: 'Вестник МГТУ им. Н. Э. Баумана. Сер. Приборостроение'}
+    year: 2005
+  - authors: {en: 'D. H. Titterton, J. L. Weston', ru: 'D. H. Titterton, J. L. Weston'}
+    title: Strapdown Inertial Navigation Technology
+    where: {en: '2nd ed. The Institution of Electrical Engineers, Stevenage, UK', ru: '2-е изд. The Institution of Electrical Engineers, Stevenage, UK'}
+    year: 2004

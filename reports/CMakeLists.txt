@@ -9,6 +9,7 @@ set(HARMONID_REPORTS_SOURCES
   language.cpp
   latex.cpp
   latex_math.cpp
+  latex_references.cpp
   latex_programs.cpp
   latex_worked.cpp
   latex_source.cpp
@@ -28,6 +29,7 @@ set(HARMONID_REPORTS_HEADERS
   json.h
   language.h
   latex.h
+  latex_references.h
   latex_math.h
   latex_programs.h
   latex_worked.h

@@ -10,6 +10,7 @@
 
 #include "reports/format.h"
 #include "reports/latex_math.h"
+#include "reports/latex_references.h"
 
 namespace harmonid::reports {
 
@@ -27,13 +28,13 @@ const std::map<std::string, std::pair<std::string, std::string>>& phrases() {
   static const std::map<std::string, std::pair<std::string, std::string>> t = {
       {"title", {"Correspondence with the source", "Соответствие источнику"}},
       {"intro",
-       {"Each statement of the source is checked against the results above, computed by "
+       {"Each statement of the source{} is checked against the results above, computed by "
         "harmonid, not taken from the source: the modulation table, the blocks, the invariance "
         "values, the minimum numbers of values with the aliasing of equally spaced ones, and the "
         "ranks of grid programs. A claim is confirmed when the results say the same, refined "
         "when it holds but the results say more (fewer values suffice, a block splits further, "
         "only well-chosen values work), and not confirmed when the results contradict it.",
-        "Каждое утверждение источника сопоставлено с полученными выше результатами, "
+        "Каждое утверждение источника{} сопоставлено с полученными выше результатами, "
         "вычисленными программой harmonid, а не взятыми из источника: с таблицей модуляции, "
         "блоками, значениями инвариантности, минимальным числом значений углов с учётом "
         "наложения частот на равноотстоящих значениях и рангами сеточных программ. Утверждение "
@@ -654,7 +655,7 @@ std::string claims_latex(const Model& m, const numeric::ClaimChecks& checks, Lan
   if (checks.checks.empty()) return "";
   const Writer w(m, lang, true);
   std::string s = "\\section{" + phrase(lang, "title") + "}\n";
-  s += phrase(lang, "intro") + " " +
+  s += fmt::format(fmt::runtime(phrase(lang, "intro")), cite_source(m)) + " " +
        w.say("summary", checks.checks.size(), checks.count(ClaimVerdict::confirmed),
              checks.count(ClaimVerdict::refined), checks.count(ClaimVerdict::not_confirmed)) +
        "\n\n";
@@ -671,7 +672,7 @@ std::string claims_latex(const Model& m, const numeric::ClaimChecks& checks, Lan
     const ClaimCheck& k = checks.checks[i];
     const Claim& c = m.claims.at(k.index);
     if (i) s += "\\addlinespace\n";
-    s += statement(w, m, c) + " & " + where(w, c) + " & " + verdict_text(lang, k.verdict) + " & " +
+    s += statement(w, m, c) + " & " + cite_source_at(m, where(w, c)) + " & " + verdict_text(lang, k.verdict) + " & " +
          reason(w, m, k) + "\\\\\n";
   }
   s += "\\end{longtable}}\n";

@@ -20,7 +20,7 @@ const Table& table() {
       {"title", {"Identifiability analysis", "Анализ идентифицируемости"}},
       {"generated", {"Derived by harmonid from the model file \\texttt{{{}}}.",
                      "Получено программой harmonid из файла модели \\texttt{{{}}}."}},
-      {"source", {"Source of the model: {}.", "Источник модели: {}."}},
+      {"source", {"Source of the model: {}{}.", "Источник модели: {}{}."}},
       {"summary", {"Summary", "Основные результаты"}},
       {"s.model", {"The measurement model", "Уравнение измерений"}},
       {"s.regressors", {"Regressors in harmonic normal form", "Регрессоры в гармонической нормальной форме"}},
@@ -60,6 +60,14 @@ const Table& table() {
                           "Уравнение измерений канала {} в записи модели:"}},
       {"model.where", {"where", "где"}},
       {"model.vectors", {"The parameter vectors:", "Векторы параметров:"}},
+      {"glossary.intro", {"The parameters, one by one:", "Параметры модели:"}},
+      {"glossary.symbol", {"Symbol", "Обозначение"}},
+      {"glossary.description", {"Description", "Описание"}},
+      {"glossary.unit", {"Unit", "Единица"}},
+      {"glossary.group", {"Group", "Группа"}},
+      {"glossary.role", {"Role", "Роль"}},
+      {"glossary.interest", {"of interest", "целевой"}},
+      {"glossary.nuisance", {"nuisance", "мешающий"}},
       {"model.linearized",
        {"These equations are the exact measurements. The model asks for linearization: "
         "harmonid replaces each of them by its first-order Taylor expansion in all parameters "
@@ -86,13 +94,13 @@ const Table& table() {
       {"model.units", {"Units of the parameters: {}.", "Единицы измерения параметров: {}."}},
       {"model.set", {"given with --set", "задано в --set"}},
       {"regressors.intro",
-       {"Multiplying out the measurement equation gives each parameter's coefficient, its "
+       {"Multiplying out the measurement equation {1} gives each parameter's coefficient, its "
         "regressor, written here exactly as a sum of products of $1$, $\\cos k t$ and $\\sin k t$ "
         "of the program angles (the harmonic normal form); the coefficients depend only on the "
-        "constants{}.",
-        "Раскрывая уравнение измерений, получаем коэффициент при каждом параметре (регрессор), "
+        "constants{0}.",
+        "Раскрывая уравнение измерений {1}, получаем коэффициент при каждом параметре (регрессор), "
         "записанный точно как сумма произведений $1$, $\\cos k t$ и $\\sin k t$ углов программы "
-        "(гармоническая нормальная форма); коэффициенты зависят только от констант{}."}},
+        "(гармоническая нормальная форма); коэффициенты зависят только от констант{0}."}},
       {"regressors.fixed", {" and the fixed angles", " и фиксированных углов"}},
       {"modulation.intro",
        {"An angle modulates a parameter when a non-constant harmonic of the angle occurs in the "
@@ -105,15 +113,15 @@ const Table& table() {
       {"mod.many", {"${}$ is modulated by {}.", "${}$ модулируется углами {}."}},
       {"and", {"and", "и"}},
       {"blocks.intro",
-       {"Group the terms of the measurement equation by the harmonics of the first program angle "
-        "${}$. Parameters that share a harmonic (in the same channel) are coupled; the connected "
+       {"Group the terms of the measurement equation {3} by the harmonics of the first program angle "
+        "${0}$. Parameters that share a harmonic (in the same channel) are coupled; the connected "
         "groups are the blocks. The harmonics of different blocks are different functions of "
-        "${}$, so with enough distinct values of ${}$ the measurements separate, and each block "
+        "${1}$, so with enough distinct values of ${2}$ the measurements separate, and each block "
         "is identified independently of the others.",
-        "Сгруппируем слагаемые уравнения измерений по гармоникам первого угла программы ${}$. "
+        "Сгруппируем слагаемые уравнения измерений {3} по гармоникам первого угла программы ${0}$. "
         "Параметры, входящие с одной и той же гармоникой (в одном канале), связаны; связные "
-        "группы образуют блоки. Гармоники разных блоков~--- разные функции угла ${}$, поэтому "
-        "при достаточном числе различных значений ${}$ измерения разделяются и каждый блок "
+        "группы образуют блоки. Гармоники разных блоков~--- разные функции угла ${1}$, поэтому "
+        "при достаточном числе различных значений ${2}$ измерения разделяются и каждый блок "
         "идентифицируется независимо от остальных."}},
       {"blocks.equation", {"In block form, with the parameters permuted block by block:",
                            "В блочной форме, после перестановки параметров по блокам:"}},
@@ -314,6 +322,11 @@ const Table& table() {
       {"grid.pareto_witness", {"${}$ (${}$ positions): the exact rank is ${}$ with {}",
                                "${}$ (положений: ${}$): точный ранг равен ${}$ при {}"}},
       {"grid.spaced", {" (equally spaced values)", " (равноотстоящие значения)"}},
+      {"grid.well_conditioned",
+       {"A well-conditioned choice: the minimal grid ${0}$ with {1}{3}, of full exact rank, condition "
+        "number ${2}$.",
+        "Хорошо обусловленный выбор: минимальная сетка ${0}$ при {1}{3}, точный ранг полный, число "
+        "обусловленности ${2}$."}},
       {"grid.condition", {"; condition number ${}$", "; число обусловленности ${}$"}},
       {"grid.minimal_proved",
        {". Minimal: with one value fewer of any angle no grid has full rank (proved).",

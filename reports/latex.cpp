@@ -11,6 +11,7 @@
 #include "reports/claims.h"
 #include "reports/format.h"
 #include "reports/latex_math.h"
+#include "reports/latex_references.h"
 #include "reports/latex_source.h"
 #include "symbolic/printing.h"
 
@@ -44,6 +45,9 @@ std::string preamble(Lang lang) {
 \newsavebox{\fitbox}
 \newcommand{\fitmath}[1]{\sbox{\fitbox}{$\displaystyle #1$}%
   \ifdim\wd\fitbox>\linewidth\resizebox{\linewidth}{!}{\usebox{\fitbox}}\else\usebox{\fitbox}\fi}
+\newcommand{\fiteq}[1]{\sbox{\fitbox}{$\displaystyle #1$}%
+  \ifdim\wd\fitbox>\dimexpr\linewidth-4em\relax\resizebox{\dimexpr\linewidth-4em\relax}{!}{\usebox{\fitbox}}%
+  \else\usebox{\fitbox}\fi}
 \newenvironment{fit}{\par\centering}{\par}
 )";
   return s;
@@ -71,7 +75,8 @@ class Writer {
          escape_text(m_.title.empty() ? m_.name : in_language(m_.title, m_.title_ru)) + "}\n";
     s += "\\author{harmonid}\n\\date{}\n\\maketitle\n";
     s += say(L_, "generated", escape_text(m_.name)) + "\n";
-    if (!m_.source.empty()) s += say(L_, "source", escape_text(in_language(m_.source, m_.source_ru))) + "\n";
+    if (!m_.source.empty())
+      s += say(L_, "source", escape_text(in_language(m_.source, m_.source_ru)), cite_source(m_)) + "\n";
     s += "\n" + summary();
     s += model_section();
     s += regressor_section();
@@ -83,6 +88,7 @@ class Writer {
     for (const auto& e : o_.extra) s += "\\section{" + e.title + "}\n" + e.body + "\n";
     if (o_.claims) s += claims_latex(m_, *o_.claims, L_);
     s += checks_section();
+    s += references_latex(m_, L_);
     if (!o_.appendix.empty()) s += "\\appendix\n";
     for (const auto& e : o_.appendix) s += "\\section{" + e.title + "}\n" + e.body + "\n";
     s += "\\end{document}\n";
@@ -112,6 +118,22 @@ class Writer {
     if (u != std::string::npos && u > 0 && u + 1 < n.size() && n.find('_', u + 1) == std::string::npos)
       return (u == 1 ? n.substr(0, 1) : name_math(n.substr(0, u))) + "_{" + name_math(n.substr(u + 1)) + "}";
     return name_math(n);
+  }
+
+  // A numbered display equation, scaled down to the line (less the number) where it is wider.
+  static std::string numbered(const std::string& label, const std::string& body) {
+    return "\\begin{equation}\\label{" + label + "}\\fiteq{" + body + "}\\end{equation}\n";
+  }
+  static std::string channel_label(std::size_t ch) { return "eq:channel" + std::to_string(ch + 1); }
+  // The channels' equations as referred to in the text: "(1)", or "(1)--(3)".
+  std::string model_ref() const {
+    std::vector<std::size_t> written;
+    for (std::size_t ch = 0; ch < m_.channels.size(); ++ch)
+      if (!m_.channels[ch].mounting || m_.channels[ch].mounting->value == 0) written.push_back(ch);
+    if (written.empty()) return "";
+    std::string s = "\\eqref{" + channel_label(written.front()) + "}";
+    if (written.size() > 1) s += "--\\eqref{" + channel_label(written.back()) + "}";
+    return s;
   }
 
   std::string param(std::size_t q) const { return tex_.at(m_.parameters[q].name); }
@@ -265,6 +287,36 @@ class Writer {
     return say(L_, "grid.why.none", sf.rank_seen, a_.identifiability.rank);
   }
 
+  // Whether values (degrees, ascending) are equally spaced on the circle from 0 or from half a
+  // step: such a witness is as well spread as values get.
+  static bool circle_spaced(const std::vector<double>& ds) {
+    if (ds.size() < 2) return false;
+    const double step = 360.0 / static_cast<double>(ds.size());
+    const double first = std::fmod(ds.front(), step);
+    if (std::fabs(first) > 1e-9 && std::fabs(first - step / 2) > 1e-9) return false;
+    for (std::size_t i = 1; i < ds.size(); ++i)
+      if (std::fabs(ds[i] - ds[i - 1] - step) > 1e-9) return false;
+    return true;
+  }
+
+  // A well-conditioned choice of `n` values of program angle jj: the best-conditioned minimal
+  // grid with that many values of it (its witness has full exact rank too), with its values
+  // and condition number; empty when no minimal grid has n values of the angle.
+  std::string well_conditioned_tex(std::size_t jj, int n) const {
+    const symbolic::MinimalGrid* best = nullptr;
+    for (const auto& mg : a_.grid.minimal)
+      if (jj < mg.sizes.size() && mg.sizes[jj] == n && mg.condition > 0 && jj < mg.witness.size() &&
+          (!best || mg.condition < best->condition))
+        best = &mg;
+    if (!best || p_.program.size() < 2) return "";
+    std::string values;
+    for (std::size_t i = 0; i < best->witness.size() && i < p_.program.size(); ++i)
+      values += (values.empty() ? "" : ", ") + ("$" + angle(p_.program[i]) + " \\in \\{" + degree_list(best->witness[i]) + "\\}$");
+    return " " + say(L_, "grid.well_conditioned", size_tex(best->sizes), values,
+                     numbers_tex(L_, fmt::format("{:.3g}", best->condition), true),
+                     best->equally_spaced ? tr(L_, "grid.spaced") : "");
+  }
+
   // The grid of the per-angle minima, and the Pareto set of all angles together.
   std::string joint_and_minimal() const {
     const auto& g = a_.grid;
@@ -328,12 +380,12 @@ class Writer {
       for (double x : m_.angles[*d].values_deg) v += (v.empty() ? "" : value_separator()) + degrees(x) + "^\\circ";
       s += say(L_, "model.discrete", "$" + angle(*d) + "$", "$" + v + "$") + "\n";
     }
-    for (const auto& ch : m_.channels) {
+    for (std::size_t c = 0; c < m_.channels.size(); ++c) {
+      const auto& ch = m_.channels[c];
       if (ch.mounting && ch.mounting->value != 0) continue;  // the copies share the written equation
       const std::string& name = ch.mounting ? ch.base : ch.name;
       s += "\n" + say(L_, "model.equation", "$" + channel_tex(name) + "$") + "\n";
-      s += "\\begin{fit}\\fitmath{" + channel_tex(name) + " = " + source_tex(ch.text) +
-           "}\\end{fit}\n";
+      s += numbered(channel_label(c), channel_tex(name) + " = " + source_tex(ch.text));
     }
     if (!m_.definitions.empty()) {
       s += tr(L_, "model.where") + "\n";
@@ -371,7 +423,7 @@ class Writer {
     if (!what.empty())
       s += "\\begin{center}\\begin{tabular}{>{$}l<{$}" + meaning_column() + "}\\toprule\n\\text{" + tr(L_, "vector") +
            "} & " + tr(L_, "meaning") + "\\\\\\midrule\n" + what + "\\bottomrule\\end{tabular}\\end{center}\n";
-    s += units_text();
+    s += glossary();
     if (!m_.constants.empty()) {
       s += tr(L_, "model.constants") + "\n\\begin{center}\\small\\begin{tabular}{>{$}l<{$}" + meaning_column("0.36") +
            meaning_column("0.44") + "}\\toprule\n" + "\\text{" + tr(L_, "constant") + "} & " + tr(L_, "value") + " & " +
@@ -402,24 +454,25 @@ class Writer {
     return v + "$" + with_unit;
   }
 
-  // The parameters' units, those with the same unit together.
-  std::string units_text() const {
-    std::vector<std::pair<std::string, std::vector<std::size_t>>> by_unit;
+  // The glossary of the parameters: symbol, description, unit, group and role, one row each.
+  std::string glossary() const {
+    std::vector<std::string> group_of(m_.parameters.size());
+    for (const auto& g : m_.groups)
+      for (std::size_t q : g.members) group_of[q] = source_name(g.name, src_);
+    std::string s = tr(L_, "glossary.intro") + "\n{\\small\\begin{longtable}{@{}>{$}l<{$}" + meaning_column("0.45") +
+                    ">{\\raggedright\\arraybackslash}p{0.15\\linewidth}>{$}l<{$}l@{}}\\toprule\n";
+    const std::string header = "\\text{" + tr(L_, "glossary.symbol") + "} & " + tr(L_, "glossary.description") + " & " +
+                               tr(L_, "glossary.unit") + " & \\text{" + tr(L_, "glossary.group") + "} & " +
+                               tr(L_, "glossary.role") + "\\\\\\midrule\n";
+    s += header + "\\endfirsthead\n\\toprule\n" + header + "\\endhead\n";
     for (std::size_t q = 0; q < m_.parameters.size(); ++q) {
-      const std::string& u = in_language(m_.parameters[q].unit, m_.parameters[q].unit_ru);
-      if (u.empty()) continue;
-      auto it = std::find_if(by_unit.begin(), by_unit.end(), [&](const auto& e) { return e.first == u; });
-      if (it == by_unit.end()) by_unit.push_back({u, {q}});
-      else it->second.push_back(q);
+      const auto& p = m_.parameters[q];
+      const std::string& d = in_language(p.description, p.description_ru);
+      const std::string& u = in_language(p.unit, p.unit_ru);
+      s += param(q) + " & " + (d.empty() ? "---" : escape_text(d)) + " & " + (u.empty() ? "---" : escape_text(u)) + " & " +
+           group_of[q] + " & " + tr(L_, p.interest ? "glossary.interest" : "glossary.nuisance") + "\\\\\n";
     }
-    if (by_unit.empty()) return "";
-    std::string list;
-    for (const auto& [u, qs] : by_unit) {
-      std::string ps;
-      for (std::size_t q : qs) ps += (ps.empty() ? "" : ",\\allowbreak\\ ") + param(q);
-      list += (list.empty() ? "" : "; ") + ("$" + ps + "$ --- " + escape_text(u));
-    }
-    return say(L_, "model.units", list) + "\n\n";
+    return s + "\\bottomrule\\end{longtable}}\n";
   }
 
   std::string entry_tex(const symbolic::Definition& d, std::size_t i, std::size_t k) const {
@@ -442,7 +495,7 @@ class Writer {
 
   std::string regressor_section() const {
     std::string s = "\\section{" + tr(L_, "s.regressors") + "}\n";
-    s += say(L_, "regressors.intro", p_.free_fixed.empty() ? "" : tr(L_, "regressors.fixed")) + "\n";
+    s += say(L_, "regressors.intro", p_.free_fixed.empty() ? "" : tr(L_, "regressors.fixed"), model_ref()) + "\n";
     for (std::size_t ch = 0; ch < m_.channels.size(); ++ch) {
       if (m_.channels.size() > 1) s += "\\subsection*{$" + channel_tex(m_.channels[ch].name) + "$}\n";
       // The header is text in a column of math: a \\multicolumn of its own, so that it breaks.
@@ -502,7 +555,7 @@ class Writer {
     std::string s = "\\section{" + tr(L_, "s.blocks") + "}\n";
     if (a_.blocks.empty() || !a_.blocks[0].angle) return s;
     const std::size_t first = *a_.blocks[0].angle;
-    s += say(L_, "blocks.intro", angle(first), angle(first), angle(first)) + "\n";
+    s += say(L_, "blocks.intro", angle(first), angle(first), angle(first), model_ref()) + "\n";
     s += (a_.blocks.size() == 1 ? tr(L_, "blocks.single") : say(L_, "blocks.count", count(L_, "block", a_.blocks.size(), true))) +
          "\n";
     // The other angles: remaining program angles, then free fixed ones, folded into entries.
@@ -524,7 +577,7 @@ class Writer {
            "\n";
       // Rows: (channel, harmonic of the first angle); columns: the block's parameters;
       // entries: functions of the other angles.
-      std::string table = "\\begin{fit}\\fitmath{\\begin{array}{" + std::string(m_.channels.size() > 1 ? "ll" : "l") + "|" +
+      std::string table = "\\begin{array}{" + std::string(m_.channels.size() > 1 ? "ll" : "l") + "|" +
                           std::string(blk.parameters.size(), 'c') + "}\n";
       table += m_.channels.size() > 1 ? " & " : "";
       for (std::size_t q : blk.parameters) table += " & " + param(q);
@@ -549,7 +602,7 @@ class Writer {
           table += math(symbolic::basis_function(h, m_.angles[first].symbol)) + row + " \\\\\n";
         }
       }
-      s += table + "\\end{array}}\\end{fit}\n";
+      s += numbered("eq:block" + std::to_string(b + 1), table + "\\end{array}");
     }
     return s;
   }
@@ -606,7 +659,7 @@ class Writer {
         for (std::size_t k = 0; k < a_.gramian.matrix[i].size(); ++k) g += (k ? " & " : "") + math(a_.gramian.matrix[i][k]);
         g += i + 1 < a_.gramian.matrix.size() ? " \\\\ " : "";
       }
-      s += "\\begin{fit}\\fitmath{\\mathbf{G} = " + g + "\\end{bmatrix}}\\end{fit}\n";
+      s += numbered("eq:gramian", "\\mathbf{G} = " + g + "\\end{bmatrix}");
     }
     s += "\n\\textbf{" + tr(L_, a_.interest_identifiable ? "id.interest_yes" : "id.interest_no") + "}\n";
     return s;
@@ -646,6 +699,9 @@ class Writer {
 
   // Both halves of the invariance at one value: the regressors that vanish there, and the
   // order at which an error in setting the angle enters each channel (computed derivatives).
+  static std::string invariance_label(std::size_t j, double deg, std::size_t ch) {
+    return fmt::format("eq:setting{}at{:.6g}ch{}", j, deg, ch);
+  }
   std::string invariance_effect_tex(std::size_t j, double deg, const symbolic::InvarianceEffect& e) const {
     const std::string A = angle(j);
     const std::string at = A + " = " + degrees(deg) + "^\\circ";
@@ -662,8 +718,8 @@ class Writer {
       const std::string dA = "\\delta " + A;
       if (!c.known_slope_at.is_zero()) {
         s += say(L_, "inv.first_order", y, A, math(c.known_slope), at, math(c.known_slope_at)) + "\n";
-        s += "\\begin{fit}\\fitmath{\\delta " + y + " = \\left(" + math(c.known_slope_at) + "\\right)" + dA +
-             " + O(" + dA + "\\,x, " + dA + "^2)}\\end{fit}\n";
+        s += numbered(invariance_label(j, deg, ch), "\\delta " + y + " = \\left(" + math(c.known_slope_at) + "\\right)" + dA +
+                                                        " + O(" + dA + "\\,x, " + dA + "^2)");
         continue;
       }
       std::string sum;
@@ -674,7 +730,7 @@ class Writer {
         rhs += std::string(rhs.empty() ? "" : " + ") + "\\tfrac12\\," + dA + "^2\\left(" + math(c.known_curvature_at) + "\\right)";
       rhs += std::string(rhs.empty() ? "" : " + ") + "O(" + dA + "^2 x, " + dA + "^3)";
       s += say(L_, c.known_slope.is_zero() ? "inv.no_slope" : "inv.second_order", y, A, math(c.known_slope), at) + "\n";
-      s += "\\begin{fit}\\fitmath{\\delta " + y + " = " + rhs + "}\\end{fit}\n";
+      s += numbered(invariance_label(j, deg, ch), "\\delta " + y + " = " + rhs);
     }
     return s;
   }
@@ -725,6 +781,7 @@ class Writer {
       }
       if (!mv.witness_degrees.empty())
         s += " " + say(L_, "grid.witness", a_.identifiability.rank, angle(mv.angle), degree_list(mv.witness_degrees));
+      if (!circle_spaced(mv.witness_degrees)) s += well_conditioned_tex(jj, mv.minimum);
       s += "\n";
     }
     s += "\\end{itemize}\n" + joint_and_minimal();

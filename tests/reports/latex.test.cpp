@@ -142,6 +142,17 @@ TEST_CASE("the seed report compiles to PDF in English and Russian", "[reports][l
       CHECK_THAT(text, Catch::Contains("rank lost"));
       CHECK_THAT(text, Catch::Contains("Correspondence with the source"));
       CHECK_THAT(text, Catch::Contains("three well-chosen values suffice"));
+      // The glossary's rows, the numbered model equation and the reference list.
+      CHECK_THAT(text, Catch::Contains("drift independent of acceleration (bias)"));
+      CHECK_THAT(text, Catch::Contains("g-sensitive drift coefficient along X"));
+      CHECK_THAT(text, Catch::Contains("non-orthogonality of the stand axes"));
+      CHECK_THAT(text, Catch::Contains("mounting misalignment of the instrument on the stand about its X axis"));
+      CHECK_THAT(text, Catch::Contains("g²-sensitive (anisoelastic) drift coefficient"));
+      CHECK_THAT(text, Catch::Contains("measurement equation (1)"));
+      CHECK_THAT(text, Catch::Contains("References"));
+      CHECK_THAT(text, Catch::Contains("[1] Yu. G. Yegorov, G. Mahmoud Al-Hussein."));
+      CHECK_THAT(text, Catch::Contains("2005."));
+      CHECK_THAT(text, Catch::Contains("Each statement of the source [1]"));
     } else {
       CHECK_THAT(text, Catch::Contains("Ранг равен 8 из 10"));
       CHECK_THAT(text, Catch::Contains("Идентифицируемость"));
@@ -154,8 +165,48 @@ TEST_CASE("the seed report compiles to PDF in English and Russian", "[reports][l
       CHECK_THAT(text, Catch::Contains("Сравнительный анализ программ"));
       CHECK_THAT(text, Catch::Contains("Соответствие источнику"));
       CHECK_THAT(text, Catch::Contains("уточнено"));
+      CHECK_THAT(text, Catch::Contains("уход ДНГ, не зависящий от ускорения"));
+      CHECK_THAT(text, Catch::Contains("неортогональность осей стенда"));
+      CHECK_THAT(text, Catch::Contains("перекос ДНГ при установке на стенде"));
+      CHECK_THAT(text, Catch::Contains("мешающий"));
+      CHECK_THAT(text, Catch::Contains("уравнения измерений (1)"));
+      CHECK_THAT(text, Catch::Contains("Список литературы"));
+      CHECK_THAT(text, Catch::Contains("[1] Ю. Г. Егоров, Г. Махмуд Аль-Хусейн."));
+      CHECK_THAT(text, Catch::Contains("Вестник МГТУ им. Н. Э. Баумана"));
     }
   }
+}
+
+TEST_CASE("LaTeX: the glossary, the numbered equations and the references", "[reports][latex]") {
+  const symbolic::Model& m = testing::seed_model();
+  const symbolic::Analysis a = symbolic::analyze(m);
+  const std::string tex = reports::analysis_latex(a, nullptr);
+  // One glossary row per parameter: symbol, description, unit, group, role.
+  CHECK_THAT(tex, Catch::Contains("\\omega_0 & drift independent of acceleration (bias) & deg/h & "));
+  CHECK_THAT(tex, Catch::Contains("& of interest\\\\"));
+  CHECK_THAT(tex, Catch::Contains("\\gamma_P & non-orthogonality of the stand axes (the inner axis to the outer) & rad & "));
+  CHECK_THAT(tex, Catch::Contains("& nuisance\\\\"));
+  std::size_t rows = 0;
+  for (auto at = tex.find("& of interest\\\\"); at != std::string::npos; at = tex.find("& of interest\\\\", at + 1)) ++rows;
+  CHECK(rows == 5);
+  // The model's equation numbered and referred to; the blocks numbered after it.
+  CHECK_THAT(tex, Catch::Contains("\\begin{equation}\\label{eq:channel1}\\fiteq{I_{\\mathrm{Y}} = "));
+  CHECK_THAT(tex, Catch::Contains("measurement equation \\eqref{eq:channel1}"));
+  CHECK_THAT(tex, Catch::Contains("\\label{eq:block2}"));
+  // The reference list, and the source cited as [1].
+  CHECK_THAT(tex, Catch::Contains("\\begin{thebibliography}"));
+  CHECK_THAT(tex, Catch::Contains("\\bibitem{ref1} Yu. G. Yegorov, G. Mahmoud Al-Hussein. \\emph{Identifiability conditions"));
+  CHECK_THAT(tex, Catch::Contains("eq. (1)~\\cite{ref1}."));
+  // Without references, the source text is the one entry; without a source, no list.
+  symbolic::Model plain = m;
+  plain.references.clear();
+  const std::string tp = reports::analysis_latex(symbolic::analyze(plain), nullptr);
+  CHECK_THAT(tp, Catch::Contains("\\bibitem{ref1} Yegorov \\& Al-Hussein (2005), eq. (1)."));
+  plain.source.clear();
+  plain.source_ru.clear();
+  const std::string none = reports::analysis_latex(symbolic::analyze(plain), nullptr);
+  CHECK(none.find("thebibliography") == std::string::npos);
+  CHECK(none.find("\\cite") == std::string::npos);
 }
 
 TEST_CASE("hostile names cannot inject TeX", "[reports][latex][pdf]") {
