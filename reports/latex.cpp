@@ -459,7 +459,7 @@ class Writer {
     std::vector<std::string> group_of(m_.parameters.size());
     for (const auto& g : m_.groups)
       for (std::size_t q : g.members) group_of[q] = source_name(g.name, src_);
-    std::string s = tr(L_, "glossary.intro") + "\n{\\small\\begin{longtable}{@{}>{$}l<{$}" + meaning_column("0.45") +
+    std::string s = tr(L_, "glossary.intro") + "\n{\\small\\begin{longtable}{@{}>{$}l<{$}" + meaning_column("0.42") +
                     ">{\\raggedright\\arraybackslash}p{0.15\\linewidth}>{$}l<{$}l@{}}\\toprule\n";
     const std::string header = "\\text{" + tr(L_, "glossary.symbol") + "} & " + tr(L_, "glossary.description") + " & " +
                                tr(L_, "glossary.unit") + " & \\text{" + tr(L_, "glossary.group") + "} & " +
@@ -635,7 +635,7 @@ class Writer {
     if (id.degenerate_when.empty()) {
       s += tr(L_, "id.no_conditions") + "\n";
     } else {
-      s += tr(L_, id.degenerate_when.size() == 1 ? "id.conditions.one" : "id.conditions") + "\n\\begin{center}\\begin{tabular}{>{$}l<{$}" + meaning_column("0.45") + "c}\\toprule\n" +
+      s += tr(L_, id.degenerate_when.size() == 1 ? "id.conditions.one" : "id.conditions") + "\n\\begin{center}\\begin{tabular}{>{$}l<{$}" + meaning_column("0.42") + "c}\\toprule\n" +
            "\\text{" + tr(L_, "id.factor") + "} & " + tr(L_, "meaning") + " & " + tr(L_, "id.rank_when_zero") + "\\\\\\midrule\n";
       for (const auto& c : id.degenerate_when) {
         std::string meaning;
