@@ -44,8 +44,10 @@ std::string references_latex(const symbolic::Model& m, Lang lang) {
   for (std::size_t i = 0; i < m.references.size(); ++i) {
     const symbolic::Reference& r = m.references[i];
     // Authors. \emph{Title}. Where, year.  (Russian: Авторы. Название // Где. --- год.)
+    // The Russian style sets the title off by "//" instead of a full stop.
+    const std::string& title = in_language(lang, r.title, r.title_ru);
     std::string item = escape_text(sentence(in_language(lang, r.authors, r.authors_ru))) + " \\emph{" +
-                       escape_text(sentence(in_language(lang, r.title, r.title_ru))) + "}";
+                       escape_text(lang == Lang::Ru && !r.where.empty() ? title : sentence(title)) + "}";
     const std::string& where = in_language(lang, r.where, r.where_ru);
     std::string tail;
     if (lang == Lang::Ru) {
