@@ -12,7 +12,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 Estimate estimate(const symbolic::Model& model, const Program& data,
                   const EstimatorOptions& options) {
-  if (data.channels.size() != model.channels.size())
+  if (data.channels != model.written_channels())
     throw std::invalid_argument("the data must hold every channel (DataColumns::Required)");
   Estimate out;
   out.data_file = data.file;
@@ -29,7 +29,7 @@ Estimate estimate(const symbolic::Model& model, const Program& data,
                                  fixed_angle_values(model, data, options.fix), options);
   const Estimator& e = out.estimator;
   const std::size_t nc = e.channels(), np = model.parameters.size();
-  // The data columns come in the model's channel order (program.h).
+  // The data columns come in the order of the channels a position measures (program.h).
   Eigen::VectorXd y(e.full.rows());
   for (std::size_t i = 0; i < data.rows.size(); ++i)
     for (std::size_t c = 0; c < nc; ++c)

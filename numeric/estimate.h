@@ -1,6 +1,8 @@
 // Least-squares estimates from measured data (`harmonid estimate`).
 //
-// The data is a program with one column per channel (docs/cli.md, "Program CSV files"); a row with
+// The data is a program with one column per channel a position measures (docs/cli.md, "Program
+// CSV files"; for a model with mountings the written channels, each row measuring the copies
+// of its mounting); a row with
 // `repeat` r holds the mean of r measurements, and weighs r times as much. With the
 // estimator of numeric/least_squares.h (weights w = r / noise_c^2 from the model's relative
 // noise), the estimates are x^ = G (y - u), the residuals e = y - u - M_K x^, and

@@ -151,12 +151,6 @@ Estimator make_estimator(const symbolic::Model& model, const std::vector<Positio
                          const EstimatorOptions& options) {
   if (repeat.size() != positions.size())
     throw std::invalid_argument("one repeat count per position is needed");
-  // A position of a model with mountings measures one copy of the channels; the data's
-  // columns and the residual's degrees of freedom would have to follow that.
-  if (const auto d = model.discrete_angle())
-    throw InputError(Place{model.file, "angles." + model.angles[*d].name + ".values", 0, 0},
-                     "simulate and estimate do not take a model with a discrete angle (mountings); "
-                     "verify and design do");
   for (const auto& [name, v] : options.set)
     if (!model.find_constant(name))
       throw InputError(Place{model.file, "--set " + name, 0, 0},
@@ -174,21 +168,39 @@ Estimator make_estimator(const symbolic::Model& model, const std::vector<Positio
   e.constants = model.constant_values(options.set);
   const Evaluator ev(e.analysis.problem, e.constants);
 
-  const std::size_t nc = model.channels.size(), np = model.parameters.size();
-  for (const auto& ch : model.channels) {
+  // The channels a position measures: the written ones; a model with mountings holds a
+  // copy of each per value, the first value's copies first (with the written noise).
+  e.channel_names = model.written_channels();
+  const std::size_t nc = e.channel_names.size(), np = model.parameters.size();
+  for (std::size_t c = 0; c < nc; ++c) {
+    const auto& ch = model.channels[c];
     e.noise.push_back(ch.noise.value_or(1.0));
     e.noise_given.push_back(ch.noise.has_value());
   }
-  Eigen::MatrixXd bound;
-  e.full = ev.matrix(positions, &bound);
-  const Eigen::Index rows = e.full.rows();
+  // The evaluator's rows are (position, model channel), a copy's row zero where the discrete
+  // angle has another value; the estimator keeps the measured ones.
+  const auto d = model.discrete_angle();
+  const auto& program = e.analysis.problem.program;
+  const std::size_t at = d ? static_cast<std::size_t>(std::find(program.begin(), program.end(), *d) - program.begin()) : 0;
+  Eigen::MatrixXd all_bound;
+  const Eigen::MatrixXd all_rows = ev.matrix(positions, &all_bound);
+  const std::size_t nm = model.channels.size();
+  const auto rows = static_cast<Eigen::Index>(positions.size() * nc);
+  e.full.resize(rows, static_cast<Eigen::Index>(np));
+  Eigen::MatrixXd bound(rows, static_cast<Eigen::Index>(np));
   e.known = Eigen::VectorXd::Zero(rows);
   Eigen::VectorXd w(rows);
   for (std::size_t i = 0; i < positions.size(); ++i) {
     const Eigen::VectorXd u = ev.known(positions[i]);
+    const double deg = d ? positions[i].at(at) * 180.0 / M_PI : 0.0;
     for (std::size_t c = 0; c < nc; ++c) {
+      const std::size_t mc = model.channel_copy(c, deg);
       const auto r = static_cast<Eigen::Index>(i * nc + c);
-      e.known(r) = u(static_cast<Eigen::Index>(c));
+      const auto src = static_cast<Eigen::Index>(i * nm + mc);
+      e.row_channel.push_back(mc);
+      e.full.row(r) = all_rows.row(src);
+      bound.row(r) = all_bound.row(src);
+      e.known(r) = u(static_cast<Eigen::Index>(mc));
       w(r) = repeat[i] / (e.noise[c] * e.noise[c]);
     }
   }

@@ -11,7 +11,10 @@
 //
 // The estimator of a model on a program: rows (position, channel) of M are the regressors
 // h_{c,p}(t) at the program's positions, y the measurements minus the known terms u_c(t),
-// w = repeat / noise_c^2 (noise_c from the model, 1 when not given). Parameters may be left
+// w = repeat / noise_c^2 (noise_c from the model, 1 when not given). A position measures the
+// channels as written; for a model with a discrete angle (mountings) channel c at a position
+// is the copy of c for the angle's value there (W_X at M = 90 is W_X@M=90), so a row's
+// regressor is that copy's h, and the rows of the other copies are not measured. Parameters may be left
 // out (`omit`): they are then taken as zero, and the estimate of a kept x_k measures
 //     f_k^T x = x_k + sum_{q omitted} a_{kq} x_q
 // where f_k is the identifiable combination of the symbolic analysis that contains x_k and
@@ -94,10 +97,16 @@ struct Estimator {
   std::vector<Position> positions;          ///< one per measurement row
   std::vector<double> repeat;               ///< per position: how many measurements it
                                             ///< averages (1 in simulation)
-  std::vector<double> noise;                ///< per channel: standard deviation
-  std::vector<bool> noise_given;            ///< per channel: from the model
+  std::vector<std::string> channel_names;   ///< the channels a position measures
+                                            ///< (Model::written_channels): the data's columns
+  std::vector<std::size_t> row_channel;     ///< per row: the model channel it measures (a
+                                            ///< mounting copy for a model with mountings)
+  std::vector<double> noise;                ///< per channel a position measures: standard
+                                            ///< deviation
+  std::vector<bool> noise_given;            ///< per such channel: from the model
   std::vector<std::size_t> kept, omitted;   ///< parameter indices
-  Eigen::MatrixXd full;                     ///< rows (position, channel), all parameters
+  Eigen::MatrixXd full;                     ///< rows (position, channel a position
+                                            ///< measures), all parameters
   Eigen::VectorXd known;                    ///< u per row
   LeastSquares all;                         ///< on every parameter (identifiability)
   LeastSquares reduced;                     ///< on the kept parameters (the estimator)

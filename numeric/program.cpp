@@ -125,6 +125,8 @@ Program parse_program_csv(const std::string& text_in, const std::string& file,
     text = text.substr(3);
   const auto program_angles = model.program_angles();
   for (std::size_t j : program_angles) prog.angles.push_back(model.angles[j].name);
+  const std::vector<std::string> channels = model.written_channels();
+  std::vector<std::size_t> data_slot(channels.size());  // channel -> index into row.data
 
   enum Kind { kAngle, kFixed, kRepeat, kChannel };
   struct Column {
@@ -173,31 +175,40 @@ Program parse_program_csv(const std::string& text_in, const std::string& file,
           found = true;
         }
         if (!found) {
-          for (std::size_t c = 0; c < model.channels.size(); ++c)
-            if (model.channels[c].name == name) {
+          for (std::size_t c = 0; c < channels.size(); ++c)
+            if (channels[c] == name) {
               if (data == DataColumns::Forbidden)
                 throw InputError(p, "'" + name + "' is a measurement channel: a program holds positions only");
               header.push_back({kChannel, c});
-              prog.channels.push_back(name);
               found = true;
             }
         }
         if (!found) {
           std::string expected;
           for (const auto& a : model.angles) expected += (expected.empty() ? "" : ", ") + a.name;
+          std::string written;
+          if (data != DataColumns::Forbidden)
+            for (const auto& c : channels) written += (written.empty() ? "" : ", ") + c;
           throw InputError(p, "unknown column '" + name + "' (angles of " + model.name + ": " +
                                   expected + "; or repeat" +
-                                  (data == DataColumns::Forbidden ? "" : ", or a channel") + ")");
+                                  (data == DataColumns::Forbidden ? "" : ", or a channel: " + written) + ")");
         }
       }
+      // The data in the order of the model's channels, whatever the file's.
+      for (std::size_t c = 0; c < channels.size(); ++c)
+        for (const Column& col : header)
+          if (col.kind == kChannel && col.index == c) {
+            data_slot[c] = prog.channels.size();
+            prog.channels.push_back(channels[c]);
+          }
       for (std::size_t k = 0; k < program_angles.size(); ++k)
         if (!angles_present.count(k))
           throw InputError(at, "the header has no column for the program angle '" +
                                    model.angles[program_angles[k]].name + "'");
       if (data == DataColumns::Required)
-        for (const auto& ch : model.channels)
-          if (std::find(prog.channels.begin(), prog.channels.end(), ch.name) == prog.channels.end())
-            throw InputError(at, "the header has no column for the channel '" + ch.name + "'");
+        for (const auto& ch : channels)
+          if (std::find(prog.channels.begin(), prog.channels.end(), ch) == prog.channels.end())
+            throw InputError(at, "the header has no column for the channel '" + ch + "'");
       continue;
     }
     if (cells.size() != header.size()) {
@@ -213,7 +224,6 @@ Program parse_program_csv(const std::string& text_in, const std::string& file,
     row.line = lineno;
     row.angles_deg.assign(program_angles.size(), 0.0);
     row.data.assign(prog.channels.size(), 0.0);
-    std::size_t data_index = 0;
     for (std::size_t i = 0; i < cells.size(); ++i) {
       Place p = at;
       p.column = cols[i];
@@ -254,7 +264,7 @@ Program parse_program_csv(const std::string& text_in, const std::string& file,
           throw InputError(p, fmt::format("the fixed angle {} changes from {} (line {}) to {}", name,
                                           it->second.first, it->second.second, cells[i]));
       } else {
-        row.data[data_index++] = v;
+        row.data[data_slot[c.index]] = v;
       }
     }
     prog.rows.push_back(std::move(row));

@@ -22,7 +22,7 @@ namespace harmonid::numeric {
 struct ProgramRow {
   std::vector<double> angles_deg;        ///< per program angle, in Model::program_angles order
   int repeat = 1;
-  std::vector<double> data;              ///< per channel when the file has data, else empty
+  std::vector<double> data;              ///< per data column of the file (Program::channels)
   int line = 0;                          ///< where it was written
 };
 
@@ -31,7 +31,8 @@ struct Program {
   std::vector<std::string> angles;       ///< program angle names, model order
   std::map<std::string, double> fixed_deg;  ///< fixed angles given in the file
   std::vector<ProgramRow> rows;
-  std::vector<std::string> channels;     ///< data columns present (model channel order)
+  std::vector<std::string> channels;     ///< data columns present, in the order of
+                                         ///< Model::written_channels (whatever the file's)
 
   /// Number of measurements: the sum of the repeats.
   std::size_t measurements() const;
@@ -43,8 +44,10 @@ struct Program {
 
 enum class DataColumns { Forbidden, Optional, Required };
 
-/// Reads a program CSV for `model`. With DataColumns::Required every channel must have a
-/// column (for `estimate`).
+/// Reads a program CSV for `model`. Data columns are named after the channels a position
+/// measures (Model::written_channels: for a model with mountings W_X, whose value at a row
+/// is that of its mounting's copy). With DataColumns::Required every such channel must have
+/// a column (for `estimate`).
 Program read_program_csv(const std::string& path, const symbolic::Model& model,
                          DataColumns data = DataColumns::Forbidden);
 Program parse_program_csv(const std::string& text, const std::string& file,

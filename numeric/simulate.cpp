@@ -154,7 +154,7 @@ Program first_trial_data(const Simulation& s, const Program& program) {
   d.angles = program.angles;
   for (const auto& [name, v] : s.estimator.fixed_deg) d.fixed_deg[name] = v;
   const std::size_t nc = s.estimator.channels();
-  for (const auto& ch : s.estimator.model->channels) d.channels.push_back(ch.name);
+  d.channels = s.estimator.channel_names;
   std::size_t i = 0;
   for (const auto& r : program.rows)
     for (int k = 0; k < r.repeat; ++k, ++i) {

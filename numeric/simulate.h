@@ -5,6 +5,8 @@
 // with x the true values (instrument and stand errors alike), sigma_c the model's noise of
 // channel c (1 when not given), and estimates x^ by the estimator of numeric/least_squares.h
 // (parameters hidden with this program are not estimated; omitted ones are taken as zero).
+// For a model with a discrete angle (mountings) c runs over the written channels, h_c and
+// u_c those of c's copy for the angle's value at the position.
 // Over N trials it reports, per estimated parameter, the mean error and the empirical
 // standard deviation, beside their predictions:
 //     predicted std   sqrt([(M_K^T W M_K)^+]_kk)                      (as `verify`)
@@ -86,7 +88,8 @@ Simulation simulate(const symbolic::Model& model, const Program& program, const 
                     const SimulateOptions& options);
 
 /// The first trial as measured data (docs/cli.md, "Program CSV files"): one row per measurement,
-/// the fixed angles' values as columns, a column per channel.
+/// the fixed angles' values as columns, a column per channel a position measures (the
+/// written channels of a model with mountings).
 Program first_trial_data(const Simulation& s, const Program& program);
 
 /// `simulate --write-data`: the first trial as a data CSV (program_csv with the data, 17

@@ -328,11 +328,13 @@ PYBIND11_MODULE(_harmonid, mod) {
                                for (const auto& c : m.constants) out.push_back(c.name);
                                return out;
                              })
-      .def_property_readonly("channels", [](const symbolic::Model& m) {
-        std::vector<std::string> out;
-        for (const auto& c : m.channels) out.push_back(c.name);
-        return out;
-      });
+      .def_property_readonly("channels",
+                             [](const symbolic::Model& m) {
+                               std::vector<std::string> out;
+                               for (const auto& c : m.channels) out.push_back(c.name);
+                               return out;
+                             })
+      .def_property_readonly("data_channels", &symbolic::Model::written_channels);
 
   mod.def("load_file", &load_file, py::arg("model"), py::arg("models_dir"));
   mod.def("load_text", &load_text, py::arg("text"), py::arg("file"));

@@ -89,7 +89,7 @@ std::string estimate_text(const numeric::Estimate& r) {
                   e.reduced.condition_number, names(m, hidden)));
   std::string noise;
   for (std::size_t c = 0; c < e.channels(); ++c)
-    noise += fmt::format("{}{} {} ({})", c ? ", " : "", m.channels[c].name, num(r.channel_sigma[c]),
+    noise += fmt::format("{}{} {} ({})", c ? ", " : "", e.channel_names[c], num(r.channel_sigma[c]),
                          e.noise_given[c] ? "model: " + num(e.noise[c]) : "no noise in the model");
   line(
       fmt::format("Residuals: weighted sum of squares {}, {}; noise estimated "
@@ -127,7 +127,7 @@ std::string estimate_text(const numeric::Estimate& r) {
   std::string header = "line";
   for (const auto& a : r.estimator.analysis.problem.program)
     header += fmt::format("  {:>10}", m.angles[a].name);
-  for (const auto& ch : m.channels) header += fmt::format("  {:>12}", ch.name);
+  for (const auto& ch : e.channel_names) header += fmt::format("  {:>12}", ch);
   line(fmt::format("Residuals by position (largest |e| = {}):", num(r.max_abs_residual)));
   line(header);
   for (const auto& res : r.residuals) {
@@ -163,8 +163,8 @@ Json estimate_json(const numeric::Estimate& r) {
   j["unit_sigma"] = number_json(r.unit_sigma);
   Json sigma = Json::object(), model_noise = Json::object();
   for (std::size_t c = 0; c < e.channels(); ++c) {
-    sigma[m.channels[c].name] = number_json(r.channel_sigma[c]);
-    model_noise[m.channels[c].name] = e.noise_given[c] ? Json(e.noise[c]) : Json(nullptr);
+    sigma[e.channel_names[c]] = number_json(r.channel_sigma[c]);
+    model_noise[e.channel_names[c]] = e.noise_given[c] ? Json(e.noise[c]) : Json(nullptr);
   }
   j["sigma"] = sigma;
   j["model_noise"] = model_noise;
@@ -200,7 +200,7 @@ Json estimate_json(const numeric::Estimate& r) {
     q["line"] = rr.line;
     for (std::size_t a = 0; a < rr.angles_deg.size(); ++a)
       q[m.angles[e.analysis.problem.program[a]].name] = degrees_json(rr.angles_deg[a]);
-    for (std::size_t c = 0; c < rr.residuals.size(); ++c) q[m.channels[c].name] = rr.residuals[c];
+    for (std::size_t c = 0; c < rr.residuals.size(); ++c) q[e.channel_names[c]] = rr.residuals[c];
     res.push_back(q);
   }
   j["residuals"] = res;

@@ -126,7 +126,7 @@ class Worked {
     const numeric::Estimator& e = w_.run.estimator;
     for (std::size_t c = 0; c < e.noise.size(); ++c)
       noise.push_back("$\\sigma = " + decimal_comma(L_, number_math(e.noise[c], 4)) + "$" +
-                      (e.noise.size() > 1 ? " (" + escape_text(m_.channels[c].name) + ")" : ""));
+                      (e.noise.size() > 1 ? " (" + escape_text(e.channel_names[c]) + ")" : ""));
     const std::string truth = "truth/" + std::filesystem::path(w_.truth.file).filename().string();
     std::string s = say(L_, "worked.intro", breakable_tt(truth), program, list_text(L_, values),
                         list_text(L_, fixed), count(L_, "position", w_.run.positions), "$(" + join(order, ", ") + ")$",
@@ -203,7 +203,9 @@ class Worked {
     return s;
   }
 
-  std::string tex_channel(std::size_t c) const { return "\\mathrm{" + escape_text(m_.channels[c].name) + "}"; }
+  std::string tex_channel(std::size_t c) const {
+    return "\\mathrm{" + escape_text(w_.estimate.estimator.channel_names[c]) + "}";
+  }
 
   std::string bias() const {
     if (!w_.bias) return "";

@@ -63,7 +63,7 @@ std::string simulate_text(const numeric::Simulation& s) {
       defaulted.empty() ? "" : "; taken as 0: " + fmt::format("{}", fmt::join(defaulted, ", "))));
   std::string noise;
   for (std::size_t c = 0; c < e.channels(); ++c)
-    noise += fmt::format("{}{} {}{}", c ? ", " : "", m.channels[c].name, num(e.noise[c]),
+    noise += fmt::format("{}{} {}{}", c ? ", " : "", e.channel_names[c], num(e.noise[c]),
                          e.noise_given[c] ? "" : " (none in the model)");
   line("Noise (standard deviation): " + noise);
   line(fmt::format("{}, seed {} ({})", count_en(s.trials, "trial", "trials"), s.seed, kGenerator));
@@ -162,7 +162,7 @@ Json simulate_json(const numeric::Simulation& s) {
   j["seed"] = s.seed;
   j["generator"] = kGenerator;
   Json noise = Json::object();
-  for (std::size_t c = 0; c < e.channels(); ++c) noise[m.channels[c].name] = e.noise[c];
+  for (std::size_t c = 0; c < e.channels(); ++c) noise[e.channel_names[c]] = e.noise[c];
   j["noise"] = noise;
   Json omitted = Json::array();
   for (std::size_t q : e.omitted) omitted.push_back(m.parameters[q].name);

@@ -1,6 +1,7 @@
 #include "symbolic/model.h"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace harmonid::symbolic {
 
@@ -54,6 +55,29 @@ bool Model::measures_at(std::size_t c, double degrees) const {
   if (!m) return true;
   const auto i = angles[m->angle].value_index(degrees);
   return i && *i == m->value;
+}
+
+std::vector<std::string> Model::written_channels() const {
+  std::vector<std::string> out;
+  for (std::size_t c = 0; c < channels_per_position(); ++c)
+    out.push_back(channels[c].mounting ? channels[c].base : channels[c].name);
+  return out;
+}
+
+std::size_t Model::channel_copy(std::size_t w, double degrees) const {
+  const std::size_t n = channels_per_position();
+  if (w >= n) throw std::invalid_argument("no written channel " + std::to_string(w));
+  const auto d = discrete_angle();
+  if (!d) return w;
+  const auto i = angles[*d].value_index(degrees);
+  if (!i)
+    throw std::invalid_argument(angles[*d].name + " = " + std::to_string(degrees) + " deg is not one of its values");
+  // The copies come value by value, each value's in the order written (the loader's
+  // expand_mountings).
+  const std::size_t c = *i * n + w;
+  if (!channels[c].mounting || channels[c].mounting->value != *i || channels[c].base != channels[w].base)
+    throw std::logic_error("the mounting copies of " + name + " are not value by value");
+  return c;
 }
 
 std::map<std::string, double> Model::constant_values(

@@ -180,6 +180,17 @@ struct Model {
   /// `degrees` (always true for a channel that is no mounting copy).
   bool measures_at(std::size_t c, double degrees) const;
 
+  /// The channels one position measures, by name, in the order written: the channels, or
+  /// for a model with a discrete angle the written channels its copies come from (`base`:
+  /// W_X, not W_X@M=90). A data CSV has one column for each.
+  std::vector<std::string> written_channels() const;
+
+  /// The channel that written channel `w` (an index into written_channels()) is at a
+  /// position that gives the discrete angle `degrees`: the copy of its value; `w` itself
+  /// for a model without a discrete angle. std::invalid_argument for a value that is not
+  /// one of the angle's (the program reader rejects those with their line and column).
+  std::size_t channel_copy(std::size_t w, double degrees) const;
+
   /// Numeric values of the constants (radians for angles inside expressions), with
   /// `overrides` (name -> value) replacing written values. Throws InputError when a
   /// constant has no value, its value is not finite, or the values refer to each other

@@ -179,7 +179,7 @@ def _seed(seed):
 
 class Model:
     """A loaded model. name, title, file, angles, program_angles, fixed_angles, parameters,
-    constants and channels describe it; analyze, verify, design, compare, simulate, estimate
+    constants, channels and data_channels describe it; analyze, verify, design, compare, simulate, estimate
     and report run the commands."""
 
     def __init__(self, native):
@@ -194,6 +194,9 @@ class Model:
     parameters = property(lambda self: self._m.parameters)
     constants = property(lambda self: self._m.constants)
     channels = property(lambda self: self._m.channels)
+    # The channels one position measures, a data table's columns: the channels, or for a
+    # model with a discrete angle (mountings) the written ones (W_X, not its copy W_X@M=90).
+    data_channels = property(lambda self: self._m.data_channels)
 
     def __repr__(self):
         return f"harmonid.Model({self.name!r})"
@@ -216,8 +219,8 @@ class Model:
         """The data CSV text (a program with one column per channel) of a list of dicts
         (columns by name: program angles, fixed angles, channels, repeat) or of an array whose
         columns are the program angles in order (degrees), then the channels in the order of
-        `channels`, with `repeat` per row if given (a row of r repeats holds their mean)."""
-        return _table_csv(data, self.program_angles + self.channels, "<data>", "an array of data needs one column "
+        `data_channels`, with `repeat` per row if given (a row of r repeats holds their mean)."""
+        return _table_csv(data, self.program_angles + self.data_channels, "<data>", "an array of data needs one column "
                           "per program angle and channel", repeat)
 
     def verify(self, program, fix=None, set=None, repeat=None):
@@ -292,7 +295,7 @@ class Model:
             text, is_path = self.data_csv(data, repeat), False
         out = _harmonid.estimate_json(self._m, text, is_path, _values(fix, "--fix"), _values(set, "--set"),
                                       _names(omit))
-        return Estimate(_json.loads(out), self.channels)
+        return Estimate(_json.loads(out), self.data_channels)
 
     def report(self, path, fix=None, set=None, lang="en", explain=False, criteria=("D", "Ds"), compare="Ds",
                step=0, starts=8, programs=True, seed=1, exercises=False):
@@ -318,8 +321,8 @@ class Design(Result):
 
 class Estimate(Result):
     """Estimates from data: the JSON fields, with residuals as an (N, c) array, one row per row
-    of the data in order and one column per channel in the order of the model's channels, in
-    the channels' units."""
+    of the data in order and one column per channel in the order of the model's
+    data_channels, in the channels' units."""
 
     def __init__(self, data, channels):
         super().__init__(data)

@@ -191,3 +191,103 @@ TEST_CASE("the shipped data file is what its documented command writes", "[cli][
   };
   CHECK(body(read_file(o.write_data)) == body(read_file(kModels + "/programs/dtg-3x6-data.csv")));
 }
+
+namespace {
+
+const char* const kMountings = "gyro-triad-single-axis-mountings";
+
+// Two azimuths of the table in each of the three mountings, the smallest grid that
+// identifies all 14 parameters, each position twice.
+const char* const kMountingsProgram = "t,M,repeat\n0,0,2\n180,0,2\n0,120,2\n180,120,2\n0,240,2\n180,240,2\n";
+
+}  // namespace
+
+TEST_CASE("simulate and estimate a model with mountings", "[cli][simulate][mountings]") {
+  TempDir dir;
+  cli::SimulateOptions o;
+  o.model = kMountings;
+  o.program = dir.write("P.csv", kMountingsProgram);
+  o.truth = dir.write("T.yaml", "b: [0.5, -0.3, 0.2]\ns: [1.0e-3, -2.0e-3, 1.5e-3]\nlev: [1.0e-3, -2.0e-3]\n");
+  o.trials = 500;
+  o.seed = 7;
+  o.json = dir.file("sim.json");
+  std::ostringstream text;
+  CHECK(cli::run_simulate(o, text) == cli::kOk);
+  const json j = json::parse(read_file(o.json));
+  CHECK(j["positions"] == 6);
+  CHECK(j["measurements"] == 12);
+  CHECK(j["rank"] == 14);
+  CHECK(j["consistent"] == true);
+  CHECK(j["interest_estimated"] == true);
+  CHECK(j["noise"] == json({{"W_X", 0.01}, {"W_Y", 0.01}, {"W_Z", 0.01}}));
+  for (const auto& p : j["parameters"]) {
+    INFO(p["name"]);
+    CHECK(p["status"] == "estimated");
+    CHECK(std::fabs(p["mean_error"].get<double>()) <= 4 * p["standard_error"].get<double>());
+  }
+  CHECK(text.str().find("W_X 0.01, W_Y 0.01, W_Z 0.01") != std::string::npos);
+
+  // One trial written as data, 12 rows of W_X, W_Y, W_Z in the mounting of each row.
+  o.trials = 1;
+  o.write_data = dir.file("D.csv");
+  std::ostringstream one;
+  CHECK(cli::run_simulate(o, one) == cli::kOk);
+  const std::string data = read_file(o.write_data);
+  CHECK(data.find("\nt,M,W_X,W_Y,W_Z\n") != std::string::npos);
+  const json sim = json::parse(read_file(o.json));
+  cli::EstimateOptions e;
+  e.model = kMountings;
+  e.data = o.write_data;
+  e.json = dir.file("est.json");
+  std::ostringstream etext;
+  CHECK(cli::run_estimate(e, etext) == cli::kOk);
+  const json est = json::parse(read_file(e.json));
+  CHECK(est["measurements"] == 36);
+  CHECK(est["dof"] == 22);
+  CHECK(est["residuals"].size() == 12);
+  CHECK(est["residuals"][4]["M"] == 120);
+  CHECK(est["residuals"][4].contains("W_Z"));
+  CHECK(est["sigma"].size() == 3);
+  for (const auto& p : est["parameters"]) {
+    INFO(p["name"]);
+    CHECK(p["estimate"].get<double>() ==
+          Approx(find(sim["parameters"], p["name"])["mean"].get<double>()).epsilon(1e-12));
+  }
+  CHECK(etext.str().find("Verdict: every parameter of interest is estimated.") != std::string::npos);
+
+  // The levelling errors left out.
+  e.omit = {"lev"};
+  std::ostringstream otext;
+  CHECK(cli::run_estimate(e, otext) == cli::kOk);
+  const json omitted = json::parse(read_file(e.json));
+  CHECK(find(omitted["parameters"], "l1")["status"] == "omitted");
+  CHECK(omitted["dof"] == 24);
+}
+
+TEST_CASE("the command line: a designed program with mountings simulates and estimates; a value not "
+          "among the mountings is bad input", "[cli][simulate][mountings]") {
+  TempDir dir;
+  const std::string program = dir.file("m8.csv"), data = dir.file("d.csv");
+  const std::string truth = dir.write("T.yaml", "bX: 0.1\n");
+  std::string out, err;
+  REQUIRE(run_command(std::string("design ") + kMountings + " --positions 8 --out " + program, out, err) == 0);
+  REQUIRE(run_command(std::string("simulate ") + kMountings + " --program " + program + " --truth " + truth +
+                          " --trials 200 --write-data " + data + " --json -",
+                      out, err) == 0);
+  CHECK(json::parse(out)["consistent"] == true);
+  REQUIRE(run_command(std::string("estimate ") + kMountings + " --program-data " + data + " --json -", out, err) == 0);
+  CHECK(json::parse(out)["rank"] == 14);
+
+  const std::string bad = dir.write("bad.csv", "t,M\n0,0\n90,60\n");
+  testing::expect_bad_input(testing::run_harmonid(std::string("simulate ") + kMountings + " --program " +
+                                                  testing::quoted(bad) + " --truth " + truth),
+                            "bad.csv:3:4: M = 60 deg is not one of its values (0, 120, 240)");
+  const std::string bad_data = dir.write("bad-data.csv", "t,M,W_X,W_Y,W_Z\n0,0,1,2,3\n90,45,1,2,3\n");
+  testing::expect_bad_input(
+      testing::run_harmonid(std::string("estimate ") + kMountings + " --program-data " + testing::quoted(bad_data)),
+      "bad-data.csv:3:4: M = 45 deg is not one of its values (0, 120, 240)");
+  const std::string copies = dir.write("copies.csv", "t,M,W_X@M=0,W_Y@M=0,W_Z@M=0\n0,0,1,2,3\n");
+  testing::expect_bad_input(
+      testing::run_harmonid(std::string("estimate ") + kMountings + " --program-data " + testing::quoted(copies)),
+      "copies.csv:1:5: unknown column 'W_X@M=0'", "or a channel: W_X, W_Y, W_Z");
+}

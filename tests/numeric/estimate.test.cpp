@@ -1,6 +1,7 @@
 #include "numeric/estimate.h"
 
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
 #include <cmath>
 #include <random>
 
@@ -225,9 +226,135 @@ TEST_CASE("data that does not fit the model is an error naming file, line and co
         "D.csv:1: the header has no column for the channel 'I_Y'");
   CHECK(error_of("alpha1,alpha2,I_Y,I_X\n0,0,1,2\n") ==
         "D.csv:1:19: unknown column 'I_X' (angles of dtg-horizontal-stand: alpha1, alpha2, A; or "
-        "repeat, or a channel)");
+        "repeat, or a channel: I_Y)");
   CHECK(error_of("alpha1,alpha2,I_Y\n0,0,1\n0,90,1.2x\n") == "D.csv:3:6: not a number: '1.2x'");
   CHECK(error_of("alpha1,alpha2,I_Y\n0,0\n") == "D.csv:2:4: 2 cells, but the header has 3 columns");
   CHECK(error_of("alpha1,I_Y\n0,1\n") ==
         "D.csv:1: the header has no column for the program angle 'alpha2'");
+}
+
+namespace {
+
+using harmonid::testing::mountings_model;
+using harmonid::testing::mountings_triad;
+
+// The three mountings, the table at four azimuths in each: 12 positions, 36 measurements.
+const char* const kMountingsProgram = "t,M\n0,0\n90,0\n180,0\n270,0\n0,120\n90,120\n180,120\n270,120\n"
+                                      "0,240\n90,240\n180,240\n270,240\n";
+
+const numeric::Truth& mountings_truth() {
+  static const numeric::Truth t = numeric::parse_truth(
+      "b: [0.5, -0.3, 0.2]\ns: [1.0e-3, -2.0e-3, 1.5e-3]\n"
+      "m: [1.0e-3, -5.0e-4, 2.0e-3, -1.0e-3, 5.0e-4, -1.5e-3]\nlev: [1.0e-3, -2.0e-3]\n",
+      "T.yaml", mountings_model());
+  return t;
+}
+
+// The stacked regressor and known terms of a program, rows (position, W_X W_Y W_Z), from
+// the measurement model evaluated in the test (fixtures/models.h).
+std::pair<Eigen::MatrixXd, Eigen::VectorXd> independent_rows(const numeric::Program& p) {
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(3 * p.rows.size()), 14);
+  Eigen::VectorXd u(m.rows());
+  for (std::size_t i = 0; i < p.rows.size(); ++i) {
+    const auto t = mountings_triad(p.rows[i].angles_deg[0], p.rows[i].angles_deg[1]);
+    m.middleRows(static_cast<Eigen::Index>(3 * i), 3) = t.regressor;
+    u.segment(static_cast<Eigen::Index>(3 * i), 3) = t.known;
+  }
+  return {m, u};
+}
+
+}  // namespace
+
+TEST_CASE("mountings: a position measures its mounting's copy of each channel",
+          "[numeric][estimate][mountings]") {
+  const symbolic::Model& m = mountings_model();
+  const numeric::Program p = numeric::parse_program_csv(kMountingsProgram, "P.csv", m);
+  const numeric::Estimator e =
+      numeric::make_estimator(m, p.positions(), std::vector<double>(p.rows.size(), 1.0), {}, {});
+  CHECK(e.channel_names == std::vector<std::string>{"W_X", "W_Y", "W_Z"});
+  CHECK(e.channels() == 3);
+  REQUIRE(e.full.rows() == 36);
+  CHECK(e.all.rank == 14);
+  const auto [mi, ui] = independent_rows(p);
+  CHECK((e.full - mi).cwiseAbs().maxCoeff() <= 1e-12 * mi.cwiseAbs().maxCoeff());
+  CHECK((e.known - ui).cwiseAbs().maxCoeff() <= 1e-12 * ui.cwiseAbs().maxCoeff());
+  // Row 4 is W_Y at t = 0, M = 120 (position 2 of the second mounting: row 3 * 4 + 1 = 13).
+  CHECK(m.channels[e.row_channel[13]].name == "W_Y@M=120");
+  CHECK(m.channels[e.row_channel[0]].name == "W_X@M=0");
+  CHECK(m.channels[e.row_channel[35]].name == "W_Z@M=240");
+}
+
+TEST_CASE("mountings: estimate is the least-squares solution and recovers the truth",
+          "[numeric][estimate][mountings]") {
+  const symbolic::Model& m = mountings_model();
+  const numeric::Program p = numeric::parse_program_csv(kMountingsProgram, "P.csv", m);
+  numeric::SimulateOptions so;
+  so.trials = 1;
+  so.seed = 11;
+  const numeric::Simulation s = numeric::simulate(m, p, mountings_truth(), so);
+  const std::string csv = numeric::first_trial_csv(s, p);
+  CHECK(csv.find("\nt,M,W_X,W_Y,W_Z\n") != std::string::npos);
+  const numeric::Program data = numeric::parse_program_csv(csv, "D.csv", m, numeric::DataColumns::Required);
+  REQUIRE(data.rows.size() == 12);
+  const numeric::Estimate e = numeric::estimate(m, data, {});
+  CHECK(e.measurements == 36);
+  CHECK(e.dof == 22);
+  CHECK(e.interest_estimated);
+
+  // The least-squares fit by hand on the test's own regressor (equal noise: unweighted).
+  const auto [mi, ui] = independent_rows(data);
+  Eigen::VectorXd y(36);
+  for (std::size_t i = 0; i < 12; ++i)
+    for (std::size_t c = 0; c < 3; ++c) y(static_cast<Eigen::Index>(3 * i + c)) = data.rows[i].data[c];
+  const Eigen::MatrixXd nm = mi.transpose() * mi;
+  const Eigen::MatrixXd inv = nm.inverse();
+  const Eigen::VectorXd xh = nm.ldlt().solve(mi.transpose() * (y - ui));
+  const double rss = (y - ui - mi * xh).squaredNorm();
+  const double sigma = 0.01;  // the model's noise of every channel
+  CHECK(e.weighted_rss == Approx(rss / (sigma * sigma)).epsilon(1e-8));
+  for (std::size_t q = 0; q < 14; ++q) {
+    INFO(m.parameters[q].name);
+    const auto k = static_cast<Eigen::Index>(q);
+    const auto& pe = e.parameters[q];
+    const double predicted = sigma * std::sqrt(inv(k, k));
+    CHECK(std::fabs(pe.value - xh(k)) <= 1e-9 * predicted);
+    CHECK(pe.std == Approx(std::sqrt(rss / 22 * inv(k, k))).epsilon(1e-8));
+    CHECK(std::fabs(pe.value - mountings_truth().values[q]) <= 4 * predicted);
+    // The simulation's single trial is the same estimate.
+    CHECK(s.parameters[q].stats->mean == Approx(pe.value).epsilon(1e-12));
+  }
+  // The residuals per row are in the written channels, the mounting's copies.
+  REQUIRE(e.residuals.size() == 12);
+  CHECK(e.residuals[5].residuals.size() == 3);
+  CHECK(e.residuals[5].residuals[2] ==
+        Approx((y - ui - mi * xh)(17)).margin(1e-9 * sigma));
+
+  // The data columns in another order are the same data.
+  std::string shuffled = "t,M,W_Z,W_X,W_Y\n";
+  for (const auto& r : data.rows)
+    shuffled += fmt::format("{},{},{:.17g},{:.17g},{:.17g}\n", r.angles_deg[0], r.angles_deg[1], r.data[2],
+                            r.data[0], r.data[1]);
+  const numeric::Estimate e2 =
+      numeric::estimate(m, numeric::parse_program_csv(shuffled, "S.csv", m, numeric::DataColumns::Required), {});
+  for (std::size_t q = 0; q < 14; ++q) CHECK(e2.parameters[q].value == e.parameters[q].value);
+}
+
+TEST_CASE("mountings: data columns are the written channels, and M one of its values",
+          "[numeric][estimate][mountings]") {
+  const symbolic::Model& m = mountings_model();
+  auto error = [&](const std::string& csv) {
+    try {
+      numeric::parse_program_csv(csv, "D.csv", m, numeric::DataColumns::Required);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  CHECK(error("t,M,W_X,W_Y\n0,0,1,2\n") == "D.csv:1: the header has no column for the channel 'W_Z'");
+  CHECK(error("t,M,W_X@M=0,W_Y,W_Z\n0,0,1,2,3\n") ==
+        "D.csv:1:5: unknown column 'W_X@M=0' (angles of gyro-triad-single-axis-mountings: t, M; or repeat, "
+        "or a channel: W_X, W_Y, W_Z)");
+  CHECK(error("t,M,W_X,W_Y,W_Z\n0,0,1,2,3\n90,60,1,2,3\n") ==
+        "D.csv:3:4: M = 60 deg is not one of its values (0, 120, 240)");
+  CHECK(error("t,M,W_X,W_Y,W_Z\n0,0,1,2,3\n") == "");
 }

@@ -3,9 +3,11 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "fixtures/command.h"
 #include "fixtures/models.h"
 #include "numeric/estimate.h"
 #include "symbolic/errors.h"
+#include "symbolic/model_file.h"
 
 using namespace harmonid;
 using harmonid::testing::seed_model;
@@ -225,4 +227,134 @@ TEST_CASE("the first trial as a data file names what it was simulated from", "[n
   REQUIRE(back.rows.size() == 18);
   for (std::size_t i = 0; i < back.rows.size(); ++i)
     CHECK(back.rows[i].data[0] == s.first_trial(static_cast<Eigen::Index>(i)));
+}
+
+namespace {
+
+using harmonid::testing::mountings_model;
+using harmonid::testing::mountings_triad;
+
+// The three mountings, the table at three azimuths in each: 9 positions, 27 measurements.
+numeric::Program mountings_program(const symbolic::Model& m) {
+  return numeric::parse_program_csv("t,M\n0,0\n120,0\n240,0\n0,120\n120,120\n240,120\n0,240\n120,240\n240,240\n",
+                                    "P.csv", m);
+}
+
+const char* const kMountingsTruth =
+    "b: [0.5, -0.3, 0.2]\ns: [1.0e-3, -2.0e-3, 1.5e-3]\n"
+    "m: [1.0e-3, -5.0e-4, 2.0e-3, -1.0e-3, 5.0e-4, -1.5e-3]\nlev: [1.0e-3, -2.0e-3]\n";
+
+// The regressor of a program by the measurement model evaluated in the test.
+Eigen::MatrixXd independent_regressor(const numeric::Program& p) {
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(3 * p.rows.size()), 14);
+  for (std::size_t i = 0; i < p.rows.size(); ++i)
+    m.middleRows(static_cast<Eigen::Index>(3 * i), 3) =
+        mountings_triad(p.rows[i].angles_deg[0], p.rows[i].angles_deg[1]).regressor;
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("mountings: the estimates' mean error and spread are the predicted ones",
+          "[numeric][simulate][mountings]") {
+  const symbolic::Model& m = mountings_model();
+  const numeric::Program p = mountings_program(m);
+  const numeric::Truth truth = numeric::parse_truth(kMountingsTruth, "T.yaml", m);
+  numeric::SimulateOptions o;
+  o.trials = 2000;
+  o.seed = 2;
+  const numeric::Simulation s = numeric::simulate(m, p, truth, o);
+  CHECK(s.positions == 9);
+  CHECK(s.estimator.full.rows() == 27);
+  CHECK(s.estimator.reduced.rank == 14);
+  const Eigen::MatrixXd mi = independent_regressor(p);
+  const Eigen::MatrixXd inv = (mi.transpose() * mi).inverse();
+  for (std::size_t q = 0; q < 14; ++q) {
+    INFO(m.parameters[q].name);
+    const auto& ps = s.parameters[q];
+    REQUIRE(ps.stats);
+    const auto& st = *ps.stats;
+    const auto k = static_cast<Eigen::Index>(q);
+    CHECK(st.truth == truth.values[q]);
+    CHECK(st.predicted_bias == 0);
+    CHECK(std::fabs(st.program_bias) <= 1e-9 * st.predicted_std);
+    CHECK(st.predicted_std == Approx(0.01 * std::sqrt(inv(k, k))).epsilon(1e-9));
+    CHECK(std::fabs(st.mean_error) <= 4 * st.standard_error);
+    CHECK(st.std == Approx(st.predicted_std).epsilon(0.07));
+  }
+  CHECK(s.interest_estimated);
+  CHECK(s.consistent);
+}
+
+TEST_CASE("mountings: leaving out the levelling errors biases the estimates as the program says",
+          "[numeric][simulate][mountings]") {
+  const symbolic::Model& m = mountings_model();
+  const numeric::Program p = mountings_program(m);
+  const numeric::Truth truth = numeric::parse_truth(kMountingsTruth, "T.yaml", m);
+  numeric::SimulateOptions o;
+  o.trials = 2000;
+  o.seed = 3;
+  o.estimator.omit = {"lev"};
+  const numeric::Simulation s = numeric::simulate(m, p, truth, o);
+  // E x_K^ - x_K = (M_K^T M_K)^-1 M_K^T M_O x_O, on the test's own regressor.
+  const Eigen::MatrixXd mi = independent_regressor(p);
+  const Eigen::MatrixXd mk = mi.leftCols(12), mo = mi.rightCols(2);
+  const Eigen::VectorXd xo = Eigen::Vector2d(truth.values[12], truth.values[13]);
+  const Eigen::VectorXd bias = (mk.transpose() * mk).ldlt().solve(mk.transpose() * mo * xo);
+  bool biased = false;
+  for (std::size_t q = 0; q < 12; ++q) {
+    INFO(m.parameters[q].name);
+    const auto& st = *s.parameters[q].stats;
+    const double b = bias(static_cast<Eigen::Index>(q));
+    CHECK(std::isnan(st.predicted_bias));  // the levelling is identifiable: only the program says
+    CHECK(st.program_bias == Approx(b).margin(1e-9 * st.predicted_std));
+    CHECK(std::fabs(st.mean_error - b) <= 4 * st.standard_error);
+    biased = biased || (std::fabs(b) > st.predicted_std && std::fabs(b) > 20 * st.standard_error);
+  }
+  CHECK(biased);  // larger than the noise of one calibration, and unmistakable in the mean
+  CHECK(s.parameters[12].omitted);
+  CHECK(s.consistent);
+}
+
+TEST_CASE("mountings: a table azimuth error hides in l2, and leaving it out biases l2 as the combination says",
+          "[numeric][simulate][mountings]") {
+  // The shipped model with the table's zero off by psi: psi and l2 tilt the Earth rate the
+  // same way (U_N psi e and -U_L l2 e), so l2 measures l2 - U_N/U_L*psi whatever the program.
+  std::string text = testing::read_file(testing::shipped_model_path("gyro-triad-single-axis-mountings"));
+  auto replace = [&](const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, from.size(), to);
+  };
+  replace("lev: [l1, l2]\n", "lev: [l1, l2]\n  azimuth: [psi]\n");
+  replace("rot([0, 0, 1], t)", "rot([0, 0, 1], psi) * rot([0, 0, 1], t)");
+  const symbolic::Model m = symbolic::load_model_text(text, "azimuth.yaml");
+  const numeric::Program p = mountings_program(m);
+  const numeric::Truth truth = numeric::parse_truth(std::string(kMountingsTruth) + "azimuth: [3.0e-3]\n", "T.yaml", m);
+  const std::size_t l2 = *m.find_parameter("l2"), psi = *m.find_parameter("psi");
+  numeric::SimulateOptions o;
+  o.trials = 2000;
+  o.seed = 4;
+  const numeric::Simulation hidden = numeric::simulate(m, p, truth, o);
+  CHECK_FALSE(hidden.parameters[l2].stats);
+  CHECK_FALSE(hidden.parameters[psi].stats);
+  CHECK(hidden.interest_estimated);  // the levelling errors are not of interest
+
+  o.estimator.omit = {"psi"};
+  const numeric::Simulation s = numeric::simulate(m, p, truth, o);
+  const double phi = 55.75 * M_PI / 180;
+  const double expected = -truth.values[psi] / std::tan(phi);  // -U_N/U_L*psi
+  const auto& ps = s.parameters[l2];
+  REQUIRE(ps.stats);
+  CHECK(ps.target.kind == numeric::Target::kCombination);
+  CHECK(ps.stats->predicted_bias == Approx(expected).epsilon(1e-9));
+  CHECK(ps.stats->program_bias == Approx(expected).epsilon(1e-9));
+  CHECK(std::fabs(expected) > 50 * ps.stats->standard_error);
+  CHECK(std::fabs(ps.stats->mean_error - expected) <= 4 * ps.stats->standard_error);
+  for (std::size_t q = 0; q < 12; ++q) {
+    INFO(m.parameters[q].name);
+    CHECK(s.parameters[q].stats->predicted_bias == 0);
+    CHECK(std::fabs(s.parameters[q].stats->mean_error) <= 4 * s.parameters[q].stats->standard_error);
+  }
+  CHECK(s.consistent);
 }
