@@ -617,16 +617,17 @@ const Table& table() {
       {"s.worked", {"Worked calibration", "Модельный пример калибровки"}},
       {"worked.intro",
        {"A calibration simulated on the true values of the model's truth file {0}, every stand "
-        "error among them: the program is {1}, {2}, at {3}: {4}, measured once each, in the "
+        "error among them: the program is {1}, {2}{3}: {4}, measured once each, in the "
         "lexicographic order of {5}, with the model's noise {6}, drawn by harmonid's own generator "
         "(SplitMix64, Box--Muller) from the seed {7}. The parameters are then estimated from these "
         "measurements alone, as from measured data.",
         "Калибровка промоделирована при истинных значениях параметров из файла {0}, в том числе "
-        "при ненулевых погрешностях стенда. Программа~--- {1}, {2}, при {3}: {4}, каждое "
+        "при ненулевых погрешностях стенда. Программа~--- {1}, {2}{3}: {4}, каждое "
         "измеряется один раз, в лексикографическом порядке {5}; шум измерений задан моделью, {6}, и "
         "получен собственным генератором harmonid (SplitMix64, преобразование Бокса--Мюллера) с "
         "начальным значением {7}. Затем параметры оцениваются только по этим измерениям, как по "
         "реальным данным."}},
+      {"worked.at", {", at {}", ", при {}"}},  // the fixed angles' values, when there are any
       {"worked.equal", {"the equally spaced {} grid of the comparative study",
                         "равномерная сетка {} из сравнительного анализа программ"}},
       {"worked.optimal", {"the optimal {} grid of the first criterion above (the equally spaced one loses rank)",

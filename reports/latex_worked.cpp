@@ -129,7 +129,8 @@ class Worked {
                       (e.noise.size() > 1 ? " (" + escape_text(e.channel_names[c]) + ")" : ""));
     const std::string truth = "truth/" + std::filesystem::path(w_.truth.file).filename().string();
     std::string s = say(L_, "worked.intro", breakable_tt(truth), program, list_text(L_, values),
-                        list_text(L_, fixed), count(L_, "position", w_.run.positions), "$(" + join(order, ", ") + ")$",
+                        fixed.empty() ? std::string() : say(L_, "worked.at", list_text(L_, fixed)),
+                        count(L_, "position", w_.run.positions), "$(" + join(order, ", ") + ")$",
                         list_text(L_, noise), w_.seed) +
                     "\n\n";
     s += tr(L_, "worked.commands") + "\n\\begin{flushleft}\\small\\ttfamily\n";

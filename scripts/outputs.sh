@@ -2,9 +2,9 @@
 # Writes what harmonid prints and writes for the shipped models into DIR, one file per
 # output: analyze (text, --json, --latex) of every model (`harmonid models`), and examples of
 # verify, design, design --compare, simulate, estimate and report (.tex, both languages) on
-# the seed; with each command's standard error and exit status. The same executable run
-# twice, or two builds of the same source (gcc and clang), must write the same bytes
-# (scripts/same-outputs.sh compares them).
+# the seed, and of simulate and estimate on the model with mountings; with each command's
+# standard error and exit status. The same executable run twice, or two builds of the same
+# source (gcc and clang), must write the same bytes (scripts/same-outputs.sh compares them).
 #
 #   bash scripts/outputs.sh EXECUTABLE DIR
 set -euo pipefail
@@ -54,6 +54,12 @@ run simulate.A60 simulate dtg-horizontal-stand --program "$programs/dtg-3x6.csv"
   --omit er3,gP --trials 100
 
 run estimate estimate dtg-horizontal-stand --program-data "$programs/dtg-3x6-data.csv" --json estimate.json
+
+mountings=gyro-triad-single-axis-mountings
+run simulate.mountings simulate $mountings --program "$programs/gyro-triad-mountings-2x3.csv" \
+  --truth "$root/models/truth/$mountings.yaml" --trials 100 --seed 2 --json simulate.mountings.json \
+  --write-data simulate.mountings.data.csv
+run estimate.mountings estimate $mountings --program-data simulate.mountings.data.csv --omit lev --json -
 
 run report.en report dtg-horizontal-stand --step 10 --starts 2 -o report.en.tex
 run report.ru report dtg-horizontal-stand --step 10 --starts 2 --lang ru --explain -o report.ru.tex

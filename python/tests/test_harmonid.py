@@ -355,6 +355,43 @@ def test_simulate_and_estimate_a_three_channel_model(tmp_path):
     assert np.array_equal(from_array.residuals, e.residuals)
 
 
+def test_simulate_and_estimate_a_model_with_mountings(tmp_path):
+    name = "gyro-triad-single-axis-mountings"
+    m = harmonid.load(name)
+    # The copies per mounting are the model's channels; a position measures the written ones.
+    assert m.channels[:3] == ["W_X@M=0", "W_Y@M=0", "W_Z@M=0"] and len(m.channels) == 9
+    assert m.data_channels == ["W_X", "W_Y", "W_Z"]
+    program = [{"t": t, "M": mount} for mount in (0, 120, 240) for t in (0, 180)]
+    truth = {"b": [0.5, -0.3, 0.2], "l1": 1e-3}
+    path, truth_path, data = tmp_path / "program.csv", tmp_path / "truth.yaml", tmp_path / "data.csv"
+    path.write_text(m.program_csv(program))
+    truth_path.write_text("b: [0.5, -0.3, 0.2]\nl1: 1.0e-3\n")
+    cli = run_json("simulate", name, "--program", str(path), "--truth", str(truth_path), "--trials", "100",
+                   "--seed", "5", "--write-data", str(data))
+    s = m.simulate(program, truth, trials=100, seed=5)
+    assert without(s.json, "program", "truth") == without(cli, "program", "truth")
+    assert s.consistent and s.rank == 14
+    assert list(s.noise.keys()) == m.data_channels
+
+    cli_e = run_json("estimate", name, "--program-data", str(data))
+    e = m.estimate(data)
+    assert e.json == cli_e
+    assert e.residuals.shape == (6, 3) and e.dof == 18 - 14
+    rows = program_rows(str(data))
+    array = np.array([[r[c] for c in m.program_angles + m.data_channels] for r in rows])
+    from_array = m.estimate(array)
+    assert without(from_array.json, "data", "residuals") == without(cli_e, "data", "residuals")
+    assert np.array_equal(from_array.residuals, e.residuals)
+    # A value of M that is not one of the mountings: the command's message, named <program>.
+    bad = [{"t": 0, "M": 60}]
+    path.write_text(m.program_csv(bad))
+    want = cli_message("simulate", name, "--program", str(path), "--truth", str(truth_path))
+    assert "M = 60" in want and "is not one of its values (0, 120, 240)" in want
+    with pytest.raises(harmonid.InputError) as err:
+        m.simulate(bad, truth, trials=10)
+    assert str(err.value) == want.replace(str(path), "<program>")
+
+
 def test_compare_is_the_commands():
     m = harmonid.load(SEED)
     cli = run_json("design", SEED, "--compare", "--grid", "alpha2=5", "--step", "10", "--starts", "2")

@@ -252,3 +252,54 @@ TEST_CASE("report --exercises: the answers are the analysis' figures", "[cli][re
   CHECK(has(ru, fmt::format("\\item $\\alpha_1$~--- {} и $\\alpha_2$~--- {}. Каждый минимум доказан",
                             a.grid.per_angle[0].minimum, a.grid.per_angle[1].minimum)));
 }
+
+TEST_CASE("report: a model with mountings has a worked calibration, as simulate and estimate give it",
+          "[cli][report][worked][mountings]") {
+  TempDir dir;
+  const std::string name = "gyro-triad-single-axis-mountings";
+  cli::ReportOptions o;
+  o.model = name;
+  o.output = dir.file("mountings.tex");
+  o.step = 30;
+  o.starts = 1;
+  std::ostringstream out;
+  REQUIRE(cli::run_report(o, out) == cli::kOk);
+  const std::string tex = read_file(o.output);
+  REQUIRE(has(tex, "\\section{Worked calibration}"));
+  CHECK(has(tex, "$M \\in \\{0,\\allowbreak\\ 120,\\allowbreak\\ 240\\}$: "));  // no fixed angle to name
+
+  const symbolic::Model model = cli::load_model(name);
+  numeric::ReportStudyOptions so;
+  so.step_deg = 30;
+  so.starts = 1;
+  so.truth_file = numeric::truth_file_beside(cli::resolve_model(name));
+  REQUIRE_FALSE(so.truth_file.empty());
+  const numeric::ReportStudy study = numeric::report_study(model, symbolic::analyze(model), {}, {}, so);
+  REQUIRE(study.worked);
+  const numeric::WorkedCalibration& w = *study.worked;
+  std::set<double> mountings;
+  for (const auto& r : w.program.rows) mountings.insert(r.angles_deg[1]);
+  CHECK(mountings == std::set<double>{0, 120, 240});
+
+  const std::string program = dir.write("P.csv", numeric::program_csv(w.program));
+  const std::string data = dir.file("D.csv");
+  const auto sim = run_harmonid("simulate " + name + " --program " + quoted(program) + " --truth " +
+                                harmonid::testing::quoted(so.truth_file) + " --trials 1 --seed 1 --write-data " + quoted(data));
+  REQUIRE(sim.status == 0);
+  const auto est = run_harmonid("estimate " + name + " --program-data " + quoted(data) + " --json -");
+  REQUIRE(est.status == 0);
+  const json e = json::parse(est.out);
+  for (const auto& p : e["parameters"]) {
+    INFO(p["name"]);
+    REQUIRE_FALSE(p["estimate"].is_null());
+    const double value = p["estimate"], std = p["std"];
+    const int d = decimals_of(std);
+    CHECK(has(tex, "$" + fixed(value, d) + " \\pm " + fixed(std, d) + "$"));
+    const double truth = w.truth.values[*model.find_parameter(p["name"])];
+    CHECK(std::fabs(value - truth) <= 4 * std);
+  }
+  CHECK(e["dof"] == 3 * w.program.rows.size() - 14);
+  CHECK(has(tex, fmt::format("Rank 14, {} degrees of freedom", e["dof"].get<int>())));
+  CHECK(has(tex, "\\addlegendentry{$\\mathrm{W\\_Z}$}"));  // residuals of the written channels
+  CHECK_FALSE(w.bias);  // no fixed angle, no invariance
+}
