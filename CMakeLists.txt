@@ -180,10 +180,20 @@ function(harmonid_install_layer target layer)
   install(FILES ${ARGN} DESTINATION ${HARMONID_INSTALL_INCLUDEDIR}/${layer})
 endfunction()
 
+# The layers and the program are compiled as unity builds: batches of eight of a target's
+# files in one compile, so that the heavy headers (GiNaC, Eigen, fmt, nlohmann-json) are
+# parsed, and their templates instantiated and optimized, once per batch instead of once per
+# file (docs/development.md has the figures). Names local to a file are unique across its
+# layer for this. HARMONID_UNITY=OFF compiles file by file, which rebuilds less after a
+# change to one file.
+option(HARMONID_UNITY "Compile the layers in batches of files (unity build)" ON)
+set(CMAKE_UNITY_BUILD ${HARMONID_UNITY})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 add_subdirectory(symbolic)
 add_subdirectory(numeric)
 add_subdirectory(reports)
 add_subdirectory(cli)
+set(CMAKE_UNITY_BUILD OFF)
 # The Python module is a shared library that links the layers' libraries, so their code is
 # position-independent; without interposition of their own functions (GCC assumes it for
 # -fPIC) they are compiled as for the program alone.

@@ -1,4 +1,5 @@
 #include "numeric/approximate.h"
+#include "numeric/numbers.h"
 
 #include <algorithm>
 #include <cmath>
@@ -99,7 +100,6 @@ Eigen::VectorXd sensitivities(const Candidates& c, const Eigen::MatrixXd& g) {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Maximizes a unimodal f on [a, b] (Brent's method: golden section with parabolic steps).
 template <class F>

@@ -26,7 +26,7 @@ using symbolic::Model;
 // Equally spaced grids tried per claimed program size at most (2^angles offsets per size).
 constexpr std::size_t kMaxSpacedGrids = 64;
 
-bool contains(const std::vector<std::size_t>& v, std::size_t x) { return std::find(v.begin(), v.end(), x) != v.end(); }
+bool listed(const std::vector<std::size_t>& v, std::size_t x) { return std::find(v.begin(), v.end(), x) != v.end(); }
 
 std::vector<double> noise_of(const Model& m) {
   std::vector<double> out;
@@ -40,9 +40,9 @@ GiNaC::ex exact_radians(double deg) {
   return GiNaC::numeric(static_cast<long>(micro), 180000000L) * GiNaC::Pi;
 }
 
-class Checker {
+class ClaimChecker {
  public:
-  Checker(const Analysis& a, const std::map<std::string, double>& constants, unsigned seed)
+  ClaimChecker(const Analysis& a, const std::map<std::string, double>& constants, unsigned seed)
       : base_(a), m_(*a.model), constants_(constants), seed_(seed), noise_(noise_of(m_)) {}
 
   ClaimCheck check(std::size_t i) {
@@ -104,14 +104,14 @@ class Checker {
     std::vector<std::size_t> covered;
     for (const auto& b : a.blocks) {
       bool meets = false;
-      for (std::size_t p : b.parameters) meets = meets || contains(c.parameters, p);
+      for (std::size_t p : b.parameters) meets = meets || listed(c.parameters, p);
       if (!meets) continue;
       if (b.angle) out.separating_angle = *b.angle;
       BlockFinding f;
       f.parameters = b.parameters;
       f.harmonics = b.harmonics;
       for (std::size_t p : b.parameters) {
-        if (!contains(c.parameters, p))
+        if (!listed(c.parameters, p))
           f.outside.push_back(p);
         else
           covered.push_back(p);
@@ -120,7 +120,7 @@ class Checker {
       out.blocks.push_back(std::move(f));
     }
     for (std::size_t p : c.parameters)
-      if (!contains(covered, p)) out.unregressed.push_back(p);
+      if (!listed(covered, p)) out.unregressed.push_back(p);
     if (crosses) {
       out.verdict = ClaimVerdict::not_confirmed;
       out.reason = ClaimReason::block_crosses;
@@ -344,7 +344,7 @@ class Checker {
 ClaimChecks check_claims(const symbolic::Analysis& a, const std::map<std::string, double>& constants,
                          unsigned seed) {
   ClaimChecks out;
-  Checker checker(a, constants, seed);
+  ClaimChecker checker(a, constants, seed);
   for (std::size_t i = 0; i < a.model->claims.size(); ++i) out.checks.push_back(checker.check(i));
   return out;
 }

@@ -1,4 +1,5 @@
 #include "numeric/continuum.h"
+#include "numeric/numbers.h"
 
 #include <fmt/format.h>
 
@@ -10,15 +11,7 @@ namespace harmonid::numeric {
 
 namespace {
 
-constexpr double kEps = std::numeric_limits<double>::epsilon();
 constexpr double kPi = 3.14159265358979323846;
-
-bool full_circle(const symbolic::Angle& a) { return a.max_deg - a.min_deg >= 360 - 1e-9 && !a.discrete(); }
-
-double clean(double deg) {
-  const double r = std::round(deg * 1e9) / 1e9;
-  return r == 0 ? 0.0 : r;
-}
 
 }  // namespace
 
@@ -232,7 +225,6 @@ struct Search {
     std::size_t continuous = 0;
     for (std::size_t j = 0; j < k; ++j)
       if (!axes[j].discrete && axes[j].degree > 0) ++continuous;
-    constexpr double kInf = std::numeric_limits<double>::infinity();
     // Per level: sigma^2 and the extremes of a_c and a'_c over its settled boxes.
     std::vector<double> s2, hi, lo;
     double lower = -1;
@@ -390,16 +382,16 @@ ContinuumBound continuum_max_sensitivity(const DesignSetup& s, const Eigen::Matr
 double round_to_resolution(const symbolic::Angle& a, double deg, double res) {
   if (a.discrete() || !(res > 0)) return deg;
   if (full_circle(a)) {
-    double v = clean(std::round(deg / res) * res);
-    while (v >= a.min_deg + 360 - 1e-9) v = clean(v - 360);
-    while (v < a.min_deg - 1e-9) v = clean(v + 360);
+    double v = clean_degrees(std::round(deg / res) * res);
+    while (v >= a.min_deg + 360 - 1e-9) v = clean_degrees(v - 360);
+    while (v < a.min_deg - 1e-9) v = clean_degrees(v + 360);
     // Wrapping by 360 keeps a multiple of res only when res divides 360.
-    const double r = clean(std::round(v / res) * res);
+    const double r = clean_degrees(std::round(v / res) * res);
     return r >= a.min_deg - 1e-9 && r < a.min_deg + 360 - 1e-9 ? r : v;
   }
-  double v = clean(std::round(deg / res) * res);
-  if (v > a.max_deg + 1e-9) v = clean(std::floor(a.max_deg / res + 1e-9) * res);
-  if (v < a.min_deg - 1e-9) v = clean(std::ceil(a.min_deg / res - 1e-9) * res);
+  double v = clean_degrees(std::round(deg / res) * res);
+  if (v > a.max_deg + 1e-9) v = clean_degrees(std::floor(a.max_deg / res + 1e-9) * res);
+  if (v < a.min_deg - 1e-9) v = clean_degrees(std::ceil(a.min_deg / res - 1e-9) * res);
   return std::clamp(v, a.min_deg, a.max_deg);
 }
 

@@ -1,6 +1,7 @@
 // The exact designs (numeric/design.h): the exchange searches for free programs and for
 // grids, efficient rounding of the approximate optimum, and the evaluation of a program.
 #include "numeric/design.h"
+#include "numeric/numbers.h"
 #include "numeric/continuum.h"
 
 #include <fmt/format.h>
@@ -20,8 +21,6 @@ namespace harmonid::numeric {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -56,6 +56,13 @@ namespace harmonid::numeric {
 /// is not positive.
 std::vector<double> candidate_values(const symbolic::Angle& a, double step_deg);
 
+/// Whether a continuous angle turns through the full circle (its range spans 360 deg).
+bool full_circle(const symbolic::Angle& a);
+
+/// Degrees rounded to 1e-9 deg, without a negative zero: the values a design prints and
+/// compares, free of the last bits of the arithmetic that produced them.
+double clean_degrees(double deg);
+
 /// Equally spaced values: min + k 360/n on the full circle, else min .. max in n - 1 steps.
 std::vector<double> equally_spaced_values(const symbolic::Angle& a, std::size_t n);
 

@@ -20,8 +20,6 @@ namespace harmonid::numeric {
 
 namespace {
 
-bool full_circle(const symbolic::Angle& a) { return a.max_deg - a.min_deg >= 360 - 1e-9 && !a.discrete(); }
-
 // A random value of an angle, degrees: within its range, or one of a discrete angle's
 // values (the same draw either way, so the other angles' draws do not move).
 double random_value(const symbolic::Angle& an, Random& gen) {
@@ -29,11 +27,6 @@ double random_value(const symbolic::Angle& an, Random& gen) {
   if (!an.discrete()) return u;
   const auto k = an.values_deg.size();
   return an.values_deg[std::min(k - 1, static_cast<std::size_t>(u / 360.0 * static_cast<double>(k)))];
-}
-
-double clean(double deg) {
-  const double r = std::round(deg * 1e9) / 1e9;
-  return r == 0 ? 0.0 : r;
 }
 
 // The noise-weighted rows z on the whole candidate grid, term by term from the evaluator's
@@ -144,7 +137,7 @@ std::vector<double> nuisance_zeros(const DesignSetup& s, std::size_t j) {
       }
       root = 0.5 * (a + b);
     }
-    root = clean(std::round(root * 1e9) / 1e9);
+    root = clean_degrees(std::round(root * 1e9) / 1e9);
     if (full_circle(an) && root >= lo + 360 - 1e-9) root = lo;
     if (at(root).cwiseAbs().maxCoeff() > 1e-13 * scale) continue;
     if (roots.empty() || std::fabs(roots.back() - root) > 1e-9) roots.push_back(root);
@@ -162,6 +155,13 @@ std::size_t fewest_positions(const DesignSetup& s) {
   return std::max<std::size_t>(1, (need + ch - 1) / ch);
 }
 
+bool full_circle(const symbolic::Angle& a) { return a.max_deg - a.min_deg >= 360 - 1e-9 && !a.discrete(); }
+
+double clean_degrees(double deg) {
+  const double r = std::round(deg * 1e9) / 1e9;
+  return r == 0 ? 0.0 : r;
+}
+
 std::vector<double> candidate_values(const symbolic::Angle& a, double step) {
   const Place at{"", fmt::format("--step {}", step), 0, 0};
   if (!(step > 0) || !std::isfinite(step)) throw InputError(at, "the step must be a positive number of degrees");
@@ -177,7 +177,7 @@ std::vector<double> candidate_values(const symbolic::Angle& a, double step) {
   for (long k = 0;; ++k) {
     const double x = a.min_deg + static_cast<double>(k) * step;
     if (circle ? x >= a.min_deg + 360 - 1e-9 : x > a.max_deg + 1e-9) break;
-    v.push_back(clean(x));
+    v.push_back(clean_degrees(x));
   }
   return v;
 }
@@ -191,9 +191,9 @@ std::vector<double> equally_spaced_values(const symbolic::Angle& a, std::size_t 
   }
   for (std::size_t k = 0; k < n; ++k) {
     if (full_circle(a))
-      v.push_back(clean(a.min_deg + 360.0 * static_cast<double>(k) / static_cast<double>(n)));
+      v.push_back(clean_degrees(a.min_deg + 360.0 * static_cast<double>(k) / static_cast<double>(n)));
     else
-      v.push_back(clean(n == 1 ? a.min_deg
+      v.push_back(clean_degrees(n == 1 ? a.min_deg
                                : a.min_deg + (a.max_deg - a.min_deg) * static_cast<double>(k) /
                                                  static_cast<double>(n - 1)));
   }

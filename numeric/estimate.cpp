@@ -1,4 +1,5 @@
 #include "numeric/estimate.h"
+#include "numeric/numbers.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +8,6 @@
 namespace harmonid::numeric {
 
 namespace {
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
 Estimate estimate(const symbolic::Model& model, const Program& data,

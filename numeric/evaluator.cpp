@@ -1,4 +1,5 @@
 #include "numeric/evaluator.h"
+#include "numeric/numbers.h"
 
 #include <algorithm>
 #include <cmath>
@@ -16,7 +17,6 @@ using GiNaC::ex;
 
 namespace {
 
-constexpr double kEps = std::numeric_limits<double>::epsilon();
 // The rounding of an evaluated coefficient, in units of eps times its magnitude.
 constexpr double kCoefficientRounding = 64;
 

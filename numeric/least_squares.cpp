@@ -1,4 +1,5 @@
 #include "numeric/least_squares.h"
+#include "numeric/numbers.h"
 
 #include <fmt/format.h>
 
@@ -14,7 +15,6 @@ namespace harmonid::numeric {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kEstimableTolerance = 1e-6;
 
 Eigen::MatrixXd columns(const Eigen::MatrixXd& m, const std::vector<std::size_t>& cols) {

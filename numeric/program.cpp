@@ -17,7 +17,7 @@ namespace harmonid::numeric {
 
 namespace {
 
-constexpr std::size_t kMaxBytes = 64u << 20;
+constexpr std::size_t kMaxProgramBytes = 64u << 20;
 constexpr std::size_t kMaxRows = 1000000;
 
 std::string trim(const std::string& s) {
@@ -276,7 +276,7 @@ Program read_program_csv(const std::string& path, const symbolic::Model& model, 
   char buf[65536];
   while (in.read(buf, sizeof buf) || in.gcount() > 0) {
     text.append(buf, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > kMaxBytes) throw InputError(Place{path, "", 0, 0}, "the program file is larger than 64 MiB");
+    if (text.size() > kMaxProgramBytes) throw InputError(Place{path, "", 0, 0}, "the program file is larger than 64 MiB");
   }
   return parse_program_csv(text, path, model, data);
 }

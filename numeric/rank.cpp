@@ -1,4 +1,5 @@
 #include "numeric/rank.h"
+#include "numeric/numbers.h"
 
 #include <algorithm>
 #include <cmath>
@@ -18,7 +19,6 @@ using Eigen::VectorXd;
 
 namespace {
 
-constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 // Union-find over the columns, with path halving.
 Index root(std::vector<Index>& parent, Index j) {

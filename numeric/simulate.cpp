@@ -1,4 +1,5 @@
 #include "numeric/simulate.h"
+#include "numeric/numbers.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +12,6 @@ namespace harmonid::numeric {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr std::size_t kMaxTrials = 100000000;
 
 // Welford's running mean and variance: stable when the bias dwarfs the spread.

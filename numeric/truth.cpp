@@ -13,7 +13,7 @@ namespace harmonid::numeric {
 
 namespace {
 
-constexpr std::size_t kMaxBytes = 16u << 20;
+constexpr std::size_t kMaxTruthBytes = 16u << 20;
 
 Place at(const std::string& file, const YAML::Node& n, const std::string& key) {
   const YAML::Mark mk = n.Mark();
@@ -129,7 +129,7 @@ Truth read_truth_file(const std::string& path, const symbolic::Model& model) {
   char buf[65536];
   while (in.read(buf, sizeof buf) || in.gcount() > 0) {
     text.append(buf, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > kMaxBytes)
+    if (text.size() > kMaxTruthBytes)
       throw InputError(Place{path, "", 0, 0}, "the truth file is larger than 16 MiB");
   }
   if (in.bad()) throw InputError(Place{path, "", 0, 0}, "cannot read the truth file");

@@ -18,7 +18,7 @@ using numeric::CheckKind;
 // The words of the checks, English and Russian. Placeholders are fmt's; the arguments are
 // already written for the output at hand (numbers with the language's decimal sign, names
 // and formulas typeset in TeX). The phrases hold no TeX: it is escaped for a report.
-const std::map<std::string, std::pair<std::string, std::string>>& phrases() {
+const std::map<std::string, std::pair<std::string, std::string>>& check_phrases() {
   static const std::map<std::string, std::pair<std::string, std::string>> t = {
       // Names.
       {"n.generic_rank", {"generic rank", "ранг в общем положении"}},
@@ -107,9 +107,9 @@ const std::map<std::string, std::pair<std::string, std::string>>& phrases() {
   return t;
 }
 
-const std::string& phrase(Lang lang, const std::string& key) {
-  auto it = phrases().find(key);
-  if (it == phrases().end()) throw std::logic_error("no check phrase '" + key + "'");
+const std::string& check_phrase(Lang lang, const std::string& key) {
+  auto it = check_phrases().find(key);
+  if (it == check_phrases().end()) throw std::logic_error("no check phrase '" + key + "'");
   return lang == Lang::En ? it->second.first : it->second.second;
 }
 
@@ -139,15 +139,15 @@ std::string plain_comma(Lang lang, std::string s) {
   return s;
 }
 
-class Writer {
+class CheckWriter {
  public:
-  explicit Writer(const CheckStyle& s) : s_(s) {}
+  explicit CheckWriter(const CheckStyle& s) : s_(s) {}
 
   bool tex() const { return static_cast<bool>(s_.tex); }
 
   template <typename... Args>
   std::string say(const std::string& key, Args&&... args) const {
-    const std::string& p = phrase(s_.lang, key);
+    const std::string& p = check_phrase(s_.lang, key);
     return fmt::format(fmt::runtime(tex() ? escape_phrase(p) : p), std::forward<Args>(args)...);
   }
 
@@ -200,7 +200,7 @@ class Writer {
   const CheckStyle& s_;
 };
 
-std::string span_text(const Writer& w, const numeric::CheckFigures& f) {
+std::string span_text(const CheckWriter& w, const numeric::CheckFigures& f) {
   if (!f.span) return "";
   const auto& s = *f.span;
   return w.say("d.span", w.real(s.tolerance, "{:.2g}"), w.real(s.factor, "{:g}"), w.integer(s.rank_min),
@@ -208,13 +208,13 @@ std::string span_text(const Writer& w, const numeric::CheckFigures& f) {
 }
 
 // The parameters of interest at an invariance point.
-std::string interest_text(const Writer& w, const numeric::CheckFigures& f, const char* ok) {
+std::string interest_text(const CheckWriter& w, const numeric::CheckFigures& f, const char* ok) {
   if (!f.parameters.empty()) return w.say("d.missing", w.names(f.parameters));
   if (!f.near_singular.empty()) return w.say("d.open", w.names(f.near_singular));
   return w.say(ok, w.integer(f.rank.value_or(0)));
 }
 
-std::string detail(const Check& c, const Writer& w) {
+std::string detail(const Check& c, const CheckWriter& w) {
   const auto& f = c.figures;
   const auto n = [](const std::optional<std::size_t>& x) { return x.value_or(0); };
   switch (c.kind) {
@@ -313,7 +313,7 @@ const char* check_kind_name(CheckKind kind) {
 }
 
 std::string check_name(const Check& c, const CheckStyle& style) {
-  const Writer w(style);
+  const CheckWriter w(style);
   const auto& f = c.figures;
   switch (c.kind) {
     case CheckKind::condition:
@@ -336,7 +336,7 @@ std::string check_name(const Check& c, const CheckStyle& style) {
   }
 }
 
-std::string check_detail(const Check& c, const CheckStyle& style) { return detail(c, Writer(style)); }
+std::string check_detail(const Check& c, const CheckStyle& style) { return detail(c, CheckWriter(style)); }
 
 nlohmann::json check_json(const Check& c) {
   using Json = nlohmann::json;

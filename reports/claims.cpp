@@ -23,7 +23,7 @@ using symbolic::Model;
 
 // The words of the claims, English and Russian (the field's terms, as the paper writes them).
 // Placeholders are fmt's; the arguments are already typeset for the output at hand.
-const std::map<std::string, std::pair<std::string, std::string>>& phrases() {
+const std::map<std::string, std::pair<std::string, std::string>>& claim_phrases() {
   static const std::map<std::string, std::pair<std::string, std::string>> t = {
       {"title", {"Correspondence with the source", "Соответствие источнику"}},
       {"intro",
@@ -127,22 +127,22 @@ const std::map<std::string, std::pair<std::string, std::string>>& phrases() {
   return t;
 }
 
-const std::string& phrase(Lang lang, const std::string& key) {
-  auto it = phrases().find(key);
-  if (it == phrases().end()) throw std::logic_error("no claims phrase '" + key + "'");
+const std::string& claim_phrase(Lang lang, const std::string& key) {
+  auto it = claim_phrases().find(key);
+  if (it == claim_phrases().end()) throw std::logic_error("no claims phrase '" + key + "'");
   return lang == Lang::En ? it->second.first : it->second.second;
 }
 
 // Sentences of one output: plain English for the text and the JSON, TeX in either language.
-class Writer {
+class ClaimWriter {
  public:
-  Writer(const Model& m, Lang lang, bool tex) : m_(m), lang_(lang), tex_(tex), names_(tex_names(m)) {}
+  ClaimWriter(const Model& m, Lang lang, bool tex) : m_(m), lang_(lang), tex_(tex), names_(tex_names(m)) {}
 
   Lang lang() const { return lang_; }
 
   template <typename... Args>
   std::string say(const std::string& key, Args&&... args) const {
-    return fmt::format(fmt::runtime(phrase(lang_, key)), std::forward<Args>(args)...);
+    return fmt::format(fmt::runtime(claim_phrase(lang_, key)), std::forward<Args>(args)...);
   }
 
   std::string math(const std::string& s) const { return tex_ ? "$" + s + "$" : s; }
@@ -178,7 +178,7 @@ class Writer {
     if (s.empty()) return "";
     if (s.size() == 1) return s[0];
     std::vector<std::string> head(s.begin(), s.end() - 1);
-    return join(head, ", ") + " " + phrase(lang_, word) + " " + s.back();
+    return join(head, ", ") + " " + claim_phrase(lang_, word) + " " + s.back();
   }
 
   std::string number(const std::string& plain) const { return tex_ ? decimal_comma(lang_, plain) : plain; }
@@ -285,18 +285,18 @@ std::string reason_key(ClaimReason r) {
 }
 
 // "6 values", "3, 4 or 5 values", in the case `key` names.
-std::string counts_phrase(const Writer& w, const std::vector<int>& counts, const std::string& key) {
+std::string counts_phrase(const ClaimWriter& w, const std::vector<int>& counts, const std::string& key) {
   if (counts.size() == 1) return w.count(key, static_cast<unsigned long long>(counts[0]));
   std::vector<std::string> s;
   for (int n : counts) s.push_back(std::to_string(n));
   const std::string last = s.back();
   s.pop_back();
-  return Writer::join(s, ", ") + " " + phrase(w.lang(), "or") + " " + last + " " +
+  return ClaimWriter::join(s, ", ") + " " + claim_phrase(w.lang(), "or") + " " + last + " " +
          noun(w.lang(), key, static_cast<unsigned long long>(counts.back()));
 }
 
 // The claim itself, made from its terms.
-std::string statement(const Writer& w, const Model& m, const Claim& c) {
+std::string statement(const ClaimWriter& w, const Model& m, const Claim& c) {
   std::string s;
   const std::string n = c.parameters.size() == 1 ? ".1" : ".n";
   switch (c.kind) {
@@ -338,16 +338,16 @@ std::string statement(const Writer& w, const Model& m, const Claim& c) {
   return s;
 }
 
-std::string modulation_reason(const Writer& w, const ClaimCheck& k) {
+std::string modulation_reason(const ClaimWriter& w, const ClaimCheck& k) {
   if (k.modulation.empty()) return w.say("r.mod.same");
   std::vector<std::string> parts;
   for (const auto& f : k.modulation)
     parts.push_back(w.say("r.mod.found", w.param(f.parameter),
                           f.found.empty() ? w.say("r.mod.nothing") : w.say("r.mod.angles", w.angles_and(f.found))));
-  return Writer::join(parts, "; ");
+  return ClaimWriter::join(parts, "; ");
 }
 
-std::string block_reason(const Writer& w, const ClaimCheck& k) {
+std::string block_reason(const ClaimWriter& w, const ClaimCheck& k) {
   std::vector<std::string> parts;
   if (k.reason == ClaimReason::block_same) {
     if (k.separating_angle && !k.blocks.empty())
@@ -361,16 +361,16 @@ std::string block_reason(const Writer& w, const ClaimCheck& k) {
       bs.push_back(k.separating_angle ? w.say("r.block.through", w.vector_of(b.parameters),
                                               w.harmonics(b.harmonics, *k.separating_angle))
                                       : w.vector_of(b.parameters));
-    if (!bs.empty()) parts.push_back(w.say("r.block.splits", w.count("block", bs.size()), Writer::join(bs, "; ")));
+    if (!bs.empty()) parts.push_back(w.say("r.block.splits", w.count("block", bs.size()), ClaimWriter::join(bs, "; ")));
   } else {
     for (const auto& b : k.blocks)
       if (!b.outside.empty()) parts.push_back(w.say("r.block.crosses", w.vector_of(b.parameters), w.params(b.outside)));
   }
   if (!k.unregressed.empty()) parts.push_back(w.say("r.block.zero", w.params(k.unregressed)));
-  return Writer::join(parts, "; ");
+  return ClaimWriter::join(parts, "; ");
 }
 
-std::string invariance_reason(const Writer& w, const Claim& c, const ClaimCheck& k) {
+std::string invariance_reason(const ClaimWriter& w, const Claim& c, const ClaimCheck& k) {
   // (channels named through the writer)
   std::vector<std::string> parts;
   if (k.value_found) {
@@ -390,14 +390,14 @@ std::string invariance_reason(const Writer& w, const Claim& c, const ClaimCheck&
     } else {
       std::vector<std::string> chs;
       for (std::size_t ch : k.not_stationary_channels) chs.push_back(w.channel(ch));
-      parts.push_back(w.say("r.inv.not_stationary", Writer::join(chs, ", "), w.angle(c.angle)));
+      parts.push_back(w.say("r.inv.not_stationary", ClaimWriter::join(chs, ", "), w.angle(c.angle)));
     }
   }
-  return Writer::join(parts, "; ");
+  return ClaimWriter::join(parts, "; ");
 }
 
 // The equally spaced values: the counts at which none work, and the fewest that do.
-std::vector<std::string> spacing_parts(const Writer& w, const ClaimCheck& k) {
+std::vector<std::string> spacing_parts(const ClaimWriter& w, const ClaimCheck& k) {
   std::vector<std::string> parts;
   if (!k.full_circle || k.spacing.empty()) return parts;
   std::map<int, std::pair<bool, bool>> by;  // count -> (from the start, from half a step)
@@ -430,7 +430,7 @@ std::vector<std::string> spacing_parts(const Writer& w, const ClaimCheck& k) {
   return parts;
 }
 
-std::string values_reason(const Writer& w, const Claim& c, const ClaimCheck& k) {
+std::string values_reason(const ClaimWriter& w, const Claim& c, const ClaimCheck& k) {
   std::vector<std::string> parts;
   const auto least = static_cast<unsigned long long>(c.counts.front());
   const auto minimum = static_cast<unsigned long long>(k.minimum);
@@ -456,25 +456,25 @@ std::string values_reason(const Writer& w, const Claim& c, const ClaimCheck& k) 
     if (c.counts.back() > any)
       parts.back() += ", " + w.say("r.val.spare", w.number(std::to_string(c.counts.back())));
   }
-  return Writer::join(parts, "; ");
+  return ClaimWriter::join(parts, "; ");
 }
 
-std::string program_reason(const Writer& w, const Model& m, const Claim& c, const ClaimCheck& k) {
+std::string program_reason(const ClaimWriter& w, const Model& m, const Claim& c, const ClaimCheck& k) {
   (void)m;
   std::vector<std::string> parts;
   const std::string positions = w.count("position.gen", c.positions, false);
   std::string smallest;
   if (!k.minimal_grid.empty())
     smallest = w.say("r.prog.smallest", w.grid(k.minimal_grid), w.count("position.gen", k.minimal_positions, false),
-                     k.minimal_proved ? phrase(w.lang(), "r.prog.proved") : "");
+                     k.minimal_proved ? claim_phrase(w.lang(), "r.prog.proved") : "");
   if (k.grids.empty()) {
     parts.push_back(w.say("r.prog.none", positions));
     parts.push_back(smallest.empty() ? w.say("r.prog.no_minimal") : smallest);
-    return Writer::join(parts, "; ");
+    return ClaimWriter::join(parts, "; ");
   }
   std::vector<std::string> sizes;
   for (const auto& g : k.grids) sizes.push_back(w.grid(g.sizes));
-  parts.push_back(w.say("r.prog.grids", positions, Writer::join(sizes, ", ")));
+  parts.push_back(w.say("r.prog.grids", positions, ClaimWriter::join(sizes, ", ")));
   if (!smallest.empty()) parts.back() += " (" + smallest + ")";
   // The program angles, in Problem::program order (the model's program angles).
   const std::vector<std::size_t> program = m.program_angles();
@@ -500,15 +500,15 @@ std::string program_reason(const Writer& w, const Model& m, const Claim& c, cons
         from.push_back(from_start ? w.deg(m.angles[program[jj]].min_deg)
                                   : w.say("r.prog.from", w.angle(program[jj]),
                                           w.deg(m.angles[program[jj]].min_deg + best->offsets_deg[jj])));
-    std::string s = w.say(from_start ? "r.prog.spaced.start" : "r.prog.spaced", w.grid(g.sizes), Writer::join(from, ", "),
+    std::string s = w.say(from_start ? "r.prog.spaced.start" : "r.prog.spaced", w.grid(g.sizes), ClaimWriter::join(from, ", "),
                           w.number(fmt::format("{:.3g}", best->condition)));
     if (!from_start) s += ", " + w.say("r.prog.not_from_start", w.deg(0));
     parts.push_back(s);
   }
-  return Writer::join(parts, "; ");
+  return ClaimWriter::join(parts, "; ");
 }
 
-std::string reason(const Writer& w, const Model& m, const ClaimCheck& k) {
+std::string reason(const ClaimWriter& w, const Model& m, const ClaimCheck& k) {
   const Claim& c = m.claims.at(k.index);
   switch (c.kind) {
     case Claim::Kind::modulation: return modulation_reason(w, k);
@@ -520,7 +520,7 @@ std::string reason(const Writer& w, const Model& m, const ClaimCheck& k) {
   return "";
 }
 
-std::string where(const Writer& w, const Claim& c) { return w.text(w.lang() == Lang::Ru ? c.where_ru : c.where); }
+std::string where(const ClaimWriter& w, const Claim& c) { return w.text(w.lang() == Lang::Ru ? c.where_ru : c.where); }
 
 nlohmann::json names_json(const Model& m, const std::vector<std::size_t>& ps) {
   nlohmann::json a = nlohmann::json::array();
@@ -535,11 +535,11 @@ nlohmann::json angles_json(const Model& m, const std::vector<std::size_t>& js) {
 
 }  // namespace
 
-std::string verdict_text(Lang lang, ClaimVerdict v) { return phrase(lang, "v." + verdict_key(v)); }
+std::string verdict_text(Lang lang, ClaimVerdict v) { return claim_phrase(lang, "v." + verdict_key(v)); }
 
 std::string claims_text(const Model& m, const numeric::ClaimChecks& checks) {
   if (checks.checks.empty()) return "";
-  const Writer w(m, Lang::En, false);
+  const ClaimWriter w(m, Lang::En, false);
   std::string s = "\nClaims of the source: " +
                   w.say("summary", checks.checks.size(), checks.count(ClaimVerdict::confirmed),
                         checks.count(ClaimVerdict::refined), checks.count(ClaimVerdict::not_confirmed)) +
@@ -553,7 +553,7 @@ std::string claims_text(const Model& m, const numeric::ClaimChecks& checks) {
 }
 
 nlohmann::json claims_json(const Model& m, const numeric::ClaimChecks& checks) {
-  const Writer w(m, Lang::En, false);
+  const ClaimWriter w(m, Lang::En, false);
   nlohmann::json out = nlohmann::json::array();
   for (const auto& k : checks.checks) {
     const Claim& c = m.claims.at(k.index);
@@ -652,9 +652,9 @@ nlohmann::json claims_json(const Model& m, const numeric::ClaimChecks& checks) {
 
 std::string claims_latex(const Model& m, const numeric::ClaimChecks& checks, Lang lang) {
   if (checks.checks.empty()) return "";
-  const Writer w(m, lang, true);
-  std::string s = "\\section{" + phrase(lang, "title") + "}\n";
-  s += phrase(lang, "intro") + " " +
+  const ClaimWriter w(m, lang, true);
+  std::string s = "\\section{" + claim_phrase(lang, "title") + "}\n";
+  s += claim_phrase(lang, "intro") + " " +
        w.say("summary", checks.checks.size(), checks.count(ClaimVerdict::confirmed),
              checks.count(ClaimVerdict::refined), checks.count(ClaimVerdict::not_confirmed)) +
        "\n\n";
@@ -664,8 +664,8 @@ std::string claims_latex(const Model& m, const numeric::ClaimChecks& checks, Lan
        ">{\\raggedright\\arraybackslash}p{0.12\\linewidth}"
        ">{\\raggedright\\arraybackslash}p{0.14\\linewidth}"
        ">{\\raggedright\\arraybackslash}p{0.38\\linewidth}@{}}\n\\toprule\n";
-  const std::string header = phrase(lang, "col.claim") + " & " + phrase(lang, "col.where") + " & " +
-                             phrase(lang, "col.verdict") + " & " + phrase(lang, "col.reason") + "\\\\\\midrule\n";
+  const std::string header = claim_phrase(lang, "col.claim") + " & " + claim_phrase(lang, "col.where") + " & " +
+                             claim_phrase(lang, "col.verdict") + " & " + claim_phrase(lang, "col.reason") + "\\\\\\midrule\n";
   s += header + "\\endfirsthead\n\\toprule\n" + header + "\\endhead\n\\bottomrule\n\\endlastfoot\n";
   for (std::size_t i = 0; i < checks.checks.size(); ++i) {
     const ClaimCheck& k = checks.checks[i];

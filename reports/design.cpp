@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "reports/format.h"
+#include "reports/json.h"
 #include "symbolic/plural.h"
 
 namespace harmonid::reports {
@@ -16,19 +17,7 @@ using numeric::ExactDesign;
 
 namespace {
 
-Json degrees_json(double d) {
-  const double c = clean_degrees(d);
-  if (c == std::floor(c) && std::fabs(c) < 1e15) return static_cast<long long>(c);
-  return c;
-}
-
 Json number_or_null(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
-
-std::string list_text(const std::vector<std::string>& v) {
-  std::string s;
-  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
-  return s;
-}
 
 std::vector<std::string> interest_names(const DesignSetup& s) {
   std::vector<std::string> out;

@@ -6,14 +6,13 @@
 #include <cmath>
 
 #include "reports/format.h"
+#include "reports/json.h"
 #include "symbolic/plural.h"
 #include "symbolic/printing.h"
 
 namespace harmonid::reports {
 
 namespace {
-
-std::string num(double v) { return std::isnan(v) ? "-" : fmt::format("{:.6g}", v); }
 
 std::string names(const symbolic::Model& m, const std::vector<std::size_t>& qs) {
   return qs.empty() ? "none" : names_text(m, qs);
@@ -56,12 +55,6 @@ std::string fixed_text(const numeric::Estimator& e) {
 
 namespace {
 
-Json degrees_json(double d) {
-  const double c = clean_degrees(d);
-  if (c == std::floor(c) && std::fabs(c) < 1e15) return static_cast<long long>(c);
-  return c;
-}
-
 }  // namespace
 
 Json fixed_json(const numeric::Estimator& e) {
@@ -89,12 +82,12 @@ std::string estimate_text(const numeric::Estimate& r) {
                   e.reduced.condition_number, names(m, hidden)));
   std::string noise;
   for (std::size_t c = 0; c < e.channels(); ++c)
-    noise += fmt::format("{}{} {} ({})", c ? ", " : "", m.channels[c].name, num(r.channel_sigma[c]),
-                         e.noise_given[c] ? "model: " + num(e.noise[c]) : "no noise in the model");
+    noise += fmt::format("{}{} {} ({})", c ? ", " : "", m.channels[c].name, short_number(r.channel_sigma[c]),
+                         e.noise_given[c] ? "model: " + short_number(e.noise[c]) : "no noise in the model");
   line(
       fmt::format("Residuals: weighted sum of squares {}, {}; noise estimated "
                   "from them: {}",
-                  num(r.weighted_rss), count_en(r.dof, "degree of freedom", "degrees of freedom"), r.dof ? noise : "unknown (no redundancy)"));
+                  short_number(r.weighted_rss), count_en(r.dof, "degree of freedom", "degrees of freedom"), r.dof ? noise : "unknown (no redundancy)"));
   line("");
   std::size_t width = 9;
   for (const auto& p : m.parameters) width = std::max(width, p.name.size());
@@ -112,7 +105,7 @@ std::string estimate_text(const numeric::Estimate& r) {
                                      ? "biased by the omitted parameters (depends on the program)"
                                  : t == name ? ""
                                              : t;
-    line(fmt::format("{:<{}}  {:>13}  {:>11}  {}", name, width, num(pe.value), num(pe.std),
+    line(fmt::format("{:<{}}  {:>13}  {:>11}  {}", name, width, short_number(pe.value), short_number(pe.std),
                      measures));
   }
   if (!r.combinations.empty()) {
@@ -121,14 +114,14 @@ std::string estimate_text(const numeric::Estimate& r) {
     for (const auto& cv : r.combinations)
       line(fmt::format("  {} = {} (std {})",
                        combination_text(m, e.combinations[cv.combination].combination),
-                       num(cv.value), num(cv.std)));
+                       short_number(cv.value), short_number(cv.std)));
   }
   line("");
   std::string header = "line";
   for (const auto& a : r.estimator.analysis.problem.program)
     header += fmt::format("  {:>10}", m.angles[a].name);
   for (const auto& ch : m.channels) header += fmt::format("  {:>12}", ch.name);
-  line(fmt::format("Residuals by position (largest |e| = {}):", num(r.max_abs_residual)));
+  line(fmt::format("Residuals by position (largest |e| = {}):", short_number(r.max_abs_residual)));
   line(header);
   for (const auto& res : r.residuals) {
     std::string s = fmt::format("{:>4}", res.line);

@@ -52,6 +52,23 @@ double clean_degrees(double d) {
   return std::round(d * 1e9) / 1e9;
 }
 
+std::string list_text(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+std::string and_list(const std::vector<std::string>& v, const std::string& last) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (i > 0) s += i + 1 == v.size() ? last : ", ";
+    s += v[i];
+  }
+  return s;
+}
+
+std::string short_number(double v) { return std::isnan(v) ? "-" : fmt::format("{:.6g}", v); }
+
 std::string degrees_text(double d) { return fmt::format("{:g}", clean_degrees(d)); }
 
 std::string harmonics_text(const std::vector<int>& hs, const std::string& angle) {

@@ -38,6 +38,15 @@ std::vector<std::string> program_angle_names(const symbolic::Analysis& a);
 double clean_degrees(double d);
 std::string degrees_text(double d);
 
+/// The texts joined by ", ".
+std::string list_text(const std::vector<std::string>& v);
+
+/// The texts joined by ", ", the last two by `last`: "a, b and c".
+std::string and_list(const std::vector<std::string>& v, const std::string& last = " and ");
+
+/// A figure to 6 significant digits ("-" for NaN), for the plain-text tables.
+std::string short_number(double v);
+
 /// "1, sin(alpha1), cos(alpha1)".
 std::string harmonics_text(const std::vector<int>& hs, const std::string& angle);
 

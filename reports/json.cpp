@@ -20,13 +20,14 @@ Json combination_json(const symbolic::Model& m, const symbolic::Combination& c) 
   return j;
 }
 
-Json degrees_json(double d) {
-  const double c = clean_degrees(d);
-  if (c == std::floor(c) && std::fabs(c) < 1e15) return static_cast<long long>(c);
-  return c;
+}  // namespace
+
+Json integral_json(double x) {
+  if (x == std::floor(x) && std::fabs(x) < 1e15) return static_cast<long long>(x);
+  return x;
 }
 
-}  // namespace
+Json degrees_json(double d) { return integral_json(clean_degrees(d)); }
 
 Json analysis_json(const symbolic::Analysis& a, const numeric::NumericChecks* checks) {
   const symbolic::Model& m = *a.model;

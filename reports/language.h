@@ -2,8 +2,11 @@
 // seed paper: идентифицируемость, модулируется углом, критерий частотного разделения, ...).
 #pragma once
 
+#include <fmt/format.h>
+
 #include <cstddef>
 #include <string>
+#include <utility>
 
 namespace harmonid::reports {
 
@@ -14,6 +17,12 @@ Lang parse_lang(const std::string& s);
 
 /// The phrase for `key` in `lang`. Phrases may hold fmt-style {} placeholders.
 const std::string& tr(Lang lang, const std::string& key);
+
+/// The phrase for `key` in `lang` with its placeholders filled in.
+template <class... Args>
+std::string say(Lang lang, const std::string& key, Args&&... args) {
+  return fmt::format(fmt::runtime(tr(lang, key)), std::forward<Args>(args)...);
+}
 
 /// The form of the noun (or noun phrase) `key` that agrees with the count n, by the plural
 /// rules of symbolic/plural.h: noun(En, "block", 1) = "block", noun(Ru, "block", 2) = "блока",

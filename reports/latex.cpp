@@ -20,11 +20,6 @@ using GiNaC::ex;
 
 namespace {
 
-template <class... Args>
-std::string say(Lang lang, const std::string& key, Args&&... args) {
-  return fmt::format(fmt::runtime(tr(lang, key)), std::forward<Args>(args)...);
-}
-
 std::string preamble(Lang lang) {
   std::string s = "\\documentclass[11pt,a4paper]{article}\n";
   s += lang == Lang::Ru ? "\\usepackage[T1,T2A]{fontenc}\n" : "\\usepackage[T1]{fontenc}\n";

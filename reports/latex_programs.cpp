@@ -17,11 +17,6 @@ using numeric::CriterionKind;
 using numeric::DesignSetup;
 using numeric::ExactDesign;
 
-template <class... Args>
-std::string say(Lang lang, const std::string& key, Args&&... args) {
-  return fmt::format(fmt::runtime(tr(lang, key)), std::forward<Args>(args)...);
-}
-
 // A positive number to 3 significant digits, in plain decimal notation for the tables.
 std::string number3(double x) {
   if (!std::isfinite(x)) return "---";
@@ -155,9 +150,9 @@ std::string criterion_key(CriterionKind k) {
   return "crit.D";
 }
 
-class Writer {
+class ProgramsWriter {
  public:
-  Writer(const numeric::ProgramStudy& st, const LatexOptions& o)
+  ProgramsWriter(const numeric::ProgramStudy& st, const LatexOptions& o)
       : st_(st), s_(st.compare_setup), m_(s_.model()), L_(o.lang), o_(o), tex_(tex_names(m_)) {}
 
   LatexSection section() {
@@ -558,12 +553,12 @@ class Writer {
 }  // namespace
 
 LatexSection programs_section(const numeric::ProgramStudy& study, const LatexOptions& options) {
-  return Writer(study, options).section();
+  return ProgramsWriter(study, options).section();
 }
 
 LatexSection positions_section(const numeric::ProgramStudy& study, const numeric::PositionTable& table, bool of_grid,
                                const LatexOptions& options) {
-  return Writer(study, options).positions(table, of_grid);
+  return ProgramsWriter(study, options).positions(table, of_grid);
 }
 
 LatexSection programs_unavailable(const std::string& reason, const LatexOptions& options) {

@@ -18,11 +18,6 @@ namespace harmonid::reports {
 
 namespace {
 
-template <class... Args>
-std::string say(Lang lang, const std::string& key, Args&&... args) {
-  return fmt::format(fmt::runtime(tr(lang, key)), std::forward<Args>(args)...);
-}
-
 // A number as math, to `digits` significant digits: plain decimals from 1e-4 to 1e6, else
 // m \cdot 10^{e}.
 std::string number_math(double x, int digits = 6) {

@@ -16,8 +16,6 @@ namespace {
 
 constexpr const char* kGenerator = "SplitMix64, Box-Muller";
 
-std::string num(double v) { return std::isnan(v) ? "-" : fmt::format("{:.6g}", v); }
-
 // The omitted part of a target f: f^T x - x_k, written in the model language.
 std::string bias_text(const numeric::Estimator& e, std::size_t q) {
   const numeric::Target& t = e.targets[q];
@@ -63,7 +61,7 @@ std::string simulate_text(const numeric::Simulation& s) {
       defaulted.empty() ? "" : "; taken as 0: " + fmt::format("{}", fmt::join(defaulted, ", "))));
   std::string noise;
   for (std::size_t c = 0; c < e.channels(); ++c)
-    noise += fmt::format("{}{} {}{}", c ? ", " : "", m.channels[c].name, num(e.noise[c]),
+    noise += fmt::format("{}{} {}{}", c ? ", " : "", m.channels[c].name, short_number(e.noise[c]),
                          e.noise_given[c] ? "" : " (none in the model)");
   line("Noise (standard deviation): " + noise);
   line(fmt::format("{}, seed {} ({})", count_en(s.trials, "trial", "trials"), s.seed, kGenerator));
@@ -83,15 +81,15 @@ std::string simulate_text(const numeric::Simulation& s) {
   for (const auto& ps : s.parameters) {
     const std::string name = m.parameters[ps.parameter].name;
     if (!ps.stats) {
-      line(fmt::format("{:<{}}  {:>11}  {}", name, width, num(ps.truth),
+      line(fmt::format("{:<{}}  {:>11}  {}", name, width, short_number(ps.truth),
                        status_text(e, ps.parameter)));
       continue;
     }
     const auto& st = *ps.stats;
     const double bias = std::isnan(st.predicted_bias) ? st.program_bias : st.predicted_bias;
     line(fmt::format("{:<{}}  {:>11}  {:>12}  {:>11}  {:>11}  {:>12}{} {:>6.2f}", name, width,
-                     num(ps.truth), num(st.mean_error), num(st.std), num(st.predicted_std),
-                     num(bias), std::isnan(st.predicted_bias) ? "*" : " ", st.z));
+                     short_number(ps.truth), short_number(st.mean_error), short_number(st.std), short_number(st.predicted_std),
+                     short_number(bias), std::isnan(st.predicted_bias) ? "*" : " ", st.z));
   }
   bool program_only = false;
   std::vector<std::string> notes;
@@ -102,7 +100,7 @@ std::string simulate_text(const numeric::Simulation& s) {
     if (!b.empty())
       notes.push_back(fmt::format("  {} measures {}: predicted bias {} = {}",
                                   m.parameters[ps.parameter].name, target_text(e, ps.parameter), b,
-                                  num(ps.stats->predicted_bias)));
+                                  short_number(ps.stats->predicted_bias)));
   }
   line("");
   line("std: over the trials; pred. std: sqrt((M^T W M)^+) of the estimator; pred. bias: from the");
@@ -122,8 +120,8 @@ std::string simulate_text(const numeric::Simulation& s) {
     for (const auto& cs : s.combinations)
       line(fmt::format("  {}: true {}, mean error {}, std {} (predicted {}), z {:.2f}",
                        combination_text(m, e.combinations[cs.combination].combination),
-                       num(cs.stats.truth), num(cs.stats.mean_error), num(cs.stats.std),
-                       num(cs.stats.predicted_std), cs.stats.z));
+                       short_number(cs.stats.truth), short_number(cs.stats.mean_error), short_number(cs.stats.std),
+                       short_number(cs.stats.predicted_std), cs.stats.z));
   }
   line("");
   const bool any =

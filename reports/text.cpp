@@ -28,14 +28,6 @@ std::string regressor_text(const symbolic::Analysis& a, std::size_t q, std::size
   return s.empty() ? "0" : s;
 }
 
-std::string list_text(const std::vector<std::string>& v, const std::string& last = " and ") {
-  std::string s;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    if (i > 0) s += i + 1 == v.size() ? last : ", ";
-    s += v[i];
-  }
-  return s;
-}
 
 std::string join(const std::vector<std::string>& v, const std::string& sep) {
   std::string s;
@@ -60,20 +52,20 @@ std::string analysis_text(const symbolic::Analysis& a, const numeric::NumericChe
     fixed.push_back(fmt::format("{} = {} deg{}", m.angles[j].name, degrees_text(v.degrees),
                                 v.approximated ? " (to 1e-12 rad)" : ""));
   for (std::size_t j : p.free_fixed) fixed.push_back(m.angles[j].name + " left symbolic");
-  line(fmt::format("Program angles: {}{}", names.empty() ? "none" : list_text(names, ", "),
-                   fixed.empty() ? "" : "; fixed: " + list_text(fixed, ", ")));
+  line(fmt::format("Program angles: {}{}", names.empty() ? "none" : and_list(names, ", "),
+                   fixed.empty() ? "" : "; fixed: " + and_list(fixed, ", ")));
   if (const auto d = m.discrete_angle()) {
     std::vector<std::string> v;
     for (double x : m.angles[*d].values_deg) v.push_back(degrees_text(x));
     line(fmt::format("Discrete angle {}: values {} deg; a position takes one of them and measures that "
                      "value's copy of each channel ({} channels of {} per position)",
-                     m.angles[*d].name, list_text(v, ", "), m.channels_per_position(), m.channels.size()));
+                     m.angles[*d].name, and_list(v, ", "), m.channels_per_position(), m.channels.size()));
   }
   std::vector<std::string> interest;
   for (const auto& q : m.parameters)
     if (q.interest) interest.push_back(q.name);
   line(fmt::format("Parameters: {} ({} of interest: {})", m.parameters.size(), interest.size(),
-                   list_text(interest, ", ")));
+                   and_list(interest, ", ")));
   if (m.linearize)
     line("Linearized: each channel is the first-order expansion of its exact measurement in all "
          "parameters about zero");
@@ -116,7 +108,7 @@ std::string analysis_text(const symbolic::Analysis& a, const numeric::NumericChe
       line(fmt::format("  {} is not modulated", m.parameters[q].name));
     else
       line(fmt::format("  {} is modulated {}by {}", m.parameters[q].name, by.size() == 1 ? "only " : "",
-                       list_text(by)));
+                       and_list(by)));
   }
 
   // Blocks.
@@ -167,7 +159,7 @@ std::string analysis_text(const symbolic::Analysis& a, const numeric::NumericChe
   for (const auto& c : id.joint_conditions) {
     std::vector<std::string> fs;
     for (const auto& f : c.factors) fs.push_back(to_model_syntax(f) + " = 0");
-    line(fmt::format("    jointly, {}: rank {}", list_text(fs), c.rank_when_zero));
+    line(fmt::format("    jointly, {}: rank {}", and_list(fs), c.rank_when_zero));
   }
   for (const auto& n : id.notes) line("  note: " + n);
   line(std::string("  parameters of interest: ") +
@@ -186,13 +178,13 @@ std::string analysis_text(const symbolic::Analysis& a, const numeric::NumericChe
     line("Invariance");
     if (!vals.empty())
       line(fmt::format("  every parameter of interest is identifiable at {} = {} deg", angle,
-                       list_text(vals)));
+                       and_list(vals)));
     for (const auto& ic : v.conditions) {
       std::vector<std::string> ds;
       for (double d : ic.degrees) ds.push_back(degrees_text(d));
       line(fmt::format("  every parameter of interest is identifiable where {} = 0{}{}", to_model_syntax(ic.factor),
                        ic.closed_form.empty() ? "" : ": " + ic.closed_form,
-                       ds.empty() ? "" : fmt::format(" ({} = {} deg at the constants' values)", angle, list_text(ds))));
+                       ds.empty() ? "" : fmt::format(" ({} = {} deg at the constants' values)", angle, and_list(ds))));
     }
     if (vals.empty() && v.conditions.empty())
       line(v.none_proved
@@ -206,7 +198,7 @@ std::string analysis_text(const symbolic::Analysis& a, const numeric::NumericChe
         std::vector<std::string> ps;
         for (std::size_t q : e.vanishing) ps.push_back(m.parameters[q].name);
         line(fmt::format("  at {}: the regressors of {} vanish (they do not enter the measurements)", at,
-                         list_text(ps, ", ")));
+                         and_list(ps, ", ")));
       }
       for (std::size_t ch = 0; ch < e.channels.size(); ++ch) {
         const auto& c = e.channels[ch];
@@ -267,9 +259,9 @@ std::string analysis_text(const symbolic::Analysis& a, const numeric::NumericChe
         line(fmt::format("    at least {}: the terms of {}{} carry {} of {} alone "
                          "(through {}; {} {}); fewer values cannot separate them",
                          mv.lower_bound, m.channels[mv.witness_channel].name,
-                         through.empty() ? std::string("") : " " + list_text(through),
+                         through.empty() ? std::string("") : " " + and_list(through),
                          count_en(static_cast<unsigned>(mv.lower_bound), "function", "functions"), angle,
-                         list_text(fs, ", "), english_form(mv.witness_parameters.size(), "parameter", "parameters"),
+                         and_list(fs, ", "), english_form(mv.witness_parameters.size(), "parameter", "parameters"),
                          names_text(m, mv.witness_parameters)));
       }
       std::vector<std::string> w;
@@ -277,7 +269,7 @@ std::string analysis_text(const symbolic::Analysis& a, const numeric::NumericChe
       if (!w.empty())
         line(fmt::format("    {} {}: exact rank {} with {} = {} deg", mv.minimum,
                          english_form(static_cast<unsigned>(mv.minimum), "value suffices", "values suffice"), id.rank, angle,
-                         list_text(w, ", ")));
+                         and_list(w, ", ")));
     }
     std::vector<int> minima;
     for (const auto& mv : a.grid.per_angle) minima.push_back(mv.minimum);
@@ -296,7 +288,7 @@ std::string analysis_text(const symbolic::Analysis& a, const numeric::NumericChe
         for (std::size_t jj = 0; jj < mg.witness.size() && jj < names.size(); ++jj) {
           std::vector<std::string> d;
           for (double x : mg.witness[jj]) d.push_back(fmt::format("{:.2f}", x));
-          w.push_back(names[jj] + " = " + list_text(d, ", "));
+          w.push_back(names[jj] + " = " + and_list(d, ", "));
         }
         line(fmt::format("  {} ({} positions){}: exact rank {} with {} deg{}{}", grid_size_text(mg.sizes),
                          mg.positions,
@@ -316,7 +308,7 @@ std::string analysis_text(const symbolic::Analysis& a, const numeric::NumericChe
     std::vector<std::string> vals;
     for (const auto& [n, v] : checks->fixed_angles) vals.push_back(fmt::format("{} = {:.4f} deg", n, v));
     line(fmt::format("Checked numerically (seed {}{})", checks->seed,
-                     vals.empty() ? "" : "; " + list_text(vals, ", ")));
+                     vals.empty() ? "" : "; " + and_list(vals, ", ")));
     for (const auto& c : checks->checks)
       line(fmt::format("  [{}] {}: {}", c.passed ? "ok" : c.undecided ? "undecided" : "FAILED", check_name(c),
                        check_detail(c)));
@@ -336,7 +328,7 @@ std::string analysis_text(const symbolic::Analysis& a, const numeric::NumericChe
                                                d.max_dropped / *d.noise)
                                  : std::string()));
       if (!l.untypical.empty())
-        line("  without a typical magnitude (taken as 0): " + list_text(l.untypical, ", "));
+        line("  without a typical magnitude (taken as 0): " + and_list(l.untypical, ", "));
     }
   }
 

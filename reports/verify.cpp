@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "reports/format.h"
+#include "reports/json.h"
 #include "symbolic/plural.h"
 #include "symbolic/printing.h"
 
@@ -46,15 +47,6 @@ std::string sum_text(const std::vector<std::string>& terms) {
   return s.empty() ? "0" : s;
 }
 
-std::string list_text(const std::vector<std::string>& v) {
-  std::string s;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    if (i > 0) s += i + 1 == v.size() ? " and " : ", ";
-    s += v[i];
-  }
-  return s;
-}
-
 std::string values_list(const std::vector<double>& vs) {
   std::string s;
   for (double d : vs) s += (s.empty() ? "" : ", ") + degrees_text(d);
@@ -86,9 +78,9 @@ std::string consequences_text(const symbolic::Model& m, const std::vector<Direct
       alone.push_back(names[0]);
     else
       parts.push_back(
-          fmt::format("{} merge ({} is hidden)", list_text(names), direction_text(m, d)));
+          fmt::format("{} merge ({} is hidden)", and_list(names), direction_text(m, d)));
   }
-  if (!alone.empty()) parts.insert(parts.begin(), list_text(alone) + " unidentifiable");
+  if (!alone.empty()) parts.insert(parts.begin(), and_list(alone) + " unidentifiable");
   std::string s;
   for (const auto& p : parts) s += (s.empty() ? "" : "; ") + p;
   return s;
@@ -98,17 +90,9 @@ std::string angle_name(const Verification& v, const numeric::AngleAliasing& aa) 
   return v.analysis->model->angles[aa.angle].name;
 }
 
-// Integral values as integers: {"A": 90}, {"wZ": 1, "wYZ": -2}.
-Json number_json(double x) {
-  if (x == std::floor(x) && std::fabs(x) < 1e15) return static_cast<long long>(x);
-  return x;
-}
-
-Json degrees_json(double d) { return number_json(clean_degrees(d)); }
-
 Json direction_json(const symbolic::Model& m, const Direction& d) {
   Json j = Json::object();
-  for (const auto& [p, c] : d.terms) j[m.parameters[p].name] = number_json(snap(c));
+  for (const auto& [p, c] : d.terms) j[m.parameters[p].name] = integral_json(snap(c));
   return j;
 }
 
@@ -149,7 +133,7 @@ std::vector<AliasingMessage> aliasing_messages(const Verification& v) {
         "positions (generic rank {}){}",
         al.continuum_rank, v.continuum_rank,
         factors.empty() ? std::string()
-                        : ": " + list_text(factors) + english_form(factors.size(), " is 0", " are 0"));
+                        : ": " + and_list(factors) + english_form(factors.size(), " is 0", " are 0"));
     out.push_back(msg);
   }
   for (const auto& aa : al.angles) {
@@ -193,8 +177,8 @@ std::vector<AliasingMessage> aliasing_messages(const Verification& v) {
       msg.kind = "relations together";
       msg.angle = angle;
       msg.relation = vanish.size() == rels.size()
-                         ? list_text(vanish) + english_form(vanish.size(), " vanishes", " vanish")
-                         : list_text(rels);
+                         ? and_list(vanish) + english_form(vanish.size(), " vanishes", " vanish")
+                         : and_list(rels);
       msg.hidden = &aa.hidden_together;
       msg.rank_lost = aa.hidden_together.size();
       msg.text = fmt::format("{}: {} on these values, together; {}", values_text(aa, angle),
@@ -213,10 +197,10 @@ std::vector<AliasingMessage> aliasing_messages(const Verification& v) {
     for (const auto& aa : al.angles) combinations *= aa.values_deg.size();
     msg.text = fmt::format(
         "{}: {}",
-        v.grid ? "the grid of these values of " + list_text(angles) +
+        v.grid ? "the grid of these values of " + and_list(angles) +
                      " together (no single angle's values alone)"
                : fmt::format("the positions use {} of the {} of these values of {}", v.positions,
-                             count_en(combinations, "combination", "combinations"), list_text(angles)),
+                             count_en(combinations, "combination", "combinations"), and_list(angles)),
         consequences_text(m, al.hidden_jointly));
     out.push_back(msg);
   }
@@ -314,7 +298,7 @@ std::string verify_text(const Verification& v) {
     line("");
     line(lost ? "Why the rank is lost" : "Notes on the program");
     if (!lost_names.empty())
-      line("  identifiable over the continuum, not with this program: " + list_text(lost_names));
+      line("  identifiable over the continuum, not with this program: " + and_list(lost_names));
     for (const auto& msg : messages) line("  " + msg.text);
   }
 
@@ -325,7 +309,7 @@ std::string verify_text(const Verification& v) {
                    count_en(m.parameters.size(), "parameter", "parameters"),
                    v.interest_identifiable
                        ? "identifiable"
-                       : "NOT identifiable (" + list_text(unident_interest) + ")",
+                       : "NOT identifiable (" + and_list(unident_interest) + ")",
                    v.svd.near_singular ? ", but the program is near-singular" : ""));
   return o;
 }

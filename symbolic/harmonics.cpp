@@ -22,7 +22,6 @@ bool HarmonicKeyLess::operator()(const HarmonicKey& a, const HarmonicKey& b) con
 
 namespace {
 
-std::string text_of(const ex& e) { return to_model_syntax(e); }
 
 // phi_a * phi_b as a list of (h, factor); the identities of the header.
 struct Part {
@@ -117,7 +116,7 @@ class Builder {
         throw not_trig(e);
       const long n = ex_to<GiNaC::numeric>(expo).to_long();
       if (n > limits_.max_exponent)
-        throw NotTrigonometric("has the power " + text_of(e) + ", which exceeds the limit of " +
+        throw NotTrigonometric("has the power " + to_model_syntax(e) + ", which exceeds the limit of " +
                                    std::to_string(limits_.max_exponent) + " (--max-exponent)",
                                e);
       return bounded(power(build(base), n), e);
@@ -155,7 +154,7 @@ class Builder {
     return "?";
   }
   NotTrigonometric not_trig(const ex& e) const {
-    return NotTrigonometric("depends on " + first_angle(e) + " not through sin/cos: " + text_of(e),
+    return NotTrigonometric("depends on " + first_angle(e) + " not through sin/cos: " + to_model_syntax(e),
                             e);
   }
 
@@ -163,7 +162,7 @@ class Builder {
   TrigPoly bounded(TrigPoly p, const ex& e) const {
     if (p.terms.size() > limits_.max_terms)
       throw NotTrigonometric("has more than " + std::to_string(limits_.max_terms) +
-                                 " harmonics (--max-terms), in " + text_of(e),
+                                 " harmonics (--max-terms), in " + to_model_syntax(e),
                              e);
     return p;
   }
@@ -194,17 +193,17 @@ class Builder {
       const ex d = arg.diff(ex_to<GiNaC::symbol>(angles_[j]));
       if (depends(d))
         throw NotTrigonometric(
-            "has sin/cos of an argument not linear in " + names_[j] + ": " + text_of(e), e);
+            "has sin/cos of an argument not linear in " + names_[j] + ": " + to_model_syntax(e), e);
       if (!is_a<GiNaC::numeric>(d))
         throw NotTrigonometric("has a frequency of " + names_[j] + " that is not a fixed integer: " +
-                                   text_of(e),
+                                   to_model_syntax(e),
                                e);
       const auto& n = ex_to<GiNaC::numeric>(d);
       if (!n.is_integer())
-        throw NotTrigonometric("has a non-integer harmonic of " + names_[j] + ": " + text_of(e), e);
+        throw NotTrigonometric("has a non-integer harmonic of " + names_[j] + ": " + to_model_syntax(e), e);
       if (GiNaC::abs(n) > limits_.max_harmonic)
-        throw NotTrigonometric("has harmonic " + text_of(n) + " of " + names_[j] + " in " +
-                                   text_of(e) + ", which exceeds the limit of " +
+        throw NotTrigonometric("has harmonic " + to_model_syntax(n) + " of " + names_[j] + " in " +
+                                   to_model_syntax(e) + ", which exceeds the limit of " +
                                    std::to_string(limits_.max_harmonic) + " (--max-harmonic)",
                                e);
       k[j] = n.to_int();

@@ -26,7 +26,6 @@ struct UnionFind {
   void unite(std::size_t a, std::size_t b) { parent[find(a)] = find(b); }
 };
 
-std::string text_of(const ex& e) { return to_model_syntax(e); }
 
 // A symbol the polynomial contains to the first power, for solving f = 0.
 bool linear_symbol(const ex& f, const std::vector<ex>& symbols, ex& x) {
@@ -579,7 +578,7 @@ Identifiability identify(const Problem& p, const CoefficientMatrix& c, bool cond
     out.degenerate_when.push_back(cond);
   }
   std::sort(out.degenerate_when.begin(), out.degenerate_when.end(),
-            [](const Condition& a, const Condition& b) { return text_of(a.factor) < text_of(b.factor); });
+            [](const Condition& a, const Condition& b) { return to_model_syntax(a.factor) < to_model_syntax(b.factor); });
   if (conditions) joint_conditions(p, comp_matrix, out);
   return out;
 }

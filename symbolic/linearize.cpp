@@ -13,7 +13,6 @@ using GiNaC::ex;
 
 namespace {
 
-std::string text_of(const ex& e) { return to_model_syntax(e); }
 
 const GiNaC::basic* key(const ex& e) { return &GiNaC::ex_to<GiNaC::basic>(e); }
 
@@ -112,7 +111,7 @@ class Linearizer {
       const ex& exponent = e.op(1);
       const Jet& x = jet(exponent);
       if (!x.d.empty())
-        throw NotLinearizable("a parameter in an exponent: " + text_of(e), e);
+        throw NotLinearizable("a parameter in an exponent: " + to_model_syntax(e), e);
       const Jet& b = jet(e.op(0));
       if (b.d.empty() && b.f0.is_equal(e.op(0))) return Jet{e, {}};
       if (b.f0.is_zero()) {
@@ -120,7 +119,7 @@ class Linearizer {
             GiNaC::ex_to<GiNaC::numeric>(exponent).is_integer() &&
             GiNaC::ex_to<GiNaC::numeric>(exponent) >= 2)
           return Jet{0, {}};  // x^n, n >= 2: no first-order part
-        throw NotLinearizable("not differentiable where the parameters are zero: " + text_of(e),
+        throw NotLinearizable("not differentiable where the parameters are zero: " + to_model_syntax(e),
                               e);
       }
       Jet out{GiNaC::pow(b.f0, exponent).expand(), {}};
@@ -137,7 +136,7 @@ class Linearizer {
       try {
         derivative = GiNaC::function(serial, t).diff(t).subs(t == a.f0);
       } catch (const std::exception& err) {
-        throw NotLinearizable("cannot differentiate " + text_of(e) + ": " + err.what(), e);
+        throw NotLinearizable("cannot differentiate " + to_model_syntax(e) + ": " + err.what(), e);
       }
       Jet out{GiNaC::function(serial, a.f0), {}};
       for (const auto& [p, v] : a.d) out.d[p] = (derivative * v).expand();
@@ -146,7 +145,7 @@ class Linearizer {
     // Anything else that holds a parameter cannot be expanded here.
     for (std::size_t i = 0; i < e.nops(); ++i)
       if (!jet(e.op(i)).d.empty())
-        throw NotLinearizable("cannot expand " + text_of(e) + " in the parameters", e);
+        throw NotLinearizable("cannot expand " + to_model_syntax(e) + " in the parameters", e);
     return Jet{e, {}};
   }
 };
@@ -171,7 +170,7 @@ class Evaluator {
   double compute(const ex& e) {
     if (GiNaC::is_a<GiNaC::symbol>(e)) {
       auto it = values_.find(e);
-      if (it == values_.end()) throw std::domain_error("no value for " + text_of(e));
+      if (it == values_.end()) throw std::domain_error("no value for " + to_model_syntax(e));
       return it->second;
     }
     if (GiNaC::is_a<GiNaC::constant>(e))
@@ -191,7 +190,7 @@ class Evaluator {
       if (name == "exp") return std::exp(x);
       if (name == "abs") return std::abs(x);
     }
-    throw std::domain_error("cannot evaluate " + text_of(e) + " numerically");
+    throw std::domain_error("cannot evaluate " + to_model_syntax(e) + " numerically");
   }
 };
 

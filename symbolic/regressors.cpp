@@ -13,7 +13,6 @@ using GiNaC::ex;
 
 namespace {
 
-std::string text_of(const ex& e) { return to_model_syntax(e); }
 
 class Splitter {
  public:
@@ -64,7 +63,7 @@ class Splitter {
 
   [[noreturn]] void nonlinear(int p, const ex& offending) const {
     throw InputError(place(), model_.parameters[p].name + " enters non-linearly: " +
-                                  text_of(offending));
+                                  to_model_syntax(offending));
   }
 
   Place place() const {

@@ -16,6 +16,22 @@ target_compile_definitions(harmonid_tests PRIVATE
   HARMONID_EXECUTABLE="$<TARGET_FILE:harmonid>")
 add_dependencies(harmonid_tests harmonid)
 harmonid_warnings(harmonid_tests)
+# The test files compile in batches too (HARMONID_UNITY). Each file's code is in a namespace
+# of its own, HARMONID_TEST_UNIT, whose name is unique per file in a unity build, so that the
+# helpers of two files (many have a `param` or an `error_of`) do not meet. Catch2's main, with
+# the library's implementation, compiles alone.
+if(HARMONID_UNITY)
+  set_target_properties(harmonid_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8
+                        UNITY_BUILD_UNIQUE_ID HARMONID_TEST_UNIT)
+  set_source_files_properties(main.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+else()
+  target_compile_definitions(harmonid_tests PRIVATE HARMONID_TEST_UNIT=test_unit)
+endif()
+# A fuzzing build instruments the libraries for the fuzzers' coverage; the test files need
+# none of it.
+if(HARMONID_FUZZ)
+  target_compile_options(harmonid_tests PRIVATE -fno-sanitize=fuzzer-no-link)
+endif()
 catch_discover_tests(harmonid_tests)
 
 # The benchmark inputs: the generated scaling family analyzes with every numeric check

@@ -14,6 +14,8 @@
 #include "fixtures/command.h"
 #include "symbolic/errors.h"
 
+namespace HARMONID_TEST_UNIT {
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -277,3 +279,5 @@ TEST_CASE("run_analyze called directly", "[cli]") {
                     Catch::StartsWith(bad.model + ":") && Catch::Contains("angles"));
   CHECK(unused.str().empty());
 }
+
+}  // namespace HARMONID_TEST_UNIT

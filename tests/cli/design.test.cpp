@@ -16,6 +16,8 @@
 #include "numeric/program.h"
 #include "symbolic/errors.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 using nlohmann::json;
 
@@ -369,3 +371,5 @@ TEST_CASE("design: the certificate over the continuum and the refined positions"
   CHECK(k["value"].get<double>() <= j["value"].get<double>());
   CHECK(has(text0.str(), "on the candidates (--resolution 0)"));
 }
+
+}  // namespace HARMONID_TEST_UNIT

@@ -13,6 +13,8 @@
 #include "fixtures/command.h"
 #include "symbolic/errors.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 namespace fs = std::filesystem;
 
@@ -113,3 +115,4 @@ TEST_CASE("report: bad options are exit status 2 and write nothing", "[cli][repo
   }
 }
 
+}  // namespace HARMONID_TEST_UNIT

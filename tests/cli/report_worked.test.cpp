@@ -18,6 +18,8 @@
 #include "numeric/truth.h"
 #include "symbolic/analysis.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 using nlohmann::json;
 
@@ -252,3 +254,5 @@ TEST_CASE("report --exercises: the answers are the analysis' figures", "[cli][re
   CHECK(has(ru, fmt::format("\\item $\\alpha_1$~--- {} и $\\alpha_2$~--- {}. Каждый минимум доказан",
                             a.grid.per_angle[0].minimum, a.grid.per_angle[1].minimum)));
 }
+
+}  // namespace HARMONID_TEST_UNIT

@@ -13,6 +13,8 @@
 #include "cli/estimate.h"
 #include "symbolic/errors.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 using nlohmann::json;
 
@@ -191,3 +193,5 @@ TEST_CASE("the shipped data file is what its documented command writes", "[cli][
   };
   CHECK(body(read_file(o.write_data)) == body(read_file(kModels + "/programs/dtg-3x6-data.csv")));
 }
+
+}  // namespace HARMONID_TEST_UNIT

@@ -13,6 +13,8 @@
 #include "fixtures/command.h"
 #include "symbolic/errors.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 using nlohmann::json;
 
@@ -279,3 +281,5 @@ TEST_CASE("verify: a regressor that vanishes at the fixed angle's value exits 1"
   CHECK(text.status == 1);
   CHECK(has(text.out, "parameters of interest NOT identifiable (c)"));
 }
+
+}  // namespace HARMONID_TEST_UNIT

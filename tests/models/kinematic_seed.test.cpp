@@ -10,6 +10,8 @@
 #include "symbolic/model_file.h"
 #include "symbolic/regressors.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid::symbolic;
 using harmonid::testing::seed_model;
 using harmonid::testing::shipped_model_path;
@@ -93,3 +95,5 @@ TEST_CASE("kinematic seed: numeric checks of the linearization", "[models][kinem
   CHECK(l.dropped[0].max_linear > 0.1);
   CHECK(l.untypical.empty());
 }
+
+}  // namespace HARMONID_TEST_UNIT

@@ -26,6 +26,8 @@
 #include "symbolic/model_file.h"
 #include "reports/checks.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 
 namespace {
@@ -319,3 +321,5 @@ TEST_CASE("mountings: the command line verifies and designs with M", "[models][m
   testing::expect_bad_input(testing::run_harmonid("design " + model + " --grid t=3,M=3 --criterion D --step 30"),
                             "--grid M=3", "more values than the 2 values of M");
 }
+
+}  // namespace HARMONID_TEST_UNIT

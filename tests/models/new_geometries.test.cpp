@@ -40,6 +40,8 @@
 #include "symbolic/model_file.h"
 #include "reports/checks.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 
 namespace {
@@ -590,3 +592,5 @@ TEST_CASE("geometry: a regressor that vanishes at the constants' values", "[mode
     }
   CHECK(flagged);
 }
+
+}  // namespace HARMONID_TEST_UNIT

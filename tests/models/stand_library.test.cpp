@@ -18,6 +18,8 @@
 #include "symbolic/model_file.h"
 #include "symbolic/printing.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 using harmonid::testing::shipped_model_path;
 using Json = reports::Json;
@@ -304,3 +306,5 @@ TEST_CASE("library: gyro triad on a single-axis table in three mountings", "[mod
   CHECK(j["minimal_grids"][0]["proved_minimal"].get<bool>());
   CHECK(j["minimal_grids"][1]["proved_minimal"].get<bool>());
 }
+
+}  // namespace HARMONID_TEST_UNIT

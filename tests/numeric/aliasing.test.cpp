@@ -8,6 +8,8 @@
 #include "numeric/verify.h"
 #include "symbolic/model_file.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 using harmonid::testing::seed_model;
 
@@ -102,3 +104,5 @@ TEST_CASE("each equal spacing rule agrees with the rank of a whole grid", "[nume
     CHECK((v.rank == v.continuum_rank) == r.full_rank);
   }
 }
+
+}  // namespace HARMONID_TEST_UNIT

@@ -10,6 +10,8 @@
 #include "symbolic/analysis.h"
 #include "symbolic/model_file.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 using numeric::CriterionKind;
 
@@ -148,3 +150,5 @@ TEST_CASE("candidate neighbours wrap around a full circle only", "[numeric][appr
   CHECK(c.neighbours(c.index({0, 0})) == std::vector<std::size_t>{1, 4, 8});
   CHECK(c.neighbours(c.index({1, 3})) == std::vector<std::size_t>{3, 6, 11});
 }
+
+}  // namespace HARMONID_TEST_UNIT

@@ -6,6 +6,8 @@
 #include "symbolic/model_file.h"
 #include "reports/checks.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 
 namespace {
@@ -118,3 +120,5 @@ TEST_CASE("checks: constants at a special point of a condition's rank", "[numeri
   CHECK(k->figures.rank == k->figures.symbolic);
   CHECK_THAT(harmonid::reports::check_detail(*k), Catch::Contains("a special point of them, rank 0"));
 }
+
+}  // namespace HARMONID_TEST_UNIT

@@ -9,6 +9,8 @@
 #include "fixtures/models.h"
 #include "symbolic/model_file.h"
 
+namespace HARMONID_TEST_UNIT {
+
 namespace {
 
 using namespace harmonid;
@@ -189,3 +191,5 @@ TEST_CASE("false claims are not confirmed, and a block that splits is refined", 
   CHECK(c.checks[6].reason == ClaimReason::program_no_grid);
   CHECK(c.checks[6].short_sizes == 4);
 }
+
+}  // namespace HARMONID_TEST_UNIT

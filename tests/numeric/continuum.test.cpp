@@ -8,6 +8,8 @@
 #include "fixtures/models.h"
 #include "symbolic/model_file.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 using numeric::CriterionKind;
 
@@ -249,3 +251,5 @@ TEST_CASE("angles round to the resolution within their range", "[numeric][design
   CHECK(numeric::round_to_resolution(limited, 10.21, 0.5) == Approx(10.5));
   CHECK(numeric::round_to_resolution(limited, 130.69, 1) == 130);
 }
+
+}  // namespace HARMONID_TEST_UNIT

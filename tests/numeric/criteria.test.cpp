@@ -7,6 +7,8 @@
 
 #include "symbolic/errors.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 using numeric::CriterionKind;
 
@@ -179,3 +181,5 @@ TEST_CASE("a coordinate at the rounding level of its reference carries no inform
   c.reference.resize(0);
   CHECK(numeric::utility(c, m) < 0.5 * exact);
 }
+
+}  // namespace HARMONID_TEST_UNIT

@@ -9,6 +9,8 @@
 #include "symbolic/errors.h"
 #include "symbolic/model_file.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 using numeric::CriterionKind;
 
@@ -345,3 +347,5 @@ TEST_CASE("a modest step for quick studies", "[numeric][design][seed]") {
   CHECK(numeric::modest_step(testing::seed_at_90(), 1, 2000000) == 1);
   CHECK(numeric::modest_step(testing::seed_at_90(), 2, 10) == 45);     // nothing fits: the coarsest
 }
+
+}  // namespace HARMONID_TEST_UNIT

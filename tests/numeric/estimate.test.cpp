@@ -9,6 +9,8 @@
 #include "symbolic/errors.h"
 #include "symbolic/model_file.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 using harmonid::testing::seed_model;
 
@@ -231,3 +233,5 @@ TEST_CASE("data that does not fit the model is an error naming file, line and co
   CHECK(error_of("alpha1,I_Y\n0,1\n") ==
         "D.csv:1: the header has no column for the program angle 'alpha2'");
 }
+
+}  // namespace HARMONID_TEST_UNIT

@@ -9,6 +9,8 @@
 #include "symbolic/analysis.h"
 #include "symbolic/model_file.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 using harmonid::testing::seed_model;
 
@@ -85,3 +87,5 @@ TEST_CASE("seed grids at A = 90: equal steps alias as the paper's facts say",
   // Two values of alpha1 can never do.
   CHECK(numeric::numeric_rank(ev.matrix(grid({0, 90}, equal_steps(6, 0)))).rank < 8);
 }
+
+}  // namespace HARMONID_TEST_UNIT

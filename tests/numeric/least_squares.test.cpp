@@ -9,6 +9,8 @@
 #include "reports/estimate.h"
 #include "symbolic/errors.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 using harmonid::testing::seed_model;
 
@@ -182,3 +184,5 @@ TEST_CASE("fixed angles come from --fix or the program, never both differently",
       Catch::EndsWith(".yaml: " "--omit nope: 'nope' is not a parameter or group of the model dtg-horizontal-stand"));
   CHECK(numeric::parameter_indices(seed_model(), {"gamma", "er1"}, "--omit").size() == 5);
 }
+
+}  // namespace HARMONID_TEST_UNIT

@@ -13,6 +13,8 @@
 #include "symbolic/analysis.h"
 #include "symbolic/model_file.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 using harmonid::symbolic::Analysis;
 using harmonid::symbolic::Model;
@@ -131,3 +133,5 @@ TEST_CASE("position table: repeats are merged and counted", "[numeric][positions
   CHECK(t.rows[1].repeats == 1);
   CHECK_THROWS_AS(numeric::position_table(a, m.constant_values(), {{0}}), std::invalid_argument);
 }
+
+}  // namespace HARMONID_TEST_UNIT

@@ -9,6 +9,8 @@
 #include "symbolic/errors.h"
 #include "symbolic/model_file.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 using harmonid::testing::seed_model;
 
@@ -197,3 +199,5 @@ TEST_CASE("program: files", "[numeric][program]") {
     CHECK(std::string(e.what()).find("cannot open") != std::string::npos);
   }
 }
+
+}  // namespace HARMONID_TEST_UNIT

@@ -8,6 +8,8 @@
 #include "numeric/evaluator.h"
 #include "symbolic/analysis.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 
 TEST_CASE("rank decisions do not depend on units", "[numeric][rank]") {
@@ -174,3 +176,5 @@ TEST_CASE("null and column bases in the matrix's own coordinates", "[numeric][ra
   REQUIRE(c.cols() == 1);
   CHECK(std::fabs(c.col(0).dot(Eigen::Vector2d(1, 2).normalized())) == Approx(1));
 }
+
+}  // namespace HARMONID_TEST_UNIT

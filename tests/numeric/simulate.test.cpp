@@ -7,6 +7,8 @@
 #include "numeric/estimate.h"
 #include "symbolic/errors.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 using harmonid::testing::seed_model;
 
@@ -213,3 +215,5 @@ TEST_CASE("simulate rejects bad options", "[numeric][simulate]") {
   CHECK_THROWS_WITH(numeric::simulate(seed_model(), program_3x6(), truth(), o),
                     Catch::EndsWith(".yaml: " "--set nope: 'nope' is not a constant of the model dtg-horizontal-stand"));
 }
+
+}  // namespace HARMONID_TEST_UNIT

@@ -6,6 +6,8 @@
 #include "fixtures/models.h"
 #include "symbolic/errors.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 using harmonid::testing::seed_model;
 
@@ -69,3 +71,5 @@ TEST_CASE("bad truth files name the file, the key and the line and column", "[nu
   CHECK(error_of("w0: [1\n").rfind("T.yaml:", 0) == 0);
   CHECK_THROWS_AS(numeric::read_truth_file("/nonexistent/T.yaml", seed_model()), InputError);
 }
+
+}  // namespace HARMONID_TEST_UNIT

@@ -13,6 +13,8 @@
 #include "symbolic/errors.h"
 #include "symbolic/model_file.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 using harmonid::testing::seed_model;
 
@@ -624,3 +626,5 @@ TEST_CASE("verify: random models with a regressor vanishing at the fixed angle's
   CHECK(zero > 0);
   CHECK(zero + near <= 40);
 }
+
+}  // namespace HARMONID_TEST_UNIT

@@ -13,6 +13,8 @@
 #include "reports/latex_math.h"
 #include "symbolic/model_file.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 using numeric::Check;
 using numeric::CheckFigures;
@@ -477,3 +479,5 @@ TEST_CASE("checks: the checks of models rendered in both languages, their figure
     CHECK(kinds.count(static_cast<int>(k)) == 1);
   }
 }
+
+}  // namespace HARMONID_TEST_UNIT

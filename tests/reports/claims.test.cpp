@@ -8,6 +8,8 @@
 #include "numeric/checks.h"
 #include "reports/latex.h"
 
+namespace HARMONID_TEST_UNIT {
+
 namespace {
 
 using namespace harmonid;
@@ -88,3 +90,5 @@ TEST_CASE("claims in the report: the section in English and Russian", "[reports]
           std::string::npos);
   }
 }
+
+}  // namespace HARMONID_TEST_UNIT

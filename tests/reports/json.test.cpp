@@ -5,6 +5,8 @@
 #include "fixtures/models.h"
 #include "numeric/checks.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 
 TEST_CASE("analyze JSON carries the interface's keys and the seed's values", "[reports][json]") {
@@ -69,3 +71,5 @@ TEST_CASE("analyze JSON at generic azimuth", "[reports][json]") {
   // Deterministic: the same analysis twice gives the same bytes.
   CHECK(reports::analysis_json(symbolic::analyze(testing::seed_model()), nullptr).dump() == j.dump());
 }
+
+}  // namespace HARMONID_TEST_UNIT

@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid::reports;
 
 TEST_CASE("nouns agree with their counts in both languages", "[reports][language]") {
@@ -74,3 +76,5 @@ TEST_CASE("numbers with the decimal comma in Russian", "[reports][language]") {
   CHECK(std::string(number_separator(Lang::Ru)) == ";\\allowbreak\\ ");
   CHECK(std::string(number_separator(Lang::En)) == ",\\allowbreak\\ ");
 }
+
+}  // namespace HARMONID_TEST_UNIT

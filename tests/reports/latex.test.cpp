@@ -19,6 +19,8 @@
 #include "reports/pdf.h"
 #include "symbolic/model_file.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 namespace fs = std::filesystem;
 
@@ -288,3 +290,5 @@ TEST_CASE("LaTeX: the Russian report of the seed speaks the field's language", "
   CHECK_FALSE(has(ru, "0.00,\\allowbreak"));
   CHECK(has(ru, "/pgf/number format/use comma"));
 }
+
+}  // namespace HARMONID_TEST_UNIT

@@ -6,6 +6,8 @@
 #include "symbolic/expression.h"
 #include "symbolic/model_file.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 
 TEST_CASE("text from model files is escaped", "[reports][latex]") {
@@ -64,3 +66,5 @@ measurements: {y: p0*sin(t)}
   CHECK(names.at("p0") == "p_{0}");
   CHECK(names.at("p0").find("input") == std::string::npos);
 }
+
+}  // namespace HARMONID_TEST_UNIT

@@ -10,6 +10,8 @@
 #include "symbolic/analysis.h"
 #include "symbolic/model_file.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 
 TEST_CASE("latex_source: lists and the vector algebra", "[reports][latex_source]") {
@@ -43,3 +45,5 @@ TEST_CASE("report: the linearization and its dropped terms", "[reports][latex_so
     CHECK_THAT(tex, Catch::Contains("\\begin{tabular}{lrrr}"));
   }
 }
+
+}  // namespace HARMONID_TEST_UNIT

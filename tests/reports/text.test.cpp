@@ -5,6 +5,8 @@
 #include "numeric/checks.h"
 #include "symbolic/model_file.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 
 namespace {
@@ -65,3 +67,5 @@ TEST_CASE("text: one value suffices", "[reports][text]") {
   CHECK(t.find("  b: 1 (proved minimal)\n    1 value suffices: exact rank 3 with b = ") != std::string::npos);
   CHECK(t.find("1 values") == std::string::npos);
 }
+
+}  // namespace HARMONID_TEST_UNIT

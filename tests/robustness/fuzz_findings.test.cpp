@@ -9,6 +9,8 @@
 #include "symbolic/model_file.h"
 #include "reports/checks.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 
 namespace {
@@ -64,3 +66,5 @@ TEST_CASE("fuzz finding: a condition solved by an irrational constant", "[robust
   checked("name: fuzz\nangles:\n  t: {}\n  A: {fixed: true}\nconstants:\n  K: 1\n  L: 1/5\n"
           "parameters:\n  p: [p0, p1]\nmeasurements:\n  y0: '0 + p1 + p1*K*sin(A - pi/4)'\n  y1: '0 + p0'\n");
 }
+
+}  // namespace HARMONID_TEST_UNIT

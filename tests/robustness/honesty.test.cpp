@@ -8,6 +8,8 @@
 
 #include "fixtures/command.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid::testing;
 using nlohmann::json;
 
@@ -169,3 +171,5 @@ TEST_CASE("irrational coefficients: a condition is undecided, never given a wron
     }
   }
 }
+
+}  // namespace HARMONID_TEST_UNIT

@@ -7,6 +7,8 @@
 
 #include "fixtures/command.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid::testing;
 using nlohmann::json;
 
@@ -344,3 +346,5 @@ TEST_CASE("awkward programs: repeated positions and a program of one row", "[rob
   CHECK(j["rank"] == 1);
   CHECK(j["interest_identifiable"] == false);
 }
+
+}  // namespace HARMONID_TEST_UNIT

@@ -8,6 +8,8 @@
 
 #include "fixtures/command.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid::testing;
 namespace fs = std::filesystem;
 
@@ -85,3 +87,5 @@ TEST_CASE("no lost output: a full disk leaves the previous file", "[robustness][
   expect_bad_input(r, json, "cannot write: File too large");
   expect_intact(dir, json);
 }
+
+}  // namespace HARMONID_TEST_UNIT

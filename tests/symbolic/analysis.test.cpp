@@ -9,6 +9,8 @@
 #include "symbolic/expression.h"
 #include "symbolic/printing.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid::symbolic;
 using harmonid::testing::seed_model;
 using GiNaC::ex;
@@ -190,3 +192,5 @@ TEST_CASE("the same seed gives the same witnesses", "[symbolic][analysis]") {
   const Analysis a = analyze(seed_model(), o), b = analyze(seed_model(), o);
   CHECK(a.grid.joint_witness == b.grid.joint_witness);
 }
+
+}  // namespace HARMONID_TEST_UNIT

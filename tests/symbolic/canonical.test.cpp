@@ -9,6 +9,8 @@
 
 #include "symbolic/printing.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid::symbolic;
 using GiNaC::ex;
 
@@ -105,3 +107,5 @@ TEST_CASE("floating-point sums and products do not depend on the operands' order
   } while (std::next_permutation(v.begin(), v.end()));
   CHECK(std::isnan(sum_in_order({1.0, NAN, 2.0})));
 }
+
+}  // namespace HARMONID_TEST_UNIT

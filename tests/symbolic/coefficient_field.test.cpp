@@ -14,6 +14,8 @@
 #include "symbolic/random.h"
 #include "reports/checks.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid::symbolic;
 using GiNaC::ex;
 
@@ -280,3 +282,5 @@ TEST_CASE("random models with constants inside sin and cos agree with floating p
     all_checks_pass(a, m, 1 + trial);
   }
 }
+
+}  // namespace HARMONID_TEST_UNIT

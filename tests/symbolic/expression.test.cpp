@@ -5,6 +5,8 @@
 
 #include "symbolic/errors.h"
 
+namespace HARMONID_TEST_UNIT {
+
 namespace {
 
 using harmonid::ExpressionError;
@@ -401,3 +403,5 @@ TEST_CASE("identifiers and reserved names", "[symbolic][expression]") {
   CHECK_FALSE(is_reserved_name("x"));
   CHECK_FALSE(is_reserved_name("Pi"));
 }
+
+}  // namespace HARMONID_TEST_UNIT

@@ -13,6 +13,8 @@
 #include "symbolic/model_file.h"
 #include "symbolic/random.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 using namespace harmonid::symbolic;
 using Proof = GridShortfall::Proof;
@@ -267,3 +269,5 @@ TEST_CASE("random models: every witness has full rank and every size proved shor
   CHECK(witnesses >= 16);
   CHECK(shortfalls > 0);
 }
+
+}  // namespace HARMONID_TEST_UNIT

@@ -6,6 +6,8 @@
 
 #include "symbolic/expression.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid::symbolic;
 using GiNaC::ex;
 
@@ -135,3 +137,5 @@ TEST_CASE("the normal form equals the expression at random points", "[symbolic][
     CHECK(max_difference(s, e, gen) < 1e-12);
   }
 }
+
+}  // namespace HARMONID_TEST_UNIT

@@ -14,6 +14,8 @@
 #include "symbolic/printing.h"
 #include "reports/checks.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid::symbolic;
 using GiNaC::ex;
 
@@ -171,3 +173,5 @@ measurements:
     }
   }
 }
+
+}  // namespace HARMONID_TEST_UNIT

@@ -13,6 +13,8 @@
 #include "symbolic/analysis.h"
 #include "symbolic/model_file.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid::symbolic;
 using GiNaC::ex;
 
@@ -146,3 +148,5 @@ measurements: {y: w0 + cos(A)*gP + U*cos(t + A)}
   CHECK(m.parameters[e.vanishing[0]].name == "gP");
   CHECK(check_effects(m) == 2);
 }
+
+}  // namespace HARMONID_TEST_UNIT

@@ -11,6 +11,8 @@
 #include "symbolic/gramian.h"
 #include "symbolic/model_file.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid::symbolic;
 using GiNaC::ex;
 
@@ -103,3 +105,5 @@ measurements: {y: p0 + k*cos(a)*p1 + cos(t)*p2 + sin(t - a)*p3 + sin(a)*cos(t)*p
     for (std::size_t j = 0; j < exact.matrix.size(); ++j)
       CHECK((exact.matrix[i][j] - fast.matrix[i][j]).expand().is_zero());
 }
+
+}  // namespace HARMONID_TEST_UNIT

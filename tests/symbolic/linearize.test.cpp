@@ -8,6 +8,8 @@
 
 #include "symbolic/expression.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid::symbolic;
 using GiNaC::ex;
 
@@ -127,3 +129,5 @@ TEST_CASE("evaluate_double agrees with evalf", "[symbolic][linearize]") {
   }
   CHECK_THROWS_AS(evaluate_double(x + a, {{x, 1.0}}), std::domain_error);
 }
+
+}  // namespace HARMONID_TEST_UNIT

@@ -12,6 +12,8 @@
 
 #include "symbolic/errors.h"
 
+namespace HARMONID_TEST_UNIT {
+
 namespace {
 
 using harmonid::InputError;
@@ -796,3 +798,5 @@ TEST_CASE("model file: bad values of a discrete angle", "[symbolic][model_file][
   expect_error(mounted("{values: [0, 10, 20, 30, 40, 50, 60, 70, 80]}"), "angles.M.values", "at most 8 values");
   expect_error(mounted("{value: [0, 90]}"), "angles.M.value", "unknown key 'value'");
 }
+
+}  // namespace HARMONID_TEST_UNIT

@@ -9,6 +9,8 @@
 #include "symbolic/errors.h"
 #include "symbolic/model_file.h"
 
+namespace HARMONID_TEST_UNIT {
+
 namespace {
 
 using harmonid::InputError;
@@ -149,3 +151,5 @@ TEST_CASE("claims: bad input names the file, the key path and the line", "[symbo
   expect_error("  - kind: program\n    positions: 9\n    at: {B: 0}\n    where: x\n    size: 3\n",
                "claims[0].size", "unknown key 'size'", 18);
 }
+
+}  // namespace HARMONID_TEST_UNIT

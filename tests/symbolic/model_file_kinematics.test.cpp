@@ -5,6 +5,8 @@
 #include "symbolic/errors.h"
 #include "symbolic/model_file.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid::symbolic;
 using harmonid::InputError;
 
@@ -69,3 +71,5 @@ TEST_CASE("model file: kinematic errors name the place", "[symbolic][model_file]
              Catch::Matchers::StartsWith("k.yaml:7:6: measurements.c:") &&
                  Catch::Matchers::Contains("enters non-linearly"));
 }
+
+}  // namespace HARMONID_TEST_UNIT

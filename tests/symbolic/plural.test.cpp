@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 
+namespace HARMONID_TEST_UNIT {
+
 using harmonid::Plural;
 
 TEST_CASE("English and Russian plural categories", "[symbolic][plural]") {
@@ -51,3 +53,5 @@ TEST_CASE("Russian numerals in words, by case and gender", "[symbolic][plural]")
   CHECK(russian_number(0, C::Nominative, G::Masculine) == "0");
   CHECK(russian_number(11, C::Genitive, G::Neuter) == "11");
 }
+
+}  // namespace HARMONID_TEST_UNIT

@@ -9,6 +9,8 @@
 #include "symbolic/errors.h"
 #include "symbolic/expression.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid::symbolic;
 using harmonid::ExpressionError;
 using GiNaC::ex;
@@ -196,3 +198,5 @@ TEST_CASE("cross, dot, skew, transpose, col, row, entry at random points (Eigen)
     CHECK(num(e.entries[0], at) == Approx(rot(2, 0)).margin(1e-12));
   }
 }
+
+}  // namespace HARMONID_TEST_UNIT
