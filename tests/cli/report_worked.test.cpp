@@ -18,6 +18,8 @@
 #include "numeric/truth.h"
 #include "symbolic/analysis.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 using nlohmann::json;
 
@@ -303,3 +305,5 @@ TEST_CASE("report: a model with mountings has a worked calibration, as simulate 
   CHECK(has(tex, "\\addlegendentry{$\\mathrm{W\\_Z}$}"));  // residuals of the written channels
   CHECK_FALSE(w.bias);  // no fixed angle, no invariance
 }
+
+}  // namespace HARMONID_TEST_UNIT

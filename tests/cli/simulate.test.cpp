@@ -13,6 +13,8 @@
 #include "cli/estimate.h"
 #include "symbolic/errors.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 using nlohmann::json;
 
@@ -291,3 +293,5 @@ TEST_CASE("the command line: a designed program with mountings simulates and est
       testing::run_harmonid(std::string("estimate ") + kMountings + " --program-data " + testing::quoted(copies)),
       "copies.csv:1:5: unknown column 'W_X@M=0'", "or a channel: W_X, W_Y, W_Z");
 }
+
+}  // namespace HARMONID_TEST_UNIT

@@ -9,6 +9,8 @@
 #include "symbolic/errors.h"
 #include "symbolic/model_file.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 using numeric::CriterionKind;
 
@@ -385,3 +387,5 @@ TEST_CASE("the command's design setup: the default step and the angles fixed by 
   CHECK(given.step_deg == 10);
   CHECK(given.candidates.values_deg[0].size() == 36);
 }
+
+}  // namespace HARMONID_TEST_UNIT

@@ -10,6 +10,8 @@
 #include "symbolic/errors.h"
 #include "symbolic/model_file.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 using harmonid::testing::seed_model;
 
@@ -358,3 +360,5 @@ TEST_CASE("mountings: data columns are the written channels, and M one of its va
         "D.csv:3:4: M = 60 deg is not one of its values (0, 120, 240)");
   CHECK(error("t,M,W_X,W_Y,W_Z\n0,0,1,2,3\n") == "");
 }
+
+}  // namespace HARMONID_TEST_UNIT

@@ -9,6 +9,8 @@
 #include "symbolic/errors.h"
 #include "symbolic/model_file.h"
 
+namespace HARMONID_TEST_UNIT {
+
 using namespace harmonid;
 using harmonid::testing::seed_model;
 
@@ -358,3 +360,5 @@ TEST_CASE("mountings: a table azimuth error hides in l2, and leaving it out bias
   }
   CHECK(s.consistent);
 }
+
+}  // namespace HARMONID_TEST_UNIT
