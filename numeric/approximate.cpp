@@ -148,6 +148,103 @@ double brent_maximize(F f, double a, double b, double tol) {
   return x;
 }
 
+// The exchange of weight alpha from position l to position k with several channels:
+// M(alpha) = M + U (alpha J) U^T, U = [Z_k^T Z_l^T] (r x 2c), J = diag(I_c, -I_c), so by the
+// determinant lemma det M(alpha) / det M = det(I + alpha J G), G = U^T M^-1 U. G is positive
+// semidefinite, G = R^T R (pivoted LDLT), and J G = (J R^T) R has the eigenvalues of the
+// symmetric R J R^T: det M(alpha) / det M = prod_i (1 + alpha mu_i).
+struct PencilWork {
+  Eigen::MatrixXd p, g, r, t, perm;
+  Eigen::LDLT<Eigen::MatrixXd> ldlt;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es;
+};
+
+void pencil_eigenvalues(const Eigen::MatrixXd& ainv, const Eigen::MatrixXd& u, Eigen::Index c,
+                        PencilWork& w, Eigen::VectorXd& mu) {
+  const Eigen::Index n = u.cols();
+  w.p.noalias() = ainv * u;
+  w.g.noalias() = u.transpose() * w.p;
+  w.t = (w.g + w.g.transpose()) / 2;
+  w.ldlt.compute(w.t);
+  // G = P^T L D L^T P, so R = D^(1/2) L^T P (rounding-level negative pivots as 0).
+  w.perm.setIdentity(n, n);
+  w.perm = w.ldlt.transpositionsP() * w.perm;
+  w.t = w.ldlt.matrixU();
+  w.r.noalias() = w.t * w.perm;
+  w.r = w.ldlt.vectorD().cwiseMax(0.0).cwiseSqrt().asDiagonal() * w.r;
+  w.t = w.r;
+  w.t.rightCols(n - c) *= -1;
+  w.g.noalias() = w.t * w.r.transpose();
+  w.es.compute(w.g, Eigen::EigenvaluesOnly);
+  mu = w.es.eigenvalues();
+}
+
+// The step alpha in [lo, hi] (lo <= 0 <= hi) maximizing
+//     f(alpha) = sum_i log(1 + alpha mu_i) - sum_j log(1 + alpha nu_j),
+// the log-determinant ratio of M(alpha) (D; Ds: less that of the nuisance block, nu). f is
+// concave on the segment (log det of M, and of its Schur complement on the interest, along
+// a line), so its maximum is an end point or the root of the decreasing f'; safeguarded
+// Newton on f' (bisection whenever a Newton step leaves the bracket). 0 where no step gains.
+double maximize_pencil(const Eigen::VectorXd& mu_in, const Eigen::VectorXd& nu_in, double lo, double hi) {
+  double d0 = mu_in.sum() - nu_in.sum();
+  if (!(d0 != 0) || !std::isfinite(d0)) return 0;
+  // Search towards the ascent: alpha = sign t, t in (0, end]; f(sign t) with sign mu.
+  const double sign = d0 > 0 ? 1.0 : -1.0;
+  const double end = d0 > 0 ? hi : -lo;
+  if (!(end > 0)) return 0;
+  const Eigen::VectorXd mu = sign * mu_in, nu = sign * nu_in;
+  // f, f' and f'' at t; false outside the domain (M(alpha) numerically singular).
+  const auto eval = [&](double t, double& f, double& d1, double& d2) {
+    double lm = 0;
+    f = d1 = d2 = 0;
+    for (Eigen::Index i = 0; i < mu.size(); ++i) {
+      const double q = 1 + t * mu(i);
+      if (!(q > 0)) return false;
+      lm += std::log(q);
+      d1 += mu(i) / q;
+      d2 -= mu(i) * mu(i) / (q * q);
+    }
+    if (!(lm > std::log(1e-12))) return false;
+    f = lm;
+    for (Eigen::Index j = 0; j < nu.size(); ++j) {
+      const double q = 1 + t * nu(j);
+      if (!(q > 0)) return false;
+      f -= std::log(q);
+      d1 -= nu(j) / q;
+      d2 += nu(j) * nu(j) / (q * q);
+    }
+    return std::isfinite(f) && std::isfinite(d1);
+  };
+  double f = 0, d1 = 0, d2 = 0;
+  double best = 0, fbest = 0;
+  if (eval(end, f, d1, d2) && d1 >= 0) {
+    best = end, fbest = f;
+  } else {
+    // f'(0) > 0 and f'(end) < 0 (or end outside the domain): the root in between.
+    double a = 0, b = end, t = 0, f0 = 0, dt = 0, d2t = 0;
+    eval(0, f0, dt, d2t);
+    double da = dt, d2a = d2t;
+    for (int it = 0; it < 200; ++it) {
+      double next = d2t < 0 ? t - dt / d2t : a - 1;
+      if (!(next > a && next < b)) next = a + (b - a) / 2;
+      double fn = 0, dn = 0, d2n = 0;
+      if (!eval(next, fn, dn, d2n)) {
+        b = next;  // beyond the domain: the root is below; Newton again from a
+        t = a, dt = da, d2t = d2a;
+        continue;
+      }
+      const double moved = std::fabs(next - t);
+      t = next, dt = dn, d2t = d2n;
+      if (fn > fbest) best = t, fbest = fn;
+      if (dn > 0) a = t, da = dn, d2a = d2n;
+      else if (dn < 0) b = t;
+      else break;
+      if (moved <= 1e-15 * end || b - a <= 1e-15 * end) break;
+    }
+  }
+  return fbest > 1e-15 ? sign * best : 0;
+}
+
 // The matrix game max_beta min_t (P beta)_t over the simplices (P > 0), by the simplex
 // method on  max sum x  s.t.  P^T x <= 1, x >= 0: lambda = x / sum x is the minimizer's
 // strategy over the rows, and the dual prices of the columns give beta.
@@ -212,6 +309,10 @@ class Solver {
     }
     closed_form_ = c.channels == 1 && (crit_.kind == CriterionKind::D ||
                                        crit_.kind == CriterionKind::Ds || crit_.kind == CriterionKind::A);
+    // Several channels per position: the line search of D and Ds by the eigenvalues of the
+    // rank-2c update (maximize_pencil).
+    block_form_ = o.block_line_search && c.channels > 1 && (crit_.kind == CriterionKind::D || crit_.kind == CriterionKind::Ds);
+    fast_ = closed_form_ || block_form_;
     if (crit_.kind == CriterionKind::Ds) nuisance_ = crit_.nuisance();
     // Criteria of the interest: where the optimum leaves nuisance parameters undetermined
     // (its support where every nuisance regressor vanishes), M itself tends to a singular
@@ -230,11 +331,15 @@ class Solver {
     const Eigen::Index ns = static_cast<Eigen::Index>(crit.s());
     pki_.resize(ns), pli_.resize(ns), wp_.resize(ns);
     nk_.resize(k), nl_.resize(k), qk_.resize(k), ql_.resize(k);
+    const Eigen::Index ch = static_cast<Eigen::Index>(c.channels);
+    u_.resize(r_, 2 * ch), un_.resize(k, 2 * ch);
   }
 
   ApproximateDesign run() {
     start();
-    rounds(o_.tolerance, o_.max_rounds);
+    // The block line search is cheap enough to go to a tenth of the tolerance: the
+    // certificate over the continuum then matches or beats that of the multiplicative path.
+    rounds(block_form_ ? o_.tolerance / 10 : o_.tolerance, o_.max_rounds);
     if (target_.kind == CriterionKind::E || target_.kind == CriterionKind::Minimax) return dual();
     return finish();
   }
@@ -252,9 +357,15 @@ class Solver {
   Eigen::MatrixXd m_, minv_, mnn_inv_;
   std::vector<Eigen::Index> nuisance_;
   bool closed_form_ = false;
+  bool block_form_ = false;  // several channels, D or Ds
+  bool fast_ = false;        // closed_form_ or block_form_: exchanges with M^-1 kept
   int rounds_ = 0;
   long exchanges_ = 0, since_refresh_ = 0;
   Eigen::VectorXd zk_, zl_, pk_, pl_, nk_, nl_, qk_, ql_, pki_, pli_, wp_;
+  // Several channels: U = [Z_k^T Z_l^T], its nuisance rows, the eigenvalues of the update.
+  Eigen::MatrixXd u_, un_;
+  Eigen::VectorXd mu_, nu_;
+  PencilWork pencil_;
   Criterion target_;  // E and minimax: what the A designs approach
   Eigen::MatrixXd mean_;   // uniform_information(), once computed
   Eigen::MatrixXd ridge_;  // the nuisance ridge R, or empty
@@ -319,7 +430,7 @@ class Solver {
 
   void refresh_inverses() {
     since_refresh_ = 0;
-    if (!closed_form_) return;
+    if (!fast_) return;
     minv_ = m_.llt().solve(Eigen::MatrixXd::Identity(r_, r_));
     if (!nuisance_.empty()) {
       const Eigen::Index k = static_cast<Eigen::Index>(nuisance_.size());
@@ -381,6 +492,19 @@ class Solver {
   double step(std::size_t k, std::size_t l) {
     const double lo = -w_[k], hi = w_[l];
     if (!(hi - lo > 0)) return 0;
+    if (block_form_) {
+      const Eigen::Index ch = static_cast<Eigen::Index>(c_.channels);
+      u_.leftCols(ch) = rows(k).transpose();
+      u_.rightCols(ch) = rows(l).transpose();
+      pencil_eigenvalues(minv_, u_, ch, pencil_, mu_);
+      if (nuisance_.empty()) {
+        nu_.resize(0);
+      } else {
+        for (Eigen::Index i = 0; i < un_.rows(); ++i) un_.row(i) = u_.row(nuisance_[static_cast<std::size_t>(i)]);
+        pencil_eigenvalues(mnn_inv_, un_, ch, pencil_, nu_);
+      }
+      return maximize_pencil(mu_, nu_, lo, hi);
+    }
     if (closed_form_) {
       zk_ = c_.z.row(static_cast<Eigen::Index>(k)).transpose();
       zl_ = c_.z.row(static_cast<Eigen::Index>(l)).transpose();
@@ -506,7 +630,8 @@ class Solver {
       m_.noalias() += a * zk.transpose() * zk;
       m_.noalias() -= a * zl.transpose() * zl;
     } else {
-      m_ += a * (c_.outer(k) - c_.outer(l));
+      m_.noalias() += a * rows(k).transpose() * rows(k);
+      m_.noalias() -= a * rows(l).transpose() * rows(l);
     }
     // A point leaving the support may leave M singular where the optimum lies on the
     // boundary (nuisance undetermined): the solver stays inside, the step is not taken.
@@ -516,10 +641,37 @@ class Solver {
       return;
     }
     ++exchanges_;
-    if (!closed_form_) return;
+    if (!fast_) return;
     // The inverses follow by two rank-one updates (the positive one first), and are
     // recomputed now and then and whenever an update is ill-conditioned.
     bool ok = ++since_refresh_ < 500;
+    if (block_form_) {
+      // One rank-one update per channel row, the positive block first: every intermediate
+      // matrix lies above M(alpha) and stays positive definite.
+      const Eigen::Index ch = static_cast<Eigen::Index>(c_.channels);
+      const Eigen::Index up = a > 0 ? 0 : ch, down = a > 0 ? ch : 0;
+      const double s = std::fabs(a);
+      for (Eigen::Index j = 0; ok && j < ch; ++j) {
+        zk_ = u_.col(up + j);
+        ok = rank_one(minv_, zk_, s, pk_);
+      }
+      for (Eigen::Index j = 0; ok && j < ch; ++j) {
+        zk_ = u_.col(down + j);
+        ok = rank_one(minv_, zk_, -s, pk_);
+      }
+      if (!nuisance_.empty()) {
+        for (Eigen::Index j = 0; ok && j < ch; ++j) {
+          nk_ = un_.col(up + j);
+          ok = rank_one(mnn_inv_, nk_, s, qk_);
+        }
+        for (Eigen::Index j = 0; ok && j < ch; ++j) {
+          nk_ = un_.col(down + j);
+          ok = rank_one(mnn_inv_, nk_, -s, qk_);
+        }
+      }
+      if (!ok) refresh_inverses();
+      return;
+    }
     const Eigen::VectorXd& up = a > 0 ? zk_ : zl_;
     const Eigen::VectorXd& down = a > 0 ? zl_ : zk_;
     const double s = std::fabs(a);
@@ -595,8 +747,10 @@ class Solver {
   }
 
   void inner(double tol) {
-    const std::size_t pair_cap = 2000;
-    for (int it = 0; it < (closed_form_ ? 100 : 400); ++it) {
+    // Exchanges of several channels cost a 2c x 2c eigenvalue problem each: fewer pairs
+    // per pass, more passes.
+    const std::size_t pair_cap = block_form_ ? 400 : 2000;
+    for (int it = 0; it < (fast_ ? 100 : 400); ++it) {
       refresh_inverses();
       const Eigen::MatrixXd g = bound_at(crit_, m_);
       const double u = utility(crit_, m_);
@@ -616,7 +770,7 @@ class Solver {
             (worst == work_.size() || d(static_cast<Eigen::Index>(i)) < d(static_cast<Eigen::Index>(worst))))
           worst = i;
       exchange(work_[order.front()], work_[worst]);
-      if (!closed_form_) {
+      if (!fast_) {
         // Without a closed-form line search, multiplicative steps w_x (d_x / u)^(1/2) do
         // the bulk of the work (monotone for these criteria) between leading exchanges.
         const Eigen::MatrixXd g2 = bound_at(crit_, m_);
@@ -802,6 +956,32 @@ class Solver {
 ApproximateDesign approximate_design(const Candidates& c, const Criterion& crit,
                                      const ApproximateOptions& o) {
   return Solver(c, crit, o).run();
+}
+
+double exchange_step(const Criterion& crit, const Eigen::MatrixXd& m, const Eigen::MatrixXd& zk,
+                     const Eigen::MatrixXd& zl, double lo, double hi) {
+  if (crit.kind != CriterionKind::D && crit.kind != CriterionKind::Ds)
+    throw std::invalid_argument("exchange_step: D or Ds only");
+  const Eigen::Index r = m.rows(), ch = zk.rows();
+  Eigen::MatrixXd u(r, 2 * ch);
+  u.leftCols(ch) = zk.transpose();
+  u.rightCols(ch) = zl.transpose();
+  PencilWork work;
+  Eigen::VectorXd mu, nu;
+  pencil_eigenvalues(m.llt().solve(Eigen::MatrixXd::Identity(r, r)), u, ch, work, mu);
+  const std::vector<Eigen::Index> nuisance =
+      crit.kind == CriterionKind::Ds ? crit.nuisance() : std::vector<Eigen::Index>();
+  if (!nuisance.empty()) {
+    const Eigen::Index k = static_cast<Eigen::Index>(nuisance.size());
+    Eigen::MatrixXd mnn(k, k), un(k, 2 * ch);
+    for (Eigen::Index i = 0; i < k; ++i) {
+      un.row(i) = u.row(nuisance[static_cast<std::size_t>(i)]);
+      for (Eigen::Index j = 0; j < k; ++j)
+        mnn(i, j) = m(nuisance[static_cast<std::size_t>(i)], nuisance[static_cast<std::size_t>(j)]);
+    }
+    pencil_eigenvalues(mnn.llt().solve(Eigen::MatrixXd::Identity(k, k)), un, ch, work, nu);
+  }
+  return maximize_pencil(mu, nu, lo, hi);
 }
 
 double efficiency_bound(const ApproximateDesign& a, const Eigen::MatrixXd& m) {

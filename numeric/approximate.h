@@ -10,8 +10,14 @@
 // (k, l) by the exact line search of
 //     max_alpha u(M + alpha (H_k^T H_k - H_l^T H_l)),  -w_k <= alpha <= w_l
 // (closed form for D, Ds and A with one channel: the determinant lemma and Woodbury make it
-// a quadratic equation; Brent's method with multiplicative steps otherwise), and after each
-// round one sweep over all candidates measures the bound and renews the working set.
+// a quadratic equation; for D and Ds with several channels per position the determinant
+// lemma for the rank-2c update gives
+//     det(M + alpha (Z_k^T Z_k - Z_l^T Z_l)) / det M = prod_i (1 + alpha mu_i),
+// mu_i the eigenvalues of the 2c x 2c matrix J U^T M^-1 U, U = [Z_k^T Z_l^T], J = diag(I, -I),
+// so that the objective is a sum of logarithms, concave, maximized by a safeguarded Newton
+// iteration on its exact derivative; Brent's method with multiplicative steps otherwise),
+// and after each round one sweep over all candidates measures the bound and renews the
+// working set.
 // E and minimax go through their duals: the worst scaled variance of the optimum is
 //     max over E >= 0, tr E = 1 of  min_xi tr(E R V(xi) R)      (E diagonal for minimax),
 // an A design for the weight R E R; cutting planes on E (a small linear program over the
@@ -64,7 +70,9 @@ Eigen::MatrixXd information(const Candidates& c, const std::vector<std::size_t>&
 Eigen::VectorXd sensitivities(const Candidates& c, const Eigen::MatrixXd& g);
 
 struct ApproximateOptions {
-  double tolerance = 1e-6;   ///< stop when the certified efficiency is >= 1 - tolerance
+  /// Stop when the certified efficiency on the candidates is >= 1 - tolerance (1 - tolerance
+  /// / 10 with the block line search of several channels).
+  double tolerance = 1e-6;
   int max_rounds = 400;      ///< sweeps over all candidates
   std::uint64_t seed = 1;    ///< order of the exchanges
   /// Optimize u(M + R), R = nuisance_ridge times the uniform design's information on each
@@ -74,6 +82,11 @@ struct ApproximateOptions {
   /// stays valid (the supergradient at any positive definite matrix bounds every design)
   /// and loses about R.
   double nuisance_ridge = 0;
+  /// Several channels per position, D and Ds: the exchanges' exact line search by the
+  /// eigenvalues of the rank-2c update (exchange_step). false: Brent's method over
+  /// log-determinants with multiplicative steps between the exchanges, the path of the
+  /// other criteria (slower; kept to compare against).
+  bool block_line_search = true;
 };
 
 /// The bound on max_x tr(G H(x)^T H(x)) over every position of the stand.
@@ -109,6 +122,15 @@ struct ApproximateDesign {
   int rounds = 0;
   long exchanges = 0;
 };
+
+/// The line search of one exchange of a D or Ds design with several channels per position,
+/// as the solver does it: the alpha in [lo, hi] (lo <= 0 <= hi) that maximizes
+/// log u(M + alpha (Z_k^T Z_k - Z_l^T Z_l)), from the eigenvalues of the rank-2c update
+/// (the determinant lemma; for Ds also that of the nuisance block); 0 where no step gains.
+/// `m` positive definite, `zk` and `zl` channels x r. Throws std::invalid_argument for
+/// other criteria.
+double exchange_step(const Criterion& crit, const Eigen::MatrixXd& m, const Eigen::MatrixXd& zk,
+                     const Eigen::MatrixXd& zl, double lo, double hi);
 
 /// Throws InputError when no design on the candidates makes M positive definite.
 ApproximateDesign approximate_design(const Candidates& c, const Criterion& crit,

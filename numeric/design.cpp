@@ -127,6 +127,8 @@ class FreeSearch {
   FreeSearch(const DesignSetup& s, const ApproximateDesign& approx, Random& rng)
       : c_(s.candidates), crit_(s.criterion), rng_(rng), r_(c_.z.cols()) {
     fast_ = c_.channels == 1;
+    // Several channels: D and Ds by the determinant lemma for the rank-2c exchange.
+    block_ = c_.channels > 1 && (crit_.kind == CriterionKind::D || crit_.kind == CriterionKind::Ds);
     nuisance_ = crit_.nuisance();
     if (crit_.kind != CriterionKind::Ds) nuisance_.clear();
     const double tr = c_.z.squaredNorm() / static_cast<double>(c_.size());
@@ -188,6 +190,7 @@ class FreeSearch {
   Random& rng_;
   Eigen::Index r_;
   bool fast_ = false;
+  bool block_ = false;
   std::vector<Eigen::Index> nuisance_;
   std::vector<std::size_t> pool_;
   std::vector<std::size_t> pts_;
@@ -212,6 +215,67 @@ class FreeSearch {
   int q_ = 0;
   Eigen::MatrixXd pw_[2];
   double do_ = 0, eo_ = 0;
+  // Several channels (D, Ds): the exchange of o for i is the rank-2c update
+  // M + Z_i^T Z_i - Z_o^T Z_o, whose determinant ratio (the lemma) is
+  //     det [I + G_ii, G_io; -G_oi, I - G_oo] = det(A_i) det(I - G_oo + G_io^T A_i^-1 G_io)
+  // with G_ab = Z_a M^-1 Z_b^T and A_i = I + G_ii positive definite (Schur complement); the
+  // same on the nuisance block (its columns of Z, M_nn^-1). Per candidate i and M, computed
+  // when first needed: K_i = L_i^-1 for A_i = L_i L_i^T, and det A_i.
+  //   bpo_ = M^-1 Z_o^T, bdo_ = I - Z_o M^-1 Z_o^T; bno_, bqo_, bdno_ the nuisance twins.
+  struct BlockCache {
+    std::vector<long> stamp;
+    RowMatrix k;  // rows i*c .. i*c+c-1: K_i
+    std::vector<double> det;
+  };
+  Eigen::MatrixXd bpo_, bdo_, bno_, bqo_, bdno_, bni_, bpi_, bg_, by_, bs_;
+  BlockCache bc_, bcn_;
+  long version_ = 0;
+  Eigen::LLT<Eigen::MatrixXd> bllt_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> blu_;
+
+  auto rows(std::size_t x) const {
+    return c_.z.middleRows(static_cast<Eigen::Index>(x * c_.channels), static_cast<Eigen::Index>(c_.channels));
+  }
+
+  // K_i and det A_i of candidate i for A = M^-1 (or M_nn^-1); false when A_i is not
+  // numerically positive definite (cannot happen for a positive definite M).
+  template <class Zi>
+  bool cached(BlockCache& bc, const Eigen::MatrixXd& a, const Zi& zi, std::size_t i) {
+    const Eigen::Index ch = zi.rows(), at = static_cast<Eigen::Index>(i) * ch;
+    if (bc.stamp.empty()) {
+      bc.stamp.assign(c_.size(), -1);
+      bc.det.assign(c_.size(), 0);
+      bc.k.resize(static_cast<Eigen::Index>(c_.size()) * ch, ch);
+    }
+    if (bc.stamp[i] != version_) {
+      bpi_.noalias() = a * zi.transpose();
+      bg_.noalias() = zi * bpi_;
+      bg_.diagonal().array() += 1;
+      bllt_.compute(bg_);
+      if (bllt_.info() != Eigen::Success) return false;
+      double det = 1;
+      for (Eigen::Index j = 0; j < ch; ++j) det *= bllt_.matrixLLT()(j, j) * bllt_.matrixLLT()(j, j);
+      bc.k.middleRows(at, ch) = bllt_.matrixL().solve(Eigen::MatrixXd::Identity(ch, ch));
+      bc.det[i] = det;
+      bc.stamp[i] = version_;
+    }
+    return true;
+  }
+
+  // The determinant ratio of exchanging the prepared point for candidate i: zi its rows,
+  // po = A Z_o^T and dout = I - Z_o A Z_o^T.
+  template <class Zi>
+  double block_ratio(BlockCache& bc, const Eigen::MatrixXd& a, const Zi& zi, std::size_t i,
+                     const Eigen::MatrixXd& po, const Eigen::MatrixXd& dout) {
+    if (!cached(bc, a, zi, i)) return 0;
+    const Eigen::Index ch = zi.rows();
+    bg_.noalias() = zi * po;
+    by_.noalias() = bc.k.middleRows(static_cast<Eigen::Index>(i) * ch, ch).template triangularView<Eigen::Lower>() * bg_;
+    bs_ = dout;
+    bs_.noalias() += by_.transpose() * by_;
+    blu_.compute(bs_);
+    return bc.det[i] * blu_.determinant();
+  }
 
   // The power sum (sum_k mu_k^q)^(1/q) of the eigenvalues of the scaled covariance a (E)
   // or of its diagonal (minimax), q a power of two, by repeated squaring; `unit` keeps the
@@ -253,7 +317,8 @@ class FreeSearch {
       mr = regularized();
     }
     lu_ = log_utility(crit_, mr);
-    if (!fast_ || lu_ == -kInf) return;
+    ++version_;  // M changed: the block cache is stale
+    if (!(fast_ || block_) || lu_ == -kInf) return;
     minv_ = mr.llt().solve(Eigen::MatrixXd::Identity(r_, r_));
     if (!nuisance_.empty()) {
       const Eigen::Index k = static_cast<Eigen::Index>(nuisance_.size());
@@ -282,6 +347,20 @@ class FreeSearch {
   // The terms of the point `out` that every trial replacing it shares.
   void prepare(std::size_t out) {
     out_ = out;
+    if (block_ && lu_ != -kInf) {
+      const auto zo = rows(out);
+      bpo_.noalias() = minv_ * zo.transpose();
+      bdo_.noalias() = -(zo * bpo_);
+      bdo_.diagonal().array() += 1;
+      if (!nuisance_.empty()) {
+        bno_.resize(zo.rows(), static_cast<Eigen::Index>(nuisance_.size()));
+        for (std::size_t j = 0; j < nuisance_.size(); ++j) bno_.col(static_cast<Eigen::Index>(j)) = zo.col(nuisance_[j]);
+        bqo_.noalias() = mnn_inv_ * bno_.transpose();
+        bdno_.noalias() = -(bno_ * bqo_);
+        bdno_.diagonal().array() += 1;
+      }
+      return;
+    }
     if (!fast_ || lu_ == -kInf) return;
     zo_ = c_.z.row(static_cast<Eigen::Index>(out)).transpose();
     po_.noalias() = minv_ * zo_;
@@ -296,6 +375,16 @@ class FreeSearch {
   // A score of replacing the prepared point by the candidate `in`, increasing in the
   // utility after the exchange and 1 for no change (the determinant ratio for D).
   double trial(std::size_t in, double bar = 0) {
+    if (block_ && lu_ != -kInf) {
+      const auto zi = rows(in);
+      const double ratio = block_ratio(bc_, minv_, zi, in, bpo_, bdo_);
+      if (!(ratio > 1e-12)) return 0;
+      if (nuisance_.empty()) return ratio;
+      bni_.resize(zi.rows(), static_cast<Eigen::Index>(nuisance_.size()));
+      for (std::size_t j = 0; j < nuisance_.size(); ++j) bni_.col(static_cast<Eigen::Index>(j)) = zi.col(nuisance_[j]);
+      const double rn = block_ratio(bcn_, mnn_inv_, bni_, in, bqo_, bdno_);
+      return rn > 0 ? ratio / rn : 0.0;
+    }
     if (!fast_ || lu_ == -kInf) {
       const Eigen::MatrixXd m = regularized() - c_.outer(out_) + c_.outer(in);
       const double lu = log_utility(crit_, m);
@@ -611,9 +700,10 @@ std::size_t candidate_at(const Candidates& c, const std::vector<double>& pos) {
 }  // namespace
 
 
-ApproximateDesign approximate_optimum(const DesignSetup& s, std::uint64_t seed) {
+ApproximateDesign approximate_optimum(const DesignSetup& s, std::uint64_t seed, bool block_line_search) {
   ApproximateOptions o;
   o.seed = seed;
+  o.block_line_search = block_line_search;
   if (!s.special_values.empty()) o.nuisance_ridge = 1e-4;
   ApproximateDesign a = approximate_design(s.candidates, s.criterion, o);
   const auto t0 = std::chrono::steady_clock::now();

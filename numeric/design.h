@@ -177,7 +177,8 @@ ExactDesign equally_spaced_grid(const DesignSetup& s, const std::vector<std::siz
 
 /// The approximate optimum on the setup's candidates, with the bound on its sensitivity over
 /// the continuum of positions (continuum_max_sensitivity) and the certificate from it.
-ApproximateDesign approximate_optimum(const DesignSetup& s, std::uint64_t seed);
+/// `block_line_search` as ApproximateOptions'.
+ApproximateDesign approximate_optimum(const DesignSetup& s, std::uint64_t seed, bool block_line_search = true);
 
 /// The criterion value of the approximate design scaled to n measurements.
 double approximate_value(const DesignSetup& s, const ApproximateDesign& a, std::size_t n);

@@ -148,3 +148,81 @@ TEST_CASE("candidate neighbours wrap around a full circle only", "[numeric][appr
   CHECK(c.neighbours(c.index({0, 0})) == std::vector<std::size_t>{1, 4, 8});
   CHECK(c.neighbours(c.index({1, 3})) == std::vector<std::size_t>{3, 6, 11});
 }
+
+TEST_CASE("the line search of several channels agrees with a search on a fine grid of steps",
+          "[numeric][approximate]") {
+  std::mt19937 gen(5);
+  std::normal_distribution<double> g(0.0, 1.0);
+  const Eigen::Index r = 7, ch = 3;
+  int interior = 0, ends = 0;
+  for (int trial = 0; trial < 24; ++trial) {
+    // A design of twelve random positions and two more, k and l, with weights w_k, w_l.
+    std::vector<Eigen::MatrixXd> h;
+    for (int i = 0; i < 14; ++i) {
+      Eigen::MatrixXd z(ch, r);
+      for (Eigen::Index a = 0; a < ch; ++a)
+        for (Eigen::Index b = 0; b < r; ++b) z(a, b) = g(gen);
+      h.push_back(z);
+    }
+    const double wk = trial % 3 == 0 ? 0.0 : 0.05 + 0.01 * trial, wl = 0.02 + 0.015 * (trial % 5);
+    Eigen::MatrixXd m = Eigen::MatrixXd::Zero(r, r);
+    for (int i = 0; i < 12; ++i) m += (1 - wk - wl) / 12 * h[i].transpose() * h[i];
+    m += wk * h[12].transpose() * h[12] + wl * h[13].transpose() * h[13];
+    numeric::Criterion crit;
+    crit.kind = trial % 2 ? CriterionKind::Ds : CriterionKind::D;
+    crit.dimension = static_cast<std::size_t>(r);
+    for (Eigen::Index i = 0; i < (trial % 2 ? 4 : r); ++i) crit.interest.push_back(i);
+    const double lo = -wk, hi = wl;
+    const Eigen::MatrixXd delta = h[12].transpose() * h[12] - h[13].transpose() * h[13];
+    const double step = numeric::exchange_step(crit, m, h[12], h[13], lo, hi);
+    INFO("trial " << trial << " step " << step);
+    REQUIRE(step >= lo);
+    REQUIRE(step <= hi);
+    // The objective on 20001 steps, by Cholesky factorizations of M + alpha delta.
+    const int n = 20000;
+    double best = 0, fbest = numeric::log_utility(crit, m);
+    const double f0 = fbest;
+    for (int i = 0; i <= n; ++i) {
+      const double a = lo + (hi - lo) * i / n;
+      const double f = numeric::log_utility(crit, m + a * delta);
+      if (f > fbest) best = a, fbest = f;
+    }
+    const double fstep = numeric::log_utility(crit, m + step * delta);
+    CHECK(fstep >= fbest - 1e-12 * std::max(1.0, std::fabs(fbest)));
+    CHECK(fstep >= f0);
+    CHECK(std::fabs(step - best) <= 2 * (hi - lo) / n);
+    (best > lo && best < hi ? interior : ends) += 1;
+  }
+  // Both kinds of optimum occur.
+  CHECK(interior > 0);
+  CHECK(ends > 0);
+}
+
+TEST_CASE("several channels: the block line search certifies at least as well as Brent's",
+          "[numeric][approximate]") {
+  struct Case {
+    const char* model;
+    double step;
+    std::map<std::string, double> fix;
+  };
+  for (const Case& t : {Case{"dtg-two-channel", 3.0, {{"A", 90}}},
+                        Case{"accelerometer-triad-six-position", 5.0, {}}}) {
+    const symbolic::Model model = symbolic::load_model_file(testing::shipped_model_path(t.model));
+    for (CriterionKind k : {CriterionKind::D, CriterionKind::Ds}) {
+      const auto s = make(model, k, t.step, t.fix);
+      REQUIRE(s->design.candidates.channels > 1);
+      const numeric::ApproximateDesign block = numeric::approximate_optimum(s->design, 1, true);
+      const numeric::ApproximateDesign brent = numeric::approximate_optimum(s->design, 1, false);
+      INFO(t.model << " " << numeric::criterion_name(k) << ": " << block.efficiency_bound << " against "
+                   << brent.efficiency_bound);
+      REQUIRE(block.continuum.obtained);
+      REQUIRE(brent.continuum.obtained);
+      CHECK(block.efficiency_bound >= brent.efficiency_bound);
+      CHECK(block.efficiency_bound_candidates >= brent.efficiency_bound_candidates);
+      CHECK(block.efficiency_bound <= block.efficiency_bound_candidates);
+      // The bound is the utility over the largest sensitivity, recomputed from the design.
+      const Eigen::MatrixXd m = numeric::information(s->design.candidates, block.support, block.weights);
+      CHECK(numeric::efficiency_bound_candidates(block, m) == Approx(block.efficiency_bound_candidates).epsilon(1e-9));
+    }
+  }
+}
