@@ -37,6 +37,7 @@ set(HARMONID_NUMERIC_HEADERS
   fixed_angles.h
   least_squares.h
   linearization.h
+  numbers.h
   positions.h
   program.h
   rank.h
