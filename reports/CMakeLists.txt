@@ -19,6 +19,7 @@ set(HARMONID_REPORTS_SOURCES
   simulate.cpp
   text.cpp
   verify.cpp
+  notes.cpp
 )
 set(HARMONID_REPORTS_HEADERS
   checks.h
@@ -34,6 +35,7 @@ set(HARMONID_REPORTS_HEADERS
   latex_programs.h
   latex_worked.h
   latex_source.h
+  notes.h
   output.h
   pdf.h
   report.h

@@ -4,6 +4,7 @@
 
 #include "reports/checks.h"
 #include "reports/format.h"
+#include "reports/notes.h"
 #include "symbolic/printing.h"
 
 namespace harmonid::reports {
@@ -21,6 +22,31 @@ Json combination_json(const symbolic::Model& m, const symbolic::Combination& c) 
 }
 
 }  // namespace
+
+// The notes as English sentences (the interface's strings) and as data: each note's kind
+// and its figures, the factors in the model's syntax.
+Json notes_json(const std::vector<symbolic::Note>& notes, const symbolic::Model& m) {
+  Json out = Json::array();
+  for (const auto& n : notes) out.push_back(note_text(Lang::En, n, m));
+  return out;
+}
+
+Json note_details_json(const std::vector<symbolic::Note>& notes, const symbolic::Model& m) {
+  Json out = Json::array();
+  for (const auto& n : notes) {
+    Json e = {{"kind", symbolic::note_kind_name(n.kind)}};
+    Json fs = Json::array();
+    for (const auto& f : n.factors) fs.push_back(to_model_syntax(f));
+    e["factors"] = fs;
+    if (n.kind == symbolic::Note::Kind::RankAtValues) {
+      e["rank"] = n.rank;
+      e["parameter"] = m.parameters.at(n.parameter).name;
+    }
+    if (n.kind == symbolic::Note::Kind::OpaqueQuantity) e["quantity"] = n.quantity;
+    out.push_back(e);
+  }
+  return out;
+}
 
 Json integral_json(double x) {
   if (x == std::floor(x) && std::fabs(x) < 1e15) return static_cast<long long>(x);
@@ -144,7 +170,10 @@ Json analysis_json(const symbolic::Analysis& a, const numeric::NumericChecks* ch
     e["values"] = vals;
     e["generic"] = v.generic;
     e["none_proved"] = v.none_proved;
-    if (!v.notes.empty()) e["notes"] = v.notes;
+    if (!v.notes.empty()) {
+      e["notes"] = notes_json(v.notes, m);
+      e["note_details"] = note_details_json(v.notes, m);
+    }
     // Both halves of the invariance at each value: the regressors that vanish there, and
     // the derivatives of the known terms and the regressors in the angle.
     Json effects = Json::array();
@@ -269,7 +298,10 @@ Json analysis_json(const symbolic::Analysis& a, const numeric::NumericChecks* ch
   }
   j["joint_conditions"] = joint;
   j["exact"] = id.exact;
-  if (!id.notes.empty()) j["condition_notes"] = id.notes;
+  if (!id.notes.empty()) {
+    j["condition_notes"] = notes_json(id.notes, m);
+    j["condition_note_details"] = note_details_json(id.notes, m);
+  }
   Json g;
   g["per_angle"] = grid;
   g["joint"] = a.grid.joint;

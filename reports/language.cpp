@@ -274,6 +274,28 @@ const Table& table() {
       {"inv.at_values", {"{}; at the constants' values ${} = {}$ (degrees)",
                          "{}; при значениях констант ${} = {}$ (в градусах)"}},
       {"id.joint", {"Jointly (two factors at once)", "Совместно (два множителя сразу)"}},
+      // The notes of what the exact analysis could not decide (symbolic/note.h).
+      {"note.joint_undecided",
+       {"not decided whether {} = 0 and {} = 0 together lower the rank further",
+        "не установлено, понижают ли ранг дальше условия {} = 0 и {} = 0, выполненные одновременно"}},
+      {"note.condition_undecided",
+       {"not decided whether {} = 0 lowers the rank", "не установлено, понижает ли ранг условие {} = 0"}},
+      {"note.no_real_solutions",
+       {"{} = 0 has no real solutions of codimension one (it does not change sign), so it is no "
+        "condition by itself",
+        "уравнение {} = 0 не имеет вещественных решений коразмерности один (множитель не меняет "
+        "знака), поэтому условием само по себе не является"}},
+      {"note.rank_at_values",
+       {"the rank {} of the block of {} is not certified at the angles' values: {} vanishes there "
+        "to 40 digits",
+        "ранг {} блока, содержащего {}, при заданных значениях углов не гарантирован: {} "
+        "обращается при них в нуль с точностью до 40 знаков"}},
+      {"note.opaque_quantity",
+       {"{} is treated as a quantity independent of the constants: the rank may be overestimated",
+        "величина {} рассматривается как не зависящая от констант: ранг может быть завышен"}},
+      {"note.interest_undecided",
+       {"not decided whether the parameters of interest are identifiable where {} = 0",
+        "не установлено, идентифицируемы ли целевые параметры при {} = 0"}},
       {"inv.generic", {"The parameters of interest are identifiable for generic ${}$.",
                        "Целевые параметры идентифицируемы при ${}$ общего положения."}},
       {"inv.method",

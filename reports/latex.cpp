@@ -14,6 +14,7 @@
 #include "reports/latex_math.h"
 #include "reports/latex_references.h"
 #include "reports/latex_source.h"
+#include "reports/notes.h"
 #include "symbolic/printing.h"
 
 namespace harmonid::reports {
@@ -135,6 +136,11 @@ class Writer {
   std::string param(std::size_t q) const { return tex_.at(m_.parameters[q].name); }
   std::string angle(std::size_t j) const { return tex_.at(m_.angles[j].name); }
   std::string math(const ex& e) const { return latex_math(e, tex_); }
+  std::string note_latex(const symbolic::Note& n) const {
+    return note_tex(
+        L_, n, [this](const ex& e) { return math(e); }, [this](std::size_t q) { return param(q); },
+        [](const std::string& q) { return "\\texttt{" + escape_text(q) + "}"; });
+  }
   // The model's own text as typeset, with the report's decimal sign.
   std::string source_tex(const std::string& text) const { return decimal_comma(L_, latex_source(text, src_)); }
   // A description of the model file in the report's language (the English one where the
@@ -668,7 +674,7 @@ class Writer {
       }
       s += "\\bottomrule\\end{tabular}\\end{center}\n";
     }
-    for (const auto& n : id.notes) s += "\\textit{" + escape_text(n) + "}\n\n";
+    for (const auto& n : id.notes) s += "\\textit{" + note_latex(n) + "}\n\n";
     s += say(L_, "id.gramian", a_.gramian.rank,
              tr(L_, a_.gramian.rank == id.rank ? "id.agrees" : "id.disagrees")) + "\n";
     if (m_.parameters.size() <= 6) {
@@ -710,7 +716,7 @@ class Writer {
       if (!v.effects.empty()) s += "\n" + say(L_, "inv.setting", angle(v.angle)) + "\n";
       for (std::size_t i = 0; i < v.effects.size() && i < v.values.size(); ++i)
         s += invariance_effect_tex(v.angle, v.values[i].degrees, v.effects[i]);
-      for (const auto& n : v.notes) s += "\n\\textit{" + escape_text(n) + "}\n";
+      for (const auto& n : v.notes) s += "\n\\textit{" + note_latex(n) + "}\n";
     }
     return s;
   }

@@ -6,6 +6,7 @@
 
 #include "reports/checks.h"
 #include "reports/format.h"
+#include "reports/notes.h"
 #include "symbolic/plural.h"
 #include "symbolic/printing.h"
 
@@ -161,7 +162,7 @@ std::string analysis_text(const symbolic::Analysis& a, const numeric::NumericChe
     for (const auto& f : c.factors) fs.push_back(to_model_syntax(f) + " = 0");
     line(fmt::format("    jointly, {}: rank {}", and_list(fs), c.rank_when_zero));
   }
-  for (const auto& n : id.notes) line("  note: " + n);
+  for (const auto& n : id.notes) line("  note: " + note_text(Lang::En, n, m));
   line(std::string("  parameters of interest: ") +
        (a.interest_identifiable ? "all identifiable" : "NOT all identifiable"));
 
@@ -191,6 +192,7 @@ std::string analysis_text(const symbolic::Analysis& a, const numeric::NumericChe
                ? fmt::format("  no value of {} makes every parameter of interest identifiable (proved)", angle)
                : fmt::format("  no value of {} was found that makes every parameter of interest "
                              "identifiable; some could not be decided (see the notes)", angle));
+    for (const auto& n : v.notes) line("  note: " + note_text(Lang::En, n, m));
     for (std::size_t i = 0; i < v.effects.size() && i < v.values.size(); ++i) {
       const auto& e = v.effects[i];
       const std::string at = fmt::format("{} = {}", angle, degrees_text(v.values[i].degrees));

@@ -36,6 +36,7 @@ set(HARMONID_SYMBOLIC_HEADERS
   linearize.h
   model.h
   model_file.h
+  note.h
   plural.h
   printing.h
   problem.h

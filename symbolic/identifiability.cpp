@@ -323,8 +323,10 @@ void joint_conditions(const Problem& p, const std::vector<ExMatrix>& comp_matrix
         }
         if (!decided) {
           out.exact = false;
-          out.notes.push_back("not decided whether " + to_model_syntax(conds[i].factor) + " = 0 and " +
-                              to_model_syntax(conds[k].factor) + " = 0 together lower the rank further");
+          Note n;
+          n.kind = Note::Kind::JointUndecided;
+          n.factors = {conds[i].factor, conds[k].factor};
+          out.notes.push_back(n);
           continue;
         }
         if (total >= std::min(conds[i].rank_when_zero, conds[k].rank_when_zero)) continue;
@@ -437,10 +439,12 @@ Identifiability identify(const Problem& p, const CoefficientMatrix& c, bool cond
       for (const ex& f : irreducible_factors(e.minor, p))
         if (only_numbers(f, p) && vanishes_at_numbers(f, p)) {
           out.exact = false;
-          out.notes.push_back("the rank " + std::to_string(e.rank) + " of the block of " +
-                              p.model->parameters[comp[0]].name +
-                              " is not certified at the angles' values: " +
-                              to_model_syntax(factor_to_trig(f, p)) + " vanishes there to 40 digits");
+          Note n;
+          n.kind = Note::Kind::RankAtValues;
+          n.factors = {factor_to_trig(f, p)};
+          n.rank = e.rank;
+          n.parameter = comp[0];
+          out.notes.push_back(n);
         }
     }
     if (!conditions || e.rank == 0) continue;
@@ -448,9 +452,9 @@ Identifiability identify(const Problem& p, const CoefficientMatrix& c, bool cond
       if (only_numbers(f, p)) continue;  // a number, not a condition on the constants
       ex lin;
       if (!linear_symbol(f, symbols, lin) && !changes_sign(f, symbols)) {
-        const std::string note = to_model_syntax(factor_to_trig(f, p)) +
-                                 " = 0 has no real solutions of codimension one (it does not change "
-                                 "sign), so it is no condition by itself";
+        Note note;
+        note.kind = Note::Kind::NoRealSolutions;
+        note.factors = {factor_to_trig(f, p)};
         if (std::find(out.notes.begin(), out.notes.end(), note) == out.notes.end()) out.notes.push_back(note);
         continue;
       }
@@ -483,8 +487,10 @@ Identifiability identify(const Problem& p, const CoefficientMatrix& c, bool cond
     }
   for (const auto& o : p.atoms.opaque()) {
     out.exact = false;
-    out.notes.push_back(o + " is treated as a quantity independent of the constants: the rank "
-                            "may be overestimated");
+    Note n;
+    n.kind = Note::Kind::OpaqueQuantity;
+    n.quantity = o;
+    out.notes.push_back(n);
   }
 
   // A factor u - u0 in one half-angle tangent alone is the single angle A0; u = infinity,
@@ -500,8 +506,10 @@ Identifiability identify(const Problem& p, const CoefficientMatrix& c, bool cond
   for (const auto& k : candidates) {
     if (!k.decided) {
       out.exact = false;
-      out.notes.push_back("not decided whether " + to_model_syntax(factor_to_trig(k.factor, p)) +
-                          " = 0 lowers the rank");
+      Note n;
+      n.kind = Note::Kind::ConditionUndecided;
+      n.factors = {factor_to_trig(k.factor, p)};
+      out.notes.push_back(n);
       continue;
     }
     if (k.drop == 0) continue;
@@ -581,6 +589,31 @@ Identifiability identify(const Problem& p, const CoefficientMatrix& c, bool cond
             [](const Condition& a, const Condition& b) { return to_model_syntax(a.factor) < to_model_syntax(b.factor); });
   if (conditions) joint_conditions(p, comp_matrix, out);
   return out;
+}
+
+}  // namespace harmonid::symbolic
+
+namespace harmonid::symbolic {
+
+bool Note::operator==(const Note& o) const {
+  if (kind != o.kind || quantity != o.quantity || rank != o.rank || parameter != o.parameter ||
+      factors.size() != o.factors.size())
+    return false;
+  for (std::size_t i = 0; i < factors.size(); ++i)
+    if (!factors[i].is_equal(o.factors[i])) return false;
+  return true;
+}
+
+const char* note_kind_name(Note::Kind k) {
+  switch (k) {
+    case Note::Kind::JointUndecided: return "joint_undecided";
+    case Note::Kind::ConditionUndecided: return "condition_undecided";
+    case Note::Kind::NoRealSolutions: return "no_real_solutions";
+    case Note::Kind::RankAtValues: return "rank_at_values";
+    case Note::Kind::OpaqueQuantity: return "opaque_quantity";
+    case Note::Kind::InterestUndecided: return "interest_undecided";
+  }
+  return "";
 }
 
 }  // namespace harmonid::symbolic

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "symbolic/note.h"
 #include "symbolic/problem.h"
 
 namespace harmonid::symbolic {
@@ -53,7 +54,7 @@ struct Identifiability {
   std::vector<Combination> combinations;
   std::vector<Condition> degenerate_when;
   std::vector<JointCondition> joint_conditions;
-  std::vector<std::string> notes;             ///< what could not be decided exactly
+  std::vector<Note> notes;             ///< what could not be decided exactly
   /// Every conclusion is exact: no quantity was treated as independent of the constants
   /// without being so (CoefficientField::opaque) and every candidate condition was decided.
   bool exact = true;

@@ -283,8 +283,10 @@ std::vector<Invariance> invariance(const Problem& p, const CoefficientMatrix& c,
         const std::optional<bool> ok = interest_on(p, c, id, f);
         if (!ok) {
           undecided = true;
-          inv.notes.push_back("not decided whether the parameters of interest are identifiable where " +
-                              to_model_syntax(trig) + " = 0");
+          Note n;
+          n.kind = Note::Kind::InterestUndecided;
+          n.factors = {trig};
+          inv.notes.push_back(n);
           continue;
         }
         if (!*ok) continue;

@@ -55,7 +55,7 @@ struct Invariance {
   std::vector<AngleValue> values;  ///< confirmed, in increasing degrees in [0, 360)
   std::vector<InvarianceEffect> effects;  ///< one per value, in the same order
   std::vector<InvarianceCondition> conditions;  ///< values that depend on the constants
-  std::vector<std::string> notes;  ///< candidates that could not be confirmed exactly
+  std::vector<Note> notes;  ///< candidates that could not be confirmed exactly
   /// No value exists (every candidate was refuted exactly); false when some could not be
   /// decided.
   bool none_proved = false;
