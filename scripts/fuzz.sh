@@ -6,8 +6,9 @@
 # that build is not there yet.
 #   bash scripts/fuzz.sh [SECONDS] [TARGET...]      TARGET: model program analyze
 #   bash scripts/fuzz.sh ci                         CI's bounded run: a fixed number of
-#     executions per target (about a minute each on 2 cores), -seed=1, so that it repeats
+#     executions per target (about a minute each on one core), -seed=1, so that it repeats
 #     exactly on a clean checkout
+# The targets run side by side, one per core.
 # New inputs stay in build-sanitize/corpus/TARGET; a crash is written to
 # build-sanitize/crashes/ and ends the script with status 1 (turn it into a test in
 # tests/robustness/).
@@ -31,9 +32,10 @@ fi
 cmake --build $build -j"$(nproc)" --target "${targets[@]/#/harmonid_fuzz_}"
 
 mkdir -p $build/crashes
-status=0
-for t in "${targets[@]}"; do
-  corpus="$build/corpus/$t"
+# One target's run; its log is $build/TARGET.log, its exit status $build/TARGET.status.
+fuzz_one() {
+  local t=$1
+  local corpus="$build/corpus/$t"
   # The bounded run starts from the shipped seeds alone, every time.
   [[ $seconds == ci ]] && corpus="$build/corpus-ci/$t" && rm -rf "$corpus"
   mkdir -p "$corpus"
@@ -42,22 +44,38 @@ for t in "${targets[@]}"; do
     model) cp -n models/*.yaml "$corpus"/ ;;
     program) cp -n models/programs/*.csv "$corpus"/ ;;
   esac
-  dict=()
+  local dict=()
   [[ -f "fuzz/$t.dict" ]] && dict=(-dict="fuzz/$t.dict")
+  local bound
   if [[ $seconds == ci ]]; then
     bound=(-runs="${ci_runs[$t]}")
-    echo "== $t: ${ci_runs[$t]} executions"
   else
     bound=(-max_total_time="$seconds")
-    echo "== $t: ${seconds} s"
   fi
-  set +e
+  local rc=0
   ASAN_OPTIONS="$ASAN_OPTIONS:abort_on_error=0" \
     "$build/fuzz/harmonid_fuzz_$t" "$corpus" "${dict[@]}" "${bound[@]}" -seed=1 \
     -timeout=20 -rss_limit_mb=2560 -max_len=8192 -print_final_stats=1 \
-    -artifact_prefix="$build/crashes/$t-" >"$build/$t.log" 2>&1
-  rc=$?
-  set -e
+    -artifact_prefix="$build/crashes/$t-" >"$build/$t.log" 2>&1 || rc=$?
+  echo "$rc" >"$build/$t.status"
+}
+
+# The targets run side by side, as many at once as there are cores: each is one process with
+# its own corpus, seed and bound, so a run repeats exactly whatever runs beside it.
+jobs=$(nproc 2>/dev/null || echo 2)
+pids=()
+for ((i = 0; i < ${#targets[@]}; ++i)); do
+  t=${targets[i]}
+  if [[ $seconds == ci ]]; then echo "== $t: ${ci_runs[$t]} executions"; else echo "== $t: ${seconds} s"; fi
+  if ((i >= jobs)); then wait "${pids[i - jobs]}" || true; fi
+  fuzz_one "$t" &
+  pids+=($!)
+done
+wait || true
+status=0
+for t in "${targets[@]}"; do
+  rc=$(cat "$build/$t.status" 2>/dev/null || echo 1)
+  echo "== $t:"
   grep -E "^#[0-9]+ +(INITED|DONE)|^stat::(number_of_executed_units|peak_rss_mb)|ERROR|runtime error|SUMMARY" \
     "$build/$t.log" || true
   if ((rc)); then

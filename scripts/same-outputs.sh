@@ -1,14 +1,17 @@
 #!/usr/bin/env bash
 # Runs scripts/outputs.sh once for each EXECUTABLE given (the same one several times, or
-# builds by different compilers) and fails, printing the differences, unless every run wrote
-# exactly the same files, byte for byte.
+# builds by different compilers), at most as many at once as there are cores, and fails,
+# printing the differences, unless every run wrote exactly the same files, byte for byte.
 #
 #   bash scripts/same-outputs.sh build/cli/harmonid build/cli/harmonid build/cli/harmonid
-#   bash scripts/same-outputs.sh build/cli/harmonid build-sanitize/cli/harmonid
-set -euo pipefail
-#   bash scripts/same-outputs.sh --skip 'design*' --skip 'report*' build/cli/harmonid build-sanitize/cli/harmonid
+#   bash scripts/same-outputs.sh --skip 'design*' --skip 'report*' \
+#        build/cli/harmonid build-sanitize/cli/harmonid build-sanitize/cli/harmonid
 #
-# --skip GLOB leaves out of the comparison the files whose names match GLOB (diff -x).
+# --skip GLOB leaves out the files whose names match GLOB (diff -x) where two different
+# executables are compared; a run of an executable given before is compared with that
+# executable's first run in full. The second example checks that the sanitizer build repeats
+# itself exactly and writes what the gcc build writes, design and report files aside.
+set -euo pipefail
 skip=()
 while [[ ${1:-} == --skip ]]; do
   [[ $# -ge 2 ]] || { echo "same-outputs.sh: --skip needs a file name pattern" >&2; exit 2; }
@@ -20,21 +23,38 @@ here=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d "${TMPDIR:-/tmp}/harmonid-outputs.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 exes=("$@")
-i=0
-for exe in "${exes[@]}"; do
-  bash "$here/outputs.sh" "$exe" "$work/$i"
-  i=$((i + 1))
+n=${#exes[@]}
+jobs=$(nproc 2>/dev/null || echo 2)
+pids=()
+for ((i = 0; i < n; ++i)); do
+  # At most $jobs runs at once: wait for the oldest one still running.
+  if ((i >= jobs)); then wait "${pids[i - jobs]}" || { echo "same-outputs.sh: run $((i - jobs + 1)) failed" >&2; exit 1; }; fi
+  bash "$here/outputs.sh" "${exes[i]}" "$work/$i" &
+  pids+=($!)
+done
+for ((i = (n > jobs ? n - jobs : 0); i < n; ++i)); do
+  wait "${pids[i]}" || { echo "same-outputs.sh: run $((i + 1)) failed" >&2; exit 1; }
 done
 files=$(find "$work/0" -type f | wc -l)
 status=0
-for ((k = 1; k < i; ++k)); do
-  if ! diff -r "${skip[@]}" "$work/0" "$work/$k" >"$work/diff" 2>&1; then
-    echo "== outputs of run $((k + 1)) (${exes[k]}) differ from run 1 (${exes[0]}):"
+for ((k = 1; k < n; ++k)); do
+  # The first earlier run of the same executable, in full; else run 1, with the skips.
+  ref=0
+  opts=("${skip[@]}")
+  for ((j = 0; j < k; ++j)); do
+    if [[ ${exes[j]} == "${exes[k]}" ]]; then
+      ref=$j
+      opts=()
+      break
+    fi
+  done
+  if ! diff -r "${opts[@]}" "$work/$ref" "$work/$k" >"$work/diff" 2>&1; then
+    echo "== outputs of run $((k + 1)) (${exes[k]}) differ from run $((ref + 1)) (${exes[ref]}):"
     head -n 200 "$work/diff"
     status=1
   fi
 done
 if [[ $status -eq 0 ]]; then
-  echo "== $i runs wrote the same $files files"
+  echo "== $n runs wrote the same $files files"
 fi
 exit $status

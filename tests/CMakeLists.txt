@@ -53,6 +53,8 @@ endif()
 add_test(NAME outputs.reproducible
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/same-outputs.sh $<TARGET_FILE:harmonid>
                  $<TARGET_FILE:harmonid> $<TARGET_FILE:harmonid>)
+# Its runs go two at a time (same-outputs.sh runs as many as there are cores).
+set_tests_properties(outputs.reproducible PROPERTIES PROCESSORS 2)
 # The expectations of tests/models/new_geometries.test.cpp, derived from the physics in
 # sympy without harmonid (tests/models/derivations/run_all.py asserts them).
 if(HARMONID_PYTHON3)

@@ -204,26 +204,50 @@ TEST_CASE("library: a full strapdown block on a two-axis stand", "[models][libra
   }
 }
 
-TEST_CASE("library: every shipped model gives a report", "[models][library][report]") {
+// The model's whole report (analysis, checks, the programs study, the worked calibration) as
+// LaTeX, through the command's own function.
+namespace {
+
+void gives_a_report(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() /
-                   ("harmonid-library-" + std::to_string(::getpid()));
+                   ("harmonid-library-" + name + "-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  for (const std::string name : {"dtg-horizontal-stand-kinematic", "dtg-two-channel",
-                                 "dtg-vertical-stand", "gyro-triad-three-axis",
-                                 "accelerometer-triad-six-position", "strapdown-two-axis",
-                                 "gyro-triad-single-axis-mountings"}) {
-    INFO(name);
-    cli::ReportOptions o;
-    o.model = name;
-    o.output = (dir / (name + ".tex")).string();
-    std::ostringstream out;
-    CHECK(cli::run_report(o, out) == cli::kOk);
-    std::ifstream in(o.output);
-    std::stringstream tex;
-    tex << in.rdbuf();
-    CHECK_THAT(tex.str(), Catch::Contains("\\end{document}"));
-  }
+  cli::ReportOptions o;
+  o.model = name;
+  o.output = (dir / (name + ".tex")).string();
+  std::ostringstream out;
+  CHECK(cli::run_report(o, out) == cli::kOk);
+  std::ifstream in(o.output);
+  std::stringstream tex;
+  tex << in.rdbuf();
+  CHECK_THAT(tex.str(), Catch::Contains("\\end{document}"));
   std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+
+// Every shipped model gives a report: one test case per model, so that CTest runs them side
+// by side (the seed's report has tests of its own).
+TEST_CASE("library: the kinematic seed gives a report", "[models][library][report]") {
+  gives_a_report("dtg-horizontal-stand-kinematic");
+}
+TEST_CASE("library: the two-channel DTG gives a report", "[models][library][report]") {
+  gives_a_report("dtg-two-channel");
+}
+TEST_CASE("library: the vertical stand gives a report", "[models][library][report]") {
+  gives_a_report("dtg-vertical-stand");
+}
+TEST_CASE("library: the three-axis gyro triad gives a report", "[models][library][report]") {
+  gives_a_report("gyro-triad-three-axis");
+}
+TEST_CASE("library: the accelerometer triad gives a report", "[models][library][report]") {
+  gives_a_report("accelerometer-triad-six-position");
+}
+TEST_CASE("library: the strapdown block gives a report", "[models][library][report]") {
+  gives_a_report("strapdown-two-axis");
+}
+TEST_CASE("library: the gyro triad in three mountings gives a report", "[models][library][report]") {
+  gives_a_report("gyro-triad-single-axis-mountings");
 }
 
 TEST_CASE("library: the README's example of a new stand works as described", "[models][library]") {

@@ -200,33 +200,49 @@ TEST_CASE("the line search of several channels agrees with a search on a fine gr
   CHECK(ends > 0);
 }
 
-TEST_CASE("several channels: the block line search certifies at least as well as Brent's",
+// The block line search against Brent's over log-determinants, on one model and criterion:
+// its bounds are at least as high. One test case each, so that CTest runs them side by side.
+namespace {
+
+void block_search_certifies(const char* name, double step, const std::map<std::string, double>& fix,
+                          CriterionKind k) {
+  const symbolic::Model model = symbolic::load_model_file(testing::shipped_model_path(name));
+  const auto s = make(model, k, step, fix);
+  REQUIRE(s->design.candidates.channels > 1);
+  const numeric::ApproximateDesign block = numeric::approximate_optimum(s->design, 1, true);
+  const numeric::ApproximateDesign brent = numeric::approximate_optimum(s->design, 1, false);
+  INFO(name << " " << numeric::criterion_name(k) << ": " << block.efficiency_bound << " against "
+            << brent.efficiency_bound);
+  REQUIRE(block.continuum.obtained);
+  REQUIRE(brent.continuum.obtained);
+  CHECK(block.efficiency_bound >= brent.efficiency_bound);
+  CHECK(block.efficiency_bound_candidates >= brent.efficiency_bound_candidates);
+  CHECK(block.efficiency_bound <= block.efficiency_bound_candidates);
+  // The bound is the utility over the largest sensitivity, recomputed from the design.
+  const Eigen::MatrixXd m = numeric::information(s->design.candidates, block.support, block.weights);
+  CHECK(numeric::efficiency_bound_candidates(block, m) == Approx(block.efficiency_bound_candidates).epsilon(1e-9));
+}
+
+}  // namespace
+
+TEST_CASE("several channels: the block line search certifies at least as well as Brent's (two-channel DTG, D)",
           "[numeric][approximate]") {
-  struct Case {
-    const char* model;
-    double step;
-    std::map<std::string, double> fix;
-  };
-  for (const Case& t : {Case{"dtg-two-channel", 3.0, {{"A", 90}}},
-                        Case{"accelerometer-triad-six-position", 5.0, {}}}) {
-    const symbolic::Model model = symbolic::load_model_file(testing::shipped_model_path(t.model));
-    for (CriterionKind k : {CriterionKind::D, CriterionKind::Ds}) {
-      const auto s = make(model, k, t.step, t.fix);
-      REQUIRE(s->design.candidates.channels > 1);
-      const numeric::ApproximateDesign block = numeric::approximate_optimum(s->design, 1, true);
-      const numeric::ApproximateDesign brent = numeric::approximate_optimum(s->design, 1, false);
-      INFO(t.model << " " << numeric::criterion_name(k) << ": " << block.efficiency_bound << " against "
-                   << brent.efficiency_bound);
-      REQUIRE(block.continuum.obtained);
-      REQUIRE(brent.continuum.obtained);
-      CHECK(block.efficiency_bound >= brent.efficiency_bound);
-      CHECK(block.efficiency_bound_candidates >= brent.efficiency_bound_candidates);
-      CHECK(block.efficiency_bound <= block.efficiency_bound_candidates);
-      // The bound is the utility over the largest sensitivity, recomputed from the design.
-      const Eigen::MatrixXd m = numeric::information(s->design.candidates, block.support, block.weights);
-      CHECK(numeric::efficiency_bound_candidates(block, m) == Approx(block.efficiency_bound_candidates).epsilon(1e-9));
-    }
-  }
+  block_search_certifies("dtg-two-channel", 3.0, {{"A", 90}}, CriterionKind::D);
+}
+
+TEST_CASE("several channels: the block line search certifies at least as well as Brent's (two-channel DTG, Ds)",
+          "[numeric][approximate]") {
+  block_search_certifies("dtg-two-channel", 3.0, {{"A", 90}}, CriterionKind::Ds);
+}
+
+TEST_CASE("several channels: the block line search certifies at least as well as Brent's (accelerometer triad, D)",
+          "[numeric][approximate]") {
+  block_search_certifies("accelerometer-triad-six-position", 5.0, {}, CriterionKind::D);
+}
+
+TEST_CASE("several channels: the block line search certifies at least as well as Brent's (accelerometer triad, Ds)",
+          "[numeric][approximate]") {
+  block_search_certifies("accelerometer-triad-six-position", 5.0, {}, CriterionKind::Ds);
 }
 
 }  // namespace HARMONID_TEST_UNIT
