@@ -1237,6 +1237,57 @@ class Search {
     return true;
   }
 
+  // The rational point of program angle j's circle nearest `degrees` with a small denominator
+  // (within about 0.01 deg), inside the stand's range; empty outside it.
+  std::optional<Value> nearby_value(std::size_t j, double degrees) const {
+    const Angle& a = p_.model->angles[p_.program[j]];
+    const double span = std::min(360.0, a.max_deg - a.min_deg);
+    double d = a.min_deg + std::fmod(std::fmod(degrees - a.min_deg, 360.0) + 360.0, 360.0);
+    if (d > a.min_deg + span + 1e-9) return std::nullopt;
+    const double t = std::tan(d * M_PI / 360.0);
+    if (!(std::fabs(t) < 1e4)) return std::nullopt;
+    Value v;
+    v.u = rationalize(t, 1e-4 * (1 + t * t));
+    v.degrees = degrees_of_tangent(v.u.to_double(), a.min_deg);
+    if (v.degrees > a.max_deg + 1e-9) return std::nullopt;
+    return v;
+  }
+
+  // A local search from a grid of full exact rank towards a better-conditioned one: every
+  // value that is not an exact equally spaced one moves by +-30, 10, 3, 1 and 0.3 deg while
+  // the condition number falls; a move is kept only if the grid keeps its full exact rank.
+  // Random starting values end near a local optimum of the conditioning, which is what a
+  // witness should show (values a program could use), not the first grid that has the rank.
+  void polish(std::pair<Grid, double>& best) {
+    if (!(best.second > 0) || !std::isfinite(best.second)) return;
+    int evaluations = 0;
+    for (double step : {30.0, 10.0, 3.0, 1.0, 0.3}) {
+      for (bool improved = true; improved && evaluations < 3000;) {
+        improved = false;
+        for (std::size_t j = 0; j < best.first.size(); ++j)
+          for (std::size_t i = 0; i < best.first[j].size(); ++i) {
+            if (best.first[j][i].kind == Value::Kind::root) continue;
+            for (double dir : {1.0, -1.0}) {
+              const auto v = nearby_value(j, best.first[j][i].degrees + dir * step);
+              if (!v) continue;
+              bool fresh = true;
+              for (const Value& w : best.first[j]) fresh = fresh && std::fabs(w.degrees - v->degrees) > 1e-6;
+              if (!fresh) continue;
+              Grid g = best.first;
+              g[j][i] = *v;
+              ++evaluations;
+              const double cond = condition(g);
+              if (!(cond > 0 && cond < best.second * (1 - 1e-6))) continue;
+              if (!full_rank(g)) continue;
+              best = {g, cond};
+              improved = true;
+              break;
+            }
+          }
+      }
+    }
+  }
+
   // The witness of a sufficient size: the best-conditioned equally spaced grid of full
   // exact rank, else the best-conditioned of a few random rational grids with as many angles
   // as keep the rank moved to equally spaced values.
@@ -1294,6 +1345,7 @@ class Search {
         }
     }
     if (!found) return false;
+    if (!mg.equally_spaced) polish(*found);
     mg.witness.clear();
     for (const auto& vs : found->first) {
       std::vector<double> d;

@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <map>
 #include <random>
 
 #include "fixtures/models.h"
@@ -210,6 +211,34 @@ TEST_CASE("well-spread witnesses: equally spaced values where they have full ran
   CHECK(mg.equally_spaced);
   CHECK(mg.witness == std::vector<std::vector<double>>{{0, 120, 240}});
   CHECK(mg.condition == Approx(1.0));
+}
+
+TEST_CASE("a witness that no equally spaced grid gives is polished towards good conditioning",
+          "[symbolic][grid_conditions][seed]") {
+  // The seed's 3 x 3 grid has no equally spaced witness (no three equally spaced values of
+  // alpha2 work). The best of the random grids had condition numbers of 4 to 10 (6.4 with
+  // seed 1); the local search from it ends at a local optimum: at A = 90 deg near the
+  // D-optimal grid's 1.45, with A symbolic below 5, alpha1 keeping its equally spaced values.
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    for (bool fixed : {false, true}) {
+      INFO("seed " << seed << (fixed ? " at A = 90" : " A symbolic"));
+      AnalysisOptions o;
+      o.seed = seed;
+      if (fixed) o.fix["A"] = 90;
+      const Analysis a = analyze(testing::seed_model(), o);
+      REQUIRE(minimal_sizes(a.grid) == Sizes{{3, 3}});
+      const MinimalGrid& mg = a.grid.minimal[0];
+      CHECK_FALSE(mg.equally_spaced);
+      CHECK(mg.condition > 1);
+      CHECK(mg.condition < (fixed ? 2.5 : 5.0));
+      // Still a witness: full rank in floating point at the values it prints.
+      // With A symbolic, at a generic azimuth (the analysis holds for almost every A).
+      std::map<std::string, double> at;
+      if (!fixed) at["A"] = 37;
+      const numeric::Evaluator ev(a.problem, testing::seed_model().constant_values(), at);
+      CHECK(grid_rank(ev, mg.witness) == a.identifiability.rank);
+    }
+  }
 }
 
 TEST_CASE("the same seed gives the same minimal grids and witnesses", "[symbolic][grid_conditions]") {
