@@ -199,6 +199,30 @@ class SourcePrinter {
           return (simple ? print(m) : "\\left(" + print(m) + "\\right)") + "^{\\mathsf T}";
         }
         if (f == "eye" && n.args.size() == 1) return "\\mathbf{I}_{" + print(*n.args[0]) + "}";
+        // rot(n, t) = R_n(t); dot(a, b) = a^T b; cross(a, b) = a x b; col(M, k) = M_{.k};
+        // row(M, i) = M_{i.}; entry(v, i) = (v)_i, entry(M, i, j) = (M)_{ij}.
+        if (f == "rot" && n.args.size() == 2) {
+          const Node& axis = *n.args[0];
+          std::string sub;
+          if (axis.kind == Node::List && axis.text != "rows") {  // a literal axis, inline
+            sub = "(";
+            for (std::size_t i = 0; i < axis.args.size(); ++i) sub += (i ? ",\\, " : "") + print(*axis.args[i]);
+            sub += ")";
+          } else {
+            sub = print(axis);
+          }
+          return "\\mathbf{R}_{" + sub + "}\\left(" + print(*n.args[1]) + "\\right)";
+        }
+        if (f == "dot" && n.args.size() == 2)
+          return scripted(*n.args[0], "", "\\mathsf T") + "\\," + operand(*n.args[1]);
+        if (f == "cross" && n.args.size() == 2) return operand(*n.args[0]) + " \\times " + operand(*n.args[1]);
+        if (f == "col" && n.args.size() == 2) return scripted(*n.args[0], "\\cdot " + print(*n.args[1]), "");
+        if (f == "row" && n.args.size() == 2) return scripted(*n.args[0], print(*n.args[1]) + "\\cdot", "");
+        if (f == "entry" && (n.args.size() == 2 || n.args.size() == 3)) {
+          std::string sub = print(*n.args[1]);
+          if (n.args.size() == 3) sub += "," + print(*n.args[2]);
+          return "\\left(" + print(*n.args[0]) + "\\right)_{" + sub + "}";
+        }
         if (f == "skew" && n.args.size() == 1) return "\\left[" + print(*n.args[0]) + "\\right]_{\\times}";
         std::string head = (f == "sin" || f == "cos" || f == "tan" || f == "exp")
                                ? "\\" + f
@@ -222,6 +246,27 @@ class SourcePrinter {
 
  private:
   const SourceNames& names_;
+  // An operand of a product-like operator (x, ^T): a name, a call or a group as it is,
+  // anything else in parentheses.
+  std::string operand(const Node& n) const {
+    const bool simple = n.kind == Node::Name || n.kind == Node::Group || n.kind == Node::List ||
+                        n.kind == Node::Number || n.kind == Node::Call;
+    return simple ? print(n) : "\\left(" + print(n) + "\\right)";
+  }
+  // `n` with a subscript and/or a superscript: a bare name that has no script of its own
+  // takes them directly (P_{.2}), anything else in parentheses ((P_0)_{.2}, (P Q)^T).
+  std::string scripted(const Node& n, const std::string& sub, const std::string& sup) const {
+    std::string base = print(n);
+    // A script of its own is in the way of a new subscript (a double subscript), and a
+    // superscript of its own of either.
+    const bool has_sub = base.find('_') != std::string::npos, has_sup = base.find('^') != std::string::npos;
+    bool bare = false;
+    if (n.kind == Node::Name) bare = !has_sup && (sub.empty() || !has_sub);
+    if (n.kind == Node::Group) bare = true;
+    if (n.kind == Node::Call && n.text == "col") bare = sub.empty();  // P_{.2}^T
+    if (!bare) base = "\\left(" + base + "\\right)";
+    return base + (sub.empty() ? "" : "_{" + sub + "}") + (sup.empty() ? "" : "^{" + sup + "}");
+  }
   // A fraction's parts need no parentheses of their own.
   std::string strip(const Node& n) const {
     return n.kind == Node::Group ? print(*n.args[0]) : print(n);
@@ -249,6 +294,27 @@ std::string source_name(const std::string& name, const SourceNames& names) {
   if (names.vectors.count(name))
     return "\\boldsymbol{" + (g.empty() ? escape_text(name) : g) + "}";
   if (names.matrices.count(name)) {
+    // Omega_L -> \boldsymbol{\Omega}_{L}, g_B -> \mathbf{g}_{B}, P0 -> \mathbf{P}_{0}: the
+    // head bold (a greek head as the letter), the part after the underscore or the
+    // trailing digits as a subscript.
+    auto bold = [](const std::string& h) {
+      return greek().count(h) ? "\\boldsymbol{\\" + h + "}" : "\\mathbf{" + escape_text(h) + "}";
+    };
+    auto subscript = [](const std::string& t) {
+      const bool digits = std::all_of(t.begin(), t.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+      return "_{" + (t.size() == 1 || digits ? escape_text(t) : "\\mathrm{" + escape_text(t) + "}") + "}";
+    };
+    auto alnum = [](const std::string& t) {
+      return !t.empty() && std::all_of(t.begin(), t.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)); });
+    };
+    if (const auto u = name.find('_'); u != std::string::npos) {
+      if (u > 0 && alnum(name.substr(0, u)) && alnum(name.substr(u + 1))) return bold(name.substr(0, u)) + subscript(name.substr(u + 1));
+      return "\\mathbf{" + escape_text(name) + "}";
+    }
+    if (greek().count(name)) return bold(name);
+    std::size_t d = name.size();
+    while (d > 1 && std::isdigit(static_cast<unsigned char>(name[d - 1]))) --d;
+    if (d < name.size()) return bold(name.substr(0, d)) + subscript(name.substr(d));
     // Hw -> \mathbf{H}_{w}: a capital head and a lower-case tail read as a subscript.
     std::size_t k = 1;
     while (k < name.size() && std::isupper(static_cast<unsigned char>(name[k]))) ++k;
@@ -256,6 +322,10 @@ std::string source_name(const std::string& name, const SourceNames& names) {
       return "\\mathbf{" + escape_text(name.substr(0, k)) + "}_{" + escape_text(name.substr(k)) + "}";
     return "\\mathbf{" + escape_text(name) + "}";
   }
+  // gX -> g_{X}: a scalar named by a lower-case letter and capitals, a component.
+  if (names.scalars.count(name) && name.size() >= 2 && name.size() <= 3 && std::islower(static_cast<unsigned char>(name[0])) &&
+      std::all_of(name.begin() + 1, name.end(), [](char c) { return std::isupper(static_cast<unsigned char>(c)); }))
+    return std::string(1, name[0]) + "_{" + name.substr(1) + "}";
   // UB -> U_{B}: a capital and the rest.
   if (name.size() == 2 && std::isupper(static_cast<unsigned char>(name[0])) &&
       std::isupper(static_cast<unsigned char>(name[1])))
