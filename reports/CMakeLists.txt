@@ -13,6 +13,7 @@ set(HARMONID_REPORTS_SOURCES
   latex_programs.cpp
   latex_worked.cpp
   latex_source.cpp
+  latex_stand.cpp
   output.cpp
   pdf.cpp
   report.cpp
@@ -34,6 +35,7 @@ set(HARMONID_REPORTS_HEADERS
   latex_programs.h
   latex_worked.h
   latex_source.h
+  latex_stand.h
   output.h
   pdf.h
   report.h

@@ -59,6 +59,49 @@ const Table& table() {
       {"model.equation", {"The measurement equation of channel {}, as written in the model:",
                           "Уравнение измерений канала {} в записи модели:"}},
       {"model.where", {"where", "где"}},
+      {"model.notation", {"Here {}.", "Здесь {}."}},
+      {"notation.rot", {"$\\mathbf{R}_{\\mathbf{n}}(t)$ is the right-handed rotation by the angle $t$ about the axis $\\mathbf{n}$",
+                        "$\\mathbf{R}_{\\mathbf{n}}(t)$ --- матрица правого поворота на угол $t$ вокруг оси $\\mathbf{n}$"}},
+      {"notation.col", {"$\\mathbf{M}_{\\cdot k}$ the $k$-th column of a matrix $\\mathbf{M}$",
+                        "$\\mathbf{M}_{\\cdot k}$ --- $k$-й столбец матрицы $\\mathbf{M}$"}},
+      {"notation.row", {"$\\mathbf{M}_{i\\cdot}$ its $i$-th row", "$\\mathbf{M}_{i\\cdot}$ --- её $i$-я строка"}},
+      {"notation.entry", {"$(\\mathbf{v})_{i}$ the $i$-th entry of a vector $\\mathbf{v}$",
+                          "$(\\mathbf{v})_{i}$ --- $i$-я компонента вектора $\\mathbf{v}$"}},
+      {"stand.intro",
+       {"Figure~\\ref{{fig:stand}} shows the kinematic chain of the stand as the model's matrix {} gives it: from "
+        "the base through each rotation of the stand to the instrument and the input axes of its channels.",
+        "На рис.~\\ref{{fig:stand}} приведена кинематическая схема стенда, построенная по матрице {} модели: от "
+        "основания через повороты стенда к прибору и осям чувствительности его каналов."}},
+      {"stand.caption",
+       {"Kinematic chain of the stand, derived from the matrix {0}: the rotations of the stand from the outer to "
+        "the inner (circles with their angles, each axis as it lies at zero angles; a double circle is a mounting "
+        "of the instrument), the small rotations of the errors (dashed), the instrument's axes $X$, $Y$, $Z$ (the "
+        "columns of {0} at zero angles) and the channels' input axes.",
+        "Кинематическая схема стенда, построенная по матрице {0}: повороты стенда от внешнего к внутреннему "
+        "(окружности с углами поворота; каждая ось указана в положении при нулевых углах; двойная окружность --- "
+        "положение установки прибора), малые повороты погрешностей (штриховые), оси прибора $X$, $Y$, $Z$ "
+        "(столбцы матрицы {0} при нулевых углах) и оси чувствительности каналов."}},
+      {"stand.none",
+       {"The model is written directly in its regressors, without the kinematics of the stand (no definition is "
+        "a product of rotations by the stand's angles), so the report has no figure of the stand.",
+        "Модель записана непосредственно через регрессоры, без кинематики стенда (ни одно из определений не "
+        "является произведением поворотов на углы стенда), поэтому кинематическая схема стенда не приводится."}},
+      {"stand.base", {"\\textbf{base}: the local frame", "\\textbf{основание}: местная система координат"}},
+      {"stand.turn", {"rotation by {} about {}", "поворот на угол {} вокруг оси {}"}},
+      {"stand.about", {"{} (at zero angles along {})", "{} (при нулевых углах направленной по {})"}},
+      {"stand.fixed", {"(a fixed angle)", "(фиксированный угол)"}},
+      {"stand.mounting", {"mounting of the instrument", "положение установки прибора"}},
+      {"stand.small", {"small rotations (errors)", "малые повороты (погрешности)"}},
+      {"stand.small.one", {"{} about {}", "{} вокруг {}"}},
+      {"stand.fixedfactor", {"constant factor", "постоянный сомножитель"}},
+      {"stand.instrument", {"instrument", "прибор"}},
+      {"stand.axes", {"axes at zero angles", "оси при нулевых углах"}},
+      {"stand.inputs", {"input axes (the measured vector in brackets)", "оси чувствительности (в скобках --- измеряемый вектор)"}},
+      {"stand.axis.only", {"stand axis", "ось стенда"}},
+      {"stand.axis.outer", {"outer axis", "внешняя ось"}},
+      {"stand.axis.middle", {"middle axis", "средняя ось"}},
+      {"stand.axis.inner", {"inner axis", "внутренняя ось"}},
+      {"stand.axis.k", {"axis {}", "ось {}"}},
       {"model.vectors", {"The parameter vectors:", "Векторы параметров:"}},
       {"glossary.intro", {"The parameters, one by one:", "Параметры модели:"}},
       {"glossary.symbol", {"Symbol", "Обозначение"}},

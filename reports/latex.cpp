@@ -14,6 +14,7 @@
 #include "reports/latex_math.h"
 #include "reports/latex_references.h"
 #include "reports/latex_source.h"
+#include "reports/latex_stand.h"
 #include "symbolic/printing.h"
 
 namespace harmonid::reports {
@@ -33,6 +34,7 @@ std::string preamble(Lang lang) {
 \usepackage[a4paper,margin=24mm]{geometry}
 \usepackage{pgfplots}
 \usepgfplotslibrary{groupplots}
+\usetikzlibrary{arrows.meta}
 \pgfplotsset{compat=1.18}
 \allowdisplaybreaks
 \setlength{\parindent}{0pt}
@@ -400,7 +402,9 @@ class Writer {
         }
         s += "\\begin{fit}\\fitmath{" + lhs + " = " + rhs + "}\\end{fit}\n";
       }
+      s += notation_text();
     }
+    s += stand_figure_latex(m_, src_, L_);
     s += linearization_text();
     s += tr(L_, "model.vectors") + "\n";
     for (const auto& g : m_.groups) {
@@ -430,6 +434,32 @@ class Writer {
       s += "\\bottomrule\\end{tabular}\\end{center}\n";
     }
     return s;
+  }
+
+  // What the vector algebra's notation means, for the functions the model's text uses.
+  std::string notation_text() const {
+    std::vector<std::string> texts;
+    for (const auto& d : m_.definitions) {
+      texts.push_back(d.text);
+      texts.insert(texts.end(), d.entry_texts.begin(), d.entry_texts.end());
+    }
+    for (const auto& ch : m_.channels) texts.push_back(ch.text);
+    std::string parts;
+    for (const char* f : {"rot", "col", "row", "entry"}) {
+      bool used = false;
+      for (const auto& t : texts) used = used || uses_function(t, f);
+      if (used) parts += (parts.empty() ? "" : ", ") + tr(L_, std::string("notation.") + f);
+    }
+    return parts.empty() ? "" : say(L_, "model.notation", parts) + "\n";
+  }
+  static bool uses_function(const std::string& text, const std::string& f) {
+    for (std::size_t at = text.find(f); at != std::string::npos; at = text.find(f, at + 1)) {
+      const bool start = at == 0 || !(std::isalnum(static_cast<unsigned char>(text[at - 1])) || text[at - 1] == '_');
+      std::size_t k = at + f.size();
+      while (k < text.size() && text[k] == ' ') ++k;
+      if (start && k < text.size() && text[k] == '(') return true;
+    }
+    return false;
   }
 
   // A constant's value as the file writes it, typeset, and where it is computed from other
