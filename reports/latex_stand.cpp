@@ -535,7 +535,7 @@ std::string stand_figure_latex(const symbolic::Model& m, const SourceNames& name
   std::string inst = "\\textbf{" + tr(lang, "stand.instrument") + "}: " + tr(lang, "stand.axes") + " ";
   static const char* const axis_names[] = {"X", "Y", "Z"};
   for (std::size_t a = 0; a < chain->axes.size(); ++a)
-    inst += (a ? ", " : "") + std::string("$") + axis_names[a] + " = " + chain->axes[a] + "$";
+    inst += (a ? ", " : "") + std::string("\\mbox{$") + axis_names[a] + " = " + chain->axes[a] + "$}";
   if (!chain->inputs.empty()) {
     // Channels along the same axis together: X: W_X (Omega_L), F_X (f_L).
     std::vector<std::string> order;
@@ -547,7 +547,7 @@ std::string stand_figure_latex(const symbolic::Model& m, const SourceNames& name
     }
     std::string list;
     for (const auto& a : order) list += (list.empty() ? "" : "; ") + ("$" + a + "$: " + along[a]);
-    inst += "; " + tr(lang, "stand.inputs") + ": " + list;
+    inst += ";\\\\ " + tr(lang, "stand.inputs") + ": " + list;
   }
   rows.push_back({"standinst", "$X\\,Y\\,Z$", inst});
 
