@@ -64,6 +64,20 @@ std::vector<std::string> stand_factors(const std::string& text) {
 
 bool stand_identifier(const std::string& s) { return symbolic::is_identifier(s); }
 
+// (text) -> text, when the parentheses enclose the whole of it.
+std::string stand_unwrap(std::string text) {
+  for (;;) {
+    if (text.size() < 2 || text.front() != '(' || text.back() != ')') return text;
+    int depth = 0;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+      if (text[i] == '(' || text[i] == '[') ++depth;
+      if (text[i] == ')' || text[i] == ']') --depth;
+      if (depth == 0 && i + 1 != text.size()) return text;  // (a) * (b)
+    }
+    text = stand_trim(text.substr(1, text.size() - 2));
+  }
+}
+
 // f(a, b, ...) as its name and arguments, when the whole text is one call.
 bool stand_call(const std::string& text, std::string& f, std::vector<std::string>& args) {
   const auto open = text.find('(');
@@ -205,7 +219,15 @@ class StandBuilder {
     if (depth > 20) return false;
     const std::vector<std::string> factors = stand_factors(text);
     if (factors.empty()) return false;
-    for (const auto& f : factors) {
+    for (const auto& written : factors) {
+      const std::string f = stand_unwrap(written);
+      if (f != written) {  // a product in parentheses: its factors
+        std::vector<std::string> inner;
+        if (expand(f, inner, depth + 1)) {
+          out.insert(out.end(), inner.begin(), inner.end());
+          continue;
+        }
+      }
       auto it = definition_.find(f);
       if (it != definition_.end() && !m_.definitions[it->second].text.empty()) {
         std::vector<std::string> inner;

@@ -147,6 +147,36 @@ TEST_CASE("stand figure: the roles and directions of the axes", "[reports][stand
   CHECK_THAT(seed, Catch::Contains("\\varepsilon_{r3}$ about $\\mathbf{v}$"));
 }
 
+TEST_CASE("stand figure: factors in parentheses and through definitions", "[reports][stand]") {
+  // The outer rotation a definition of its own, the rest in parentheses: the same chain.
+  const symbolic::Model m = symbolic::load_model_text(R"(name: nested
+angles:
+  a: {latex: 'a', description: outer}
+  b: {latex: 'b', description: inner}
+parameters:
+  x: [x0, x1]
+linearize: true
+definitions:
+  e: [1, 0, 0]
+  R: rot(e, a)
+  P: R * (rot([0, 1, 0], x1) * rot([0, 0, 1], b))
+measurements:
+  y: x0 + dot(col(P, 1), [0, 0, 1])
+)",
+                                                      "nested.yaml");
+  const auto chain = reports::stand_chain(m, names_of(m), reports::Lang::En);
+  REQUIRE(chain);
+  REQUIRE(chain->links.size() == 3);
+  CHECK(chain->links[0].angle_names == std::vector<std::string>{"a"});
+  CHECK(chain->links[1].kind == reports::StandLink::Kind::Small);
+  CHECK(chain->links[2].angle_names == std::vector<std::string>{"b"});
+  CHECK(chain->links[2].direction == column({"0", "0", "1"}));
+  REQUIRE(chain->inputs.size() == 1);
+  CHECK(chain->inputs[0].axis == "X");
+  CHECK(chain->inputs[0].sensed == column({"0", "0", "1"}));  // no base vector named for it
+  CHECK(turn_symbols(reports::stand_figure_latex(m, names_of(m), reports::Lang::En)) == std::vector<std::string>{"a", "b"});
+}
+
 TEST_CASE("stand figure: a model without kinematics says why it has none", "[reports][stand]") {
   for (const char* model : {"dtg-horizontal-stand"}) {
     INFO(model);
