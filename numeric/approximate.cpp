@@ -152,67 +152,99 @@ double brent_maximize(F f, double a, double b, double tol) {
 // M(alpha) = M + U (alpha J) U^T, U = [Z_k^T Z_l^T] (r x 2c), J = diag(I_c, -I_c), so by the
 // determinant lemma det M(alpha) / det M = det(I + alpha J G), G = U^T M^-1 U. G is positive
 // semidefinite, G = R^T R (pivoted LDLT), and J G = (J R^T) R has the eigenvalues of the
-// symmetric R J R^T: det M(alpha) / det M = prod_i (1 + alpha mu_i).
+// symmetric S = R J R^T: det M(alpha) / det M = det(I + alpha S) = det(I + alpha T), T the
+// tridiagonal matrix similar to S (Householder), a determinant that the three-term
+// recurrence of its leading minors gives with its derivatives in O(c) at any alpha:
+// no eigenvalues are needed.
 struct PencilWork {
   Eigen::MatrixXd p, g, r, t, perm;
   Eigen::LDLT<Eigen::MatrixXd> ldlt;
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es;
+  Eigen::Tridiagonalization<Eigen::MatrixXd> tri;
 };
 
-void pencil_eigenvalues(const Eigen::MatrixXd& ainv, const Eigen::MatrixXd& u, Eigen::Index c,
-                        PencilWork& w, Eigen::VectorXd& mu) {
+// The determinant ratio's T: its diagonal and its squared subdiagonal, one vector of
+// 2n - 1 entries.
+void pencil_tridiagonal(const Eigen::MatrixXd& ainv, const Eigen::MatrixXd& u, Eigen::Index c,
+                        PencilWork& w, Eigen::VectorXd& out) {
   const Eigen::Index n = u.cols();
-  w.p.noalias() = ainv * u;
-  w.g.noalias() = u.transpose() * w.p;
+  // The products are small (r x r by r x 2c): coefficient by coefficient, without the
+  // packing of the blocked product.
+  w.p.noalias() = ainv.lazyProduct(u);
+  w.g.noalias() = u.transpose().lazyProduct(w.p);
   w.t = (w.g + w.g.transpose()) / 2;
   w.ldlt.compute(w.t);
   // G = P^T L D L^T P, so R = D^(1/2) L^T P (rounding-level negative pivots as 0).
   w.perm.setIdentity(n, n);
   w.perm = w.ldlt.transpositionsP() * w.perm;
   w.t = w.ldlt.matrixU();
-  w.r.noalias() = w.t * w.perm;
+  w.r.noalias() = w.t.lazyProduct(w.perm);
   w.r = w.ldlt.vectorD().cwiseMax(0.0).cwiseSqrt().asDiagonal() * w.r;
   w.t = w.r;
   w.t.rightCols(n - c) *= -1;
-  w.g.noalias() = w.t * w.r.transpose();
-  w.es.compute(w.g, Eigen::EigenvaluesOnly);
-  mu = w.es.eigenvalues();
+  w.g.noalias() = w.t.lazyProduct(w.r.transpose());
+  out.resize(2 * n - 1);
+  if (n == 1) {
+    out(0) = w.g(0, 0);
+    return;
+  }
+  w.tri.compute(w.g);
+  out.head(n) = w.tri.diagonal();
+  out.tail(n - 1) = w.tri.subDiagonal().array().square();
+}
+
+// det(I + t T) and its first two derivatives in t, by the recurrence of the leading minors
+//     p_k = (1 + t a_k) p_(k-1) - t^2 b_k^2 p_(k-2)
+// (`tri` as pencil_tridiagonal gives it: a, then b^2).
+void pencil_determinant(const Eigen::VectorXd& tri, double t, double& p, double& d1, double& d2) {
+  const Eigen::Index n = (tri.size() + 1) / 2;
+  double p2 = 0, q2 = 0, s2 = 0;  // p_(k-2) and its derivatives
+  double p1 = 1, q1 = 0, s1 = 0;  // p_(k-1)
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const double a = tri(k), f = 1 + t * a;
+    double pk = f * p1, qk = a * p1 + f * q1, sk = 2 * a * q1 + f * s1;
+    if (k > 0) {
+      const double b2 = tri(n + k - 1);
+      pk -= t * t * b2 * p2;
+      qk -= b2 * (2 * t * p2 + t * t * q2);
+      sk -= b2 * (2 * p2 + 4 * t * q2 + t * t * s2);
+    }
+    p2 = p1, q2 = q1, s2 = s1;
+    p1 = pk, q1 = qk, s1 = sk;
+  }
+  p = p1, d1 = q1, d2 = s1;
 }
 
 // The step alpha in [lo, hi] (lo <= 0 <= hi) maximizing
-//     f(alpha) = sum_i log(1 + alpha mu_i) - sum_j log(1 + alpha nu_j),
-// the log-determinant ratio of M(alpha) (D; Ds: less that of the nuisance block, nu). f is
-// concave on the segment (log det of M, and of its Schur complement on the interest, along
-// a line), so its maximum is an end point or the root of the decreasing f'; safeguarded
-// Newton on f' (bisection whenever a Newton step leaves the bracket). 0 where no step gains.
-double maximize_pencil(const Eigen::VectorXd& mu_in, const Eigen::VectorXd& nu_in, double lo, double hi) {
-  double d0 = mu_in.sum() - nu_in.sum();
+//     f(alpha) = log p(alpha) - log q(alpha),
+// the log-determinant ratio of M(alpha) (D; Ds: less that of the nuisance block, q; q = 1
+// for an empty one), p and q from their tridiagonal matrices (pencil_determinant). f is concave on the segment (log det of M, and of its Schur complement
+// on the interest, along a line; M(alpha) is a design there, so p and q stay nonnegative),
+// so its maximum is an end point or the root of the decreasing f'; safeguarded Newton on f'
+// (bisection whenever a Newton step leaves the bracket). 0 where no step gains.
+double maximize_pencil(const Eigen::VectorXd& pe, const Eigen::VectorXd& qe, double lo, double hi) {
+  // f'(0) = tr T_p - tr T_q.
+  const Eigen::Index np = (pe.size() + 1) / 2, nq = (qe.size() + 1) / 2;
+  const double d0 = pe.head(np).sum() - qe.head(nq).sum();
   if (!(d0 != 0) || !std::isfinite(d0)) return 0;
-  // Search towards the ascent: alpha = sign t, t in (0, end]; f(sign t) with sign mu.
+  // Search towards the ascent: alpha = sign t, t in (0, end].
   const double sign = d0 > 0 ? 1.0 : -1.0;
   const double end = d0 > 0 ? hi : -lo;
   if (!(end > 0)) return 0;
-  const Eigen::VectorXd mu = sign * mu_in, nu = sign * nu_in;
   // f, f' and f'' at t; false outside the domain (M(alpha) numerically singular).
   const auto eval = [&](double t, double& f, double& d1, double& d2) {
-    double lm = 0;
-    f = d1 = d2 = 0;
-    for (Eigen::Index i = 0; i < mu.size(); ++i) {
-      const double q = 1 + t * mu(i);
+    const double a = sign * t;
+    double p = 0, p1 = 0, p2 = 0;
+    pencil_determinant(pe, a, p, p1, p2);
+    if (!(p > 1e-12)) return false;
+    double q = 1, q1 = 0, q2 = 0;
+    if (qe.size() > 0) {
+      pencil_determinant(qe, a, q, q1, q2);
       if (!(q > 0)) return false;
-      lm += std::log(q);
-      d1 += mu(i) / q;
-      d2 -= mu(i) * mu(i) / (q * q);
     }
-    if (!(lm > std::log(1e-12))) return false;
-    f = lm;
-    for (Eigen::Index j = 0; j < nu.size(); ++j) {
-      const double q = 1 + t * nu(j);
-      if (!(q > 0)) return false;
-      f -= std::log(q);
-      d1 -= nu(j) / q;
-      d2 += nu(j) * nu(j) / (q * q);
-    }
+    const double lp = sign * p1 / p, lq = sign * q1 / q;
+    f = std::log(p) - std::log(q);
+    d1 = lp - lq;
+    d2 = (p2 / p - lp * lp) - (q2 / q - lq * lq);
     return std::isfinite(f) && std::isfinite(d1);
   };
   double f = 0, d1 = 0, d2 = 0;
@@ -362,7 +394,8 @@ class Solver {
   int rounds_ = 0;
   long exchanges_ = 0, since_refresh_ = 0;
   Eigen::VectorXd zk_, zl_, pk_, pl_, nk_, nl_, qk_, ql_, pki_, pli_, wp_;
-  // Several channels: U = [Z_k^T Z_l^T], its nuisance rows, the eigenvalues of the update.
+  // Several channels: U = [Z_k^T Z_l^T], its nuisance rows, the tridiagonal matrices of the
+  // update's determinant ratios (pencil_tridiagonal).
   Eigen::MatrixXd u_, un_;
   Eigen::VectorXd mu_, nu_;
   PencilWork pencil_;
@@ -496,12 +529,12 @@ class Solver {
       const Eigen::Index ch = static_cast<Eigen::Index>(c_.channels);
       u_.leftCols(ch) = rows(k).transpose();
       u_.rightCols(ch) = rows(l).transpose();
-      pencil_eigenvalues(minv_, u_, ch, pencil_, mu_);
+      pencil_tridiagonal(minv_, u_, ch, pencil_, mu_);
       if (nuisance_.empty()) {
         nu_.resize(0);
       } else {
         for (Eigen::Index i = 0; i < un_.rows(); ++i) un_.row(i) = u_.row(nuisance_[static_cast<std::size_t>(i)]);
-        pencil_eigenvalues(mnn_inv_, un_, ch, pencil_, nu_);
+        pencil_tridiagonal(mnn_inv_, un_, ch, pencil_, nu_);
       }
       return maximize_pencil(mu_, nu_, lo, hi);
     }
@@ -630,8 +663,9 @@ class Solver {
       m_.noalias() += a * zk.transpose() * zk;
       m_.noalias() -= a * zl.transpose() * zl;
     } else {
-      m_.noalias() += a * rows(k).transpose() * rows(k);
-      m_.noalias() -= a * rows(l).transpose() * rows(l);
+      // Coefficient by coefficient: r x c by c x r is too small for the blocked product.
+      m_.noalias() += (a * rows(k).transpose()).lazyProduct(rows(k));
+      m_.noalias() -= (a * rows(l).transpose()).lazyProduct(rows(l));
     }
     // A point leaving the support may leave M singular where the optimum lies on the
     // boundary (nuisance undetermined): the solver stays inside, the step is not taken.
@@ -693,7 +727,8 @@ class Solver {
     Eigen::VectorXd d(static_cast<Eigen::Index>(work_.size()));
     for (std::size_t i = 0; i < work_.size(); ++i) {
       const auto h = rows(work_[i]);
-      d(static_cast<Eigen::Index>(i)) = (h * g).cwiseProduct(h).sum();
+      d(static_cast<Eigen::Index>(i)) =
+          c_.channels == 1 ? (h * g).cwiseProduct(h).sum() : h.lazyProduct(g).cwiseProduct(h).sum();
     }
     return d;
   }
@@ -968,7 +1003,7 @@ double exchange_step(const Criterion& crit, const Eigen::MatrixXd& m, const Eige
   u.rightCols(ch) = zl.transpose();
   PencilWork work;
   Eigen::VectorXd mu, nu;
-  pencil_eigenvalues(m.llt().solve(Eigen::MatrixXd::Identity(r, r)), u, ch, work, mu);
+  pencil_tridiagonal(m.llt().solve(Eigen::MatrixXd::Identity(r, r)), u, ch, work, mu);
   const std::vector<Eigen::Index> nuisance =
       crit.kind == CriterionKind::Ds ? crit.nuisance() : std::vector<Eigen::Index>();
   if (!nuisance.empty()) {
@@ -979,7 +1014,7 @@ double exchange_step(const Criterion& crit, const Eigen::MatrixXd& m, const Eige
       for (Eigen::Index j = 0; j < k; ++j)
         mnn(i, j) = m(nuisance[static_cast<std::size_t>(i)], nuisance[static_cast<std::size_t>(j)]);
     }
-    pencil_eigenvalues(mnn.llt().solve(Eigen::MatrixXd::Identity(k, k)), un, ch, work, nu);
+    pencil_tridiagonal(mnn.llt().solve(Eigen::MatrixXd::Identity(k, k)), un, ch, work, nu);
   }
   return maximize_pencil(mu, nu, lo, hi);
 }

@@ -83,7 +83,7 @@ struct ApproximateOptions {
   /// and loses about R.
   double nuisance_ridge = 0;
   /// Several channels per position, D and Ds: the exchanges' exact line search by the
-  /// eigenvalues of the rank-2c update (exchange_step). false: Brent's method over
+  /// determinant ratio of the rank-2c update, a polynomial of degree 2c (exchange_step). false: Brent's method over
   /// log-determinants with multiplicative steps between the exchanges, the path of the
   /// other criteria (slower; kept to compare against).
   bool block_line_search = true;
@@ -125,8 +125,9 @@ struct ApproximateDesign {
 
 /// The line search of one exchange of a D or Ds design with several channels per position,
 /// as the solver does it: the alpha in [lo, hi] (lo <= 0 <= hi) that maximizes
-/// log u(M + alpha (Z_k^T Z_k - Z_l^T Z_l)), from the eigenvalues of the rank-2c update
-/// (the determinant lemma; for Ds also that of the nuisance block); 0 where no step gains.
+/// log u(M + alpha (Z_k^T Z_k - Z_l^T Z_l)), from the determinant ratio of the rank-2c
+/// update, a polynomial of degree 2c in alpha (the determinant lemma; for Ds also that of
+/// the nuisance block); 0 where no step gains.
 /// `m` positive definite, `zk` and `zl` channels x r. Throws std::invalid_argument for
 /// other criteria.
 double exchange_step(const Criterion& crit, const Eigen::MatrixXd& m, const Eigen::MatrixXd& zk,

@@ -216,66 +216,155 @@ class FreeSearch {
   double do_ = 0, eo_ = 0;
   // Several channels (D, Ds): the exchange of o for i is the rank-2c update
   // M + Z_i^T Z_i - Z_o^T Z_o, whose determinant ratio (the lemma) is
-  //     det [I + G_ii, G_io; -G_oi, I - G_oo] = det(A_i) det(I - G_oo + G_io^T A_i^-1 G_io)
-  // with G_ab = Z_a M^-1 Z_b^T and A_i = I + G_ii positive definite (Schur complement); the
-  // same on the nuisance block (its columns of Z, M_nn^-1). Per candidate i and M, computed
-  // when first needed: K_i = L_i^-1 for A_i = L_i L_i^T, and det A_i.
-  //   bpo_ = M^-1 Z_o^T, bdo_ = I - Z_o M^-1 Z_o^T; bno_, bqo_, bdno_ the nuisance twins.
+  //     det [I + Y_i Y_i^T, Y_i Y_o^T; -Y_o Y_i^T, I - Y_o Y_o^T]
+  //         = det A_i det(I - Y_o Y_o^T + (K_i Y_i Y_o^T)^T (K_i Y_i Y_o^T)),
+  // Y_a = Z_a L^-T with M = L L^T (so that Y_a Y_b^T = Z_a M^-1 Z_b^T), A_i = I + Y_i Y_i^T
+  // positive definite (Schur complement), A_i = L_i L_i^T, K_i = L_i^-1; the same on the
+  // nuisance block (its columns of Z, M_nn = L_n L_n^T). Y_i, K_i and det A_i of candidate i
+  // and M are computed when first needed (one triangular product, a c x c Cholesky) and
+  // kept until M changes.
+  //   blt_, blnt_  L^-T and L_n^-T (upper triangular);   byo_, byno_  Y_o and its twin;
+  //   bdo_, bdno_  I - Y_o Y_o^T and its twin;   bw_  the work of a trial.
   struct BlockCache {
     std::vector<long> stamp;
-    RowMatrix k;  // rows i*c .. i*c+c-1: K_i
+    RowMatrix y;  // rows i*c .. i*c+c-1: Y_i
+    RowMatrix k;  // rows i*c .. i*c+c-1: K_i (lower triangular)
     std::vector<double> det;
   };
-  Eigen::MatrixXd bpo_, bdo_, bno_, bqo_, bdno_, bni_, bpi_, bg_, by_, bs_;
+  RowMatrix blt_, blnt_, byo_, byno_, bzn_, bdo_, bdno_;
+  std::vector<double> bw_;
   BlockCache bc_, bcn_;
   long version_ = 0;
-  Eigen::LLT<Eigen::MatrixXd> bllt_;
-  Eigen::PartialPivLU<Eigen::MatrixXd> blu_;
 
   auto rows(std::size_t x) const {
     return c_.z.middleRows(static_cast<Eigen::Index>(x * c_.channels), static_cast<Eigen::Index>(c_.channels));
   }
 
-  // K_i and det A_i of candidate i for A = M^-1 (or M_nn^-1); false when A_i is not
-  // numerically positive definite (cannot happen for a positive definite M).
+  // y = z lt for an upper triangular lt (r x r, row-major): row a of y accumulates
+  // z(a, k) lt(k, k..r-1) (axpy steps, which the compiler vectorizes).
+  template <class Z, class Y>
+  static void times_upper(const Z& z, const RowMatrix& lt, Y& y) {
+    const Eigen::Index ch = z.rows(), r = lt.cols();
+    for (Eigen::Index a = 0; a < ch; ++a) {
+      double* ya = &y(a, 0);
+      for (Eigen::Index j = 0; j < r; ++j) ya[j] = 0;
+      for (Eigen::Index k = 0; k < r; ++k) {
+        const double zk = z(a, k);
+        if (zk == 0) continue;
+        const double* row = lt.data() + k * r;
+        for (Eigen::Index j = k; j < r; ++j) ya[j] += zk * row[j];
+      }
+    }
+  }
+
+  // Y_i, K_i and det A_i of candidate i (z its rows) for the factor lt, from the cache;
+  // false when A_i is not numerically positive definite (cannot happen for a positive
+  // definite M).
   template <class Zi>
-  bool cached(BlockCache& bc, const Eigen::MatrixXd& a, const Zi& zi, std::size_t i) {
-    const Eigen::Index ch = zi.rows(), at = static_cast<Eigen::Index>(i) * ch;
+  bool cached(BlockCache& bc, const RowMatrix& lt, const Zi& zi, std::size_t i) {
+    const Eigen::Index ch = zi.rows(), at = static_cast<Eigen::Index>(i) * ch, r = lt.cols();
     if (bc.stamp.empty()) {
       bc.stamp.assign(c_.size(), -1);
       bc.det.assign(c_.size(), 0);
+      bc.y.resize(static_cast<Eigen::Index>(c_.size()) * ch, r);
       bc.k.resize(static_cast<Eigen::Index>(c_.size()) * ch, ch);
     }
-    if (bc.stamp[i] != version_) {
-      bpi_.noalias() = a * zi.transpose();
-      bg_.noalias() = zi * bpi_;
-      bg_.diagonal().array() += 1;
-      bllt_.compute(bg_);
-      if (bllt_.info() != Eigen::Success) return false;
-      double det = 1;
-      for (Eigen::Index j = 0; j < ch; ++j) det *= bllt_.matrixLLT()(j, j) * bllt_.matrixLLT()(j, j);
-      bc.k.middleRows(at, ch) = bllt_.matrixL().solve(Eigen::MatrixXd::Identity(ch, ch));
-      bc.det[i] = det;
-      bc.stamp[i] = version_;
+    if (bc.stamp[i] == version_) return bc.det[i] > 0;
+    auto y = bc.y.middleRows(at, ch);
+    times_upper(zi, lt, y);
+    // A_i = I + Y_i Y_i^T, its Cholesky factor (lower, in place) and K_i = L_i^-1.
+    bw_.assign(static_cast<std::size_t>(2 * ch * ch), 0.0);
+    double* l = bw_.data();
+    double* kk = l + ch * ch;
+    const double* yd = bc.y.data() + at * r;
+    for (Eigen::Index a = 0; a < ch; ++a)
+      for (Eigen::Index b = 0; b <= a; ++b) {
+        using Row = Eigen::Map<const Eigen::VectorXd>;
+        l[a * ch + b] = (a == b ? 1.0 : 0.0) + Row(yd + a * r, r).dot(Row(yd + b * r, r));
+      }
+    double det = 1;
+    bc.stamp[i] = version_;
+    bc.det[i] = 0;
+    for (Eigen::Index j = 0; j < ch; ++j) {
+      double d = l[j * ch + j];
+      for (Eigen::Index q = 0; q < j; ++q) d -= l[j * ch + q] * l[j * ch + q];
+      if (!(d > 0)) return false;
+      const double ljj = std::sqrt(d);
+      l[j * ch + j] = ljj;
+      det *= d;
+      for (Eigen::Index a = j + 1; a < ch; ++a) {
+        double t = l[a * ch + j];
+        for (Eigen::Index q = 0; q < j; ++q) t -= l[a * ch + q] * l[j * ch + q];
+        l[a * ch + j] = t / ljj;
+      }
     }
+    // K = L^-1 by forward substitution, column by column.
+    for (Eigen::Index col = 0; col < ch; ++col)
+      for (Eigen::Index a = col; a < ch; ++a) {
+        double t = a == col ? 1.0 : 0.0;
+        for (Eigen::Index q = col; q < a; ++q) t -= l[a * ch + q] * kk[q * ch + col];
+        kk[a * ch + col] = t / l[a * ch + a];
+      }
+    for (Eigen::Index a = 0; a < ch; ++a)
+      for (Eigen::Index b = 0; b < ch; ++b) bc.k(at + a, b) = kk[a * ch + b];
+    bc.det[i] = det;
     return true;
   }
 
-  // The determinant ratio of exchanging the prepared point for candidate i: zi its rows,
-  // po = A Z_o^T and dout = I - Z_o A Z_o^T.
-  template <class Zi>
-  double block_ratio(BlockCache& bc, const Eigen::MatrixXd& a, const Zi& zi, std::size_t i,
-                     const Eigen::MatrixXd& po, const Eigen::MatrixXd& dout) {
-    if (!cached(bc, a, zi, i)) return 0;
-    const Eigen::Index ch = zi.rows();
-    bg_.noalias() = zi * po;
-    by_.noalias() = bc.k.middleRows(static_cast<Eigen::Index>(i) * ch, ch).template triangularView<Eigen::Lower>() * bg_;
-    bs_ = dout;
-    bs_.noalias() += by_.transpose() * by_;
-    blu_.compute(bs_);
-    return bc.det[i] * blu_.determinant();
+  // The determinant of the n x n row-major a (overwritten), by Gaussian elimination with
+  // partial pivoting.
+  static double small_det(double* a, Eigen::Index n) {
+    double det = 1;
+    for (Eigen::Index k = 0; k < n; ++k) {
+      Eigen::Index piv = k;
+      for (Eigen::Index i = k + 1; i < n; ++i)
+        if (std::fabs(a[i * n + k]) > std::fabs(a[piv * n + k])) piv = i;
+      if (a[piv * n + k] == 0) return 0;
+      if (piv != k) {
+        for (Eigen::Index j = k; j < n; ++j) std::swap(a[k * n + j], a[piv * n + j]);
+        det = -det;
+      }
+      const double d = a[k * n + k];
+      det *= d;
+      for (Eigen::Index i = k + 1; i < n; ++i) {
+        const double f = a[i * n + k] / d;
+        if (f == 0) continue;
+        for (Eigen::Index j = k + 1; j < n; ++j) a[i * n + j] -= f * a[k * n + j];
+      }
+    }
+    return det;
   }
 
+  // The determinant ratio of exchanging the prepared point (yo = Y_o, dout = I - Y_o Y_o^T)
+  // for candidate i: zi its rows.
+  template <class Zi>
+  double block_ratio(BlockCache& bc, const RowMatrix& lt, const Zi& zi, std::size_t i,
+                     const RowMatrix& yo, const RowMatrix& dout) {
+    if (!cached(bc, lt, zi, i)) return 0;
+    const Eigen::Index ch = zi.rows(), r = lt.cols(), at = static_cast<Eigen::Index>(i) * ch;
+    const double* yi = bc.y.data() + at * r;
+    const double* ki = bc.k.data() + at * ch;
+    bw_.resize(static_cast<std::size_t>(3 * ch * ch));
+    double* g = bw_.data();         // Y_i Y_o^T
+    double* y = g + ch * ch;        // K_i Y_i Y_o^T
+    double* sc = y + ch * ch;       // the Schur complement
+    using Row = Eigen::Map<const Eigen::VectorXd>;
+    for (Eigen::Index a = 0; a < ch; ++a)
+      for (Eigen::Index b = 0; b < ch; ++b) g[a * ch + b] = Row(yi + a * r, r).dot(Row(yo.data() + b * r, r));
+    for (Eigen::Index a = 0; a < ch; ++a)
+      for (Eigen::Index b = 0; b < ch; ++b) {
+        double t = 0;
+        for (Eigen::Index q = 0; q <= a; ++q) t += ki[a * ch + q] * g[q * ch + b];
+        y[a * ch + b] = t;
+      }
+    for (Eigen::Index a = 0; a < ch; ++a)
+      for (Eigen::Index b = 0; b < ch; ++b) {
+        double t = dout(a, b);
+        for (Eigen::Index q = 0; q < ch; ++q) t += y[q * ch + a] * y[q * ch + b];
+        sc[a * ch + b] = t;
+      }
+    return bc.det[i] * small_det(sc, ch);
+  }
   // The power sum (sum_k mu_k^q)^(1/q) of the eigenvalues of the scaled covariance a (E)
   // or of its diagonal (minimax), q a power of two, by repeated squaring; `unit` keeps the
   // powers near 1.
@@ -318,6 +407,20 @@ class FreeSearch {
     lu_ = log_utility(crit_, mr);
     ++version_;  // M changed: the block cache is stale
     if (!(fast_ || block_) || lu_ == -kInf) return;
+    if (block_) {
+      // The factors L^-T of M and of M_nn (the trials' Y = Z L^-T).
+      const Eigen::LLT<Eigen::MatrixXd> llt(mr);
+      blt_ = llt.matrixU().solve(Eigen::MatrixXd::Identity(r_, r_));
+      if (!nuisance_.empty()) {
+        const Eigen::Index k = static_cast<Eigen::Index>(nuisance_.size());
+        Eigen::MatrixXd mnn(k, k);
+        for (Eigen::Index i = 0; i < k; ++i)
+          for (Eigen::Index j = 0; j < k; ++j) mnn(i, j) = mr(nuisance_[i], nuisance_[j]);
+        const Eigen::LLT<Eigen::MatrixXd> lltn(mnn);
+        blnt_ = lltn.matrixU().solve(Eigen::MatrixXd::Identity(k, k));
+      }
+      return;
+    }
     minv_ = mr.llt().solve(Eigen::MatrixXd::Identity(r_, r_));
     if (!nuisance_.empty()) {
       const Eigen::Index k = static_cast<Eigen::Index>(nuisance_.size());
@@ -348,14 +451,18 @@ class FreeSearch {
     out_ = out;
     if (block_ && lu_ != -kInf) {
       const auto zo = rows(out);
-      bpo_.noalias() = minv_ * zo.transpose();
-      bdo_.noalias() = -(zo * bpo_);
+      const Eigen::Index ch = zo.rows();
+      byo_.resize(ch, r_);
+      times_upper(zo, blt_, byo_);
+      bdo_ = -(byo_ * byo_.transpose());
       bdo_.diagonal().array() += 1;
       if (!nuisance_.empty()) {
-        bno_.resize(zo.rows(), static_cast<Eigen::Index>(nuisance_.size()));
-        for (std::size_t j = 0; j < nuisance_.size(); ++j) bno_.col(static_cast<Eigen::Index>(j)) = zo.col(nuisance_[j]);
-        bqo_.noalias() = mnn_inv_ * bno_.transpose();
-        bdno_.noalias() = -(bno_ * bqo_);
+        const Eigen::Index k = static_cast<Eigen::Index>(nuisance_.size());
+        bzn_.resize(ch, k);
+        for (Eigen::Index j = 0; j < k; ++j) bzn_.col(j) = zo.col(nuisance_[static_cast<std::size_t>(j)]);
+        byno_.resize(ch, k);
+        times_upper(bzn_, blnt_, byno_);
+        bdno_ = -(byno_ * byno_.transpose());
         bdno_.diagonal().array() += 1;
       }
       return;
@@ -376,12 +483,13 @@ class FreeSearch {
   double trial(std::size_t in, double bar = 0) {
     if (block_ && lu_ != -kInf) {
       const auto zi = rows(in);
-      const double ratio = block_ratio(bc_, minv_, zi, in, bpo_, bdo_);
+      const double ratio = block_ratio(bc_, blt_, zi, in, byo_, bdo_);
       if (!(ratio > 1e-12)) return 0;
       if (nuisance_.empty()) return ratio;
-      bni_.resize(zi.rows(), static_cast<Eigen::Index>(nuisance_.size()));
-      for (std::size_t j = 0; j < nuisance_.size(); ++j) bni_.col(static_cast<Eigen::Index>(j)) = zi.col(nuisance_[j]);
-      const double rn = block_ratio(bcn_, mnn_inv_, bni_, in, bqo_, bdno_);
+      const Eigen::Index k = static_cast<Eigen::Index>(nuisance_.size());
+      bzn_.resize(zi.rows(), k);
+      for (Eigen::Index j = 0; j < k; ++j) bzn_.col(j) = zi.col(nuisance_[static_cast<std::size_t>(j)]);
+      const double rn = block_ratio(bcn_, blnt_, bzn_, in, byno_, bdno_);
       return rn > 0 ? ratio / rn : 0.0;
     }
     if (!fast_ || lu_ == -kInf) {

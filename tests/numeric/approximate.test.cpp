@@ -155,9 +155,12 @@ TEST_CASE("the line search of several channels agrees with a search on a fine gr
           "[numeric][approximate]") {
   std::mt19937 gen(5);
   std::normal_distribution<double> g(0.0, 1.0);
-  const Eigen::Index r = 7, ch = 3;
   int interior = 0, ends = 0;
-  for (int trial = 0; trial < 24; ++trial) {
+  for (int trial = 0; trial < 48; ++trial) {
+    // 3 channels of 7 coordinates, 2 of 14 (as the shipped two-channel models) and 3 of 14
+    // (the mountings); the last of each twelve with the weight of l a thousandth of the
+    // others', where the determinant ratio is a polynomial of wide coefficients.
+    const Eigen::Index r = trial < 24 ? 7 : 14, ch = trial < 24 || trial >= 36 ? 3 : 2;
     // A design of twelve random positions and two more, k and l, with weights w_k, w_l.
     std::vector<Eigen::MatrixXd> h;
     for (int i = 0; i < 14; ++i) {
@@ -166,7 +169,8 @@ TEST_CASE("the line search of several channels agrees with a search on a fine gr
         for (Eigen::Index b = 0; b < r; ++b) z(a, b) = g(gen);
       h.push_back(z);
     }
-    const double wk = trial % 3 == 0 ? 0.0 : 0.05 + 0.01 * trial, wl = 0.02 + 0.015 * (trial % 5);
+    const double wk = trial % 3 == 0 ? 0.0 : 0.05 + 0.005 * (trial % 24),
+                 wl = trial % 12 == 11 ? 2e-5 : 0.02 + 0.015 * (trial % 5);
     Eigen::MatrixXd m = Eigen::MatrixXd::Zero(r, r);
     for (int i = 0; i < 12; ++i) m += (1 - wk - wl) / 12 * h[i].transpose() * h[i];
     m += wk * h[12].transpose() * h[12] + wl * h[13].transpose() * h[13];
@@ -226,6 +230,54 @@ TEST_CASE("several channels: the block line search certifies at least as well as
       const Eigen::MatrixXd m = numeric::information(s->design.candidates, block.support, block.weights);
       CHECK(numeric::efficiency_bound_candidates(block, m) == Approx(block.efficiency_bound_candidates).epsilon(1e-9));
     }
+  }
+}
+
+TEST_CASE("several channels: the free search leaves no move of one angle of one position that gains",
+          "[numeric][approximate][design]") {
+  // The exact search scores its trials by determinant ratios of the rank-2c update; here
+  // every trial of its coordinate passes is recomputed by a Cholesky factorization of the
+  // information after the move.
+  struct Case {
+    const char* model;
+    CriterionKind kind;
+    double step;
+    std::map<std::string, double> fix;
+  };
+  for (const Case& t : {Case{"dtg-two-channel", CriterionKind::D, 15.0, {{"A", 90}}},
+                        Case{"dtg-two-channel", CriterionKind::Ds, 15.0, {{"A", 90}}},
+                        Case{"gyro-triad-single-axis-mountings", CriterionKind::Ds, 15.0, {}}}) {
+    const symbolic::Model model = symbolic::load_model_file(testing::shipped_model_path(t.model));
+    const auto s = make(model, t.kind, t.step, t.fix);
+    const auto& c = s->design.candidates;
+    REQUIRE(c.channels > 1);
+    const numeric::ApproximateDesign a = numeric::approximate_optimum(s->design, 1);
+    numeric::ExchangeOptions o;
+    o.starts = 2;
+    const numeric::ExactDesign e = numeric::free_design(s->design, 12, a, o);
+    const auto& crit = s->design.criterion;
+    const Eigen::MatrixXd m = s->design.rows(e.positions_deg).transpose() * s->design.rows(e.positions_deg);
+    const double lu = numeric::log_utility(crit, m);
+    INFO(t.model << " " << numeric::criterion_name(t.kind) << ": log u " << lu);
+    REQUIRE(std::isfinite(lu));
+    int moves = 0;
+    for (const auto& pos : e.positions_deg) {
+      const Eigen::MatrixXd zo = s->design.rows({pos});
+      for (std::size_t j = 0; j < c.values_deg.size(); ++j)
+        for (double v : c.values_deg[j]) {
+          if (v == pos[j]) continue;
+          auto moved = pos;
+          moved[j] = v;
+          const Eigen::MatrixXd zi = s->design.rows({moved});
+          const double after = numeric::log_utility(crit, m - zo.transpose() * zo + zi.transpose() * zi);
+          CHECK(after <= lu + 1e-9 * std::max(1.0, std::fabs(lu)));
+          ++moves;
+        }
+    }
+    CHECK(moves > 100);
+    // The certificate of the approximate optimum bounds the program.
+    CHECK(e.efficiency_bound > 0.9);
+    CHECK(e.efficiency_bound <= 1);
   }
 }
 
