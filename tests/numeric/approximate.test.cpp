@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "fixtures/design.h"
 #include "fixtures/models.h"
 #include "numeric/design.h"
 #include "symbolic/analysis.h"
@@ -33,28 +34,14 @@ const symbolic::Model& trig_model() {
   return m;
 }
 
-struct Setup {
-  symbolic::Analysis analysis;
-  numeric::DesignSetup design;
-};
-
-std::unique_ptr<Setup> make(const symbolic::Model& m, CriterionKind k, double step,
-                            const std::map<std::string, double>& fix = {}) {
-  auto s = std::make_unique<Setup>();
-  symbolic::AnalysisOptions o;
-  o.fix = fix;
-  o.conditions = false;
-  s->analysis = symbolic::analyze(m, o);
-  s->design = numeric::design_setup(s->analysis, m.constant_values(), k, step);
-  return s;
-}
+using testing::design_fixture;
 
 }  // namespace
 
 TEST_CASE("approximate optimum of the trigonometric model: M = diag(1, 1/2, 1/2), bound 1",
           "[numeric][approximate]") {
   for (CriterionKind k : {CriterionKind::D, CriterionKind::A, CriterionKind::E, CriterionKind::Minimax}) {
-    const auto s = make(trig_model(), k, 1.0);
+    const auto s = design_fixture(trig_model(), k, 1.0);
     const numeric::ApproximateDesign a = numeric::approximate_optimum(s->design, 3);
     INFO(numeric::criterion_name(k));
     CHECK(a.efficiency_bound > 1 - 1e-5);
@@ -69,7 +56,7 @@ TEST_CASE("approximate optimum of the trigonometric model: M = diag(1, 1/2, 1/2)
 
 TEST_CASE("the equivalence theorem at the D optimum: max d = r, attained on the support",
           "[numeric][approximate][seed]") {
-  const auto s = make(testing::seed_model(), CriterionKind::D, 2.0, {{"A", 90}});
+  const auto s = design_fixture(testing::seed_model(), CriterionKind::D, 2.0, {{"A", 90}});
   const auto& c = s->design.candidates;
   const numeric::ApproximateDesign a = numeric::approximate_optimum(s->design, 1);
   const double r = static_cast<double>(c.dimension());
@@ -86,7 +73,7 @@ TEST_CASE("the equivalence theorem at the D optimum: max d = r, attained on the 
 
 TEST_CASE("a certificate never exceeds the true efficiency", "[numeric][approximate][property]") {
   for (CriterionKind k : {CriterionKind::D, CriterionKind::Ds, CriterionKind::A}) {
-    const auto s = make(testing::seed_model(), k, 5.0, {{"A", 90}});
+    const auto s = design_fixture(testing::seed_model(), k, 5.0, {{"A", 90}});
     const auto& c = s->design.candidates;
     const numeric::ApproximateDesign opt = numeric::approximate_optimum(s->design, 1);
     std::mt19937 gen(11);
@@ -116,7 +103,7 @@ TEST_CASE("a certificate never exceeds the true efficiency", "[numeric][approxim
 
 TEST_CASE("approximate Ds optimum of the seed: certified, and the same for the same seed",
           "[numeric][approximate][seed]") {
-  const auto s = make(testing::seed_model(), CriterionKind::Ds, 1.0, {{"A", 90}});
+  const auto s = design_fixture(testing::seed_model(), CriterionKind::Ds, 1.0, {{"A", 90}});
   const numeric::ApproximateDesign a = numeric::approximate_optimum(s->design, 7);
   const numeric::ApproximateDesign b = numeric::approximate_optimum(s->design, 7);
   // The candidates hold alpha2 = 90 + phi, 270 + phi, where the nuisance regressors
@@ -211,7 +198,7 @@ namespace {
 void block_search_certifies(const char* name, double step, const std::map<std::string, double>& fix,
                           CriterionKind k) {
   const symbolic::Model model = symbolic::load_model_file(testing::shipped_model_path(name));
-  const auto s = make(model, k, step, fix);
+  const auto s = design_fixture(model, k, step, fix);
   REQUIRE(s->design.candidates.channels > 1);
   const numeric::ApproximateDesign block = numeric::approximate_optimum(s->design, 1, true);
   const numeric::ApproximateDesign brent = numeric::approximate_optimum(s->design, 1, false);
@@ -264,7 +251,7 @@ TEST_CASE("several channels: the free search leaves no move of one angle of one 
                         Case{"dtg-two-channel", CriterionKind::Ds, 15.0, {{"A", 90}}},
                         Case{"gyro-triad-single-axis-mountings", CriterionKind::Ds, 15.0, {}}}) {
     const symbolic::Model model = symbolic::load_model_file(testing::shipped_model_path(t.model));
-    const auto s = make(model, t.kind, t.step, t.fix);
+    const auto s = design_fixture(model, t.kind, t.step, t.fix);
     const auto& c = s->design.candidates;
     REQUIRE(c.channels > 1);
     const numeric::ApproximateDesign a = numeric::approximate_optimum(s->design, 1);

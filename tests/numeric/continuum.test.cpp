@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "fixtures/design.h"
 #include "fixtures/models.h"
 #include "symbolic/model_file.h"
 
@@ -27,23 +28,7 @@ measurements:
   y: p0 + p1*cos(t) + p2*sin(3*t) + p3*cos(2*s) + p4*sin(t)*sin(s) + p5*cos(3*t)*cos(s)
 )";
 
-struct Setup {
-  symbolic::Model model;
-  symbolic::Analysis analysis;
-  numeric::DesignSetup design;
-};
-
-std::unique_ptr<Setup> make(const symbolic::Model& m, CriterionKind k, double step,
-                            const std::map<std::string, double>& fix = {}) {
-  auto s = std::make_unique<Setup>();
-  s->model = m;
-  symbolic::AnalysisOptions o;
-  o.fix = fix;
-  o.conditions = false;
-  s->analysis = symbolic::analyze(s->model, o);
-  s->design = numeric::design_setup(s->analysis, s->model.constant_values(), k, step);
-  return s;
-}
+using testing::design_fixture;
 
 symbolic::Model shipped(const std::string& name) {
   return symbolic::load_model_file(testing::shipped_model_path(name));
@@ -89,7 +74,7 @@ double fine_maximum(const numeric::DesignSetup& s, const Eigen::MatrixXd& g, int
 }  // namespace
 
 TEST_CASE("the field's rows and derivatives agree with the evaluator", "[numeric][design][continuum]") {
-  const auto s = make(shipped("gyro-triad-single-axis-mountings"), CriterionKind::D, 10.0);
+  const auto s = design_fixture(shipped("gyro-triad-single-axis-mountings"), CriterionKind::D, 10.0);
   const numeric::RowField f(s->design);
   std::mt19937 gen(5);
   std::uniform_real_distribution<double> u(0, 360);
@@ -135,7 +120,7 @@ TEST_CASE("the continuum bound on the sensitivity holds on a much finer grid", "
   };
   for (const auto& c : cases) {
     INFO(c.name);
-    const auto s = make(c.model, c.kind, c.step, c.fix);
+    const auto s = design_fixture(c.model, c.kind, c.step, c.fix);
     const numeric::ApproximateDesign a = numeric::approximate_optimum(s->design, 1);
     REQUIRE(a.continuum.obtained);
     const double fine = fine_maximum(s->design, a.bound, c.fine);
@@ -155,8 +140,8 @@ TEST_CASE("the continuum certificate holds against a design off the coarse candi
   // On a 30 deg step the candidates miss most of the stand: the candidate-relative bound of
   // the coarse program may exceed its efficiency against a better program, the continuum
   // bound may not.
-  const auto coarse = make(testing::seed_model(), CriterionKind::D, 30.0, {{"A", 90}});
-  const auto fine = make(testing::seed_model(), CriterionKind::D, 1.0, {{"A", 90}});
+  const auto coarse = design_fixture(testing::seed_model(), CriterionKind::D, 30.0, {{"A", 90}});
+  const auto fine = design_fixture(testing::seed_model(), CriterionKind::D, 1.0, {{"A", 90}});
   const auto ac = numeric::approximate_optimum(coarse->design, 1);
   const auto af = numeric::approximate_optimum(fine->design, 1);
   const auto ec = numeric::free_design(coarse->design, 18, ac, {1, 4});
@@ -197,7 +182,7 @@ TEST_CASE("refined programs are never worse than the candidate programs, and rou
   int improved = 0;
   for (const auto& c : cases) {
     INFO(c.name);
-    const auto s = make(c.model, c.kind, c.step, c.fix);
+    const auto s = design_fixture(c.model, c.kind, c.step, c.fix);
     const auto a = numeric::approximate_optimum(s->design, 1);
     const auto e = numeric::free_design(s->design, c.n, a, {1, 3});
     numeric::Refinement info;
@@ -231,7 +216,7 @@ TEST_CASE("refined programs are never worse than the candidate programs, and rou
   }
   CHECK(improved >= 6);
   // Resolution 0: the candidate program itself.
-  const auto s = make(testing::seed_model(), CriterionKind::D, 10.0, {{"A", 90}});
+  const auto s = design_fixture(testing::seed_model(), CriterionKind::D, 10.0, {{"A", 90}});
   const auto a = numeric::approximate_optimum(s->design, 1);
   const auto e = numeric::free_design(s->design, 18, a, {1, 3});
   numeric::Refinement info;

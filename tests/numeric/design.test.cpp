@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "fixtures/design.h"
 #include "fixtures/models.h"
 #include "symbolic/errors.h"
 #include "symbolic/model_file.h"
@@ -27,26 +28,10 @@ noise:
   y: 0.5
 )";
 
-struct Setup {
-  symbolic::Model model;
-  symbolic::Analysis analysis;
-  numeric::DesignSetup design;
-};
+using testing::design_fixture;
 
-std::unique_ptr<Setup> make(const symbolic::Model& m, CriterionKind k, double step,
-                            const std::map<std::string, double>& fix = {}) {
-  auto s = std::make_unique<Setup>();
-  s->model = m;
-  symbolic::AnalysisOptions o;
-  o.fix = fix;
-  o.conditions = false;
-  s->analysis = symbolic::analyze(s->model, o);
-  s->design = numeric::design_setup(s->analysis, s->model.constant_values(), k, step);
-  return s;
-}
-
-std::unique_ptr<Setup> seed(CriterionKind k, double step = 1.0) {
-  return make(testing::seed_model(), k, step, {{"A", 90}});
+std::unique_ptr<testing::DesignFixture> seed(CriterionKind k, double step = 1.0) {
+  return design_fixture(testing::seed_model(), k, step, {{"A", 90}});
 }
 
 double log_det(const Eigen::MatrixXd& m) {
@@ -96,7 +81,7 @@ TEST_CASE("the seed at A = 90: eight coordinates, the symbolic row space confirm
 }
 
 TEST_CASE("generic azimuth: only combinations of w0 and wY are identifiable", "[numeric][design][seed]") {
-  const auto s = make(testing::seed_model(), CriterionKind::Ds, 5.0, {{"A", 30}});
+  const auto s = design_fixture(testing::seed_model(), CriterionKind::Ds, 5.0, {{"A", 30}});
   const auto& m = s->model;
   CHECK(s->design.coordinates.size() == 8);
   std::vector<std::string> hidden;
@@ -118,7 +103,7 @@ TEST_CASE("for y = p0 + p1 cos t + p2 sin t equally spaced designs are D-optimal
           "[numeric][design]") {
   const symbolic::Model m = symbolic::load_model_text(kTrig, "trig.yaml");
   for (CriterionKind k : {CriterionKind::D, CriterionKind::A, CriterionKind::E, CriterionKind::Minimax}) {
-    const auto s = make(m, k, 1.0);
+    const auto s = design_fixture(m, k, 1.0);
     const auto approx = numeric::approximate_optimum(s->design, 1);
     INFO(numeric::criterion_name(k));
     for (std::size_t n : {3, 4, 5, 7}) {
@@ -137,7 +122,7 @@ TEST_CASE("for y = p0 + p1 cos t + p2 sin t equally spaced designs are D-optimal
     CHECK(skew.efficiency_bound < 0.9);
     CHECK(skew.efficiency_bound > 0);
   }
-  const auto s = make(m, CriterionKind::D, 1.0);
+  const auto s = design_fixture(m, CriterionKind::D, 1.0);
   const auto approx = numeric::approximate_optimum(s->design, 1);
   const auto best = numeric::free_design(s->design, 6, approx);
   CHECK(best.efficiency_bound > 1 - 1e-5);
@@ -244,7 +229,7 @@ TEST_CASE("bad design requests", "[numeric][design][seed]") {
 
 TEST_CASE("design programs merge repeated positions", "[numeric][design]") {
   const symbolic::Model m = symbolic::load_model_text(kTrig, "trig.yaml");
-  const auto s = make(m, CriterionKind::D, 1.0);
+  const auto s = design_fixture(m, CriterionKind::D, 1.0);
   const auto approx = numeric::approximate_optimum(s->design, 1);
   const auto e = numeric::evaluate_design(s->design, {{0}, {120}, {240}, {0}, {120}, {240}}, approx);
   const numeric::Program p = numeric::design_program(s->design, e);
@@ -266,9 +251,9 @@ TEST_CASE("random models: row space confirmed, designs certified", "[numeric][de
     const symbolic::Model m = symbolic::load_model_text(testing::random_model_text(gen, o), "r.yaml");
     std::map<std::string, double> fix;
     if (o.fixed_angle) fix["A"] = 35;
-    std::unique_ptr<Setup> s;
+    std::unique_ptr<testing::DesignFixture> s;
     try {
-      s = make(m, trial % 3 == 0 ? CriterionKind::D : CriterionKind::Ds, 6.0, fix);
+      s = design_fixture(m, trial % 3 == 0 ? CriterionKind::D : CriterionKind::Ds, 6.0, fix);
     } catch (const InputError& e) {
       // No parameter of interest identifiable: only D applies (the message says so).
       CHECK(std::string(e.what()).find("only the D criterion") != std::string::npos);
