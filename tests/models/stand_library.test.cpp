@@ -215,6 +215,10 @@ void gives_a_report(const std::string& name) {
   cli::ReportOptions o;
   o.model = name;
   o.output = (dir / (name + ".tex")).string();
+  if (testing::kSanitized) {  // the same sections from a coarser programs study
+    o.step = 10;
+    o.starts = 2;
+  }
   std::ostringstream out;
   CHECK(cli::run_report(o, out) == cli::kOk);
   std::ifstream in(o.output);
