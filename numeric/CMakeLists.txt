@@ -3,6 +3,7 @@
 set(HARMONID_NUMERIC_SOURCES
   aliasing.cpp
   approximate.cpp
+  candidates.cpp
   continuum.cpp
   checks.cpp
   claims.cpp
@@ -27,6 +28,7 @@ set(HARMONID_NUMERIC_SOURCES
 set(HARMONID_NUMERIC_HEADERS
   aliasing.h
   approximate.h
+  candidates.h
   continuum.h
   checks.h
   claims.h

@@ -15,6 +15,7 @@
 #include "numeric/rank.h"
 #include "symbolic/errors.h"
 #include "symbolic/plural.h"
+#include "symbolic/random.h"
 
 namespace harmonid::numeric {
 
