@@ -35,7 +35,7 @@ their archives are installed (a third of the start-up time of a run is dynamic l
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac>=1.7)
 pkg_check_modules(CLN REQUIRED IMPORTED_TARGET cln)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)

@@ -306,7 +306,7 @@ class Solver {
   bool fast_ = false;        // closed_form_ or block_form_: exchanges with M^-1 kept
   int rounds_ = 0;
   long exchanges_ = 0, since_refresh_ = 0;
-  Eigen::VectorXd zk_, zl_, pk_, pl_, nk_, nl_, qk_, ql_, pki_, pli_, wp_;
+  Eigen::VectorXd zk_, zl_, pk_, pl_, nk_, nl_, qk_, ql_, pki_, pli_, wp_, vt_;
   // Several channels: U = [Z_k^T Z_l^T], its nuisance rows, the tridiagonal matrices of the
   // update's determinant ratios (pencil_tridiagonal).
   Eigen::MatrixXd u_, un_;
@@ -380,9 +380,7 @@ class Solver {
     minv_ = m_.llt().solve(Eigen::MatrixXd::Identity(r_, r_));
     if (!nuisance_.empty()) {
       const Eigen::Index k = static_cast<Eigen::Index>(nuisance_.size());
-      Eigen::MatrixXd mnn(k, k);
-      for (Eigen::Index i = 0; i < k; ++i)
-        for (Eigen::Index j = 0; j < k; ++j) mnn(i, j) = m_(nuisance_[i], nuisance_[j]);
+      const Eigen::MatrixXd mnn = m_(nuisance_, nuisance_);
       mnn_inv_ = mnn.llt().solve(Eigen::MatrixXd::Identity(k, k));
     }
   }
@@ -446,7 +444,7 @@ class Solver {
       if (nuisance_.empty()) {
         nu_.resize(0);
       } else {
-        for (Eigen::Index i = 0; i < un_.rows(); ++i) un_.row(i) = u_.row(nuisance_[static_cast<std::size_t>(i)]);
+        un_ = u_(nuisance_, Eigen::all);
         pencil_tridiagonal(mnn_inv_, un_, ch, pencil_, nu_);
       }
       return maximize_pencil(mu_, nu_, lo, hi);
@@ -483,10 +481,8 @@ class Solver {
         double ykk = 0, ykl = 0, yll = 0;
         const std::size_t ns = crit_.s();
         if (crit_.weight.size() > 0) {
-          for (std::size_t i = 0; i < ns; ++i) {
-            pki_(static_cast<Eigen::Index>(i)) = pk_(crit_.interest[i]);
-            pli_(static_cast<Eigen::Index>(i)) = pl_(crit_.interest[i]);
-          }
+          pki_ = pk_(crit_.interest);
+          pli_ = pl_(crit_.interest);
           wp_.noalias() = crit_.weight * pki_;
           ykk = pki_.dot(wp_);
           ykl = pli_.dot(wp_);
@@ -513,7 +509,8 @@ class Solver {
         // Ds: log q1 - log q2 with q2 the same ratio for the nuisance block (q2 = 1 for D);
         // stationary where (a1 b2 - a2 b1) a^2 + 2 (b2 - b1) a + a1 - a2 = 0.
         if (!nuisance_.empty()) {
-          for (Eigen::Index i = 0; i < nk_.size(); ++i) nk_(i) = zk_(nuisance_[i]), nl_(i) = zl_(nuisance_[i]);
+          nk_ = zk_(nuisance_);
+          nl_ = zl_(nuisance_);
           qk_.noalias() = mnn_inv_ * nk_;
           ql_.noalias() = mnn_inv_ * nl_;
           const double ek = nk_.dot(qk_), el = nl_.dot(ql_), ekl = nk_.dot(ql_);
@@ -561,6 +558,24 @@ class Solver {
     return true;
   }
 
+  // inv <- (A + s (U U^T - D D^T))^-1 from inv = A^-1, s >= 0, by one rank-one update per
+  // column, those of U first: every intermediate matrix lies above the result and stays
+  // positive definite. `v` and `p` are work vectors. False at the first nearly singular
+  // update (inv is then to be recomputed).
+  template <class Up, class Down>
+  static bool exchange_inverse(Eigen::MatrixXd& inv, const Up& up, const Down& down, double s,
+                               Eigen::VectorXd& v, Eigen::VectorXd& p) {
+    for (Eigen::Index j = 0; j < up.cols(); ++j) {
+      v = up.col(j);
+      if (!rank_one(inv, v, s, p)) return false;
+    }
+    for (Eigen::Index j = 0; j < down.cols(); ++j) {
+      v = down.col(j);
+      if (!rank_one(inv, v, -s, p)) return false;
+    }
+    return true;
+  }
+
   void apply(std::size_t k, std::size_t l, double a) {
     if (a == 0) return;
     const double wk = w_[k], wl = w_[l];
@@ -589,44 +604,20 @@ class Solver {
     }
     ++exchanges_;
     if (!fast_) return;
-    // The inverses follow by two rank-one updates (the positive one first), and are
-    // recomputed now and then and whenever an update is ill-conditioned.
+    // The inverses follow by rank-one updates (one per channel, the positive ones first),
+    // and are recomputed now and then and whenever an update is ill-conditioned.
     bool ok = ++since_refresh_ < 500;
+    const double s = std::fabs(a);
     if (block_form_) {
-      // One rank-one update per channel row, the positive block first: every intermediate
-      // matrix lies above M(alpha) and stays positive definite.
       const Eigen::Index ch = static_cast<Eigen::Index>(c_.channels);
       const Eigen::Index up = a > 0 ? 0 : ch, down = a > 0 ? ch : 0;
-      const double s = std::fabs(a);
-      for (Eigen::Index j = 0; ok && j < ch; ++j) {
-        zk_ = u_.col(up + j);
-        ok = rank_one(minv_, zk_, s, pk_);
-      }
-      for (Eigen::Index j = 0; ok && j < ch; ++j) {
-        zk_ = u_.col(down + j);
-        ok = rank_one(minv_, zk_, -s, pk_);
-      }
-      if (!nuisance_.empty()) {
-        for (Eigen::Index j = 0; ok && j < ch; ++j) {
-          nk_ = un_.col(up + j);
-          ok = rank_one(mnn_inv_, nk_, s, qk_);
-        }
-        for (Eigen::Index j = 0; ok && j < ch; ++j) {
-          nk_ = un_.col(down + j);
-          ok = rank_one(mnn_inv_, nk_, -s, qk_);
-        }
-      }
-      if (!ok) refresh_inverses();
-      return;
-    }
-    const Eigen::VectorXd& up = a > 0 ? zk_ : zl_;
-    const Eigen::VectorXd& down = a > 0 ? zl_ : zk_;
-    const double s = std::fabs(a);
-    ok = ok && rank_one(minv_, up, s, pk_) && rank_one(minv_, down, -s, pk_);
-    if (ok && !nuisance_.empty()) {
-      const Eigen::VectorXd& nup = a > 0 ? nk_ : nl_;
-      const Eigen::VectorXd& ndown = a > 0 ? nl_ : nk_;
-      ok = rank_one(mnn_inv_, nup, s, qk_) && rank_one(mnn_inv_, ndown, -s, qk_);
+      ok = ok && exchange_inverse(minv_, u_.middleCols(up, ch), u_.middleCols(down, ch), s, zk_, pk_);
+      if (ok && !nuisance_.empty())
+        ok = exchange_inverse(mnn_inv_, un_.middleCols(up, ch), un_.middleCols(down, ch), s, nk_, qk_);
+    } else {
+      ok = ok && exchange_inverse(minv_, a > 0 ? zk_ : zl_, a > 0 ? zl_ : zk_, s, vt_, pk_);
+      if (ok && !nuisance_.empty())
+        ok = exchange_inverse(mnn_inv_, a > 0 ? nk_ : nl_, a > 0 ? nl_ : nk_, s, vt_, qk_);
     }
     if (!ok) refresh_inverses();
   }
@@ -921,12 +912,7 @@ double exchange_step(const Criterion& crit, const Eigen::MatrixXd& m, const Eige
       crit.kind == CriterionKind::Ds ? crit.nuisance() : std::vector<Eigen::Index>();
   if (!nuisance.empty()) {
     const Eigen::Index k = static_cast<Eigen::Index>(nuisance.size());
-    Eigen::MatrixXd mnn(k, k), un(k, 2 * ch);
-    for (Eigen::Index i = 0; i < k; ++i) {
-      un.row(i) = u.row(nuisance[static_cast<std::size_t>(i)]);
-      for (Eigen::Index j = 0; j < k; ++j)
-        mnn(i, j) = m(nuisance[static_cast<std::size_t>(i)], nuisance[static_cast<std::size_t>(j)]);
-    }
+    const Eigen::MatrixXd mnn = m(nuisance, nuisance), un = u(nuisance, Eigen::all);
     pencil_tridiagonal(mnn.llt().solve(Eigen::MatrixXd::Identity(k, k)), un, ch, work, nu);
   }
   return maximize_pencil(mu, nu, lo, hi);

@@ -28,8 +28,7 @@ bool solve_interest(const Criterion& c, const Eigen::MatrixXd& m, Eigen::MatrixX
   Eigen::MatrixXd k = Eigen::MatrixXd::Zero(m.rows(), static_cast<Eigen::Index>(c.s()));
   for (std::size_t i = 0; i < c.s(); ++i) k(c.interest[i], static_cast<Eigen::Index>(i)) = 1;
   x = llt.solve(k);
-  v.resize(static_cast<Eigen::Index>(c.s()), static_cast<Eigen::Index>(c.s()));
-  for (std::size_t i = 0; i < c.s(); ++i) v.row(static_cast<Eigen::Index>(i)) = x.row(c.interest[i]);
+  v = x(c.interest, Eigen::all);
   v = (v + v.transpose()).eval() / 2;
   return true;
 }
@@ -65,12 +64,8 @@ bool general_interest(const Criterion& c, const Eigen::MatrixXd& m, Eigen::Matri
     }
     if (null_part > 1e-10) return false;
   }
-  v.resize(s, s);
-  for (Eigen::Index i = 0; i < s; ++i)
-    for (Eigen::Index j = 0; j < s; ++j) {
-      const Eigen::Index a = c.interest[static_cast<std::size_t>(i)], b = c.interest[static_cast<std::size_t>(j)];
-      v(i, j) = x(a, j) * d(a) * d(b);
-    }
+  const Eigen::VectorXd di = d(c.interest);
+  v = di.asDiagonal() * x(c.interest, Eigen::all) * di.asDiagonal();
   v = (v + v.transpose()).eval() / 2;
   Eigen::LLT<Eigen::MatrixXd> check(v);
   return check.info() == Eigen::Success;
@@ -137,9 +132,7 @@ bool log_utility_of(const Criterion& c, const Eigen::MatrixXd& m_given, double& 
       return true;
     case CriterionKind::Ds: {
       const auto nu = c.nuisance();
-      Eigen::MatrixXd mnn(static_cast<Eigen::Index>(nu.size()), static_cast<Eigen::Index>(nu.size()));
-      for (std::size_t i = 0; i < nu.size(); ++i)
-        for (std::size_t j = 0; j < nu.size(); ++j) mnn(i, j) = m(nu[i], nu[j]);
+      const Eigen::MatrixXd mnn = m(nu, nu);
       bool ok = false;
       const double ldn = log_det_spd(mnn, ok);
       if (!ok) return false;

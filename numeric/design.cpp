@@ -414,10 +414,7 @@ class FreeSearch {
       blt_ = llt.matrixU().solve(Eigen::MatrixXd::Identity(r_, r_));
       if (!nuisance_.empty()) {
         const Eigen::Index k = static_cast<Eigen::Index>(nuisance_.size());
-        Eigen::MatrixXd mnn(k, k);
-        for (Eigen::Index i = 0; i < k; ++i)
-          for (Eigen::Index j = 0; j < k; ++j) mnn(i, j) = mr(nuisance_[i], nuisance_[j]);
-        const Eigen::LLT<Eigen::MatrixXd> lltn(mnn);
+        const Eigen::LLT<Eigen::MatrixXd> lltn(mr(nuisance_, nuisance_));
         blnt_ = lltn.matrixU().solve(Eigen::MatrixXd::Identity(k, k));
       }
       return;
@@ -425,20 +422,14 @@ class FreeSearch {
     minv_ = mr.llt().solve(Eigen::MatrixXd::Identity(r_, r_));
     if (!nuisance_.empty()) {
       const Eigen::Index k = static_cast<Eigen::Index>(nuisance_.size());
-      Eigen::MatrixXd mnn(k, k);
-      for (Eigen::Index i = 0; i < k; ++i)
-        for (Eigen::Index j = 0; j < k; ++j) mnn(i, j) = mr(nuisance_[i], nuisance_[j]);
+      const Eigen::MatrixXd mnn = mr(nuisance_, nuisance_);
       mnn_inv_ = mnn.llt().solve(Eigen::MatrixXd::Identity(k, k));
     }
     if (crit_.kind == CriterionKind::A) trw_ = std::exp(-lu_);
     // E and minimax: the scaled interest covariance R V R, and its worst value 1/u.
     if (crit_.kind == CriterionKind::E || crit_.kind == CriterionKind::Minimax) {
       const Eigen::Index ns = static_cast<Eigen::Index>(crit_.s());
-      rvr_.resize(ns, ns);
-      for (Eigen::Index i = 0; i < ns; ++i)
-        for (Eigen::Index j = 0; j < ns; ++j)
-          rvr_(i, j) = crit_.scale(i) * crit_.scale(j) * minv_(crit_.interest[static_cast<std::size_t>(i)],
-                                                            crit_.interest[static_cast<std::size_t>(j)]);
+      rvr_ = (crit_.scale * crit_.scale.transpose()).cwiseProduct(minv_(crit_.interest, crit_.interest));
       worst_ = q_ > 0 ? power_worst(rvr_, std::exp(-lu_)) : std::exp(-lu_);
       if (crit_.kind == CriterionKind::E) {
         eig_.compute(rvr_);
@@ -459,8 +450,7 @@ class FreeSearch {
       bdo_.diagonal().array() += 1;
       if (!nuisance_.empty()) {
         const Eigen::Index k = static_cast<Eigen::Index>(nuisance_.size());
-        bzn_.resize(ch, k);
-        for (Eigen::Index j = 0; j < k; ++j) bzn_.col(j) = zo.col(nuisance_[static_cast<std::size_t>(j)]);
+        bzn_ = zo(Eigen::all, nuisance_);
         byno_.resize(ch, k);
         times_upper(bzn_, blnt_, byno_);
         bdno_ = -(byno_ * byno_.transpose());
@@ -473,7 +463,7 @@ class FreeSearch {
     po_.noalias() = minv_ * zo_;
     do_ = zo_.dot(po_);
     if (!nuisance_.empty()) {
-      for (Eigen::Index j = 0; j < no_.size(); ++j) no_(j) = zo_(nuisance_[j]);
+      no_ = zo_(nuisance_);
       qo_.noalias() = mnn_inv_ * no_;
       eo_ = no_.dot(qo_);
     }
@@ -487,9 +477,7 @@ class FreeSearch {
       const double ratio = block_ratio(bc_, blt_, zi, in, byo_, bdo_);
       if (!(ratio > 1e-12)) return 0;
       if (nuisance_.empty()) return ratio;
-      const Eigen::Index k = static_cast<Eigen::Index>(nuisance_.size());
-      bzn_.resize(zi.rows(), k);
-      for (Eigen::Index j = 0; j < k; ++j) bzn_.col(j) = zi.col(nuisance_[static_cast<std::size_t>(j)]);
+      bzn_ = zi(Eigen::all, nuisance_);
       const double rn = block_ratio(bcn_, blnt_, bzn_, in, byno_, bdno_);
       return rn > 0 ? ratio / rn : 0.0;
     }
@@ -508,7 +496,7 @@ class FreeSearch {
         return ratio;
       case CriterionKind::Ds: {
         if (nuisance_.empty()) return ratio;
-        for (Eigen::Index j = 0; j < ni_.size(); ++j) ni_(j) = zi_(nuisance_[j]);
+        ni_ = zi_(nuisance_);
         qi_.noalias() = mnn_inv_ * ni_;
         const double ei = ni_.dot(qi_), eio = ni_.dot(qo_);
         const double rn = (1 + ei) * (1 - eo_) + eio * eio;
@@ -519,11 +507,8 @@ class FreeSearch {
         // Woodbury: V' = V - P_I (S + U^T M^-1 U)^-1 P_I^T, scaled by R on both sides.
         const double i00 = (do_ - 1) / -ratio, i01 = -dio / -ratio, i11 = (1 + di) / -ratio;
         const Eigen::Index ns = rvr_.rows();
-        for (Eigen::Index j = 0; j < ns; ++j) {
-          const Eigen::Index q = crit_.interest[static_cast<std::size_t>(j)];
-          ai_(j) = crit_.scale(j) * pi_(q);
-          ao_(j) = crit_.scale(j) * po_(q);
-        }
+        ai_ = crit_.scale.cwiseProduct(pi_(crit_.interest));
+        ao_ = crit_.scale.cwiseProduct(po_(crit_.interest));
         double worst = 0;
         if (q_ > 0) {
           rvr_new_ = rvr_ - i00 * ai_ * ai_.transpose() - i01 * (ai_ * ao_.transpose() + ao_ * ai_.transpose()) -

@@ -105,9 +105,7 @@ std::vector<double> nuisance_zeros(const DesignSetup& s, std::size_t j) {
     std::vector<std::vector<double>> pos = others;
     for (auto& p : pos) p[j] = v;
     const Eigen::MatrixXd z = s.rows(pos);
-    Eigen::MatrixXd out(z.rows(), static_cast<Eigen::Index>(nuisance.size()));
-    for (std::size_t b = 0; b < nuisance.size(); ++b) out.col(static_cast<Eigen::Index>(b)) = z.col(nuisance[b]);
-    return out;
+    return Eigen::MatrixXd(z(Eigen::all, nuisance));
   };
   auto f = [&](double v) { return at(v).cwiseProduct(weight).sum(); };
   const symbolic::Angle& an = m.angles[program[j]];

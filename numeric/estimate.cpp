@@ -36,9 +36,7 @@ Estimate estimate(const symbolic::Model& model, const Program& data,
       y(static_cast<Eigen::Index>(i * nc + c)) = data.rows[i].data[c];
   const Eigen::VectorXd ym = y - e.known;
   const Eigen::VectorXd xk = e.estimate_kept(ym);
-  Eigen::MatrixXd mk(e.full.rows(), static_cast<Eigen::Index>(e.kept.size()));
-  for (std::size_t j = 0; j < e.kept.size(); ++j)
-    mk.col(static_cast<Eigen::Index>(j)) = e.full.col(static_cast<Eigen::Index>(e.kept[j]));
+  const Eigen::MatrixXd mk = e.full(Eigen::all, e.kept);
   const Eigen::VectorXd res = ym - mk * xk;
 
   out.measurements = static_cast<std::size_t>(e.full.rows());
@@ -63,9 +61,7 @@ Estimate estimate(const symbolic::Model& model, const Program& data,
   for (std::size_t i = 0; i < e.combinations.size(); ++i) {
     const auto& ce = e.combinations[i];
     if (!ce.estimable) continue;
-    Eigen::VectorXd ck(static_cast<Eigen::Index>(e.kept.size()));
-    for (std::size_t j = 0; j < e.kept.size(); ++j)
-      ck(static_cast<Eigen::Index>(j)) = ce.coefficients(static_cast<Eigen::Index>(e.kept[j]));
+    const Eigen::VectorXd ck = ce.coefficients(e.kept);
     const double var = ck.dot(e.reduced.covariance * ck);
     out.combinations.push_back({i, ck.dot(xk), out.unit_sigma * std::sqrt(std::max(var, 0.0))});
   }

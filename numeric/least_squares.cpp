@@ -17,20 +17,6 @@ namespace {
 
 constexpr double kEstimableTolerance = 1e-6;
 
-Eigen::MatrixXd columns(const Eigen::MatrixXd& m, const std::vector<std::size_t>& cols) {
-  Eigen::MatrixXd out(m.rows(), static_cast<Eigen::Index>(cols.size()));
-  for (std::size_t j = 0; j < cols.size(); ++j)
-    out.col(static_cast<Eigen::Index>(j)) = m.col(static_cast<Eigen::Index>(cols[j]));
-  return out;
-}
-
-Eigen::VectorXd restrict(const Eigen::VectorXd& v, const std::vector<std::size_t>& idx) {
-  Eigen::VectorXd out(static_cast<Eigen::Index>(idx.size()));
-  for (std::size_t j = 0; j < idx.size(); ++j)
-    out(static_cast<Eigen::Index>(j)) = v(static_cast<Eigen::Index>(idx[j]));
-  return out;
-}
-
 bool contains(const std::vector<std::size_t>& v, std::size_t x) {
   return std::find(v.begin(), v.end(), x) != v.end();
 }
@@ -211,7 +197,7 @@ Estimator make_estimator(const symbolic::Model& model, const std::vector<Positio
     throw InputError(Place{"", "--omit", 0, 0}, "every parameter is left out: nothing to estimate");
   e.all = least_squares(e.full, w, bound);
   e.reduced =
-      e.omitted.empty() ? e.all : least_squares(columns(e.full, e.kept), w, columns(bound, e.kept));
+      e.omitted.empty() ? e.all : least_squares(e.full(Eigen::all, e.kept), w, bound(Eigen::all, e.kept));
   // The omitted columns lie in the span of the kept ones iff leaving them out keeps the rank.
   e.omitted_confounded = e.omitted.empty() || e.reduced.rank == e.all.rank;
 
@@ -228,7 +214,7 @@ Estimator make_estimator(const symbolic::Model& model, const std::vector<Positio
       ce.coefficients(static_cast<Eigen::Index>(q)) =
           evaluate_constant_expression(coef, model, e.constants);
     ce.estimable =
-        e.all.estimable(ce.coefficients) && e.reduced.estimable(restrict(ce.coefficients, e.kept));
+        e.all.estimable(ce.coefficients) && e.reduced.estimable(ce.coefficients(e.kept));
     e.combinations.push_back(std::move(ce));
   }
 
@@ -280,7 +266,7 @@ Estimator make_estimator(const symbolic::Model& model, const std::vector<Positio
                             static_cast<Eigen::Index>(usable.size()));
       for (std::size_t i = 0; i < usable.size(); ++i)
         basis.col(static_cast<Eigen::Index>(i)) = usable[i]->coefficients;
-      const Eigen::MatrixXd on_kept = columns(basis.transpose(), e.kept).transpose();
+      const Eigen::MatrixXd on_kept = basis(e.kept, Eigen::all);
       const Eigen::VectorXd rhs = Eigen::VectorXd::Unit(static_cast<Eigen::Index>(e.kept.size()),
                                                         static_cast<Eigen::Index>(j));
       const Eigen::VectorXd lambda = on_kept.completeOrthogonalDecomposition().solve(rhs);

@@ -123,12 +123,9 @@ RankResult numeric_rank(const MatrixXd& m, const MatrixXd& bound, bool left) {
     const auto& bc = block_cols[k];
     const auto& br = block_rows[k];
     const Index rk = static_cast<Index>(br.size()), ck = static_cast<Index>(bc.size());
-    MatrixXd sub(rk, ck);
+    const MatrixXd sub = a(br, bc);
     double rounding2 = 0;
-    for (Index jj = 0; jj < ck; ++jj) {
-      for (Index ii = 0; ii < rk; ++ii) sub(ii, jj) = a(br[static_cast<std::size_t>(ii)], bc[static_cast<std::size_t>(jj)]);
-      rounding2 += beta(bc[static_cast<std::size_t>(jj)]) * beta(bc[static_cast<std::size_t>(jj)]);
-    }
+    for (const Index jb : bc) rounding2 += beta(jb) * beta(jb);
     const unsigned opts = Eigen::ComputeFullV | (left ? Eigen::ComputeThinU : 0);
     Eigen::BDCSVD<MatrixXd> svd(sub, opts);
     const VectorXd& s = svd.singularValues();

@@ -81,12 +81,9 @@ Simulation simulate(const symbolic::Model& model, const Program& program, const 
   for (std::size_t i = 0; i < e.combinations.size(); ++i) {
     const auto& ce = e.combinations[i];
     if (!ce.estimable) continue;
-    Eigen::VectorXd ck(static_cast<Eigen::Index>(e.kept.size()));
-    for (std::size_t j = 0; j < e.kept.size(); ++j)
-      ck(static_cast<Eigen::Index>(j)) = ce.coefficients(static_cast<Eigen::Index>(e.kept[j]));
     combos.push_back(&ce);
     combo_index.push_back(i);
-    combo_kept.push_back(ck);
+    combo_kept.emplace_back(ce.coefficients(e.kept));
   }
 
   std::vector<Running> run(e.kept.size()), run_combo(combos.size());
