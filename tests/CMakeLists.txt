@@ -5,6 +5,7 @@ include(Catch)
 # tests symbolic/harmonics.cpp.
 file(GLOB_RECURSE HARMONID_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.test.cpp)
 add_executable(harmonid_tests main.cpp fixtures/models.cpp fixtures/command.cpp fixtures/design.cpp
+  fixtures/report.cpp fixtures/simulate.cpp
   ${HARMONID_TEST_SOURCES})
 target_include_directories(harmonid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(harmonid_tests PRIVATE harmonid::cli_lib Catch2::Catch2)

@@ -23,6 +23,7 @@ using nlohmann::json;
 
 namespace {
 
+using testing::has;
 using testing::read_file;
 using testing::Run;
 using testing::run_harmonid;
@@ -36,8 +37,6 @@ cli::DesignOptions seed_options() {
   o.starts = 3;
   return o;
 }
-
-bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 }  // namespace
 

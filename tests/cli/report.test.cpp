@@ -11,6 +11,7 @@
 
 #include "cli/common.h"
 #include "fixtures/command.h"
+#include "fixtures/report.h"
 #include "symbolic/errors.h"
 
 namespace HARMONID_TEST_UNIT {
@@ -20,25 +21,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
+using harmonid::testing::has;
 using harmonid::testing::read_file;
+using harmonid::testing::short_report;
 using harmonid::testing::TempDir;
-
-bool has(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
-
-cli::ReportOptions seed_options(const TempDir& dir, const std::string& name) {
-  cli::ReportOptions o;
-  o.model = "dtg-horizontal-stand";
-  o.output = dir.file(name);
-  o.step = 10;  // a coarse candidate grid keeps the test short
-  o.starts = 1;
-  return o;
-}
 
 }  // namespace
 
 TEST_CASE("report: the seed's LaTeX with the aliasing rules and the optimal programs", "[cli][report]") {
   TempDir dir;
-  const cli::ReportOptions o = seed_options(dir, "seed.tex");
+  const cli::ReportOptions o = short_report(dir, "seed.tex");
   std::ostringstream out;
   REQUIRE(cli::run_report(o, out) == cli::kOk);
   const std::string tex = read_file(o.output);
@@ -64,7 +56,7 @@ TEST_CASE("report: the seed's LaTeX with the aliasing rules and the optimal prog
 
 TEST_CASE("report: the criteria asked for, at a given azimuth", "[cli][report]") {
   TempDir dir;
-  cli::ReportOptions o = seed_options(dir, "a.tex");
+  cli::ReportOptions o = short_report(dir, "a.tex");
   o.fix = {"A=270"};
   o.criteria = {"A", "minimax"};
   o.lang = "ru";
@@ -81,7 +73,7 @@ TEST_CASE("report: the criteria asked for, at a given azimuth", "[cli][report]")
 TEST_CASE("report: both halves of the invariance and the position table, en and ru", "[cli][report]") {
   TempDir dir;
   for (const std::string lang : {"en", "ru"}) {
-    cli::ReportOptions o = seed_options(dir, "seed-" + lang + ".tex");
+    cli::ReportOptions o = short_report(dir, "seed-" + lang + ".tex");
     o.lang = lang;
     std::ostringstream out;
     REQUIRE(cli::run_report(o, out) == cli::kOk);

@@ -13,6 +13,7 @@
 #include "cli/common.h"
 #include "cli/report.h"
 #include "fixtures/command.h"
+#include "fixtures/report.h"
 #include "numeric/program.h"
 #include "numeric/report_study.h"
 #include "numeric/truth.h"
@@ -25,38 +26,17 @@ using nlohmann::json;
 
 namespace {
 
+using harmonid::testing::has;
+using harmonid::testing::named;
 using harmonid::testing::quoted;
 using harmonid::testing::read_file;
+using harmonid::testing::report_fixture;
 using harmonid::testing::run_harmonid;
+using harmonid::testing::short_report;
 using harmonid::testing::TempDir;
 
 const std::string kModels = HARMONID_TEST_MODELS;
 const std::string kTruth = kModels + "/truth/dtg-horizontal-stand.yaml";
-
-bool has(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
-
-cli::ReportOptions seed_options(const TempDir& dir, const std::string& name) {
-  cli::ReportOptions o;
-  o.model = "dtg-horizontal-stand";
-  o.output = dir.file(name);
-  o.step = 10;  // a coarse candidate grid keeps the test short
-  o.starts = 1;
-  return o;
-}
-
-// The report's numeric work with the options of seed_options, for the figures to compare.
-struct SeedStudy {
-  symbolic::Model model = cli::load_model("dtg-horizontal-stand");
-  symbolic::Analysis analysis = symbolic::analyze(model);
-  numeric::ReportStudy study;
-  SeedStudy() {
-    numeric::ReportStudyOptions so;
-    so.step_deg = 10;
-    so.starts = 1;
-    so.truth_file = numeric::truth_file_beside(cli::resolve_model("dtg-horizontal-stand"));
-    study = numeric::report_study(model, analysis, {}, {}, so);
-  }
-};
 
 // As the report writes a figure: `decimals` after the point, never "-0.00", in math.
 std::string fixed(double x, int decimals) {
@@ -66,19 +46,11 @@ std::string fixed(double x, int decimals) {
 }
 int decimals_of(double std) { return 1 - static_cast<int>(std::floor(std::log10(std))); }
 
-const json& find(const json& list, const std::string& name) {
-  for (const auto& p : list)
-    if (p["name"] == name) return p;
-  FAIL("no " << name);
-  static json none;
-  return none;
-}
-
 }  // namespace
 
 TEST_CASE("report: the seed's worked calibration is what simulate and estimate give", "[cli][report][worked]") {
   TempDir dir;
-  const cli::ReportOptions o = seed_options(dir, "seed.tex");
+  const cli::ReportOptions o = short_report(dir, "seed.tex");
   std::ostringstream out;
   REQUIRE(cli::run_report(o, out) == cli::kOk);
   const std::string tex = read_file(o.output);
@@ -89,13 +61,13 @@ TEST_CASE("report: the seed's worked calibration is what simulate and estimate g
   CHECK(has(tex, "\\label{fig:residuals}"));
   CHECK(has(tex, "scaled y ticks=false"));
 
-  const SeedStudy seed;
-  REQUIRE(seed.study.worked);
-  const numeric::WorkedCalibration& w = *seed.study.worked;
+  const auto seed = report_fixture(o);
+  REQUIRE(seed->study.worked);
+  const numeric::WorkedCalibration& w = *seed->study.worked;
   // The program is the shipped 3 x 6 grid, at the invariance value A = 90 deg.
   std::set<std::vector<double>> grid, shipped;
   for (const auto& r : w.program.rows) grid.insert(r.angles_deg);
-  for (const auto& r : numeric::read_program_csv(kModels + "/programs/dtg-3x6.csv", seed.model).rows)
+  for (const auto& r : numeric::read_program_csv(kModels + "/programs/dtg-3x6.csv", seed->model).rows)
     shipped.insert(r.angles_deg);
   CHECK(grid == shipped);
   CHECK(w.program.fixed_deg.at("A") == 90);
@@ -117,7 +89,7 @@ TEST_CASE("report: the seed's worked calibration is what simulate and estimate g
     const int d = decimals_of(std);
     INFO(p["name"]);
     CHECK(has(tex, "$" + fixed(value, d) + " \\pm " + fixed(std, d) + "$"));
-    const double truth = w.truth.values[*seed.model.find_parameter(p["name"])];
+    const double truth = w.truth.values[*seed->model.find_parameter(p["name"])];
     CHECK(has(tex, "$" + fixed((value - truth) / std, 2) + "$"));
   }
   CHECK(estimated == 8);  // er3 and gP are not identifiable at A = 90 deg
@@ -130,7 +102,7 @@ TEST_CASE("report: the seed's worked calibration is what simulate and estimate g
   CHECK(b.invariance_deg == 90);
   CHECK(b.off.angle_deg == 60);
   std::vector<std::string> omitted;
-  for (std::size_t q : b.omitted) omitted.push_back(seed.model.parameters[q].name);
+  for (std::size_t q : b.omitted) omitted.push_back(seed->model.parameters[q].name);
   CHECK(omitted == std::vector<std::string>{"er3", "gP"});
   CHECK(has(tex, "the regressors of $\\varepsilon_{r3}$ and $\\gamma_P$ vanish identically"));
   numeric::Program at60 = w.program;
@@ -143,7 +115,7 @@ TEST_CASE("report: the seed's worked calibration is what simulate and estimate g
   std::size_t biased = 0;
   for (const auto& p : j60["parameters"]) {
     if (!p["interest"].get<bool>()) continue;
-    const std::size_t q = *seed.model.find_parameter(p["name"]);
+    const std::size_t q = *seed->model.find_parameter(p["name"]);
     const auto& mine = *b.off.simulation.parameters[q].stats;
     const double bias = p["program_bias"], std = p["predicted_std"], mean_error = p["mean_error"];
     INFO(p["name"]);
@@ -169,7 +141,7 @@ TEST_CASE("report: the seed's worked calibration is what simulate and estimate g
   CHECK(has(rtex, "\\section{Модельный пример калибровки}"));
   CHECK(has(rtex, "равномерная сетка $3\\times 6$ из сравнительного анализа программ"));
   CHECK(has(rtex, "/pgf/number format/use comma"));
-  const auto& w0 = find(e["parameters"], "w0");
+  const auto& w0 = named(e["parameters"], "w0");
   const int d = decimals_of(w0["std"]);
   std::string w0_ru;
   for (char c : fixed(w0["estimate"], d) + " \\pm " + fixed(w0["std"], d)) w0_ru += c == '.' ? std::string("{,}") : std::string(1, c);
@@ -188,11 +160,7 @@ TEST_CASE("report: a model without a truth file has no worked calibration", "[cl
   TempDir dir;
   CHECK(numeric::truth_file_beside(cli::resolve_model("accelerometer-triad-six-position")).empty());
   CHECK_FALSE(numeric::truth_file_beside(cli::resolve_model("dtg-horizontal-stand")).empty());
-  cli::ReportOptions o;
-  o.model = "accelerometer-triad-six-position";
-  o.output = dir.file("acc.tex");
-  o.step = 10;
-  o.starts = 1;
+  const cli::ReportOptions o = short_report(dir, "acc.tex", "accelerometer-triad-six-position");
   std::ostringstream out;
   REQUIRE(cli::run_report(o, out) == cli::kOk);
   const std::string tex = read_file(o.output);
@@ -203,15 +171,15 @@ TEST_CASE("report: a model without a truth file has no worked calibration", "[cl
 
 TEST_CASE("report --exercises: the answers are the analysis' figures", "[cli][report][exercises]") {
   TempDir dir;
-  cli::ReportOptions o = seed_options(dir, "ex.tex");
+  cli::ReportOptions o = short_report(dir, "ex.tex");
   o.exercises = true;
   std::ostringstream out;
   REQUIRE(cli::run_report(o, out) == cli::kOk);
   const std::string tex = read_file(o.output);
   REQUIRE(has(tex, "\\appendix\n\\section{Exercises}"));
   const std::string answers = tex.substr(tex.find("\\subsection*{Answers}"));
-  const SeedStudy seed;
-  const symbolic::Analysis& a = seed.analysis;
+  const auto seed = report_fixture(o);
+  const symbolic::Analysis& a = seed->analysis;
   // The invariance values of A.
   REQUIRE(a.invariance.size() == 1);
   std::string values;
@@ -221,15 +189,15 @@ TEST_CASE("report --exercises: the answers are the analysis' figures", "[cli][re
   CHECK(has(answers, "the regressors of $\\varepsilon_{r3}$ and $\\gamma_P$ vanish identically"));
   // The first equally spaced grid from 0 that loses rank, and what it hides.
   const numeric::EqualSpacingRule* lost = nullptr;
-  for (const auto& r : *seed.study.spacing)
+  for (const auto& r : *seed->study.spacing)
     if (!lost && !r.full_rank && r.offset_deg == 0) lost = &r;
   REQUIRE(lost);
   CHECK(lost->count == 3);
   CHECK(has(tex, "Show that three equally spaced values of $\\alpha_2$ from $0^\\circ$"));
-  CHECK(has(answers, fmt::format("the rank falls from {} to {}", seed.study.fixed->identifiability.rank, lost->aliasing.rank)));
+  CHECK(has(answers, fmt::format("the rank falls from {} to {}", seed->study.fixed->identifiability.rank, lost->aliasing.rank)));
   CHECK(has(answers, "$\\omega_Z - 2\\,\\omega_{YZ}$ is hidden"));
   // The derived constants at the model's values, with their units.
-  const auto constants = seed.model.constant_values();
+  const auto constants = seed->model.constant_values();
   CHECK(has(answers, fmt::format("$U_{{N}} = {:.6g}$~deg/h", constants.at("U_N"))));
   CHECK(has(answers, fmt::format("$U_{{L}} = {:.6g}$~deg/h", constants.at("U_L"))));
   // The proved minimum numbers of values.
@@ -259,26 +227,18 @@ TEST_CASE("report: a model with mountings has a worked calibration, as simulate 
           "[cli][report][worked][mountings]") {
   TempDir dir;
   const std::string name = "gyro-triad-single-axis-mountings";
-  cli::ReportOptions o;
-  o.model = name;
-  o.output = dir.file("mountings.tex");
-  o.step = 30;
-  o.starts = 1;
+  const cli::ReportOptions o = short_report(dir, "mountings.tex", name, 30);
   std::ostringstream out;
   REQUIRE(cli::run_report(o, out) == cli::kOk);
   const std::string tex = read_file(o.output);
   REQUIRE(has(tex, "\\section{Worked calibration}"));
   CHECK(has(tex, "$M \\in \\{0,\\allowbreak\\ 120,\\allowbreak\\ 240\\}$: "));  // no fixed angle to name
 
-  const symbolic::Model model = cli::load_model(name);
-  numeric::ReportStudyOptions so;
-  so.step_deg = 30;
-  so.starts = 1;
-  so.truth_file = numeric::truth_file_beside(cli::resolve_model(name));
-  REQUIRE_FALSE(so.truth_file.empty());
-  const numeric::ReportStudy study = numeric::report_study(model, symbolic::analyze(model), {}, {}, so);
-  REQUIRE(study.worked);
-  const numeric::WorkedCalibration& w = *study.worked;
+  const auto fixture = report_fixture(o);
+  const symbolic::Model& model = fixture->model;
+  REQUIRE_FALSE(fixture->truth_file.empty());
+  REQUIRE(fixture->study.worked);
+  const numeric::WorkedCalibration& w = *fixture->study.worked;
   std::set<double> mountings;
   for (const auto& r : w.program.rows) mountings.insert(r.angles_deg[1]);
   CHECK(mountings == std::set<double>{0, 120, 240});
@@ -286,7 +246,7 @@ TEST_CASE("report: a model with mountings has a worked calibration, as simulate 
   const std::string program = dir.write("P.csv", numeric::program_csv(w.program));
   const std::string data = dir.file("D.csv");
   const auto sim = run_harmonid("simulate " + name + " --program " + quoted(program) + " --truth " +
-                                harmonid::testing::quoted(so.truth_file) + " --trials 1 --seed 1 --write-data " + quoted(data));
+                                harmonid::testing::quoted(fixture->truth_file) + " --trials 1 --seed 1 --write-data " + quoted(data));
   REQUIRE(sim.status == 0);
   const auto est = run_harmonid("estimate " + name + " --program-data " + quoted(data) + " --json -");
   REQUIRE(est.status == 0);

@@ -24,6 +24,7 @@ const std::string kModels = HARMONID_TEST_MODELS;
 const std::string kProgram = kModels + "/programs/dtg-3x6.csv";
 const std::string kTruth = kModels + "/truth/dtg-horizontal-stand.yaml";
 
+using harmonid::testing::named;
 using harmonid::testing::read_file;
 using harmonid::testing::TempDir;
 
@@ -35,14 +36,6 @@ cli::SimulateOptions seed_options() {
   o.trials = 200;
   o.fix = {"A=90"};
   return o;
-}
-
-const json& find(const json& list, const std::string& name) {
-  for (const auto& p : list)
-    if (p["name"] == name) return p;
-  FAIL("no " << name);
-  static json none;
-  return none;
 }
 
 // Runs the command line; returns the exit status, stdout in `out`, stderr in `err`.
@@ -71,13 +64,13 @@ TEST_CASE("simulate writes its JSON and text", "[cli][simulate]") {
   CHECK(j["rank"] == 8);
   CHECK(j["truth"]["defaulted"].empty());
   CHECK(j["interest_estimated"] == true);
-  const json& w0 = find(j["parameters"], "w0");
+  const json& w0 = named(j["parameters"], "w0");
   CHECK(w0["status"] == "estimated");
   CHECK(w0["true"] == 0.5);
   CHECK(w0["predicted_bias"] == 0.0);
   CHECK(w0["measures"] == "w0");
   CHECK(std::fabs(w0["mean_error"].get<double>()) <= 4 * w0["standard_error"].get<double>());
-  const json& gp = find(j["parameters"], "gP");
+  const json& gp = named(j["parameters"], "gP");
   CHECK(gp["status"] == "not identifiable");
   CHECK(gp["mean"].is_null());
   const std::string t = text.str();
@@ -97,10 +90,10 @@ TEST_CASE("simulate at A = 60: hidden drift is a negative verdict, omission show
   std::ostringstream text2;
   CHECK(cli::run_simulate(o, text2) == cli::kOk);
   const json j = json::parse(read_file(o.json));
-  const json& w0 = find(j["parameters"], "w0");
+  const json& w0 = named(j["parameters"], "w0");
   CHECK(w0["measures"] == "w0 - U_N/2*gP");
   CHECK(w0["predicted_bias"].get<double>() > 0);  // gP < 0 in the truth
-  CHECK(find(j["parameters"], "gP")["status"] == "omitted");
+  CHECK(named(j["parameters"], "gP")["status"] == "omitted");
   CHECK(j["omitted"] == json::array({"er3", "gP"}));
   CHECK(text2.str().find("w0 measures w0 - U_N/2*gP: predicted bias -U_N/2*gP = ") !=
         std::string::npos);
@@ -127,8 +120,8 @@ TEST_CASE("simulate --write-data gives data that estimate reads back", "[cli][si
   CHECK(est["residuals"].size() == 18);
   for (const std::string name : {"w0", "wX", "wYZ", "PsiZ"}) {
     INFO(name);
-    CHECK(find(est["parameters"], name)["estimate"].get<double>() ==
-          Approx(find(sim["parameters"], name)["mean"].get<double>()).epsilon(1e-12));
+    CHECK(named(est["parameters"], name)["estimate"].get<double>() ==
+          Approx(named(sim["parameters"], name)["mean"].get<double>()).epsilon(1e-12));
   }
   CHECK(etext.str().find("Verdict: every parameter of interest is estimated.") !=
         std::string::npos);
@@ -253,7 +246,7 @@ TEST_CASE("simulate and estimate a model with mountings", "[cli][simulate][mount
   for (const auto& p : est["parameters"]) {
     INFO(p["name"]);
     CHECK(p["estimate"].get<double>() ==
-          Approx(find(sim["parameters"], p["name"])["mean"].get<double>()).epsilon(1e-12));
+          Approx(named(sim["parameters"], p["name"])["mean"].get<double>()).epsilon(1e-12));
   }
   CHECK(etext.str().find("Verdict: every parameter of interest is estimated.") != std::string::npos);
 
@@ -262,7 +255,7 @@ TEST_CASE("simulate and estimate a model with mountings", "[cli][simulate][mount
   std::ostringstream otext;
   CHECK(cli::run_estimate(e, otext) == cli::kOk);
   const json omitted = json::parse(read_file(e.json));
-  CHECK(find(omitted["parameters"], "l1")["status"] == "omitted");
+  CHECK(named(omitted["parameters"], "l1")["status"] == "omitted");
   CHECK(omitted["dof"] == 24);
 }
 

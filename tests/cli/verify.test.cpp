@@ -22,6 +22,7 @@ namespace {
 
 const std::string kPrograms = std::string(HARMONID_TEST_MODELS) + "/programs/";
 
+using testing::has;
 using testing::read_file;
 using testing::Run;
 using testing::run_harmonid;
@@ -29,10 +30,6 @@ using testing::TempDir;
 
 Run verify(const std::string& program, const std::string& more = "--fix A=90") {
   return run_harmonid("verify dtg-horizontal-stand --program " + program + " " + more);
-}
-
-bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
 }
 
 }  // namespace

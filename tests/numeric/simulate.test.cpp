@@ -5,6 +5,7 @@
 
 #include "fixtures/command.h"
 #include "fixtures/models.h"
+#include "fixtures/simulate.h"
 #include "numeric/estimate.h"
 #include "symbolic/errors.h"
 #include "symbolic/model_file.h"
@@ -234,42 +235,21 @@ TEST_CASE("the first trial as a data file names what it was simulated from", "[n
 namespace {
 
 using harmonid::testing::mountings_model;
-using harmonid::testing::mountings_triad;
-
-// The three mountings, the table at three azimuths in each: 9 positions, 27 measurements.
-numeric::Program mountings_program(const symbolic::Model& m) {
-  return numeric::parse_program_csv("t,M\n0,0\n120,0\n240,0\n0,120\n120,120\n240,120\n0,240\n120,240\n240,240\n",
-                                    "P.csv", m);
-}
-
-const char* const kMountingsTruth =
-    "b: [0.5, -0.3, 0.2]\ns: [1.0e-3, -2.0e-3, 1.5e-3]\n"
-    "m: [1.0e-3, -5.0e-4, 2.0e-3, -1.0e-3, 5.0e-4, -1.5e-3]\nlev: [1.0e-3, -2.0e-3]\n";
-
-// The regressor of a program by the measurement model evaluated in the test.
-Eigen::MatrixXd independent_regressor(const numeric::Program& p) {
-  Eigen::MatrixXd m(static_cast<Eigen::Index>(3 * p.rows.size()), 14);
-  for (std::size_t i = 0; i < p.rows.size(); ++i)
-    m.middleRows(static_cast<Eigen::Index>(3 * i), 3) =
-        mountings_triad(p.rows[i].angles_deg[0], p.rows[i].angles_deg[1]).regressor;
-  return m;
-}
+using harmonid::testing::mountings_regressor;
+using harmonid::testing::mountings_simulation;
 
 }  // namespace
 
 TEST_CASE("mountings: the estimates' mean error and spread are the predicted ones",
           "[numeric][simulate][mountings]") {
   const symbolic::Model& m = mountings_model();
-  const numeric::Program p = mountings_program(m);
-  const numeric::Truth truth = numeric::parse_truth(kMountingsTruth, "T.yaml", m);
-  numeric::SimulateOptions o;
-  o.trials = 2000;
-  o.seed = 2;
-  const numeric::Simulation s = numeric::simulate(m, p, truth, o);
+  const auto f = mountings_simulation(m, 2);
+  const numeric::Truth& truth = f.truth;
+  const numeric::Simulation s = numeric::simulate(m, f.program, truth, f.options);
   CHECK(s.positions == 9);
   CHECK(s.estimator.full.rows() == 27);
   CHECK(s.estimator.reduced.rank == 14);
-  const Eigen::MatrixXd mi = independent_regressor(p);
+  const Eigen::MatrixXd mi = mountings_regressor(f.program);
   const Eigen::MatrixXd inv = (mi.transpose() * mi).inverse();
   for (std::size_t q = 0; q < 14; ++q) {
     INFO(m.parameters[q].name);
@@ -291,15 +271,12 @@ TEST_CASE("mountings: the estimates' mean error and spread are the predicted one
 TEST_CASE("mountings: leaving out the levelling errors biases the estimates as the program says",
           "[numeric][simulate][mountings]") {
   const symbolic::Model& m = mountings_model();
-  const numeric::Program p = mountings_program(m);
-  const numeric::Truth truth = numeric::parse_truth(kMountingsTruth, "T.yaml", m);
-  numeric::SimulateOptions o;
-  o.trials = 2000;
-  o.seed = 3;
-  o.estimator.omit = {"lev"};
-  const numeric::Simulation s = numeric::simulate(m, p, truth, o);
+  auto f = mountings_simulation(m, 3);
+  const numeric::Truth& truth = f.truth;
+  f.options.estimator.omit = {"lev"};
+  const numeric::Simulation s = numeric::simulate(m, f.program, truth, f.options);
   // E x_K^ - x_K = (M_K^T M_K)^-1 M_K^T M_O x_O, on the test's own regressor.
-  const Eigen::MatrixXd mi = independent_regressor(p);
+  const Eigen::MatrixXd mi = mountings_regressor(f.program);
   const Eigen::MatrixXd mk = mi.leftCols(12), mo = mi.rightCols(2);
   const Eigen::VectorXd xo = Eigen::Vector2d(truth.values[12], truth.values[13]);
   const Eigen::VectorXd bias = (mk.transpose() * mk).ldlt().solve(mk.transpose() * mo * xo);
@@ -331,12 +308,11 @@ TEST_CASE("mountings: a table azimuth error hides in l2, and leaving it out bias
   replace("lev: [l1, l2]\n", "lev: [l1, l2]\n  azimuth: [psi]\n");
   replace("rot([0, 0, 1], t)", "rot([0, 0, 1], psi) * rot([0, 0, 1], t)");
   const symbolic::Model m = symbolic::load_model_text(text, "azimuth.yaml");
-  const numeric::Program p = mountings_program(m);
-  const numeric::Truth truth = numeric::parse_truth(std::string(kMountingsTruth) + "azimuth: [3.0e-3]\n", "T.yaml", m);
+  auto f = mountings_simulation(m, 4, "azimuth: [3.0e-3]\n");
+  const numeric::Program& p = f.program;
+  const numeric::Truth& truth = f.truth;
+  numeric::SimulateOptions& o = f.options;
   const std::size_t l2 = *m.find_parameter("l2"), psi = *m.find_parameter("psi");
-  numeric::SimulateOptions o;
-  o.trials = 2000;
-  o.seed = 4;
   const numeric::Simulation hidden = numeric::simulate(m, p, truth, o);
   CHECK_FALSE(hidden.parameters[l2].stats);
   CHECK_FALSE(hidden.parameters[psi].stats);

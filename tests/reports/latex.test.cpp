@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "fixtures/command.h"
 #include "fixtures/models.h"
 #include "numeric/aliasing.h"
 #include "numeric/checks.h"
@@ -285,7 +286,7 @@ TEST_CASE("LaTeX: blocks counted in words", "[reports][latex]") {
 
 namespace {
 
-bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using harmonid::testing::has;
 
 }  // namespace
 
