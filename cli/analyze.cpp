@@ -5,7 +5,6 @@
 #include <ostream>
 
 #include "cli/common.h"
-#include "numeric/checks.h"
 #include "numeric/claims.h"
 #include "reports/claims.h"
 #include "reports/json.h"
@@ -35,36 +34,15 @@ int run_analyze(const AnalyzeOptions& o, std::ostream& out) {
   ao.fix = parse_assignments(o.fix, "--fix");
   ao.seed = o.seed;
   const auto set = parse_assignments(o.set, "--set");
-  check_constants(model, set);
+  model.check_overrides(set);
   const symbolic::Analysis a = symbolic::analyze(model, ao);
 
-  std::optional<numeric::NumericChecks> checks;
-  std::string skipped;
-  if (!o.no_checks) {
-    try {
-      checks = numeric::check_analysis(a, model.constant_values(set), o.seed);
-    } catch (const InputError& e) {
-      skipped = std::string("not checked numerically: ") + e.what();
-    }
-  }
-  // The source's claims, each checked against the results (they need the constants' values).
-  std::optional<numeric::ClaimChecks> claims;
-  std::string claims_skipped;
-  if (!model.claims.empty()) {
-    try {
-      claims = numeric::check_claims(a, model.constant_values(set), o.seed);
-    } catch (const InputError& e) {
-      claims_skipped = std::string("claims not checked: ") + e.what();
-    }
-  }
-  const numeric::NumericChecks* c = checks ? &*checks : nullptr;
-  if (!o.json.empty()) {
-    nlohmann::json j = reports::analysis_json(a, c);
-    if (!skipped.empty()) j["numeric_checks_skipped"] = skipped;
-    if (claims) j["claims"] = reports::claims_json(model, *claims);
-    if (!claims_skipped.empty()) j["claims_skipped"] = claims_skipped;
-    reports::write_output(o.json, j.dump(2) + "\n");
-  }
+  // The numeric checks and the source's claims, each checked against the results (they need
+  // the constants' values).
+  const numeric::AnalysisConfirmation confirmation = numeric::confirm_analysis(a, set, o.seed, !o.no_checks);
+  const numeric::NumericChecks* c = confirmation.checks ? &*confirmation.checks : nullptr;
+  const std::optional<numeric::ClaimChecks>& claims = confirmation.claims;
+  if (!o.json.empty()) reports::write_output(o.json, reports::analyze_json(a, confirmation).dump(2) + "\n");
   if (!o.latex.empty() || !o.pdf.empty()) {
     reports::LatexOptions lo;
     lo.lang = lang;
@@ -75,9 +53,9 @@ int run_analyze(const AnalyzeOptions& o, std::ostream& out) {
   }
   if (o.json != "-") {
     out << reports::analysis_text(a, c);
-    if (!skipped.empty()) out << skipped << "\n";
+    if (!confirmation.checks_skipped.empty()) out << confirmation.checks_skipped << "\n";
     if (claims) out << reports::claims_text(model, *claims);
-    if (!claims_skipped.empty()) out << claims_skipped << "\n";
+    if (!confirmation.claims_skipped.empty()) out << confirmation.claims_skipped << "\n";
   }
   return c && !c->all_passed() ? kInternal : kOk;
 }

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <regex>
 
 #include "symbolic/errors.h"
 #include "symbolic/expression.h"
@@ -33,16 +32,7 @@ std::string models_directory() {
 }
 
 std::string resolve_model(const std::string& model) {
-  std::error_code ec;
-  if (fs::is_regular_file(model, ec)) return model;
-  static const std::regex name("[A-Za-z0-9_-]+");
-  if (std::regex_match(model, name)) {
-    const fs::path shipped = fs::path(models_directory()) / (model + ".yaml");
-    if (fs::is_regular_file(shipped, ec)) return shipped.string();
-    throw InputError(Place{model, "", 0, 0},
-                     "no such model file, and no shipped model of that name (see 'harmonid models')");
-  }
-  throw InputError(Place{model, "", 0, 0}, "no such model file");
+  return symbolic::resolve_model_file(model, models_directory());
 }
 
 symbolic::Limits& model_limits() {
@@ -103,13 +93,6 @@ void add_model_options(CLI::App* cmd, std::vector<std::string>& fix, std::vector
   cmd->add_option("--fix", fix, "Give a fixed angle a value in degrees: NAME=DEG")->allow_extra_args(false);
   cmd->add_option("--set", set, "Override a constant's value: NAME=VALUE")->allow_extra_args(false);
   cmd->add_option("--seed", seed, "Seed of the random witness points and numeric checks");
-}
-
-void check_constants(const symbolic::Model& m, const std::map<std::string, double>& set) {
-  for (const auto& [name, v] : set)
-    if (!m.find_constant(name))
-      throw InputError(Place{m.file, "--set " + name, 0, 0},
-                       "'" + name + "' is not a constant of the model " + m.name);
 }
 
 }  // namespace harmonid::cli

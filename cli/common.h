@@ -23,7 +23,8 @@ enum ExitCode { kOk = 0, kNegative = 1, kBadInput = 2, kInternal = 3 };
 /// installed program, else the source tree's.
 std::string models_directory();
 
-/// A path to a model file, or the name of a shipped model.
+/// A path to a model file, or the name of a shipped model (symbolic::resolve_model_file in
+/// models_directory()).
 std::string resolve_model(const std::string& model);
 
 /// The bounds on model files for this run (symbolic::Limits), the same for every command.
@@ -43,8 +44,5 @@ std::map<std::string, double> parse_assignments(const std::vector<std::string>& 
 /// Adds the options every model command takes: --fix NAME=DEG, --set NAME=VALUE, --seed N.
 void add_model_options(CLI::App* cmd, std::vector<std::string>& fix, std::vector<std::string>& set,
                        unsigned& seed);
-
-/// Checks that every --set names a constant of the model.
-void check_constants(const symbolic::Model& m, const std::map<std::string, double>& set);
 
 }  // namespace harmonid::cli

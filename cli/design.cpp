@@ -49,7 +49,7 @@ int run_design(const DesignOptions& o, std::ostream& out) {
   const symbolic::Model model = load_model(o.model);
   const auto fix = parse_assignments(o.fix, "--fix");
   const auto set = parse_assignments(o.set, "--set");
-  check_constants(model, set);
+  model.check_overrides(set);
   const numeric::CriterionKind kind = numeric::parse_criterion(o.criterion);
   const bool grid = !o.grid.empty(), free = o.positions >= 0;
   if (grid && free)
@@ -64,17 +64,14 @@ int run_design(const DesignOptions& o, std::ostream& out) {
                      "give the design space: --grid NAME=COUNT,... (a count per program angle) or --positions N");
   if (free && o.positions == 0)
     throw InputError(Place{"", "--positions 0", 0, 0}, "a program needs at least one position");
-  if (o.starts < 0 || o.starts > 100000)
-    throw InputError(Place{"", fmt::format("--starts {}", o.starts), 0, 0}, "expected 0 to 100000 random starts");
+  numeric::check_starts(o.starts, fmt::format("--starts {}", o.starts));
   const bool resolution = o.resolution_given || !std::isnan(o.resolution);
   if (resolution) {
-    const Place at{"", fmt::format("--resolution {}", o.resolution), 0, 0};
-    if (!std::isfinite(o.resolution) || o.resolution < 0 || o.resolution >= 360)
-      throw InputError(at, "the resolution must be 0 (positions on the candidates) or a number of degrees "
-                           "above 0 and below 360");
+    const std::string at = fmt::format("--resolution {}", o.resolution);
+    numeric::check_resolution(o.resolution, at);
     if (!free)
-      throw InputError(at, "--resolution refines free programs (--positions); grids and the study stay on the "
-                           "candidates");
+      throw InputError(Place{"", at, 0, 0}, "--resolution refines free programs (--positions); grids and the study "
+                                            "stay on the candidates");
   }
   const std::vector<std::size_t> counts =
       grid ? numeric::grid_counts(model, parse_assignments(o.grid, "--grid"), o.compare, "--grid")

@@ -34,7 +34,7 @@ int run_estimate(const EstimateOptions& o, std::ostream& out) {
   numeric::EstimatorOptions eo;
   eo.fix = parse_assignments(o.fix, "--fix");
   eo.set = parse_assignments(o.set, "--set");
-  check_constants(model, eo.set);
+  model.check_overrides(eo.set);
   eo.omit = o.omit;
   const numeric::Estimate e = numeric::estimate(model, data, eo);
   if (!o.json.empty()) reports::write_output(o.json, reports::estimate_json(e).dump(2) + "\n");

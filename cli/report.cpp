@@ -42,7 +42,7 @@ int run_report(const ReportOptions& o, std::ostream& out) {
   ao.fix = parse_assignments(o.fix, "--fix");
   ao.seed = o.seed;
   const auto set = parse_assignments(o.set, "--set");
-  check_constants(model, set);
+  model.check_overrides(set);
   const symbolic::Analysis a = symbolic::analyze(model, ao);
   numeric::ReportStudyOptions so;
   so.criteria.clear();

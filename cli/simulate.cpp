@@ -41,7 +41,7 @@ int run_simulate(const SimulateOptions& o, std::ostream& out) {
   numeric::SimulateOptions so;
   so.estimator.fix = parse_assignments(o.fix, "--fix");
   so.estimator.set = parse_assignments(o.set, "--set");
-  check_constants(model, so.estimator.set);
+  model.check_overrides(so.estimator.set);
   so.estimator.omit = o.omit;
   so.trials = o.trials;
   so.seed = o.seed;

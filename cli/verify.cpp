@@ -31,7 +31,7 @@ int run_verify(const VerifyOptions& o, std::ostream& out) {
   const symbolic::Model model = load_model(o.model);
   const auto fix = parse_assignments(o.fix, "--fix");
   const auto set = parse_assignments(o.set, "--set");
-  check_constants(model, set);
+  model.check_overrides(set);
   const numeric::Program program = numeric::read_program_csv(o.program, model);
   symbolic::AnalysisOptions ao;
   ao.fix = numeric::fixed_angle_values(model, program, fix);

@@ -349,4 +349,24 @@ ClaimChecks check_claims(const symbolic::Analysis& a, const std::map<std::string
   return out;
 }
 
+AnalysisConfirmation confirm_analysis(const symbolic::Analysis& a, const std::map<std::string, double>& set,
+                                      unsigned seed, bool checks) {
+  AnalysisConfirmation out;
+  if (checks) {
+    try {
+      out.checks = check_analysis(a, a.model->constant_values(set), seed);
+    } catch (const InputError& e) {
+      out.checks_skipped = std::string("not checked numerically: ") + e.what();
+    }
+  }
+  if (!a.model->claims.empty()) {
+    try {
+      out.claims = check_claims(a, a.model->constant_values(set), seed);
+    } catch (const InputError& e) {
+      out.claims_skipped = std::string("claims not checked: ") + e.what();
+    }
+  }
+  return out;
+}
+
 }  // namespace harmonid::numeric

@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "numeric/checks.h"
 #include "symbolic/analysis.h"
 #include "symbolic/claim.h"
 
@@ -143,5 +144,20 @@ struct ClaimChecks {
 /// a constant has no value or a claim's value is out of an analysis' reach.
 ClaimChecks check_claims(const symbolic::Analysis& a, const std::map<std::string, double>& constants,
                          unsigned seed);
+
+/// What `analyze` adds to an analysis: its numeric checks and the source's claims checked,
+/// each with the reason why not when the constants' values are missing.
+struct AnalysisConfirmation {
+  std::optional<NumericChecks> checks;  ///< when asked for and the constants have values
+  std::string checks_skipped;           ///< "not checked numerically: ..." (empty when checked or not asked for)
+  std::optional<ClaimChecks> claims;    ///< when the model states claims and they could be checked
+  std::string claims_skipped;           ///< "claims not checked: ..." (empty otherwise)
+};
+
+/// The numeric checks of `a` (check_analysis; unless `checks` is false) and its model's claims
+/// (check_claims), with the constants' values `set` overrides (Model::constant_values) and
+/// `seed`. An InputError of either (a constant without a value) becomes its skipped reason.
+AnalysisConfirmation confirm_analysis(const symbolic::Analysis& a, const std::map<std::string, double>& set,
+                                      unsigned seed, bool checks = true);
 
 }  // namespace harmonid::numeric

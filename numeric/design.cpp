@@ -962,6 +962,16 @@ ExactDesign equally_spaced_grid(const DesignSetup& s, const std::vector<std::siz
   return e;
 }
 
+void check_starts(int starts, const std::string& where) {
+  if (starts < 0 || starts > 100000) throw InputError(Place{"", where, 0, 0}, "expected 0 to 100000 random starts");
+}
+
+void check_resolution(double degrees, const std::string& where) {
+  if (!std::isfinite(degrees) || degrees < 0 || degrees >= 360)
+    throw InputError(Place{"", where, 0, 0}, "the resolution must be 0 (positions on the candidates) or a number "
+                                             "of degrees above 0 and below 360");
+}
+
 DesignResult run_design(const DesignSetup& s, const DesignRequest& r) {
   DesignResult out;
   out.request = r;

@@ -164,6 +164,14 @@ struct ExchangeOptions {
   int starts = 8;  ///< random starts, besides the deterministic ones
 };
 
+/// Throws InputError (place: `where`, the option as given) unless 0 <= starts <= 100000, the
+/// random starts a design or a comparative study takes.
+void check_starts(int starts, const std::string& where);
+
+/// Throws InputError (place: `where`) unless `degrees` is a resolution of free programs
+/// (DesignRequest::resolution_deg): 0, or above 0 and below 360.
+void check_resolution(double degrees, const std::string& where);
+
 /// The best free program of n positions found: the exchanges start from the efficient
 /// rounding of the approximate optimum, from each program of `also_from` (n positions on
 /// the candidates, in degrees) and from o.starts random programs.

@@ -10,11 +10,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <filesystem>
 #include <map>
 #include <memory>
 #include <mutex>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -78,71 +76,23 @@ struct LockedDelete {
 };
 using ModelHolder = std::unique_ptr<symbolic::Model, LockedDelete>;
 
-// As the command finds a model (cli/common.cpp, resolve_model), in `models_dir`.
-std::string resolve_model(const std::string& model, const std::string& models_dir) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (fs::is_regular_file(model, ec)) return model;
-  static const std::regex name("[A-Za-z0-9_-]+");
-  if (std::regex_match(model, name)) {
-    const fs::path shipped = fs::path(models_dir) / (model + ".yaml");
-    if (fs::is_regular_file(shipped, ec)) return shipped.string();
-    throw InputError(Place{model, "", 0, 0},
-                     "no such model file, and no shipped model of that name (see 'harmonid models')");
-  }
-  throw InputError(Place{model, "", 0, 0}, "no such model file");
-}
-
-// As the command checks --set (cli/common.cpp, check_constants).
-void check_constants(const symbolic::Model& m, const Values& set) {
-  for (const auto& [name, v] : set)
-    if (!m.find_constant(name))
-      throw InputError(Place{m.file, "--set " + name, 0, 0},
-                       "'" + name + "' is not a constant of the model " + m.name);
-}
-
-// As the command checks --starts.
-void check_starts(int starts) {
-  if (starts < 0 || starts > 100000)
-    throw InputError(Place{"", fmt::format("starts={}", starts), 0, 0}, "expected 0 to 100000 random starts");
-}
-
 // `harmonid analyze --json`: the analysis and, unless `checks` is false, its numeric checks.
 std::string analyze_json(const symbolic::Model& m, const Values& fix, const Values& set, unsigned seed,
                          bool checks) {
   Call call;
-  check_constants(m, set);
+  m.check_overrides(set);
   symbolic::AnalysisOptions ao;
   ao.fix = fix;
   ao.seed = seed;
   const symbolic::Analysis a = symbolic::analyze(m, ao);
-  std::optional<numeric::NumericChecks> c;
-  std::string skipped;
-  if (checks) {
-    try {
-      c = numeric::check_analysis(a, m.constant_values(set), seed);
-    } catch (const InputError& e) {
-      skipped = std::string("not checked numerically: ") + e.what();
-    }
-  }
-  reports::Json j = reports::analysis_json(a, c ? &*c : nullptr);
-  if (!skipped.empty()) j["numeric_checks_skipped"] = skipped;
-  // The source's claims, as the command checks them.
-  if (!m.claims.empty()) {
-    try {
-      j["claims"] = reports::claims_json(m, numeric::check_claims(a, m.constant_values(set), seed));
-    } catch (const InputError& e) {
-      j["claims_skipped"] = std::string("claims not checked: ") + e.what();
-    }
-  }
-  return j.dump(2);
+  return reports::analyze_json(a, numeric::confirm_analysis(a, set, seed, checks)).dump(2);
 }
 
 // `harmonid verify --json` of a program CSV: a file (`is_path`) or its text.
 std::string verify_json(const symbolic::Model& m, const std::string& program, bool is_path, const Values& fix,
                         const Values& set) {
   Call call;
-  check_constants(m, set);
+  m.check_overrides(set);
   const numeric::Program p =
       is_path ? numeric::read_program_csv(program, m) : numeric::parse_program_csv(program, "<program>", m);
   symbolic::AnalysisOptions ao;
@@ -159,20 +109,19 @@ std::string design_json(const symbolic::Model& m, const Values& fix, const Value
                         long positions, const Values& grid, double step, unsigned seed, int starts,
                         bool resolution_given, double resolution) {
   Call call;
-  check_constants(m, set);
+  m.check_overrides(set);
   const numeric::CriterionKind kind = numeric::parse_criterion(criterion);
   const bool free = positions >= 0;
   if (free == !grid.empty())
     throw InputError(Place{"", "design", 0, 0}, "give the design space: grid={NAME: COUNT, ...} (a count per "
                                                 "program angle) or positions=N, not both");
   if (free && positions == 0) throw InputError(Place{"", "positions=0", 0, 0}, "a program needs at least one position");
-  check_starts(starts);
+  numeric::check_starts(starts, fmt::format("starts={}", starts));
   if (resolution_given) {
-    const Place at{"", fmt::format("resolution={}", resolution), 0, 0};
-    if (!std::isfinite(resolution) || resolution < 0 || resolution >= 360)
-      throw InputError(at, "the resolution must be 0 (positions on the candidates) or a number of degrees "
-                           "above 0 and below 360");
-    if (!free) throw InputError(at, "resolution refines free programs (positions=N); grids stay on the candidates");
+    const std::string at = fmt::format("resolution={}", resolution);
+    numeric::check_resolution(resolution, at);
+    if (!free)
+      throw InputError(Place{"", at, 0, 0}, "resolution refines free programs (positions=N); grids stay on the candidates");
   }
   const std::vector<std::size_t> counts =
       free ? std::vector<std::size_t>{} : numeric::grid_counts(m, grid, false, "--grid");
@@ -193,9 +142,9 @@ std::string design_json(const symbolic::Model& m, const Values& fix, const Value
 std::string compare_json(const symbolic::Model& m, const Values& fix, const Values& set, const std::string& criterion,
                          const Values& grid, double step, unsigned seed, int starts) {
   Call call;
-  check_constants(m, set);
+  m.check_overrides(set);
   const numeric::CriterionKind kind = numeric::parse_criterion(criterion);
-  check_starts(starts);
+  numeric::check_starts(starts, fmt::format("starts={}", starts));
   const std::vector<std::size_t> counts =
       grid.empty() ? std::vector<std::size_t>{} : numeric::grid_counts(m, grid, true, "--grid");
   const numeric::FixedAngleAnalysis f = numeric::analysis_with_fixed_angles(m, fix);
@@ -210,7 +159,7 @@ std::string compare_json(const symbolic::Model& m, const Values& fix, const Valu
 // The estimator's options as the commands read them: --fix, --set (checked), --omit.
 numeric::EstimatorOptions estimator_options(const symbolic::Model& m, const Values& fix, const Values& set,
                                             const std::vector<std::string>& omit) {
-  check_constants(m, set);
+  m.check_overrides(set);
   numeric::EstimatorOptions eo;
   eo.fix = fix;
   eo.set = set;
@@ -257,7 +206,7 @@ bool report(const symbolic::Model& m, const std::string& path, const Values& fix
   const reports::Lang l = reports::parse_lang(lang);
   if (!reports::is_report_path(path))
     throw InputError(Place{path, "", 0, 0}, "the report must be a .pdf or a .tex file");
-  check_constants(m, set);
+  m.check_overrides(set);
   symbolic::AnalysisOptions ao;
   ao.fix = fix;
   ao.seed = seed;
@@ -278,7 +227,7 @@ bool report(const symbolic::Model& m, const std::string& path, const Values& fix
 
 ModelHolder load_file(const std::string& model, const std::string& models_dir) {
   Call call;
-  return ModelHolder(new symbolic::Model(symbolic::load_model_file(resolve_model(model, models_dir))));
+  return ModelHolder(new symbolic::Model(symbolic::load_model_file(symbolic::resolve_model_file(model, models_dir))));
 }
 
 ModelHolder load_text(const std::string& text, const std::string& file) {

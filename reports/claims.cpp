@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "reports/format.h"
+#include "reports/json.h"
 #include "reports/latex_math.h"
 #include "reports/latex_references.h"
 
@@ -677,6 +678,14 @@ std::string claims_latex(const Model& m, const numeric::ClaimChecks& checks, Lan
   }
   s += "\\end{longtable}}\n";
   return s;
+}
+
+nlohmann::json analyze_json(const symbolic::Analysis& a, const numeric::AnalysisConfirmation& c) {
+  nlohmann::json j = analysis_json(a, c.checks ? &*c.checks : nullptr);
+  if (!c.checks_skipped.empty()) j["numeric_checks_skipped"] = c.checks_skipped;
+  if (c.claims) j["claims"] = claims_json(*a.model, *c.claims);
+  if (!c.claims_skipped.empty()) j["claims_skipped"] = c.claims_skipped;
+  return j;
 }
 
 }  // namespace harmonid::reports

@@ -25,6 +25,10 @@ std::string claims_text(const symbolic::Model& m, const numeric::ClaimChecks& ch
 /// (numbers as numbers), and the English sentence of the reason.
 nlohmann::json claims_json(const symbolic::Model& m, const numeric::ClaimChecks& checks);
 
+/// `harmonid analyze --json`: the analysis with its numeric checks (analysis_json of json.h),
+/// then numeric_checks_skipped, claims and claims_skipped where the confirmation has them.
+nlohmann::json analyze_json(const symbolic::Analysis& a, const numeric::AnalysisConfirmation& c);
+
 /// The report's section "Correspondence with the source" (a table that fits the page).
 std::string claims_latex(const symbolic::Model& m, const numeric::ClaimChecks& checks, Lang lang);
 

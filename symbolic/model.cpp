@@ -80,6 +80,12 @@ std::size_t Model::channel_copy(std::size_t w, double degrees) const {
   return c;
 }
 
+void Model::check_overrides(const std::map<std::string, double>& overrides) const {
+  for (const auto& [n, v] : overrides)
+    if (!find_constant(n))
+      throw InputError(Place{file, "--set " + n, 0, 0}, "'" + n + "' is not a constant of the model " + name);
+}
+
 std::map<std::string, double> Model::constant_values(
     const std::map<std::string, double>& overrides) const {
   // Substitute until no constant symbol is left; the loader rejected cycles, so at most

@@ -212,6 +212,10 @@ struct Model {
   /// in a cycle.
   std::map<std::string, double> constant_values(
       const std::map<std::string, double>& overrides = {}) const;
+
+  /// Throws InputError (place: the file, `--set NAME`) when a name of `overrides` is not a
+  /// constant of the model.
+  void check_overrides(const std::map<std::string, double>& overrides) const;
 };
 
 }  // namespace harmonid::symbolic

@@ -1052,6 +1052,20 @@ Model load_model_text(const std::string& text, const std::string& file, const Li
   return loader.load(text);
 }
 
+std::string resolve_model_file(const std::string& model, const std::string& models_dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_regular_file(model, ec)) return model;
+  static const std::regex name("[A-Za-z0-9_-]+");
+  if (std::regex_match(model, name)) {
+    const fs::path shipped = fs::path(models_dir) / (model + ".yaml");
+    if (fs::is_regular_file(shipped, ec)) return shipped.string();
+    throw InputError(Place{model, "", 0, 0},
+                     "no such model file, and no shipped model of that name (see 'harmonid models')");
+  }
+  throw InputError(Place{model, "", 0, 0}, "no such model file");
+}
+
 Model load_model_file(const std::string& path, const Limits& limits) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))

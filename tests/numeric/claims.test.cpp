@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "fixtures/command.h"
@@ -149,6 +151,51 @@ TEST_CASE("the seed paper's claims: values of the angles and program sizes", "[n
   CHECK(p9.minimal_proved);
   for (const auto& sp : p9.grids[0].spaced) CHECK_FALSE(sp.identifies);
   CHECK(seed_checks().count(ClaimVerdict::confirmed) + seed_checks().count(ClaimVerdict::refined) == 15);
+}
+
+TEST_CASE("analyze's confirmation: the numeric checks and the claims, or why they were skipped",
+          "[numeric][claims][seed]") {
+  const symbolic::Model& m = testing::seed_model();
+  const symbolic::Analysis a = symbolic::analyze(m);
+  const numeric::AnalysisConfirmation c = numeric::confirm_analysis(a, {}, 1);
+  REQUIRE(c.checks);
+  CHECK(c.checks->all_passed());
+  CHECK(c.checks_skipped.empty());
+  REQUIRE(c.claims);
+  CHECK(c.claims->checks.size() == m.claims.size());
+  CHECK(c.claims->checks.size() == seed_checks().checks.size());
+  CHECK(c.claims_skipped.empty());
+  const numeric::AnalysisConfirmation unchecked = numeric::confirm_analysis(a, {}, 1, false);
+  CHECK_FALSE(unchecked.checks);
+  CHECK(unchecked.checks_skipped.empty());
+  CHECK(unchecked.claims);  // the claims are checked all the same
+
+  // The Earth rate without a value: neither can be checked, and each says why.
+  std::ifstream in(testing::shipped_model_path("dtg-horizontal-stand"), std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::string value = "value: 15.041067, ";
+  REQUIRE(yaml.find(value) != std::string::npos);
+  yaml.erase(yaml.find(value), value.size());
+  const symbolic::Model bare = symbolic::load_model_text(yaml, "bare.yaml");
+  std::string why;
+  try {
+    bare.constant_values();
+  } catch (const InputError& e) {
+    why = e.what();
+  }
+  REQUIRE(why.find("has no value") != std::string::npos);
+  const symbolic::Analysis b = symbolic::analyze(bare);
+  const numeric::AnalysisConfirmation skipped = numeric::confirm_analysis(b, {}, 1);
+  CHECK_FALSE(skipped.checks);
+  CHECK(skipped.checks_skipped == "not checked numerically: " + why);
+  CHECK_FALSE(skipped.claims);
+  CHECK(skipped.claims_skipped == "claims not checked: " + why);
+  const numeric::AnalysisConfirmation given = numeric::confirm_analysis(b, {{"Omega", 15.041067}}, 1);
+  CHECK(given.checks);
+  CHECK(given.claims);
+  CHECK(given.checks_skipped.empty());
 }
 
 TEST_CASE("false claims are not confirmed, and a block that splits is refined", "[numeric][claims]") {

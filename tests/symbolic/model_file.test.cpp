@@ -227,6 +227,35 @@ TEST_CASE("the seed model: constant values", "[symbolic][model_file]") {
   CHECK(set.at("U_L") == Approx(omega * std::sin(phi)).epsilon(1e-14));
 }
 
+TEST_CASE("--set overrides only constants; a model file by path or shipped name", "[symbolic][model_file]") {
+  const Model m = load_model_file(kSeedPath);
+  CHECK_NOTHROW(m.check_overrides({}));
+  CHECK_NOTHROW(m.check_overrides({{"U_N", 8.46}, {"Omega", 1.0}}));
+  try {
+    m.check_overrides({{"U_N", 8.46}, {"w0", 1.0}});
+    FAIL("w0 is a parameter, not a constant");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.what()) == kSeedPath + ": --set w0: 'w0' is not a constant of the model dtg-horizontal-stand");
+  }
+
+  using harmonid::symbolic::resolve_model_file;
+  const std::string dir = HARMONID_TEST_MODELS;
+  CHECK(resolve_model_file(kSeedPath, "/nonexistent") == kSeedPath);  // a path as it is
+  CHECK(resolve_model_file("dtg-horizontal-stand", dir) == dir + "/dtg-horizontal-stand.yaml");
+  const auto message = [&](const std::string& model) {
+    try {
+      resolve_model_file(model, dir);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("found");
+  };
+  CHECK(message("no-such-model") ==
+        "no-such-model: no such model file, and no shipped model of that name (see 'harmonid models')");
+  CHECK(message("no/such.yaml") == "no/such.yaml: no such model file");
+  CHECK(message(dir) == dir + ": no such model file");  // a directory is no model file
+}
+
 TEST_CASE("the seed model: the channel multiplied out", "[symbolic][model_file]") {
   const Model m = load_model_file(kSeedPath);
   const GiNaC::ex e = m.channels[0].expression.expand();
