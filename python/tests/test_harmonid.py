@@ -454,3 +454,47 @@ def test_bad_input_to_simulate_estimate_and_compare_is_the_commands(tmp_path):
     with pytest.raises(harmonid.InputError) as e:
         m.compare(criterion="Q")
     assert str(e.value) == cli_message("design", SEED, "--compare", "--criterion", "Q")
+
+
+def test_every_command_checks_its_input_as_the_command_does(tmp_path):
+    """The checks below the command: a constant of --set in every method, a model's shipped
+    name, the bounds on starts and resolution (their places name each side's option)."""
+    m = harmonid.load(SEED)
+    program = os.path.join(PROGRAMS, "dtg-3x6.csv")
+    truth = os.path.join(SOURCE, "models", "truth", "dtg-horizontal-stand.yaml")
+    data = os.path.join(PROGRAMS, "dtg-3x6-data.csv")
+    calls = [
+        (lambda: m.verify(program, set={"w0": 1}), ("verify", SEED, "--program", program)),
+        (lambda: m.design(positions=6, set={"w0": 1}), ("design", SEED, "--positions", "6")),
+        (lambda: m.compare(set={"w0": 1}), ("design", SEED, "--compare")),
+        (lambda: m.simulate(program, truth, fix={"A": 90}, set={"w0": 1}),
+         ("simulate", SEED, "--program", program, "--truth", truth, "--fix", "A=90")),
+        (lambda: m.estimate(data, set={"w0": 1}), ("estimate", SEED, "--program-data", data)),
+        (lambda: m.report(str(tmp_path / "r.tex"), set={"w0": 1}), ("report", SEED, "-o", str(tmp_path / "r.tex"))),
+    ]
+    for call, args in calls:
+        with pytest.raises(harmonid.InputError) as e:
+            call()
+        assert str(e.value) == cli_message(*args, "--set", "w0=1")
+        assert str(e.value).endswith("--set w0: 'w0' is not a constant of the model dtg-horizontal-stand")
+    with pytest.raises(harmonid.InputError) as e:
+        harmonid.load("no/such/model.yaml")
+    assert str(e.value) == cli_message("verify", "no/such/model.yaml", "--program", program)
+
+    def what(message):
+        return message.split(": ", 1)[1]
+    for starts in (-1, 100001):
+        for call, args in ((lambda: m.design(positions=6, fix={"A": 90}, starts=starts),
+                            ("design", SEED, "--positions", "6", "--fix", "A=90")),
+                           (lambda: m.compare(starts=starts), ("design", SEED, "--compare"))):
+            with pytest.raises(harmonid.InputError) as e:
+                call()
+            assert str(e.value) == f"starts={starts}: expected 0 to 100000 random starts"
+            assert what(str(e.value)) == what(cli_message(*args, f"--starts={starts}"))
+    with pytest.raises(harmonid.InputError) as e:
+        m.design(positions=6, fix={"A": 90}, resolution=360)
+    assert what(str(e.value)) == what(cli_message("design", SEED, "--positions", "6", "--fix", "A=90",
+                                                   "--resolution", "360"))
+    with pytest.raises(harmonid.InputError) as e:
+        m.design(grid={"alpha1": 3, "alpha2": 6}, fix={"A": 90}, resolution=1)
+    assert "refines free programs" in str(e.value)
