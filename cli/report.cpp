@@ -34,8 +34,7 @@ void setup_report(CLI::App& app, ReportOptions& o) {
 
 int run_report(const ReportOptions& o, std::ostream& out) {
   const reports::Lang lang = reports::parse_lang(o.lang);
-  if (!reports::is_report_path(o.output))
-    throw InputError(Place{o.output, "", 0, 0}, "the report must be a .pdf or a .tex file");
+  reports::check_report_path(o.output);
   const std::string model_file = resolve_model(o.model);
   const symbolic::Model model = load_model(model_file);
   symbolic::AnalysisOptions ao;

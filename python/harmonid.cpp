@@ -3,7 +3,11 @@
 // text that harmonid/__init__.py parses, so the Python fields are the command's. The work
 // is the command's functions below cli/: symbolic::analyze, numeric::verify_program,
 // numeric::analysis_with_fixed_angles with numeric::run_design or numeric::compare_designs,
-// numeric::simulate, numeric::estimate, numeric::report_study with reports::report_latex.
+// numeric::simulate, numeric::estimate, numeric::report_study with reports::report_latex;
+// so are the checks of the input that are not the reading of options (a model by name,
+// the constants of set=, the bounds on starts and resolution, a report's file name), and
+// analyze's numeric checks and claims (numeric::confirm_analysis): nothing here repeats
+// what cli/ decides.
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
@@ -204,8 +208,7 @@ bool report(const symbolic::Model& m, const std::string& path, const Values& fix
             const std::string& compare, double step, int starts, bool programs, bool exercises) {
   Call call;
   const reports::Lang l = reports::parse_lang(lang);
-  if (!reports::is_report_path(path))
-    throw InputError(Place{path, "", 0, 0}, "the report must be a .pdf or a .tex file");
+  reports::check_report_path(path);
   m.check_overrides(set);
   symbolic::AnalysisOptions ao;
   ao.fix = fix;

@@ -39,15 +39,17 @@ std::string report_latex(const symbolic::Analysis& a, const numeric::ReportStudy
   return analysis_latex(a, study.checks ? &*study.checks : nullptr, lo);
 }
 
-bool is_report_path(const std::string& path) { return ends_with(path, ".tex") || ends_with(path, ".pdf"); }
+void check_report_path(const std::string& path) {
+  if (!ends_with(path, ".tex") && !ends_with(path, ".pdf"))
+    throw InputError(Place{path, "", 0, 0}, "the report must be a .pdf or a .tex file");
+}
 
 void write_report(const std::string& path, const std::string& latex) {
+  check_report_path(path);
   if (ends_with(path, ".tex"))
     write_output(path, latex);
-  else if (ends_with(path, ".pdf"))
-    write_output(path, compile_pdf(latex, path));
   else
-    throw InputError(Place{path, "", 0, 0}, "the report must be a .pdf or a .tex file");
+    write_output(path, compile_pdf(latex, path));
 }
 
 }  // namespace harmonid::reports

@@ -20,7 +20,8 @@ std::string report_latex(const symbolic::Analysis& a, const numeric::ReportStudy
 /// any other name.
 void write_report(const std::string& path, const std::string& latex);
 
-/// Whether `path` names a report write_report can write (.tex or .pdf).
-bool is_report_path(const std::string& path);
+/// Throws InputError (place: `path`) unless `path` names a report write_report can write
+/// (.tex or .pdf), so a command says so before the work.
+void check_report_path(const std::string& path);
 
 }  // namespace harmonid::reports
