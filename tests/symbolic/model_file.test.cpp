@@ -227,7 +227,8 @@ TEST_CASE("the seed model: constant values", "[symbolic][model_file]") {
   CHECK(set.at("U_L") == Approx(omega * std::sin(phi)).epsilon(1e-14));
 }
 
-TEST_CASE("--set overrides only constants; a model file by path or shipped name", "[symbolic][model_file]") {
+TEST_CASE("overrides of constants name constants, and a model file is found by path or shipped name",
+          "[symbolic][model_file]") {
   const Model m = load_model_file(kSeedPath);
   CHECK_NOTHROW(m.check_overrides({}));
   CHECK_NOTHROW(m.check_overrides({{"U_N", 8.46}, {"Omega", 1.0}}));
