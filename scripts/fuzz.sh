@@ -22,13 +22,7 @@ declare -A ci_runs=([model]=12000 [program]=400000 [analyze]=12000)
 source scripts/sanitizer-options.sh
 build=build-sanitize
 
-if [[ ! -f $build/CMakeCache.txt ]]; then
-  launcher=()
-  command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-  cmake -S . -B $build -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-        -DHARMONID_SANITIZE=address,undefined -DHARMONID_FUZZ=ON -DHARMONID_BENCH=OFF \
-        "${launcher[@]}" >/dev/null
-fi
+configure_sanitize_build
 cmake --build $build -j"$(nproc)" --target "${targets[@]/#/harmonid_fuzz_}"
 
 mkdir -p $build/crashes

@@ -9,23 +9,15 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/sanitizer-options.sh
-if [[ ! -f build-sanitize/CMakeCache.txt ]]; then
-  launcher=()
-  command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-  # -O1 and line tables only: the sanitizers' reports need file and line, not full debug
-  # information; the heaviest files compile in 15-20 % less CPU time than with -O2 -g.
-  cmake -S . -B build-sanitize -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-        "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG" \
-        -DHARMONID_SANITIZE=address,undefined -DHARMONID_FUZZ=ON -DHARMONID_BENCH=OFF -DHARMONID_PYTHON=OFF \
-        "${launcher[@]}" >/dev/null
-fi
+configure_sanitize_build
 cmake --build build-sanitize -j"$(nproc)"
 # A sanitizer report aborts (exit status 134 through the shell) rather than exiting with 1,
 # which the tests would read as harmonid's negative verdict.
-# Not the reports' typesetting (label layout): TeX's line breaking is the same in any build.
+# Not the reports' typesetting (label layout): TeX's line breaking is the same in any build;
+# nor the tests that run none of harmonid's code (label without-harmonid: the sympy derivations).
 # outputs.reproducible too: the comparison with the gcc build below runs the sanitized
 # program twice and compares those two runs in full, which is that test.
-ctest --test-dir build-sanitize --output-on-failure -j"$(nproc)" --timeout 1500 -LE layout \
+ctest --test-dir build-sanitize --output-on-failure -j"$(nproc)" --timeout 1500 -LE 'layout|without-harmonid' \
       -E '^outputs\.reproducible$'
 # The two compilers' builds print and write the same bytes: no order of GiNaC's, no
 # floating-point evaluation order and no standard-library random distribution reaches the

@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(build-essential cmake pkg-config
+packages=(build-essential cmake ninja-build pkg-config
           libginac-dev libcln-dev libeigen3-dev libyaml-cpp-dev libcli11-dev libfmt-dev
           nlohmann-json3-dev catch2 libbenchmark-dev
           texlive-latex-base texlive-latex-recommended texlive-pictures texlive-lang-cyrillic
@@ -24,7 +24,9 @@ if ((${#missing[@]})); then
   apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo ${HARMONID_CMAKE_ARGS:-}
+source scripts/build-options.sh
+generator_for build
+cmake -S . -B build "${generator[@]}" "${main_build_flags[@]}" ${HARMONID_CMAKE_ARGS:-}
 cmake --build build -j"$(nproc)"
 
 mkdir -p out

@@ -4,11 +4,19 @@ include(Catch)
 # One test file per source file, mirroring the tree: tests/symbolic/harmonics.test.cpp
 # tests symbolic/harmonics.cpp.
 file(GLOB_RECURSE HARMONID_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.test.cpp)
-add_executable(harmonid_tests main.cpp fixtures/models.cpp fixtures/command.cpp fixtures/design.cpp
+add_executable(harmonid_tests fixtures/models.cpp fixtures/command.cpp fixtures/design.cpp
   fixtures/report.cpp fixtures/simulate.cpp
   ${HARMONID_TEST_SOURCES})
 target_include_directories(harmonid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(harmonid_tests PRIVATE harmonid::cli_lib Catch2::Catch2)
+# Catch2's main and implementation: Debian's compiled library (libCatch2WithMain.a) where the
+# package has it, else compiled here from main.cpp (43 s of CPU in the sanitizer build).
+if(TARGET Catch2::Catch2WithMain)
+  target_link_libraries(harmonid_tests PRIVATE harmonid::cli_lib Catch2::Catch2WithMain)
+else()
+  target_sources(harmonid_tests PRIVATE main.cpp)
+  set_source_files_properties(main.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  target_link_libraries(harmonid_tests PRIVATE harmonid::cli_lib Catch2::Catch2)
+endif()
 target_link_options(harmonid_tests PRIVATE ${HARMONID_RUNTIME_LINK_OPTIONS})
 target_compile_definitions(harmonid_tests PRIVATE
   HARMONID_TEST_MODELS="${PROJECT_SOURCE_DIR}/models"
@@ -17,14 +25,26 @@ target_compile_definitions(harmonid_tests PRIVATE
   HARMONID_EXECUTABLE="$<TARGET_FILE:harmonid>")
 add_dependencies(harmonid_tests harmonid)
 harmonid_warnings(harmonid_tests)
+# The test files' own code is set-up and assertions; the work they check runs in the layers,
+# compiled as configured. So the test files are optimized lightly, with line tables only
+# (enough for the file and line of a failure or a sanitizer's report), and under sanitizers not
+# at all: half the compile time of -O2 -g, and under sanitizers a third of -O1's
+# (docs/development.md). CATCH_CONFIG_FAST_COMPILE drops the try block around each CHECK and
+# REQUIRE (a fifth of the rest): an exception thrown inside one then ends its test case as a
+# failure instead of failing that assertion alone. Only the assertion macros depend on it, not
+# Catch2's compiled part, so the packaged main library serves.
+target_compile_definitions(harmonid_tests PRIVATE CATCH_CONFIG_FAST_COMPILE)
+if(HARMONID_SANITIZE)
+  target_compile_options(harmonid_tests PRIVATE -O0)
+elseif(CMAKE_BUILD_TYPE MATCHES "^(RelWithDebInfo|Release|MinSizeRel)$")
+  target_compile_options(harmonid_tests PRIVATE -O1 $<$<CONFIG:RelWithDebInfo>:-g1>)
+endif()
 # The test files compile in batches too (HARMONID_UNITY). Each file's code is in a namespace
 # of its own, HARMONID_TEST_UNIT, whose name is unique per file in a unity build, so that the
-# helpers of two files (many have a `param` or an `error_of`) do not meet. Catch2's main, with
-# the library's implementation, compiles alone.
+# helpers of two files (many have a `param` or an `error_of`) do not meet.
 if(HARMONID_UNITY)
   set_target_properties(harmonid_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8
                         UNITY_BUILD_UNIQUE_ID HARMONID_TEST_UNIT)
-  set_source_files_properties(main.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 else()
   target_compile_definitions(harmonid_tests PRIVATE HARMONID_TEST_UNIT=test_unit)
 endif()
@@ -61,6 +81,8 @@ set_tests_properties(outputs.reproducible PROPERTIES PROCESSORS 2)
 if(HARMONID_PYTHON3)
   add_test(NAME models.derivations
            COMMAND ${HARMONID_PYTHON3} -B ${CMAKE_CURRENT_SOURCE_DIR}/models/derivations/run_all.py)
+  # It runs none of harmonid's code, so a sanitizer build has nothing to check in it.
+  set_tests_properties(models.derivations PROPERTIES LABELS without-harmonid)
 endif()
 
 # Every shipped model's report fits the page in both languages: no line, formula or table

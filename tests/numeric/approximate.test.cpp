@@ -218,12 +218,12 @@ void block_search_certifies(const char* name, double step, const std::map<std::s
 
 TEST_CASE("several channels: the block line search certifies at least as well as Brent's (two-channel DTG, D)",
           "[numeric][approximate]") {
-  block_search_certifies("dtg-two-channel", testing::kSanitized ? 6.0 : 3.0, {{"A", 90}}, CriterionKind::D);
+  block_search_certifies("dtg-two-channel", testing::kSanitized ? 10.0 : 3.0, {{"A", 90}}, CriterionKind::D);
 }
 
 TEST_CASE("several channels: the block line search certifies at least as well as Brent's (two-channel DTG, Ds)",
           "[numeric][approximate]") {
-  block_search_certifies("dtg-two-channel", testing::kSanitized ? 6.0 : 3.0, {{"A", 90}}, CriterionKind::Ds);
+  block_search_certifies("dtg-two-channel", testing::kSanitized ? 10.0 : 3.0, {{"A", 90}}, CriterionKind::Ds);
 }
 
 TEST_CASE("several channels: the block line search certifies at least as well as Brent's (accelerometer triad, D)",

@@ -53,7 +53,8 @@ TEST_CASE("no lost output: a TeX failure leaves the previous PDF", "[robustness]
     ::chmod(p.c_str(), 0755);
   }
   const std::string path = "PATH=" + quoted((dir.path() / "bin").string()) + ":\"$PATH\" ";
-  expect_bad_input(run_harmonid("report dtg-horizontal-stand -o " + quoted(pdf), 120, path),
+  // Without the optimal programs: the report's content is beside the point here.
+  expect_bad_input(run_harmonid("report dtg-horizontal-stand --no-programs -o " + quoted(pdf), 120, path),
                    pdf + ": TeX failed: ! Emergency stop.");
   expect_intact(dir, pdf, "bin");
   expect_bad_input(run_harmonid("analyze dtg-horizontal-stand --pdf " + quoted(pdf), 120, path),
