@@ -64,7 +64,7 @@ if(HARMONID_TESTS)
                       "HARMONID_EXE=$<TARGET_FILE:harmonid>" "HARMONID_SOURCE=${PROJECT_SOURCE_DIR}")
   add_test(NAME python.pytest
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-  set_tests_properties(python.pytest PROPERTIES ENVIRONMENT "${HARMONID_PY_ENV}" TIMEOUT 900)
+  set_tests_properties(python.pytest PROPERTIES ENVIRONMENT "${HARMONID_PY_ENV}" TIMEOUT 900 COST 10)
   # The example notebooks run from top to bottom without an error, in a kernel of this
   # Python: a kernel spec of our own (JUPYTER_PATH comes before the user's and the system's).
   file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/jupyter/kernels/python3/kernel.json
@@ -75,6 +75,6 @@ if(HARMONID_TESTS)
                    --ExecutePreprocessor.timeout=300 --ExecutePreprocessor.kernel_name=python3
                    --output-dir ${CMAKE_CURRENT_BINARY_DIR}/notebooks
                    ${PROJECT_SOURCE_DIR}/examples/seed-paper.ipynb ${PROJECT_SOURCE_DIR}/examples/new-stand.ipynb)
-  set_tests_properties(python.notebooks PROPERTIES TIMEOUT 600 ENVIRONMENT
+  set_tests_properties(python.notebooks PROPERTIES TIMEOUT 600 COST 10 ENVIRONMENT
                        "${HARMONID_PY_ENV};JUPYTER_PATH=${CMAKE_CURRENT_BINARY_DIR}/jupyter;PYDEVD_DISABLE_FILE_VALIDATION=1")
 endif()

@@ -27,16 +27,16 @@ add_dependencies(harmonid_tests harmonid)
 harmonid_warnings(harmonid_tests)
 # The test files' own code is set-up and assertions; the work they check runs in the layers,
 # compiled as configured. So the test files are optimized lightly, with line tables only
-# (enough for the file and line of a failure or a sanitizer's report), and under sanitizers not
-# at all: half the compile time of -O2 -g, and under sanitizers a third of -O1's
-# (docs/development.md). CATCH_CONFIG_FAST_COMPILE drops the try block around each CHECK and
-# REQUIRE (a fifth of the rest): an exception thrown inside one then ends its test case as a
-# failure instead of failing that assertion alone. Only the assertion macros depend on it, not
-# Catch2's compiled part, so the packaged main library serves.
+# (enough for the file and line of a failure): half the compile time of -O2 -g
+# (docs/development.md). Not below -O1: the linker keeps one copy of each template the tests
+# and the layers both instantiate (Eigen's products), the tests' copy, so that the layers'
+# work in the test program runs at the tests' level (at -O0 under the sanitizers, the seed's
+# approximate Ds optimum took 8 times as long). CATCH_CONFIG_FAST_COMPILE drops the try block
+# around each CHECK and REQUIRE (a fifth of the rest): an exception thrown inside one then ends
+# its test case as a failure instead of failing that assertion alone. Only the assertion
+# macros depend on it, not Catch2's compiled part, so the packaged main library serves.
 target_compile_definitions(harmonid_tests PRIVATE CATCH_CONFIG_FAST_COMPILE)
-if(HARMONID_SANITIZE)
-  target_compile_options(harmonid_tests PRIVATE -O0)
-elseif(CMAKE_BUILD_TYPE MATCHES "^(RelWithDebInfo|Release|MinSizeRel)$")
+if(NOT HARMONID_SANITIZE AND CMAKE_BUILD_TYPE MATCHES "^(RelWithDebInfo|Release|MinSizeRel)$")
   target_compile_options(harmonid_tests PRIVATE -O1 $<$<CONFIG:RelWithDebInfo>:-g1>)
 endif()
 # The test files compile in batches too (HARMONID_UNITY). Each file's code is in a namespace
@@ -75,14 +75,17 @@ add_test(NAME outputs.reproducible
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/same-outputs.sh $<TARGET_FILE:harmonid>
                  $<TARGET_FILE:harmonid> $<TARGET_FILE:harmonid>)
 # Its runs go two at a time (same-outputs.sh runs as many as there are cores).
-set_tests_properties(outputs.reproducible PROPERTIES PROCESSORS 2)
+# COST: seconds, about, on the 2-core machine. A fresh build directory has no timings of
+# earlier runs, and CTest starts the costliest tests first, so that the long ones do not
+# run alone at the end while one core idles (CTest's own timings take over after a run).
+set_tests_properties(outputs.reproducible PROPERTIES PROCESSORS 2 COST 30)
 # The expectations of tests/models/new_geometries.test.cpp, derived from the physics in
 # sympy without harmonid (tests/models/derivations/run_all.py asserts them).
 if(HARMONID_PYTHON3)
   add_test(NAME models.derivations
            COMMAND ${HARMONID_PYTHON3} -B ${CMAKE_CURRENT_SOURCE_DIR}/models/derivations/run_all.py)
   # It runs none of harmonid's code, so a sanitizer build has nothing to check in it.
-  set_tests_properties(models.derivations PROPERTIES LABELS without-harmonid)
+  set_tests_properties(models.derivations PROPERTIES LABELS without-harmonid COST 40)
 endif()
 
 # Every shipped model's report fits the page in both languages: no line, formula or table
@@ -97,7 +100,7 @@ if(HARMONID_PDFLATEX)
     foreach(lang en ru)
       add_test(NAME report.layout.${name}.${lang}
                COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/report-layout.sh $<TARGET_FILE:harmonid> ${model} ${lang})
-      set_tests_properties(report.layout.${name}.${lang} PROPERTIES LABELS layout TIMEOUT 300)
+      set_tests_properties(report.layout.${name}.${lang} PROPERTIES LABELS layout TIMEOUT 300 COST 4)
     endforeach()
   endforeach()
 endif()
@@ -118,5 +121,5 @@ if(NOT HARMONID_FUZZ)
                    --launcher "${CMAKE_CXX_COMPILER_LAUNCHER}" --generator "${CMAKE_GENERATOR}"
                    ${HARMONID_CONSUMER_PYTHON}
                    ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/consumer)
-  set_tests_properties(consumer.find_package PROPERTIES TIMEOUT 300)
+  set_tests_properties(consumer.find_package PROPERTIES TIMEOUT 300 COST 6)
 endif()
