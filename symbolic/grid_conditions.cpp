@@ -1362,6 +1362,21 @@ class Search {
 
 namespace {
 
+// Where the grid of the per-angle minima has full rank, its values of an angle witness that
+// angle's minimum too: with the other angles over their continuum instead of on the grid,
+// the rows only grow. Those values were chosen for the grid's conditioning (Search::polish)
+// and are the ones the grid is shown with, so the per-angle witness takes them in place of
+// its random ones; equally spaced values (`spaced`) stay.
+void adopt_joint_witness(GridConditions& out, const std::vector<bool>& spaced) {
+  if (!out.joint || out.joint_witness.size() != out.per_angle.size()) return;
+  for (std::size_t jj = 0; jj < out.per_angle.size(); ++jj) {
+    MinimumValues& mv = out.per_angle[jj];
+    const std::vector<double>& grid = out.joint_witness[jj];
+    if (!spaced[jj] && !mv.witness_degrees.empty() && grid.size() == static_cast<std::size_t>(mv.minimum))
+      mv.witness_degrees = grid;
+  }
+}
+
 GridConditions continuous_grid_conditions(const Problem& p, const CoefficientMatrix& c,
                                           const Identifiability& id, unsigned seed) {
   GridConditions out;
@@ -1378,6 +1393,7 @@ GridConditions continuous_grid_conditions(const Problem& p, const CoefficientMat
   for (std::size_t k = 0; k < id.components.size(); ++k)
     for (std::size_t q : id.components[k]) comp_of[q] = k;
   Search search(p, c, id, seed, out);
+  std::vector<bool> spaced(p.program.size(), false);  // the witness is equally spaced
 
   for (std::size_t jj = 0; jj < p.program.size(); ++jj) {
     MinimumValues mv;
@@ -1472,7 +1488,10 @@ GridConditions continuous_grid_conditions(const Problem& p, const CoefficientMat
     }
     // Equally spaced values rather than random ones where they have full rank too.
     if (found)
-      if (auto spaced = search.spaced_per_angle(jj, mv.minimum)) mv.witness_degrees = *spaced;
+      if (auto values = search.spaced_per_angle(jj, mv.minimum)) {
+        mv.witness_degrees = *values;
+        spaced[jj] = true;
+      }
     // One value fewer than found, as indeterminates with the other angles over their
     // continuum: where its exact rank is short, the minimum is proved.
     if (found && mv.minimum > mv.lower_bound && search.exact_per_angle(jj, mv.minimum - 1)) {
@@ -1490,6 +1509,7 @@ GridConditions continuous_grid_conditions(const Problem& p, const CoefficientMat
   for (const auto& mv : out.per_angle) minima.push_back(mv.minimum);
   if (search.available()) {
     search.joint(minima);
+    adopt_joint_witness(out, spaced);
     return out;
   }
   // Without modular images, the joint grid by exact elimination at random rational points.

@@ -75,10 +75,11 @@ add_test(NAME outputs.reproducible
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/same-outputs.sh $<TARGET_FILE:harmonid>
                  $<TARGET_FILE:harmonid> $<TARGET_FILE:harmonid>)
 # Its runs go two at a time (same-outputs.sh runs as many as there are cores).
-# COST: seconds, about, on the 2-core machine. A fresh build directory has no timings of
+# COST: CPU seconds, about, on the 2-core machine. A fresh build directory has no timings of
 # earlier runs, and CTest starts the costliest tests first, so that the long ones do not
 # run alone at the end while one core idles (CTest's own timings take over after a run).
-set_tests_properties(outputs.reproducible PROPERTIES PROCESSORS 2 COST 30)
+# This one first of all: needing both cores, it would otherwise wait for the end.
+set_tests_properties(outputs.reproducible PROPERTIES PROCESSORS 2 COST 50)
 # The expectations of tests/models/new_geometries.test.cpp, derived from the physics in
 # sympy without harmonid (tests/models/derivations/run_all.py asserts them).
 if(HARMONID_PYTHON3)

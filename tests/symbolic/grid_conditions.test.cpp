@@ -241,6 +241,56 @@ TEST_CASE("a witness that no equally spaced grid gives is polished towards good 
   }
 }
 
+TEST_CASE("a per-angle witness takes the minimal grid's values: one set of values, full rank with the other angles free",
+          "[symbolic][grid_conditions][seed]") {
+  // The seed: 3 values of alpha2 suffice, shown with the 3 x 3 grid's polished values (no 3
+  // equally spaced ones work), not with random ones; alpha1 keeps 0, 120, 240.
+  for (bool fixed : {false, true}) {
+    INFO((fixed ? "at A = 90" : "A symbolic"));
+    AnalysisOptions o;
+    if (fixed) o.fix["A"] = 90;
+    const Analysis a = analyze(testing::seed_model(), o);
+    REQUIRE(minimal_sizes(a.grid) == Sizes{{3, 3}});
+    REQUIRE(a.grid.joint);
+    REQUIRE(a.grid.per_angle.size() == 2);
+    CHECK(a.grid.per_angle[0].witness_degrees == std::vector<double>{0, 120, 240});
+    CHECK(a.grid.per_angle[1].witness_degrees == a.grid.minimal[0].witness[1]);
+    CHECK(a.grid.joint_witness == a.grid.minimal[0].witness);
+  }
+  // Random models: every per-angle witness has full rank with the other angles at many
+  // random values (their continuum), whichever way it was found.
+  std::mt19937 gen(515);
+  Random rnd(29);
+  int checked = 0, adopted = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    testing::RandomModelOptions ro;
+    ro.program_angles = 2 + trial % 2;
+    ro.parameters = 3 + trial % 4;
+    ro.channels = 1 + trial % 2;
+    ro.max_harmonic = 1 + trial % 2;
+    const std::string text = testing::random_model_text(gen, ro);
+    INFO(text);
+    const Model m = load_model_text(text, "random.yaml");
+    const Analysis a = analyze(m);
+    std::map<std::string, double> constants;
+    for (const auto& c : m.constants) constants[c.name] = rnd.uniform(0.5, 2.5);
+    const numeric::Evaluator ev(a.problem, constants);
+    for (std::size_t j = 0; j < a.grid.per_angle.size(); ++j) {
+      const MinimumValues& mv = a.grid.per_angle[j];
+      if (mv.witness_degrees.empty()) continue;
+      REQUIRE(mv.witness_degrees.size() == static_cast<std::size_t>(mv.minimum));
+      std::vector<std::vector<double>> values(a.grid.per_angle.size());
+      for (std::size_t k = 0; k < values.size(); ++k)
+        values[k] = k == j ? mv.witness_degrees : random_grid(rnd, {7})[0];
+      CHECK(grid_rank(ev, values) == a.identifiability.rank);
+      ++checked;
+      if (a.grid.joint && mv.witness_degrees == a.grid.joint_witness[j]) ++adopted;
+    }
+  }
+  CHECK(checked >= 20);
+  CHECK(adopted > 0);
+}
+
 TEST_CASE("the same seed gives the same minimal grids and witnesses", "[symbolic][grid_conditions]") {
   AnalysisOptions o;
   o.seed = 7;
