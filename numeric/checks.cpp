@@ -386,28 +386,67 @@ class Checker {
             solved = true;
           }
       }
-      if (!solved) {
-        // No variable enters linearly: a real root in one constant, the others at their
-        // values, by a sign change and bisection (the coefficients that vanish there do so
-        // to rounding, which the evaluator's rounding bound recognizes).
-        for (const auto& c : a_.model->constants) {
-          if (solved || !f.has(c.symbol)) continue;
-          bool under_trig = false;
-          for (const auto& at : atoms) under_trig = under_trig || (at.constant && a_.model->constants[*at.constant].symbol.is_equal(c.symbol));
-          if (under_trig) continue;
-          const ex g = at_point(f, c.symbol);
-          auto value = [&](double x) {
-            const ex v = GiNaC::evalf(g.subs(c.symbol == GiNaC::numeric(x)));
+      // The bisections hold the other variables at their values, where the condition may
+      // have no real point (-K^2 cos A - K - 1 has none in K for cos A > 1/4): then the free
+      // fixed angles move to other values, up to 8 times, before the point counts as unplaced.
+      for (int attempt = 0; attempt < 9 && !solved; ++attempt) {
+        if (attempt > 0)
+          for (auto& [j, u] : us) u = exact_rational(std::tan((-M_PI + 2 * M_PI * (attempt - 0.5) / 8) / 2));
+        if (!solved) {
+          // No variable enters linearly: a real root in one constant, the others at their
+          // values, by a sign change and bisection (the coefficients that vanish there do so
+          // to rounding, which the evaluator's rounding bound recognizes).
+          for (const auto& c : a_.model->constants) {
+            if (solved || !f.has(c.symbol)) continue;
+            bool under_trig = false;
+            for (const auto& at : atoms) under_trig = under_trig || (at.constant && a_.model->constants[*at.constant].symbol.is_equal(c.symbol));
+            if (under_trig) continue;
+            const ex g = at_point(f, c.symbol);
+            auto value = [&](double x) {
+              const ex v = GiNaC::evalf(g.subs(c.symbol == GiNaC::numeric(x)));
+              return GiNaC::is_a<GiNaC::numeric>(v) ? GiNaC::ex_to<GiNaC::numeric>(v).to_double() : NAN;
+            };
+            const double x0 = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(consts.at(c.symbol))).to_double();
+            const double R = 10 * (1 + std::fabs(x0));
+            double lo = -R, flo = value(lo);
+            for (int i = 1; i <= 4000 && !solved; ++i) {
+              const double hi = -R + 2 * R * i / 4000, fhi = value(hi);
+              if (std::isfinite(flo) && std::isfinite(fhi) && (flo < 0) != (fhi < 0)) {
+                double a = lo, b = hi, fa = flo;
+                for (int it = 0; it < 200 && b - a > 0; ++it) {
+                  const double mid = a + (b - a) / 2;
+                  if (mid == a || mid == b) break;
+                  const double fm = value(mid);
+                  if ((fm < 0) == (fa < 0)) {
+                    a = mid;
+                    fa = fm;
+                  } else {
+                    b = mid;
+                  }
+                }
+                consts[c.symbol] = exact_rational(a + (b - a) / 2);
+                solved = inexact = true;
+              }
+              lo = hi;
+              flo = fhi;
+            }
+          }
+        }
+        // A half-angle tangent that enters f non-linearly (u^2 + 2u - 1: A = 45 deg, 225 deg):
+        // a real root in the angle by bisection, the angle's cos and sin held unevaluated so
+        // that the evaluator knows their rounding.
+        auto angle_root = [&](const ex& g, const ex& var) -> std::optional<double> {
+          auto value = [&](double th) {
+            const ex v = GiNaC::evalf(g.subs(var == GiNaC::numeric(std::tan(th / 2))));
             return GiNaC::is_a<GiNaC::numeric>(v) ? GiNaC::ex_to<GiNaC::numeric>(v).to_double() : NAN;
           };
-          const double x0 = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(consts.at(c.symbol))).to_double();
-          const double R = 10 * (1 + std::fabs(x0));
-          double lo = -R, flo = value(lo);
-          for (int i = 1; i <= 4000 && !solved; ++i) {
-            const double hi = -R + 2 * R * i / 4000, fhi = value(hi);
+          const int n = 3600;
+          double lo = -M_PI + 1e-9, flo = value(lo);
+          for (int i = 1; i <= n; ++i) {
+            const double hi = -M_PI + 1e-9 + (2 * M_PI - 2e-9) * i / n, fhi = value(hi);
             if (std::isfinite(flo) && std::isfinite(fhi) && (flo < 0) != (fhi < 0)) {
               double a = lo, b = hi, fa = flo;
-              for (int it = 0; it < 200 && b - a > 0; ++it) {
+              for (int it = 0; it < 200; ++it) {
                 const double mid = a + (b - a) / 2;
                 if (mid == a || mid == b) break;
                 const double fm = value(mid);
@@ -418,66 +457,34 @@ class Checker {
                   b = mid;
                 }
               }
-              consts[c.symbol] = exact_rational(a + (b - a) / 2);
-              solved = inexact = true;
+              return a + (b - a) / 2;
             }
             lo = hi;
             flo = fhi;
           }
-        }
-      }
-      // A half-angle tangent that enters f non-linearly (u^2 + 2u - 1: A = 45 deg, 225 deg):
-      // a real root in the angle by bisection, the angle's cos and sin held unevaluated so
-      // that the evaluator knows their rounding.
-      auto angle_root = [&](const ex& g, const ex& var) -> std::optional<double> {
-        auto value = [&](double th) {
-          const ex v = GiNaC::evalf(g.subs(var == GiNaC::numeric(std::tan(th / 2))));
-          return GiNaC::is_a<GiNaC::numeric>(v) ? GiNaC::ex_to<GiNaC::numeric>(v).to_double() : NAN;
+          return std::nullopt;
         };
-        const int n = 3600;
-        double lo = -M_PI + 1e-9, flo = value(lo);
-        for (int i = 1; i <= n; ++i) {
-          const double hi = -M_PI + 1e-9 + (2 * M_PI - 2e-9) * i / n, fhi = value(hi);
-          if (std::isfinite(flo) && std::isfinite(fhi) && (flo < 0) != (fhi < 0)) {
-            double a = lo, b = hi, fa = flo;
-            for (int it = 0; it < 200; ++it) {
-              const double mid = a + (b - a) / 2;
-              if (mid == a || mid == b) break;
-              const double fm = value(mid);
-              if ((fm < 0) == (fa < 0)) {
-                a = mid;
-                fa = fm;
-              } else {
-                b = mid;
-              }
-            }
-            return a + (b - a) / 2;
+        for (const auto& [j, u] : p_.half_tangent) {
+          if (solved || !f.has(u)) continue;
+          const auto th = angle_root(at_point(f, u), u);
+          if (!th) continue;
+          symbolic::AngleValue v;
+          v.degrees = std::fmod(*th * 180 / M_PI + 360, 360);
+          const int kmax = symbolic::max_harmonic(p_.reg, j);
+          for (int k = 0; k <= kmax; ++k) {
+            v.cos_k.push_back(GiNaC::cos(k * GiNaC::numeric(*th)).hold());
+            v.sin_k.push_back(GiNaC::sin(k * GiNaC::numeric(*th)).hold());
           }
-          lo = hi;
-          flo = fhi;
+          special[j] = v;
+          solved = inexact = true;
         }
-        return std::nullopt;
-      };
-      for (const auto& [j, u] : p_.half_tangent) {
-        if (solved || !f.has(u)) continue;
-        const auto th = angle_root(at_point(f, u), u);
-        if (!th) continue;
-        symbolic::AngleValue v;
-        v.degrees = std::fmod(*th * 180 / M_PI + 360, 360);
-        const int kmax = symbolic::max_harmonic(p_.reg, j);
-        for (int k = 0; k <= kmax; ++k) {
-          v.cos_k.push_back(GiNaC::cos(k * GiNaC::numeric(*th)).hold());
-          v.sin_k.push_back(GiNaC::sin(k * GiNaC::numeric(*th)).hold());
+        for (const auto& at : atoms) {
+          if (solved || !at.constant || !f.has(at.tangent)) continue;
+          const auto th = angle_root(at_point(f, at.tangent), at.tangent);
+          if (!th) continue;
+          consts[a_.model->constants[*at.constant].symbol] = exact_rational(*th * at.divisor);
+          solved = inexact = true;
         }
-        special[j] = v;
-        solved = inexact = true;
-      }
-      for (const auto& at : atoms) {
-        if (solved || !at.constant || !f.has(at.tangent)) continue;
-        const auto th = angle_root(at_point(f, at.tangent), at.tangent);
-        if (!th) continue;
-        consts[a_.model->constants[*at.constant].symbol] = exact_rational(*th * at.divisor);
-        solved = inexact = true;
       }
       if (!solved) {
         add(CheckKind::condition_unplaced, name, false, figures);

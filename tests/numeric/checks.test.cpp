@@ -121,4 +121,26 @@ TEST_CASE("checks: constants at a special point of a condition's rank", "[numeri
   CHECK_THAT(harmonid::reports::check_detail(*k), Catch::Contains("a special point of them, rank 0"));
 }
 
+TEST_CASE("checks: a condition with no real point at the fixed angle's random value is placed at another",
+          "[numeric][checks]") {
+  // p1 (1 + K + K^2 cos A): the condition K^2 cos A + K + 1 = 0 has a real K only where
+  // cos A <= 1/4, and no real A at K = 1. The check's random A (seed 3) has cos A > 1/4.
+  const symbolic::Model m = symbolic::load_model_text(
+      "name: unplaced\nangles:\n  t: {}\n  u: {}\n  A: {fixed: true}\nconstants:\n  K: 1\n"
+      "parameters:\n  p: [p0, p1]\nmeasurements:\n  y0: '0 + p1 + p1*K*(1 + K*cos(A))'\n",
+      "unplaced.yaml");
+  for (unsigned seed = 1; seed <= 12; ++seed) {
+    INFO("seed " << seed);
+    symbolic::AnalysisOptions o;
+    o.seed = seed;
+    const symbolic::Analysis a = symbolic::analyze(m, o);
+    const auto c = numeric::check_analysis(a, m.constant_values(), seed);
+    for (const auto& x : c.checks) INFO(x.name << ": " << harmonid::reports::check_detail(x));
+    CHECK(c.all_passed());
+    const numeric::Check* k = find_check(c, "condition -K^2*cos(A) - K - 1");
+    REQUIRE(k != nullptr);
+    CHECK(k->kind != numeric::CheckKind::condition_unplaced);
+  }
+}
+
 }  // namespace HARMONID_TEST_UNIT
