@@ -661,6 +661,27 @@ class Checker {
     return ev.matrix(positions, bound);
   }
 
+  // A witness grid's rank, into f's rank figures. The symbolic witness is generic in the
+  // constants; the model's values may be a special point of that grid alone (t = 0, 180 deg
+  // with 2 + K cos t at K = 2), whatever the rank over the continuum: then, where values moved
+  // 1-2 % off the model's give the symbolic rank, that rank is the confirmation and the one at
+  // the model's values is said.
+  RankResult witness_rank(const Evaluator& ev, const std::vector<std::vector<double>>& values, std::size_t r,
+                          CheckFigures& f) {
+    const RankResult rr = grid_rank(ev, values);
+    f = rank_figures(rr.rank, r);
+    if (rr.rank >= r || a_.model->constants.empty()) return rr;
+    Random probe(out_.seed * 0x2545f4914f6cdd1dULL + 0x9e3779b97f4a7c15ULL);
+    const std::map<std::string, double> off = moved_off(constants_, probe);
+    const Evaluator moved(p_, off, out_.fixed_angles);
+    const RankResult rm = grid_rank(moved, values);
+    if (rm.rank != r) return rr;
+    f = rank_figures(rm.rank, r);
+    f.constants = off;
+    f.rank_at_model = rr.rank;
+    return rm;
+  }
+
   // Every minimal grid's witness has full rank; every size proved short has less at random
   // grids of it (any grid, if the proof holds).
   void minimal_grids(const Evaluator& ev) {
@@ -674,8 +695,8 @@ class Checker {
     };
     std::vector<std::vector<int>> seen;
     for (const auto& mg : g.minimal) {
-      const RankResult rr = grid_rank(ev, mg.witness);
-      CheckFigures f = rank_figures(rr.rank, r);
+      CheckFigures f;
+      const RankResult rr = witness_rank(ev, mg.witness, r, f);
       f.sizes = mg.sizes;
       f.condition_number = rr.condition_number;
       add_rank_equal(CheckKind::minimal_grid, "minimal grid " + sizes_text(mg.sizes), rr, r, std::move(f));
@@ -722,8 +743,8 @@ class Checker {
     const Evaluator ev(p_, constants_, out_.fixed_angles);
     minimal_grids(ev);
     if (!g.joint) return;
-    const RankResult rr = grid_rank(ev, g.joint_witness);
-    CheckFigures f = rank_figures(rr.rank, a_.identifiability.rank);
+    CheckFigures f;
+    const RankResult rr = witness_rank(ev, g.joint_witness, a_.identifiability.rank, f);
     for (const auto& v : g.joint_witness) f.sizes.push_back(static_cast<int>(v.size()));
     f.condition_number = rr.condition_number;
     add_rank_equal(CheckKind::grid_witness, "grid witness", rr, a_.identifiability.rank, std::move(f));

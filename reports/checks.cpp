@@ -69,6 +69,8 @@ const std::map<std::string, std::pair<std::string, std::string>>& check_phrases(
                                  "точку на условии не удалось задать точно; проверка не проводилась"}},
       {"d.witness", {"the {0} witness grid has rank {1} (symbolic {2}), condition {3}",
                      "проверочная сетка {0} имеет ранг {1} (символьный {2}), число обусловленности {3}"}},
+      {"d.witness_moved", {"; at {0}: at the model's values of the constants, a special point of this grid, rank {1}",
+                           "; при {0}: при значениях констант модели, особой точке для этой сетки, ранг {1}"}},
       {"d.short_grid", {"random {0} grids reach rank {1} of {2} at most ({3} grids)",
                         "случайные сетки {0} достигают ранга не более {1} из {2} (проверено сеток: {3})"}},
       {"d.grid_minimum", {"with {0} instead of {1}: rank {2} {4} {3}", "при {0} вместо {1}: ранг {2} {4} {3}"}},
@@ -256,6 +258,8 @@ std::string detail(const Check& c, const CheckWriter& w) {
     case CheckKind::grid_witness:
       return w.say("d.witness", w.sizes(f.sizes), w.integer(n(f.rank)), w.integer(n(f.symbolic)),
                    w.real(f.condition_number.value_or(0), "{:.3g}")) +
+             (f.constants.empty() ? std::string()
+                                  : w.say("d.witness_moved", w.constants(f.constants), w.integer(n(f.rank_at_model)))) +
              span_text(w, f);
     case CheckKind::short_grid:
       return w.say("d.short_grid", w.sizes(f.sizes), w.integer(n(f.rank)), w.integer(n(f.symbolic)),

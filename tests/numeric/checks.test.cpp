@@ -143,4 +143,24 @@ TEST_CASE("checks: a condition with no real point at the fixed angle's random va
   }
 }
 
+TEST_CASE("checks: constants at a special point of a witness grid alone", "[numeric][checks]") {
+  // p0 (1 + cos^3 t) + p1 (2 + K cos t): rank 2 for every K, and the witness t = 0, 180 deg
+  // has rank 2 for K != 2; at K = 2 both regressors vanish at 180 deg.
+  const symbolic::Model m = symbolic::load_model_text(
+      "name: witness\nangles:\n  t: {}\nconstants:\n  K: 2\n"
+      "parameters:\n  p: [p0, p1]\nmeasurements:\n  y0: 'p0 + p0*cos(t)^3 + p1*(1 + K*cos(t)) + p1'\n",
+      "witness.yaml");
+  const symbolic::Analysis a = symbolic::analyze(m);
+  REQUIRE(a.grid.joint);
+  REQUIRE(a.grid.joint_witness == std::vector<std::vector<double>>{{0, 180}});
+  const auto c = numeric::check_analysis(a, m.constant_values());
+  for (const auto& x : c.checks) INFO(x.name << ": " << harmonid::reports::check_detail(x));
+  CHECK(c.all_passed());
+  const numeric::Check* k = find_check(c, "grid witness");
+  REQUIRE(k != nullptr);
+  CHECK(k->figures.rank_at_model == 1u);
+  CHECK(k->figures.rank == 2u);
+  CHECK_THAT(harmonid::reports::check_detail(*k), Catch::Contains("a special point of this grid, rank 1"));
+}
+
 }  // namespace HARMONID_TEST_UNIT
