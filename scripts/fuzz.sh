@@ -8,7 +8,7 @@
 #   bash scripts/fuzz.sh ci                         CI's bounded run: a fixed number of
 #     executions per target (about a minute each on one core), -seed=1, so that it repeats
 #     exactly on a clean checkout
-# The targets run side by side, one per core.
+# The targets run side by side, one per core, the longest first.
 # New inputs stay in build-sanitize/corpus/TARGET; a crash is written to
 # build-sanitize/crashes/ and ends the script with status 1 (turn it into a test in
 # tests/robustness/).
@@ -17,7 +17,9 @@ cd "$(dirname "$0")/.."
 seconds="${1:-60}"
 shift || true
 targets=("$@")
-((${#targets[@]})) || targets=(model program analyze)
+# The longest bounded run first (analyze, about twice program's), so that the other two share
+# the second core and neither waits for a core at the end.
+((${#targets[@]})) || targets=(analyze program model)
 declare -A ci_runs=([model]=12000 [program]=400000 [analyze]=12000)
 source scripts/sanitizer-options.sh
 build=build-sanitize

@@ -5,6 +5,8 @@
 # the seed, and of simulate and estimate on the model with mountings; with each command's
 # standard error and exit status. The same executable run twice, or two builds of the same
 # source (gcc and clang), must write the same bytes (scripts/same-outputs.sh compares them).
+# The commands run side by side, as many at once as there are cores (HARMONID_JOBS sets
+# another number); each writes files of its own, so the order they finish in is not seen.
 #
 #   bash scripts/outputs.sh EXECUTABLE DIR
 set -euo pipefail
@@ -16,14 +18,28 @@ truth=$root/models/truth/dtg-horizontal-stand.yaml
 mkdir -p "$dir"
 cd "$dir"  # files are written under relative names, so that DIR does not enter the output
 
-# run NAME ARGS...: stdout to NAME.out, stderr to NAME.err, the exit status to NAME.status.
-run() {
+width=${HARMONID_JOBS:-$(nproc 2>/dev/null || echo 2)}
+# one NAME ARGS...: stdout to NAME.out, stderr to NAME.err, the exit status to NAME.status.
+one() {
   local name=$1
   shift
   local status=0
   "$exe" "$@" >"$name.out" 2>"$name.err" || status=$?
   echo "$status" >"$name.status"
 }
+# slot: returns once fewer than $width commands run in the background.
+slot() {
+  while (($(jobs -rp | wc -l) >= width)); do wait -n || true; done
+}
+# run NAME ARGS...: one command in the background.
+run() {
+  slot
+  one "$@" &
+}
+
+# The longest commands first, so that no core idles at the end.
+run report.en report dtg-horizontal-stand --step 10 --starts 2 -o report.en.tex
+run report.ru report dtg-horizontal-stand --step 10 --starts 2 --lang ru --explain -o report.ru.tex
 
 models=$("$exe" models | awk '{print $1}')
 [[ -n $models ]] || { echo "outputs.sh: no shipped models" >&2; exit 1; }
@@ -55,11 +71,13 @@ run simulate.A60 simulate dtg-horizontal-stand --program "$programs/dtg-3x6.csv"
 
 run estimate estimate dtg-horizontal-stand --program-data "$programs/dtg-3x6-data.csv" --json estimate.json
 
+# The estimate reads the data the simulation writes: the two run one after the other.
 mountings=gyro-triad-single-axis-mountings
-run simulate.mountings simulate $mountings --program "$programs/gyro-triad-mountings-2x3.csv" \
-  --truth "$root/models/truth/$mountings.yaml" --trials 100 --seed 2 --json simulate.mountings.json \
-  --write-data simulate.mountings.data.csv
-run estimate.mountings estimate $mountings --program-data simulate.mountings.data.csv --omit lev --json -
-
-run report.en report dtg-horizontal-stand --step 10 --starts 2 -o report.en.tex
-run report.ru report dtg-horizontal-stand --step 10 --starts 2 --lang ru --explain -o report.ru.tex
+slot
+{
+  one simulate.mountings simulate $mountings --program "$programs/gyro-triad-mountings-2x3.csv" \
+    --truth "$root/models/truth/$mountings.yaml" --trials 100 --seed 2 --json simulate.mountings.json \
+    --write-data simulate.mountings.data.csv
+  one estimate.mountings estimate $mountings --program-data simulate.mountings.data.csv --omit lev --json -
+} &
+wait

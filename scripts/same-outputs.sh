@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs scripts/outputs.sh once for each EXECUTABLE given (the same one several times, or
-# builds by different compilers), at most as many at once as there are cores, and fails,
+# builds by different compilers), one run after the other, and fails,
 # printing the differences, unless every run wrote exactly the same files, byte for byte.
 #
 #   bash scripts/same-outputs.sh build/cli/harmonid build/cli/harmonid build/cli/harmonid
@@ -24,16 +24,9 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/harmonid-outputs.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 exes=("$@")
 n=${#exes[@]}
-jobs=$(nproc 2>/dev/null || echo 2)
-pids=()
+# One run after the other: outputs.sh runs a run's commands side by side, one per core.
 for ((i = 0; i < n; ++i)); do
-  # At most $jobs runs at once: wait for the oldest one still running.
-  if ((i >= jobs)); then wait "${pids[i - jobs]}" || { echo "same-outputs.sh: run $((i - jobs + 1)) failed" >&2; exit 1; }; fi
-  bash "$here/outputs.sh" "${exes[i]}" "$work/$i" &
-  pids+=($!)
-done
-for ((i = (n > jobs ? n - jobs : 0); i < n; ++i)); do
-  wait "${pids[i]}" || { echo "same-outputs.sh: run $((i + 1)) failed" >&2; exit 1; }
+  bash "$here/outputs.sh" "${exes[i]}" "$work/$i" || { echo "same-outputs.sh: run $((i + 1)) failed" >&2; exit 1; }
 done
 files=$(find "$work/0" -type f | wc -l)
 status=0

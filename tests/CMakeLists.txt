@@ -74,7 +74,7 @@ endif()
 add_test(NAME outputs.reproducible
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/same-outputs.sh $<TARGET_FILE:harmonid>
                  $<TARGET_FILE:harmonid> $<TARGET_FILE:harmonid>)
-# Its runs go two at a time (same-outputs.sh runs as many as there are cores).
+# Each run runs its commands two at a time (outputs.sh runs as many as there are cores).
 # COST: CPU seconds, about, on the 2-core machine. A fresh build directory has no timings of
 # earlier runs, and CTest starts the costliest tests first, so that the long ones do not
 # run alone at the end while one core idles (CTest's own timings take over after a run).

@@ -123,7 +123,8 @@ TEST_CASE("the continuum bound on the sensitivity holds on a much finer grid", "
     const auto s = design_fixture(c.model, c.kind, c.step, c.fix);
     const numeric::ApproximateDesign a = numeric::approximate_optimum(s->design, 1);
     REQUIRE(a.continuum.obtained);
-    const double fine = fine_maximum(s->design, a.bound, c.fine);
+    // Under the sanitizers a third of the values per angle (a ninth of the points of two).
+    const double fine = fine_maximum(s->design, a.bound, testing::kSanitized ? c.fine / 3 : c.fine);
     // The bound is an upper bound on the maximum over the continuum, and tight.
     CHECK(a.continuum.max_sensitivity >= fine);
     CHECK(a.continuum.max_sensitivity >= a.max_sensitivity);

@@ -193,7 +193,8 @@ TEST_CASE("the Ds design of 18 free positions", "[numeric][design][seed]") {
 }
 
 TEST_CASE("the same seed gives the same design", "[numeric][design][seed]") {
-  const auto s = seed(CriterionKind::Ds, 3.0);
+  // Under the sanitizers on a 6 deg step, which has the four equal steps from 0 as well.
+  const auto s = seed(CriterionKind::Ds, testing::kSanitized ? 6.0 : 3.0);
   numeric::DesignRequest r;
   r.positions = 12;
   r.exchange = {42, 3};
