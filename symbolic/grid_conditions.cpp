@@ -9,6 +9,7 @@
 #include <optional>
 #include <set>
 
+#include "symbolic/linear_algebra.h"
 #include "symbolic/random.h"
 
 namespace harmonid::symbolic {
@@ -106,17 +107,6 @@ bool is_prime(u64 n) {
     if (composite) return false;
   }
   return true;
-}
-
-std::vector<u64> prime_factors(u64 n) {
-  std::vector<u64> out;
-  for (u64 q = 2; q * q <= n; ++q)
-    if (n % q == 0) {
-      out.push_back(q);
-      while (n % q == 0) n /= q;
-    }
-  if (n > 1) out.push_back(n);
-  return out;
 }
 
 // Tonelli-Shanks: a square root of a modulo the odd prime p, if a is a square.

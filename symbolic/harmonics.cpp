@@ -1,6 +1,7 @@
 #include "symbolic/harmonics.h"
 
 #include "symbolic/canonical.h"
+#include "symbolic/linear_algebra.h"
 #include "symbolic/printing.h"
 
 namespace harmonid::symbolic {
@@ -300,7 +301,9 @@ void add_scaled(TrigPoly& a, const TrigPoly& b, const ex& s) {
 
 void canonicalize(TrigPoly& p) {
   for (auto it = p.terms.begin(); it != p.terms.end();) {
-    it->second = it->second.expand();
+    // Square roots over the primes (sqrt(6) as sqrt(2) sqrt(3)): the exact rank and the
+    // identities of the coefficients see the relations among them.
+    it->second = split_square_roots(it->second).expand();
     if (it->second.is_zero())
       it = p.terms.erase(it);
     else

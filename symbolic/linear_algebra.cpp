@@ -94,6 +94,85 @@ bool residue(const GiNaC::numeric& q, std::uint64_t& out) {
   return true;
 }
 
+// Arithmetic in (Z/kPrime)[i].
+using Gauss = GaussResidue;
+static_assert(ModularPoint::kPrime % 4 == 3, "-1 must be no square modulo the prime");
+
+std::uint64_t sub_mod(std::uint64_t a, std::uint64_t b) { return (a + kPrime - b) % kPrime; }
+Gauss gauss_add(Gauss a, Gauss b) { return {(a.re + b.re) % kPrime, (a.im + b.im) % kPrime}; }
+Gauss gauss_sub(Gauss a, Gauss b) { return {sub_mod(a.re, b.re), sub_mod(a.im, b.im)}; }
+Gauss gauss_mul(Gauss a, Gauss b) {
+  return {sub_mod(mul_mod(a.re, b.re), mul_mod(a.im, b.im)),
+          (mul_mod(a.re, b.im) + mul_mod(a.im, b.re)) % kPrime};
+}
+// a^-1 = conj(a) / (re^2 + im^2); the norm of a non-zero element is non-zero, -1 being no
+// square.
+Gauss gauss_inverse(Gauss a) {
+  const std::uint64_t n = inverse_mod((mul_mod(a.re, a.re) + mul_mod(a.im, a.im)) % kPrime);
+  return {mul_mod(a.re, n), mul_mod(sub_mod(0, a.im), n)};
+}
+Gauss gauss_pow(Gauss a, std::uint64_t e) {
+  Gauss r{1, 0};
+  for (; e; e >>= 1, a = gauss_mul(a, a))
+    if (e & 1) r = gauss_mul(r, a);
+  return r;
+}
+
+// The fixed square root of the prime q (or of 0 and 1): q^((kPrime + 1) / 4) when q is a
+// square modulo kPrime, else i times that of -q, which then is one.
+Gauss prime_square_root(std::uint64_t q) {
+  const std::uint64_t r = q % kPrime;
+  const std::uint64_t s = pow_mod(r, (kPrime + 1) / 4);
+  if (mul_mod(s, s) == r) return {s, 0};
+  return {0, pow_mod(sub_mod(0, r), (kPrime + 1) / 4)};
+}
+
+// The image of sqrt(n), n a positive integer below 2^40: n = s^2 q1 q2 ... (distinct
+// primes q) gives s sqrt(q1) sqrt(q2) ...
+bool integer_square_root(const GiNaC::numeric& n, Gauss& out) {
+  if (n > GiNaC::numeric(1L << 40)) return false;
+  std::uint64_t rest = static_cast<std::uint64_t>(n.to_long());
+  out = {1, 0};
+  for (std::uint64_t q : prime_factors(rest)) {
+    int e = 0;
+    while (rest % q == 0) rest /= q, ++e;
+    out = gauss_mul(out, {pow_mod(q % kPrime, static_cast<std::uint64_t>(e / 2)), 0});
+    if (e % 2) out = gauss_mul(out, prime_square_root(q));
+  }
+  return true;
+}
+
+// sqrt(n) of a positive integer over the primes, as an expression; n itself beyond 2^40.
+ex integer_root_over_primes(const GiNaC::numeric& n) {
+  if (n > GiNaC::numeric(1L << 40)) return GiNaC::sqrt(ex(n));
+  std::uint64_t rest = static_cast<std::uint64_t>(n.to_long());
+  ex out = 1;
+  for (std::uint64_t q : prime_factors(rest)) {
+    int e = 0;
+    while (rest % q == 0) rest /= q, ++e;
+    const GiNaC::numeric gq(static_cast<long>(q));
+    out *= GiNaC::pow(gq, e / 2);
+    if (e % 2) out *= GiNaC::sqrt(ex(gq));
+  }
+  return out;
+}
+
+struct SplitSquareRoots : GiNaC::map_function {
+  ex operator()(const ex& e) override {
+    if (GiNaC::is_exactly_a<GiNaC::power>(e) && GiNaC::is_exactly_a<GiNaC::numeric>(e.op(0)) &&
+        GiNaC::is_exactly_a<GiNaC::numeric>(e.op(1))) {
+      const GiNaC::numeric& b = GiNaC::ex_to<GiNaC::numeric>(e.op(0));
+      const GiNaC::numeric& x = GiNaC::ex_to<GiNaC::numeric>(e.op(1));
+      if (b.is_rational() && b.is_positive() && x.is_rational() && x.denom() == 2) {
+        // b^(k/2) = (sqrt(n) / sqrt(d))^k for b = n/d.
+        const ex root = integer_root_over_primes(b.numer()) / integer_root_over_primes(b.denom());
+        return GiNaC::pow(root, x.numer()).expand();
+      }
+    }
+    return e.map(*this);
+  }
+};
+
 }  // namespace
 
 namespace {
@@ -173,10 +252,30 @@ std::size_t rank_on_hypersurface(const ExMatrix& a_in, std::size_t ncols, const 
   return r;
 }
 
+std::vector<std::uint64_t> prime_factors(std::uint64_t n) {
+  std::vector<std::uint64_t> out;
+  for (std::uint64_t q = 2; q * q <= n; ++q)
+    if (n % q == 0) {
+      out.push_back(q);
+      while (n % q == 0) n /= q;
+    }
+  if (n > 1) out.push_back(n);
+  return out;
+}
+
+ex split_square_roots(const ex& e) {
+  SplitSquareRoots split;
+  return split(e);
+}
+
 ModularPoint::ModularPoint(std::uint64_t seed) : seed_(seed) {}
 
-bool ModularPoint::eval(const ex& e, std::uint64_t& out) {
-  if (GiNaC::is_exactly_a<GiNaC::numeric>(e)) return residue(GiNaC::ex_to<GiNaC::numeric>(e), out);
+bool ModularPoint::eval(const ex& e, Gauss& out) {
+  if (GiNaC::is_exactly_a<GiNaC::numeric>(e)) {
+    const GiNaC::numeric& q = GiNaC::ex_to<GiNaC::numeric>(e);
+    out = {0, 0};
+    return residue(q.real(), out.re) && residue(q.imag(), out.im);
+  }
   if (GiNaC::is_exactly_a<GiNaC::symbol>(e) || GiNaC::is_exactly_a<GiNaC::realsymbol>(e) ||
       GiNaC::is_exactly_a<GiNaC::possymbol>(e)) {
     auto it = values_.find(e);
@@ -186,31 +285,51 @@ bool ModularPoint::eval(const ex& e, std::uint64_t& out) {
       Random draw(seed_ ^ h);
       it = values_.emplace(e, 1 + draw.below(kPrime - 1)).first;
     }
-    out = it->second;
+    out = {it->second, 0};
     return true;
   }
   if (GiNaC::is_exactly_a<GiNaC::add>(e) || GiNaC::is_exactly_a<GiNaC::mul>(e)) {
     const bool sum = GiNaC::is_exactly_a<GiNaC::add>(e);
-    std::uint64_t acc = sum ? 0 : 1;
+    Gauss acc{sum ? 0u : 1u, 0};
     for (std::size_t i = 0; i < e.nops(); ++i) {
-      std::uint64_t v;
+      Gauss v;
       if (!eval(e.op(i), v)) return false;
-      acc = sum ? (acc + v) % kPrime : mul_mod(acc, v);
+      acc = sum ? gauss_add(acc, v) : gauss_mul(acc, v);
     }
     out = acc;
     return true;
   }
   if (GiNaC::is_exactly_a<GiNaC::power>(e)) {
     const ex expo = e.op(1);
-    if (!expo.info(GiNaC::info_flags::integer)) return false;
-    const GiNaC::numeric n = GiNaC::ex_to<GiNaC::numeric>(expo);
-    std::uint64_t b;
-    if (!eval(e.op(0), b)) return false;
-    const GiNaC::numeric m = GiNaC::mod(GiNaC::abs(n), GiNaC::numeric(static_cast<long>(kPrime - 1)));
-    b = pow_mod(b, static_cast<std::uint64_t>(m.to_long()));
+    GiNaC::numeric n;  // the exponent is n, or n / 2 of a positive rational number
+    Gauss b;
+    if (expo.info(GiNaC::info_flags::integer)) {
+      n = GiNaC::ex_to<GiNaC::numeric>(expo);
+      if (!eval(e.op(0), b)) return false;
+    } else if (GiNaC::is_exactly_a<GiNaC::numeric>(expo) && GiNaC::ex_to<GiNaC::numeric>(expo).is_rational() &&
+               GiNaC::ex_to<GiNaC::numeric>(expo).denom() == 2 &&
+               GiNaC::is_exactly_a<GiNaC::numeric>(e.op(0)) &&
+               GiNaC::ex_to<GiNaC::numeric>(e.op(0)).is_rational() &&
+               GiNaC::ex_to<GiNaC::numeric>(e.op(0)).is_positive()) {
+      // sqrt(a / d) = sqrt(a) sqrt(d) / d, both roots positive.
+      const GiNaC::numeric& q = GiNaC::ex_to<GiNaC::numeric>(e.op(0));
+      Gauss ra, rd;
+      std::uint64_t d;
+      if (!integer_square_root(q.numer(), ra) || !integer_square_root(q.denom(), rd) ||
+          !residue(q.denom(), d) || d == 0)
+        return false;
+      b = gauss_mul(gauss_mul(ra, rd), {inverse_mod(d), 0});
+      n = GiNaC::ex_to<GiNaC::numeric>(expo).numer();
+    } else {
+      return false;
+    }
+    // b^n: the multiplicative group has kPrime^2 - 1 elements.
+    const GiNaC::numeric order(GiNaC::numeric(static_cast<long>(kPrime)) * static_cast<long>(kPrime) - 1);
+    const GiNaC::numeric m = GiNaC::mod(GiNaC::abs(n), order);
+    b = gauss_pow(b, static_cast<std::uint64_t>(m.to_long()));
     if (n.is_negative()) {
-      if (b == 0) return false;
-      b = inverse_mod(b);
+      if (b.is_zero()) return false;
+      b = gauss_inverse(b);
     }
     out = b;
     return true;
@@ -222,40 +341,42 @@ bool proportional(const ex& a, const ex& b) {
   // a = c b makes a(x) b(y) = a(y) b(x) at any two points (and modulo the prime): a pair of
   // points where it fails disproves it at the cost of two evaluations.
   ModularPoint x(1), y(2);
-  std::uint64_t ax, bx, ay, by;
+  Gauss ax, bx, ay, by;
   if (x.eval(a, ax) && x.eval(b, bx) && y.eval(a, ay) && y.eval(b, by) &&
-      mul_mod(ax, by) != mul_mod(ay, bx))
+      gauss_mul(ax, by) != gauss_mul(ay, bx))
     return false;
   if (b.is_zero()) return a.is_zero();
-  return GiNaC::is_a<GiNaC::numeric>(GiNaC::normal(a / b));
+  return GiNaC::is_a<GiNaC::numeric>(GiNaC::normal(split_square_roots(a / b)));
 }
 
 std::size_t rank_lower_bound(const ExMatrix& a, std::size_t ncols) {
   ModularPoint point;
-  std::vector<std::vector<std::uint64_t>> m;
+  std::vector<std::vector<Gauss>> m;
   m.reserve(a.size());
   for (const auto& row : a) {
-    std::vector<std::uint64_t> r(ncols, 0);
+    std::vector<Gauss> r(ncols);
     bool nonzero = false;
     for (std::size_t j = 0; j < ncols; ++j) {
       if (row[j].is_zero()) continue;
       if (!point.eval(row[j], r[j])) return 0;
-      nonzero = nonzero || r[j] != 0;
+      nonzero = nonzero || !r[j].is_zero();
     }
     if (nonzero) m.push_back(std::move(r));
   }
+  // Elimination over (Z/kPrime)[i], a field: the rank there is at most the rank over the
+  // entries' own field.
   std::size_t rank = 0;
   for (std::size_t c = 0; c < ncols && rank < m.size(); ++c) {
     std::size_t p = rank;
-    while (p < m.size() && m[p][c] == 0) ++p;
+    while (p < m.size() && m[p][c].is_zero()) ++p;
     if (p == m.size()) continue;
     std::swap(m[rank], m[p]);
-    const std::uint64_t inv = inverse_mod(m[rank][c]);
+    const Gauss inv = gauss_inverse(m[rank][c]);
     for (std::size_t i = rank + 1; i < m.size(); ++i) {
-      if (m[i][c] == 0) continue;
-      const std::uint64_t f = mul_mod(m[i][c], inv);
+      if (m[i][c].is_zero()) continue;
+      const Gauss f = gauss_mul(m[i][c], inv);
       for (std::size_t j = c; j < ncols; ++j)
-        if (m[rank][j]) m[i][j] = (m[i][j] + kPrime - mul_mod(f, m[rank][j])) % kPrime;
+        if (!m[rank][j].is_zero()) m[i][j] = gauss_sub(m[i][j], gauss_mul(f, m[rank][j]));
     }
     ++rank;
   }

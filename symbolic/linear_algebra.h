@@ -31,17 +31,45 @@ ExMatrix null_space(const Echelon& e, std::size_t ncols);
 /// The rank alone.
 std::size_t exact_rank(const ExMatrix& a, std::size_t ncols);
 
+/// The distinct prime factors of n, ascending (trial division: for the small integers under
+/// square roots and the orders of roots of unity).
+std::vector<std::uint64_t> prime_factors(std::uint64_t n);
+
+/// `e` with every square root of a rational number written over the primes: sqrt(6) as
+/// sqrt(2) sqrt(3), sqrt(12) as 2 sqrt(3), sqrt(1/2) as sqrt(2)/2, 6^(-1/2) as
+/// sqrt(2) sqrt(3)/6, so that GiNaC's own simplification (sqrt(2)^2 = 2) and exact
+/// elimination, which treats each root as an unknown, see every relation among them
+/// (sqrt(2) sqrt(3) - sqrt(6) is 0, not a non-zero minor). Roots of integers beyond 2^40
+/// are left as they are.
+GiNaC::ex split_square_roots(const GiNaC::ex& e);
+
+/// An element re + im i of the field of kPrime^2 elements, (Z/kPrime)[i] with i^2 = -1: -1
+/// is no square modulo kPrime (kPrime = 3 mod 4), so every residue has its square roots here.
+struct GaussResidue {
+  std::uint64_t re = 0, im = 0;
+  bool is_zero() const { return re == 0 && im == 0; }
+  bool operator==(const GaussResidue& o) const { return re == o.re && im == o.im; }
+  bool operator!=(const GaussResidue& o) const { return !(*this == o); }
+};
+
 /// The image of expressions under x -> (pseudo-random residue) for every symbol x, modulo
-/// the prime kPrime: a ring homomorphism from the rational functions with rational
-/// coefficients that are defined at the point (denominators non-zero there modulo kPrime)
-/// onto Z/kPrime. Each symbol's residue is drawn from the seed and its name alone, so it does
-/// not depend on the order in which symbols are met (GiNaC's order of a sum's terms).
+/// the prime kPrime: a ring homomorphism from the rational functions whose coefficients lie
+/// in Q(i, sqrt 2, sqrt 3, sqrt 5, ...) that are defined at the point (denominators non-zero
+/// there) into (Z/kPrime)[i]. A rational number goes to its residue, I to i, the square root
+/// of a prime q to a fixed square root of q there, and that of any other rational to the
+/// product its factorization gives (sqrt(12) = 2 sqrt 3, sqrt(1/6) = sqrt 2 sqrt 3 / 6):
+/// the square roots of distinct primes and of -1 obey no relation but their squares, so the
+/// map respects every identity of the coefficients, and phase shifts such as pi/3 or pi/4
+/// (sqrt(3)/2, sqrt(2)/2) keep the bound cheap. Each symbol's residue is drawn from the seed
+/// and its name alone, so it does not depend on the order in which symbols are met (GiNaC's
+/// order of a sum's terms).
 class ModularPoint {
  public:
   static constexpr std::uint64_t kPrime = 4294967291ULL;  ///< largest prime below 2^32
   explicit ModularPoint(std::uint64_t seed = 0x9e3779b97f4a7c15ULL);
-  /// false (out unspecified) outside that ring: a pole at the point, a function, a float.
-  bool eval(const GiNaC::ex& e, std::uint64_t& out);
+  /// false (out unspecified) outside that ring: a pole at the point, a function, a float, a
+  /// root other than a square root of a rational number.
+  bool eval(const GiNaC::ex& e, GaussResidue& out);
 
  private:
   std::map<GiNaC::ex, std::uint64_t, GiNaC::ex_is_less> values_;  ///< a cache, never printed
@@ -57,7 +85,8 @@ bool proportional(const GiNaC::ex& a, const GiNaC::ex& b);
 /// seed). Every minor that vanishes identically vanishes at the point and modulo the prime,
 /// so the bound never exceeds the rank; it equals it unless the point lies on a proper
 /// subvariety (probability about degree / 2^32). Entries must be rational functions with
-/// rational coefficients; anything else (or a pole at the point) gives the trivial bound 0.
+/// coefficients in Q(i, square roots of rationals) (ModularPoint); anything else (or a pole
+/// at the point) gives the trivial bound 0.
 /// Confirming an expected full rank this way costs microseconds where the exact
 /// elimination with normal() costs milliseconds.
 std::size_t rank_lower_bound(const ExMatrix& a, std::size_t ncols);

@@ -58,11 +58,43 @@ measurements: {y: p0*sin(t)}
   CHECK_FALSE(a.parameters[1].block);
 }
 
+TEST_CASE("phase shifts with square roots: the relations among the roots decide the rank",
+          "[symbolic][identifiability]") {
+  // sin(pi/4) sin(pi/3) = sqrt(2) sqrt(3)/4 = sqrt(6)/4: the two regressors are proportional
+  // (the second is 4 times the first), which exact elimination saw only with sqrt(6) written
+  // as sqrt(2) sqrt(3); before, the analysis said rank 2 and the numeric checks disagreed.
+  // Then a rank that stands: pi/3 and pi/4 phases, the parameters independent.
+  struct Case {
+    const char* measurement;
+    std::size_t rank;
+  };
+  for (const Case& c : {Case{"p0*(sin(pi/4)*sin(pi/3)*cos(t) + sin(t)) + p1*(sqrt(6)*cos(t) + 4*sin(t))", 1},
+                        Case{"p0*(sqrt(1/2)*cos(t) + sin(t)) + p1*(cos(t) + sqrt(2)*sin(t))", 1},
+                        Case{"p0*sin(t - pi/4) + p1*cos(2*t + pi/3) + p2*sqrt(12)*sin(2*t + pi/6)", 3},
+                        Case{"p0*sin(t - pi/4)*cos(u + pi/3) + p1*cos(t + pi/4)*sin(u - pi/6) + p2*cos(t - u)", 2}}) {
+    const std::string text = std::string("name: roots\nangles: {t: {}, u: {}}\nparameters: {p: [p0, p1") +
+                             (c.rank == 1 ? "" : ", p2") + "]}\nmeasurements: {y: '" + c.measurement + "'}\n";
+    INFO(text);
+    const Model m = load_model_text(text, "roots.yaml");
+    const Analysis a = analyze(m);
+    CHECK(a.identifiability.rank == c.rank);
+    CHECK(a.gramian.rank == c.rank);
+    const auto checks = harmonid::numeric::check_analysis(a, m.constant_values(), 3);
+    for (const auto& k : checks.checks) {
+      INFO(k.name << ": " << harmonid::reports::check_detail(k));
+      CHECK(k.passed);
+    }
+  }
+}
+
 TEST_CASE("random models: symbolic results hold numerically", "[symbolic][identifiability][property]") {
   std::mt19937 gen(2024);
   harmonid::testing::RandomModelOptions opts;
   int models = 0;
-  for (int trial = 0; trial < 24; ++trial) {
+  // Under the sanitizers the first twelve: every combination of program angles, fixed angle
+  // and channels once.
+  const int trials = harmonid::testing::kSanitized ? 12 : 24;
+  for (int trial = 0; trial < trials; ++trial) {
     opts.program_angles = 1 + trial % 3;
     opts.fixed_angle = trial % 2 == 1;
     opts.parameters = 3 + trial % 5;
@@ -100,7 +132,7 @@ TEST_CASE("random models: symbolic results hold numerically", "[symbolic][identi
     CHECK(harmonid::numeric::numeric_rank(M).rank == a.identifiability.rank);
     ++models;
   }
-  CHECK(models == 24);
+  CHECK(models == trials);
 }
 
 TEST_CASE("invariance values restore identifiability", "[symbolic][invariance][property]") {
