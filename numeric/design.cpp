@@ -274,8 +274,14 @@ class FreeSearch {
     auto y = bc.y.middleRows(at, ch);
     times_upper(zi, lt, y);
     // A_i = I + Y_i Y_i^T, its Cholesky factor (lower, in place) and K_i = L_i^-1.
-    bw_.assign(static_cast<std::size_t>(2 * ch * ch), 0.0);
-    double* l = bw_.data();
+    double stack[2 * 12 * 12];
+    double* l = stack;
+    if (ch > 12) {
+      bw_.assign(static_cast<std::size_t>(2 * ch * ch), 0.0);
+      l = bw_.data();
+    } else {
+      std::fill(stack, stack + 2 * ch * ch, 0.0);
+    }
     double* kk = l + ch * ch;
     const double* yd = bc.y.data() + at * r;
     for (Eigen::Index a = 0; a < ch; ++a)
@@ -314,7 +320,9 @@ class FreeSearch {
 
   // The determinant of the n x n row-major a (overwritten), by Gaussian elimination with
   // partial pivoting.
-  static double small_det(double* a, Eigen::Index n) {
+  template <int N = 0>
+  static double small_det(double* a, Eigen::Index n_given) {
+    const Eigen::Index n = N > 0 ? N : n_given;
     double det = 1;
     for (Eigen::Index k = 0; k < n; ++k) {
       Eigen::Index piv = k;
@@ -345,13 +353,34 @@ class FreeSearch {
     const Eigen::Index ch = zi.rows(), r = lt.cols(), at = static_cast<Eigen::Index>(i) * ch;
     const double* yi = bc.y.data() + at * r;
     const double* ki = bc.k.data() + at * ch;
-    bw_.resize(static_cast<std::size_t>(3 * ch * ch));
-    double* g = bw_.data();         // Y_i Y_o^T
-    double* y = g + ch * ch;        // K_i Y_i Y_o^T
-    double* sc = y + ch * ch;       // the Schur complement
+    // The channel counts of the shipped models, with sizes known to the compiler (the same
+    // arithmetic in the same order as the general loops).
+    switch (ch) {
+      case 2: return bc.det[i] * schur_det<2>(yi, ki, yo.data(), dout.data(), r, nullptr);
+      case 3: return bc.det[i] * schur_det<3>(yi, ki, yo.data(), dout.data(), r, nullptr);
+      case 4: return bc.det[i] * schur_det<4>(yi, ki, yo.data(), dout.data(), r, nullptr);
+      case 6: return bc.det[i] * schur_det<6>(yi, ki, yo.data(), dout.data(), r, nullptr);
+      case 9: return bc.det[i] * schur_det<9>(yi, ki, yo.data(), dout.data(), r, nullptr);
+      default:
+        bw_.resize(static_cast<std::size_t>(3 * ch * ch));
+        return bc.det[i] * schur_det<0>(yi, ki, yo.data(), dout.data(), r, bw_.data(), ch);
+    }
+  }
+
+  // det(D_o + (K_i Y_i Y_o^T)^T (K_i Y_i Y_o^T)) of block_ratio: yi = Y_i, yo = Y_o (ch x r,
+  // row-major), ki = K_i and dout = D_o (ch x ch, row-major). C > 0: ch = C, on the stack;
+  // C = 0: ch given, `work` holds 3 ch^2 numbers.
+  template <int C>
+  static double schur_det(const double* yi, const double* ki, const double* yo, const double* dout,
+                          Eigen::Index r, double* work, Eigen::Index ch_given = C) {
+    const Eigen::Index ch = C > 0 ? C : ch_given;
+    double local[C > 0 ? 3 * C * C : 1];
+    double* g = C > 0 ? local : work;  // Y_i Y_o^T
+    double* y = g + ch * ch;           // K_i Y_i Y_o^T
+    double* sc = y + ch * ch;          // the Schur complement
     using Row = Eigen::Map<const Eigen::VectorXd>;
     for (Eigen::Index a = 0; a < ch; ++a)
-      for (Eigen::Index b = 0; b < ch; ++b) g[a * ch + b] = Row(yi + a * r, r).dot(Row(yo.data() + b * r, r));
+      for (Eigen::Index b = 0; b < ch; ++b) g[a * ch + b] = Row(yi + a * r, r).dot(Row(yo + b * r, r));
     for (Eigen::Index a = 0; a < ch; ++a)
       for (Eigen::Index b = 0; b < ch; ++b) {
         double t = 0;
@@ -360,11 +389,11 @@ class FreeSearch {
       }
     for (Eigen::Index a = 0; a < ch; ++a)
       for (Eigen::Index b = 0; b < ch; ++b) {
-        double t = dout(a, b);
+        double t = dout[a * ch + b];
         for (Eigen::Index q = 0; q < ch; ++q) t += y[q * ch + a] * y[q * ch + b];
         sc[a * ch + b] = t;
       }
-    return bc.det[i] * small_det(sc, ch);
+    return small_det<C>(sc, ch);
   }
   // The power sum (sum_k mu_k^q)^(1/q) of the eigenvalues of the scaled covariance a (E)
   // or of its diagonal (minimax), q a power of two, by repeated squaring; `unit` keeps the
