@@ -233,6 +233,7 @@ class FreeSearch {
     std::vector<double> det;
   };
   RowMatrix blt_, blnt_, byo_, byno_, bzn_, bdo_, bdno_;
+  bool bdo_symmetric_ = false, bdno_symmetric_ = false;  // exactly, as computed
   std::vector<double> bw_;
   BlockCache bc_, bcn_;
   long version_ = 0;
@@ -353,17 +354,18 @@ class FreeSearch {
     const Eigen::Index ch = zi.rows(), r = lt.cols(), at = static_cast<Eigen::Index>(i) * ch;
     const double* yi = bc.y.data() + at * r;
     const double* ki = bc.k.data() + at * ch;
+    const bool sym = &dout == &bdo_ ? bdo_symmetric_ : bdno_symmetric_;
     // The channel counts of the shipped models, with sizes known to the compiler (the same
     // arithmetic in the same order as the general loops).
     switch (ch) {
-      case 2: return bc.det[i] * schur_det<2>(yi, ki, yo.data(), dout.data(), r, nullptr);
-      case 3: return bc.det[i] * schur_det<3>(yi, ki, yo.data(), dout.data(), r, nullptr);
-      case 4: return bc.det[i] * schur_det<4>(yi, ki, yo.data(), dout.data(), r, nullptr);
-      case 6: return bc.det[i] * schur_det<6>(yi, ki, yo.data(), dout.data(), r, nullptr);
-      case 9: return bc.det[i] * schur_det<9>(yi, ki, yo.data(), dout.data(), r, nullptr);
+      case 2: return bc.det[i] * schur_det<2>(yi, ki, yo.data(), dout.data(), sym, r, nullptr);
+      case 3: return bc.det[i] * schur_det<3>(yi, ki, yo.data(), dout.data(), sym, r, nullptr);
+      case 4: return bc.det[i] * schur_det<4>(yi, ki, yo.data(), dout.data(), sym, r, nullptr);
+      case 6: return bc.det[i] * schur_det<6>(yi, ki, yo.data(), dout.data(), sym, r, nullptr);
+      case 9: return bc.det[i] * schur_det<9>(yi, ki, yo.data(), dout.data(), sym, r, nullptr);
       default:
         bw_.resize(static_cast<std::size_t>(3 * ch * ch));
-        return bc.det[i] * schur_det<0>(yi, ki, yo.data(), dout.data(), r, bw_.data(), ch);
+        return bc.det[i] * schur_det<0>(yi, ki, yo.data(), dout.data(), sym, r, bw_.data(), ch);
     }
   }
 
@@ -371,7 +373,7 @@ class FreeSearch {
   // row-major), ki = K_i and dout = D_o (ch x ch, row-major). C > 0: ch = C, on the stack;
   // C = 0: ch given, `work` holds 3 ch^2 numbers.
   template <int C>
-  static double schur_det(const double* yi, const double* ki, const double* yo, const double* dout,
+  static double schur_det(const double* yi, const double* ki, const double* yo, const double* dout, bool symmetric,
                           Eigen::Index r, double* work, Eigen::Index ch_given = C) {
     const Eigen::Index ch = C > 0 ? C : ch_given;
     double local[C > 0 ? 3 * C * C : 1];
@@ -387,12 +389,17 @@ class FreeSearch {
         for (Eigen::Index q = 0; q <= a; ++q) t += ki[a * ch + q] * g[q * ch + b];
         y[a * ch + b] = t;
       }
+    // With D_o exactly symmetric, so is the Schur complement, entry by entry (the same
+    // products in the same order): its upper triangle, mirrored.
     for (Eigen::Index a = 0; a < ch; ++a)
-      for (Eigen::Index b = 0; b < ch; ++b) {
+      for (Eigen::Index b = symmetric ? a : 0; b < ch; ++b) {
         double t = dout[a * ch + b];
         for (Eigen::Index q = 0; q < ch; ++q) t += y[q * ch + a] * y[q * ch + b];
         sc[a * ch + b] = t;
       }
+    if (symmetric)
+      for (Eigen::Index a = 1; a < ch; ++a)
+        for (Eigen::Index b = 0; b < a; ++b) sc[a * ch + b] = sc[b * ch + a];
     return small_det<C>(sc, ch);
   }
   // The power sum (sum_k mu_k^q)^(1/q) of the eigenvalues of the scaled covariance a (E)
@@ -477,6 +484,7 @@ class FreeSearch {
       times_upper(zo, blt_, byo_);
       bdo_ = -(byo_ * byo_.transpose());
       bdo_.diagonal().array() += 1;
+      bdo_symmetric_ = bdo_ == bdo_.transpose();
       if (!nuisance_.empty()) {
         const Eigen::Index k = static_cast<Eigen::Index>(nuisance_.size());
         bzn_ = zo(Eigen::all, nuisance_);
@@ -484,6 +492,7 @@ class FreeSearch {
         times_upper(bzn_, blnt_, byno_);
         bdno_ = -(byno_ * byno_.transpose());
         bdno_.diagonal().array() += 1;
+        bdno_symmetric_ = bdno_ == bdno_.transpose();
       }
       return;
     }
