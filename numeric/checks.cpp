@@ -42,6 +42,34 @@ GiNaC::numeric exact_rational(double d) {
   return GiNaC::numeric(mantissa) * GiNaC::numeric(2).power(GiNaC::numeric(e - 53));
 }
 
+// The first root of `value` on [lo, lo + width]: the first of `steps` equal steps across
+// which it changes sign (both ends finite), bisected until the midpoint is one of the ends.
+template <class F>
+std::optional<double> first_sign_change_root(F value, double lo, double width, int steps) {
+  double a0 = lo, fa0 = value(a0);
+  for (int i = 1; i <= steps; ++i) {
+    const double b0 = lo + width * i / steps, fb0 = value(b0);
+    if (std::isfinite(fa0) && std::isfinite(fb0) && (fa0 < 0) != (fb0 < 0)) {
+      double a = a0, b = b0, fa = fa0;
+      for (int it = 0; it < 200; ++it) {
+        const double mid = a + (b - a) / 2;
+        if (mid == a || mid == b) break;
+        const double fm = value(mid);
+        if ((fm < 0) == (fa < 0)) {
+          a = mid;
+          fa = fm;
+        } else {
+          b = mid;
+        }
+      }
+      return a + (b - a) / 2;
+    }
+    a0 = b0;
+    fa0 = fb0;
+  }
+  return std::nullopt;
+}
+
 // M^T M, over the non-zero entries of each row when they are few (a model of many channels
 // with their own parameters): the cost of the rows' non-zeros squared, not of cols^2 rows.
 Eigen::MatrixXd gram(const Eigen::MatrixXd& m) {
@@ -408,27 +436,9 @@ class Checker {
             };
             const double x0 = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(consts.at(c.symbol))).to_double();
             const double R = 10 * (1 + std::fabs(x0));
-            double lo = -R, flo = value(lo);
-            for (int i = 1; i <= 4000 && !solved; ++i) {
-              const double hi = -R + 2 * R * i / 4000, fhi = value(hi);
-              if (std::isfinite(flo) && std::isfinite(fhi) && (flo < 0) != (fhi < 0)) {
-                double a = lo, b = hi, fa = flo;
-                for (int it = 0; it < 200 && b - a > 0; ++it) {
-                  const double mid = a + (b - a) / 2;
-                  if (mid == a || mid == b) break;
-                  const double fm = value(mid);
-                  if ((fm < 0) == (fa < 0)) {
-                    a = mid;
-                    fa = fm;
-                  } else {
-                    b = mid;
-                  }
-                }
-                consts[c.symbol] = exact_rational(a + (b - a) / 2);
-                solved = inexact = true;
-              }
-              lo = hi;
-              flo = fhi;
+            if (const auto root = first_sign_change_root(value, -R, 2 * R, 4000)) {
+              consts[c.symbol] = exact_rational(*root);
+              solved = inexact = true;
             }
           }
         }
@@ -440,29 +450,7 @@ class Checker {
             const ex v = GiNaC::evalf(g.subs(var == GiNaC::numeric(std::tan(th / 2))));
             return GiNaC::is_a<GiNaC::numeric>(v) ? GiNaC::ex_to<GiNaC::numeric>(v).to_double() : NAN;
           };
-          const int n = 3600;
-          double lo = -M_PI + 1e-9, flo = value(lo);
-          for (int i = 1; i <= n; ++i) {
-            const double hi = -M_PI + 1e-9 + (2 * M_PI - 2e-9) * i / n, fhi = value(hi);
-            if (std::isfinite(flo) && std::isfinite(fhi) && (flo < 0) != (fhi < 0)) {
-              double a = lo, b = hi, fa = flo;
-              for (int it = 0; it < 200; ++it) {
-                const double mid = a + (b - a) / 2;
-                if (mid == a || mid == b) break;
-                const double fm = value(mid);
-                if ((fm < 0) == (fa < 0)) {
-                  a = mid;
-                  fa = fm;
-                } else {
-                  b = mid;
-                }
-              }
-              return a + (b - a) / 2;
-            }
-            lo = hi;
-            flo = fhi;
-          }
-          return std::nullopt;
+          return first_sign_change_root(value, -M_PI + 1e-9, 2 * M_PI - 2e-9, 3600);
         };
         for (const auto& [j, u] : p_.half_tangent) {
           if (solved || !f.has(u)) continue;

@@ -58,6 +58,30 @@ std::vector<std::vector<double>> random_grid(Random& rnd, const std::vector<int>
   return v;
 }
 
+// A random model of `min_angles` to min_angles + angle_kinds - 1 program angles (by the
+// trial number, as its other options), analyzed, with its constants at random values in
+// [0.5, 2.5], independent of the model's. Built in place: the analysis refers to the model.
+struct RandomTrial {
+  RandomTrial(std::mt19937& gen, Random& rnd, int trial, int min_angles, int angle_kinds)
+      : text(testing::random_model_text(gen, options(trial, min_angles, angle_kinds))),
+        model(load_model_text(text, "random.yaml")),
+        analysis(analyze(model)) {
+    for (const auto& c : model.constants) constants[c.name] = rnd.uniform(0.5, 2.5);
+  }
+  static testing::RandomModelOptions options(int trial, int min_angles, int angle_kinds) {
+    testing::RandomModelOptions o;
+    o.program_angles = min_angles + trial % angle_kinds;
+    o.parameters = 3 + trial % 4;
+    o.channels = 1 + trial % 2;
+    o.max_harmonic = 1 + trial % 2;
+    return o;
+  }
+  const std::string text;
+  const Model model;
+  const Analysis analysis;
+  std::map<std::string, double> constants;
+};
+
 }  // namespace
 
 TEST_CASE("accelerometer triad on a two-axis stand: 2 x 3, not the grid of two values each",
@@ -263,18 +287,10 @@ TEST_CASE("a per-angle witness takes the minimal grid's values: one set of value
   Random rnd(29);
   int checked = 0, adopted = 0;
   for (int trial = 0; trial < 12; ++trial) {
-    testing::RandomModelOptions ro;
-    ro.program_angles = 2 + trial % 2;
-    ro.parameters = 3 + trial % 4;
-    ro.channels = 1 + trial % 2;
-    ro.max_harmonic = 1 + trial % 2;
-    const std::string text = testing::random_model_text(gen, ro);
-    INFO(text);
-    const Model m = load_model_text(text, "random.yaml");
-    const Analysis a = analyze(m);
-    std::map<std::string, double> constants;
-    for (const auto& c : m.constants) constants[c.name] = rnd.uniform(0.5, 2.5);
-    const numeric::Evaluator ev(a.problem, constants);
+    const RandomTrial model(gen, rnd, trial, 2, 2);
+    INFO(model.text);
+    const Analysis& a = model.analysis;
+    const numeric::Evaluator ev(a.problem, model.constants);
     for (std::size_t j = 0; j < a.grid.per_angle.size(); ++j) {
       const MinimumValues& mv = a.grid.per_angle[j];
       if (mv.witness_degrees.empty()) continue;
@@ -309,22 +325,13 @@ TEST_CASE("random models: every witness has full rank and every size proved shor
   Random rnd(11);
   int witnesses = 0, shortfalls = 0;
   for (int trial = 0; trial < 16; ++trial) {
-    testing::RandomModelOptions o;
-    o.program_angles = 1 + trial % 3;
-    o.parameters = 3 + trial % 4;
-    o.channels = 1 + trial % 2;
-    o.max_harmonic = 1 + trial % 2;
-    const std::string text = testing::random_model_text(gen, o);
-    INFO(text);
-    const Model m = load_model_text(text, "random.yaml");
-    const Analysis a = analyze(m);
+    const RandomTrial model(gen, rnd, trial, 1, 3);
+    INFO(model.text);
+    const Analysis& a = model.analysis;
     const GridConditions& g = a.grid;
     const std::size_t r = a.identifiability.rank;
     REQUIRE_FALSE(g.minimal.empty());
-    // The constants at random values, independent of the model's.
-    std::map<std::string, double> constants;
-    for (const auto& c : m.constants) constants[c.name] = rnd.uniform(0.5, 2.5);
-    const numeric::Evaluator ev(a.problem, constants);
+    const numeric::Evaluator ev(a.problem, model.constants);
     for (std::size_t i = 0; i < g.minimal.size(); ++i) {
       const MinimalGrid& mg = g.minimal[i];
       // An antichain in order of positions.
