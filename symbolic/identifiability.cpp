@@ -39,6 +39,13 @@ bool linear_symbol(const ex& f, const std::vector<ex>& symbols, ex& x) {
 
 bool same_up_to_constant(const ex& a, const ex& b) { return proportional(a, b); }
 
+bool has_symbol(const ex& e) {
+  if (GiNaC::is_a<GiNaC::symbol>(e)) return true;
+  for (std::size_t i = 0; i < e.nops(); ++i)
+    if (has_symbol(e.op(i))) return true;
+  return false;
+}
+
 Combination to_combination(const std::vector<ex>& v, const std::vector<std::size_t>& cols,
                            const Problem& p) {
   const std::vector<ex> t = vector_to_trig(v, p);
@@ -114,11 +121,14 @@ ExMatrix restrict_columns(const ExMatrix& m, const std::vector<std::size_t>& col
 std::vector<ex> irreducible_factors(const ex& poly, const Problem& p) {
   std::vector<ex> out;
   const std::vector<Problem::CircleVariable> circle = p.circle_variables();
+  // Square roots (sqrt(2) of a shift by pi/4) become symbols, so that factor() works over
+  // the rationals: -sqrt(2) Omega cos(phi) splits into Omega and the factors of cos(phi).
+  RootSymbols roots;
+  ex num = roots.to_symbols(GiNaC::normal(poly).numer().expand()).expand();
   // 1 + u^2 (a row scale, so a frequent factor of minors) is dropped anyway: divide it out
   // exactly first, which lowers the degree that factor() works on.
-  ex num = GiNaC::normal(poly).numer().expand();
   for (const auto& cv : circle) {
-    if (!num.info(GiNaC::info_flags::rational_polynomial)) break;  // e.g. sqrt(3) in it
+    if (!num.info(GiNaC::info_flags::rational_polynomial)) break;  // e.g. Pi in it
     const ex circle_poly = 1 + cv.tangent * cv.tangent;
     ex q;
     while (!GiNaC::is_a<GiNaC::numeric>(num) && GiNaC::divide(num, circle_poly, q)) num = q.expand();
@@ -131,7 +141,10 @@ std::vector<ex> irreducible_factors(const ex& poly, const Problem& p) {
     parts.push_back(f);
   for (ex part : parts) {
     if (GiNaC::is_a<GiNaC::power>(part)) part = part.op(0);
-    if (GiNaC::is_a<GiNaC::numeric>(part)) continue;
+    part = roots.to_roots(part).expand();
+    // A number, or a polynomial in the roots alone (sqrt(2) + sqrt(3)): non-zero, since the
+    // product is.
+    if (!has_symbol(part)) continue;
     bool on_circle = false;  // 1 + u^2
     for (const auto& cv : circle)
       if (same_up_to_constant(part, 1 + cv.tangent * cv.tangent)) on_circle = true;
@@ -139,7 +152,7 @@ std::vector<ex> irreducible_factors(const ex& poly, const Problem& p) {
     bool dup = false;
     for (const ex& o : out)
       if (same_up_to_constant(o, part)) dup = true;
-    if (!dup) out.push_back(unit_normal(part.expand()));
+    if (!dup) out.push_back(unit_normal(part));
   }
   std::sort(out.begin(), out.end(), CanonicalLess());  // GiNaC's order follows addresses
   return out;
@@ -147,38 +160,76 @@ std::vector<ex> irreducible_factors(const ex& poly, const Problem& p) {
 
 namespace {
 
-// Whether e holds an irrational number (sqrt(2) of a shift by pi/4, Pi): GiNaC's polynomial
-// arithmetic (normal, factor, prem) takes such a number for an independent quantity and
-// loses sqrt(2)^2 = 2 on the way, so an elimination on a condition could miss that an
-// entry vanishes there.
+// Whether e holds an irrational number other than a square root of a prime (Pi, a cube
+// root): GiNaC's polynomial arithmetic (normal, factor, prem) takes such a number for an
+// independent quantity, so an elimination on a condition could miss a relation it obeys.
+// Square roots, as split_square_roots writes them, obey only sqrt(q)^2 = q, which GiNaC
+// applies itself.
 bool has_irrational(const ex& e) {
   if (GiNaC::is_a<GiNaC::constant>(e)) return true;
   if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(0)) &&
-      !e.op(1).info(GiNaC::info_flags::integer))
+      !e.op(1).info(GiNaC::info_flags::integer) && !has_root(e))
     return true;
   for (std::size_t i = 0; i < e.nops(); ++i)
     if (has_irrational(e.op(i))) return true;
   return false;
 }
 
+// Whether f = f1 x + f0 stays irreducible over the rationals with the square roots in f and
+// the matrix adjoined, where f0 and f1 may have a common factor although they have none
+// over the rationals with the roots for unknowns: f = x (y^2 - 2) + (y - sqrt(2)) z is
+// (y - sqrt(2)) (x (y + sqrt(2)) + z), and the substitution x = -f0/f1 misses the plane
+// y = sqrt(2). A common factor makes the norms (rational polynomials) share one, so coprime
+// norms prove f irreducible. More than three roots: not decided.
+bool coprime_over_roots(const ex& f0, const ex& f1, const std::vector<ex>& roots) {
+  // 2^roots factors in each norm: a bound on the work, for hostile input too.
+  if (roots.size() > 3 || expression_size(f0) + expression_size(f1) > 400) return false;
+  const ex n0 = norm_over_roots(f0, roots), n1 = norm_over_roots(f1, roots);
+  if (has_root(n0) || has_root(n1)) return false;
+  if (!n0.info(GiNaC::info_flags::rational_polynomial) || !n1.info(GiNaC::info_flags::rational_polynomial))
+    return false;
+  return GiNaC::is_a<GiNaC::numeric>(GiNaC::gcd(n0, n1));
+}
+
 }  // namespace
 
-std::optional<std::size_t> rank_where_zero(const ExMatrix& m, std::size_t ncols, std::size_t rank,
-                                           const ex& f, const Problem& p) {
-  // Undecided rather than wrong: y = p0*sqrt(2)*sin(t)*sin(2*A) + p1*(sin(A) + 1) has rank 0
-  // at sin(A) = -1, which the elimination read as 1.
-  if (has_irrational(f)) return std::nullopt;
-  for (const auto& row : m)
+std::optional<std::size_t> rank_where_zero(const ExMatrix& m_in, std::size_t ncols, std::size_t rank,
+                                           const ex& f_in, const Problem& p) {
+  // Undecided rather than wrong: y = p0*Pi*sin(t)*sin(2*A) + p1*(sin(A) + 1) has rank 0
+  // at sin(A) = -1, which the elimination could read as 1.
+  if (has_irrational(f_in)) return std::nullopt;
+  for (const auto& row : m_in)
     for (const ex& entry : row)
       if (has_irrational(entry)) return std::nullopt;
+  // Square roots over the primes, so that every relation among them is GiNaC's own.
+  bool roots = has_root(f_in);
+  const ex f = roots ? split_square_roots(f_in).expand() : f_in;
+  ExMatrix m = m_in;
+  for (auto& row : m)
+    for (auto& entry : row)
+      if (has_root(entry)) {
+        entry = split_square_roots(entry);
+        roots = true;
+      }
   const std::vector<ex> symbols = p.field_symbols();
   ex x;
   try {
     if (linear_symbol(f, symbols, x)) {
-      const ex x0 = GiNaC::normal(-f.coeff(x, 0) / f.coeff(x, 1));
+      const ex f1 = f.coeff(x, 1), f0 = f.coeff(x, 0);
+      if (roots) {
+        RootSymbols all;
+        all.to_symbols(f);
+        for (const auto& row : m)
+          for (const ex& entry : row) all.to_symbols(entry);
+        if (!coprime_over_roots(f0, f1, all.roots())) return std::nullopt;
+      }
+      const ex x0 = GiNaC::normal(-f0 / f1);
       ExMatrix ms = m;
       for (auto& row : ms)
-        for (auto& entry : row) entry = entry.subs(x == x0);
+        for (auto& entry : row) {
+          entry = entry.subs(x == x0);
+          if (roots) entry = split_square_roots(entry);
+        }
       // On f = 0 the rank is at most `rank`; a point of f = 0 where it is still `rank`
       // proves that f is no condition, without normalizing the matrix.
       if (rank_lower_bound(ms, ncols) >= rank) return rank;
@@ -186,6 +237,9 @@ std::optional<std::size_t> rank_where_zero(const ExMatrix& m, std::size_t ncols,
         for (auto& entry : row) entry = GiNaC::normal(entry);
       return exact_rank(ms, ncols);
     }
+    // Over the function field of f = 0 the square roots would have to be adjoined too, where
+    // f may split (u^2 - 2): not decided.
+    if (roots) return std::nullopt;
     // No variable enters linearly: eliminate over the function field of f = 0, in the
     // variable of lowest degree.
     int best = 0;
@@ -509,7 +563,8 @@ Identifiability identify(const Problem& p, const CoefficientMatrix& c, bool cond
       Note n;
       n.kind = Note::Kind::ConditionUndecided;
       n.factors = {factor_to_trig(k.factor, p)};
-      out.notes.push_back(n);
+      // Factors of two blocks' minors that differ by a number print alike: one note.
+      if (std::find(out.notes.begin(), out.notes.end(), n) == out.notes.end()) out.notes.push_back(n);
       continue;
     }
     if (k.drop == 0) continue;

@@ -1,8 +1,10 @@
 #include "symbolic/linear_algebra.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <map>
 #include <numeric>
+#include <string>
 
 #include "symbolic/random.h"
 
@@ -266,6 +268,72 @@ std::vector<std::uint64_t> prime_factors(std::uint64_t n) {
 ex split_square_roots(const ex& e) {
   SplitSquareRoots split;
   return split(e);
+}
+
+namespace {
+
+bool is_prime_root(const ex& e) {
+  if (!GiNaC::is_exactly_a<GiNaC::power>(e) || !GiNaC::is_exactly_a<GiNaC::numeric>(e.op(0)) ||
+      !e.op(1).is_equal(GiNaC::numeric(1, 2)))
+    return false;
+  const GiNaC::numeric& b = GiNaC::ex_to<GiNaC::numeric>(e.op(0));
+  return b.is_pos_integer();
+}
+
+struct ToSymbols : GiNaC::map_function {
+  GiNaC::exmap& symbol_of;
+  GiNaC::exmap& root_of;
+  ToSymbols(GiNaC::exmap& s, GiNaC::exmap& r) : symbol_of(s), root_of(r) {}
+  ex operator()(const ex& e) override {
+    if (is_prime_root(e)) {
+      auto it = symbol_of.find(e);
+      if (it == symbol_of.end()) {
+        const GiNaC::symbol s("r" + std::to_string(symbol_of.size()));
+        it = symbol_of.emplace(e, s).first;
+        root_of.emplace(s, e);
+      }
+      return it->second;
+    }
+    return e.map(*this);
+  }
+};
+
+}  // namespace
+
+ex RootSymbols::to_symbols(const ex& e) {
+  ToSymbols f(symbol_of_, root_of_);
+  return f(split_square_roots(e));
+}
+
+ex RootSymbols::to_roots(const ex& e) const {
+  return root_of_.empty() ? e : e.subs(root_of_, GiNaC::subs_options::no_pattern);
+}
+
+std::vector<ex> RootSymbols::roots() const {
+  std::vector<ex> out;
+  for (const auto& [root, s] : symbol_of_) out.push_back(root);
+  std::sort(out.begin(), out.end(), [](const ex& a, const ex& b) {
+    return GiNaC::ex_to<GiNaC::numeric>(a.op(0)) < GiNaC::ex_to<GiNaC::numeric>(b.op(0));
+  });
+  return out;
+}
+
+bool has_root(const ex& e) {
+  if (is_prime_root(e)) return true;
+  for (std::size_t i = 0; i < e.nops(); ++i)
+    if (has_root(e.op(i))) return true;
+  return false;
+}
+
+ex norm_over_roots(const ex& e, const std::vector<ex>& roots) {
+  ex out = 1;
+  for (std::size_t signs = 0; signs < (std::size_t{1} << roots.size()); ++signs) {
+    GiNaC::exmap conj;
+    for (std::size_t k = 0; k < roots.size(); ++k)
+      if (signs >> k & 1) conj[roots[k]] = -roots[k];
+    out = (out * e.subs(conj, GiNaC::subs_options::no_pattern)).expand();
+  }
+  return out;
 }
 
 ModularPoint::ModularPoint(std::uint64_t seed) : seed_(seed) {}

@@ -43,6 +43,34 @@ std::vector<std::uint64_t> prime_factors(std::uint64_t n);
 /// are left as they are.
 GiNaC::ex split_square_roots(const GiNaC::ex& e);
 
+/// The square roots of primes in expressions (after split_square_roots) as fresh symbols,
+/// and back: GiNaC's polynomial algorithms (factor, gcd, divide) work over the rationals and
+/// refuse or mistreat a root, while over the symbols they are exact. A factorization over
+/// the symbols is one over the roots once they are put back (each factor is non-zero there,
+/// since the product is), though not always into irreducible factors over the roots.
+class RootSymbols {
+ public:
+  /// `e` with each root of a prime replaced by its symbol (made on first sight).
+  GiNaC::ex to_symbols(const GiNaC::ex& e);
+  /// `e` with the symbols replaced by their roots again.
+  GiNaC::ex to_roots(const GiNaC::ex& e) const;
+  /// The roots met so far, sqrt(2) before sqrt(3).
+  std::vector<GiNaC::ex> roots() const;
+
+ private:
+  GiNaC::exmap symbol_of_;  ///< root -> symbol
+  GiNaC::exmap root_of_;    ///< symbol -> root
+};
+
+/// Whether `e` holds a square root of a prime (as split_square_roots writes every root).
+bool has_root(const GiNaC::ex& e);
+
+/// The norm of `e` over the rationals' extension by the given roots: the product of its
+/// conjugates under every choice of their signs (2^roots.size() factors), expanded; free of
+/// those roots. Two polynomials with a common factor over the roots have norms with a
+/// common factor over the rationals.
+GiNaC::ex norm_over_roots(const GiNaC::ex& e, const std::vector<GiNaC::ex>& roots);
+
 /// An element re + im i of the field of kPrime^2 elements, (Z/kPrime)[i] with i^2 = -1: -1
 /// is no square modulo kPrime (kPrime = 3 mod 4), so every residue has its square roots here.
 struct GaussResidue {

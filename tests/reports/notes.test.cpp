@@ -45,8 +45,8 @@ angles:
 parameters:
   p: [p0, p1]
 measurements:
-  y: 'p0*sqrt(3)*sin(t)*cos(A) + p1*(sin(A) + 1)'
-)";
+  y: 'p0*(sin(A) - sqrt(2)/2)*sin(t) + p1*cos(t)'
+)";  // sin(A) = sqrt(2)/2 splits only with sqrt(2) adjoined: not decided
 
 std::set<std::string> kinds_of(const std::vector<symbolic::Note>& notes) {
   std::set<std::string> k;
@@ -159,13 +159,13 @@ TEST_CASE("an undecided condition is a note of its kind with its factor", "[repo
   CHECK_FALSE(a.identifiability.exact);
   CHECK(kinds_of(a.identifiability.notes) == std::set<std::string>{"condition_undecided"});
   const reports::Json j = reports::analysis_json(a, nullptr);
-  bool cos_a = false;
+  bool sin_a = false;
   for (const auto& d : j["condition_note_details"]) {
     CHECK(d["kind"] == "condition_undecided");
     REQUIRE(d["factors"].size() == 1);
-    cos_a = cos_a || d["factors"][0] == "-sqrt(3)*cos(A)";
+    sin_a = sin_a || d["factors"][0] == "sqrt(2) - 2*sin(A)";
   }
-  CHECK(cos_a);
+  CHECK(sin_a);
   reports::LatexOptions ru;
   ru.lang = reports::Lang::Ru;
   CHECK_THAT(reports::analysis_latex(a, nullptr, ru), Catch::Contains("не установлено, понижает ли ранг условие"));

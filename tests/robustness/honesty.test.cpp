@@ -141,20 +141,20 @@ TEST_CASE("determinism: the same seed gives the same bytes", "[robustness][deter
   CHECK(r1.out != r2.out);
 }
 
-TEST_CASE("irrational coefficients: a condition is undecided, never given a wrong rank",
+TEST_CASE("irrational coefficients: a condition is decided or undecided, never given a wrong rank",
           "[robustness][honesty]") {
   // y = p0 c sin(t) cos(A) + p1 (sin(A) + 1) with c = sqrt(3) or sqrt(2)/2 (a shift by
-  // pi/4): at A = 270 deg both regressors vanish (rank 0 of 2), but polynomial arithmetic
-  // over the rationals does not factor the minor of p0 with sqrt(c) in it. Each such
-  // condition is reported as undecided (NOT EXACT), none with a rank that the numeric
-  // checks contradict, and for every irrational-free variant the rank at A = 270 deg is 0.
+  // pi/4): at A = 270 deg both regressors vanish (rank 0 of 2). The square roots are
+  // symbols for the factorization and obey their squares in the elimination, so every
+  // variant is decided with rank 0 there, as the variant without a root is.
   const TempDir dir;
-  for (const std::string c : {"sqrt(3)*sin(t)", "sin(t - pi/4)*2", "sin(t)"}) {
+  const auto model = [&](const std::string& y) {
+    return dir.write("irrational.yaml", "name: irrational\nangles:\n  t: {}\n  A: {fixed: true}\nparameters:\n"
+                                        "  p: [p0, p1]\nmeasurements:\n  y: '" + y + "'\n");
+  };
+  for (const std::string c : {"sqrt(3)*sin(t)", "sin(t - pi/4)*2", "sqrt(6)*sin(t + pi/3)", "sin(t)"}) {
     INFO(c);
-    const std::string model = dir.write(
-        "irrational.yaml", "name: irrational\nangles:\n  t: {}\n  A: {fixed: true}\nparameters:\n"
-                           "  p: [p0, p1]\nmeasurements:\n  y: 'p0*" + c + "*cos(A) + p1*(sin(A) + 1)'\n");
-    const json a = run_json("analyze " + quoted(model));
+    const json a = run_json("analyze " + quoted(model("p0*" + c + "*cos(A) + p1*(sin(A) + 1)")));
     CHECK(a["rank"] == 2);
     CHECK(a["numeric_checks"]["all_passed"] == true);
     bool at_270 = false;
@@ -163,13 +163,21 @@ TEST_CASE("irrational coefficients: a condition is undecided, never given a wron
         at_270 = true;
         CHECK(d["rank_when_zero"] == 0);
       }
-    if (c == "sin(t)") {
-      CHECK(at_270);
-      CHECK(a["exact"] == true);
-    } else {
-      CHECK(a["exact"] == false);
-    }
+    CHECK(at_270);
+    CHECK(a["exact"] == true);
   }
+  // sin(A) = sqrt(2)/2 (A = 45 or 135 deg) hides p0: its factor, of degree 2 in the
+  // half-angle tangent with sqrt(2) in it, splits only over the roots, where the elimination
+  // does not go. Undecided, said so, and no rank claimed for it.
+  const json a = run_json("analyze " + quoted(model("p0*(sin(A) - sqrt(2)/2)*sin(t) + p1*cos(t)")));
+  CHECK(a["rank"] == 2);
+  CHECK(a["exact"] == false);
+  CHECK(a["numeric_checks"]["all_passed"] == true);
+  for (const auto& d : a["conditions"]) CHECK(d["factor"] != "sqrt(2) - 2*sin(A)");
+  bool noted = false;
+  for (const auto& n : a["condition_note_details"])
+    if (n["kind"] == "condition_undecided" && n["factors"][0] == "sqrt(2) - 2*sin(A)") noted = true;
+  CHECK(noted);
 }
 
 }  // namespace HARMONID_TEST_UNIT

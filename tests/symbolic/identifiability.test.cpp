@@ -19,6 +19,15 @@ namespace HARMONID_TEST_UNIT {
 using namespace harmonid::symbolic;
 using GiNaC::ex;
 
+// Every numeric check of the analysis passes (seed: the random positions').
+void check_numerically(const Analysis& a, const Model& m, unsigned seed) {
+  const auto checks = harmonid::numeric::check_analysis(a, m.constant_values(), seed);
+  for (const auto& c : checks.checks) {
+    INFO("seed " << seed << ", " << c.name << ": " << harmonid::reports::check_detail(c));
+    CHECK(c.passed);
+  }
+}
+
 TEST_CASE("a hidden combination and a condition, by hand", "[symbolic][identifiability]") {
   // y = p0 + k*p1 + cos(t)*p2 + (k - 1)*sin(t)*p3: p0, p1 share the constant regressor.
   const Model m = load_model_text(R"(name: tiny
@@ -79,12 +88,80 @@ TEST_CASE("phase shifts with square roots: the relations among the roots decide 
     const Analysis a = analyze(m);
     CHECK(a.identifiability.rank == c.rank);
     CHECK(a.gramian.rank == c.rank);
-    const auto checks = harmonid::numeric::check_analysis(a, m.constant_values(), 3);
-    for (const auto& k : checks.checks) {
-      INFO(k.name << ": " << harmonid::reports::check_detail(k));
-      CHECK(k.passed);
-    }
+    check_numerically(a, m, 3);
   }
+}
+
+TEST_CASE("conditions with square roots in the coefficients are decided, from the physics",
+          "[symbolic][identifiability]") {
+  // A gyro whose input axis is raised by beta out of the plane of a single-axis table
+  // turning about the vertical (angle t), at latitude phi under the Earth's rate Omega. The
+  // axis in the local level frame (north, east, up) is (cos(beta) cos(t), cos(beta) sin(t),
+  // sin(beta)) and the Earth's rate Omega (cos(phi), 0, sin(phi)); a misalignment d turns the
+  // axis towards (-sin(t), cos(t), 0). Bias b, scale factor error k:
+  //   y - Omega (cos(phi) cos(beta) cos(t) + sin(phi) sin(beta))
+  //     = b + k Omega (cos(phi) cos(beta) cos(t) + sin(phi) sin(beta)) - d Omega cos(phi) sin(t).
+  // Block {b, k} through 1 and cos(t) has the minor Omega cos(phi) cos(beta), block {d} through
+  // sin(t) the entry -Omega cos(phi): rank 3, and 1 where Omega = 0 or cos(phi) = 0 (then
+  // k's regressor is a constant, like b's, and d's vanishes). cos(beta) is a number, never
+  // zero here. With beta = pi/4 the minor carried sqrt(2), which factor() left whole: the
+  // analysis called the conditions undecided (twice) instead.
+  for (const char* beta : {"pi/6", "pi/4", "pi/3", "5*pi/12"}) {
+    const std::string axis = std::string("(cos(phi)*cos(") + beta + ")*cos(t) + sin(phi)*sin(" + beta + "))";
+    const std::string text = "name: tilted-gyro\nangles: {t: {}}\n"
+                             "constants: {Omega: 15.041, phi: {value: 55.75, unit: deg}}\n"
+                             "parameters: {p: [b, k, d]}\n"
+                             "measurements: {y: 'b + (1 + k)*Omega*" + axis + " - d*Omega*cos(phi)*sin(t) - Omega*" + axis + "'}\n";
+    INFO(text);
+    const Model m = load_model_text(text, "tilted.yaml");
+    const Analysis a = analyze(m);
+    const auto& id = a.identifiability;
+    CHECK(id.rank == 3);
+    CHECK(id.exact);
+    CHECK(id.notes.empty());
+    REQUIRE(id.degenerate_when.size() == 2);
+    std::vector<std::string> factors;
+    for (const auto& d : id.degenerate_when) {
+      factors.push_back(to_model_syntax(d.factor));
+      CHECK(d.rank_when_zero == 1);
+    }
+    std::sort(factors.begin(), factors.end());
+    CHECK(factors == std::vector<std::string>{"Omega", "cos(phi)"});
+    check_numerically(a, m, 5);
+  }
+  // A factor with the roots in it, linear in a constant: sqrt(2) h - sqrt(3) = 0 hides p0.
+  // The norms of its coefficients, 2 and 3, prove it irreducible with the roots adjoined.
+  const Model m = load_model_text("name: root-factor\nangles: {t: {}}\nconstants: {h: {value: 0.3}}\n"
+                                  "parameters: {p: [p0, p1]}\n"
+                                  "measurements: {y: '(sqrt(2)*h - sqrt(3))*sin(t)*p0 + h*cos(t)*p1'}\n",
+                                  "root-factor.yaml");
+  const Analysis a = analyze(m);
+  CHECK(a.identifiability.exact);
+  REQUIRE(a.identifiability.degenerate_when.size() == 2);
+  for (const auto& d : a.identifiability.degenerate_when) CHECK(d.rank_when_zero == 1);
+  check_numerically(a, m, 5);
+}
+
+TEST_CASE("norms over square roots: a common factor over the roots shows in the norms",
+          "[symbolic][linear_algebra]") {
+  const GiNaC::symbol x("x"), y("y"), z("z");
+  const ex s2 = GiNaC::sqrt(ex(2)), s3 = GiNaC::sqrt(ex(3));
+  // f0 = (y - sqrt(2)) z and f1 = y^2 - 2 share y - sqrt(2): their norms share y^2 - 2.
+  const ex n0 = norm_over_roots(((y - s2) * z).expand(), {s2});
+  const ex n1 = norm_over_roots(y * y - 2, {s2});
+  CHECK_FALSE(has_root(n0));
+  CHECK(GiNaC::normal(n0 - (y * y - 2) * z * z).is_zero());
+  CHECK_FALSE(GiNaC::is_a<GiNaC::numeric>(GiNaC::gcd(n0, n1)));
+  // (sqrt(2) + sqrt(3)) x has the norm ((2 - 3)^2) x^4 = x^4.
+  CHECK(GiNaC::normal(norm_over_roots(((s2 + s3) * x).expand(), {s2, s3}) - GiNaC::pow(x, 4)).is_zero());
+  // The symbols stand for the roots and go back.
+  RootSymbols r;
+  const ex e = split_square_roots(GiNaC::sqrt(ex(6)) * x + s2);
+  const ex sym = r.to_symbols(e);
+  CHECK_FALSE(has_root(sym));
+  CHECK(sym.info(GiNaC::info_flags::rational_polynomial));
+  CHECK(r.roots() == std::vector<ex>{s2, s3});
+  CHECK((r.to_roots(sym) - e).expand().is_zero());
 }
 
 TEST_CASE("random models: symbolic results hold numerically", "[symbolic][identifiability][property]") {
@@ -105,11 +182,7 @@ TEST_CASE("random models: symbolic results hold numerically", "[symbolic][identi
     const Analysis a = analyze(m);
     // The integral criterion agrees with frequency separation on every model.
     CHECK(a.gramian.rank == a.identifiability.rank);
-    const auto checks = harmonid::numeric::check_analysis(a, m.constant_values(), 1 + trial);
-    for (const auto& c : checks.checks) {
-      INFO(c.name << ": " << harmonid::reports::check_detail(c));
-      CHECK(c.passed);
-    }
+    check_numerically(a, m, 1 + trial);
     // The null space annihilates the regressors at fresh random positions.
     std::map<std::string, double> fixed;
     if (opts.fixed_angle) fixed["A"] = 33.3;
@@ -198,11 +271,7 @@ measurements:
   CHECK(a.identifiability.rank == 1);
   CHECK(a.identifiability.degenerate_when.size() == 2);
   for (unsigned seed = 1; seed <= 6; ++seed) {
-    const auto checks = harmonid::numeric::check_analysis(a, m.constant_values(), seed);
-    for (const auto& c : checks.checks) {
-      INFO("seed " << seed << ", " << c.name << ": " << harmonid::reports::check_detail(c));
-      CHECK(c.passed);
-    }
+    check_numerically(a, m, seed);
   }
 }
 
