@@ -201,8 +201,10 @@ int canonical_compare(const ex& a, const ex& b) {
     case kAdd:
       return compare_sequences(operands(a), operands(b), true);
     case kOther: {
-      const char* ta = typeid(ex_to<GiNaC::basic>(a)).name();
-      const char* tb = typeid(ex_to<GiNaC::basic>(b)).name();
+      const GiNaC::basic& ba = ex_to<GiNaC::basic>(a);
+      const GiNaC::basic& bb = ex_to<GiNaC::basic>(b);
+      const char* ta = typeid(ba).name();
+      const char* tb = typeid(bb).name();
       if (const int c = sign_of(std::strcmp(ta, tb))) return c;
       if (const int c = compare_sequences(operands(a), operands(b), false)) return c;
       return a.compare(b);  // same type and operands: only GiNaC can tell them apart

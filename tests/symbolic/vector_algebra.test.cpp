@@ -167,7 +167,7 @@ TEST_CASE("cross, dot, skew, transpose, col, row, entry at random points (Eigen)
   const Value c = eval("cross(a, b)");
   const Value d = eval("dot(a, b)");
   const Value k = eval("skew(a) * skew(b)");
-  const Value t = eval("transpose(rot(a, x) * skew(b))");
+  const Value tr = eval("transpose(rot(a, x) * skew(b))");
   const Value r = eval("row(rot(a, x), 2)");
   const Value q = eval("col(rot(a, x), 3)");
   const Value e = eval("entry(rot(a, x), 3, 1)");
@@ -191,7 +191,7 @@ TEST_CASE("cross, dot, skew, transpose, col, row, entry at random points (Eigen)
       CHECK(num(q.entries[i], at) == Approx(rot(i, 2)).margin(1e-12));
       for (std::size_t j = 0; j < 3; ++j) {
         CHECK(num(k.at(i, j), at) == Approx(kk(i, j)).margin(1e-11));
-        CHECK(num(t.at(i, j), at) == Approx(tt(i, j)).margin(1e-11));
+        CHECK(num(tr.at(i, j), at) == Approx(tt(i, j)).margin(1e-11));
       }
     }
     CHECK(num(d.entries[0], at) == Approx(va.dot(vb)).margin(1e-12));
