@@ -16,6 +16,7 @@ set(HARMONID_NUMERIC_SOURCES
   fixed_angles.cpp
   least_squares.cpp
   linearization.cpp
+  parallel.cpp
   positions.cpp
   program.cpp
   rank.cpp
@@ -40,6 +41,7 @@ set(HARMONID_NUMERIC_HEADERS
   least_squares.h
   linearization.h
   numbers.h
+  parallel.h
   positions.h
   program.h
   rank.h
@@ -51,6 +53,9 @@ set(HARMONID_NUMERIC_HEADERS
 )
 add_library(harmonid_numeric ${HARMONID_NUMERIC_SOURCES} ${HARMONID_NUMERIC_HEADERS})
 add_library(harmonid::numeric ALIAS harmonid_numeric)
-target_link_libraries(harmonid_numeric PUBLIC harmonid::symbolic Eigen3::Eigen PRIVATE harmonid_fmt harmonid_yaml)
+# Threads: the searches of a study run side by side (parallel.h).
+find_package(Threads REQUIRED)
+target_link_libraries(harmonid_numeric PUBLIC harmonid::symbolic Eigen3::Eigen Threads::Threads
+                      PRIVATE harmonid_fmt harmonid_yaml)
 harmonid_warnings(harmonid_numeric)
 harmonid_install_layer(harmonid_numeric numeric ${HARMONID_NUMERIC_HEADERS})

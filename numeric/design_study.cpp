@@ -12,11 +12,36 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "numeric/parallel.h"
 #include "numeric/rank.h"
 #include "symbolic/errors.h"
 #include "symbolic/plural.h"
 
 namespace harmonid::numeric {
+
+namespace {
+
+// One row of the comparison: the optimal grid, the free program from it, the equally
+// spaced grids. Numeric work only, on its own generators: the rows run side by side.
+ComparisonRow comparison_row(const DesignSetup& s, const std::vector<std::size_t>& counts,
+                             const ApproximateDesign& approximate, const ExchangeOptions& o) {
+  ComparisonRow row;
+  row.counts = counts;
+  row.grid = grid_design(s, counts, approximate, o);
+  row.positions = row.grid.positions_deg.size();
+  // The grid is a program of that size: the free search starts from it too.
+  row.free = free_design(s, row.positions, approximate, o, {row.grid.positions_deg});
+  row.equal = equally_spaced_grid(s, counts, approximate);
+  row.grid_vs_free = row.grid.utility / row.free.utility;
+  row.equal_vs_free = row.equal.utility / row.free.utility;
+  row.equal_vs_grid = row.equal.utility / row.grid.utility;
+  row.equal_half = equally_spaced_grid(s, counts, approximate, true);
+  row.equal_half_vs_free = row.equal_half.utility / row.free.utility;
+  row.equal_half_vs_grid = row.equal_half.utility / row.grid.utility;
+  return row;
+}
+
+}  // namespace
 
 Comparison compare_designs(const DesignSetup& s, const std::vector<std::vector<std::size_t>>& grids,
                            const ExchangeOptions& o) {
@@ -24,22 +49,8 @@ Comparison compare_designs(const DesignSetup& s, const std::vector<std::vector<s
   Comparison out;
   out.exchange = o;
   out.approximate = approximate_optimum(s, o.seed);
-  for (const auto& counts : grids) {
-    ComparisonRow row;
-    row.counts = counts;
-    row.grid = grid_design(s, counts, out.approximate, o);
-    row.positions = row.grid.positions_deg.size();
-    // The grid is a program of that size: the free search starts from it too.
-    row.free = free_design(s, row.positions, out.approximate, o, {row.grid.positions_deg});
-    row.equal = equally_spaced_grid(s, counts, out.approximate);
-    row.grid_vs_free = row.grid.utility / row.free.utility;
-    row.equal_vs_free = row.equal.utility / row.free.utility;
-    row.equal_vs_grid = row.equal.utility / row.grid.utility;
-    row.equal_half = equally_spaced_grid(s, counts, out.approximate, true);
-    row.equal_half_vs_free = row.equal_half.utility / row.free.utility;
-    row.equal_half_vs_grid = row.equal_half.utility / row.grid.utility;
-    out.rows.push_back(std::move(row));
-  }
+  out.rows.resize(grids.size());
+  parallel_for(grids.size(), [&](std::size_t k) { out.rows[k] = comparison_row(s, grids[k], out.approximate, o); });
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }
@@ -149,24 +160,53 @@ ProgramStudy program_study(const symbolic::Analysis& a, const std::map<std::stri
   out.step_chosen = !(r.step_deg > 0);
   out.compare_setup = design_setup(a, constants, r.compare, step);
   const auto grids = comparison_grids(a, r.counts, fewest_positions(out.compare_setup));
-  out.comparison = compare_designs(out.compare_setup, grids, r.exchange);
-  for (CriterionKind kind : r.criteria) {
+  // The setups first, on this thread (they evaluate the model with GiNaC); then every
+  // search side by side: the approximate optima, then the comparison's rows and each other
+  // criterion's grid and free program.
+  std::vector<CriterionPrograms> programs(r.criteria.size());
+  std::vector<std::size_t> others;  // criteria other than the compared one
+  for (std::size_t i = 0; i < r.criteria.size(); ++i) {
+    programs[i].counts = grids.back();
+    if (r.criteria[i] == r.compare) continue;
+    programs[i].setup = design_setup(a, constants, r.criteria[i], step);
+    others.push_back(i);
+  }
+  Comparison& cmp = out.comparison;
+  cmp.exchange = r.exchange;
+  std::vector<double> seconds(r.criteria.size(), 0.0);
+  parallel_for(1 + others.size(), [&](std::size_t k) {
     const auto t1 = std::chrono::steady_clock::now();
-    CriterionPrograms p;
-    p.counts = grids.back();
-    if (kind == r.compare) {
-      p.setup = out.compare_setup;
-      p.approximate = out.comparison.approximate;
-      p.grid = out.comparison.rows.back().grid;
-      p.free = out.comparison.rows.back().free;
-    } else {
-      p.setup = design_setup(a, constants, kind, step);
-      p.approximate = approximate_optimum(p.setup, r.exchange.seed);
-      p.grid = grid_design(p.setup, p.counts, p.approximate, r.exchange);
-      p.free = free_design(p.setup, p.grid.positions_deg.size(), p.approximate, r.exchange,
-                           {p.grid.positions_deg});
+    if (k == 0) {
+      cmp.approximate = approximate_optimum(out.compare_setup, r.exchange.seed);
+      return;
     }
-    p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    CriterionPrograms& p = programs[others[k - 1]];
+    p.approximate = approximate_optimum(p.setup, r.exchange.seed);
+    seconds[others[k - 1]] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  });
+  cmp.rows.resize(grids.size());
+  parallel_for(grids.size() + others.size(), [&](std::size_t k) {
+    if (k < grids.size()) {
+      cmp.rows[k] = comparison_row(out.compare_setup, grids[k], cmp.approximate, r.exchange);
+      return;
+    }
+    const auto t1 = std::chrono::steady_clock::now();
+    const std::size_t i = others[k - grids.size()];
+    CriterionPrograms& p = programs[i];
+    p.grid = grid_design(p.setup, p.counts, p.approximate, r.exchange);
+    p.free = free_design(p.setup, p.grid.positions_deg.size(), p.approximate, r.exchange, {p.grid.positions_deg});
+    seconds[i] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  });
+  cmp.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (std::size_t i = 0; i < r.criteria.size(); ++i) {
+    CriterionPrograms& p = programs[i];
+    if (r.criteria[i] == r.compare) {
+      p.setup = out.compare_setup;
+      p.approximate = cmp.approximate;
+      p.grid = cmp.rows.back().grid;
+      p.free = cmp.rows.back().free;
+    }
+    p.seconds = seconds[i];
     out.criteria.push_back(std::move(p));
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -3,10 +3,15 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "fixtures/design.h"
 #include "fixtures/models.h"
+#include "numeric/parallel.h"
 #include "symbolic/errors.h"
 #include "symbolic/model_file.h"
 
@@ -332,6 +337,65 @@ TEST_CASE("the program study reuses the comparison for its criterion", "[numeric
   CHECK(st.criteria[1].free.positions_deg.size() == 18);
   CHECK(st.criteria[1].free.utility >= st.criteria[1].grid.utility * (1 - 1e-12));
   CHECK(st.criteria[1].grid.efficiency_bound > 0.9);
+}
+
+TEST_CASE("the program study is the same on one thread and on several", "[numeric][design][seed]") {
+  // Its searches run side by side, each on its own generator: the programs and their
+  // figures do not depend on the threads, to the last bit.
+  const auto s = seed(CriterionKind::Ds, 10.0);
+  numeric::StudyRequest r;
+  r.criteria = {CriterionKind::D, CriterionKind::Ds};
+  r.step_deg = 10;
+  r.exchange = {1, 2};
+  const auto study = [&](const char* threads) {
+    ::setenv("HARMONID_THREADS", threads, 1);
+    auto st = numeric::program_study(s->analysis, s->model.constant_values(), r);
+    ::unsetenv("HARMONID_THREADS");
+    return st;
+  };
+  const auto one = study("1"), three = study("3");
+  CHECK(numeric::worker_count() >= 1);
+  REQUIRE(one.comparison.rows.size() == three.comparison.rows.size());
+  for (std::size_t k = 0; k < one.comparison.rows.size(); ++k) {
+    const auto &a = one.comparison.rows[k], &b = three.comparison.rows[k];
+    CHECK(a.grid.positions_deg == b.grid.positions_deg);
+    CHECK(a.free.positions_deg == b.free.positions_deg);
+    CHECK(a.free.utility == b.free.utility);
+    CHECK(a.free.efficiency_bound == b.free.efficiency_bound);
+    CHECK(a.equal_half.utility == b.equal_half.utility);
+  }
+  REQUIRE(one.criteria.size() == 2);
+  for (std::size_t i = 0; i < 2; ++i) {
+    CHECK(one.criteria[i].grid.positions_deg == three.criteria[i].grid.positions_deg);
+    CHECK(one.criteria[i].free.positions_deg == three.criteria[i].free.positions_deg);
+    CHECK(one.criteria[i].approximate.utility == three.criteria[i].approximate.utility);
+  }
+  // The D criterion's programs are its own, not the compared criterion's.
+  CHECK(one.criteria[0].setup.criterion.kind == CriterionKind::D);
+  CHECK(one.criteria[1].free.positions_deg == one.comparison.rows.back().free.positions_deg);
+}
+
+TEST_CASE("tasks side by side: every index once, the lowest index's exception", "[numeric][parallel]") {
+  for (const char* threads : {"1", "2", "5"}) {
+    INFO(threads);
+    ::setenv("HARMONID_THREADS", threads, 1);
+    std::vector<int> hits(37, 0);
+    numeric::parallel_for(hits.size(), [&](std::size_t i) { hits[i] += static_cast<int>(i) + 1; });
+    for (std::size_t i = 0; i < hits.size(); ++i) CHECK(hits[i] == static_cast<int>(i) + 1);
+    std::vector<int> ran(10, 0);
+    CHECK_THROWS_WITH(numeric::parallel_for(ran.size(),
+                                            [&](std::size_t i) {
+                                              ran[i] = 1;
+                                              if (i == 3 || i == 7) throw std::runtime_error("task " + std::to_string(i));
+                                            }),
+                      "task 3");
+    // The other tasks still ran.
+    for (int x : ran) CHECK(x == 1);
+    numeric::parallel_for(0, [](std::size_t) { FAIL("no task"); });
+  }
+  ::setenv("HARMONID_THREADS", "0", 1);  // out of range: the hardware's count
+  CHECK(numeric::worker_count() >= 1);
+  ::unsetenv("HARMONID_THREADS");
 }
 
 TEST_CASE("a modest step for quick studies", "[numeric][design][seed]") {
