@@ -499,6 +499,19 @@ std::string stand_figure_latex(const symbolic::Model& m, const SourceNames& name
     base += "; " + v;
   }
   rows.push_back({"standbase", "$L$", base});
+  // A link after every turn turns with the instrument: one whose axis lies along an
+  // instrument's axis at zero angles is about that axis (Psi_X about X), whatever the angles.
+  static const char* const axis_names[] = {"X", "Y", "Z"};
+  std::size_t first_carried = 0;
+  for (std::size_t i = 0; i < chain->links.size(); ++i)
+    if (chain->links[i].kind == StandLink::Kind::Rotation || chain->links[i].kind == StandLink::Kind::Mounting)
+      first_carried = i + 1;
+  auto instrument_axis = [&](std::size_t i) -> std::string {
+    if (i < first_carried) return "";
+    for (std::size_t a = 0; a < chain->axes.size() && a < 3; ++a)
+      if (chain->links[i].direction == chain->axes[a]) return axis_names[a];
+    return "";
+  };
   std::size_t k = 0;
   for (std::size_t i = 0; i < chain->links.size(); ++i) {
     const StandLink& l = chain->links[i];
@@ -533,7 +546,10 @@ std::string stand_figure_latex(const symbolic::Model& m, const SourceNames& name
         std::size_t j = i;
         for (; j < chain->links.size() && chain->links[j].kind == StandLink::Kind::Small; ++j) {
           const StandLink& s = chain->links[j];
-          const std::string where = s.written_is_direction && !s.axis_is_direction ? s.axis : s.direction;
+          const std::string named = instrument_axis(j);
+          const std::string where = !named.empty() ? named
+                                    : s.written_is_direction && !s.axis_is_direction ? s.axis
+                                                                                      : s.direction;
           const std::string one = s.axis.empty() ? "$" + s.angle + "$"
                                                  : say(lang, "stand.small.one", "$" + s.angle + "$", "$" + where + "$");
           t += (t.empty() ? "" : ", ") + one;
@@ -555,7 +571,6 @@ std::string stand_figure_latex(const symbolic::Model& m, const SourceNames& name
   }
   // The instrument: its axes at zero angles, and the channels along them.
   std::string inst = "\\textbf{" + tr(lang, "stand.instrument") + "}: " + tr(lang, "stand.axes") + " ";
-  static const char* const axis_names[] = {"X", "Y", "Z"};
   for (std::size_t a = 0; a < chain->axes.size(); ++a)
     inst += (a ? ", " : "") + std::string("\\mbox{$") + axis_names[a] + " = " + chain->axes[a] + "$}";
   if (!chain->inputs.empty()) {

@@ -145,6 +145,12 @@ TEST_CASE("stand figure: the roles and directions of the axes", "[reports][stand
   const std::string seed = figure("dtg-horizontal-stand-kinematic");
   CHECK(occurrences(seed, "\\node[standsmall]") == 3);
   CHECK_THAT(seed, Catch::Contains("\\varepsilon_{r3}$ about $\\mathbf{v}$"));
+  // The misalignments after every turn turn with the instrument: about its axes X and Z by
+  // name (their directions at zero angles are those axes'). The stand's error about o lies
+  // along X at zero angles too, but stays with the base: named o, never X.
+  CHECK_THAT(seed, Catch::Contains("$\\Psi_X$ about $X$, $\\Psi_Z$ about $Z$"));
+  CHECK_THAT(seed, Catch::Contains("\\varepsilon_{r1}$ about $\\mathbf{o}$"));
+  CHECK_THAT(figure("dtg-vertical-stand", reports::Lang::Ru), Catch::Contains("$\\Psi_X$ вокруг $X$"));
 }
 
 TEST_CASE("stand figure: factors in parentheses and through definitions", "[reports][stand]") {
