@@ -424,7 +424,8 @@ class ProgramsWriter {
     s += "\\begin{groupplot}[group style={group size=" + std::to_string(cols) + " by " + std::to_string(plot_rows) +
          ", horizontal sep=1.25cm, vertical sep=1.7cm}, width=0.32\\linewidth, height=0.27\\linewidth, xtick={" + ticks +
          "}, xlabel={$N$}, tick label style={font=\\scriptsize}, label style={font=\\small}, title style={font=\\small}, "
-         "scaled y ticks=base 10:3, every axis plot/.append style={thick, mark size=1.6pt}" +
+         "y tick label style={/pgf/number format/fixed, /pgf/number format/precision=2}, "
+         "every axis plot/.append style={thick, mark size=1.6pt}" +
          (L_ == Lang::Ru ? ", /pgf/number format/use comma" : "") + "]\n";
     const auto series = [&](const ExactDesign numeric::ComparisonRow::*which, std::size_t i, const std::string& style) {
       std::string coords;
@@ -435,8 +436,23 @@ class ProgramsWriter {
       }
       return coords.empty() ? std::string() : "\\addplot[" + style + "] coordinates {" + coords + "};\n";
     };
+    // Each plot's own scale: the factor 10^-k above its axis that puts its smallest value in
+    // [1, 10), and tick labels in fixed point under it, none below 1 (pgfplots' choice could
+    // put 10^-3 beside labels of 4.5 10^-2, too wide for the space between the plots).
+    const auto scale = [&](std::size_t i) {
+      double bottom = 0;
+      for (const auto which : {&numeric::ComparisonRow::grid, &numeric::ComparisonRow::free,
+                               &numeric::ComparisonRow::equal, &numeric::ComparisonRow::equal_half})
+        for (const auto& r : rows) {
+          const ExactDesign& e = r.*which;
+          if (e.estimable && e.std[i] && std::isfinite(*e.std[i]) && *e.std[i] > 0)
+            bottom = bottom > 0 ? std::min(bottom, *e.std[i]) : *e.std[i];
+        }
+      const int k = bottom > 0 ? -static_cast<int>(std::floor(std::log10(bottom) + 1e-9)) : 0;
+      return k == 0 ? std::string("scaled y ticks=false") : fmt::format("scaled y ticks=base 10:{}", k);
+    };
     for (std::size_t i = 0; i < np; ++i) {
-      s += "\\nextgroupplot[title={" + param(s_.interest_parameters[i]) + "}" +
+      s += "\\nextgroupplot[title={" + param(s_.interest_parameters[i]) + "}, " + scale(i) +
            (i % cols == 0 ? ", ylabel={" + tr(L_, "prog.std_axis") + "}" : std::string()) + "]\n";
       s += series(&numeric::ComparisonRow::grid, i, "blue, mark=*");
       s += series(&numeric::ComparisonRow::free, i, "red, dashed, mark=square*");
@@ -444,11 +460,11 @@ class ProgramsWriter {
       s += series(&numeric::ComparisonRow::equal_half, i, "teal, dashdotted, mark=diamond*");
     }
     s += "\\end{groupplot}\n";
-    // The legend, below the plots.
-    s += "\\end{tikzpicture}\n\n\\medskip\n{\\small \\textcolor{blue}{$\\bullet$ ---} " + tr(L_, "prog.optimal_grids") +
-         "\\quad \\textcolor{red}{$\\blacksquare$ -\\,-} " + tr(L_, "prog.best_frees") +
-         "\\quad \\textcolor{black!60}{$\\blacktriangle$ $\\cdots$} " + tr(L_, "prog.equal_grids") +
-         "\\quad \\textcolor{teal}{$\\blacklozenge$ -$\\cdot$-} " + tr(L_, "prog.equal_halves") + "}\n";
+    // The legend, below the plots; an entry never breaks across lines.
+    s += "\\end{tikzpicture}\n\n\\medskip\n{\\small \\mbox{\\textcolor{blue}{$\\bullet$ ---} " + tr(L_, "prog.optimal_grids") +
+         "}\\quad \\mbox{\\textcolor{red}{$\\blacksquare$ -\\,-} " + tr(L_, "prog.best_frees") +
+         "}\\quad \\mbox{\\textcolor{black!60}{$\\blacktriangle$ $\\cdots$} " + tr(L_, "prog.equal_grids") +
+         "}\\quad \\mbox{\\textcolor{teal}{$\\blacklozenge$ -$\\cdot$-} " + tr(L_, "prog.equal_halves") + "}}\n";
     s += "\\caption{" + say(L_, "prog.figure", criterion_tex(s_.criterion.kind)) + "}\n\\end{figure}\n";
     return s;
   }

@@ -4,6 +4,7 @@
 
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -104,6 +105,50 @@ TEST_CASE("report: bad options are exit status 2 and write nothing", "[cli][repo
     harmonid::testing::expect_bad_input(
         harmonid::testing::run_harmonid("report dtg-horizontal-stand " + args + " -o " + out), "");
     CHECK_FALSE(fs::exists(out));
+  }
+}
+
+TEST_CASE("report: each plot of the programs has one scale factor and fixed-point labels", "[cli][report]") {
+  // Standard deviations of 1e-5 (accelerometer biases) and of 1e-3 (the seed's drifts): every
+  // plot's factor 10^-k puts its smallest value in [1, 10), and no other scaling is left to
+  // pgfplots (which had printed 10^-3 above labels of 4.5 10^-2).
+  for (const auto& [model, lang] : {std::pair<std::string, std::string>{"accelerometer-triad-six-position", "en"},
+                                    {"dtg-horizontal-stand", "ru"}}) {
+    TempDir dir;
+    cli::ReportOptions o = short_report(dir, "p.tex", model, 15);
+    o.lang = lang;
+    std::ostringstream out;
+    REQUIRE(cli::run_report(o, out) == cli::kOk);
+    const std::string tex = read_file(o.output);
+    const std::size_t begin = tex.find("\\begin{groupplot}"), end = tex.find("\\end{groupplot}");
+    REQUIRE(begin != std::string::npos);
+    REQUIRE(end != std::string::npos);
+    const std::string options = tex.substr(begin, tex.find("\\nextgroupplot", begin) - begin);
+    CHECK_FALSE(has(options, "scaled y ticks"));
+    CHECK(has(options, "/pgf/number format/fixed"));
+    std::size_t plots = 0;
+    for (std::size_t at = tex.find("\\nextgroupplot", begin); at < end; ++plots) {
+      const std::size_t next = std::min(tex.find("\\nextgroupplot", at + 1), end);
+      const std::string plot = tex.substr(at, next - at);
+      at = next;
+      INFO(model << ": " << plot.substr(0, 80));
+      const std::string key = "scaled y ticks=base 10:";
+      const std::size_t k_at = plot.find(key);
+      REQUIRE(k_at != std::string::npos);
+      CHECK(plot.find("scaled y ticks", k_at + 1) == std::string::npos);
+      const int k = std::stoi(plot.substr(k_at + key.size()));
+      double bottom = HUGE_VAL;
+      for (std::size_t c = plot.find("coordinates {"); c != std::string::npos; c = plot.find("coordinates {", c + 1)) {
+        const std::string list = plot.substr(c, plot.find('}', c) - c);
+        for (std::size_t comma = list.find(','); comma != std::string::npos; comma = list.find(',', comma + 1))
+          bottom = std::min(bottom, std::stod(list.substr(comma + 1)));
+      }
+      REQUIRE(bottom > 0);
+      REQUIRE(bottom < HUGE_VAL);
+      CHECK(bottom * std::pow(10.0, k) >= 1 - 1e-12);
+      CHECK(bottom * std::pow(10.0, k) < 10);
+    }
+    CHECK(plots >= 5);
   }
 }
 
