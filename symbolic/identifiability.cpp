@@ -55,10 +55,24 @@ Combination to_combination(const std::vector<ex>& v, const std::vector<std::size
   return c;
 }
 
+// n/d for numbers n, d in square roots of primes, with a rational denominator: n times the
+// other conjugates of d, over the norm of d (1/(1 + sqrt(2)) is sqrt(2) - 1).
+ex rationalized(const ex& e) {
+  const ex q = GiNaC::normal(split_square_roots(e));
+  const ex n = q.numer(), d = q.denom();
+  if (!has_root(d)) return split_square_roots(q.expand()).expand();
+  RootSymbols rs;
+  rs.to_symbols(d);
+  const ex others = other_conjugates(d, rs.roots());
+  const ex norm = split_square_roots((d * others).expand()).expand();
+  if (has_root(norm)) return q;
+  return split_square_roots((n * others).expand() / norm).expand();
+}
+
 // 1 - cos(A - A0) for the point u0 = -f0/f1: zero exactly at A0.
 ex point_condition(const ex& u0, const ex& A) {
   const ex d = 1 + u0 * u0;
-  const ex c0 = GiNaC::normal((1 - u0 * u0) / d), s0 = GiNaC::normal(2 * u0 / d);
+  const ex c0 = rationalized((1 - u0 * u0) / d), s0 = rationalized(2 * u0 / d);
   return (1 - c0 * GiNaC::cos(A) - s0 * GiNaC::sin(A)).expand();
 }
 
@@ -78,6 +92,18 @@ ex opposite_pair_factor(const GiNaC::numeric& u0, const ex& A) {
   }
   return (cc * GiNaC::cos(A) + cs * GiNaC::sin(A)).expand();
 }
+
+// The same for u0 in square roots of primes (A0 = 135 deg, u0 = 1 + sqrt(2)): cos A + c sin A,
+// or sin A where the cosine's coefficient is zero.
+ex opposite_pair_factor(const ex& u0, const ex& A) {
+  if (GiNaC::is_a<GiNaC::numeric>(u0)) return opposite_pair_factor(GiNaC::ex_to<GiNaC::numeric>(u0), A);
+  const ex cs = split_square_roots((1 - u0 * u0).expand()).expand(), cc = -2 * u0;
+  if (cc.is_zero()) return GiNaC::sin(A);
+  return (GiNaC::cos(A) + rationalized(cs / cc) * GiNaC::sin(A)).expand();
+}
+
+// Whether two numbers in square roots of primes are equal.
+bool same_number(const ex& a, const ex& b) { return GiNaC::normal(split_square_roots((a - b).expand())).is_zero(); }
 
 }  // namespace
 
@@ -118,6 +144,83 @@ ExMatrix restrict_columns(const ExMatrix& m, const std::vector<std::size_t>& col
   return out;
 }
 
+namespace {
+
+// The real zeros of f, a polynomial of degree 2 or more in x alone with square roots in its
+// coefficients (sin(A) = sqrt(2)/2 is sqrt(2) u^2 - 4 u + sqrt(2) = 0 in u = tan(A/2)), when
+// they can all be found: every zero of f is one of its norm over the roots, a rational
+// polynomial; where the norm factors over the rationals into factors of degree 1 and 2, its
+// zeros are numbers in radicals, and f's real zeros are those of them that are real and where
+// f vanishes exactly (u = sqrt(2) -+ 1), each once however often it is a zero (cos(A - 45
+// deg) = 1 is a double zero). A factor of higher degree without real zeros (Sturm) adds none;
+// with real zeros, or where the work would be too large: nothing.
+// The number of distinct real zeros of q, a rational polynomial in x, by Sturm's theorem:
+// the sign changes of the sequence q, q', -rem(q, q'), ... at -infinity less those at
+// +infinity, read off the leading coefficients and degrees.
+std::size_t real_zero_count(const ex& q, const ex& x) {
+  std::vector<ex> seq{q.expand(), q.diff(GiNaC::ex_to<GiNaC::symbol>(x)).expand()};
+  while (!seq.back().is_zero() && seq.back().degree(x) > 0)
+    seq.push_back((-GiNaC::rem(seq[seq.size() - 2], seq.back(), x)).expand());
+  const auto changes = [&](bool at_minus) {
+    std::size_t n = 0;
+    int last = 0;
+    for (const ex& e : seq) {
+      if (e.is_zero()) continue;
+      const GiNaC::numeric lc = GiNaC::ex_to<GiNaC::numeric>(e.lcoeff(x));
+      int sign = lc.is_positive() ? 1 : -1;
+      if (at_minus && e.degree(x) % 2 == 1) sign = -sign;
+      if (last != 0 && sign != last) ++n;
+      last = sign;
+    }
+    return n;
+  };
+  const std::size_t minus = changes(true), plus = changes(false);
+  return minus > plus ? minus - plus : 0;
+}
+
+std::optional<std::vector<ex>> real_zeros_in_radicals(const ex& f, const ex& x) {
+  if (!f.is_polynomial(x)) return std::nullopt;
+  RootSymbols rs;
+  rs.to_symbols(f);
+  const std::vector<ex> roots = rs.roots();
+  // 2^roots conjugates of degree d in the norm: a bound on the factorization's work.
+  const int degree = f.degree(x);
+  if (degree < 2 || roots.empty() || roots.size() > 3 || degree * (1 << roots.size()) > 24 ||
+      expression_size(f) > 400)
+    return std::nullopt;
+  const ex norm = norm_over_roots(f, roots);
+  if (has_root(norm) || !norm.info(GiNaC::info_flags::rational_polynomial)) return std::nullopt;
+  const ex factored = GiNaC::factor(norm);
+  std::vector<ex> parts;
+  if (GiNaC::is_a<GiNaC::mul>(factored))
+    for (std::size_t i = 0; i < factored.nops(); ++i) parts.push_back(factored.op(i));
+  else
+    parts.push_back(factored);
+  std::vector<ex> zeros;
+  const auto try_zero = [&](const ex& x0) {
+    if (GiNaC::normal(split_square_roots(f.subs(x == x0).expand())).is_zero()) zeros.push_back(x0);
+  };
+  for (ex q : parts) {
+    if (GiNaC::is_a<GiNaC::power>(q)) q = q.op(0);
+    q = q.expand();
+    if (!q.has(x)) continue;
+    const ex q0 = q.coeff(x, 0), q1 = q.coeff(x, 1), q2 = q.coeff(x, 2);
+    if (q.degree(x) == 1) {
+      try_zero(-q0 / q1);
+    } else if (q.degree(x) == 2) {
+      const ex disc = (q1 * q1 - 4 * q2 * q0).expand();
+      if (!GiNaC::is_a<GiNaC::numeric>(disc) || !disc.info(GiNaC::info_flags::rational)) return std::nullopt;
+      if (GiNaC::ex_to<GiNaC::numeric>(disc).is_negative()) continue;
+      for (int sign : {-1, 1}) try_zero(split_square_roots((-q1 + sign * GiNaC::sqrt(disc)) / (2 * q2)));
+    } else if (real_zero_count(q, x) > 0) {
+      return std::nullopt;  // real zeros of a higher degree: not found
+    }
+  }
+  return zeros;  // distinct: the norm's factors are distinct primes of Q[x]
+}
+
+}  // namespace
+
 std::vector<ex> irreducible_factors(const ex& poly, const Problem& p) {
   std::vector<ex> out;
   const std::vector<Problem::CircleVariable> circle = p.circle_variables();
@@ -134,6 +237,14 @@ std::vector<ex> irreducible_factors(const ex& poly, const Problem& p) {
     while (!GiNaC::is_a<GiNaC::numeric>(num) && GiNaC::divide(num, circle_poly, q)) num = q.expand();
   }
   const ex f = GiNaC::factor(num);
+  const std::vector<ex> field = p.field_symbols();
+  const auto add = [&](const ex& part) {
+    for (const auto& cv : circle)
+      if (same_up_to_constant(part, 1 + cv.tangent * cv.tangent)) return;  // 1 + u^2
+    for (const ex& o : out)
+      if (same_up_to_constant(o, part)) return;
+    out.push_back(unit_normal(part));
+  };
   std::vector<ex> parts;
   if (GiNaC::is_a<GiNaC::mul>(f))
     for (std::size_t i = 0; i < f.nops(); ++i) parts.push_back(f.op(i));
@@ -145,14 +256,21 @@ std::vector<ex> irreducible_factors(const ex& poly, const Problem& p) {
     // A number, or a polynomial in the roots alone (sqrt(2) + sqrt(3)): non-zero, since the
     // product is.
     if (!has_symbol(part)) continue;
-    bool on_circle = false;  // 1 + u^2
-    for (const auto& cv : circle)
-      if (same_up_to_constant(part, 1 + cv.tangent * cv.tangent)) on_circle = true;
-    if (on_circle) continue;
-    bool dup = false;
-    for (const ex& o : out)
-      if (same_up_to_constant(o, part)) dup = true;
-    if (!dup) out.push_back(unit_normal(part));
+    // Irreducible with the roots for unknowns, it may still split over them: in one unknown,
+    // into the points x = x_i of its real zeros, each a condition of its own as over the
+    // rationals (none: it vanishes nowhere, and is no condition).
+    if (has_root(part)) {
+      std::vector<ex> in_part;
+      for (const ex& s : field)
+        if (part.has(s)) in_part.push_back(s);
+      if (in_part.size() == 1 && part.degree(in_part.front()) >= 2) {
+        if (const auto zeros = real_zeros_in_radicals(part, in_part.front())) {
+          for (const ex& x0 : *zeros) add(in_part.front() - x0);
+          continue;
+        }
+      }
+    }
+    add(part);
   }
   std::sort(out.begin(), out.end(), CanonicalLess());  // GiNaC's order follows addresses
   return out;
@@ -191,6 +309,22 @@ bool coprime_over_roots(const ex& f0, const ex& f1, const std::vector<ex>& roots
   return GiNaC::is_a<GiNaC::numeric>(GiNaC::gcd(n0, n1));
 }
 
+// The rank of the matrix with x = x0, over the other unknowns: a point of rank `rank` ends
+// the search (f = 0 keeps the rank there), else the exact rank, with the roots in x0 and the
+// matrix obeying their squares.
+std::size_t rank_at(const ExMatrix& m, std::size_t ncols, std::size_t rank, const ex& x, const ex& x0, bool roots) {
+  ExMatrix ms = m;
+  for (auto& row : ms)
+    for (auto& entry : row) {
+      entry = entry.subs(x == x0);
+      if (roots) entry = split_square_roots(entry);
+    }
+  if (rank_lower_bound(ms, ncols) >= rank) return rank;
+  for (auto& row : ms)
+    for (auto& entry : row) entry = GiNaC::normal(entry);
+  return exact_rank(ms, ncols);
+}
+
 }  // namespace
 
 std::optional<std::size_t> rank_where_zero(const ExMatrix& m_in, std::size_t ncols, std::size_t rank,
@@ -223,22 +357,13 @@ std::optional<std::size_t> rank_where_zero(const ExMatrix& m_in, std::size_t nco
           for (const ex& entry : row) all.to_symbols(entry);
         if (!coprime_over_roots(f0, f1, all.roots())) return std::nullopt;
       }
-      const ex x0 = GiNaC::normal(-f0 / f1);
-      ExMatrix ms = m;
-      for (auto& row : ms)
-        for (auto& entry : row) {
-          entry = entry.subs(x == x0);
-          if (roots) entry = split_square_roots(entry);
-        }
       // On f = 0 the rank is at most `rank`; a point of f = 0 where it is still `rank`
       // proves that f is no condition, without normalizing the matrix.
-      if (rank_lower_bound(ms, ncols) >= rank) return rank;
-      for (auto& row : ms)
-        for (auto& entry : row) entry = GiNaC::normal(entry);
-      return exact_rank(ms, ncols);
+      return rank_at(m, ncols, rank, x, GiNaC::normal(-f0 / f1), roots);
     }
     // Over the function field of f = 0 the square roots would have to be adjoined too, where
-    // f may split (u^2 - 2): not decided.
+    // f may split (u^2 - 2): not decided. (Where f is in one unknown with all its zeros real
+    // numbers in radicals, irreducible_factors has split it into them.)
     if (roots) return std::nullopt;
     // No variable enters linearly: eliminate over the function field of f = 0, in the
     // variable of lowest degree.
@@ -505,7 +630,9 @@ Identifiability identify(const Problem& p, const CoefficientMatrix& c, bool cond
     for (const ex& f : irreducible_factors(e.minor, p)) {
       if (only_numbers(f, p)) continue;  // a number, not a condition on the constants
       ex lin;
-      if (!linear_symbol(f, symbols, lin) && !changes_sign(f, symbols)) {
+      // With square roots in it, f may be a square over them (sqrt(2) - cos(A) - sin(A) is
+      // (sqrt(2) + 1) (u - sqrt(2) + 1)^2 over cos^2(A/2)): no sign change proves nothing.
+      if (!linear_symbol(f, symbols, lin) && !has_root(f) && !changes_sign(f, symbols)) {
         Note note;
         note.kind = Note::Kind::NoRealSolutions;
         note.factors = {factor_to_trig(f, p)};
@@ -552,7 +679,7 @@ Identifiability identify(const Problem& p, const CoefficientMatrix& c, bool cond
   const std::vector<Problem::CircleVariable> circle = p.circle_variables();
   struct Point {
     std::size_t var;
-    std::optional<GiNaC::numeric> u0;  // none: 180 deg
+    std::optional<ex> u0;  // a rational number, or one in square roots of primes; none: 180 deg
     std::size_t rank;
     ex field_factor;
   };
@@ -575,8 +702,9 @@ Identifiability identify(const Problem& p, const CoefficientMatrix& c, bool cond
       for (const auto& s : symbols)
         if (!s.is_equal(u) && k.factor.has(s)) only_u = false;
       const ex root = only_u ? GiNaC::normal(-k.factor.coeff(u, 0) / k.factor.coeff(u, 1)) : ex(0);
-      if (only_u && GiNaC::is_a<GiNaC::numeric>(root)) {
-        points.push_back({v, GiNaC::ex_to<GiNaC::numeric>(root), out.rank - k.drop, k.factor});
+      if (only_u && !has_symbol(root)) {
+        points.push_back({v, GiNaC::is_a<GiNaC::numeric>(root) ? root : rationalized(root), out.rank - k.drop,
+                          k.factor});
         point = true;
       }
     }
@@ -624,7 +752,7 @@ Identifiability identify(const Problem& p, const CoefficientMatrix& c, bool cond
       const Point& b = points[k];
       if (used[k] || b.var != a.var || b.rank != a.rank) continue;
       const bool opposite =
-          (a.u0 && b.u0 && !a.u0->is_zero() && *b.u0 == -1 / *a.u0) ||
+          (a.u0 && b.u0 && !a.u0->is_zero() && same_number(*b.u0, -1 / *a.u0)) ||
           (a.u0 && !b.u0 && a.u0->is_zero()) || (!a.u0 && b.u0 && b.u0->is_zero());
       if (opposite) partner = k;
     }

@@ -325,9 +325,11 @@ bool has_root(const ex& e) {
   return false;
 }
 
-ex norm_over_roots(const ex& e, const std::vector<ex>& roots) {
+ex norm_over_roots(const ex& e, const std::vector<ex>& roots) { return (e * other_conjugates(e, roots)).expand(); }
+
+ex other_conjugates(const ex& e, const std::vector<ex>& roots) {
   ex out = 1;
-  for (std::size_t signs = 0; signs < (std::size_t{1} << roots.size()); ++signs) {
+  for (std::size_t signs = 1; signs < (std::size_t{1} << roots.size()); ++signs) {
     GiNaC::exmap conj;
     for (std::size_t k = 0; k < roots.size(); ++k)
       if (signs >> k & 1) conj[roots[k]] = -roots[k];

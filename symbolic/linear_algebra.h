@@ -71,6 +71,10 @@ bool has_root(const GiNaC::ex& e);
 /// common factor over the rationals.
 GiNaC::ex norm_over_roots(const GiNaC::ex& e, const std::vector<GiNaC::ex>& roots);
 
+/// The product of the conjugates of `e` other than `e` itself (2^roots.size() - 1 factors),
+/// expanded: `e` times it is the norm, so 1/e is it over the norm.
+GiNaC::ex other_conjugates(const GiNaC::ex& e, const std::vector<GiNaC::ex>& roots);
+
 /// An element re + im i of the field of kPrime^2 elements, (Z/kPrime)[i] with i^2 = -1: -1
 /// is no square modulo kPrime (kPrime = 3 mod 4), so every residue has its square roots here.
 struct GaussResidue {

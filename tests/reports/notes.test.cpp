@@ -45,8 +45,8 @@ angles:
 parameters:
   p: [p0, p1]
 measurements:
-  y: 'p0*(sin(A) - sqrt(2)/2)*sin(t) + p1*cos(t)'
-)";  // sin(A) = sqrt(2)/2 splits only with sqrt(2) adjoined: not decided
+  y: 'p0*(sin(A) - sqrt(2)/3)*sin(t) + p1*cos(t)'
+)";  // sin(A) = sqrt(2)/3: tan(A/2) = (3 sqrt(2) -+ sqrt(14))/2, of degree 4: not decided
 
 std::set<std::string> kinds_of(const std::vector<symbolic::Note>& notes) {
   std::set<std::string> k;
@@ -163,7 +163,7 @@ TEST_CASE("an undecided condition is a note of its kind with its factor", "[repo
   for (const auto& d : j["condition_note_details"]) {
     CHECK(d["kind"] == "condition_undecided");
     REQUIRE(d["factors"].size() == 1);
-    sin_a = sin_a || d["factors"][0] == "sqrt(2) - 2*sin(A)";
+    sin_a = sin_a || d["factors"][0] == "sqrt(2) - 3*sin(A)";
   }
   CHECK(sin_a);
   reports::LatexOptions ru;

@@ -3,6 +3,7 @@
 // for byte.
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
+#include <map>
 #include <regex>
 #include <string>
 
@@ -167,16 +168,40 @@ TEST_CASE("irrational coefficients: a condition is decided or undecided, never g
     CHECK(a["exact"] == true);
   }
   // sin(A) = sqrt(2)/2 (A = 45 or 135 deg) hides p0: its factor, of degree 2 in the
-  // half-angle tangent with sqrt(2) in it, splits only over the roots, where the elimination
-  // does not go. Undecided, said so, and no rank claimed for it.
-  const json a = run_json("analyze " + quoted(model("p0*(sin(A) - sqrt(2)/2)*sin(t) + p1*cos(t)")));
+  // half-angle tangent u with sqrt(2) in it, has the zeros u = sqrt(2) -+ 1, numbers of the
+  // field the elimination works in: split into the two angles, each a condition of rank 1,
+  // as a rational sine value splits (from the real zeros of the factor's norm over the
+  // roots, a rational polynomial). With cos(A) = sqrt(2)/2 hiding p1 as well, 45 deg
+  // (both) is rank 0, and 135 and 315 deg (one each) pair into cos(A) + sin(A).
+  for (const auto& [y, expected] : std::vector<std::pair<std::string, std::map<std::string, int>>>{
+           {"p0*(sin(A) - sqrt(2)/2)*sin(t) + p1*cos(t)",
+            {{"1 - sqrt(2)*cos(A)/2 - sqrt(2)*sin(A)/2", 1}, {"sqrt(2)*cos(A)/2 - sqrt(2)*sin(A)/2 + 1", 1}}},
+           {"p0*(sin(A) - sqrt(2)/2)*sin(t) + p1*(cos(A) - sqrt(2)/2)*cos(t)",
+            {{"1 - sqrt(2)*cos(A)/2 - sqrt(2)*sin(A)/2", 0}, {"cos(A) + sin(A)", 1}}},
+           // sin(A) + cos(A) = sqrt(2) only at 45 deg, a double zero: the factor never changes
+           // sign, which had been taken for "no real solutions", and p1's loss there missed.
+           {"p0*sin(t) + p1*(sin(A) + cos(A) - sqrt(2))*cos(t)", {{"1 - sqrt(2)*cos(A)/2 - sqrt(2)*sin(A)/2", 1}}},
+           // |sin(A) + cos(A)| <= sqrt(2) < sqrt(3): no real zero, no condition.
+           {"p0*sin(t) + p1*(sin(A) + cos(A) + sqrt(3))*cos(t)", {}}}) {
+    INFO(y);
+    const json a = run_json("analyze " + quoted(model(y)));
+    CHECK(a["rank"] == 2);
+    CHECK(a["exact"] == true);
+    CHECK(a["numeric_checks"]["all_passed"] == true);
+    std::map<std::string, int> got;
+    for (const auto& d : a["conditions"]) got[d["factor"].get<std::string>()] = d["rank_when_zero"].get<int>();
+    CHECK(got == expected);
+  }
+  // sin(A) = sqrt(2)/3: the tangents (3 sqrt(2) -+ sqrt(14))/2 have degree 4 over the
+  // rationals, beyond the splitting. Undecided, said so, and no rank claimed for it.
+  const json a = run_json("analyze " + quoted(model("p0*(sin(A) - sqrt(2)/3)*sin(t) + p1*cos(t)")));
   CHECK(a["rank"] == 2);
   CHECK(a["exact"] == false);
   CHECK(a["numeric_checks"]["all_passed"] == true);
-  for (const auto& d : a["conditions"]) CHECK(d["factor"] != "sqrt(2) - 2*sin(A)");
+  for (const auto& d : a["conditions"]) CHECK(d["factor"] != "sqrt(2) - 3*sin(A)");
   bool noted = false;
   for (const auto& n : a["condition_note_details"])
-    if (n["kind"] == "condition_undecided" && n["factors"][0] == "sqrt(2) - 2*sin(A)") noted = true;
+    if (n["kind"] == "condition_undecided" && n["factors"][0] == "sqrt(2) - 3*sin(A)") noted = true;
   CHECK(noted);
 }
 

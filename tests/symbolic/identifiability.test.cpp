@@ -142,6 +142,51 @@ TEST_CASE("conditions with square roots in the coefficients are decided, from th
   check_numerically(a, m, 5);
 }
 
+TEST_CASE("a condition in one fixed angle with square roots splits into the angles where it holds",
+          "[symbolic][identifiability]") {
+  // A gyro whose horizontal input axis is set at the azimuth A (fixed in a program), compared
+  // with a reference gyro whose horizontal axis is at 45 deg; a table turns both about the
+  // vertical by t. The Earth's rate along the two axes differs by U_N (cos(A + t) - cos(45 deg
+  // + t)) with U_N = Omega cos(phi). A differential scale factor k of the difference, the
+  // difference of the two biases b and a tilt d of the test axis towards the vertical:
+  //   y = b + k U_N (cos(A) - cos(45 deg)) cos(t) - k U_N (sin(A) - sin(45 deg)) sin(t)
+  //         + d Omega sin(phi),
+  // so that k is lost where both brackets vanish, at A = 45 deg alone; and b, d share the
+  // constant regressor (their combination b + Omega sin(phi) d is identifiable). The factors
+  // of the minors carry sqrt(2): cos(A) = sqrt(2)/2 is, in u = tan(A/2), of degree 2 with
+  // the zeros u = -+(sqrt(2) - 1), 45 and -45 deg.
+  const Model m = load_model_text(
+      "name: reference-gyro\nangles: {t: {}, A: {fixed: true}}\n"
+      "constants: {Omega: 15.041, phi: {value: 55.75, unit: deg}}\n"
+      "parameters: {p: [b, k, d]}\n"
+      "measurements: {y: 'b + k*Omega*cos(phi)*((cos(A) - cos(pi/4))*cos(t) - (sin(A) - sin(pi/4))*sin(t))"
+      " + d*Omega*sin(phi)'}\n",
+      "reference.yaml");
+  const Analysis a = analyze(m);
+  const auto& id = a.identifiability;
+  CHECK(id.rank == 2);
+  CHECK(id.exact);
+  CHECK(id.notes.empty());
+  bool at_45 = false;
+  for (const auto& d : id.degenerate_when) {
+    INFO(to_model_syntax(d.factor));
+    // Every condition vanishes where its angle says, and nowhere near 45 deg but at it.
+    const ex f = d.factor;
+    const ex A = m.angles[1].symbol;
+    const double at = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(
+                                                        f.subs(GiNaC::lst{A, m.constants[0].symbol, m.constants[1].symbol},
+                                                               GiNaC::lst{GiNaC::Pi / 4, 15.041, 0.973})))
+                          .to_double();
+    if (std::fabs(at) < 1e-12) {
+      at_45 = true;
+      CHECK(d.rank_when_zero == 1);
+    }
+  }
+  CHECK(at_45);
+  check_numerically(a, m, 5);
+  check_numerically(a, m, 6);
+}
+
 TEST_CASE("norms over square roots: a common factor over the roots shows in the norms",
           "[symbolic][linear_algebra]") {
   const GiNaC::symbol x("x"), y("y"), z("z");
