@@ -130,7 +130,14 @@ Json analysis_json(const symbolic::Analysis& a, const numeric::NumericChecks* ch
   Json conds = Json::array();
   for (const auto& c : id.degenerate_when) {
     deg.push_back(to_model_syntax(c.factor));
-    conds.push_back({{"factor", to_model_syntax(c.factor)}, {"rank_when_zero", c.rank_when_zero}});
+    Json cond = {{"factor", to_model_syntax(c.factor)}, {"rank_when_zero", c.rank_when_zero}};
+    if (!c.at_degrees.empty()) {
+      cond["angle"] = to_model_syntax(c.angle);
+      Json at = Json::array();
+      for (double d : c.at_degrees) at.push_back(degrees_json(d));
+      cond["at_degrees"] = at;
+    }
+    conds.push_back(cond);
   }
   j["degenerate_when"] = deg;
   j["interest_identifiable"] = a.interest_identifiable;

@@ -694,8 +694,13 @@ class Writer {
       for (const auto& c : id.degenerate_when) {
         std::string meaning;
         if (auto k = m_.find_constant(symbolic::to_model_syntax(c.factor)))
-          meaning = in_language(m_.constants[*k].description, m_.constants[*k].description_ru);
-        s += math(c.factor) + " & " + escape_text(meaning) + " & " + std::to_string(c.rank_when_zero) + "\\\\\n";
+          meaning = escape_text(in_language(m_.constants[*k].description, m_.constants[*k].description_ru));
+        if (meaning.empty() && !c.at_degrees.empty()) {  // the points: A = 135, 315 deg
+          std::string at;
+          for (double d : c.at_degrees) at += (at.empty() ? "" : value_separator()) + degrees(d) + "^\\circ";
+          meaning = "$" + math(c.angle) + " = " + at + "$";
+        }
+        s += math(c.factor) + " & " + meaning + " & " + std::to_string(c.rank_when_zero) + "\\\\\n";
       }
       for (const auto& c : id.joint_conditions) {
         std::string fs;

@@ -154,6 +154,11 @@ std::string analysis_text(const symbolic::Analysis& a, const numeric::NumericChe
       std::string meaning;
       if (auto k = m.find_constant(to_model_syntax(c.factor)))
         if (!m.constants[*k].description.empty()) meaning = " (" + m.constants[*k].description + ")";
+      if (meaning.empty() && !c.at_degrees.empty()) {
+        std::vector<std::string> at;
+        for (double d : c.at_degrees) at.push_back(degrees_text(d));
+        meaning = " (" + to_model_syntax(c.angle) + " = " + list_text(at) + " deg)";
+      }
       line(fmt::format("    {}{}: rank {}", to_model_syntax(c.factor), meaning, c.rank_when_zero));
     }
   }

@@ -37,6 +37,11 @@ struct Condition {
   std::size_t rank_when_zero = 0;
   bool at_infinity = false;  ///< an angle at 180 deg (its half-angle tangent infinite):
                              ///< field_factor is then the tangent itself
+  /// A condition at points of one angle (1 - cos(A - A0), or sin(A - A0) for A0 and
+  /// A0 + 180 deg): that angle, and the points in degrees in [0, 360), ascending; else
+  /// empty.
+  GiNaC::ex angle;
+  std::vector<double> at_degrees;
 };
 
 /// Two conditions that hold together and lower the rank below what either gives alone

@@ -187,6 +187,55 @@ TEST_CASE("a condition in one fixed angle with square roots splits into the angl
   check_numerically(a, m, 6);
 }
 
+TEST_CASE("a condition at points of one angle lists them: all its zeros and no others", "[symbolic][identifiability]") {
+  // Rational points (sin(A) = 3/5, cos(A) = 4/5: 36.87 deg together, 143.13 and 323.13 deg
+  // for the sine alone), points in square roots (45 deg; 135 and 315 deg), a double zero
+  // (sin(A) + cos(A) = sqrt(2) at 45 deg), and a constant angle (cos(phi) = 0 at 90 and 270
+  // deg, beside sin(A) = 0 at 0 and 180). Each listed angle is a zero of the factor, and a scan of the circle finds no other.
+  for (const char* y : {"p0*(sin(A) - 3/5)*sin(t) + p1*(cos(A) - 4/5)*cos(t)",
+                        "p0*(sin(A) - sqrt(2)/2)*sin(t) + p1*(cos(A) - sqrt(2)/2)*cos(t)",
+                        "p0*sin(t) + p1*(sin(A) + cos(A) - sqrt(2))*cos(t)",
+                        "p0*sin(t)*sin(A) + p1*cos(phi)*cos(t)"}) {
+    INFO(y);
+    const Model m = load_model_text(std::string("name: points\nangles: {t: {}, A: {fixed: true}}\n"
+                                                "constants: {phi: {value: 55.75, unit: deg}}\n"
+                                                "parameters: {p: [p0, p1]}\nmeasurements: {y: '") +
+                                        y + "'}\n",
+                                    "points.yaml");
+    const Analysis a = analyze(m);
+    std::size_t listed = 0;
+    for (const auto& c : a.identifiability.degenerate_when) {
+      if (c.at_degrees.empty()) continue;
+      INFO(to_model_syntax(c.factor));
+      listed += c.at_degrees.size();
+      const auto value = [&](double deg) {
+        return GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(c.factor.subs(c.angle == GiNaC::numeric(deg) * GiNaC::Pi / 180)))
+            .to_double();
+      };
+      for (double d : c.at_degrees) {
+        CHECK(d >= 0);
+        CHECK(d < 360);
+        CHECK(std::fabs(value(d)) < 1e-9);
+      }
+      // Every zero on a 0.05 deg scan, shifted off the round angles (a sign change, or a
+      // local minimum of |f| below 1e-5: a double zero), is listed.
+      constexpr int kSteps = 7200;
+      std::vector<double> v(kSteps);
+      for (int k = 0; k < kSteps; ++k) v[k] = value(k * 0.05 + 0.0123);
+      for (int k = 0; k < kSteps; ++k) {
+        const double v0 = v[k], v1 = v[(k + 1) % kSteps], vm = v[(k + kSteps - 1) % kSteps];
+        const bool zero = v0 * v1 < 0 || (std::fabs(v0) < 1e-5 && std::fabs(v0) <= std::fabs(v1) &&
+                                          std::fabs(v0) <= std::fabs(vm));
+        if (!zero) continue;
+        bool near = false;
+        for (double d : c.at_degrees) near = near || std::fabs(std::remainder(d - (k * 0.05 + 0.0123), 360.0)) < 0.1;
+        CHECK(near);
+      }
+    }
+    CHECK(listed >= 1);
+  }
+}
+
 TEST_CASE("norms over square roots: a common factor over the roots shows in the norms",
           "[symbolic][linear_algebra]") {
   const GiNaC::symbol x("x"), y("y"), z("z");
