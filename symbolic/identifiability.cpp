@@ -768,15 +768,22 @@ Identifiability identify(const Problem& p, const CoefficientMatrix& c, bool cond
       cond.factor = a.u0 ? point_condition(*a.u0, A) : ex(1 + GiNaC::cos(A));
     }
     // The angles of the points: 2 atan(u0), and 180 deg at u = infinity.
-    cond.angle = A;
     const Point* const both[] = {&a, partner ? &points[*partner] : nullptr};
     for (const Point* q : both) {
       if (!q) continue;
       double d = 180;
-      if (q->u0) d = 2 * std::atan(GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(*q->u0)).to_double()) * 180 / M_PI;
+      if (q->u0) {
+        const ex v = GiNaC::evalf(*q->u0);
+        if (!GiNaC::is_a<GiNaC::numeric>(v) || !v.info(GiNaC::info_flags::real)) {
+          cond.at_degrees.clear();
+          break;
+        }
+        d = 2 * std::atan(GiNaC::ex_to<GiNaC::numeric>(v).to_double()) * 180 / M_PI;
+      }
       cond.at_degrees.push_back(d < 0 ? d + 360 : d);
     }
     std::sort(cond.at_degrees.begin(), cond.at_degrees.end());
+    if (!cond.at_degrees.empty()) cond.angle = A;
     out.degenerate_when.push_back(cond);
   }
   std::sort(out.degenerate_when.begin(), out.degenerate_when.end(),
