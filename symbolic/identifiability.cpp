@@ -147,14 +147,6 @@ ExMatrix restrict_columns(const ExMatrix& m, const std::vector<std::size_t>& col
 
 namespace {
 
-// The real zeros of f, a polynomial of degree 2 or more in x alone with square roots in its
-// coefficients (sin(A) = sqrt(2)/2 is sqrt(2) u^2 - 4 u + sqrt(2) = 0 in u = tan(A/2)), when
-// they can all be found: every zero of f is one of its norm over the roots, a rational
-// polynomial; where the norm factors over the rationals into factors of degree 1 and 2, its
-// zeros are numbers in radicals, and f's real zeros are those of them that are real and where
-// f vanishes exactly (u = sqrt(2) -+ 1), each once however often it is a zero (cos(A - 45
-// deg) = 1 is a double zero). A factor of higher degree without real zeros (Sturm) adds none;
-// with real zeros, or where the work would be too large: nothing.
 // The number of distinct real zeros of q, a rational polynomial in x, by Sturm's theorem:
 // the sign changes of the sequence q, q', -rem(q, q'), ... at -infinity less those at
 // +infinity, read off the leading coefficients and degrees.
@@ -179,6 +171,14 @@ std::size_t real_zero_count(const ex& q, const ex& x) {
   return minus > plus ? minus - plus : 0;
 }
 
+// The real zeros of f, a polynomial of degree 2 or more in x alone with square roots in its
+// coefficients (sin(A) = sqrt(2)/2 is sqrt(2) u^2 - 4 u + sqrt(2) = 0 in u = tan(A/2)), when
+// they can all be found: every zero of f is one of its norm over the roots, a rational
+// polynomial; where the norm factors over the rationals into factors of degree 1 and 2, its
+// zeros are numbers in radicals, and f's real zeros are those of them that are real and where
+// f vanishes exactly (u = sqrt(2) -+ 1), each once however often it is a zero (cos(A - 45
+// deg) = 1 is a double zero). A factor of higher degree without real zeros (Sturm) adds none;
+// with real zeros, or where the work would be too large: nothing.
 std::optional<std::vector<ex>> real_zeros_in_radicals(const ex& f, const ex& x) {
   if (!f.is_polynomial(x)) return std::nullopt;
   RootSymbols rs;
