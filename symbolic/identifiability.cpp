@@ -106,6 +106,17 @@ ex opposite_pair_factor(const ex& u0, const ex& A) {
 // Whether two numbers in square roots of primes are equal.
 bool same_number(const ex& a, const ex& b) { return GiNaC::normal(split_square_roots((a - b).expand())).is_zero(); }
 
+// The distinct factors of a product as GiNaC::factor writes it, without their powers.
+std::vector<ex> factor_bases(const ex& factored) {
+  std::vector<ex> out;
+  const auto base = [](const ex& e) { return GiNaC::is_a<GiNaC::power>(e) ? e.op(0) : e; };
+  if (GiNaC::is_a<GiNaC::mul>(factored))
+    for (std::size_t i = 0; i < factored.nops(); ++i) out.push_back(base(factored.op(i)));
+  else
+    out.push_back(base(factored));
+  return out;
+}
+
 }  // namespace
 
 std::vector<std::vector<std::size_t>> components(const CoefficientMatrix& c, std::size_t np) {
@@ -191,18 +202,11 @@ std::optional<std::vector<ex>> real_zeros_in_radicals(const ex& f, const ex& x) 
     return std::nullopt;
   const ex norm = norm_over_roots(f, roots);
   if (has_root(norm) || !norm.info(GiNaC::info_flags::rational_polynomial)) return std::nullopt;
-  const ex factored = GiNaC::factor(norm);
-  std::vector<ex> parts;
-  if (GiNaC::is_a<GiNaC::mul>(factored))
-    for (std::size_t i = 0; i < factored.nops(); ++i) parts.push_back(factored.op(i));
-  else
-    parts.push_back(factored);
   std::vector<ex> zeros;
   const auto try_zero = [&](const ex& x0) {
-    if (GiNaC::normal(split_square_roots(f.subs(x == x0).expand())).is_zero()) zeros.push_back(x0);
+    if (same_number(f.subs(x == x0), 0)) zeros.push_back(x0);
   };
-  for (ex q : parts) {
-    if (GiNaC::is_a<GiNaC::power>(q)) q = q.op(0);
+  for (ex q : factor_bases(GiNaC::factor(norm))) {
     q = q.expand();
     if (!q.has(x)) continue;
     const ex q0 = q.coeff(x, 0), q1 = q.coeff(x, 1), q2 = q.coeff(x, 2);
@@ -246,13 +250,7 @@ std::vector<ex> irreducible_factors(const ex& poly, const Problem& p) {
       if (same_up_to_constant(o, part)) return;
     out.push_back(unit_normal(part));
   };
-  std::vector<ex> parts;
-  if (GiNaC::is_a<GiNaC::mul>(f))
-    for (std::size_t i = 0; i < f.nops(); ++i) parts.push_back(f.op(i));
-  else
-    parts.push_back(f);
-  for (ex part : parts) {
-    if (GiNaC::is_a<GiNaC::power>(part)) part = part.op(0);
+  for (ex part : factor_bases(f)) {
     part = roots.to_roots(part).expand();
     // A number, or a polynomial in the roots alone (sqrt(2) + sqrt(3)): non-zero, since the
     // product is.
