@@ -282,9 +282,7 @@ class Solver {
 
   ApproximateDesign run() {
     start();
-    // The block line search is cheap enough to go to a tenth of the tolerance: the
-    // certificate over the continuum then matches or beats that of the multiplicative path.
-    rounds(block_form_ ? o_.tolerance / 10 : o_.tolerance, o_.max_rounds);
+    rounds(o_.tolerance, o_.max_rounds);
     if (target_.kind == CriterionKind::E || target_.kind == CriterionKind::Minimax) return dual();
     return finish();
   }

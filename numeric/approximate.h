@@ -37,8 +37,7 @@
 namespace harmonid::numeric {
 
 struct ApproximateOptions {
-  /// Stop when the certified efficiency on the candidates is >= 1 - tolerance (1 - tolerance
-  /// / 10 with the block line search of several channels).
+  /// Stop when the certified efficiency on the candidates is >= 1 - tolerance.
   double tolerance = 1e-6;
   int max_rounds = 400;      ///< sweeps over all candidates
   std::uint64_t seed = 1;    ///< order of the exchanges

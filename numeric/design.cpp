@@ -831,10 +831,14 @@ std::size_t candidate_at(const Candidates& c, const std::vector<double>& pos) {
 }  // namespace
 
 
-ApproximateDesign approximate_optimum(const DesignSetup& s, std::uint64_t seed, bool block_line_search) {
+ApproximateDesign approximate_optimum(const DesignSetup& s, std::uint64_t seed, bool block_line_search,
+                                      double tolerance) {
   ApproximateOptions o;
   o.seed = seed;
   o.block_line_search = block_line_search;
+  const bool block = block_line_search && s.candidates.channels > 1 &&
+                     (s.criterion.kind == CriterionKind::D || s.criterion.kind == CriterionKind::Ds);
+  o.tolerance = tolerance > 0 ? tolerance : block ? kApproximateTolerancePerChannels : kApproximateTolerance;
   if (!s.special_values.empty()) o.nuisance_ridge = 1e-4;
   ApproximateDesign a = approximate_design(s.candidates, s.criterion, o);
   const auto t0 = std::chrono::steady_clock::now();

@@ -192,8 +192,20 @@ ExactDesign equally_spaced_grid(const DesignSetup& s, const std::vector<std::siz
 
 /// The approximate optimum on the setup's candidates, with the bound on its sensitivity over
 /// the continuum of positions (continuum_max_sensitivity) and the certificate from it.
-/// `block_line_search` as ApproximateOptions'.
-ApproximateDesign approximate_optimum(const DesignSetup& s, std::uint64_t seed, bool block_line_search = true);
+/// `block_line_search` and `tolerance` as ApproximateOptions'; tolerance 0 takes
+/// kApproximateTolerance, or kApproximateTolerancePerChannels for several channels with the
+/// block line search.
+ApproximateDesign approximate_optimum(const DesignSetup& s, std::uint64_t seed, bool block_line_search = true,
+                                      double tolerance = 0);
+
+/// The approximate optimum's default tolerance: the certificate of a program against it is
+/// at most this much weaker than against the exact optimum.
+inline constexpr double kApproximateTolerance = 1e-6;
+/// The same with several channels per position (D and Ds): every exchange of the solver is
+/// then a 2c x 2c determinant problem, and the last decades cost most of its time (the
+/// strapdown block: 0.67 s to 1e-5, 2.4 s to 1e-7). The programs' certificates lose at most
+/// 1e-5 by it (the strapdown block's 18-position Ds program: 0.999987 against 0.999997).
+inline constexpr double kApproximateTolerancePerChannels = 1e-5;
 
 /// The criterion value of the approximate design scaled to n measurements.
 double approximate_value(const DesignSetup& s, const ApproximateDesign& a, std::size_t n);

@@ -192,7 +192,8 @@ TEST_CASE("the line search of several channels agrees with a search on a fine gr
 }
 
 // The block line search against Brent's over log-determinants, on one model and criterion:
-// its bounds are at least as high. One test case each, so that CTest runs them side by side.
+// cheap enough to go a decade further in about the same time, its bounds are then at least
+// as high. One test case each, so that CTest runs them side by side.
 namespace {
 
 void block_search_certifies(const char* name, double step, const std::map<std::string, double>& fix,
@@ -200,7 +201,8 @@ void block_search_certifies(const char* name, double step, const std::map<std::s
   const symbolic::Model model = symbolic::load_model_file(testing::shipped_model_path(name));
   const auto s = design_fixture(model, k, step, fix);
   REQUIRE(s->design.candidates.channels > 1);
-  const numeric::ApproximateDesign block = numeric::approximate_optimum(s->design, 1, true);
+  const numeric::ApproximateDesign block =
+      numeric::approximate_optimum(s->design, 1, true, numeric::kApproximateTolerance / 10);
   const numeric::ApproximateDesign brent = numeric::approximate_optimum(s->design, 1, false);
   INFO(name << " " << numeric::criterion_name(k) << ": " << block.efficiency_bound << " against "
             << brent.efficiency_bound);
