@@ -30,13 +30,34 @@ double random_value(const symbolic::Angle& an, Random& gen) {
   return an.values_deg[std::min(k - 1, static_cast<std::size_t>(u / 360.0 * static_cast<double>(k)))];
 }
 
+// The model channel of each row of the candidates' z: the written channels in order, or
+// with mountings, each written channel's copy for the candidate's mounting (the copies of
+// the other mountings measure nothing there, and take no rows).
+std::vector<std::size_t> row_channels(const DesignSetup& s) {
+  const Candidates& c = s.candidates;
+  const symbolic::Model& m = s.model();
+  const std::size_t n = c.size();
+  std::vector<std::size_t> out(n * c.channels);
+  const auto d = m.discrete_angle();
+  std::size_t dj = 0;
+  if (d) {
+    const auto& program = s.analysis->problem.program;
+    dj = static_cast<std::size_t>(std::find(program.begin(), program.end(), *d) - program.begin());
+  }
+  for (std::size_t x = 0; x < n; ++x) {
+    const double deg = d ? c.position_deg(x)[dj] : 0.0;
+    for (std::size_t w = 0; w < c.channels; ++w) out[x * c.channels + w] = d ? m.channel_copy(w, deg) : w;
+  }
+  return out;
+}
+
 // The noise-weighted rows z on the whole candidate grid, term by term from the evaluator's
 // numeric coefficients: each term c_K prod_j phi_{K_j}(t_j) is an outer product of one
-// table per angle, so no work is repeated per position.
-RowMatrix grid_rows(const DesignSetup& s, const Eigen::MatrixXd& t) {
+// table per angle, so no work is repeated per position. `channel` as row_channels.
+RowMatrix grid_rows(const DesignSetup& s, const Eigen::MatrixXd& t, const std::vector<std::size_t>& channel) {
   const Candidates& c = s.candidates;
-  const std::size_t n = c.size(), np = static_cast<std::size_t>(t.cols());
-  RowMatrix h = RowMatrix::Zero(static_cast<Eigen::Index>(n * c.channels), static_cast<Eigen::Index>(np));
+  const std::size_t n = c.size(), np = static_cast<std::size_t>(t.cols()), ch = c.channels;
+  RowMatrix h = RowMatrix::Zero(static_cast<Eigen::Index>(n * ch), static_cast<Eigen::Index>(np));
   std::vector<double> f, next;
   for (const auto& term : s.evaluator->coefficients()) {
     if (term.parameter >= np) continue;  // the known term
@@ -52,22 +73,14 @@ RowMatrix grid_rows(const DesignSetup& s, const Eigen::MatrixXd& t) {
       }
       f.swap(next);
     }
+    // A mounting copy of a channel measures only at candidates of its value.
+    const std::size_t w = term.channel % ch;
     for (std::size_t x = 0; x < n; ++x)
-      h(static_cast<Eigen::Index>(x * c.channels + term.channel), static_cast<Eigen::Index>(term.parameter)) += f[x];
-  }
-  // A mounting copy of a channel measures only at candidates of its value.
-  const symbolic::Model& m = s.model();
-  if (const auto d = m.discrete_angle()) {
-    const auto& program = s.analysis->problem.program;
-    const auto dj = static_cast<std::size_t>(std::find(program.begin(), program.end(), *d) - program.begin());
-    for (std::size_t x = 0; x < n; ++x) {
-      const double deg = c.position_deg(x)[dj];
-      for (std::size_t ch = 0; ch < c.channels; ++ch)
-        if (!m.measures_at(ch, deg)) h.row(static_cast<Eigen::Index>(x * c.channels + ch)).setZero();
-    }
+      if (channel[x * ch + w] == term.channel)
+        h(static_cast<Eigen::Index>(x * ch + w), static_cast<Eigen::Index>(term.parameter)) += f[x];
   }
   RowMatrix z = h * s.projector.transpose();
-  for (Eigen::Index i = 0; i < z.rows(); ++i) z.row(i) /= s.noise[static_cast<std::size_t>(i) % c.channels];
+  for (Eigen::Index i = 0; i < z.rows(); ++i) z.row(i) /= s.noise[channel[static_cast<std::size_t>(i)]];
   return z;
 }
 // The values of program angle j (degrees) at which every nuisance coordinate's regressor
@@ -292,7 +305,7 @@ DesignSetup design_setup(const symbolic::Analysis& a, const std::map<std::string
   }
 
   auto& c = s.candidates;
-  c.channels = m.channels.size();
+  c.channels = m.channels_per_position();
   std::size_t n = 1;
   for (std::size_t j : p.program) {
     c.angles.push_back(m.angles[j].name);
@@ -313,9 +326,11 @@ DesignSetup design_setup(const symbolic::Analysis& a, const std::map<std::string
       throw InputError(Place{"", fmt::format("--step {}", step_deg), 0, 0},
                        "too many candidate positions on this step; use a larger --step");
   }
-  c.z = grid_rows(s, t);
+  const std::vector<std::size_t> channel = row_channels(s);
+  c.z = grid_rows(s, t, channel);
   // Two checks in one: the exact row space (every regressor row is T^T z) and the grid
-  // evaluation, against the evaluator at a sample of the candidates.
+  // evaluation, against the evaluator at a sample of the candidates (which has a row for
+  // every model channel; with mountings the other mountings' copies are zero there).
   std::vector<Position> sample;
   std::vector<std::size_t> sample_x;
   for (std::size_t x = 0; x < n; x += std::max<std::size_t>(1, n / 997)) {
@@ -325,11 +340,13 @@ DesignSetup design_setup(const symbolic::Analysis& a, const std::map<std::string
     sample_x.push_back(x);
   }
   const Eigen::MatrixXd h = s.evaluator->matrix(sample);
+  const std::size_t all = m.channels.size();
   for (std::size_t i = 0; i < sample_x.size(); ++i)
-    for (std::size_t ch = 0; ch < c.channels; ++ch) {
-      const Eigen::Index row = static_cast<Eigen::Index>(i * c.channels + ch);
+    for (std::size_t w = 0; w < c.channels; ++w) {
+      const std::size_t ch = channel[sample_x[i] * c.channels + w];
+      const Eigen::Index row = static_cast<Eigen::Index>(i * all + ch);
       const Eigen::RowVectorXd hz =
-          c.z.row(static_cast<Eigen::Index>(sample_x[i] * c.channels + ch)) * s.noise[ch] * t;
+          c.z.row(static_cast<Eigen::Index>(sample_x[i] * c.channels + w)) * s.noise[ch] * t;
       const double norm = h.row(row).norm();
       if (norm > 0)
         s.projection_residual = std::max(s.projection_residual, (h.row(row) - hz).norm() / norm);

@@ -98,7 +98,7 @@ std::vector<std::vector<std::size_t>> comparison_grids(const symbolic::Analysis&
 
 double modest_step(const symbolic::Analysis& a, double finest, std::size_t entries) {
   const symbolic::Model& m = *a.model;
-  const std::size_t per = m.channels.size() * static_cast<std::size_t>(std::max<std::size_t>(1, a.identifiability.rank));
+  const std::size_t per = m.channels_per_position() * static_cast<std::size_t>(std::max<std::size_t>(1, a.identifiability.rank));
   double step = 45;
   for (double s : {1.0, 2.0, 3.0, 5.0, 10.0, 15.0, 30.0, 45.0}) {
     if (s < finest) continue;
