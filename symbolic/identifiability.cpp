@@ -344,7 +344,8 @@ std::optional<std::size_t> rank_where_zero(const ExMatrix& m_in, std::size_t nco
         entry = split_square_roots(entry);
         roots = true;
       }
-  const std::vector<ex> symbols = p.field_symbols();
+  // Solved for an unknown only: a number's tangent in f is a fixed value.
+  const std::vector<ex> symbols = p.unknown_symbols();
   ex x;
   try {
     if (linear_symbol(f, symbols, x)) {
@@ -388,9 +389,7 @@ namespace {
 // values: evaluated with 60 digits, against the magnitude of its terms. Returns false when it
 // is clearly non-zero, true when it vanishes to 40 digits (not a proof: undecided).
 bool vanishes_at_numbers(const ex& f, const Problem& p) {
-  GiNaC::exmap v;
-  for (const auto& a : p.atoms.atoms())
-    if (!a.constant) v[a.tangent] = GiNaC::tan(a.angle / 2);
+  const GiNaC::exmap v = p.number_tangents();
   const long saved = GiNaC::Digits;
   GiNaC::Digits = 60;
   const ex e = f.expand();
@@ -414,23 +413,33 @@ bool vanishes_at_numbers(const ex& f, const Problem& p) {
   return zero || !ok;
 }
 
-// Whether the polynomial takes both signs at real points (sampled). An irreducible
-// polynomial has a real zero set of codimension one exactly when it changes sign; one that
-// does not (U_N^2 + U_L^2) vanishes only on a set of higher codimension, which the joint
-// conditions cover, and is no condition by itself.
-bool changes_sign(const ex& f, const std::vector<ex>& symbols) {
+// Whether the polynomial takes both signs at real points (sampled) of the unknowns, the
+// tangents of numbers at their values. An irreducible polynomial has a real zero set of
+// codimension one exactly when it changes sign; one that does not (U_N^2 + U_L^2) vanishes
+// only on a set of higher codimension, which the joint conditions cover, and is no
+// condition by itself. With a number's tangent t in it, f stays squarefree at t's value
+// (its discriminant, a polynomial in t, does not vanish at a transcendental number), so the
+// same holds there.
+bool changes_sign(const ex& f, const std::vector<ex>& unknowns, const GiNaC::exmap& numbers) {
   harmonid::Random rnd(0x5eed);
   bool pos = false, neg = false;
+  const long saved = GiNaC::Digits;
+  GiNaC::Digits = 40;
+  const ex g = numbers.empty() ? f : GiNaC::evalf(f.subs(numbers));
   for (int i = 0; i < 400 && !(pos && neg); ++i) {
     GiNaC::exmap v;
-    for (const ex& s : symbols)
-      if (f.has(s)) v[s] = GiNaC::numeric(static_cast<long>(rnd.between(-4000, 4000)), 1000);
-    const ex x = GiNaC::evalf(f.subs(v));
-    if (!GiNaC::is_a<GiNaC::numeric>(x) || !GiNaC::ex_to<GiNaC::numeric>(x).is_real()) return true;
+    for (const ex& s : unknowns)
+      if (g.has(s)) v[s] = GiNaC::numeric(static_cast<long>(rnd.between(-4000, 4000)), 1000);
+    const ex x = GiNaC::evalf(g.subs(v));
+    if (!GiNaC::is_a<GiNaC::numeric>(x) || !GiNaC::ex_to<GiNaC::numeric>(x).is_real()) {
+      GiNaC::Digits = saved;
+      return true;
+    }
     const GiNaC::numeric n = GiNaC::ex_to<GiNaC::numeric>(x);
     if (n.is_positive()) pos = true;
     if (n.is_negative()) neg = true;
   }
+  GiNaC::Digits = saved;
   return pos && neg;
 }
 
@@ -466,7 +475,7 @@ ExMatrix at_infinity(const CoefficientMatrix& c, const ex& w) {
 // rank_where_zero's; the generic rank on the intersection is the largest of them.
 void joint_conditions(const Problem& p, const std::vector<ExMatrix>& comp_matrix,
                       Identifiability& out) {
-  const std::vector<ex> symbols = p.field_symbols();
+  const std::vector<ex> symbols = p.unknown_symbols();
   const auto& conds = out.degenerate_when;
   for (std::size_t i = 0; i < conds.size(); ++i)
     for (std::size_t k = i + 1; k < conds.size(); ++k) {
@@ -566,14 +575,60 @@ Identifiability identify(const Problem& p, const CoefficientMatrix& c, bool cond
     std::size_t drop = 0;
     bool decided = true;
     std::vector<std::size_t> tested;  // the components whose rank on the factor is counted
+    ex tangent = 0;  // a constant's point c = 0: its tangent, 0 there too (else 0)
   };
   std::vector<Candidate> candidates;
   // Components with a factor of their pivot minor left undecided: their other zeros are not
   // known, so a condition found elsewhere is tested on them too.
   std::vector<bool> incomplete(out.components.size(), false);
   const std::vector<ex> symbols = p.field_symbols();
+  const std::vector<ex> unknowns = p.unknown_symbols();
+  const GiNaC::exmap numbers = p.number_tangents();
   std::vector<ExMatrix> comp_matrix;
   for (const auto& comp : out.components) comp_matrix.push_back(restrict_columns(c.field, comp));
+  // A constant c both in the coefficients and inside sin and cos (eps and sin(eps)) is two
+  // symbols to the algebra, c and the tangent w of c/d, which are not independent: w =
+  // tan(c/(2d)). Away from c = 0 one of them is transcendental wherever the other is
+  // algebraic (Lindemann), so a rank over c with w free, or over w with c free, is the rank
+  // at those points. c = 0, where w = 0 too, is the one point of both: its rank is taken
+  // there. A factor in c and w together is a transcendental equation in c, not decided.
+  struct Linked {
+    ex constant, tangent;
+  };
+  std::vector<Linked> linked;
+  for (const auto& a : p.atoms.atoms()) {
+    if (!a.constant) continue;
+    const ex cs = p.model->constants[*a.constant].symbol;
+    bool in_field = false;
+    for (const auto& row : c.field)
+      for (const ex& entry : row)
+        if (entry.has(cs)) in_field = true;
+    if (in_field) linked.push_back({cs, a.tangent});
+  }
+  const auto linked_pair = [&](const ex& f) -> const Linked* {
+    for (const auto& l : linked)
+      if (f.has(l.constant) && f.has(l.tangent)) return &l;
+    return nullptr;
+  };
+  // The rank of component matrix m at c = 0 and w = 0: none where an irrational number
+  // other than a square root makes the elimination unsure (as rank_where_zero).
+  const auto rank_at_zero = [&](const ExMatrix& m, std::size_t ncols, std::size_t rank,
+                                const Candidate& cand) -> std::optional<std::size_t> {
+    ExMatrix ms = m;
+    for (auto& row : ms)
+      for (auto& entry : row) {
+        if (has_irrational(entry)) return std::nullopt;
+        entry = split_square_roots(entry.subs(GiNaC::lst{cand.factor == 0, cand.tangent == 0}));
+      }
+    if (rank_lower_bound(ms, ncols) >= rank) return rank;
+    for (auto& row : ms)
+      for (auto& entry : row) entry = GiNaC::normal(entry);
+    return exact_rank(ms, ncols);
+  };
+  const auto rank_on = [&](const ExMatrix& m, std::size_t ncols, std::size_t rank, const Candidate& cand) {
+    return cand.tangent.is_zero() ? rank_where_zero(m, ncols, rank, cand.factor, p) : rank_at_zero(m, ncols, rank, cand);
+  };
+  for (const auto& l : linked) candidates.push_back({l.constant, 0, true, {}, l.tangent});
 
   for (std::size_t k = 0; k < out.components.size(); ++k) {
     const auto& comp = out.components[k];
@@ -626,12 +681,35 @@ Identifiability identify(const Problem& p, const CoefficientMatrix& c, bool cond
         }
     }
     if (!conditions || e.rank == 0) continue;
+    for (auto& cand : candidates) {
+      if (cand.tangent.is_zero()) continue;  // the points c = 0 of linked constants, first
+      const std::optional<std::size_t> r0 = rank_at_zero(m, comp.size(), e.rank, cand);
+      cand.tested.push_back(k);
+      if (!r0) cand.decided = false;
+      else cand.drop += e.rank - *r0;
+    }
     for (const ex& f : irreducible_factors(e.minor, p)) {
       if (only_numbers(f, p)) continue;  // a number, not a condition on the constants
+      if (std::any_of(linked.begin(), linked.end(), [&](const Linked& l) { return same_up_to_constant(f, l.constant); }))
+        continue;  // c = 0 is its point's candidate, with w = 0
+      if (linked_pair(f)) {
+        // eps - sin(eps): its zeros solve a transcendental equation.
+        Candidate* cand = nullptr;
+        for (auto& kk : candidates)
+          if (same_up_to_constant(kk.factor, f)) cand = &kk;
+        if (!cand) {
+          candidates.push_back({f, 0, false, {}});
+          cand = &candidates.back();
+        }
+        cand->decided = false;
+        cand->tested.push_back(k);
+        incomplete[k] = true;
+        continue;
+      }
       ex lin;
       // With square roots in it, f may be a square over them (sqrt(2) - cos(A) - sin(A) is
       // (sqrt(2) + 1) (u - sqrt(2) + 1)^2 over cos^2(A/2)): no sign change proves nothing.
-      if (!linear_symbol(f, symbols, lin) && !has_root(f) && !changes_sign(f, symbols)) {
+      if (!linear_symbol(f, unknowns, lin) && !has_root(f) && !changes_sign(f, unknowns, numbers)) {
         Note note;
         note.kind = Note::Kind::NoRealSolutions;
         note.factors = {factor_to_trig(f, p)};
@@ -661,7 +739,7 @@ Identifiability identify(const Problem& p, const CoefficientMatrix& c, bool cond
           std::find(cand.tested.begin(), cand.tested.end(), k) != cand.tested.end())
         continue;
       const std::optional<std::size_t> r0 =
-          rank_where_zero(comp_matrix[k], out.components[k].size(), out.component_rank[k], cand.factor, p);
+          rank_on(comp_matrix[k], out.components[k].size(), out.component_rank[k], cand);
       if (!r0) cand.decided = false;
       else cand.drop += out.component_rank[k] - *r0;
     }

@@ -97,6 +97,22 @@ std::vector<ex> Problem::field_symbols() const {
   return out;
 }
 
+std::vector<ex> Problem::unknown_symbols() const {
+  std::vector<ex> out;
+  for (const auto& c : model->constants) out.push_back(c.symbol);
+  for (const auto& [j, u] : half_tangent) out.push_back(u);
+  for (const auto& a : atoms.atoms())
+    if (a.constant) out.push_back(a.tangent);
+  return out;
+}
+
+GiNaC::exmap Problem::number_tangents() const {
+  GiNaC::exmap out;
+  for (const auto& a : atoms.atoms())
+    if (!a.constant) out[a.tangent] = GiNaC::tan(a.angle / 2);
+  return out;
+}
+
 std::vector<Problem::CircleVariable> Problem::circle_variables() const {
   std::vector<CircleVariable> out;
   for (const auto& [j, u] : half_tangent) out.push_back({u, reg.angles[j], j, std::nullopt});

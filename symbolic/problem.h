@@ -58,6 +58,13 @@ struct Problem {
   /// Every constant symbol, u of each free fixed angle, and the tangent of each atom: the
   /// field's generators.
   std::vector<GiNaC::ex> field_symbols() const;
+  /// The field symbols that a condition may solve for: the constants, the free fixed
+  /// angles' tangents and the tangents of angles made of constants. The tangents of angles
+  /// given by numbers without a closed form (a fixed angle at 20 deg: tan(pi/18)) are
+  /// transcendental numbers, fixed, not unknowns.
+  std::vector<GiNaC::ex> unknown_symbols() const;
+  /// Those numbers' tangents with their exact values (tan(pi/18)), for evaluation.
+  GiNaC::exmap number_tangents() const;
 
   /// A half-angle tangent of the field and the angle it stands for.
   struct CircleVariable {

@@ -205,4 +205,74 @@ TEST_CASE("irrational coefficients: a condition is decided or undecided, never g
   CHECK(noted);
 }
 
+TEST_CASE("a fixed angle without a closed form is a number in the conditions on the constants",
+          "[robustness][honesty]") {
+  // With A fixed at 20 deg, cos(A) is cos(pi/9), whose half-angle tangent the algebra keeps
+  // as a transcendental number. A condition on the constant eps must take it at its value:
+  // cos(eps) = -3 cos(A) has a real solution only where |3 cos(A)| <= 1 (A within 19.47 deg
+  // of 90 or 270), never at 10, 20 or 34.25 deg, where it had been read as a condition in
+  // eps and the tangent together (rank 1), which no numeric point could then place. At
+  // 80 deg, cos(eps) = -0.52 holds at real eps, and p2 merges with p1 there.
+  const TempDir dir;
+  const std::string file =
+      dir.write("number-angle.yaml",
+                "name: number_angle\nangles:\n  t: {}\n  A: {fixed: true}\nconstants:\n  eps: {value: 0.37}\n"
+                "parameters:\n  x: [p1, p2]\nmeasurements:\n  y: p1*cos(t) + p2*(cos(t) + (cos(eps) + 3*cos(A))*sin(t))\n");
+  for (const std::string a : {"10", "20", "34.25", "80"}) {
+    INFO("A = " << a);
+    const json r = run_json("analyze " + quoted(file) + " --fix A=" + a);
+    CHECK(r["rank"] == 2);
+    CHECK(r["numeric_checks"]["all_passed"] == true);
+    if (a == "80") {
+      REQUIRE(r["conditions"].size() == 1);
+      CHECK(r["conditions"][0]["rank_when_zero"] == 1);
+      // The numeric checks placed a point on it and found the rank there.
+      continue;
+    }
+    CHECK(r["conditions"].empty());
+    bool noted = false;
+    for (const auto& n : r["condition_note_details"])
+      if (n["kind"] == "no_real_solutions") noted = true;
+    CHECK(noted);
+  }
+}
+
+TEST_CASE("a constant both outside and inside sin and cos has its point 0 decided and nothing else claimed",
+          "[robustness][honesty]") {
+  // eps and sin(eps) are two symbols to the algebra (eps and the tangent w of eps/2), tied by
+  // w = tan(eps/2). Each model loses p2 against p1 where the coefficient of sin(t) vanishes,
+  // which is at eps = 0 for all of them (and at +-1.8955 for eps - 2 sin(eps)). Taken as
+  // independent, eps^2 + 1 - cos(eps) had been "no real solutions" (rank 2 claimed at
+  // eps = 0), and eps - sin(eps) a condition whose numeric point was not on it (exit 3).
+  const TempDir dir;
+  const auto model = [&](const std::string& name, const std::string& coefficient, const std::string& eps) {
+    return dir.write(name + ".yaml", "name: " + name + "\nangles:\n  t: {}\nconstants:\n  eps: {value: " + eps +
+                                         "}\nparameters:\n  x: [p1, p2]\nmeasurements:\n  y: p1*cos(t) + p2*(cos(t) + (" +
+                                         coefficient + ")*sin(t))\n");
+  };
+  for (const std::string coefficient : {"eps - sin(eps)", "eps^2 + 1 - cos(eps)", "eps - 2*sin(eps)", "eps*cos(eps)"}) {
+    INFO(coefficient);
+    const json a = run_json("analyze " + quoted(model("linked", coefficient, "0.3")));
+    CHECK(a["rank"] == 2);
+    CHECK(a["numeric_checks"]["all_passed"] == true);
+    std::map<std::string, int> got;
+    for (const auto& d : a["conditions"]) got[d["factor"].get<std::string>()] = d["rank_when_zero"].get<int>();
+    CHECK(got["eps"] == 1);
+    // The rest of the zeros solve a transcendental equation: not decided, and said so.
+    bool noted = false;
+    for (const auto& n : a.value("condition_note_details", json::array())) {
+      CHECK(n["kind"] != "no_real_solutions");
+      if (n["kind"] == "condition_undecided") noted = true;
+    }
+    // eps cos(eps) = 0 at eps = 0 and where cos(eps) = 0 (w = +-1, eps transcendental):
+    // both decided.
+    CHECK(noted == (coefficient != "eps*cos(eps)"));
+    CHECK(a["exact"] == !noted);
+    // The same model with eps = 0 written in: rank 1, as the condition says.
+    std::string at_zero = coefficient;
+    at_zero = std::regex_replace(at_zero, std::regex("eps"), "0");
+    CHECK(run_json("analyze " + quoted(model("at_zero", at_zero, "0.3")))["rank"] == 1);
+  }
+}
+
 }  // namespace HARMONID_TEST_UNIT
