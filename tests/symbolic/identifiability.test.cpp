@@ -191,8 +191,14 @@ TEST_CASE("a condition at points of one angle lists them: all its zeros and no o
   // Rational points (sin(A) = 3/5, cos(A) = 4/5: 36.87 deg together, 143.13 and 323.13 deg
   // for the sine alone), points in square roots (45 deg; 135 and 315 deg), a double zero
   // (sin(A) + cos(A) = sqrt(2) at 45 deg), and a constant angle (cos(phi) = 0 at 90 and 270
-  // deg, beside sin(A) = 0 at 0 and 180). Each listed angle is a zero of the factor, and a scan of the circle finds no other.
+  // deg, beside sin(A) = 0 at 0 and 180), and factors irreducible over the rationals that stay
+  // one condition (sin(A) = cos(A) at 45 and 225 deg, sin(A) = 1/2 at 30 and 150, tan(A) = 2,
+  // a cubic in sin(A)). Each listed angle is a zero of the factor, and a scan of the circle
+  // finds no other.
   for (const char* y : {"p0*(sin(A) - 3/5)*sin(t) + p1*(cos(A) - 4/5)*cos(t)",
+                        "p0*sin(t) + p1*(sin(A) - cos(A))*cos(t)", "p0*sin(t) + p1*(1 - 2*sin(A))*cos(t)",
+                        "p0*sin(t) + p1*(sin(A) - 2*cos(A))*cos(t)",
+                        "p0*sin(t) + p1*(3*sin(A)^3 - cos(A) + 1/5)*cos(t)",
                         "p0*(sin(A) - sqrt(2)/2)*sin(t) + p1*(cos(A) - sqrt(2)/2)*cos(t)",
                         "p0*sin(t) + p1*(sin(A) + cos(A) - sqrt(2))*cos(t)",
                         "p0*sin(t)*sin(A) + p1*cos(phi)*cos(t)"}) {
