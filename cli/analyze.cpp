@@ -35,6 +35,7 @@ int run_analyze(const AnalyzeOptions& o, std::ostream& out) {
   ao.seed = o.seed;
   const auto set = parse_assignments(o.set, "--set");
   model.check_overrides(set);
+  ao.set = set;
   const symbolic::Analysis a = symbolic::analyze(model, ao);
 
   // The numeric checks and the source's claims, each checked against the results (they need

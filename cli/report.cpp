@@ -42,6 +42,7 @@ int run_report(const ReportOptions& o, std::ostream& out) {
   ao.seed = o.seed;
   const auto set = parse_assignments(o.set, "--set");
   model.check_overrides(set);
+  ao.set = set;
   const symbolic::Analysis a = symbolic::analyze(model, ao);
   numeric::ReportStudyOptions so;
   so.criteria.clear();

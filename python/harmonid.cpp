@@ -88,6 +88,7 @@ std::string analyze_json(const symbolic::Model& m, const Values& fix, const Valu
   symbolic::AnalysisOptions ao;
   ao.fix = fix;
   ao.seed = seed;
+  ao.set = set;
   const symbolic::Analysis a = symbolic::analyze(m, ao);
   return reports::analyze_json(a, numeric::confirm_analysis(a, set, seed, checks)).dump(2);
 }
@@ -213,6 +214,7 @@ bool report(const symbolic::Model& m, const std::string& path, const Values& fix
   symbolic::AnalysisOptions ao;
   ao.fix = fix;
   ao.seed = seed;
+  ao.set = set;
   const symbolic::Analysis a = symbolic::analyze(m, ao);
   numeric::ReportStudyOptions o;
   o.criteria.clear();

@@ -1,6 +1,7 @@
 #include "reports/json.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "reports/checks.h"
 #include "reports/format.h"
@@ -163,12 +164,15 @@ Json analysis_json(const symbolic::Analysis& a, const numeric::NumericChecks* ch
         d.push_back(degrees_json(x));
         all.push_back(x);
       }
-      Json c = {{"condition", to_model_syntax(ic.factor)}, {"degrees", d}};
+      Json c = {{"condition", to_model_syntax(ic.factor)}, {"degrees", d}, {"at_values", ic.at_values}};
       if (!ic.closed_form.empty()) c["closed_form"] = ic.closed_form;
       ics.push_back(c);
     }
     if (!v.conditions.empty()) {
+      // A condition's zero may also be a value for every constant (180 deg): listed once.
       std::sort(all.begin(), all.end());
+      all.erase(std::unique(all.begin(), all.end(), [](double x, double y) { return std::fabs(x - y) < 1e-9; }),
+                all.end());
       vals = Json::array();
       for (double x : all) vals.push_back(degrees_json(x));
       e["condition"] = to_model_syntax(v.conditions.front().factor);

@@ -316,6 +316,8 @@ const Table& table() {
                          "нулей){}."}},
       {"inv.at_values", {"{}; at the constants' values ${} = {}$ (degrees)",
                          "{}; при значениях констант ${} = {}$ (в градусах)"}},
+      {"inv.no_real_at_values", {"{}; at the constants' values no real ${}$ satisfies it",
+                                 "{}; при значениях констант вещественных значений ${}$ нет"}},
       {"id.joint", {"Jointly (two factors at once)", "Совместно (два множителя сразу)"}},
       // The notes of what the exact analysis could not decide (symbolic/note.h).
       {"note.joint_undecided",

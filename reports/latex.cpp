@@ -737,7 +737,9 @@ class Writer {
         for (double d : ic.degrees) vals += (vals.empty() ? "" : value_separator()) + degrees(d) + "^\\circ";
         const std::string closed = ic.closed_form.empty() ? "" : ": \\texttt{" + escape_text(ic.closed_form) + "}";
         s += say(L_, "inv.condition", math(ic.factor),
-                 vals.empty() ? closed : say(L_, "inv.at_values", closed, angle(v.angle), vals)) +
+                 !vals.empty() ? say(L_, "inv.at_values", closed, angle(v.angle), vals)
+                 : ic.at_values ? say(L_, "inv.no_real_at_values", closed, angle(v.angle))
+                                : closed) +
              "\n\n";
       }
       if (v.values.empty() && v.conditions.empty()) {

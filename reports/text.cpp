@@ -188,9 +188,12 @@ std::string analysis_text(const symbolic::Analysis& a, const numeric::NumericChe
     for (const auto& ic : v.conditions) {
       std::vector<std::string> ds;
       for (double d : ic.degrees) ds.push_back(degrees_text(d));
+      // Known values without a real zero say so: the closed form alone would read as a value.
+      const std::string at = !ds.empty() ? fmt::format(" ({} = {} deg at the constants' values)", angle, and_list(ds))
+                             : ic.at_values ? fmt::format(" (no real {} at the constants' values)", angle)
+                                            : "";
       line(fmt::format("  every parameter of interest is identifiable where {} = 0{}{}", to_model_syntax(ic.factor),
-                       ic.closed_form.empty() ? "" : ": " + ic.closed_form,
-                       ds.empty() ? "" : fmt::format(" ({} = {} deg at the constants' values)", angle, and_list(ds))));
+                       ic.closed_form.empty() ? "" : ": " + ic.closed_form, at));
     }
     if (vals.empty() && v.conditions.empty())
       line(v.none_proved

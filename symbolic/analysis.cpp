@@ -31,7 +31,7 @@ Analysis analyze(const Model& model, const AnalysisOptions& options) {
   for (std::size_t q = 0; q < model.parameters.size(); ++q)
     a.parameters[q].identifiable = a.identifiability.identifiable[q];
   a.interest_identifiable = interest_identifiable(p, a.identifiability);
-  a.invariance = invariance(p, a.matrix, a.identifiability);
+  a.invariance = invariance(p, a.matrix, a.identifiability, options.set);
   if (options.grid) a.grid = grid_conditions(p, a.matrix, a.identifiability, options.seed);
   a.gramian = gramian(p, a.matrix, a.identifiability.rank);
   a.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

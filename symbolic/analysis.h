@@ -18,6 +18,9 @@ namespace harmonid::symbolic {
 
 struct AnalysisOptions {
   std::map<std::string, double> fix;  ///< fixed angle -> degrees
+  /// constant -> value replacing the written one (--set): the analysis stays symbolic in the
+  /// constants, and only the invariance conditions' zeros at the constants' values use it.
+  std::map<std::string, double> set;
   unsigned seed = 1;       ///< for the witness points of the grid conditions
   bool conditions = true;  ///< degenerate_when
   bool grid = true;        ///< minimum distinct values

@@ -208,13 +208,13 @@ std::optional<bool> interest_on(const Problem& p, const CoefficientMatrix& c, co
 }  // namespace
 
 std::vector<Invariance> invariance(const Problem& p, const CoefficientMatrix& c,
-                                   const Identifiability& id) {
+                                   const Identifiability& id, const std::map<std::string, double>& constants) {
   std::vector<Invariance> out;
   const std::size_t np = p.parameter_count();
   std::map<std::string, double> values;
   bool have_values = true;
   try {
-    values = p.model->constant_values();
+    values = p.model->constant_values(constants);  // --set over the written values
   } catch (const InputError&) {
     have_values = false;
   }

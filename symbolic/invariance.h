@@ -9,6 +9,7 @@
 // u = infinity); each candidate is then confirmed by an exact analysis at A0.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -23,8 +24,8 @@ struct InvarianceCondition {
   GiNaC::ex factor;        ///< in the angle and the constants
   GiNaC::ex field_factor;  ///< in the half-angle tangents and the constants
   std::string closed_form; ///< "B = atan2(K1, K2) + k*180 deg", where it is solvable
-  std::vector<double> degrees;  ///< its zeros in [0, 360) at the constants' values
-  bool at_values = true;   ///< the constants' values were all known
+  std::vector<double> degrees;  ///< its zeros in [0, 360) at the constants' values, each once
+  bool at_values = true;   ///< the values of the constants in it were known (degrees may be empty)
 };
 
 /// What a confirmed value A0 does besides making the interest identifiable: the two halves
@@ -61,8 +62,11 @@ struct Invariance {
   bool none_proved = false;
 };
 
+/// `constants` (name -> value) replaces the constants' written values (--set) for the zeros
+/// of the conditions at the constants' values (InvarianceCondition::degrees).
 std::vector<Invariance> invariance(const Problem& p, const CoefficientMatrix& c,
-                                   const Identifiability& id);
+                                   const Identifiability& id,
+                                   const std::map<std::string, double>& constants = {});
 
 /// The effect of the value `v` of the free fixed angle `angle` (see InvarianceEffect).
 InvarianceEffect invariance_effect(const Problem& p, std::size_t angle, const AngleValue& v);

@@ -2,6 +2,7 @@
 // files and JSON it writes (docs/cli.md, "Exit status").
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -131,6 +132,34 @@ TEST_CASE("harmonid analyze: --set", "[cli]") {
   expect_bad_input(run_harmonid("analyze dtg-horizontal-stand --set U_N=1e999"),
                    "not a finite number");
   expect_bad_input(run_harmonid("analyze dtg-horizontal-stand --set =1"), "expected NAME=VALUE");
+}
+
+TEST_CASE("harmonid analyze: --set moves the invariance values at the constants' values", "[cli]") {
+  // n's regressor (K cos(B) - 1) cos(t) vanishes where cos(B) = 1/K: 60 and 300 deg for the
+  // file's K = 2, acos(1/4) for K = 4, none for K = 0.5; the numeric checks agree.
+  const TempDir dir;
+  const std::string model = dir.write("inv-cosB.yaml", "name: inv-cosB\nangles: {t: {}, B: {fixed: true}}\n"
+                                                       "constants: {K: {value: 2}}\n"
+                                                       "parameters: {x: [a, b], nuisance: [n]}\ninterest: [x]\n"
+                                                       "measurements: {y: 'a + b*cos(t) + n*(K*cos(B) - 1)*cos(t)'}\n");
+  auto degrees = [&](const std::string& set) {
+    const Run r = run_harmonid("analyze " + quoted(model) + set + " --json -");
+    INFO("stderr: " << r.err);
+    REQUIRE(r.status == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["numeric_checks"]["all_passed"] == true);
+    return j["invariance"][0]["conditions"][0]["degrees"].get<std::vector<double>>();
+  };
+  CHECK(degrees("") == std::vector<double>{60, 300});
+  const double b = std::acos(0.25) * 180 / M_PI;
+  const auto four = degrees(" --set K=4");
+  REQUIRE(four.size() == 2);
+  CHECK(four[0] == Approx(b).epsilon(1e-10));
+  CHECK(four[1] == Approx(360 - b).epsilon(1e-10));
+  CHECK(degrees(" --set K=0.5").empty());
+  const Run text = run_harmonid("analyze " + quoted(model) + " --set K=4");
+  CHECK(harmonid::testing::has(text.out, "(B = 75.5225 and 284.478 deg at the constants' values)"));
+  CHECK(harmonid::testing::has(run_harmonid("analyze " + quoted(model) + " --set K=0.5").out, "(no real B at the constants' values)"));
 }
 
 TEST_CASE("harmonid: usage errors", "[cli]") {

@@ -10,6 +10,10 @@
 #include <random>
 
 #include "fixtures/models.h"
+#include "numeric/checks.h"
+#include "numeric/evaluator.h"
+#include "numeric/rank.h"
+#include "reports/text.h"
 #include "symbolic/analysis.h"
 #include "symbolic/model_file.h"
 
@@ -147,6 +151,113 @@ measurements: {y: w0 + cos(A)*gP + U*cos(t + A)}
   REQUIRE(e.vanishing.size() == 1);
   CHECK(m.parameters[e.vanishing[0]].name == "gP");
   CHECK(check_effects(m) == 2);
+}
+
+namespace {
+
+// a and b are of interest, n is not: a + b cos(t) + n g(B) cos(t), where n's regressor g
+// vanishes at the zeros of g alone, and only there are a and b identifiable.
+Model nuisance_model(const std::string& constants, const std::string& g) {
+  return load_model_text("name: nuisance-zeros\nangles: {t: {}, B: {fixed: true}}\nconstants: {" + constants +
+                             "}\nparameters: {x: [a, b], nuisance: [n]}\ninterest: [x]\n"
+                             "measurements: {y: 'a + b*cos(t) + n*(" + g + ")*cos(t)'}\n",
+                         "nuisance-zeros.yaml");
+}
+
+// The degrees of the one condition of `m`'s invariance (the constants as `set` makes them),
+// each checked in floating point at the constants' values: n's regressor is zero there, and
+// at random positions a and b are identifiable (n's column vanishes); one degree off, n
+// shares b's direction and b is not identifiable.
+std::vector<double> checked_condition_degrees(const Model& m, const std::map<std::string, double>& set = {}) {
+  AnalysisOptions o;
+  o.set = set;
+  const Analysis a = analyze(m, o);
+  REQUIRE(a.invariance.size() == 1);
+  const Invariance& inv = a.invariance[0];
+  CHECK(inv.values.empty());
+  REQUIRE(inv.conditions.size() == 1);
+  const InvarianceCondition& ic = inv.conditions[0];
+  CHECK(ic.at_values);
+  const auto constants = m.constant_values(set);
+  GiNaC::exmap at;
+  for (const auto& c : m.constants) at[c.symbol] = constants.at(c.name);
+  const ex B = m.angles[1].symbol;
+  std::mt19937 gen(11);
+  std::uniform_real_distribution<double> turn(-M_PI, M_PI);
+  std::vector<harmonid::numeric::Position> positions;
+  for (int i = 0; i < 12; ++i) positions.push_back({turn(gen)});
+  for (std::size_t i = 0; i < ic.degrees.size(); ++i) {
+    const double d = ic.degrees[i];
+    INFO("B = " << d);
+    CHECK(d >= 0);
+    CHECK(d < 360);
+    if (i > 0) CHECK(d > ic.degrees[i - 1]);  // increasing, each once
+    GiNaC::exmap w = at;
+    w[B] = d * M_PI / 180;
+    w[m.angles[0].symbol] = 0.3;
+    CHECK(std::fabs(value(a.problem.reg.channels[0].regressor[2], w)) < 1e-9);
+    CHECK(std::fabs(value(ic.factor, w)) < 1e-9);
+    // The degrees are rounded (to 1e-9), so n's column is small against b's rather than zero.
+    auto columns = [&](double deg) {
+      const harmonid::numeric::Evaluator ev(a.problem, constants, {{"B", deg}});
+      return Eigen::MatrixXd(ev.matrix(positions));
+    };
+    const Eigen::MatrixXd h = columns(d);
+    CHECK(h.col(2).norm() < 1e-9 * h.col(1).norm());
+    const auto r = harmonid::numeric::numeric_rank(h.leftCols(2));
+    CHECK(r.rank == 2);
+    CHECK(r.identifiable == std::vector<bool>{true, true});
+    const Eigen::MatrixXd off = columns(d + 1);
+    CHECK(off.col(2).norm() > 1e-5 * off.col(1).norm());  // (1 deg)^2 off a double zero
+    CHECK_FALSE(harmonid::numeric::numeric_rank(off).identifiable[1]);
+  }
+  // And the analysis's own numeric checks at these constants' values pass.
+  for (const auto& c : harmonid::numeric::check_analysis(a, constants, 1).checks) {
+    INFO(c.name);
+    CHECK(c.passed);
+  }
+  return ic.degrees;
+}
+
+}  // namespace
+
+TEST_CASE("invariance at the constants' values follows --set", "[symbolic][invariance]") {
+  // 1 - K cos(B) = 0: cos(B) = 1/K; 60 and 300 deg for the file's K = 2, acos(1/4) for K = 4.
+  const Model m = nuisance_model("K: {value: 2}", "K*cos(B) - 1");
+  auto d = checked_condition_degrees(m);
+  REQUIRE(d.size() == 2);
+  CHECK(d[0] == Approx(60));
+  CHECK(d[1] == Approx(300));
+  const double b = std::acos(0.25) * 180 / M_PI;  // 75.52 deg
+  d = checked_condition_degrees(m, {{"K", 4}});
+  REQUIRE(d.size() == 2);
+  CHECK(d[0] == Approx(b).epsilon(1e-10));
+  CHECK(d[1] == Approx(360 - b).epsilon(1e-10));
+  // No value in the file: the override alone gives the degrees.
+  const Model none = nuisance_model("K: {}", "K*cos(B) - 1");
+  CHECK_FALSE(analyze(none).invariance[0].conditions[0].at_values);
+  d = checked_condition_degrees(none, {{"K", 4}});
+  REQUIRE(d.size() == 2);
+  CHECK(d[0] == Approx(b).epsilon(1e-10));
+  // ... and the text says them.
+  AnalysisOptions o;
+  o.set = {{"K", 4}};
+  const std::string text = harmonid::reports::analysis_text(analyze(m, o), nullptr);
+  CHECK(text.find("(B = 75.5225 and 284.478 deg at the constants' values)") != std::string::npos);
+}
+
+TEST_CASE("an invariance condition without a real zero at the constants' values says so",
+          "[symbolic][invariance]") {
+  // cos(B) = 1/K has no real solution for K = 0.5; the condition itself holds for other K.
+  const Model m = nuisance_model("K: {value: 0.5}", "K*cos(B) - 1");
+  CHECK(checked_condition_degrees(m).empty());
+  const Analysis a = analyze(m);
+  CHECK_FALSE(a.invariance[0].none_proved);
+  const std::string text = harmonid::reports::analysis_text(a, nullptr);
+  CHECK(text.find("B = +-acos(1/K) + k*360 deg (no real B at the constants' values)") != std::string::npos);
+  // Without the value nothing is said of it.
+  const std::string unknown = harmonid::reports::analysis_text(analyze(nuisance_model("K: {}", "K*cos(B) - 1")), nullptr);
+  CHECK(unknown.find("at the constants' values") == std::string::npos);
 }
 
 }  // namespace HARMONID_TEST_UNIT
