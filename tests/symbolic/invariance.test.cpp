@@ -260,4 +260,56 @@ TEST_CASE("an invariance condition without a real zero at the constants' values 
   CHECK(unknown.find("at the constants' values") == std::string::npos);
 }
 
+TEST_CASE("an invariance zero at B = 180 deg where the condition drops degree in tan(B/2)",
+          "[symbolic][invariance]") {
+  // K1 + K2 cos(B) + K3 sin(B) is (K1 - K2) u^2 + 2 K3 u + K1 + K2 times 1/(1 + u^2): for
+  // K1 = K2 the leading coefficient vanishes and B = 180 deg (u = infinity) is a zero.
+  const std::string g = "K1 + K2*cos(B) + K3*sin(B)";
+  auto d = checked_condition_degrees(nuisance_model("K1: {value: 1}, K2: {value: 1}, K3: {value: 1}", g));
+  CHECK(d == std::vector<double>{180, 270});
+  d = checked_condition_degrees(nuisance_model("K1: {value: 1}, K2: {value: 1}, K3: {value: 0}", g));
+  CHECK(d == std::vector<double>{180});
+  // 1 - K cos(B) for K = -1: cos(B) = -1, a double zero at 180 deg.
+  const Model m = nuisance_model("K: {value: -1}", "K*cos(B) - 1");
+  CHECK(checked_condition_degrees(m) == std::vector<double>{180});
+  // K1 = K2 = 3, K3 = 4: 180 deg and tan(B/2) = -3/4.
+  d = checked_condition_degrees(nuisance_model("K1: {value: 3}, K2: {value: 3}, K3: {value: 4}", g));
+  REQUIRE(d.size() == 2);
+  CHECK(d[0] == 180);
+  CHECK(d[1] == Approx(360 - 2 * std::atan(0.75) * 180 / M_PI).epsilon(1e-10));
+}
+
+TEST_CASE("a double invariance zero where the condition touches zero without changing sign",
+          "[symbolic][invariance]") {
+  // -5 + 3 cos(B) + 4 sin(B) = 5 (cos(B - 53.13 deg) - 1): -2 (2u - 1)^2 / (1 + u^2), a double
+  // zero at tan(B/2) = 1/2; with K1 = 5 the double zero is at tan(B/2) = -2.
+  const std::string g = "K1 + K2*cos(B) + K3*sin(B)";
+  auto d = checked_condition_degrees(nuisance_model("K1: {value: -5}, K2: {value: 3}, K3: {value: 4}", g));
+  REQUIRE(d.size() == 1);
+  CHECK(d[0] == Approx(2 * std::atan(0.5) * 180 / M_PI).epsilon(1e-10));  // 53.13 deg
+  d = checked_condition_degrees(nuisance_model("K1: {value: 5}, K2: {value: 3}, K3: {value: 4}", g));
+  REQUIRE(d.size() == 1);
+  CHECK(d[0] == Approx(360 - 2 * std::atan(2.0) * 180 / M_PI).epsilon(1e-10));  // 233.13 deg
+  // K cos(B) - L cos(2B) - 2 = -(2 cos(B) - 1)(cos(B) - 1) at K = 3, L = 1: a double zero at
+  // 0 deg beside the simple ones at 60 and 300.
+  const Model m = nuisance_model("K: {value: 3}, L: {value: 1}", "K*cos(B) - L*cos(2*B) - 2");
+  d = checked_condition_degrees(m);
+  REQUIRE(d.size() == 3);
+  CHECK(d[0] == 0);
+  CHECK(d[1] == Approx(60).epsilon(1e-10));
+  CHECK(d[2] == Approx(300).epsilon(1e-10));
+}
+
+TEST_CASE("a double invariance zero at 0 or 180 deg is one value", "[symbolic][invariance]") {
+  // cos(B) cos(phi) + sin(phi) at phi = 45 deg: cos(B) = -1, a double zero at 180 deg that
+  // floating-point coefficients would split into 180 +- 6e-7 deg; with the minus sign, 0 deg.
+  Model m = nuisance_model("phi: {value: 45*deg}", "cos(B)*cos(phi) + sin(phi)");
+  CHECK(checked_condition_degrees(m) == std::vector<double>{180});
+  m = nuisance_model("phi: {value: 45*deg}", "cos(B)*cos(phi) - sin(phi)");
+  CHECK(checked_condition_degrees(m) == std::vector<double>{0});
+  // cos(2B) = K for K = 1 and -1: double zeros at 0 and 180, at 90 and 270 deg.
+  CHECK(checked_condition_degrees(nuisance_model("K: {value: 1}", "cos(2*B) - K")) == std::vector<double>{0, 180});
+  CHECK(checked_condition_degrees(nuisance_model("K: {value: -1}", "cos(2*B) - K")) == std::vector<double>{90, 270});
+}
+
 }  // namespace HARMONID_TEST_UNIT
