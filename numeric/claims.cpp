@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "numeric/aliasing.h"
+#include "numeric/design.h"
 #include "numeric/evaluator.h"
 #include "numeric/program.h"
 #include "numeric/verify.h"
@@ -38,6 +39,23 @@ std::vector<double> noise_of(const Model& m) {
 GiNaC::ex exact_radians(double deg) {
   const long long micro = std::llround(deg * 1e6);
   return GiNaC::numeric(static_cast<long>(micro), 180000000L) * GiNaC::Pi;
+}
+
+// The fewest values of program angle jj that the grid search proves necessary: one more than
+// the count of a proved short size whose other angles are all at their caps (so that every
+// grid with that many values of jj is short), at least 1.
+int grid_lower_bound(const symbolic::GridConditions& g, std::size_t jj) {
+  int bound = 1;
+  auto consider = [&](const symbolic::GridShortfall& sf) {
+    if (!sf.proved() || sf.sizes.size() != g.caps.size() || jj >= sf.sizes.size()) return;
+    for (std::size_t i = 0; i < sf.sizes.size(); ++i)
+      if (i != jj && sf.sizes[i] < g.caps[i]) return;
+    bound = std::max(bound, sf.sizes[jj] + 1);
+  };
+  for (const auto& mg : g.minimal)
+    for (const auto& sf : mg.smaller) consider(sf);
+  consider(g.joint_shortfall);
+  return bound;
 }
 
 class ClaimChecker {
@@ -186,8 +204,13 @@ class ClaimChecker {
     out.certified = mv.certified;
     out.witness_deg = mv.witness_degrees;
     out.highest_harmonic = symbolic::max_harmonic(a.problem.reg, c.angle);
-    const symbolic::Angle& angle = m_.angles[c.angle];
-    out.full_circle = angle.max_deg - angle.min_deg >= 360 - 1e-9;
+    // A proved shortfall of the grid search with one value fewer of this angle and every
+    // other at its cap (more values of those separate nothing more) proves that many values
+    // of this angle never suffice: the counting bound of the grid section, for instance.
+    out.lower_bound = std::max(out.lower_bound, grid_lower_bound(a.grid, jj));
+    out.certified = out.minimum == out.lower_bound;
+    // Equal spacing is studied for a continuous angle that goes round, not for a mounting.
+    out.full_circle = full_circle(m_.angles[c.angle]);
     if (out.full_circle) {
       const Evaluator ev(a.problem, constants_);
       int kmax = 0;
@@ -213,14 +236,26 @@ class ClaimChecker {
 
     const int least = c.counts.front();
     if (c.sense == Claim::Sense::minimal) {
-      const bool same = least == mv.minimum && mv.certified;
-      out.verdict = same ? ClaimVerdict::confirmed : ClaimVerdict::not_confirmed;
-      out.reason = same ? ClaimReason::values_minimum : ClaimReason::values_not_minimal;
+      // Contradicted when the witness needs fewer, or the proved bound more; between the
+      // bound and the witness the minimum is not known.
+      if (least == out.minimum && out.certified) {
+        out.verdict = ClaimVerdict::confirmed;
+        out.reason = ClaimReason::values_minimum;
+      } else if (least > out.minimum || least < out.lower_bound) {
+        out.verdict = ClaimVerdict::not_confirmed;
+        out.reason = ClaimReason::values_not_minimal;
+      } else {
+        out.verdict = ClaimVerdict::undecided;
+        out.reason = ClaimReason::values_minimum_unproved;
+      }
       return;
     }
-    if (least < mv.minimum) {
+    if (least < out.lower_bound) {
       out.verdict = ClaimVerdict::not_confirmed;
       out.reason = ClaimReason::values_too_few;
+    } else if (least < mv.minimum) {
+      out.verdict = ClaimVerdict::undecided;
+      out.reason = ClaimReason::values_minimum_unproved;
     } else if (least > mv.minimum) {
       out.verdict = ClaimVerdict::refined;
       out.reason = ClaimReason::values_fewer_suffice;
@@ -280,7 +315,16 @@ class ClaimChecker {
     };
     std::size_t tried = 0;
     bool any_spaced = false;
+    // A discrete angle takes no more values than it has: such a size has fewer positions.
+    auto possible = [&](const std::vector<int>& s) {
+      for (std::size_t jj = 0; jj < k; ++jj) {
+        const symbolic::Angle& angle = m_.angles[a.problem.program[jj]];
+        if (angle.discrete() && static_cast<std::size_t>(s[jj]) > angle.values_deg.size()) return false;
+      }
+      return true;
+    };
     for (const auto& s : sizes) {
+      if (!possible(s)) continue;
       if (!identifies(s)) {
         ++out.short_sizes;
         continue;
@@ -293,16 +337,12 @@ class ClaimChecker {
         bool valid = true;
         for (std::size_t jj = 0; jj < k; ++jj) {
           const symbolic::Angle& angle = m_.angles[a.problem.program[jj]];
-          const bool circle = angle.max_deg - angle.min_deg >= 360 - 1e-9;
           const bool half = (mask >> jj) & 1u;
-          // From half a step only where the angle goes round, and only where it differs.
-          if (half && (!circle || s[jj] == 1)) valid = false;
-          const double offset = half ? 180.0 / s[jj] : 0.0;
-          sp.offsets_deg.push_back(offset);
-          for (int v = 0; v < s[jj]; ++v)
-            values[jj].push_back(circle ? angle.min_deg + offset + 360.0 * v / s[jj]
-                                        : s[jj] == 1 ? angle.min_deg
-                                                     : angle.min_deg + (angle.max_deg - angle.min_deg) * v / (s[jj] - 1));
+          // From half a step only where a continuous angle goes round, and only where it
+          // differs; a discrete angle takes n of its own values, spread over their list.
+          if (half && (!full_circle(angle) || s[jj] == 1)) valid = false;
+          sp.offsets_deg.push_back(half ? 180.0 / s[jj] : 0.0);
+          values[jj] = equally_spaced_values(angle, static_cast<std::size_t>(s[jj]), half);
         }
         if (!valid) continue;
         ++tried;

@@ -35,7 +35,9 @@
 
 namespace harmonid::numeric {
 
-enum class ClaimVerdict { confirmed, refined, not_confirmed };
+/// undecided: the results neither confirm nor contradict the claim (a minimum between the
+/// proved lower bound and the fewest values found to suffice).
+enum class ClaimVerdict { confirmed, refined, not_confirmed, undecided };
 
 /// Why the verdict is what it is; the figures of ClaimCheck say how much.
 enum class ClaimReason {
@@ -50,8 +52,11 @@ enum class ClaimReason {
                          ///< with equally spaced values)
   values_fewer_suffice,  ///< refined: `minimum` values suffice
   values_chosen,         ///< refined: some count works only with well-chosen values
-  values_too_few,        ///< not confirmed: a count below the lower bound, or no witness
+  values_too_few,        ///< not confirmed: a count below the proved lower bound
   values_not_minimal,    ///< not confirmed (sense minimal): the minimum is another count
+  values_minimum_unproved,  ///< undecided: the count is at or above the proved lower bound
+                            ///< but below the fewest values found to suffice (or, sense
+                            ///< minimal, is that fewest while fewer are not proved short)
   program_equal_grid,    ///< confirmed: an equally spaced grid of N positions identifies
   program_chosen_values, ///< refined: grids of N positions identify, none equally spaced
   program_no_grid,       ///< not confirmed: no grid of N positions identifies
@@ -117,7 +122,8 @@ struct ClaimCheck {
   // values
   std::size_t program_angle = 0;  ///< Problem::program index of the claim's angle
   int minimum = 0;                ///< fewest values of the analysis' witness
-  int lower_bound = 0;            ///< proved: fewer never suffice
+  int lower_bound = 0;            ///< proved: fewer never suffice (per angle or by the grid
+                                  ///< search's proofs, counting among them)
   bool certified = false;         ///< minimum == lower_bound
   std::vector<double> witness_deg;
   int highest_harmonic = 0;       ///< K of the angle; 2K+1 distinct values always suffice

@@ -34,23 +34,29 @@ const std::map<std::string, std::pair<std::string, std::string>>& claim_phrases(
         "values, the minimum numbers of values with the aliasing of equally spaced ones, and the "
         "ranks of grid programs. A claim is confirmed when the results say the same, refined "
         "when it holds but the results say more (fewer values suffice, a block splits further, "
-        "only well-chosen values work), and not confirmed when the results contradict it.",
+        "only well-chosen values work), not confirmed when the results contradict it, and "
+        "undecided when they do not settle it (a minimum that is not proved).",
         "Каждое утверждение источника{} сопоставлено с полученными выше результатами, "
         "вычисленными программой harmonid, а не взятыми из источника: с таблицей модуляции, "
         "блоками, значениями инвариантности, минимальным числом значений углов с учётом "
         "наложения частот на равноотстоящих значениях и рангами сеточных программ. Утверждение "
         "подтверждено, если результаты говорят то же; уточнено, если оно верно, но результаты "
         "говорят больше (достаточно меньшего числа значений, блок распадается далее, подходят "
-        "лишь удачно выбранные значения); не подтверждено, если результаты ему противоречат."}},
+        "лишь удачно выбранные значения); не подтверждено, если результаты ему противоречат; не "
+        "установлено, если результаты вопроса не решают (минимум не доказан)."}},
       {"col.claim", {"Claim of the source", "Утверждение источника"}},
       {"col.where", {"Where", "Где"}},
       {"col.verdict", {"Verdict", "Вывод"}},
       {"col.reason", {"Reason (harmonid's figures)", "Обоснование (результаты harmonid)"}},
       {"summary", {"{} claims: {} confirmed, {} refined, {} not confirmed.",
                    "Утверждений: {}; подтверждено: {}, уточнено: {}, не подтверждено: {}."}},
+      {"summary.undecided", {"{} claims: {} confirmed, {} refined, {} not confirmed, {} undecided.",
+                             "Утверждений: {}; подтверждено: {}, уточнено: {}, не подтверждено: {}, "
+                             "не установлено: {}."}},
       {"v.confirmed", {"confirmed", "подтверждено"}},
       {"v.refined", {"refined", "уточнено"}},
       {"v.not_confirmed", {"not confirmed", "не подтверждено"}},
+      {"v.undecided", {"undecided", "не установлено"}},
       {"and", {"and", "и"}},
       {"or", {"or", "или"}},
       {"at", {" (at {})", " (при {})"}},
@@ -105,10 +111,18 @@ const std::map<std::string, std::pair<std::string, std::string>>& claim_phrases(
                          "{} недостаточно никогда: меньше доказанной нижней границы {}"}},
       {"r.val.no_witness", {"no witness with {}: the fewest found to suffice are {}",
                             "для {} подтверждения нет: найденный минимум {}"}},
+      {"r.val.open", {"whether fewer than {} suffice is not proved", "достаточно ли меньше {}, не доказано"}},
+      {"r.val.bound", {"fewer than {} never suffice (proved)", "меньше {} недостаточно никогда (доказано)"}},
       {"r.val.no_spaced", {"no {} work", "{} не подходят ни при каком начале отсчёта"}},
       {"r.val.spaced.one", {"equally spaced values need {}", "равноотстоящих значений нужно не менее {}"}},
       {"r.val.spaced.two", {"equally spaced values need {}, or {} starting at {}",
                             "равноотстоящих значений нужно {} или {}, если начинать с {}"}},
+      {"r.val.spaced.works", {"equally spaced values {}: {} work{}", "равноотстоящие значения {}: подходят {}{}"}},
+      {"r.val.spaced.fail", {", {} do not", ", не подходят {}"}},
+      {"r.val.spaced.none", {"equally spaced values {}: none work", "равноотстоящие значения {}: не подходят никакие"}},
+      {"r.val.from", {"from {}", "от {}"}},
+      {"r.val.from_half", {"from half a step", "от половины шага"}},
+      {"r.val.or_more", {"{} or more", "{} и более"}},
       {"r.val.any", {"any {} separate every harmonic up to order {}",
                      "любые {} разделяют все гармоники до порядка {}"}},
       {"r.val.spare", {"so {} leave room to spare", "так что {} — с запасом"}},
@@ -250,6 +264,7 @@ std::string verdict_key(ClaimVerdict v) {
     case ClaimVerdict::confirmed: return "confirmed";
     case ClaimVerdict::refined: return "refined";
     case ClaimVerdict::not_confirmed: return "not_confirmed";
+    case ClaimVerdict::undecided: return "undecided";
   }
   return "";
 }
@@ -279,6 +294,7 @@ std::string reason_key(ClaimReason r) {
     case ClaimReason::values_chosen: return "values_chosen";
     case ClaimReason::values_too_few: return "values_too_few";
     case ClaimReason::values_not_minimal: return "values_not_minimal";
+    case ClaimReason::values_minimum_unproved: return "values_minimum_unproved";
     case ClaimReason::program_equal_grid: return "program_equal_grid";
     case ClaimReason::program_chosen_values: return "program_chosen_values";
     case ClaimReason::program_no_grid: return "program_no_grid";
@@ -398,7 +414,21 @@ std::string invariance_reason(const ClaimWriter& w, const Claim& c, const ClaimC
   return ClaimWriter::join(parts, "; ");
 }
 
-// The equally spaced values: the counts at which none work, and the fewest that do.
+// A list of counts: "1, 2 and 4", its last run "5 or more" when `open` (every larger count
+// works too).
+std::string counts_list(const ClaimWriter& w, const std::vector<int>& ns, bool open) {
+  std::vector<std::string> s;
+  std::size_t end = ns.size();
+  if (open)
+    while (end > 1 && ns[end - 2] + 1 == ns[end - 1]) --end;
+  for (std::size_t i = 0; i < ns.size() && i < end; ++i) s.push_back(std::to_string(ns[i]));
+  if (open && !ns.empty()) s.back() = w.say("r.val.or_more", s.back());
+  return w.conjunction(s, "and");
+}
+
+// The equally spaced values: the counts at which none work, and the fewest that do. When a
+// count works but a larger one does not (aliasing is not monotone in the count), the counts
+// that work and those that do not, from the start and from half a step.
 std::vector<std::string> spacing_parts(const ClaimWriter& w, const ClaimCheck& k) {
   std::vector<std::string> parts;
   if (!k.full_circle || k.spacing.empty()) return parts;
@@ -418,6 +448,37 @@ std::vector<std::string> spacing_parts(const ClaimWriter& w, const ClaimCheck& k
     }
     return best;
   };
+  // Whether every count above one that works works too.
+  auto monotone = [&](bool half) {
+    bool works = false;
+    for (const auto& [n, e] : by) {
+      if (half && !half_offset.count(n)) continue;
+      const bool ok = half ? e.second : e.first;
+      if (works && !ok) return false;
+      works = works || ok;
+    }
+    return true;
+  };
+  if (!monotone(false) || !monotone(true)) {
+    for (int half = 0; half < 2; ++half) {
+      std::vector<int> work, fail;
+      for (const auto& [n, e] : by) {
+        if (half && !half_offset.count(n)) continue;
+        ((half ? e.second : e.first) ? work : fail).push_back(n);
+      }
+      if (work.empty() && fail.empty()) continue;
+      // The table ends with counts that all work: so does every larger count.
+      const bool open = !work.empty() && (fail.empty() || work.back() > fail.back());
+      const std::string from = half ? w.say("r.val.from_half") : w.say("r.val.from", w.deg(0));
+      if (work.empty()) {
+        parts.push_back(w.say("r.val.spaced.none", from));
+        continue;
+      }
+      const std::string fails = fail.empty() ? "" : w.say("r.val.spaced.fail", counts_list(w, fail, false));
+      parts.push_back(w.say("r.val.spaced.works", from, counts_list(w, work, open), fails));
+    }
+    return parts;
+  }
   for (const auto& [n, e] : by) {
     if (e.first || e.second) break;
     parts.push_back(w.say("r.val.no_spaced", w.count("equally spaced value", static_cast<unsigned long long>(n))));
@@ -438,8 +499,9 @@ std::string values_reason(const ClaimWriter& w, const Claim& c, const ClaimCheck
   const auto minimum = static_cast<unsigned long long>(k.minimum);
   if (k.reason == ClaimReason::values_too_few && c.counts.front() < k.lower_bound) {
     parts.push_back(w.say("r.val.too_few", w.count("value", least), std::to_string(k.lower_bound)));
-  } else if (k.reason == ClaimReason::values_too_few) {
+  } else if (k.reason == ClaimReason::values_minimum_unproved && c.counts.front() < k.minimum) {
     parts.push_back(w.say("r.val.no_witness", w.count("value.gen", least), std::to_string(k.minimum)));
+    if (k.lower_bound > 1) parts.push_back(w.say("r.val.bound", std::to_string(k.lower_bound)));
   } else {
     // "Well-chosen" where equally spaced values of that count lose rank.
     bool spaced_minimum = k.minimum >= 2 * k.highest_harmonic + 1;
@@ -449,6 +511,7 @@ std::string values_reason(const ClaimWriter& w, const Claim& c, const ClaimCheck
       parts.push_back(w.say("r.val.min.proved", values, w.degs(k.witness_deg, 2)));
     else
       parts.push_back(w.say("r.val.min.witness", values, w.degs(k.witness_deg, 2), std::to_string(k.lower_bound)));
+    if (k.reason == ClaimReason::values_minimum_unproved) parts.push_back(w.say("r.val.open", std::to_string(k.minimum)));
   }
   for (auto& s : spacing_parts(w, k)) parts.push_back(s);
   if (k.full_circle && k.highest_harmonic > 0) {
@@ -522,6 +585,16 @@ std::string reason(const ClaimWriter& w, const Model& m, const ClaimCheck& k) {
   return "";
 }
 
+// "15 claims: 12 confirmed, 3 refined, 0 not confirmed", and the undecided ones when there are.
+std::string summary(const ClaimWriter& w, const numeric::ClaimChecks& checks) {
+  const std::size_t undecided = checks.count(ClaimVerdict::undecided);
+  if (undecided == 0)
+    return w.say("summary", checks.checks.size(), checks.count(ClaimVerdict::confirmed),
+                 checks.count(ClaimVerdict::refined), checks.count(ClaimVerdict::not_confirmed));
+  return w.say("summary.undecided", checks.checks.size(), checks.count(ClaimVerdict::confirmed),
+               checks.count(ClaimVerdict::refined), checks.count(ClaimVerdict::not_confirmed), undecided);
+}
+
 std::string where(const ClaimWriter& w, const Claim& c) { return w.text(w.lang() == Lang::Ru ? c.where_ru : c.where); }
 
 nlohmann::json names_json(const Model& m, const std::vector<std::size_t>& ps) {
@@ -542,10 +615,7 @@ std::string verdict_text(Lang lang, ClaimVerdict v) { return claim_phrase(lang, 
 std::string claims_text(const Model& m, const numeric::ClaimChecks& checks) {
   if (checks.checks.empty()) return "";
   const ClaimWriter w(m, Lang::En, false);
-  std::string s = "\nClaims of the source: " +
-                  w.say("summary", checks.checks.size(), checks.count(ClaimVerdict::confirmed),
-                        checks.count(ClaimVerdict::refined), checks.count(ClaimVerdict::not_confirmed)) +
-                  "\n";
+  std::string s = "\nClaims of the source: " + summary(w, checks) + "\n";
   for (const auto& k : checks.checks) {
     const Claim& c = m.claims.at(k.index);
     s += fmt::format("  [{}] {}: {}\n", verdict_text(Lang::En, k.verdict), c.where, statement(w, m, c));
@@ -657,9 +727,7 @@ std::string claims_latex(const Model& m, const numeric::ClaimChecks& checks, Lan
   const ClaimWriter w(m, lang, true);
   std::string s = "\\section{" + claim_phrase(lang, "title") + "}\n";
   s += fmt::format(fmt::runtime(claim_phrase(lang, "intro")), cite_source(m)) + " " +
-       w.say("summary", checks.checks.size(), checks.count(ClaimVerdict::confirmed),
-             checks.count(ClaimVerdict::refined), checks.count(ClaimVerdict::not_confirmed)) +
-       "\n\n";
+       summary(w, checks) + "\n\n";
   // p-columns that add up to the text width: the claim, where, the verdict, the reason.
   s += "{\\small\\setlength{\\tabcolsep}{3pt}\n";
   s += "\\begin{longtable}{@{}>{\\raggedright\\arraybackslash}p{0.28\\linewidth}"

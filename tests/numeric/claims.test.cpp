@@ -9,6 +9,9 @@
 
 #include "fixtures/command.h"
 #include "fixtures/models.h"
+#include "numeric/design.h"
+#include "numeric/program.h"
+#include "numeric/verify.h"
 #include "symbolic/model_file.h"
 
 namespace HARMONID_TEST_UNIT {
@@ -44,6 +47,51 @@ std::string names(const symbolic::Model& m, const std::vector<std::size_t>& ps) 
   for (std::size_t p : ps) s += (s.empty() ? "" : ",") + m.parameters[p].name;
   return s;
 }
+
+// The rank of the grid of these values per program angle (every combination), against the
+// continuum's.
+std::pair<std::size_t, std::size_t> grid_rank(const symbolic::Analysis& a, const std::vector<std::vector<double>>& values) {
+  numeric::Program prog;
+  for (std::size_t j : a.problem.program) prog.angles.push_back(a.model->angles[j].name);
+  std::vector<std::size_t> idx(values.size(), 0);
+  for (;;) {
+    numeric::ProgramRow row;
+    for (std::size_t jj = 0; jj < values.size(); ++jj) row.angles_deg.push_back(values[jj][idx[jj]]);
+    prog.rows.push_back(row);
+    std::size_t jj = values.size();
+    while (jj > 0 && ++idx[jj - 1] == values[jj - 1].size()) idx[--jj] = 0;
+    if (jj == 0) break;
+  }
+  const numeric::Verification v = numeric::verify_program(a, prog, a.model->constant_values());
+  return {v.rank, v.continuum_rank};
+}
+
+// The accelerometer triad on a single-axis tumble table, its block turned on a fixture by M
+// (three mountings): 14 unknowns, 3 channels.
+const char* const kTumbleMountings =
+    "name: tumble\n"
+    "angles:\n"
+    "  t: {}\n"
+    "  M: {values: [0, 90, 225]}\n"
+    "parameters:\n"
+    "  b: [bX, bY, bZ]\n"
+    "  s: [sX, sY, sZ]\n"
+    "  m: [mXY, mXZ, mYX, mYZ, mZX, mZY]\n"
+    "  lev: [l1, l2]\n"
+    "interest: [b, s, m]\n"
+    "linearize: true\n"
+    "definitions:\n"
+    "  f_L: [0, 0, 1]\n"
+    "  e: [1, 0, 0]\n"
+    "  n: [0, 1, 0]\n"
+    "  P: rot(e, l1) * rot(n, l2) * rot(n, t) * rot(e, M)\n"
+    "  f: transpose(P) * f_L\n"
+    "  N: [[1 + sX, mXY, mXZ], [mYX, 1 + sY, mYZ], [mZX, mZY, 1 + sZ]]\n"
+    "  a: N * f + b\n"
+    "measurements:\n"
+    "  a_X: entry(a, 1)\n"
+    "  a_Y: entry(a, 2)\n"
+    "  a_Z: entry(a, 3)\n";
 
 }  // namespace
 
@@ -237,6 +285,163 @@ TEST_CASE("false claims are not confirmed, and a block that splits is refined", 
   CHECK(c.checks[6].verdict == ClaimVerdict::not_confirmed);
   CHECK(c.checks[6].reason == ClaimReason::program_no_grid);
   CHECK(c.checks[6].short_sizes == 4);
+}
+
+TEST_CASE("a program claim takes a discrete angle's own values for its equally spaced grids",
+          "[numeric][claims][discrete]") {
+  // M is a mounting of two values: the 2 x 2 grid of t 0 and 180 by M 0 and 90 identifies.
+  const symbolic::Model m = symbolic::load_model_text(
+      "name: c02\n"
+      "angles:\n"
+      "  t: {}\n"
+      "  M: {values: [0, 90]}\n"
+      "parameters:\n"
+      "  p: [x0, x1, x2]\n"
+      "measurements:\n"
+      "  I: x0 + x1*cos(t) + x2*sin(M)\n"
+      "claims:\n"
+      "  - {kind: program, positions: 4, where: x}\n",
+      "c02.yaml");
+  const symbolic::Analysis a = symbolic::analyze(m);
+  const auto c = numeric::check_claims(a, m.constant_values(), 1);
+  REQUIRE(c.checks.size() == 1);
+  const ClaimCheck& k = c.checks[0];
+  CHECK(k.verdict == ClaimVerdict::confirmed);
+  CHECK(k.reason == ClaimReason::program_equal_grid);
+  // 1 x 4 would need four values of M: not a grid of 4 positions.
+  REQUIRE(k.grids.size() == 1);
+  CHECK(k.grids[0].sizes == std::vector<int>{2, 2});
+  // Only from the start in M (it has no half step); t from 0 and from 90.
+  for (const auto& sp : k.grids[0].spaced) CHECK(sp.offsets_deg[1] == 0);
+  REQUIRE(!k.grids[0].spaced.empty());
+  CHECK(k.grids[0].spaced[0].identifies);
+  CHECK(k.grids[0].spaced[0].rank == 3);
+  const symbolic::Angle& M = m.angles[*m.find_angle("M")];
+  CHECK(numeric::equally_spaced_values(M, 2) == std::vector<double>{0, 90});
+  const auto [rank, continuum] = grid_rank(a, {{0, 180}, {0, 90}});
+  CHECK(rank == 3);
+  CHECK(continuum == 3);
+
+  // Three mountings: 6 and 9 positions identify with t equally spaced and M on its values.
+  const symbolic::Model t = symbolic::load_model_text(std::string(kTumbleMountings) +
+                                                          "claims:\n"
+                                                          "  - {kind: program, positions: 6, where: x}\n"
+                                                          "  - {kind: program, positions: 9, where: x}\n",
+                                                      "tumble.yaml");
+  const symbolic::Analysis ta = symbolic::analyze(t);
+  const auto tc = numeric::check_claims(ta, t.constant_values(), 1);
+  REQUIRE(tc.checks.size() == 2);
+  for (const ClaimCheck& p : tc.checks) {
+    CHECK(p.verdict == ClaimVerdict::confirmed);
+    CHECK(p.reason == ClaimReason::program_equal_grid);
+  }
+  const auto g32 = std::find_if(tc.checks[0].grids.begin(), tc.checks[0].grids.end(),
+                                [](const numeric::GridFinding& g) { return g.sizes == std::vector<int>{3, 2}; });
+  REQUIRE(g32 != tc.checks[0].grids.end());
+  REQUIRE(!g32->spaced.empty());
+  CHECK(g32->spaced[0].identifies);
+  CHECK(g32->spaced[0].rank == 14);
+  const auto [trank, tcontinuum] = grid_rank(ta, {{0, 120, 240}, {0, 90}});
+  CHECK(trank == 14);
+  CHECK(tcontinuum == 14);
+
+  // The shipped gyro triad in three mountings: 3 x 2 is t 0, 120, 240 by M 0, 120.
+  std::string gyro = testing::read_file(testing::shipped_model_path("gyro-triad-single-axis-mountings"));
+  gyro = gyro.substr(0, gyro.find("\nclaims:")) + "\nclaims:\n  - {kind: program, positions: 6, where: x}\n";
+  const symbolic::Model g = symbolic::load_model_text(gyro, "mountings.yaml");
+  const symbolic::Analysis ga = symbolic::analyze(g);
+  const auto gc = numeric::check_claims(ga, g.constant_values(), 1);
+  REQUIRE(gc.checks.size() == 1);
+  CHECK(gc.checks[0].verdict == ClaimVerdict::confirmed);
+  const auto gyro32 = std::find_if(gc.checks[0].grids.begin(), gc.checks[0].grids.end(),
+                                   [](const numeric::GridFinding& f) { return f.sizes == std::vector<int>{3, 2}; });
+  REQUIRE(gyro32 != gc.checks[0].grids.end());
+  REQUIRE(!gyro32->spaced.empty());
+  CHECK(gyro32->spaced[0].identifies);
+  const auto [grank, gcontinuum] = grid_rank(ga, {{0, 120, 240}, {0, 120}});
+  CHECK(grank == gcontinuum);
+  CHECK(gyro32->spaced[0].rank == grank);
+}
+
+TEST_CASE("a minimal count proved by the grid search's counting is confirmed", "[numeric][claims]") {
+  // One value of t: 3 mountings x 3 channels give 9 rows for 14 unknowns, whatever the
+  // value; the per-angle bound alone is 1.
+  const symbolic::Model m = symbolic::load_model_text(std::string(kTumbleMountings) +
+                                                          "claims:\n"
+                                                          "  - {kind: values, angle: t, count: 2, sense: minimal, where: x}\n"
+                                                          "  - {kind: values, angle: t, count: 1, sense: minimal, where: x}\n"
+                                                          "  - {kind: values, angle: t, count: 1, where: x}\n",
+                                                      "tumble.yaml");
+  const symbolic::Analysis a = symbolic::analyze(m);
+  const auto c = numeric::check_claims(a, m.constant_values(), 1);
+  REQUIRE(c.checks.size() == 3);
+  const ClaimCheck& two = c.checks[0];
+  CHECK(two.verdict == ClaimVerdict::confirmed);
+  CHECK(two.reason == ClaimReason::values_minimum);
+  CHECK(two.minimum == 2);
+  CHECK(two.lower_bound == 2);
+  CHECK(two.certified);
+  // Below the proved bound: contradicted.
+  CHECK(c.checks[1].verdict == ClaimVerdict::not_confirmed);
+  CHECK(c.checks[1].reason == ClaimReason::values_not_minimal);
+  CHECK(c.checks[2].verdict == ClaimVerdict::not_confirmed);
+  CHECK(c.checks[2].reason == ClaimReason::values_too_few);
+}
+
+TEST_CASE("a minimal count the analysis does not prove is undecided and not contradicted", "[numeric][claims]") {
+  // A gyro triad on a three-axis stand: two values of alpha1 suffice, one value reaches rank
+  // 15 of 16 at random points, but nothing proves one value short.
+  const symbolic::Model m = symbolic::load_model_text(
+      "name: m03c\n"
+      "angles:\n"
+      "  alpha1: {}\n"
+      "  alpha2: {}\n"
+      "  alpha3: {}\n"
+      "constants:\n"
+      "  Omega: 15.041067\n"
+      "  phi: 55.75*deg\n"
+      "  U_N: Omega*cos(phi)\n"
+      "  U_L: Omega*sin(phi)\n"
+      "parameters:\n"
+      "  b: [bX, bY, bZ]\n"
+      "  s: [sX, sY, sZ]\n"
+      "  m: [mXY, mXZ, mYX, mYZ, mZX, mZY]\n"
+      "  st: [l1, l2, gam, del]\n"
+      "interest: [b, s, m]\n"
+      "linearize: true\n"
+      "definitions:\n"
+      "  Omega_L: [0, U_N, U_L]\n"
+      "  e: [1, 0, 0]\n"
+      "  n: [0, 1, 0]\n"
+      "  u: [0, 0, 1]\n"
+      "  P: rot(e, l1) * rot(n, l2) * rot(n, alpha3) * rot(e, gam) * rot(u, alpha2) * rot(n, del) * rot(e, alpha1)\n"
+      "  w_B: transpose(P) * Omega_L\n"
+      "  N: [[1 + sX, mXY, mXZ], [mYX, 1 + sY, mYZ], [mZX, mZY, 1 + sZ]]\n"
+      "  W: N * w_B + b\n"
+      "measurements:\n"
+      "  W_X: entry(W, 1)\n"
+      "  W_Y: entry(W, 2)\n"
+      "  W_Z: entry(W, 3)\n"
+      "claims:\n"
+      "  - {kind: values, angle: alpha1, count: 2, sense: minimal, where: x}\n"
+      "  - {kind: values, angle: alpha1, count: 1, where: x}\n"
+      "  - {kind: values, angle: alpha1, count: 3, sense: minimal, where: x}\n",
+      "m03c.yaml");
+  const symbolic::Analysis a = symbolic::analyze(m);
+  const auto c = numeric::check_claims(a, m.constant_values(), 1);
+  REQUIRE(c.checks.size() == 3);
+  const ClaimCheck& two = c.checks[0];
+  REQUIRE(two.minimum == 2);
+  REQUIRE_FALSE(two.certified);
+  CHECK(two.lower_bound < 2);
+  CHECK(two.verdict == ClaimVerdict::undecided);
+  CHECK(two.reason == ClaimReason::values_minimum_unproved);
+  // One value: at or above the proved bound, below the witness.
+  CHECK(c.checks[1].verdict == ClaimVerdict::undecided);
+  CHECK(c.checks[1].reason == ClaimReason::values_minimum_unproved);
+  // Three as the fewest: two are known to suffice, so that is contradicted.
+  CHECK(c.checks[2].verdict == ClaimVerdict::not_confirmed);
+  CHECK(c.checks[2].reason == ClaimReason::values_not_minimal);
 }
 
 }  // namespace HARMONID_TEST_UNIT

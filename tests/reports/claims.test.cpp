@@ -7,6 +7,7 @@
 #include "fixtures/models.h"
 #include "numeric/checks.h"
 #include "reports/latex.h"
+#include "symbolic/model_file.h"
 
 namespace HARMONID_TEST_UNIT {
 
@@ -89,6 +90,66 @@ TEST_CASE("claims in the report: the section in English and Russian", "[reports]
     CHECK(reports::analysis_latex(seed(), nullptr, none).find("\\section{" + std::string(lang == reports::Lang::En ? "Correspondence" : "Соответствие")) ==
           std::string::npos);
   }
+}
+
+TEST_CASE("equally spaced values: the counts that work and those that do not when a larger count fails",
+          "[reports][claims][text]") {
+  // 3 values from 0 deg separate 1, cos t and sin 2t; 4 from 0 deg do not (sin 2t vanishes
+  // at all of them); 5 or more always do. From half a step 3 or more work.
+  const symbolic::Model m = symbolic::load_model_text(
+      "name: c01\n"
+      "angles:\n"
+      "  t: {}\n"
+      "parameters:\n"
+      "  p: [x0, x1, x2]\n"
+      "measurements:\n"
+      "  I: x0 + x1*cos(t) + x2*sin(2*t)\n"
+      "claims:\n"
+      "  - {kind: values, angle: t, count: 3, sense: minimal, where: x}\n",
+      "c01.yaml");
+  const symbolic::Analysis a = symbolic::analyze(m);
+  const numeric::ClaimChecks c = numeric::check_claims(a, m.constant_values(), 1);
+  REQUIRE(c.checks.size() == 1);
+  const std::string t = reports::claims_text(m, c);
+  CHECK_THAT(t, Catch::Contains("equally spaced values from 0 deg: 3 and 5 or more work, 4 do not; "
+                                "equally spaced values from half a step: 3 or more work"));
+  CHECK(t.find("need 5") == std::string::npos);
+  const nlohmann::json j = reports::claims_json(m, c);
+  CHECK_THAT(j[0]["text"].get<std::string>(), Catch::Contains("3 and 5 or more work, 4 do not"));
+  const std::string en = reports::claims_latex(m, c, reports::Lang::En);
+  CHECK_THAT(en, Catch::Contains("equally spaced values from $0^\\circ$: 3 and 5 or more work, 4 do not"));
+  const std::string ru = reports::claims_latex(m, c, reports::Lang::Ru);
+  CHECK_THAT(ru, Catch::Contains("равноотстоящие значения от $0^\\circ$: подходят 3 и 5 и более, не подходят 4"));
+  CHECK_THAT(ru, Catch::Contains("равноотстоящие значения от половины шага: подходят 3 и более"));
+}
+
+TEST_CASE("an undecided claim: its verdict and what is known in text JSON and the report", "[reports][claims]") {
+  // A minimal claim of 3 values of alpha1 whose minimum the analysis does not prove: the
+  // fewest found are 3, the proved bound 2.
+  const symbolic::Model& m = testing::seed_model();
+  numeric::ClaimChecks checks;
+  numeric::ClaimCheck k = seed_checks().checks[9];
+  k.verdict = numeric::ClaimVerdict::undecided;
+  k.reason = numeric::ClaimReason::values_minimum_unproved;
+  k.lower_bound = 2;
+  k.certified = false;
+  checks.checks.push_back(k);
+  const std::string t = reports::claims_text(m, checks);
+  CHECK_THAT(t, Catch::Contains("1 claims: 0 confirmed, 0 refined, 0 not confirmed, 1 undecided."));
+  CHECK_THAT(t, Catch::Contains("[undecided]"));
+  CHECK_THAT(t, Catch::Contains("fewer than 2 never do (proved); whether fewer than 3 suffice is not proved"));
+  const nlohmann::json j = reports::claims_json(m, checks);
+  CHECK(j[0]["verdict"] == "undecided");
+  CHECK(j[0]["reason"] == "values_minimum_unproved");
+  const std::string en = reports::claims_latex(m, checks, reports::Lang::En);
+  CHECK_THAT(en, Catch::Contains("& undecided &"));
+  CHECK_THAT(en, Catch::Contains("1 undecided."));
+  const std::string ru = reports::claims_latex(m, checks, reports::Lang::Ru);
+  CHECK_THAT(ru, Catch::Contains("& не установлено &"));
+  CHECK_THAT(ru, Catch::Contains("не установлено: 1."));
+  CHECK_THAT(ru, Catch::Contains("достаточно ли меньше 3, не доказано"));
+  // Without undecided claims the summary keeps its three counts.
+  CHECK(reports::claims_text(m, seed_checks()).find("undecided.") == std::string::npos);
 }
 
 }  // namespace HARMONID_TEST_UNIT
