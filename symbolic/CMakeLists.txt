@@ -1,6 +1,7 @@
 set(HARMONID_SYMBOLIC_SOURCES
   analysis.cpp
   canonical.cpp
+  circle_zeros.cpp
   coefficient_field.cpp
   decomposition.cpp
   errors.cpp
@@ -22,6 +23,7 @@ set(HARMONID_SYMBOLIC_SOURCES
 set(HARMONID_SYMBOLIC_HEADERS
   analysis.h
   canonical.h
+  circle_zeros.h
   claim.h
   coefficient_field.h
   decomposition.h
@@ -51,6 +53,6 @@ add_library(harmonid::symbolic ALIAS harmonid_symbolic)
 target_include_directories(harmonid_symbolic PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${HARMONID_INSTALL_INCLUDEDIR}>)
-target_link_libraries(harmonid_symbolic PUBLIC harmonid_algebra PRIVATE harmonid_yaml)
+target_link_libraries(harmonid_symbolic PUBLIC harmonid_algebra PRIVATE harmonid_yaml Eigen3::Eigen)
 harmonid_warnings(harmonid_symbolic)
 harmonid_install_layer(harmonid_symbolic symbolic ${HARMONID_SYMBOLIC_HEADERS})

@@ -266,7 +266,7 @@ class Image {
 // One value of a program angle, exactly: a random residue of the half-angle tangent (a
 // generic point, for the rank of a size), a rational half-angle tangent, or the root of
 // unity exp(2 pi i m / M) (equally spaced values, whose cos and sin are algebraic).
-struct Value {
+struct GridValue {
   enum class Kind { residue, rational, root } kind = Kind::rational;
   double degrees = 0;
   bool approximated = false;  ///< rational: the nearest rational point to `degrees`
@@ -274,7 +274,7 @@ struct Value {
   GiNaC::numeric u;
   long m = 0, M = 1;
 };
-using Grid = std::vector<std::vector<Value>>;  ///< per program angle
+using Grid = std::vector<std::vector<GridValue>>;  ///< per program angle
 
 // cos(k t), sin(k t) for k = 0..K.
 template <class T>
@@ -306,19 +306,19 @@ GiNaC::numeric rationalize(double x, double tol) {
 
 // The exact value standing for `degrees`: a root of unity where degrees = 360 m / M with
 // M <= 1440, else the rational point of the circle within 1e-12 rad (its degrees).
-Value value_of_degrees(double degrees) {
-  Value v;
+GridValue value_of_degrees(double degrees) {
+  GridValue v;
   v.degrees = degrees;
   for (long M = 1; M <= 1440; ++M) {
     const double m = degrees * static_cast<double>(M) / 360.0;
     if (std::fabs(m - std::round(m)) < 1e-9) {
-      v.kind = Value::Kind::root;
+      v.kind = GridValue::Kind::root;
       v.M = M;
       v.m = ((static_cast<long>(std::llround(m)) % M) + M) % M;
       return v;
     }
   }
-  v.kind = Value::Kind::rational;
+  v.kind = GridValue::Kind::rational;
   v.approximated = true;
   v.u = rationalize(std::tan(degrees * M_PI / 360.0), 1e-13);
   return v;
@@ -563,8 +563,8 @@ class Search {
       g[jj] = spaced(jj, n, half);
       u64 L = 4;
       bool approximated = false;
-      for (const Value& v : g[jj]) {
-        if (v.kind == Value::Kind::root) L = lcm(L, static_cast<u64>(v.M));
+      for (const GridValue& v : g[jj]) {
+        if (v.kind == GridValue::Kind::root) L = lcm(L, static_cast<u64>(v.M));
         approximated = approximated || v.approximated;
       }
       const Prepared* pr = approximated || L > (1ULL << 24) ? nullptr : prepared(L, 0);
@@ -574,7 +574,7 @@ class Search {
       for (std::size_t bi = 0; full && bi < blocks_.size(); ++bi) full = (*ranks)[bi] == blocks_[bi].rank;
       if (!full) continue;
       std::vector<double> out;
-      for (const Value& v : g[jj]) out.push_back(v.degrees);
+      for (const GridValue& v : g[jj]) out.push_back(v.degrees);
       std::sort(out.begin(), out.end());
       return out;
     }
@@ -777,17 +777,17 @@ class Search {
   }
 
   // cos(k t), sin(k t) of one value modulo p.
-  bool table(const Prepared& pr, const Value& v, int K, Table<u64>& t) const {
+  bool table(const Prepared& pr, const GridValue& v, int K, Table<u64>& t) const {
     const Zp& f = pr.f;
     u64 c1, s1;
-    if (v.kind == Value::Kind::root) {
+    if (v.kind == GridValue::Kind::root) {
       if (pr.L % static_cast<u64>(v.M) != 0 || (pr.radicals && 4 % v.M != 0)) return false;
       const u64 z = f.pow(pr.g, (pr.L / static_cast<u64>(v.M)) * static_cast<u64>(v.m) % pr.L), zi = f.inv(z);
       c1 = f.mul(f.add(z, zi), pr.half);
       s1 = f.mul(f.sub(z, zi), pr.half_i);
     } else {
       u64 u = v.residue;
-      if (v.kind == Value::Kind::rational && !rational_residue(f, v.u, u)) return false;
+      if (v.kind == GridValue::Kind::rational && !rational_residue(f, v.u, u)) return false;
       const u64 d = f.add(1, f.mul(u, u));
       if (d == 0) return false;
       const u64 di = f.inv(d);
@@ -853,7 +853,7 @@ class Search {
   std::optional<std::vector<std::size_t>> modular_ranks(const Prepared& pr, const Grid& g, unsigned S) {
     std::vector<std::vector<Table<u64>>> tabs(k_);
     for (std::size_t j = 0; j < k_; ++j)
-      for (const Value& v : g[j]) {
+      for (const GridValue& v : g[j]) {
         tabs[j].emplace_back();
         if (!table(pr, v, kmax_[j], tabs[j].back())) return std::nullopt;
       }
@@ -878,7 +878,7 @@ class Search {
     if (!numeric_ok_) return 0;
     std::vector<std::vector<Table<double>>> tabs(k_);
     for (std::size_t j = 0; j < k_; ++j)
-      for (const Value& v : g[j]) {
+      for (const GridValue& v : g[j]) {
         Table<double> t;
         const double a = v.degrees * M_PI / 180;
         for (int h = 0; h <= kmax_[j]; ++h) {
@@ -1023,8 +1023,8 @@ class Search {
       Grid g(k_);
       for (std::size_t j = 0; j < k_; ++j)
         for (int i = 0; i < n[j]; ++i) {
-          Value v;
-          v.kind = Value::Kind::residue;
+          GridValue v;
+          v.kind = GridValue::Kind::residue;
           v.residue = static_cast<u64>(rnd_.between(1, static_cast<std::int64_t>(pr->f.p) - 1));
           g[j].push_back(v);
         }
@@ -1078,8 +1078,8 @@ class Search {
     Grid g(k_);
     for (std::size_t j = 0; j < k_; ++j)
       for (int i = 0; (S >> j & 1) && i < n[j]; ++i) {
-        Value v;
-        v.kind = Value::Kind::residue;
+        GridValue v;
+        v.kind = GridValue::Kind::residue;
         v.residue = static_cast<u64>(rnd_.between(1, static_cast<std::int64_t>(pr->f.p) - 1));
         g[j].push_back(v);
       }
@@ -1176,10 +1176,10 @@ class Search {
 
   // Candidate values of program angle j: n equally spaced over the stand's range (from its
   // start or from half a step), or n random rational points of it.
-  std::vector<Value> spaced(std::size_t j, int n, bool half) const {
+  std::vector<GridValue> spaced(std::size_t j, int n, bool half) const {
     const Angle& a = p_.model->angles[p_.program[j]];
     const double span = a.max_deg - a.min_deg;
-    std::vector<Value> out;
+    std::vector<GridValue> out;
     for (int i = 0; i < n; ++i) {
       double d;
       if (span >= 360 - 1e-9)
@@ -1193,20 +1193,20 @@ class Search {
     return out;
   }
 
-  std::vector<Value> random_values(std::size_t j, int n) {
+  std::vector<GridValue> random_values(std::size_t j, int n) {
     const Angle& a = p_.model->angles[p_.program[j]];
     const double span = std::min(360.0, a.max_deg - a.min_deg);
-    std::vector<Value> out;
+    std::vector<GridValue> out;
     for (int tries = 0; static_cast<int>(out.size()) < n && tries < 1000; ++tries) {
       const double d = a.min_deg + rnd_.uniform(0.0, span);
       const double t = std::clamp(std::tan(d * M_PI / 360.0), -1e4, 1e4);
       const long den = static_cast<long>(rnd_.between(1, 89));
-      Value v;
+      GridValue v;
       v.u = GiNaC::numeric(static_cast<long>(std::llround(t * static_cast<double>(den))), den);
       v.degrees = degrees_of_tangent(v.u.to_double(), a.min_deg);
       if (v.degrees > a.max_deg + 1e-9) continue;
       bool fresh = true;
-      for (const Value& w : out) fresh = fresh && w.u != v.u;
+      for (const GridValue& w : out) fresh = fresh && w.u != v.u;
       if (fresh) out.push_back(v);
     }
     return out;
@@ -1215,8 +1215,8 @@ class Search {
   bool full_rank(const Grid& g) {
     u64 L = 4;
     for (const auto& vs : g)
-      for (const Value& v : vs)
-        if (v.kind == Value::Kind::root) L = lcm(L, static_cast<u64>(v.M));
+      for (const GridValue& v : vs)
+        if (v.kind == GridValue::Kind::root) L = lcm(L, static_cast<u64>(v.M));
     if (L > (1ULL << 24)) return false;
     const Prepared* pr = prepared(L, 0);
     if (!pr) return false;
@@ -1229,14 +1229,14 @@ class Search {
 
   // The rational point of program angle j's circle nearest `degrees` with a small denominator
   // (within about 0.01 deg), inside the stand's range; empty outside it.
-  std::optional<Value> nearby_value(std::size_t j, double degrees) const {
+  std::optional<GridValue> nearby_value(std::size_t j, double degrees) const {
     const Angle& a = p_.model->angles[p_.program[j]];
     const double span = std::min(360.0, a.max_deg - a.min_deg);
     double d = a.min_deg + std::fmod(std::fmod(degrees - a.min_deg, 360.0) + 360.0, 360.0);
     if (d > a.min_deg + span + 1e-9) return std::nullopt;
     const double t = std::tan(d * M_PI / 360.0);
     if (!(std::fabs(t) < 1e4)) return std::nullopt;
-    Value v;
+    GridValue v;
     v.u = rationalize(t, 1e-4 * (1 + t * t));
     v.degrees = degrees_of_tangent(v.u.to_double(), a.min_deg);
     if (v.degrees > a.max_deg + 1e-9) return std::nullopt;
@@ -1256,12 +1256,12 @@ class Search {
         improved = false;
         for (std::size_t j = 0; j < best.first.size(); ++j)
           for (std::size_t i = 0; i < best.first[j].size(); ++i) {
-            if (best.first[j][i].kind == Value::Kind::root) continue;
+            if (best.first[j][i].kind == GridValue::Kind::root) continue;
             for (double dir : {1.0, -1.0}) {
               const auto v = nearby_value(j, best.first[j][i].degrees + dir * step);
               if (!v) continue;
               bool fresh = true;
-              for (const Value& w : best.first[j]) fresh = fresh && std::fabs(w.degrees - v->degrees) > 1e-6;
+              for (const GridValue& w : best.first[j]) fresh = fresh && std::fabs(w.degrees - v->degrees) > 1e-6;
               if (!fresh) continue;
               Grid g = best.first;
               g[j][i] = *v;
@@ -1298,7 +1298,7 @@ class Search {
       for (const Grid& g : grids) {
         bool approximated = false;
         for (const auto& vs : g)
-          for (const Value& v : vs) approximated = approximated || v.approximated;
+          for (const GridValue& v : vs) approximated = approximated || v.approximated;
         if (!full_rank(g)) continue;
         const double cond = condition(g);
         // A grid approximated by rational points must not be singular in doubles: its exact
@@ -1339,7 +1339,7 @@ class Search {
     mg.witness.clear();
     for (const auto& vs : found->first) {
       std::vector<double> d;
-      for (const Value& v : vs) d.push_back(v.degrees);
+      for (const GridValue& v : vs) d.push_back(v.degrees);
       std::sort(d.begin(), d.end());
       mg.witness.push_back(d);
     }

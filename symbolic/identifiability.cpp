@@ -6,8 +6,7 @@
 #include <optional>
 
 #include "symbolic/canonical.h"
-#include "symbolic/printing.h"
-
+#include "symbolic/circle_zeros.h"
 #include "symbolic/printing.h"
 #include "symbolic/random.h"
 
@@ -183,58 +182,23 @@ std::size_t real_zero_count(const ex& q, const ex& x) {
 }
 
 // The angles A (degrees, in [0, 360)) where f, a rational polynomial in u = tan(A/2) alone,
-// vanishes: an irreducible factor has simple zeros only, each a sign change of f, found on
-// a scan of the circle and bisected. They are kept only when as many as Sturm's theorem
-// counts (none missed between two scan points); otherwise, or with anything else in f,
-// none. A = 180 deg (u infinite) is no zero of a polynomial in u.
+// vanishes (circle_zeros.h), kept only when they are as many as Sturm's theorem counts
+// (none missed, none spurious); otherwise, or with anything else in f, none. A = 180 deg
+// (u infinite) is no zero of a polynomial in u.
 std::vector<double> zeros_in_degrees(const ex& f_in, const ex& u) {
   const ex f = f_in.expand();
-  if (!f.info(GiNaC::info_flags::rational_polynomial) || !f.is_polynomial(u)) return {};
-  if (!GiNaC::is_a<GiNaC::symbol>(u)) return {};
+  if (!GiNaC::is_a<GiNaC::symbol>(u) || !f.info(GiNaC::info_flags::rational_polynomial) || !f.is_polynomial(u))
+    return {};
   const int n = f.degree(u);
   if (n < 1 || n > 64) return {};
-  std::vector<double> coef(static_cast<std::size_t>(n) + 1);
+  std::vector<double> coef;
   for (int i = 0; i <= n; ++i) {
     const ex c = f.coeff(u, i);
     if (!GiNaC::is_a<GiNaC::numeric>(c)) return {};  // another symbol
-    coef[static_cast<std::size_t>(i)] = GiNaC::ex_to<GiNaC::numeric>(c).to_double();
+    coef.push_back(GiNaC::ex_to<GiNaC::numeric>(c).to_double());
   }
-  // f(tan(A/2)) cos(A/2)^n: the same sign as f on (-180, 180) deg, bounded.
-  const auto g = [&](double a) {
-    const double h = a * M_PI / 360, c = std::cos(h), t = std::sin(h);
-    double v = 0, cp = std::pow(c, n), tp = 1;
-    for (int i = 0; i <= n; ++i) {
-      v += coef[static_cast<std::size_t>(i)] * tp * cp;
-      tp *= t;
-      cp = c != 0 ? cp / c : 0;
-    }
-    return v;
-  };
-  std::vector<double> out;
-  const int steps = 7200;
-  double a0 = -180, g0 = g(a0 + 1e-9);
-  for (int k = 1; k <= steps; ++k) {
-    const double a1 = -180 + 360.0 * k / steps - (k == steps ? 1e-9 : 0), g1 = g(a1);
-    if (g1 == 0) {
-      out.push_back(a1);
-    } else if (g0 != 0 && (g0 < 0) != (g1 < 0)) {
-      double lo = a0, hi = a1, glo = g0;
-      for (int it = 0; it < 80 && hi - lo > 1e-13; ++it) {
-        const double mid = (lo + hi) / 2, gm = g(mid);
-        if (gm == 0) {
-          lo = hi = mid;
-          break;
-        }
-        if ((gm < 0) == (glo < 0)) lo = mid, glo = gm;
-        else hi = mid;
-      }
-      out.push_back((lo + hi) / 2);
-    }
-    a0 = a1, g0 = g1;
-  }
+  const std::vector<double> out = zeros_degrees(coef);
   if (out.size() != real_zero_count(f, u)) return {};
-  for (double& d : out) d = d < 0 ? d + 360 : d;
-  std::sort(out.begin(), out.end());
   return out;
 }
 
