@@ -497,6 +497,46 @@ void joint_conditions(const Problem& p, const std::vector<ExMatrix>& comp_matrix
                       Identifiability& out) {
   const std::vector<ex> symbols = p.unknown_symbols();
   const auto& conds = out.degenerate_when;
+  // The component matrices on f1 = 0, x = x0 substituted (rows scaled by denominators that
+  // do not vanish there generically), with each one's rank there.
+  const auto on_condition = [&](const ex& x, const ex& x0, std::vector<ExMatrix>& ms, std::vector<std::size_t>& r1) {
+    ms.clear();
+    r1.clear();
+    for (std::size_t b = 0; b < comp_matrix.size(); ++b) {
+      ExMatrix m = comp_matrix[b];
+      for (auto& row : m)
+        for (auto& e : row)
+          if (!e.is_zero()) e = GiNaC::normal(e.subs(x == x0)).numer();
+      const std::size_t n = out.components[b].size();
+      std::size_t r = out.component_rank[b];
+      if (rank_lower_bound(m, n) < r) r = exact_rank(m, n);
+      ms.push_back(std::move(m));
+      r1.push_back(r);
+    }
+  };
+  // The rank where f1 = 0 (as ms) and h = 0 as well; none when not decided.
+  const auto rank_on_both = [&](const std::vector<ExMatrix>& ms, const std::vector<std::size_t>& r1,
+                                const ex& h) -> std::optional<std::size_t> {
+    std::size_t total = 0;
+    for (std::size_t b = 0; b < ms.size(); ++b) {
+      const std::optional<std::size_t> r = rank_where_zero(ms[b], out.components[b].size(), r1[b], h, p);
+      if (!r) return std::nullopt;
+      total += *r;
+    }
+    return total;
+  };
+  const auto record = [&](JointCondition j) {
+    for (const auto& o : out.joint_conditions)
+      if (o.rank_when_zero == j.rank_when_zero && o.factors.size() == 2 &&
+          ((to_model_syntax(o.factors[0]) == to_model_syntax(j.factors[0]) &&
+            to_model_syntax(o.factors[1]) == to_model_syntax(j.factors[1])) ||
+           (to_model_syntax(o.factors[1]) == to_model_syntax(j.factors[0]) &&
+            to_model_syntax(o.factors[0]) == to_model_syntax(j.factors[1]))))
+        return;
+    out.joint_conditions.push_back(std::move(j));
+  };
+  std::vector<ExMatrix> ms;
+  std::vector<std::size_t> r1;
   for (std::size_t i = 0; i < conds.size(); ++i)
     for (std::size_t k = i + 1; k < conds.size(); ++k) {
       if (conds[i].at_infinity || conds[k].at_infinity) continue;
@@ -509,26 +549,12 @@ void joint_conditions(const Problem& p, const std::vector<ExMatrix>& comp_matrix
       const ex x0 = GiNaC::normal(-f1.coeff(x, 0) / f1.coeff(x, 1));
       const ex g = GiNaC::normal(f2.subs(x == x0)).numer();
       if (g.is_zero() || GiNaC::is_a<GiNaC::numeric>(g)) continue;  // no common point
+      on_condition(x, x0, ms, r1);
       // Each component h of the intersection on its own: where its rank is below what
       // either condition gives alone, f1 = 0 and h = 0 is a joint condition.
       for (const ex& h : irreducible_factors(g, p)) {
-        std::size_t total = 0;
-        bool decided = true;
-        for (std::size_t b = 0; b < comp_matrix.size() && decided; ++b) {
-          ExMatrix ms = comp_matrix[b];
-          for (auto& row : ms)
-            for (auto& e : row)
-              if (!e.is_zero()) e = GiNaC::normal(e.subs(x == x0)).numer();
-          const std::size_t n = out.components[b].size();
-          std::size_t r1 = out.component_rank[b];
-          if (rank_lower_bound(ms, n) < r1) r1 = exact_rank(ms, n);
-          const std::optional<std::size_t> r = rank_where_zero(ms, n, r1, h, p);
-          if (!r)
-            decided = false;
-          else
-            total += *r;
-        }
-        if (!decided) {
+        const std::optional<std::size_t> total = rank_on_both(ms, r1, h);
+        if (!total) {
           out.exact = false;
           Note n;
           n.kind = Note::Kind::JointUndecided;
@@ -536,7 +562,7 @@ void joint_conditions(const Problem& p, const std::vector<ExMatrix>& comp_matrix
           out.notes.push_back(n);
           continue;
         }
-        if (total >= std::min(conds[i].rank_when_zero, conds[k].rank_when_zero)) continue;
+        if (*total >= std::min(conds[i].rank_when_zero, conds[k].rank_when_zero)) continue;
         // The component as a second factor: the other condition itself where it is that
         // component, else the factor h (in the variables left after solving f1).
         const bool whole = proportional(h, GiNaC::normal(f2.subs(x == x0)).numer());
@@ -551,25 +577,115 @@ void joint_conditions(const Problem& p, const std::vector<ExMatrix>& comp_matrix
           const ex root = GiNaC::normal(-h.coeff(u, 0) / h.coeff(u, 1));
           if (!GiNaC::is_a<GiNaC::numeric>(root)) continue;
           const GiNaC::numeric u0 = GiNaC::ex_to<GiNaC::numeric>(root);
-          const ex opposite = u0.is_zero() ? ex(0) : ex(u + 1 / u0);
           bool paired = false;
           for (const ex& h2 : irreducible_factors(g, p))
             if (!u0.is_zero() && proportional(h2, (u * u0 + 1).expand())) paired = true;
-          (void)opposite;
           if (paired) second = opposite_pair_factor(u0.is_negative() || u0 > 1 ? -1 / u0 : u0, cv.angle);
         }
         j.factors = {first, second};
         j.field_factors = {f1, h};
-        j.rank_when_zero = total;
-        bool dup = false;
-        for (const auto& o : out.joint_conditions)
-          if (o.rank_when_zero == j.rank_when_zero && o.factors.size() == 2 &&
-              ((to_model_syntax(o.factors[0]) == to_model_syntax(first) && to_model_syntax(o.factors[1]) == to_model_syntax(second)) ||
-               (to_model_syntax(o.factors[1]) == to_model_syntax(first) && to_model_syntax(o.factors[0]) == to_model_syntax(second))))
-            dup = true;
-        if (!dup) out.joint_conditions.push_back(j);
+        j.rank_when_zero = *total;
+        record(std::move(j));
       }
     }
+  // Within one condition: on f1 = 0 the matrix has minors of its own, whose factors (not
+  // conditions of the whole matrix) lower the rank further. sin(A) = K cos(A) merges two
+  // parameters, and K = 1 on it takes a third away (rank 1 at A = 45, 225 deg), where K = 1
+  // alone does nothing.
+  for (std::size_t i = 0; i < conds.size(); ++i) {
+    if (conds[i].at_infinity || conds[i].rank_when_zero == 0) continue;
+    const ex f1 = conds[i].field_factor;
+    ex x;
+    if (!linear_symbol(f1, symbols, x)) continue;
+    const ex x0 = GiNaC::normal(-f1.coeff(x, 0) / f1.coeff(x, 1));
+    try {
+    on_condition(x, x0, ms, r1);
+    std::vector<ex> seen;
+    for (std::size_t b = 0; b < ms.size(); ++b) {
+      if (r1[b] == 0) continue;
+      const Echelon e = echelon(ms[b], out.components[b].size());
+      for (const ex& h : irreducible_factors(e.minor, p)) {
+        if (only_numbers(h, p)) continue;
+        if (std::any_of(seen.begin(), seen.end(), [&](const ex& o) { return same_up_to_constant(o, h); })) continue;
+        seen.push_back(h);
+        // A condition of the whole matrix pairs with f1 above.
+        bool known = false;
+        for (const auto& c2 : conds) {
+          if (c2.at_infinity) continue;
+          const ex on = GiNaC::normal(c2.field_factor.subs(x == x0)).numer();
+          if (!on.is_zero() && same_up_to_constant(on, h)) known = true;
+        }
+        if (known) continue;
+        ex lin;
+        if (!linear_symbol(h, symbols, lin) && !has_root(h) && !changes_sign(h, symbols, p.number_tangents()))
+          continue;  // no real point on f1 = 0 of codimension one there
+        const std::optional<std::size_t> total = rank_on_both(ms, r1, h);
+        if (!total) {
+          out.exact = false;
+          Note n;
+          n.kind = Note::Kind::JointUndecided;
+          n.factors = {conds[i].factor, factor_to_trig(h, p)};
+          out.notes.push_back(n);
+          continue;
+        }
+        if (*total >= conds[i].rank_when_zero) continue;
+        // A point of one angle (h linear in its tangent alone) reads as the points of
+        // conditions do (1 + sin(theta) at 270 deg).
+        ex second = factor_to_trig(h, p), point_angle = 0, point_value = 0;
+        for (const auto& cv : p.circle_variables()) {
+          const ex& u = cv.tangent;
+          if (!h.has(u) || h.degree(u) != 1) continue;
+          ex root = GiNaC::normal(-h.coeff(u, 0) / h.coeff(u, 1));
+          if (has_symbol(root)) continue;
+          if (!GiNaC::is_a<GiNaC::numeric>(root)) root = rationalized(root);  // sqrt(3)/3
+          second = point_condition(root, cv.angle);
+          point_angle = cv.angle;
+          point_value = 2 * GiNaC::atan(root);
+        }
+        // Said already where a condition or a pair of no higher rank vanishes all over this
+        // set: each factor vanishes there modulo h, or, in the point's angle alone, at the
+        // point (cos(theta) = 0 at 270 deg).
+        const auto vanishes_here = [&](const ex& f) {
+          try {
+            const ex on = GiNaC::normal(f.subs(x == x0)).numer().expand();
+            ex q;
+            return on.is_zero() || GiNaC::divide(on, h.expand(), q);
+          } catch (const std::exception&) {
+            return false;  // square roots in it: not shown to be said, so said again
+          }
+        };
+        const auto zero_at_point = [&](const ex& trig) {
+          if (point_angle.is_zero() || !trig.has(point_angle)) return false;
+          const ex v = GiNaC::evalf(trig.subs(point_angle == point_value));
+          return GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(v)) < 1e-12;
+        };
+        bool said = false;
+        for (std::size_t k = 0; k < conds.size() && !said; ++k)
+          said = k != i && conds[k].rank_when_zero <= *total && !conds[k].at_infinity &&
+                 vanishes_here(conds[k].field_factor);
+        for (const auto& o : out.joint_conditions) {
+          if (said || o.rank_when_zero > *total || o.field_factors.size() != 2) continue;
+          said = (vanishes_here(o.field_factors[0]) || zero_at_point(o.factors[0])) &&
+                 (vanishes_here(o.field_factors[1]) || zero_at_point(o.factors[1]));
+        }
+        if (said) continue;
+        JointCondition j;
+        j.factors = {conds[i].factor, second};
+        j.field_factors = {f1, h};
+        j.rank_when_zero = *total;
+        record(std::move(j));
+      }
+    }
+    } catch (const std::exception&) {
+      // An irrational number GiNaC's polynomial arithmetic refuses: what lies within this
+      // condition is not known.
+      out.exact = false;
+      Note n;
+      n.kind = Note::Kind::JointUndecided;
+      n.factors = {conds[i].factor, conds[i].factor};
+      out.notes.push_back(n);
+    }
+  }
 }
 
 }  // namespace

@@ -275,4 +275,34 @@ TEST_CASE("a constant both outside and inside sin and cos has its point 0 decide
   }
 }
 
+TEST_CASE("a condition within a condition: the minors on a condition's zeros lower the rank further",
+          "[robustness][honesty]") {
+  // On sin(A) = K cos(A) p2 merges with p1 (rank 2); there p3's regressor is (K - 1) sin 2t,
+  // so K = 1 as well (A = 45, 225 deg) leaves rank 1. K = 1 alone lowers nothing, so it is
+  // no condition of the whole matrix and no pair of conditions finds it. With no Earth rate
+  // (U_L = U_N = 0, no real point of U_N^2 + U_L^2 by itself) a gyro triad measures only its
+  // biases: rank 3 of 14.
+  const TempDir dir;
+  const std::string y = "p1*cos(t) + p2*(cos(t) + (K*cos(A) - sin(A))*sin(t)) + p3*((K*cos(A) - sin(A))*cos(2*t) + (K - 1)*sin(2*t))";
+  const auto model = [&](const std::string& name, const std::string& text) {
+    return dir.write(name + ".yaml", "name: " + name + "\nangles:\n  t: {}\n  A: {fixed: true}\nconstants:\n  K: {value: 3}\n"
+                                         "parameters:\n  x: [p1, p2, p3]\nmeasurements:\n  y: '" + text + "'\n");
+  };
+  const json a = run_json("analyze " + quoted(model("nested", y)));
+  CHECK(a["rank"] == 3);
+  CHECK(a["numeric_checks"]["all_passed"] == true);
+  REQUIRE(a["joint_conditions"].size() == 1);
+  CHECK(a["joint_conditions"][0]["rank_when_zero"] == 1);
+  CHECK(a["joint_conditions"][0]["factors"][1] == "sin(A) - cos(A)");
+  // The same with K = 1 written in and A at 45 deg, then at 225: rank 1.
+  const std::string at_one = std::regex_replace(y, std::regex("K"), "1");
+  for (const char* deg : {"45", "225"})
+    CHECK(run_json("analyze " + quoted(model("at_one", at_one)) + " --fix A=" + deg)["rank"] == 1);
+  const json triad = run_json("analyze gyro-triad-three-axis");
+  bool no_earth_rate = false;
+  for (const auto& j : triad["joint_conditions"])
+    if (j["rank_when_zero"] == 3) no_earth_rate = true;
+  CHECK(no_earth_rate);
+}
+
 }  // namespace HARMONID_TEST_UNIT
