@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 
@@ -9,7 +10,9 @@
 #include "numeric/design.h"
 #include "numeric/evaluator.h"
 #include "numeric/program.h"
+#include "numeric/rank.h"
 #include "numeric/verify.h"
+#include "symbolic/random.h"
 
 namespace harmonid::numeric {
 
@@ -57,6 +60,10 @@ int grid_lower_bound(const symbolic::GridConditions& g, std::size_t jj) {
   consider(g.joint_shortfall);
   return bound;
 }
+
+// A claimed value is one of the invariance values that depend on the constants when within
+// this many degrees of it: a source gives such a value rounded (122.314 deg).
+constexpr double kClaimValueDegrees = 5e-3;
 
 class ClaimChecker {
  public:
@@ -162,29 +169,101 @@ class ClaimChecker {
           out.invariance_values.push_back(v.degrees);
           if (std::fabs(reduce_degrees(v.degrees) - reduce_degrees(c.value_deg)) < 1e-6) out.value_found = true;
         }
+    // Values that depend on the constants (a tilted stand's azimuth), at their values; a
+    // source states them rounded.
+    for (const auto& inv : free.invariance)
+      if (inv.angle == c.angle)
+        for (const auto& ic : inv.conditions)
+          for (double d : ic.degrees) {
+            out.invariance_values.push_back(d);
+            const double gap = std::fabs(reduce_degrees(d) - reduce_degrees(c.value_deg));
+            if (!out.value_found && std::min(gap, 360 - gap) <= kClaimValueDegrees) {
+              out.value_found = true;
+              out.value_at_constants = d;
+            }
+          }
     std::map<std::string, double> fixed = free_fix;
-    fixed[m_.angles[c.angle].name] = c.value_deg;
+    fixed[m_.angles[c.angle].name] = out.value_at_constants ? *out.value_at_constants : c.value_deg;
     const Analysis& there = at(fixed);
     fixed_of(there, out);
     out.rank_at_value = there.identifiability.rank;
-    for (std::size_t p : c.invariant_parameters)
-      (there.parameters[p].harmonics.empty() ? out.vanishing : out.not_vanishing).push_back(p);
-    if (!c.invariant_angles.empty()) {
-      const GiNaC::ex A = m_.angles[c.angle].symbol;
-      const GiNaC::ex value = exact_radians(c.value_deg);
-      for (std::size_t ch = 0; ch < free.problem.reg.channels.size(); ++ch) {
-        const auto& cr = free.problem.reg.channels[ch];
-        GiNaC::ex part = cr.known;
-        for (std::size_t p = 0; p < m_.parameters.size(); ++p)
-          if (m_.parameters[p].interest) part += cr.regressor[p] * m_.parameters[p].symbol;
-        const GiNaC::ex d = part.diff(GiNaC::ex_to<GiNaC::symbol>(A)).subs(A == value).expand();
-        if (!d.is_zero()) out.not_stationary_channels.push_back(ch);
+    if (out.value_at_constants) {
+      at_constants(free, there, c, out);
+    } else {
+      for (std::size_t p : c.invariant_parameters)
+        (there.parameters[p].harmonics.empty() ? out.vanishing : out.not_vanishing).push_back(p);
+      if (!c.invariant_angles.empty()) {
+        const GiNaC::ex A = m_.angles[c.angle].symbol;
+        const GiNaC::ex value = exact_radians(c.value_deg);
+        for (std::size_t ch = 0; ch < free.problem.reg.channels.size(); ++ch) {
+          const GiNaC::ex d = interest_part(free, ch).diff(GiNaC::ex_to<GiNaC::symbol>(A)).subs(A == value).expand();
+          if (!d.is_zero()) out.not_stationary_channels.push_back(ch);
+        }
+        out.stationary = out.not_stationary_channels.empty();
       }
-      out.stationary = out.not_stationary_channels.empty();
     }
     const bool holds = out.value_found && out.not_vanishing.empty() && out.stationary;
     out.verdict = holds ? ClaimVerdict::confirmed : ClaimVerdict::not_confirmed;
     out.reason = holds ? ClaimReason::invariance_holds : ClaimReason::invariance_fails;
+  }
+
+  // The known term and the interest's part of channel ch: what the setting of the angle must
+  // leave stationary.
+  GiNaC::ex interest_part(const Analysis& free, std::size_t ch) const {
+    const auto& cr = free.problem.reg.channels[ch];
+    GiNaC::ex part = cr.known;
+    for (std::size_t p = 0; p < m_.parameters.size(); ++p)
+      if (m_.parameters[p].interest) part += cr.regressor[p] * m_.parameters[p].symbol;
+    return part;
+  }
+
+  // The invariance at a zero that depends on the constants, numerically: at random positions
+  // with the constants at their values, a claimed regressor vanishes where it is below 1e-8
+  // of the largest regressor there; the setting is stationary where the derivative in the
+  // angle is below 1e-8 of its size elsewhere on the circle; the rank is the numeric rank of
+  // random positions.
+  void at_constants(const Analysis& free, const Analysis& there, const Claim& c, ClaimCheck& out) {
+    harmonid::Random gen(seed_);
+    std::vector<Position> positions(2 * m_.parameters.size() + 8);
+    for (auto& t : positions)
+      for (std::size_t k = 0; k < there.problem.program.size(); ++k) t.push_back(gen.uniform(0, 2 * M_PI));
+    const Evaluator ev(there.problem, constants_);
+    std::vector<double> largest(m_.parameters.size(), 0.0);
+    double overall = 0;
+    for (const Position& t : positions) {
+      const Eigen::MatrixXd h = ev.regressors(t);
+      for (Eigen::Index p = 0; p < h.cols(); ++p)
+        largest[static_cast<std::size_t>(p)] = std::max(largest[static_cast<std::size_t>(p)], h.col(p).cwiseAbs().maxCoeff());
+      overall = std::max(overall, h.cwiseAbs().maxCoeff());
+    }
+    for (std::size_t p : c.invariant_parameters)
+      (largest[p] <= 1e-8 * overall ? out.vanishing : out.not_vanishing).push_back(p);
+    out.rank_at_value = numeric_rank(ev.matrix(positions)).rank;
+    if (c.invariant_angles.empty()) return;
+    GiNaC::exmap values;
+    for (const auto& k : m_.constants)
+      if (const auto it = constants_.find(k.name); it != constants_.end()) values[k.symbol] = GiNaC::numeric(it->second);
+    for (const auto& p : m_.parameters)
+      if (p.interest) values[p.symbol] = GiNaC::numeric(gen.uniform(-1, 1));
+    const GiNaC::ex A = m_.angles[c.angle].symbol;
+    const double a0 = *out.value_at_constants * M_PI / 180;
+    for (std::size_t ch = 0; ch < free.problem.reg.channels.size(); ++ch) {
+      const GiNaC::ex d = interest_part(free, ch).diff(GiNaC::ex_to<GiNaC::symbol>(A)).subs(values);
+      double at = 0, elsewhere = 0;
+      for (const Position& t : positions) {
+        GiNaC::exmap angles;
+        for (std::size_t k = 0; k < free.problem.program.size(); ++k)
+          angles[m_.angles[free.problem.program[k]].symbol] = GiNaC::numeric(t[k]);
+        const auto value = [&](double a) {
+          const GiNaC::ex v = GiNaC::evalf(d.subs(angles).subs(A == GiNaC::numeric(a)));
+          return GiNaC::is_a<GiNaC::numeric>(v) ? std::fabs(GiNaC::ex_to<GiNaC::numeric>(v).to_double()) : std::numeric_limits<double>::infinity();
+        };
+        at = std::max(at, value(a0));
+        for (double off : {0.7, 1.9, 3.1}) elsewhere = std::max(elsewhere, value(a0 + off));
+      }
+      if (!(at <= 1e-8 * elsewhere)) out.not_stationary_channels.push_back(ch);
+    }
+    out.stationary = out.not_stationary_channels.empty();
   }
 
   std::size_t program_index(const Analysis& a, std::size_t angle) const {

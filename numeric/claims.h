@@ -118,6 +118,11 @@ struct ClaimCheck {
   bool stationary = true;                 ///< the setting: known terms and interest stationary
   std::vector<std::size_t> not_stationary_channels;
   std::size_t rank_at_value = 0;          ///< generic rank with the angle at the value
+  /// The claimed value matched, within the rounding of a source (kClaimValueDegrees), a
+  /// value that depends on the constants, at their values: this zero. The regressors'
+  /// vanishing, the stationarity and the rank are then numeric, at the zero (no exact
+  /// number to substitute).
+  std::optional<double> value_at_constants;
 
   // values
   std::size_t program_angle = 0;  ///< Problem::program index of the claim's angle

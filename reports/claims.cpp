@@ -93,6 +93,8 @@ const std::map<std::string, std::pair<std::string, std::string>>& claim_phrases(
                            "{} не является значением инвариантности (они: {})"}},
       {"r.inv.no_values", {"{} is not an invariance value (there is none)",
                            "{} не является значением инвариантности (таких значений нет)"}},
+      {"r.inv.at_constants", {"the value at the constants' values is {}, where what follows is checked numerically",
+                              "при значениях постоянных это {}; дальнейшее там проверено численно"}},
       {"r.inv.vanish", {"the regressors of {} vanish there", "регрессоры {} там обращаются в нуль"}},
       {"r.inv.vanish.1", {"the regressor of {} vanishes there", "регрессор {} там обращается в нуль"}},
       {"r.inv.stays", {"the regressors of {} do not vanish there", "регрессоры {} там не обращаются в нуль"}},
@@ -399,6 +401,8 @@ std::string invariance_reason(const ClaimWriter& w, const Claim& c, const ClaimC
   } else {
     parts.push_back(w.say("r.inv.not_value", w.assignment(c.angle, c.value_deg), w.degs(k.invariance_values, -1)));
   }
+  if (k.value_at_constants)
+    parts.push_back(w.say("r.inv.at_constants", w.assignment(c.angle, *k.value_at_constants)));
   if (!k.vanishing.empty())
     parts.push_back(w.say(k.vanishing.size() == 1 ? "r.inv.vanish.1" : "r.inv.vanish", w.params(k.vanishing)));
   if (!k.not_vanishing.empty()) parts.push_back(w.say("r.inv.stays", w.params(k.not_vanishing)));
@@ -668,6 +672,7 @@ nlohmann::json claims_json(const Model& m, const numeric::ClaimChecks& checks) {
         figures["invariance_values"] = k.invariance_values;
         figures["value_found"] = k.value_found;
         figures["rank_at_value"] = k.rank_at_value;
+        if (k.value_at_constants) figures["value_at_constants"] = *k.value_at_constants;
         figures["vanishing"] = names_json(m, k.vanishing);
         figures["not_vanishing"] = names_json(m, k.not_vanishing);
         if (!c.invariant_angles.empty()) figures["stationary"] = k.stationary;

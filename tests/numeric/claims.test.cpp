@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -442,6 +443,71 @@ TEST_CASE("a minimal count the analysis does not prove is undecided and not cont
   // Three as the fewest: two are known to suffice, so that is contradicted.
   CHECK(c.checks[2].verdict == ClaimVerdict::not_confirmed);
   CHECK(c.checks[2].reason == ClaimReason::values_not_minimal);
+}
+
+TEST_CASE("an invariance claim at a value that depends on the constants is checked at their values",
+          "[numeric][claims]") {
+  // A two-axis stand whose outer axis, at azimuth A, is raised by eps above the horizontal.
+  // The stand errors er3, gP leave the measurement where the outer axis is perpendicular to
+  // the Earth rate, U_N cos(A) cos(eps) + U_L sin(eps) = 0: cos(A) = -tan(phi) tan(eps),
+  // A = 122.3143 and 237.6857 deg at phi = 55.75, eps = 20 deg, numbers a source rounds.
+  // The known term is not stationary in A there (its derivative is of the order of the
+  // Earth rate), unlike the horizontal stand's at 90 deg.
+  const std::string text = R"(name: tilted
+angles:
+  alpha1: {}
+  alpha2: {}
+  A: {fixed: true}
+constants:
+  Omega: 15.041067
+  phi: 55.75*deg
+  eps: 20*deg
+  U_N: Omega*cos(phi)
+  U_L: Omega*sin(phi)
+parameters:
+  w: [w0, wX, wY, wZ, wYZ]
+  gamma: [er1, er3, gP]
+interest: [w]
+linearize: true
+definitions:
+  Omega_L: [0, U_N, U_L]
+  g_L: [0, 0, -1]
+  o: [sin(A)*cos(eps), cos(A)*cos(eps), sin(eps)]
+  ww: [-sin(A)*sin(eps), -cos(A)*sin(eps), cos(eps)]
+  v: cross(o, ww)
+  P0: hcat(o, ww, v)
+  P: rot(v, er3) * rot(o, er1) * rot(o, alpha2) * rot(v, gP) * rot(ww, alpha1) * P0
+  g_B: transpose(P) * g_L
+  gX: entry(g_B, 1)
+  gY: entry(g_B, 2)
+  gZ: entry(g_B, 3)
+measurements:
+  I_Y: dot(col(P, 2), Omega_L) + w0 + wX*gX + wY*gY + wZ*gZ + wYZ*gY*gZ
+claims:
+  - {kind: invariance, angle: A, value: 122.314, to: [gP, er3], where: a}
+  - {kind: invariance, angle: A, value: 122.5, to: [gP, er3], where: b}
+  - {kind: invariance, angle: A, value: 237.686, to: [A, gP, er3], where: c}
+)";
+  const symbolic::Model m = symbolic::load_model_text(text, "tilted.yaml");
+  const symbolic::Analysis a = symbolic::analyze(m);
+  const auto c = numeric::check_claims(a, m.constant_values(), 1);
+  REQUIRE(c.checks.size() == 3);
+  const double expected = std::acos(-std::tan(55.75 * M_PI / 180) * std::tan(20 * M_PI / 180)) * 180 / M_PI;
+  CHECK(c.checks[0].verdict == ClaimVerdict::confirmed);
+  REQUIRE(c.checks[0].value_at_constants);
+  CHECK(*c.checks[0].value_at_constants == Approx(expected).epsilon(1e-9));
+  CHECK(c.checks[0].vanishing.size() == 2);
+  CHECK(c.checks[0].not_vanishing.empty());
+  // 0.19 deg off: not the value, and the regressors stay.
+  CHECK(c.checks[1].verdict == ClaimVerdict::not_confirmed);
+  CHECK_FALSE(c.checks[1].value_found);
+  CHECK(c.checks[1].not_vanishing.size() == 2);
+  // The other zero: the regressors vanish, the known term is not stationary.
+  CHECK(c.checks[2].verdict == ClaimVerdict::not_confirmed);
+  REQUIRE(c.checks[2].value_at_constants);
+  CHECK(*c.checks[2].value_at_constants == Approx(360 - expected).epsilon(1e-9));
+  CHECK(c.checks[2].vanishing.size() == 2);
+  CHECK_FALSE(c.checks[2].stationary);
 }
 
 }  // namespace HARMONID_TEST_UNIT
