@@ -331,11 +331,11 @@ bool coprime_over_roots(const ex& f0, const ex& f1, const std::vector<ex>& roots
 // The rank of the matrix with x = x0, over the other unknowns: a point of rank `rank` ends
 // the search (f = 0 keeps the rank there), else the exact rank, with the roots in x0 and the
 // matrix obeying their squares.
-std::size_t rank_at(const ExMatrix& m, std::size_t ncols, std::size_t rank, const ex& x, const ex& x0, bool roots) {
+std::size_t rank_at(const ExMatrix& m, std::size_t ncols, std::size_t rank, const GiNaC::lst& at, bool roots) {
   ExMatrix ms = m;
   for (auto& row : ms)
     for (auto& entry : row) {
-      entry = entry.subs(x == x0);
+      entry = entry.subs(at);
       if (roots) entry = split_square_roots(entry);
     }
   if (rank_lower_bound(ms, ncols) >= rank) return rank;
@@ -379,7 +379,7 @@ std::optional<std::size_t> rank_where_zero(const ExMatrix& m_in, std::size_t nco
       }
       // On f = 0 the rank is at most `rank`; a point of f = 0 where it is still `rank`
       // proves that f is no condition, without normalizing the matrix.
-      return rank_at(m, ncols, rank, x, GiNaC::normal(-f0 / f1), roots);
+      return rank_at(m, ncols, rank, GiNaC::lst{x == GiNaC::normal(-f0 / f1)}, roots);
     }
     // Over the function field of f = 0 the square roots would have to be adjoined too, where
     // f may split (u^2 - 2): not decided. (Where f is in one unknown with all its zeros real
@@ -750,21 +750,22 @@ Identifiability identify(const Problem& p, const CoefficientMatrix& c, bool cond
   // other than a square root makes the elimination unsure (as rank_where_zero).
   const auto rank_at_zero = [&](const ExMatrix& m, std::size_t ncols, std::size_t rank,
                                 const Candidate& cand) -> std::optional<std::size_t> {
-    ExMatrix ms = m;
-    for (auto& row : ms)
-      for (auto& entry : row) {
+    for (const auto& row : m)
+      for (const ex& entry : row)
         if (has_irrational(entry)) return std::nullopt;
-        entry = split_square_roots(entry.subs(GiNaC::lst{cand.factor == 0, cand.tangent == 0}));
-      }
-    if (rank_lower_bound(ms, ncols) >= rank) return rank;
-    for (auto& row : ms)
-      for (auto& entry : row) entry = GiNaC::normal(entry);
-    return exact_rank(ms, ncols);
+    return rank_at(m, ncols, rank, GiNaC::lst{cand.factor == 0, cand.tangent == 0}, true);
   };
   const auto rank_on = [&](const ExMatrix& m, std::size_t ncols, std::size_t rank, const Candidate& cand) {
     return cand.tangent.is_zero() ? rank_where_zero(m, ncols, rank, cand.factor, p) : rank_at_zero(m, ncols, rank, cand);
   };
   for (const auto& l : linked) candidates.push_back({l.constant, 0, true, {}, l.tangent});
+  // The candidate of factor f, found up to a constant or new.
+  const auto candidate_for = [&](const ex& f) {
+    for (auto& kk : candidates)
+      if (same_up_to_constant(kk.factor, f)) return &kk;
+    candidates.push_back({f, 0, true, {}});
+    return &candidates.back();
+  };
 
   for (std::size_t k = 0; k < out.components.size(); ++k) {
     const auto& comp = out.components[k];
@@ -830,13 +831,7 @@ Identifiability identify(const Problem& p, const CoefficientMatrix& c, bool cond
         continue;  // c = 0 is its point's candidate, with w = 0
       if (linked_pair(f)) {
         // eps - sin(eps): its zeros solve a transcendental equation.
-        Candidate* cand = nullptr;
-        for (auto& kk : candidates)
-          if (same_up_to_constant(kk.factor, f)) cand = &kk;
-        if (!cand) {
-          candidates.push_back({f, 0, false, {}});
-          cand = &candidates.back();
-        }
+        Candidate* cand = candidate_for(f);
         cand->decided = false;
         cand->tested.push_back(k);
         incomplete[k] = true;
@@ -852,13 +847,7 @@ Identifiability identify(const Problem& p, const CoefficientMatrix& c, bool cond
         if (std::find(out.notes.begin(), out.notes.end(), note) == out.notes.end()) out.notes.push_back(note);
         continue;
       }
-      Candidate* cand = nullptr;
-      for (auto& kk : candidates)
-        if (same_up_to_constant(kk.factor, f)) cand = &kk;
-      if (!cand) {
-        candidates.push_back({f, 0, true, {}});
-        cand = &candidates.back();
-      }
+      Candidate* cand = candidate_for(f);
       const std::optional<std::size_t> r0 = rank_where_zero(m, comp.size(), e.rank, f, p);
       cand->tested.push_back(k);
       if (!r0) {
