@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -74,6 +75,95 @@ int run(const std::vector<std::string>& argv, const fs::path& dir, int seconds) 
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// TeX's passes. Three quarters of a report's TeX time are its pictures (TikZ, pgfplots), and
+// the first of the two passes a report needs only writes report.aux: the numbers of the
+// references (equations, figures, citations) and the long tables' column widths, none of which
+// depends on a picture. So the first pass typesets a skeleton, the source with its pictures
+// left out, in draft mode (no PDF); the second the whole source with the skeleton's aux. The
+// skeleton's pages differ, and with them the page of each label, which no report prints
+// (no \pageref, no contents list: such a source gets full passes). When the full pass writes a
+// reference number or a column width that the skeleton did not, another full pass follows.
+
+// The source without its tikzpicture environments.
+std::string without_pictures(const std::string& latex) {
+  static const std::string open = "\\begin{tikzpicture}", close = "\\end{tikzpicture}";
+  std::string out;
+  std::size_t at = 0;
+  while (true) {
+    const auto b = latex.find(open, at);
+    if (b == std::string::npos) break;
+    const auto e = latex.find(close, b);
+    if (e == std::string::npos) break;
+    out.append(latex, at, b - at);
+    at = e + close.size();
+  }
+  out.append(latex, at, std::string::npos);
+  return out;
+}
+
+// Whether the skeleton can stand in for the first pass: nothing in the source reads pages.
+bool skeleton_will_do(const std::string& latex) {
+  for (const char* needs_pages : {"\\pageref", "\\tableofcontents", "\\listoffigures", "\\listoftables"})
+    if (latex.find(needs_pages) != std::string::npos) return false;
+  return latex.find("\\begin{tikzpicture}") != std::string::npos;
+}
+
+// The text of a brace group starting at `at` (which holds '{'), braces included.
+std::string group_at(const std::string& s, std::size_t at) {
+  int depth = 0;
+  for (std::size_t i = at; i < s.size(); ++i) {
+    if (s[i] == '{') ++depth;
+    else if (s[i] == '}' && --depth == 0) return s.substr(at, i - at + 1);
+  }
+  return s.substr(at);
+}
+
+// What of an aux file the next pass reads to lay out the text: each label's number (not its
+// page), each citation's number, each long table's column widths.
+std::vector<std::string> layout_of(const std::string& aux) {
+  std::vector<std::string> out;
+  std::istringstream in(aux);
+  std::string line;
+  std::size_t offset = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("\\newlabel{", 0) == 0) {
+      const auto name = group_at(line, 9);
+      const auto value = 9 + name.size();
+      const auto number = value + 1 < line.size() ? group_at(line, value + 1) : std::string();
+      out.push_back("label" + name + number);
+    } else if (line.rfind("\\bibcite{", 0) == 0) {
+      out.push_back(line);
+    } else if (line.rfind("\\gdef \\LT@", 0) == 0) {
+      const auto brace = aux.find('{', offset);
+      out.push_back(line.substr(0, line.find('{')) + (brace == std::string::npos ? "" : group_at(aux, brace)));
+    }
+    offset += line.size() + 1;
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// Whether a TeX log asks for another pass; `layout_known`: not for the references' and long
+// tables' changes, which the caller has compared itself.
+bool asks_rerun(const std::string& log, bool layout_known) {
+  std::istringstream in(log);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.find("Rerun") == std::string::npos && line.find("undefined references") == std::string::npos)
+      continue;
+    if (layout_known && (line.find("Label(s) may have changed") != std::string::npos ||
+                         line.find("Table widths have changed") != std::string::npos))
+      continue;
+    return true;
+  }
+  return false;
+}
+
+// Whether the full pass, having read the skeleton's aux, wrote the same layout.
+bool settled(const std::string& skeleton_aux, const std::string& aux, const std::string& log) {
+  return layout_of(skeleton_aux) == layout_of(aux) && !asks_rerun(log, true);
+}
+
 }  // namespace
 
 bool tex_available() { return on_path("pdflatex"); }
@@ -101,14 +191,27 @@ std::string compile_pdf(const std::string& latex, const std::string& target) {
   }
   const std::vector<std::string> pdflatex = {"pdflatex", "-interaction=nonstopmode", "-halt-on-error",
                                              "-no-shell-escape", "report.tex"};
-  int status;
-  if (on_path("latexmk")) {
-    status = run({"latexmk", "-pdf", "-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape",
-                  "-quiet", "report.tex"},
-                 dir, 300);
-  } else {
+  int status = -1;
+  std::string first_aux;
+  if (skeleton_will_do(latex)) {
+    {
+      std::ofstream out(dir / "skeleton.tex", std::ios::binary);
+      out << without_pictures(latex);
+    }
+    // The skeleton's job name is report too, so that its report.aux is the one the full pass reads.
+    if (run({"pdflatex", "-draftmode", "-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape",
+             "-jobname=report", "skeleton.tex"},
+            dir, 120) == 0)
+      first_aux = read_file(dir / "report.aux");
+  }
+  status = run(pdflatex, dir, 120);
+  // Without the skeleton (or when it missed something), as many full passes as TeX asks for.
+  for (int pass = 0; status == 0 && pass < 2; ++pass) {
+    const std::string aux = read_file(dir / "report.aux");
+    const std::string log = read_file(dir / "report.log");
+    if (!first_aux.empty() ? settled(first_aux, aux, log) : !asks_rerun(log, false)) break;
+    first_aux.clear();
     status = run(pdflatex, dir, 120);
-    if (status == 0) status = run(pdflatex, dir, 120);  // references and long tables settle
   }
   const fs::path pdf = dir / "report.pdf";
   if (status != 0 || !fs::exists(pdf)) {

@@ -1,6 +1,7 @@
-// PDF through a real TeX engine: pdflatex (through latexmk when installed), run
-// non-interactively in a fresh temporary directory with shell escape off and file access
-// restricted to that directory (openin_any = openout_any = p), with a time limit.
+// PDF through a real TeX engine: pdflatex, as many passes as the references and long tables
+// need (the first on the source without its pictures, see pdf.cpp), run non-interactively in
+// a fresh temporary directory with shell escape off and file access restricted to that
+// directory (openin_any = openout_any = p), with a time limit.
 #pragma once
 
 #include <string>

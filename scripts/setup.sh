@@ -8,7 +8,7 @@ packages=(build-essential cmake ninja-build pkg-config
           libginac-dev libcln-dev libeigen3-dev libyaml-cpp-dev libcli11-dev libfmt-dev
           nlohmann-json3-dev catch2 libbenchmark-dev
           texlive-latex-base texlive-latex-recommended texlive-pictures texlive-lang-cyrillic
-          texlive-fonts-recommended cm-super latexmk poppler-utils
+          texlive-fonts-recommended cm-super poppler-utils
           python3 python3-sympy python3-yaml time
           clang libclang-rt-dev
           pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest

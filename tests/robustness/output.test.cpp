@@ -46,12 +46,9 @@ TEST_CASE("no lost output: a TeX failure leaves the previous PDF", "[robustness]
   const std::string pdf = dir.write("report.pdf", kOld);
   // TeX programs that fail as a broken installation does: an error in the log, status 1.
   fs::create_directory(dir.path() / "bin");
-  for (const char* program : {"pdflatex", "latexmk"}) {
-    const std::string p = dir.write("bin/" + std::string(program),
-                                    "#!/bin/sh\nprintf '! Emergency stop.\\nl.1 broken\\n' > report.log\n"
-                                    "exit 1\n");
-    ::chmod(p.c_str(), 0755);
-  }
+  const std::string p = dir.write("bin/pdflatex", "#!/bin/sh\nprintf '! Emergency stop.\\nl.1 broken\\n' > report.log\n"
+                                                  "exit 1\n");
+  ::chmod(p.c_str(), 0755);
   const std::string path = "PATH=" + quoted((dir.path() / "bin").string()) + ":\"$PATH\" ";
   // Without the optimal programs: the report's content is beside the point here.
   expect_bad_input(run_harmonid("report dtg-horizontal-stand --no-programs -o " + quoted(pdf), 120, path),
