@@ -732,6 +732,9 @@ const Table& table() {
         "Ранг {0}, число степеней свободы {1}; СКО шума, оценённое по остаткам, равно {2} (в модели "
         "{3}). Наибольшая ошибка составляет {4} СКО (параметр {5}); остатки в долях СКО шума "
         "модели показаны на рис.~\\ref{{fig:residuals}}."}},
+      {"prog.figure_continued",
+       {"Standard deviations of the parameters of interest against the number of positions (continued).",
+        "СКО оценок целевых параметров в зависимости от числа положений (продолжение)."}},
       {"worked.figure",
        {"Residuals of the worked calibration in units of the model's noise, $e_i/\\sigma$, against "
         "the number $i$ of the position.\\label{{fig:residuals}}",

@@ -411,13 +411,25 @@ class ProgramsWriter {
   }
 
   // One small plot per parameter of interest: its standard deviation against the number of
-  // positions for the three kinds of program.
+  // positions for the three kinds of program. At most four rows of plots make one figure, which
+  // is as many as a page holds with the legend and the caption; more parameters fill as many
+  // figures as they need, of equal size, the first one captioned, the others continuing it.
   std::string plot() const {
-    const auto& rows = st_.comparison.rows;
     const std::size_t np = s_.interest_parameters.size();
     if (np == 0) return "";
     const std::size_t cols = std::min<std::size_t>(3, np);
-    const std::size_t plot_rows = (np + cols - 1) / cols;
+    const std::size_t per_page = 4 * cols;
+    const std::size_t figures = (np + per_page - 1) / per_page;
+    const std::size_t per_figure = ((np + figures - 1) / figures + cols - 1) / cols * cols;
+    std::string s;
+    for (std::size_t from = 0; from < np; from += per_figure) s += plot_figure(from, std::min(np, from + per_figure), cols);
+    return s;
+  }
+
+  // The figure of the plots of the parameters of interest from .. to - 1.
+  std::string plot_figure(std::size_t from, std::size_t to, std::size_t cols) const {
+    const auto& rows = st_.comparison.rows;
+    const std::size_t plot_rows = (to - from + cols - 1) / cols;
     std::string ticks;
     for (const auto& r : rows) ticks += (ticks.empty() ? "" : ",") + std::to_string(r.positions);
     std::string s = "\\begin{figure}[htbp]\\centering\n\\begin{tikzpicture}\n";
@@ -451,9 +463,9 @@ class ProgramsWriter {
       const int k = bottom > 0 ? -static_cast<int>(std::floor(std::log10(bottom) + 1e-9)) : 0;
       return k == 0 ? std::string("scaled y ticks=false") : fmt::format("scaled y ticks=base 10:{}", k);
     };
-    for (std::size_t i = 0; i < np; ++i) {
+    for (std::size_t i = from; i < to; ++i) {
       s += "\\nextgroupplot[title={" + param(s_.interest_parameters[i]) + "}, " + scale(i) +
-           (i % cols == 0 ? ", ylabel={" + tr(L_, "prog.std_axis") + "}" : std::string()) + "]\n";
+           ((i - from) % cols == 0 ? ", ylabel={" + tr(L_, "prog.std_axis") + "}" : std::string()) + "]\n";
       s += series(&numeric::ComparisonRow::grid, i, "blue, mark=*");
       s += series(&numeric::ComparisonRow::free, i, "red, dashed, mark=square*");
       s += series(&numeric::ComparisonRow::equal, i, "black!60, dotted, mark=triangle*");
@@ -465,7 +477,9 @@ class ProgramsWriter {
          "}\\quad \\mbox{\\textcolor{red}{$\\blacksquare$ -\\,-} " + tr(L_, "prog.best_frees") +
          "}\\quad \\mbox{\\textcolor{black!60}{$\\blacktriangle$ $\\cdots$} " + tr(L_, "prog.equal_grids") +
          "}\\quad \\mbox{\\textcolor{teal}{$\\blacklozenge$ -$\\cdot$-} " + tr(L_, "prog.equal_halves") + "}}\n";
-    s += "\\caption{" + say(L_, "prog.figure", criterion_tex(s_.criterion.kind)) + "}\n\\end{figure}\n";
+    s += "\\caption{" +
+         (from == 0 ? say(L_, "prog.figure", criterion_tex(s_.criterion.kind)) : tr(L_, "prog.figure_continued")) +
+         "}\n\\end{figure}\n";
     return s;
   }
 

@@ -92,7 +92,10 @@ endif()
 # Every shipped model's report fits the page in both languages: no line, formula or table
 # wider than the text by more than 3 pt (scripts/report-layout.sh typesets it and reads TeX's
 # log). Typesetting is the same in a sanitizer build, whose run leaves these out (label
-# layout).
+# layout). A model whose programs need a fixed angle's value gets it, as bench/shipped.py does,
+# so that its optimal-programs section is typeset too.
+set(HARMONID_LAYOUT_ARGS_strapdown-two-axis --fix A=90)
+set(HARMONID_LAYOUT_ARGS_dtg-two-channel --fix A=90)
 find_program(HARMONID_PDFLATEX pdflatex)
 if(HARMONID_PDFLATEX)
   file(GLOB HARMONID_SHIPPED_MODELS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/models/*.yaml)
@@ -100,7 +103,8 @@ if(HARMONID_PDFLATEX)
     get_filename_component(name ${model} NAME_WE)
     foreach(lang en ru)
       add_test(NAME report.layout.${name}.${lang}
-               COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/report-layout.sh $<TARGET_FILE:harmonid> ${model} ${lang})
+               COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/report-layout.sh $<TARGET_FILE:harmonid> ${model} ${lang}
+                       3 ${HARMONID_LAYOUT_ARGS_${name}})
       set_tests_properties(report.layout.${name}.${lang} PROPERTIES LABELS layout TIMEOUT 300 COST 4)
     endforeach()
   endforeach()
