@@ -96,9 +96,40 @@ void scaled_eigen(const Criterion& c, const Eigen::MatrixXd& v, Eigen::VectorXd&
   q = es.eigenvectors();
 }
 
+// The matrices of log_utility_of's D and Ds path, kept per thread: the exchange searches call
+// it for every candidate of every pass, on matrices of the same size, and allocating them each
+// time had cost as much as the factorizations.
+struct UtilityWork {
+  Eigen::MatrixXd m, mnn;
+  Eigen::LLT<Eigen::MatrixXd> llt, llt_nn;
+  std::vector<Eigen::Index> nuisance;
+};
+
+UtilityWork& utility_work() {
+  thread_local UtilityWork w;
+  return w;
+}
+
+// without_rounding(c, m) into out.
+void without_rounding_into(const Criterion& c, const Eigen::MatrixXd& m, Eigen::MatrixXd& out) {
+  out = m;
+  const Eigen::Index r = m.rows();
+  if (c.reference.size() != r) return;
+  // The count-like scale of M: information per unit reference, at its largest.
+  double scale = 0;
+  for (Eigen::Index i = 0; i < r; ++i)
+    if (c.reference(i) > 0) scale = std::max(scale, m(i, i) / (c.reference(i) * c.reference(i)));
+  for (Eigen::Index i = 0; i < r; ++i)
+    if (!(m(i, i) > 1e-24 * scale * c.reference(i) * c.reference(i))) {
+      out.row(i).setZero();
+      out.col(i).setZero();
+    }
+}
+
 // log det of M with the singularity test of solve_interest, without the solves.
 bool log_det_checked(const Eigen::MatrixXd& m, double& ld) {
-  Eigen::LLT<Eigen::MatrixXd> llt(m);
+  Eigen::LLT<Eigen::MatrixXd>& llt = utility_work().llt;
+  llt.compute(m);
   if (llt.info() != Eigen::Success) return false;
   ld = 0;
   for (Eigen::Index i = 0; i < m.rows(); ++i) {
@@ -110,7 +141,9 @@ bool log_det_checked(const Eigen::MatrixXd& m, double& ld) {
 }
 
 bool log_utility_of(const Criterion& c, const Eigen::MatrixXd& m_given, double& lu) {
-  const Eigen::MatrixXd m = without_rounding(c, m_given);
+  UtilityWork& w = utility_work();
+  without_rounding_into(c, m_given, w.m);
+  const Eigen::MatrixXd& m = w.m;
   Eigen::MatrixXd x, v;
   double ld = 0;
   // D and Ds need determinants only: the fast path of the exchange algorithms.
@@ -131,11 +164,21 @@ bool log_utility_of(const Criterion& c, const Eigen::MatrixXd& m_given, double& 
       lu = ld / static_cast<double>(c.dimension);
       return true;
     case CriterionKind::Ds: {
-      const auto nu = c.nuisance();
-      const Eigen::MatrixXd mnn = m(nu, nu);
-      bool ok = false;
-      const double ldn = log_det_spd(mnn, ok);
-      if (!ok) return false;
+      c.nuisance_into(w.nuisance);
+      const Eigen::Index k = static_cast<Eigen::Index>(w.nuisance.size());
+      w.mnn.resize(k, k);
+      for (Eigen::Index j = 0; j < k; ++j)
+        for (Eigen::Index i = 0; i < k; ++i) w.mnn(i, j) = m(w.nuisance[i], w.nuisance[j]);
+      double ldn = 0;
+      if (k > 0) {
+        w.llt_nn.compute(w.mnn);
+        if (w.llt_nn.info() != Eigen::Success) return false;
+        for (Eigen::Index i = 0; i < k; ++i) {
+          const double d = w.llt_nn.matrixLLT()(i, i);
+          if (!(d > 0)) return false;
+          ldn += 2 * std::log(d);
+        }
+      }
       lu = (ld - ldn) / static_cast<double>(c.s());
       return true;
     }
@@ -200,6 +243,12 @@ bool maximized(CriterionKind k) {
 
 std::vector<Eigen::Index> Criterion::nuisance() const {
   std::vector<Eigen::Index> out;
+  nuisance_into(out);
+  return out;
+}
+
+void Criterion::nuisance_into(std::vector<Eigen::Index>& out) const {
+  out.clear();
   std::size_t j = 0;
   for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(dimension); ++i) {
     if (j < interest.size() && interest[j] == i) {
@@ -208,22 +257,11 @@ std::vector<Eigen::Index> Criterion::nuisance() const {
     }
     out.push_back(i);
   }
-  return out;
 }
 
 Eigen::MatrixXd without_rounding(const Criterion& c, const Eigen::MatrixXd& m) {
-  const Eigen::Index r = m.rows();
-  if (c.reference.size() != r) return m;
-  // The count-like scale of M: information per unit reference, at its largest.
-  double scale = 0;
-  for (Eigen::Index i = 0; i < r; ++i)
-    if (c.reference(i) > 0) scale = std::max(scale, m(i, i) / (c.reference(i) * c.reference(i)));
-  Eigen::MatrixXd out = m;
-  for (Eigen::Index i = 0; i < r; ++i)
-    if (!(m(i, i) > 1e-24 * scale * c.reference(i) * c.reference(i))) {
-      out.row(i).setZero();
-      out.col(i).setZero();
-    }
+  Eigen::MatrixXd out;
+  without_rounding_into(c, m, out);
   return out;
 }
 

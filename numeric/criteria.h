@@ -61,6 +61,8 @@ struct Criterion {
 
   std::size_t s() const { return interest.size(); }
   std::vector<Eigen::Index> nuisance() const;
+  /// The same into `out`, reusing its storage.
+  void nuisance_into(std::vector<Eigen::Index>& out) const;
 };
 
 /// M with the rows and columns of coordinates without information (Criterion::reference)

@@ -131,6 +131,7 @@ class FreeSearch {
     block_ = c_.channels > 1 && (crit_.kind == CriterionKind::D || crit_.kind == CriterionKind::Ds);
     nuisance_ = crit_.nuisance();
     if (crit_.kind != CriterionKind::Ds) nuisance_.clear();
+    if (!nuisance_.empty()) zn_ = c_.z(Eigen::all, nuisance_);
     const double tr = c_.z.squaredNorm() / static_cast<double>(c_.size());
     eps_unit_ = 1e-6 * tr / static_cast<double>(r_);
     ridge_unit_ = 1e-9 * tr / static_cast<double>(r_);
@@ -192,6 +193,7 @@ class FreeSearch {
   bool fast_ = false;
   bool block_ = false;
   std::vector<Eigen::Index> nuisance_;
+  Eigen::MatrixXd zn_;  // the nuisance columns of every candidate's rows (Ds)
   std::vector<std::size_t> pool_;
   std::vector<std::size_t> pts_;
   Eigen::MatrixXd m_, minv_, mnn_inv_;
@@ -232,7 +234,14 @@ class FreeSearch {
     RowMatrix k;  // rows i*c .. i*c+c-1: K_i (lower triangular)
     std::vector<double> det;
   };
-  RowMatrix blt_, blnt_, byo_, byno_, bzn_, bdo_, bdno_;
+  RowMatrix blt_, blnt_, byo_, byno_, bdo_, bdno_;
+  // One channel, D and Ds: z_i^T M^-1 z_i and n_i^T M_nn^-1 n_i of candidate i depend on M
+  // alone, not on the point going out, so they are computed when first needed and kept until M
+  // changes (a pass tries the same candidates against every point of the design).
+  struct QuadraticCache {
+    std::vector<long> stamp;
+    std::vector<double> di, ei;
+  } qc_;
   bool bdo_symmetric_ = false, bdno_symmetric_ = false;  // exactly, as computed
   std::vector<double> bw_;
   BlockCache bc_, bcn_;
@@ -240,6 +249,9 @@ class FreeSearch {
 
   auto rows(std::size_t x) const {
     return c_.z.middleRows(static_cast<Eigen::Index>(x * c_.channels), static_cast<Eigen::Index>(c_.channels));
+  }
+  auto nuisance_rows(std::size_t x) const {
+    return zn_.middleRows(static_cast<Eigen::Index>(x * c_.channels), static_cast<Eigen::Index>(c_.channels));
   }
 
   // y = z lt for an upper triangular lt (r x r, row-major): row a of y accumulates
@@ -487,9 +499,8 @@ class FreeSearch {
       bdo_symmetric_ = bdo_ == bdo_.transpose();
       if (!nuisance_.empty()) {
         const Eigen::Index k = static_cast<Eigen::Index>(nuisance_.size());
-        bzn_ = zo(Eigen::all, nuisance_);
         byno_.resize(ch, k);
-        times_upper(bzn_, blnt_, byno_);
+        times_upper(nuisance_rows(out), blnt_, byno_);
         bdno_ = -(byno_ * byno_.transpose());
         bdno_.diagonal().array() += 1;
         bdno_symmetric_ = bdno_ == bdno_.transpose();
@@ -501,10 +512,27 @@ class FreeSearch {
     po_.noalias() = minv_ * zo_;
     do_ = zo_.dot(po_);
     if (!nuisance_.empty()) {
-      no_ = zo_(nuisance_);
+      no_ = zn_.row(static_cast<Eigen::Index>(out)).transpose();
       qo_.noalias() = mnn_inv_ * no_;
       eo_ = no_.dot(qo_);
     }
+  }
+
+  // qc_'s entries of candidate `in` (its row in zi_) for the current M.
+  void quadratic_forms(std::size_t in) {
+    if (qc_.stamp.empty()) {
+      qc_.stamp.assign(c_.size(), -1);
+      qc_.di.assign(c_.size(), 0);
+      qc_.ei.assign(nuisance_.empty() ? 0 : c_.size(), 0);
+    }
+    if (qc_.stamp[in] == version_) return;
+    qc_.stamp[in] = version_;
+    pi_.noalias() = minv_ * zi_;
+    qc_.di[in] = zi_.dot(pi_);
+    if (nuisance_.empty()) return;
+    ni_ = zn_.row(static_cast<Eigen::Index>(in)).transpose();
+    qi_.noalias() = mnn_inv_ * ni_;
+    qc_.ei[in] = ni_.dot(qi_);
   }
 
   // A score of replacing the prepared point by the candidate `in`, increasing in the
@@ -515,8 +543,7 @@ class FreeSearch {
       const double ratio = block_ratio(bc_, blt_, zi, in, byo_, bdo_);
       if (!(ratio > 1e-12)) return 0;
       if (nuisance_.empty()) return ratio;
-      bzn_ = zi(Eigen::all, nuisance_);
-      const double rn = block_ratio(bcn_, blnt_, bzn_, in, byno_, bdno_);
+      const double rn = block_ratio(bcn_, blnt_, nuisance_rows(in), in, byno_, bdno_);
       return rn > 0 ? ratio / rn : 0.0;
     }
     if (!fast_ || lu_ == -kInf) {
@@ -525,8 +552,10 @@ class FreeSearch {
       return lu == -kInf ? 0.0 : lu_ == -kInf ? kInf : std::exp(lu - lu_);
     }
     zi_ = c_.z.row(static_cast<Eigen::Index>(in)).transpose();
-    pi_.noalias() = minv_ * zi_;
-    const double di = zi_.dot(pi_), dio = zi_.dot(po_);
+    const bool determinant = crit_.kind == CriterionKind::D || crit_.kind == CriterionKind::Ds;
+    if (determinant) quadratic_forms(in);
+    else pi_.noalias() = minv_ * zi_;
+    const double di = determinant ? qc_.di[in] : zi_.dot(pi_), dio = zi_.dot(po_);
     const double ratio = (1 + di) * (1 - do_) + dio * dio;
     if (!(ratio > 1e-12)) return 0;
     switch (crit_.kind) {
@@ -534,9 +563,8 @@ class FreeSearch {
         return ratio;
       case CriterionKind::Ds: {
         if (nuisance_.empty()) return ratio;
-        ni_ = zi_(nuisance_);
-        qi_.noalias() = mnn_inv_ * ni_;
-        const double ei = ni_.dot(qi_), eio = ni_.dot(qo_);
+        ni_ = zn_.row(static_cast<Eigen::Index>(in)).transpose();
+        const double ei = qc_.ei[in], eio = ni_.dot(qo_);
         const double rn = (1 + ei) * (1 - eo_) + eio * eio;
         return rn > 0 ? ratio / rn : 0.0;
       }
@@ -679,6 +707,7 @@ class GridSearch {
   double eps_ = 0, reg_ = 0;
   std::vector<std::vector<std::size_t>> sets_;
   Eigen::MatrixXd m_;
+  mutable Eigen::MatrixXd work_;
 
   // The candidate offsets of every combination of the other angles' values.
   std::vector<std::size_t> offsets(std::size_t j) const {
@@ -710,7 +739,18 @@ class GridSearch {
   }
 
   double lu(const Eigen::MatrixXd& m) const {
-    return log_utility(crit_, reg_ > 0 ? Eigen::MatrixXd(m + reg_ * Eigen::MatrixXd::Identity(r_, r_)) : m);
+    if (reg_ == 0) return log_utility(crit_, m);
+    work_ = m;
+    work_.diagonal().array() += reg_;
+    return log_utility(crit_, work_);
+  }
+
+  // base + the slice, with the regularization, in work_ (no allocation per candidate).
+  double lu(const Eigen::MatrixXd& base, const Eigen::MatrixXd& slice) const {
+    work_ = base;
+    work_ += slice;
+    if (reg_ > 0) work_.diagonal().array() += reg_;
+    return log_utility(crit_, work_);
   }
 
   bool pass_once() {
@@ -738,7 +778,7 @@ class GridSearch {
       const Eigen::MatrixXd base = m_ - slices[v];
       for (std::size_t b = 0; b < nj; ++b) {
         if (std::find(sets_[j].begin(), sets_[j].end(), b) != sets_[j].end()) continue;
-        const double t = lu(base + slices[b]);
+        const double t = lu(base, slices[b]);
         if (t > best + 1e-12 * std::max(1.0, std::fabs(best))) best = t, best_b = b;
       }
       if (best_b != v) {
