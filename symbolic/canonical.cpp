@@ -275,24 +275,28 @@ ex unit_normal(const ex& e) {
   return c.is_zero() ? e : e * ex(c.inverse());
 }
 
-double sum_in_order(std::vector<double> values) {
-  for (double v : values)
-    if (std::isnan(v)) return v;
-  std::sort(values.begin(), values.end(), [](double a, double b) {
+double sum_in_order(std::vector<double> values) { return sum_in_order(values.data(), values.size()); }
+
+double product_in_order(std::vector<double> values) { return product_in_order(values.data(), values.size()); }
+
+double sum_in_order(double* values, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i)
+    if (std::isnan(values[i])) return values[i];
+  std::sort(values, values + n, [](double a, double b) {
     const double x = std::fabs(a), y = std::fabs(b);
     return x != y ? x < y : a < b;
   });
   double s = 0;
-  for (double v : values) s += v;
+  for (std::size_t i = 0; i < n; ++i) s += values[i];
   return s;
 }
 
-double product_in_order(std::vector<double> values) {
-  for (double v : values)
-    if (std::isnan(v)) return v;
-  std::sort(values.begin(), values.end());
+double product_in_order(double* values, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i)
+    if (std::isnan(values[i])) return values[i];
+  std::sort(values, values + n);
   double p = 1;
-  for (double v : values) p *= v;
+  for (std::size_t i = 0; i < n; ++i) p *= values[i];
   return p;
 }
 

@@ -69,5 +69,8 @@ GiNaC::ex unit_normal(const GiNaC::ex& e);
 /// of the operands. NaN when a value is NaN.
 double sum_in_order(std::vector<double> values);
 double product_in_order(std::vector<double> values);
+/// The same on n values in place (they are reordered).
+double sum_in_order(double* values, std::size_t n);
+double product_in_order(double* values, std::size_t n);
 
 }  // namespace harmonid::symbolic

@@ -1,6 +1,9 @@
 #include "symbolic/linearize.h"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
+#include <map>
 #include <unordered_map>
 #include <vector>
 
@@ -150,50 +153,6 @@ class Linearizer {
   }
 };
 
-class Evaluator {
- public:
-  explicit Evaluator(const SymbolValues& values) : values_(values) {}
-
-  double value(const ex& e) {
-    if (GiNaC::is_a<GiNaC::numeric>(e)) return GiNaC::ex_to<GiNaC::numeric>(e).to_double();
-    auto it = memo_.find(key(e));
-    if (it != memo_.end()) return it->second.second;
-    const double v = compute(e);
-    memo_.emplace(key(e), std::make_pair(e, v));
-    return v;
-  }
-
- private:
-  const SymbolValues& values_;
-  std::unordered_map<const GiNaC::basic*, std::pair<ex, double>> memo_;
-
-  double compute(const ex& e) {
-    if (GiNaC::is_a<GiNaC::symbol>(e)) {
-      auto it = values_.find(e);
-      if (it == values_.end()) throw std::domain_error("no value for " + to_model_syntax(e));
-      return it->second;
-    }
-    if (GiNaC::is_a<GiNaC::constant>(e))
-      return GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e)).to_double();
-    if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
-      std::vector<double> v(e.nops());
-      for (std::size_t i = 0; i < e.nops(); ++i) v[i] = value(e.op(i));
-      return GiNaC::is_a<GiNaC::add>(e) ? sum_in_order(std::move(v)) : product_in_order(std::move(v));
-    }
-    if (GiNaC::is_a<GiNaC::power>(e)) return std::pow(value(e.op(0)), value(e.op(1)));
-    if (GiNaC::is_a<GiNaC::function>(e) && e.nops() == 1) {
-      const double x = value(e.op(0));
-      const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
-      if (name == "sin") return std::sin(x);
-      if (name == "cos") return std::cos(x);
-      if (name == "tan") return std::tan(x);
-      if (name == "exp") return std::exp(x);
-      if (name == "abs") return std::abs(x);
-    }
-    throw std::domain_error("cannot evaluate " + to_model_syntax(e) + " numerically");
-  }
-};
-
 }  // namespace
 
 ex Linearization::expression(const std::vector<ex>& parameters) const {
@@ -211,9 +170,93 @@ Linearization linearize(const ex& e, const std::vector<ex>& parameters) {
   return out;
 }
 
+CompiledExpression::CompiledExpression(const ex& e, const std::vector<ex>& symbols) {
+  std::map<ex, std::size_t, GiNaC::ex_is_less> slot;
+  for (std::size_t i = 0; i < symbols.size(); ++i) slot.emplace(symbols[i], i);
+  // Keyed by the object, which the entry keeps alive: an operand GiNaC builds on the fly
+  // (a sum's coefficient times its term) would otherwise free its address for another.
+  std::unordered_map<const GiNaC::basic*, std::pair<ex, std::size_t>> memo;
+  // The node of e, after those of its operands (post-order, each shared subexpression once).
+  const std::function<std::size_t(const ex&)> node = [&](const ex& x) -> std::size_t {
+    if (GiNaC::is_a<GiNaC::numeric>(x))
+      return push(Node{Op::number, GiNaC::ex_to<GiNaC::numeric>(x).to_double(), 0, 0, 0});
+    if (const auto it = memo.find(key(x)); it != memo.end()) return it->second.second;
+    Node n{Op::number, 0, 0, 0, 0};
+    if (GiNaC::is_a<GiNaC::symbol>(x)) {
+      const auto it = slot.find(x);
+      if (it == slot.end()) throw std::domain_error("no value for " + to_model_syntax(x));
+      n = Node{Op::symbol, 0, it->second, 0, 0};
+    } else if (GiNaC::is_a<GiNaC::constant>(x)) {
+      n.value = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(x)).to_double();
+    } else if (GiNaC::is_a<GiNaC::add>(x) || GiNaC::is_a<GiNaC::mul>(x) || GiNaC::is_a<GiNaC::power>(x)) {
+      std::vector<std::size_t> ops;
+      for (std::size_t i = 0; i < x.nops(); ++i) ops.push_back(node(x.op(i)));
+      n.op = GiNaC::is_a<GiNaC::add>(x) ? Op::add : GiNaC::is_a<GiNaC::mul>(x) ? Op::mul : Op::power;
+      n.first = operands_.size();
+      n.count = ops.size();
+      operands_.insert(operands_.end(), ops.begin(), ops.end());
+      widest_ = std::max(widest_, ops.size());
+    } else if (GiNaC::is_a<GiNaC::function>(x) && x.nops() == 1) {
+      const std::string name = GiNaC::ex_to<GiNaC::function>(x).get_name();
+      const std::pair<const char*, Op> known[] = {
+          {"sin", Op::sin}, {"cos", Op::cos}, {"tan", Op::tan}, {"exp", Op::exp}, {"abs", Op::abs}};
+      bool found = false;
+      for (const auto& [fname, op] : known)
+        if (name == fname) n.op = op, found = true;
+      if (!found) throw std::domain_error("cannot evaluate " + to_model_syntax(x) + " numerically");
+      n.first = node(x.op(0));
+    } else {
+      throw std::domain_error("cannot evaluate " + to_model_syntax(x) + " numerically");
+    }
+    const std::size_t at = push(n);
+    memo.emplace(key(x), std::make_pair(x, at));
+    return at;
+  };
+  // The expression's own node is the last: a number or a memoized node met again is pushed
+  // once more on top (a copy of its value) so that the result is always nodes_.back().
+  const std::size_t top = node(e);
+  if (top + 1 != nodes_.size()) push(Node{Op::copy, 0, 0, top, 0});
+}
+
+std::size_t CompiledExpression::push(const Node& n) {
+  nodes_.push_back(n);
+  return nodes_.size() - 1;
+}
+
+double CompiledExpression::operator()(const std::vector<double>& values) const {
+  std::vector<double> v(nodes_.size());
+  std::vector<double> scratch(widest_);
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    const Node& n = nodes_[i];
+    const auto gather = [&] {
+      for (std::size_t k = 0; k < n.count; ++k) scratch[k] = v[operands_[n.first + k]];
+      return scratch.data();
+    };
+    switch (n.op) {
+      case Op::number: v[i] = n.value; break;
+      case Op::symbol: v[i] = values[n.slot]; break;
+      case Op::copy: v[i] = v[n.first]; break;
+      case Op::add: v[i] = sum_in_order(gather(), n.count); break;
+      case Op::mul: v[i] = product_in_order(gather(), n.count); break;
+      case Op::power: v[i] = std::pow(v[operands_[n.first]], v[operands_[n.first + 1]]); break;
+      case Op::sin: v[i] = std::sin(v[n.first]); break;
+      case Op::cos: v[i] = std::cos(v[n.first]); break;
+      case Op::tan: v[i] = std::tan(v[n.first]); break;
+      case Op::exp: v[i] = std::exp(v[n.first]); break;
+      case Op::abs: v[i] = std::abs(v[n.first]); break;
+    }
+  }
+  return v.back();
+}
+
 double evaluate_double(const ex& e, const SymbolValues& values) {
-  Evaluator ev(values);
-  return ev.value(e);
+  std::vector<ex> symbols;
+  std::vector<double> numbers;
+  for (const auto& [symbol, value] : values) {
+    symbols.push_back(symbol);
+    numbers.push_back(value);
+  }
+  return CompiledExpression(e, symbols)(numbers);
 }
 
 }  // namespace harmonid::symbolic

@@ -46,4 +46,31 @@ using SymbolValues = std::map<GiNaC::ex, double, GiNaC::ex_is_less>;
 /// it does not know.
 double evaluate_double(const GiNaC::ex& e, const SymbolValues& values);
 
+/// `e` compiled for evaluation at many values of its symbols: its DAG as a list of
+/// operations, each shared subexpression once, evaluated without GiNaC. The arithmetic is
+/// evaluate_double's (sums and products of the operands in sum_in_order's and
+/// product_in_order's order), so the two give the same bits.
+class CompiledExpression {
+ public:
+  /// Throws std::domain_error as evaluate_double does: a symbol not among `symbols`, a
+  /// function it does not know.
+  CompiledExpression(const GiNaC::ex& e, const std::vector<GiNaC::ex>& symbols);
+  /// The value at `values`, one per symbol in the constructor's order.
+  double operator()(const std::vector<double>& values) const;
+
+ private:
+  enum class Op { number, symbol, copy, add, mul, power, sin, cos, tan, exp, abs };
+  struct Node {
+    Op op;
+    double value;       // number
+    std::size_t slot;   // symbol
+    std::size_t first;  // add, mul, power: the first operand in operands_; copy and functions: the operand's node
+    std::size_t count;  // add, mul, power: the number of operands
+  };
+  std::size_t push(const Node& n);
+  std::vector<Node> nodes_;
+  std::vector<std::size_t> operands_;
+  std::size_t widest_ = 0;
+};
+
 }  // namespace harmonid::symbolic

@@ -130,4 +130,44 @@ TEST_CASE("evaluate_double agrees with evalf", "[symbolic][linearize]") {
   CHECK_THROWS_AS(evaluate_double(x + a, {{x, 1.0}}), std::domain_error);
 }
 
+// One compiled form evaluated at many points, as the numeric checks use it: random
+// expressions with shared subexpressions (the same GiNaC object in several places), every
+// function it knows, powers and pi, each point against GiNaC's own evalf.
+TEST_CASE("CompiledExpression: one compilation, many points, against evalf", "[symbolic][linearize]") {
+  std::mt19937 gen(11);
+  std::uniform_int_distribution<int> pick(0, 6), coef(-3, 3);
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  const std::vector<ex> symbols = {t, a, x, y};
+  for (int k = 0; k < 30; ++k) {
+    std::vector<ex> made = {x, y, a, t, GiNaC::Pi};
+    const auto some = [&] { return made[std::uniform_int_distribution<std::size_t>(0, made.size() - 1)(gen)]; };
+    for (int n = 0; n < 12; ++n) {
+      const ex p = some(), q = some();
+      switch (pick(gen)) {
+        case 0: made.push_back(p + q + coef(gen)); break;
+        case 1: made.push_back(p * q * coef(gen)); break;
+        case 2: made.push_back(GiNaC::sin(p) - GiNaC::cos(q)); break;
+        case 3: made.push_back(GiNaC::tan(p / 4) * GiNaC::exp(q / 3)); break;
+        case 4: made.push_back(GiNaC::abs(p) + GiNaC::pow(q, 2)); break;
+        case 5: made.push_back(GiNaC::pow(2 + GiNaC::pow(p, 2), -1) * q); break;
+        default: made.push_back(GiNaC::pow(p, 3) - p * q); break;
+      }
+    }
+    const ex e = made.back() + made[made.size() - 2] * made[made.size() - 3];
+    INFO(e);
+    const CompiledExpression f(e, symbols);
+    for (int point = 0; point < 5; ++point) {
+      const std::vector<double> v = {u(gen), u(gen), u(gen), u(gen)};
+      const GiNaC::exmap m = {{t, v[0]}, {a, v[1]}, {x, v[2]}, {y, v[3]}};
+      const double want = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e.subs(m))).to_double();
+      CHECK(f(v) == Approx(want).epsilon(1e-11).margin(1e-11));
+      CHECK(f(v) == evaluate_double(e, {{t, v[0]}, {a, v[1]}, {x, v[2]}, {y, v[3]}}));
+    }
+  }
+  CHECK(CompiledExpression(ex(5), symbols)({0, 0, 0, 0}) == 5);
+  CHECK(CompiledExpression(x, symbols)({0, 0, 2.5, 0}) == 2.5);
+  CHECK_THROWS_AS(CompiledExpression(x + a, {x}), std::domain_error);
+  CHECK_THROWS_AS(CompiledExpression(GiNaC::log(x), {x}), std::domain_error);
+}
+
 }  // namespace HARMONID_TEST_UNIT
