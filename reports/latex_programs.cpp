@@ -434,8 +434,8 @@ class ProgramsWriter {
     for (const auto& r : rows) ticks += (ticks.empty() ? "" : ",") + std::to_string(r.positions);
     std::string s = "\\begin{figure}[htbp]\\centering\n\\begin{tikzpicture}\n";
     s += "\\begin{groupplot}[group style={group size=" + std::to_string(cols) + " by " + std::to_string(plot_rows) +
-         ", horizontal sep=1.25cm, vertical sep=1.7cm}, width=0.32\\linewidth, height=0.27\\linewidth, xtick={" + ticks +
-         "}, xlabel={$N$}, tick label style={font=\\scriptsize}, label style={font=\\small}, title style={font=\\small}, "
+         ", horizontal sep=1.25cm, vertical sep=1.2cm}, width=0.32\\linewidth, height=0.27\\linewidth, xtick={" + ticks +
+         "}, tick label style={font=\\scriptsize}, label style={font=\\small}, title style={font=\\small}, "
          "y tick label style={/pgf/number format/fixed, /pgf/number format/precision=2}, "
          "every axis plot/.append style={thick, mark size=1.6pt}" +
          (L_ == Lang::Ru ? ", /pgf/number format/use comma" : "") + "]\n";
@@ -465,7 +465,9 @@ class ProgramsWriter {
     };
     for (std::size_t i = from; i < to; ++i) {
       s += "\\nextgroupplot[title={" + param(s_.interest_parameters[i]) + "}, " + scale(i) +
-           ((i - from) % cols == 0 ? ", ylabel={" + tr(L_, "prog.std_axis") + "}" : std::string()) + "]\n";
+           ((i - from) % cols == 0 ? ", ylabel={" + tr(L_, "prog.std_axis") + "}" : std::string()) +
+           // N and its values under the lowest plot of each column only: every plot has the same.
+           (i + cols < to ? ", xticklabels={}" : ", xlabel={$N$}") + "]\n";
       s += series(&numeric::ComparisonRow::grid, i, "blue, mark=*");
       s += series(&numeric::ComparisonRow::free, i, "red, dashed, mark=square*");
       s += series(&numeric::ComparisonRow::equal, i, "black!60, dotted, mark=triangle*");
