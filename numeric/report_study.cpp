@@ -43,6 +43,14 @@ ReportStudy report_study(const symbolic::Model& model, const symbolic::Analysis&
       by_invariance = std::move(f.by_invariance);
     } catch (const InputError&) {
       out.fixed.reset();
+      // A fixed angle with neither a value given nor an invariance value: the report says so.
+      if (o.programs)
+        for (std::size_t j : a.problem.free_fixed) {
+          bool valued = fix.count(model.angles[j].name) > 0, generic = false;
+          for (const auto& v : a.invariance)
+            if (v.angle == j) valued = valued || !v.values.empty(), generic = v.generic;
+          if (!valued) out.programs_need_fix.push_back({model.angles[j].name, generic});
+        }
     }
   }
   if (!out.fixed) return out;

@@ -494,6 +494,19 @@ const Table& table() {
         "Программы рассчитаны при {0}. Они определяют {5}: {2}{3}. "
         "Шум измерений: {4}; все приведённые ниже СКО~--- это СКО оценок метода наименьших "
         "квадратов при одном измерении в каждом положении."}},
+      {"prog.need_fix",
+       {"No optimal programs were computed: a program is designed at one value of each fixed angle, "
+        "and for {0} the analysis singles out none (no invariance value, see the section Invariance), "
+        "nor was one given. Give the value the stand will be set to:{1}.",
+        "Оптимальные программы не рассчитаны: программа строится при одном значении каждого "
+        "фиксированного угла, а для {0} анализ не выделяет значения (значения инвариантности нет, "
+        "см. раздел «Инвариантность»), и значение не задано. Задайте значение, на которое будет "
+        "выставлен стенд:{1}."}},
+      {"prog.need_fix_none",
+       {"No optimal programs were computed: at no value of {0} is every parameter of interest "
+        "identifiable (see the section Invariance), so no program identifies them.",
+        "Оптимальные программы не рассчитаны: ни при каком значении {0} не все целевые параметры "
+        "идентифицируемы (см. раздел «Инвариантность»), поэтому их не идентифицирует никакая программа."}},
       {"prog.unavailable", {"No optimal programs were computed for this model: {}.",
                             "Оптимальные программы для этой модели не рассчитаны: {}."}},
       {"prog.step_chosen",

@@ -605,4 +605,19 @@ LatexSection programs_unavailable(const std::string& reason, const LatexOptions&
   return {tr(options.lang, "s.programs"), say(options.lang, "prog.unavailable", escape_text(reason)) + "\n"};
 }
 
+LatexSection programs_need_fix(const symbolic::Model& m, const std::vector<std::pair<std::string, bool>>& angles,
+                               const LatexOptions& options) {
+  const TexNames tex = tex_names(m);
+  std::string math, option;
+  bool generic = true;
+  for (const auto& [a, g] : angles) {
+    math += (math.empty() ? "" : ", ") + std::string("$") + tex.at(a) + "$";
+    option += " \\texttt{--fix " + escape_text(a) + "=DEG}";
+    generic = generic && g;
+  }
+  return {tr(options.lang, "s.programs"),
+          (generic ? say(options.lang, "prog.need_fix", math, option) : say(options.lang, "prog.need_fix_none", math)) +
+              "\n"};
+}
+
 }  // namespace harmonid::reports

@@ -20,5 +20,8 @@ LatexSection positions_section(const numeric::ProgramStudy& study, const numeric
 
 /// The section when the programs could not be computed, with the reason.
 LatexSection programs_unavailable(const std::string& reason, const LatexOptions& options);
+/// The same when the programs need a value of these fixed angles (ReportStudy::programs_need_fix).
+LatexSection programs_need_fix(const symbolic::Model& m, const std::vector<std::pair<std::string, bool>>& angles,
+                               const LatexOptions& options);
 
 }  // namespace harmonid::reports

@@ -33,6 +33,8 @@ std::string report_latex(const symbolic::Analysis& a, const numeric::ReportStudy
   }
   else if (!study.programs_unavailable.empty())
     lo.extra.push_back(programs_unavailable(study.programs_unavailable, lo));
+  else if (!study.programs_need_fix.empty())
+    lo.extra.push_back(programs_need_fix(*a.model, study.programs_need_fix, lo));
   if (study.worked) lo.extra.push_back(worked_section(*a.model, *study.worked, lo));
   if (exercises)
     if (auto e = exercises_section(a, study, lo)) lo.appendix.push_back(std::move(*e));

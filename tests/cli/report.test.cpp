@@ -152,4 +152,26 @@ TEST_CASE("report: each plot of the programs has one scale factor and fixed-poin
   }
 }
 
+// A fixed angle with no invariance value and no --fix: the programs are not designed, and the
+// report says why and what to give (it had left the section out without a word).
+TEST_CASE("report: programs that need a fixed angle's value say so in both languages", "[cli][report]") {
+  for (const std::string lang : {"en", "ru"}) {
+    TempDir dir;
+    cli::ReportOptions o = short_report(dir, "p.tex", "dtg-two-channel", 15);
+    o.lang = lang;
+    std::ostringstream out;
+    REQUIRE(cli::run_report(o, out) == cli::kOk);
+    const std::string tex = read_file(o.output);
+    CHECK(has(tex, lang == "en" ? "No optimal programs were computed: a program is designed at one value"
+                                : "Оптимальные программы не рассчитаны: программа строится"));
+    CHECK(has(tex, "\\texttt{--fix A=DEG}"));
+    CHECK_FALSE(has(tex, "\\begin{groupplot}"));
+    o.fix = {"A=90"};
+    REQUIRE(cli::run_report(o, out) == cli::kOk);
+    const std::string fixed = read_file(o.output);
+    CHECK_FALSE(has(fixed, "\\texttt{--fix A=DEG}"));
+    CHECK(has(fixed, "\\begin{groupplot}"));
+  }
+}
+
 }  // namespace HARMONID_TEST_UNIT
