@@ -84,11 +84,23 @@ int run(const std::vector<std::string>& argv, const fs::path& dir, int seconds) 
 // (no \pageref, no contents list: such a source gets full passes). When the full pass writes a
 // reference number or a column width that the skeleton did not, another full pass follows.
 
-// The source without its tikzpicture environments.
-std::string without_pictures(const std::string& latex) {
+// The skeleton: the source without its tikzpicture environments, and without loading TikZ
+// and pgfplots (0.2 s of each pass) where the preamble loads them as a report's does, one
+// command a line; xcolor stays, which the text's \\textcolor needs. A source that uses TikZ
+// elsewhere fails as a skeleton, and gets full passes.
+std::string skeleton_of(const std::string& latex) {
   static const std::string open = "\\begin{tikzpicture}", close = "\\end{tikzpicture}";
+  const std::size_t body = latex.find("\\begin{document}");
   std::string out;
-  std::size_t at = 0;
+  std::istringstream preamble(latex.substr(0, body));
+  std::string line;
+  while (std::getline(preamble, line)) {
+    if (line == "\\usepackage{pgfplots}" || line == "\\usepackage{tikz}") line = "\\usepackage{xcolor}";
+    for (const char* drop : {"\\usepgfplotslibrary{", "\\usetikzlibrary{", "\\pgfplotsset{", "\\tikzset{"})
+      if (line.rfind(drop, 0) == 0) line.clear();
+    out += line + "\n";
+  }
+  std::size_t at = body == std::string::npos ? latex.size() : body;
   while (true) {
     const auto b = latex.find(open, at);
     if (b == std::string::npos) break;
@@ -196,7 +208,7 @@ std::string compile_pdf(const std::string& latex, const std::string& target) {
   if (skeleton_will_do(latex)) {
     {
       std::ofstream out(dir / "skeleton.tex", std::ios::binary);
-      out << without_pictures(latex);
+      out << skeleton_of(latex);
     }
     // The skeleton's job name is report too, so that its report.aux is the one the full pass reads.
     if (run({"pdflatex", "-draftmode", "-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape",

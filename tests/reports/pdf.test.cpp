@@ -62,8 +62,8 @@ std::string document(const std::string& extra) {
   std::string rows;
   for (int i = 0; i < 70; ++i) rows += std::to_string(i) + " & row " + std::to_string(i * i) + " & $x^{" + std::to_string(i) + "}$\\\\\n";
   return "\\documentclass{article}\n\\usepackage{amsmath,longtable,booktabs}\n\\usepackage{pgfplots}\n"
-         "\\pgfplotsset{compat=1.18}\n\\begin{document}\n"
-         "Equation~\\eqref{eq:late}, Figure~\\ref{fig:pic} and~\\cite{b2}. " + extra + "\n\n"
+         "\\usetikzlibrary{arrows.meta}\n\\pgfplotsset{compat=1.18}\n\\begin{document}\n"
+         "Equation~\\eqref{eq:late}, Figure~\\ref{fig:pic} and~\\cite{b2}, in \\textcolor{blue}{blue}. " + extra + "\n\n"
          "\\begin{longtable}{lll}\n\\toprule A very wide first heading & B & C\\\\\n\\midrule\\endfirsthead\n"
          "A very wide first heading & B & C\\\\\n\\midrule\\endhead\n" + rows + "\\bottomrule\n\\end{longtable}\n"
          "\\begin{figure}[htbp]\\centering\\begin{tikzpicture}\\draw (0,0) -- (4,2);\\node at (2,1) {a picture};"
@@ -83,7 +83,10 @@ TEST_CASE("PDF: the passes of compile_pdf give the pages of two full passes", "[
   const std::string label_in_picture =
       "And~(\\ref{eq:drawn}), numbered in a picture: "
       "\\begin{tikzpicture}\\node{\\refstepcounter{equation}\\label{eq:drawn}(\\theequation)};\\end{tikzpicture}";
-  for (const std::string& extra : {std::string(), label_in_picture, std::string("Page~\\pageref{eq:late}.")}) {
+  // TikZ outside a picture: the skeleton, which does not load it, fails, and full passes follow.
+  const std::string tikz_in_text = "An inline \\tikz\\draw (0,0) -- (1,0.2); drawing.";
+  for (const std::string& extra :
+       {std::string(), label_in_picture, std::string("Page~\\pageref{eq:late}."), tikz_in_text}) {
     INFO(extra);
     const std::string latex = document(extra);
     const bool same = pixels(reports::compile_pdf(latex, "passes.pdf"), dir.path) == pixels(two_passes(latex, dir.path), dir.path);
