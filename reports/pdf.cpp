@@ -215,6 +215,10 @@ std::string compile_pdf(const std::string& latex, const std::string& target) {
              "-jobname=report", "skeleton.tex"},
             dir, 120) == 0)
       first_aux = read_file(dir / "report.aux");
+    else {
+      std::error_code ec;  // a failed pass may have left its aux half written
+      fs::remove(dir / "report.aux", ec);
+    }
   }
   status = run(pdflatex, dir, 120);
   // Without the skeleton (or when it missed something), as many full passes as TeX asks for.
