@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "numeric/fixed_angles.h"
 
 #include <fmt/format.h>
@@ -23,11 +24,25 @@ FixedAngleAnalysis analysis_with_fixed_angles(const symbolic::Model& m, std::map
     const symbolic::Invariance* inv = nullptr;
     for (const auto& v : a.invariance)
       if (v.angle == j) inv = &v;
-    if (!inv || inv->values.empty())
+    if (!inv || inv->values.empty()) {
+      // Values that depend on the constants are known at the constants' values only: the user
+      // gives the one the stand will be set to.
+      std::vector<double> at_constants;
+      if (inv)
+        for (const auto& c : inv->conditions) at_constants.insert(at_constants.end(), c.degrees.begin(), c.degrees.end());
+      std::sort(at_constants.begin(), at_constants.end());
+      std::string why;
+      if (!at_constants.empty()) {
+        std::string list;
+        for (double d : at_constants) list += (list.empty() ? "" : ", ") + fmt::format("{:.3f}", d);
+        why = fmt::format(" (every parameter of interest is identifiable at values that depend on the constants: "
+                          "{} = {} deg at their values)", name, list);
+      } else if (!(inv && inv->generic)) {
+        why = " (the analysis finds no value at which every parameter of interest is identifiable)";
+      }
       throw InputError(Place{"", "--fix", 0, 0},
-                       fmt::format("a design needs a value of the fixed angle {}: give --fix {}=DEG{}", name,
-                                   name, inv && inv->generic ? "" : " (the analysis finds no value at which every "
-                                                                     "parameter of interest is identifiable)"));
+                       fmt::format("a design needs a value of the fixed angle {}: give --fix {}=DEG{}", name, name, why));
+    }
     fix[name] = inv->values.front().degrees;
     out.by_invariance.push_back(name);
   }

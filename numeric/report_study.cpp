@@ -1,5 +1,7 @@
 #include "numeric/report_study.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "numeric/evaluator.h"
@@ -46,10 +48,17 @@ ReportStudy report_study(const symbolic::Model& model, const symbolic::Analysis&
       // A fixed angle with neither a value given nor an invariance value: the report says so.
       if (o.programs)
         for (std::size_t j : a.problem.free_fixed) {
-          bool valued = fix.count(model.angles[j].name) > 0, generic = false;
+          ReportStudy::NeedsFix need{model.angles[j].name, false, {}};
+          bool valued = fix.count(need.angle) > 0;
           for (const auto& v : a.invariance)
-            if (v.angle == j) valued = valued || !v.values.empty(), generic = v.generic;
-          if (!valued) out.programs_need_fix.push_back({model.angles[j].name, generic});
+            if (v.angle == j) {
+              valued = valued || !v.values.empty();
+              need.generic = v.generic;
+              for (const auto& c : v.conditions)
+                need.at_constants.insert(need.at_constants.end(), c.degrees.begin(), c.degrees.end());
+            }
+          std::sort(need.at_constants.begin(), need.at_constants.end());
+          if (!valued) out.programs_need_fix.push_back(std::move(need));
         }
     }
   }

@@ -56,10 +56,14 @@ struct ReportStudy {
   /// Why the programs are missing when they were asked for and `fixed` is there (e.g. a
   /// candidate set too large for the chosen step); empty otherwise.
   std::string programs_unavailable;
-  /// The fixed angles that the programs need a value of, when they were asked for, no value
-  /// was given and the analysis has no invariance value of them (`fixed` is then absent); each
-  /// with whether the interest is identifiable at its generic values (else at none).
-  std::vector<std::pair<std::string, bool>> programs_need_fix;
+  /// A fixed angle that the programs need a value of, when they were asked for, no value was
+  /// given and the analysis has no exact invariance value of it (`fixed` is then absent).
+  struct NeedsFix {
+    std::string angle;
+    bool generic = false;             ///< the interest is identifiable at its generic values
+    std::vector<double> at_constants; ///< values that depend on the constants, at their values
+  };
+  std::vector<NeedsFix> programs_need_fix;
   /// The worked calibration, when a truth file was given and the study has a program: the
   /// study's equally spaced grid of its largest size, or that size's first optimal grid
   /// when the equally spaced one loses rank; simulated with the seed of the options.

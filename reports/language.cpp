@@ -497,11 +497,20 @@ const Table& table() {
       {"prog.need_fix",
        {"No optimal programs were computed: a program is designed at one value of each fixed angle, "
         "and for {0} the analysis singles out none (no invariance value, see the section Invariance), "
-        "nor was one given. Give the value the stand will be set to:{1}.",
+        "nor was one given. Give the value the stand will be set to: {1}.",
         "Оптимальные программы не рассчитаны: программа строится при одном значении каждого "
         "фиксированного угла, а для {0} анализ не выделяет значения (значения инвариантности нет, "
         "см. раздел «Инвариантность»), и значение не задано. Задайте значение, на которое будет "
-        "выставлен стенд:{1}."}},
+        "выставлен стенд: {1}."}},
+      {"prog.need_fix_at",
+       {"No optimal programs were computed: a program is designed at one value of each fixed angle, "
+        "and the values of {0} at which every parameter of interest is identifiable depend on the "
+        "constants (see the section Invariance): {1} at their values. Give the value the stand will "
+        "be set to: {2}.",
+        "Оптимальные программы не рассчитаны: программа строится при одном значении каждого "
+        "фиксированного угла, а значения {0}, при которых все целевые параметры идентифицируемы, "
+        "зависят от постоянных (см. раздел «Инвариантность»): {1} при их значениях. Задайте "
+        "значение, на которое будет выставлен стенд: {2}."}},
       {"prog.need_fix_none",
        {"No optimal programs were computed: at no value of {0} is every parameter of interest "
         "identifiable (see the section Invariance), so no program identifies them.",

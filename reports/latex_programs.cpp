@@ -605,19 +605,26 @@ LatexSection programs_unavailable(const std::string& reason, const LatexOptions&
   return {tr(options.lang, "s.programs"), say(options.lang, "prog.unavailable", escape_text(reason)) + "\n"};
 }
 
-LatexSection programs_need_fix(const symbolic::Model& m, const std::vector<std::pair<std::string, bool>>& angles,
+LatexSection programs_need_fix(const symbolic::Model& m, const std::vector<numeric::ReportStudy::NeedsFix>& angles,
                                const LatexOptions& options) {
   const TexNames tex = tex_names(m);
-  std::string math, option;
-  bool generic = true;
-  for (const auto& [a, g] : angles) {
-    math += (math.empty() ? "" : ", ") + std::string("$") + tex.at(a) + "$";
-    option += " \\texttt{--fix " + escape_text(a) + "=DEG}";
-    generic = generic && g;
+  const Lang L = options.lang;
+  std::string s;
+  for (const auto& need : angles) {
+    const std::string math = "$" + tex.at(need.angle) + "$", option = "\\texttt{--fix " + escape_text(need.angle) + "=DEG}";
+    if (!need.at_constants.empty()) {
+      std::string values;
+      for (double d : need.at_constants)
+        values += (values.empty() ? "" : ", ") + std::string("$") + decimal_comma(L, degrees_text(d)) + "^\\circ$";
+      s += say(L, "prog.need_fix_at", math, values, option);
+    } else if (need.generic) {
+      s += say(L, "prog.need_fix", math, option);
+    } else {
+      s += say(L, "prog.need_fix_none", math);
+    }
+    s += "\n";
   }
-  return {tr(options.lang, "s.programs"),
-          (generic ? say(options.lang, "prog.need_fix", math, option) : say(options.lang, "prog.need_fix_none", math)) +
-              "\n"};
+  return {tr(L, "s.programs"), s};
 }
 
 }  // namespace harmonid::reports

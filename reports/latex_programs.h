@@ -7,6 +7,7 @@
 
 #include "numeric/design.h"
 #include "numeric/positions.h"
+#include "numeric/report_study.h"
 #include "reports/latex.h"
 
 namespace harmonid::reports {
@@ -21,7 +22,7 @@ LatexSection positions_section(const numeric::ProgramStudy& study, const numeric
 /// The section when the programs could not be computed, with the reason.
 LatexSection programs_unavailable(const std::string& reason, const LatexOptions& options);
 /// The same when the programs need a value of these fixed angles (ReportStudy::programs_need_fix).
-LatexSection programs_need_fix(const symbolic::Model& m, const std::vector<std::pair<std::string, bool>>& angles,
+LatexSection programs_need_fix(const symbolic::Model& m, const std::vector<numeric::ReportStudy::NeedsFix>& angles,
                                const LatexOptions& options);
 
 }  // namespace harmonid::reports

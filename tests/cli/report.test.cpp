@@ -1,6 +1,7 @@
 #include "cli/report.h"
 
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
 
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include "cli/common.h"
 #include "fixtures/command.h"
 #include "fixtures/report.h"
+#include "numeric/fixed_angles.h"
 #include "symbolic/errors.h"
 
 namespace HARMONID_TEST_UNIT {
@@ -172,6 +174,60 @@ TEST_CASE("report: programs that need a fixed angle's value say so in both langu
     CHECK_FALSE(has(fixed, "\\texttt{--fix A=DEG}"));
     CHECK(has(fixed, "\\begin{groupplot}"));
   }
+}
+
+// A stand tilted by eps about its outer axis: every parameter of interest is identifiable where
+// U_N cos(A) cos(eps) + U_L sin(eps) = 0, that is cos(A) = -tan(phi) tan(eps), values that depend
+// on the constants (122.314 and 237.686 deg at phi = 55.75, eps = 20 deg). The design and the
+// report name them for --fix; they had said that no value identifies the interest.
+TEST_CASE("report and design: values of a fixed angle that depend on the constants are named for --fix",
+          "[cli][report]") {
+  const double d2r = M_PI / 180;
+  const double a = std::acos(-std::tan(55.75 * d2r) * std::tan(20 * d2r)) / d2r;
+  const std::string first = fmt::format("{:.3f}", a), second = fmt::format("{:.3f}", 360 - a);
+  REQUIRE(first == "122.314");
+  TempDir dir;
+  const std::string model = dir.write("tilted.yaml",
+    "name: tilted\n"
+    "angles:\n"
+    "  alpha1: {}\n"
+    "  alpha2: {}\n"
+    "  A: {fixed: true}\n"
+    "constants:\n"
+    "  Omega: 15.041067\n"
+    "  phi: 55.75*deg\n"
+    "  eps: 20*deg\n"
+    "  U_N: Omega*cos(phi)\n"
+    "  U_L: Omega*sin(phi)\n"
+    "parameters:\n"
+    "  w: [w0, wX, wY, wZ, wYZ]\n"
+    "  gamma: [er1, er3, gP]\n"
+    "interest: [w]\n"
+    "linearize: true\n"
+    "definitions:\n"
+    "  Omega_L: [0, U_N, U_L]\n"
+    "  g_L: [0, 0, -1]\n"
+    "  o: [sin(A)*cos(eps), cos(A)*cos(eps), sin(eps)]\n"
+    "  ww: [-sin(A)*sin(eps), -cos(A)*sin(eps), cos(eps)]\n"
+    "  v: cross(o, ww)\n"
+    "  P0: hcat(o, ww, v)\n"
+    "  P: rot(v, er3) * rot(o, er1) * rot(o, alpha2) * rot(v, gP) * rot(ww, alpha1) * P0\n"
+    "  g_B: transpose(P) * g_L\n"
+    "  gX: entry(g_B, 1)\n"
+    "  gY: entry(g_B, 2)\n"
+    "  gZ: entry(g_B, 3)\n"
+    "measurements:\n"
+    "  I_Y: dot(col(P, 2), Omega_L) + w0 + wX*gX + wY*gY + wZ*gZ + wYZ*gY*gZ\n");
+  const symbolic::Model m = cli::load_model(model);
+  CHECK_THROWS_WITH(numeric::analysis_with_fixed_angles(m, {}),
+                    Catch::Contains("values that depend on the constants: A = " + first + ", " + second + " deg"));
+  cli::ReportOptions o = short_report(dir, "t.tex", model, 15);
+  std::ostringstream out;
+  REQUIRE(cli::run_report(o, out) == cli::kOk);
+  const std::string tex = read_file(o.output);
+  CHECK(has(tex, "depend on the constants (see the section Invariance): $" + first + "^\\circ$, $" + second +
+                     "^\\circ$ at their values"));
+  CHECK(has(tex, "\\texttt{--fix A=DEG}"));
 }
 
 }  // namespace HARMONID_TEST_UNIT
