@@ -71,12 +71,12 @@ bool general_interest(const Criterion& c, const Eigen::MatrixXd& m, Eigen::Matri
   return check.info() == Eigen::Success;
 }
 
-double log_det_spd(const Eigen::MatrixXd& m, bool& ok) {
+double log_det_spd(const Eigen::MatrixXd& m, bool& ok, Eigen::LLT<Eigen::MatrixXd>& llt) {
   if (m.rows() == 0) {
     ok = true;
     return 0;
   }
-  Eigen::LLT<Eigen::MatrixXd> llt(m);
+  llt.compute(m);
   ok = llt.info() == Eigen::Success;
   double ld = 0;
   for (Eigen::Index i = 0; ok && i < m.rows(); ++i) {
@@ -85,6 +85,11 @@ double log_det_spd(const Eigen::MatrixXd& m, bool& ok) {
     else ld += 2 * std::log(d);
   }
   return ld;
+}
+
+double log_det_spd(const Eigen::MatrixXd& m, bool& ok) {
+  Eigen::LLT<Eigen::MatrixXd> llt;
+  return log_det_spd(m, ok, llt);
 }
 
 // The eigenvalues mu (increasing) and vectors of R V R.
@@ -169,16 +174,9 @@ bool log_utility_of(const Criterion& c, const Eigen::MatrixXd& m_given, double& 
       w.mnn.resize(k, k);
       for (Eigen::Index j = 0; j < k; ++j)
         for (Eigen::Index i = 0; i < k; ++i) w.mnn(i, j) = m(w.nuisance[i], w.nuisance[j]);
-      double ldn = 0;
-      if (k > 0) {
-        w.llt_nn.compute(w.mnn);
-        if (w.llt_nn.info() != Eigen::Success) return false;
-        for (Eigen::Index i = 0; i < k; ++i) {
-          const double d = w.llt_nn.matrixLLT()(i, i);
-          if (!(d > 0)) return false;
-          ldn += 2 * std::log(d);
-        }
-      }
+      bool ok = false;
+      const double ldn = log_det_spd(w.mnn, ok, w.llt_nn);
+      if (!ok) return false;
       lu = (ld - ldn) / static_cast<double>(c.s());
       return true;
     }

@@ -1,4 +1,3 @@
-#include <algorithm>
 #include "numeric/fixed_angles.h"
 
 #include <fmt/format.h>
@@ -27,10 +26,7 @@ FixedAngleAnalysis analysis_with_fixed_angles(const symbolic::Model& m, std::map
     if (!inv || inv->values.empty()) {
       // Values that depend on the constants are known at the constants' values only: the user
       // gives the one the stand will be set to.
-      std::vector<double> at_constants;
-      if (inv)
-        for (const auto& c : inv->conditions) at_constants.insert(at_constants.end(), c.degrees.begin(), c.degrees.end());
-      std::sort(at_constants.begin(), at_constants.end());
+      const std::vector<double> at_constants = inv ? inv->degrees_at_constants() : std::vector<double>();
       std::string why;
       if (!at_constants.empty()) {
         std::string list;

@@ -1,7 +1,5 @@
 #include "numeric/report_study.h"
 
-#include <algorithm>
-
 #include <fmt/format.h>
 
 #include "numeric/evaluator.h"
@@ -54,10 +52,8 @@ ReportStudy report_study(const symbolic::Model& model, const symbolic::Analysis&
             if (v.angle == j) {
               valued = valued || !v.values.empty();
               need.generic = v.generic;
-              for (const auto& c : v.conditions)
-                need.at_constants.insert(need.at_constants.end(), c.degrees.begin(), c.degrees.end());
+              need.at_constants = v.degrees_at_constants();
             }
-          std::sort(need.at_constants.begin(), need.at_constants.end());
           if (!valued) out.programs_need_fix.push_back(std::move(need));
         }
     }

@@ -72,6 +72,13 @@ InvarianceEffect invariance_effect(const Problem& p, std::size_t j, const AngleV
   return e;
 }
 
+std::vector<double> Invariance::degrees_at_constants() const {
+  std::vector<double> out;
+  for (const auto& c : conditions) out.insert(out.end(), c.degrees.begin(), c.degrees.end());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 bool interest_identifiable(const Problem& p, const Identifiability& id) {
   for (std::size_t q = 0; q < p.parameter_count(); ++q)
     if (p.model->parameters[q].interest && !id.identifiable[q]) return false;

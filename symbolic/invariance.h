@@ -60,6 +60,9 @@ struct Invariance {
   /// No value exists (every candidate was refuted exactly); false when some could not be
   /// decided.
   bool none_proved = false;
+
+  /// The zeros of every condition at the constants' values, in increasing degrees.
+  std::vector<double> degrees_at_constants() const;
 };
 
 /// `constants` (name -> value) replaces the constants' written values (--set) for the zeros

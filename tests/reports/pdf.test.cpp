@@ -2,8 +2,6 @@
 
 #include <catch2/catch.hpp>
 
-#include <unistd.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -16,18 +14,10 @@ namespace HARMONID_TEST_UNIT {
 
 using namespace harmonid;
 using harmonid::testing::read_file;
+using harmonid::testing::TempDir;
 namespace fs = std::filesystem;
 
 namespace {
-
-struct Dir {
-  fs::path path = fs::temp_directory_path() / ("harmonid-test-passes-" + std::to_string(::getpid()));
-  Dir() { fs::create_directories(path); }
-  ~Dir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
 
 // Every page of a PDF as grey pixels, one string.
 std::string pixels(const std::string& pdf, const fs::path& dir) {
@@ -79,7 +69,7 @@ std::string document(const std::string& extra) {
 // pages must be those of two full passes, pixel for pixel, whatever the source holds.
 TEST_CASE("PDF: the passes of compile_pdf give the pages of two full passes", "[reports][pdf]") {
   if (!reports::tex_available()) FAIL("no TeX engine: run scripts/setup.sh");
-  const Dir dir;
+  const TempDir dir;
   const std::string label_in_picture =
       "And~(\\ref{eq:drawn}), numbered in a picture: "
       "\\begin{tikzpicture}\\node{\\refstepcounter{equation}\\label{eq:drawn}(\\theequation)};\\end{tikzpicture}";
@@ -89,7 +79,7 @@ TEST_CASE("PDF: the passes of compile_pdf give the pages of two full passes", "[
        {std::string(), label_in_picture, std::string("Page~\\pageref{eq:late}."), tikz_in_text}) {
     INFO(extra);
     const std::string latex = document(extra);
-    const bool same = pixels(reports::compile_pdf(latex, "passes.pdf"), dir.path) == pixels(two_passes(latex, dir.path), dir.path);
+    const bool same = pixels(reports::compile_pdf(latex, "passes.pdf"), dir.path()) == pixels(two_passes(latex, dir.path()), dir.path());
     CHECK(same);
   }
 }
