@@ -16,6 +16,7 @@ set(HARMONID_REPORTS_SOURCES
   latex_stand.cpp
   output.cpp
   pdf.cpp
+  plot.cpp
   report.cpp
   simulate.cpp
   text.cpp
@@ -40,6 +41,7 @@ set(HARMONID_REPORTS_HEADERS
   notes.h
   output.h
   pdf.h
+  plot.h
   report.h
   simulate.h
   text.h

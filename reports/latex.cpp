@@ -33,10 +33,8 @@ std::string preamble(Lang lang) {
 \usepackage{array,booktabs,longtable}
 \usepackage{graphicx}
 \usepackage[a4paper,margin=24mm]{geometry}
-\usepackage{pgfplots}
-\usepgfplotslibrary{groupplots}
-\usetikzlibrary{arrows.meta}
-\pgfplotsset{compat=1.18}
+\usepackage{tikz}
+\usetikzlibrary{arrows.meta,plotmarks}
 \allowdisplaybreaks
 \setlength{\parindent}{0pt}
 \setlength{\parskip}{0.6em}

@@ -8,6 +8,7 @@
 
 #include "reports/format.h"
 #include "reports/latex_math.h"
+#include "reports/plot.h"
 
 namespace harmonid::reports {
 
@@ -411,78 +412,87 @@ class ProgramsWriter {
   }
 
   // One small plot per parameter of interest: its standard deviation against the number of
-  // positions for the three kinds of program. At most four rows of plots make one figure, which
-  // is as many as a page holds with the legend and the caption; more parameters fill as many
-  // figures as they need, of equal size, the first one captioned, the others continuing it.
+  // positions for the four kinds of program (study_plots), each grid of plots a figure with
+  // the legend below.
   std::string plot() const {
+    const auto grids = plots();
+    std::string s;
+    for (std::size_t f = 0; f < grids.size(); ++f) {
+      s += "\\begin{figure}[htbp]\\centering\n" + tikz_plot(grids[f]);
+      // The legend, below the plots; an entry never breaks across lines.
+      s += "\n\\medskip\n{\\small \\mbox{\\textcolor{blue}{$\\bullet$ ---} " + tr(L_, "prog.optimal_grids") +
+           "}\\quad \\mbox{\\textcolor{red}{$\\blacksquare$ -\\,-} " + tr(L_, "prog.best_frees") +
+           "}\\quad \\mbox{\\textcolor{black!60}{$\\blacktriangle$ $\\cdots$} " + tr(L_, "prog.equal_grids") +
+           "}\\quad \\mbox{\\textcolor{teal}{$\\blacklozenge$ -$\\cdot$-} " + tr(L_, "prog.equal_halves") + "}}\n";
+      s += "\\caption{" +
+           (f == 0 ? say(L_, "prog.figure", criterion_tex(s_.criterion.kind)) : tr(L_, "prog.figure_continued")) +
+           "}\n\\end{figure}\n";
+    }
+    return s;
+  }
+
+ public:
+  // At most four rows of plots make one figure, which is as many as a page holds with the
+  // legend and the caption; more parameters fill as many figures as they need, of equal size.
+  std::vector<PlotGrid> plots() const {
     const std::size_t np = s_.interest_parameters.size();
-    if (np == 0) return "";
+    std::vector<PlotGrid> out;
+    if (np == 0) return out;
     const std::size_t cols = std::min<std::size_t>(3, np);
     const std::size_t per_page = 4 * cols;
     const std::size_t figures = (np + per_page - 1) / per_page;
     const std::size_t per_figure = ((np + figures - 1) / figures + cols - 1) / cols * cols;
-    std::string s;
-    for (std::size_t from = 0; from < np; from += per_figure) s += plot_figure(from, std::min(np, from + per_figure), cols);
-    return s;
+    for (std::size_t from = 0; from < np; from += per_figure) out.push_back(plot_grid(from, std::min(np, from + per_figure), cols));
+    return out;
   }
 
-  // The figure of the plots of the parameters of interest from .. to - 1.
-  std::string plot_figure(std::size_t from, std::size_t to, std::size_t cols) const {
+ private:
+  // The plots of the parameters of interest from .. to - 1. Each has its own scale: the factor
+  // 10^-k above its axis puts its smallest value in [1, 10), with tick labels in fixed point
+  // under it.
+  PlotGrid plot_grid(std::size_t from, std::size_t to, std::size_t cols) const {
     const auto& rows = st_.comparison.rows;
-    const std::size_t plot_rows = (to - from + cols - 1) / cols;
-    std::string ticks;
-    for (const auto& r : rows) ticks += (ticks.empty() ? "" : ",") + std::to_string(r.positions);
-    std::string s = "\\begin{figure}[htbp]\\centering\n\\begin{tikzpicture}\n";
-    s += "\\begin{groupplot}[group style={group size=" + std::to_string(cols) + " by " + std::to_string(plot_rows) +
-         ", horizontal sep=1.25cm, vertical sep=1.2cm}, width=0.32\\linewidth, height=0.27\\linewidth, xtick={" + ticks +
-         "}, tick label style={font=\\scriptsize}, label style={font=\\small}, title style={font=\\small}, "
-         "y tick label style={/pgf/number format/fixed, /pgf/number format/precision=2}, "
-         "every axis plot/.append style={thick, mark size=1.6pt}" +
-         (L_ == Lang::Ru ? ", /pgf/number format/use comma" : "") + "]\n";
-    const auto series = [&](const ExactDesign numeric::ComparisonRow::*which, std::size_t i, const std::string& style) {
-      std::string coords;
-      for (const auto& r : rows) {
-        const ExactDesign& e = r.*which;
-        if (!e.estimable || !e.std[i]) continue;
-        coords += fmt::format("({},{:.6g})", r.positions, *e.std[i]);
-      }
-      return coords.empty() ? std::string() : "\\addplot[" + style + "] coordinates {" + coords + "};\n";
-    };
-    // Each plot's own scale: the factor 10^-k above its axis that puts its smallest value in
-    // [1, 10), and tick labels in fixed point under it, none below 1 (pgfplots' choice could
-    // put 10^-3 beside labels of 4.5 10^-2, too wide for the space between the plots).
-    const auto scale = [&](std::size_t i) {
-      double bottom = 0;
-      for (const auto which : {&numeric::ComparisonRow::grid, &numeric::ComparisonRow::free,
-                               &numeric::ComparisonRow::equal, &numeric::ComparisonRow::equal_half})
-        for (const auto& r : rows) {
-          const ExactDesign& e = r.*which;
-          if (e.estimable && e.std[i] && std::isfinite(*e.std[i]) && *e.std[i] > 0)
-            bottom = bottom > 0 ? std::min(bottom, *e.std[i]) : *e.std[i];
-        }
-      const int k = bottom > 0 ? -static_cast<int>(std::floor(std::log10(bottom) + 1e-9)) : 0;
-      return k == 0 ? std::string("scaled y ticks=false") : fmt::format("scaled y ticks=base 10:{}", k);
-    };
+    PlotGrid g;
+    g.columns = cols;
+    g.width = 3.9, g.height = 2.7, g.hsep = 1.45, g.vsep = 1.25;
+    std::vector<double> ns;
+    for (const auto& r : rows) ns.push_back(static_cast<double>(r.positions));
+    const auto [xlo, xhi] = padded_range(ns, 0.08);
+    static const struct {
+      const ExactDesign numeric::ComparisonRow::*which;
+      const char* color;
+      const char* dash;
+      PlotMark mark;
+    } kinds[] = {{&numeric::ComparisonRow::grid, "blue", "", PlotMark::Circle},
+                 {&numeric::ComparisonRow::free, "red", "dashed", PlotMark::Square},
+                 {&numeric::ComparisonRow::equal, "black!60", "dotted", PlotMark::Triangle},
+                 {&numeric::ComparisonRow::equal_half, "teal", "dashdotted", PlotMark::Diamond}};
     for (std::size_t i = from; i < to; ++i) {
-      s += "\\nextgroupplot[title={" + param(s_.interest_parameters[i]) + "}, " + scale(i) +
-           ((i - from) % cols == 0 ? ", ylabel={" + tr(L_, "prog.std_axis") + "}" : std::string()) +
-           // N and its values under the lowest plot of each column only: every plot has the same.
-           (i + cols < to ? ", xticklabels={}" : ", xlabel={$N$}") + "]\n";
-      s += series(&numeric::ComparisonRow::grid, i, "blue, mark=*");
-      s += series(&numeric::ComparisonRow::free, i, "red, dashed, mark=square*");
-      s += series(&numeric::ComparisonRow::equal, i, "black!60, dotted, mark=triangle*");
-      s += series(&numeric::ComparisonRow::equal_half, i, "teal, dashdotted, mark=diamond*");
+      PlotPanel p;
+      p.title = param(s_.interest_parameters[i]);
+      std::vector<double> values;
+      for (const auto& k : kinds) {
+        PlotSeries r;
+        r.color = k.color, r.dash = k.dash, r.mark = k.mark;
+        for (const auto& row : rows) {
+          const ExactDesign& e = row.*(k.which);
+          if (!e.estimable || !e.std[i] || !std::isfinite(*e.std[i])) continue;
+          r.points.push_back({static_cast<double>(row.positions), *e.std[i]});
+          values.push_back(*e.std[i]);
+        }
+        if (!r.points.empty()) p.series.push_back(std::move(r));
+      }
+      p.y.exponent = scale_exponent(values);
+      for (double& v : values) v *= std::pow(10.0, p.y.exponent);
+      const auto [ylo, yhi] = padded_range(values, 0.08);
+      nice_ticks(p.y, ylo, yhi, 4, L_);
+      if ((i - from) % cols == 0) p.y.label = tr(L_, "prog.std_axis");
+      p.x.min = xlo, p.x.max = xhi, p.x.ticks = ns;
+      // N and its values under the lowest plot of each column only: every plot has the same.
+      if (i + cols >= to) p.x.labels = tick_labels(ns, L_), p.x.label = "$N$";
+      g.panels.push_back(std::move(p));
     }
-    s += "\\end{groupplot}\n";
-    // The legend, below the plots; an entry never breaks across lines.
-    s += "\\end{tikzpicture}\n\n\\medskip\n{\\small \\mbox{\\textcolor{blue}{$\\bullet$ ---} " + tr(L_, "prog.optimal_grids") +
-         "}\\quad \\mbox{\\textcolor{red}{$\\blacksquare$ -\\,-} " + tr(L_, "prog.best_frees") +
-         "}\\quad \\mbox{\\textcolor{black!60}{$\\blacktriangle$ $\\cdots$} " + tr(L_, "prog.equal_grids") +
-         "}\\quad \\mbox{\\textcolor{teal}{$\\blacklozenge$ -$\\cdot$-} " + tr(L_, "prog.equal_halves") + "}}\n";
-    s += "\\caption{" +
-         (from == 0 ? say(L_, "prog.figure", criterion_tex(s_.criterion.kind)) : tr(L_, "prog.figure_continued")) +
-         "}\n\\end{figure}\n";
-    return s;
+    return g;
   }
 
  public:
@@ -594,6 +604,10 @@ class ProgramsWriter {
 
 LatexSection programs_section(const numeric::ProgramStudy& study, const LatexOptions& options) {
   return ProgramsWriter(study, options).section();
+}
+
+std::vector<PlotGrid> study_plots(const numeric::ProgramStudy& study, const LatexOptions& options) {
+  return ProgramsWriter(study, options).plots();
 }
 
 LatexSection positions_section(const numeric::ProgramStudy& study, const numeric::PositionTable& table, bool of_grid,

@@ -2,17 +2,23 @@
 // (numeric::program_study): the programs of each criterion with the standard deviations of
 // the parameters of interest and their certified efficiency bounds, and the comparative
 // study of optimal grids, best free programs and equally spaced grids against the number of
-// positions, as a pgfplots plot and a table. Nothing is recomputed here.
+// positions, as plots (reports/plot.h) and a table. Nothing is recomputed here.
 #pragma once
 
 #include "numeric/design.h"
 #include "numeric/positions.h"
 #include "numeric/report_study.h"
 #include "reports/latex.h"
+#include "reports/plot.h"
 
 namespace harmonid::reports {
 
 LatexSection programs_section(const numeric::ProgramStudy& study, const LatexOptions& options);
+
+/// The comparative study's plots: each parameter of interest's standard deviation against the
+/// number of positions for the optimal grids, the best free programs and the two equally
+/// spaced grids; one grid of plots per figure.
+std::vector<PlotGrid> study_plots(const numeric::ProgramStudy& study, const LatexOptions& options);
 
 /// The position table of the program the report recommends (numeric::ReportStudy::positions):
 /// each position's quantities (Model::quantities) and the parameters it excites.

@@ -11,6 +11,7 @@
 #include "reports/format.h"
 #include "reports/latex_math.h"
 #include "reports/latex_source.h"
+#include "reports/plot.h"
 #include "symbolic/errors.h"
 #include "symbolic/harmonics.h"
 
@@ -173,6 +174,9 @@ class Worked {
     return s;
   }
 
+  // The residuals over the noise of their channel, measurement by measurement: bars from
+  // zero, the channels in the styles of the programs' plots, a legend below when there are
+  // several.
   std::string residual_plot() const {
     const numeric::Estimate& est = w_.estimate;
     const std::size_t nc = est.estimator.noise.size();
@@ -180,22 +184,36 @@ class Worked {
     for (const auto& r : est.residuals)
       for (std::size_t c = 0; c < nc; ++c) top = std::max(top, std::ceil(std::fabs(r.residuals[c] / est.estimator.noise[c])));
     const std::size_t n = est.residuals.size();
-    std::string s = "\\begin{figure}[htbp]\\centering\n\\begin{tikzpicture}\n\\begin{axis}[width=0.8\\linewidth, "
-                    "height=0.3\\linewidth, xmin=0.5, xmax=" + fmt::format("{}", n + 0.5) +
-                    fmt::format(", ymin={0}, ymax={1}", -top, top) +
-                    ", xlabel={$i$}, ylabel={$e_i/\\sigma$}, scaled y ticks=false, scaled x ticks=false, ymajorgrids, "
-                    "tick label style={font=\\scriptsize}, label style={font=\\small}" +
-                    (L_ == Lang::Ru ? std::string(", /pgf/number format/use comma") : std::string()) +
-                    (nc > 1 ? ", legend style={font=\\scriptsize}, legend pos=outer north east" : "") + "]\n";
-    static const char* styles[] = {"blue, mark=*", "red, mark=square*", "black!60, mark=triangle*", "teal, mark=diamond*"};
+    PlotPanel p;
+    p.y_grid = true;
+    nice_ticks(p.y, -top, top, 6, L_, true);
+    nice_ticks(p.x, 0.5, static_cast<double>(n) + 0.5, 10, L_, true);
+    p.x.label = "$i$";
+    p.y.label = "$e_i/\\sigma$";
+    static const struct {
+      const char* color;
+      PlotMark mark;
+      const char* symbol;
+    } styles[] = {{"blue", PlotMark::Circle, "\\bullet"},
+                  {"red", PlotMark::Square, "\\blacksquare"},
+                  {"black!60", PlotMark::Triangle, "\\blacktriangle"},
+                  {"teal", PlotMark::Diamond, "\\blacklozenge"}};
+    std::string legend;
     for (std::size_t c = 0; c < nc; ++c) {
-      std::string coords;
+      PlotSeries r;
+      r.color = styles[c % 4].color, r.mark = styles[c % 4].mark, r.comb = true;
       for (std::size_t i = 0; i < n; ++i)
-        coords += fmt::format("({},{:.4f})", i + 1, est.residuals[i].residuals[c] / est.estimator.noise[c]);
-      s += "\\addplot[ycomb, thick, mark size=1.6pt, " + std::string(styles[c % 4]) + "] coordinates {" + coords + "};\n";
-      if (nc > 1) s += "\\addlegendentry{$" + tex_channel(c) + "$}\n";
+        r.points.push_back({static_cast<double>(i + 1), est.residuals[i].residuals[c] / est.estimator.noise[c]});
+      p.series.push_back(std::move(r));
+      legend += std::string(legend.empty() ? "" : "\\quad ") + "\\mbox{\\textcolor{" + styles[c % 4].color + "}{$" +
+                styles[c % 4].symbol + "$} $" + tex_channel(c) + "$}";
     }
-    s += "\\end{axis}\n\\end{tikzpicture}\n\\caption{" + say(L_, "worked.figure") + "}\n\\end{figure}\n";
+    PlotGrid g;
+    g.panels.push_back(std::move(p));
+    g.width = 12, g.height = 3.4;
+    std::string s = "\\begin{figure}[htbp]\\centering\n" + tikz_plot(g);
+    if (nc > 1) s += "\n\\medskip\n{\\small " + legend + "}\n";
+    s += "\\caption{" + say(L_, "worked.figure") + "}\n\\end{figure}\n";
     return s;
   }
 

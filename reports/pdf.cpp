@@ -75,7 +75,7 @@ int run(const std::vector<std::string>& argv, const fs::path& dir, int seconds) 
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-// TeX's passes. Three quarters of a report's TeX time are its pictures (TikZ, pgfplots), and
+// TeX's passes. Most of a report's TeX time is its pictures (TikZ), and
 // the first of the two passes a report needs only writes report.aux: the numbers of the
 // references (equations, figures, citations) and the long tables' column widths, none of which
 // depends on a picture. So the first pass typesets a skeleton, the source with its pictures

@@ -15,6 +15,8 @@
 #include "fixtures/command.h"
 #include "fixtures/report.h"
 #include "numeric/fixed_angles.h"
+#include "reports/latex_programs.h"
+#include "reports/plot.h"
 #include "symbolic/errors.h"
 
 namespace HARMONID_TEST_UNIT {
@@ -43,8 +45,8 @@ TEST_CASE("report: the seed's LaTeX with the aliasing rules and the optimal prog
   // The Ds study's candidates gain the values where every stand error drops out: said.
   CHECK(has(tex, "vanishes whatever the other angles, $\\alpha_2 = 145.75^\\circ$ and $\\alpha_2 = 325.75^\\circ$"));
   CHECK(has(tex, "on a $10^\\circ$ step"));
-  CHECK(has(tex, "\\begin{groupplot}"));
-  CHECK(has(tex, "\\nextgroupplot[title={$\\omega_{YZ}$}"));
+  CHECK(has(tex, "\\label{fig:study}"));
+  CHECK(has(tex, "{$\\omega_{YZ}$};"));  // a plot's title
   CHECK(has(tex, "the invariance value found above"));
   // The programs section comes before the numeric verification.
   CHECK(tex.find("\\section{Optimal programs}") < tex.find("\\section{Numeric verification}"));
@@ -112,45 +114,56 @@ TEST_CASE("report: bad options are exit status 2 and write nothing", "[cli][repo
 
 TEST_CASE("report: each plot of the programs has one scale factor and fixed-point labels", "[cli][report]") {
   // Standard deviations of 1e-5 (accelerometer biases) and of 1e-3 (the seed's drifts): every
-  // plot's factor 10^-k puts its smallest value in [1, 10), and no other scaling is left to
-  // pgfplots (which had printed 10^-3 above labels of 4.5 10^-2).
-  for (const auto& [model, lang] : {std::pair<std::string, std::string>{"accelerometer-triad-six-position", "en"},
-                                    {"dtg-horizontal-stand", "ru"}}) {
+  // plot's factor 10^-k puts its smallest value in [1, 10), its ticks are labelled in fixed
+  // point in that unit, and every value lies inside its box.
+  for (const auto& [model, lang] : {std::pair<std::string, reports::Lang>{"accelerometer-triad-six-position", reports::Lang::En},
+                                    {"dtg-horizontal-stand", reports::Lang::Ru}}) {
     TempDir dir;
-    cli::ReportOptions o = short_report(dir, "p.tex", model, 15);
+    const auto f = harmonid::testing::report_fixture(short_report(dir, "p.tex", model, 15));
+    REQUIRE(f->study.study);
+    reports::LatexOptions o;
     o.lang = lang;
-    std::ostringstream out;
-    REQUIRE(cli::run_report(o, out) == cli::kOk);
-    const std::string tex = read_file(o.output);
-    const std::size_t begin = tex.find("\\begin{groupplot}"), end = tex.find("\\end{groupplot}");
-    REQUIRE(begin != std::string::npos);
-    REQUIRE(end != std::string::npos);
-    const std::string options = tex.substr(begin, tex.find("\\nextgroupplot", begin) - begin);
-    CHECK_FALSE(has(options, "scaled y ticks"));
-    CHECK(has(options, "/pgf/number format/fixed"));
+    const auto grids = reports::study_plots(*f->study.study, o);
+    REQUIRE_FALSE(grids.empty());
     std::size_t plots = 0;
-    for (std::size_t at = tex.find("\\nextgroupplot", begin); at < end; ++plots) {
-      const std::size_t next = std::min(tex.find("\\nextgroupplot", at + 1), end);
-      const std::string plot = tex.substr(at, next - at);
-      at = next;
-      INFO(model << ": " << plot.substr(0, 80));
-      const std::string key = "scaled y ticks=base 10:";
-      const std::size_t k_at = plot.find(key);
-      REQUIRE(k_at != std::string::npos);
-      CHECK(plot.find("scaled y ticks", k_at + 1) == std::string::npos);
-      const int k = std::stoi(plot.substr(k_at + key.size()));
-      double bottom = HUGE_VAL;
-      for (std::size_t c = plot.find("coordinates {"); c != std::string::npos; c = plot.find("coordinates {", c + 1)) {
-        const std::string list = plot.substr(c, plot.find('}', c) - c);
-        for (std::size_t comma = list.find(','); comma != std::string::npos; comma = list.find(',', comma + 1))
-          bottom = std::min(bottom, std::stod(list.substr(comma + 1)));
+    for (const auto& g : grids)
+      for (std::size_t p = 0; p < g.panels.size(); ++p, ++plots) {
+        const reports::PlotPanel& panel = g.panels[p];
+        INFO(model << ": " << panel.title);
+        double bottom = HUGE_VAL;
+        const double unit = std::pow(10.0, panel.y.exponent);
+        for (const auto& series : panel.series)
+          for (const auto& [n, v] : series.points) {
+            bottom = std::min(bottom, v);
+            CHECK(v * unit >= panel.y.min);
+            CHECK(v * unit <= panel.y.max);
+            CHECK(n >= panel.x.min);
+            CHECK(n <= panel.x.max);
+          }
+        REQUIRE(bottom > 0);
+        REQUIRE(bottom < HUGE_VAL);
+        CHECK(bottom * unit >= 1 - 1e-12);
+        CHECK(bottom * unit < 10);
+        REQUIRE(panel.y.ticks.size() >= 2);
+        REQUIRE(panel.y.labels.size() == panel.y.ticks.size());
+        for (const auto& l : panel.y.labels) {
+          CHECK(l.find('e') == std::string::npos);
+          CHECK(has(l, lang == reports::Lang::Ru ? "." : "{,}") == false);
+        }
+        // N and its values under the lowest plot of each column only.
+        const bool lowest = p + g.columns >= g.panels.size();
+        CHECK(panel.x.labels.empty() == !lowest);
+        CHECK((panel.y.label.empty()) == (p % g.columns != 0));
       }
-      REQUIRE(bottom > 0);
-      REQUIRE(bottom < HUGE_VAL);
-      CHECK(bottom * std::pow(10.0, k) >= 1 - 1e-12);
-      CHECK(bottom * std::pow(10.0, k) < 10);
-    }
     CHECK(plots >= 5);
+    // The same plots in the report, with their figure.
+    cli::ReportOptions ro = short_report(dir, "p.tex", model, 15);
+    ro.lang = lang == reports::Lang::Ru ? "ru" : "en";
+    std::ostringstream out;
+    REQUIRE(cli::run_report(ro, out) == cli::kOk);
+    const std::string tex = read_file(ro.output);
+    CHECK(has(tex, reports::tikz_plot(grids.front())));
+    CHECK(has(tex, "\\label{fig:study}"));
   }
 }
 
@@ -167,12 +180,12 @@ TEST_CASE("report: programs that need a fixed angle's value say so in both langu
     CHECK(has(tex, lang == "en" ? "No optimal programs were computed: a program is designed at one value"
                                 : "Оптимальные программы не рассчитаны: программа строится"));
     CHECK(has(tex, "\\texttt{--fix A=DEG}"));
-    CHECK_FALSE(has(tex, "\\begin{groupplot}"));
+    CHECK_FALSE(has(tex, "\\label{fig:study}"));
     o.fix = {"A=90"};
     REQUIRE(cli::run_report(o, out) == cli::kOk);
     const std::string fixed = read_file(o.output);
     CHECK_FALSE(has(fixed, "\\texttt{--fix A=DEG}"));
-    CHECK(has(fixed, "\\begin{groupplot}"));
+    CHECK(has(fixed, "\\label{fig:study}"));
   }
 }
 

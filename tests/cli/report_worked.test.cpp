@@ -59,7 +59,7 @@ TEST_CASE("report: the seed's worked calibration is what simulate and estimate g
   CHECK(has(tex, "the equally spaced $3\\times 6$ grid of the comparative study"));
   CHECK(has(tex, "from the seed 1."));
   CHECK(has(tex, "\\label{fig:residuals}"));
-  CHECK(has(tex, "scaled y ticks=false"));
+  CHECK(has(tex, "{$e_i/\\sigma$}"));  // the residual plot's axis
 
   const auto seed = report_fixture(o);
   REQUIRE(seed->study.worked);
@@ -140,7 +140,7 @@ TEST_CASE("report: the seed's worked calibration is what simulate and estimate g
   const std::string rtex = read_file(ru.output);
   CHECK(has(rtex, "\\section{Модельный пример калибровки}"));
   CHECK(has(rtex, "равномерная сетка $3\\times 6$ из сравнительного анализа программ"));
-  CHECK(has(rtex, "/pgf/number format/use comma"));
+  CHECK(has(rtex, "\\label{fig:residuals}"));
   const auto& w0 = named(e["parameters"], "w0");
   const int d = decimals_of(w0["std"]);
   std::string w0_ru;
@@ -262,7 +262,7 @@ TEST_CASE("report: a model with mountings has a worked calibration, as simulate 
   }
   CHECK(e["dof"] == 3 * w.program.rows.size() - 14);
   CHECK(has(tex, fmt::format("Rank 14, {} degrees of freedom", e["dof"].get<int>())));
-  CHECK(has(tex, "\\addlegendentry{$\\mathrm{W\\_Z}$}"));  // residuals of the written channels
+  CHECK(has(tex, "} $\\mathrm{W\\_Z}$}"));  // the legend: residuals of the written channels
   CHECK_FALSE(w.bias);  // no fixed angle, no invariance
 }
 

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include "fixtures/command.h"
@@ -340,7 +341,11 @@ TEST_CASE("LaTeX: the Russian report of the seed speaks the field's language", "
   CHECK_FALSE(has(ru, "\\sigma = 0.01"));
   CHECK(has(ru, "0{,}00;\\allowbreak\\ "));
   CHECK_FALSE(has(ru, "0.00,\\allowbreak"));
-  CHECK(has(ru, "/pgf/number format/use comma"));
+  // The plots' tick labels too.
+  const std::regex comma(R"(font=\\scriptsize\] at \([-0-9.,]+\) \{\$-?[0-9]+\{,\}[0-9]+\$\};)");
+  const std::regex dot(R"(\{\$-?[0-9]+\.[0-9]+\$\};)");
+  CHECK(std::regex_search(ru, comma));
+  CHECK_FALSE(std::regex_search(ru, dot));
 }
 
 }  // namespace HARMONID_TEST_UNIT

@@ -216,7 +216,7 @@ TEST_CASE("stand figure: the report refers to it in both languages", "[reports][
     o.lang = lang;
     const std::string tex = reports::analysis_latex(a, nullptr, o);
     CHECK_THAT(tex, Catch::Contains(lang == reports::Lang::En ? "Figure~\\ref{fig:stand}" : "рис.~\\ref{fig:stand}"));
-    CHECK_THAT(tex, Catch::Contains("\\usetikzlibrary{arrows.meta}"));
+    CHECK_THAT(tex, Catch::Contains("\\usetikzlibrary{arrows.meta,plotmarks}"));
     // The chain typeset as mathematics, not as the model's function names.
     CHECK_THAT(tex, Catch::Contains("\\mathbf{R}_{\\mathbf{u}}\\left(\\alpha_3\\right)"));
     CHECK_THAT(tex, !Catch::Contains("operatorname{rot}"));
