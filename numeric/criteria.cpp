@@ -71,12 +71,10 @@ bool general_interest(const Criterion& c, const Eigen::MatrixXd& m, Eigen::Matri
   return check.info() == Eigen::Success;
 }
 
-double log_det_spd(const Eigen::MatrixXd& m, bool& ok, Eigen::LLT<Eigen::MatrixXd>& llt) {
-  if (m.rows() == 0) {
-    ok = true;
-    return 0;
-  }
-  llt.compute(m);
+double log_det_spd(const Eigen::MatrixXd& m, bool& ok) {
+  ok = true;
+  if (m.rows() == 0) return 0;
+  const Eigen::LLT<Eigen::MatrixXd> llt(m);
   ok = llt.info() == Eigen::Success;
   double ld = 0;
   for (Eigen::Index i = 0; ok && i < m.rows(); ++i) {
@@ -85,11 +83,6 @@ double log_det_spd(const Eigen::MatrixXd& m, bool& ok, Eigen::LLT<Eigen::MatrixX
     else ld += 2 * std::log(d);
   }
   return ld;
-}
-
-double log_det_spd(const Eigen::MatrixXd& m, bool& ok) {
-  Eigen::LLT<Eigen::MatrixXd> llt;
-  return log_det_spd(m, ok, llt);
 }
 
 // The eigenvalues mu (increasing) and vectors of R V R.
@@ -106,7 +99,7 @@ void scaled_eigen(const Criterion& c, const Eigen::MatrixXd& v, Eigen::VectorXd&
 // time had cost as much as the factorizations.
 struct UtilityWork {
   Eigen::MatrixXd m, mnn;
-  Eigen::LLT<Eigen::MatrixXd> llt, llt_nn;
+  std::vector<double> factor;
   std::vector<Eigen::Index> nuisance;
 };
 
@@ -131,18 +124,44 @@ void without_rounding_into(const Criterion& c, const Eigen::MatrixXd& m, Eigen::
     }
 }
 
+// log det of the symmetric m (its lower triangle) by a Cholesky factorization in w, false when
+// a pivot is not positive or, `checked`, not above 1e-13 of its diagonal entry (the
+// singularity test of solve_interest). The exchange searches call it for every trial, on
+// matrices of a few dozen rows at most, where Eigen's general factorization spends most of its
+// time on its block expressions; the pivots' product is kept as a mantissa and a power of two,
+// so that one logarithm serves.
+bool cholesky_log_det(const Eigen::MatrixXd& m, std::vector<double>& w, bool checked, double& ld) {
+  const Eigen::Index n = m.rows();
+  w.resize(static_cast<std::size_t>(n * n));
+  double* l = w.data();  // row-major, lower triangle
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j <= i; ++j) l[i * n + j] = m(i, j);
+  double mantissa = 1;
+  long exponent = 0;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double* lj = l + j * n;
+    double d = lj[j];
+    for (Eigen::Index q = 0; q < j; ++q) d -= lj[q] * lj[q];
+    if (!(d > 0) || (checked && d <= 1e-13 * m(j, j))) return false;
+    const double s = std::sqrt(d);
+    l[j * n + j] = s;
+    int e = 0;
+    mantissa = std::frexp(mantissa * d, &e);
+    exponent += e;
+    for (Eigen::Index i = j + 1; i < n; ++i) {
+      double* li = l + i * n;
+      double t = li[j];
+      for (Eigen::Index q = 0; q < j; ++q) t -= li[q] * lj[q];
+      li[j] = t / s;
+    }
+  }
+  ld = std::log(mantissa) + static_cast<double>(exponent) * 0.69314718055994530942;
+  return std::isfinite(ld);
+}
+
 // log det of M with the singularity test of solve_interest, without the solves.
 bool log_det_checked(const Eigen::MatrixXd& m, double& ld) {
-  Eigen::LLT<Eigen::MatrixXd>& llt = utility_work().llt;
-  llt.compute(m);
-  if (llt.info() != Eigen::Success) return false;
-  ld = 0;
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    const double d = llt.matrixLLT()(i, i);
-    if (!(d > 0) || d * d <= 1e-13 * m(i, i)) return false;
-    ld += 2 * std::log(d);
-  }
-  return true;
+  return cholesky_log_det(m, utility_work().factor, true, ld);
 }
 
 bool log_utility_of(const Criterion& c, const Eigen::MatrixXd& m_given, double& lu) {
@@ -174,9 +193,8 @@ bool log_utility_of(const Criterion& c, const Eigen::MatrixXd& m_given, double& 
       w.mnn.resize(k, k);
       for (Eigen::Index j = 0; j < k; ++j)
         for (Eigen::Index i = 0; i < k; ++i) w.mnn(i, j) = m(w.nuisance[i], w.nuisance[j]);
-      bool ok = false;
-      const double ldn = log_det_spd(w.mnn, ok, w.llt_nn);
-      if (!ok) return false;
+      double ldn = 0;
+      if (k > 0 && !cholesky_log_det(w.mnn, w.factor, false, ldn)) return false;
       lu = (ld - ldn) / static_cast<double>(c.s());
       return true;
     }
