@@ -36,6 +36,20 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac>=1.7)
 pkg_check_modules(CLN REQUIRED IMPORTED_TARGET cln)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# UndefinedBehaviorSanitizer checks harmonid's code, not Eigen's: its checks in every one of
+# Eigen's small inline functions (evaluators, block accessors) keep them from being inlined,
+# which made the sanitized test suite run about twice as long. AddressSanitizer still checks
+# every access, Eigen's included.
+if(HARMONID_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  get_target_property(HARMONID_EIGEN_INCLUDE Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+  set(HARMONID_SANITIZER_IGNORE "${CMAKE_BINARY_DIR}/sanitizer-ignore.txt")
+  set(HARMONID_IGNORE_TEXT "[undefined]\n")
+  foreach(dir IN LISTS HARMONID_EIGEN_INCLUDE)
+    string(APPEND HARMONID_IGNORE_TEXT "src:${dir}/*\n")
+  endforeach()
+  file(WRITE "${HARMONID_SANITIZER_IGNORE}" "${HARMONID_IGNORE_TEXT}")
+  add_compile_options(-fsanitize-ignorelist=${HARMONID_SANITIZER_IGNORE})
+endif()
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
