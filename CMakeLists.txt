@@ -36,17 +36,26 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac>=1.7)
 pkg_check_modules(CLN REQUIRED IMPORTED_TARGET cln)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-# UndefinedBehaviorSanitizer checks harmonid's code, not Eigen's: its checks in every one of
-# Eigen's small inline functions (evaluators, block accessors) keep them from being inlined,
-# which made the sanitized test suite run about twice as long. AddressSanitizer still checks
-# every access, Eigen's included.
+# UndefinedBehaviorSanitizer checks harmonid's code, not the inline code of the libraries it
+# uses (Eigen, GiNaC, CLN): its checks in their many small inline functions (Eigen's
+# evaluators and block accessors, GiNaC's handles) kept them from being inlined, which made the
+# sanitized test suite run about twice as long. AddressSanitizer still checks every access,
+# the libraries' inline code included.
 if(HARMONID_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   get_target_property(HARMONID_EIGEN_INCLUDE Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+  find_path(HARMONID_GINAC_INCLUDE ginac/ginac.h HINTS ${GINAC_INCLUDE_DIRS})
+  find_path(HARMONID_CLN_INCLUDE cln/cln.h HINTS ${CLN_INCLUDE_DIRS})
   set(HARMONID_SANITIZER_IGNORE "${CMAKE_BINARY_DIR}/sanitizer-ignore.txt")
   set(HARMONID_IGNORE_TEXT "[undefined]\n")
   foreach(dir IN LISTS HARMONID_EIGEN_INCLUDE)
     string(APPEND HARMONID_IGNORE_TEXT "src:${dir}/*\n")
   endforeach()
+  if(HARMONID_GINAC_INCLUDE)
+    string(APPEND HARMONID_IGNORE_TEXT "src:${HARMONID_GINAC_INCLUDE}/ginac/*\n")
+  endif()
+  if(HARMONID_CLN_INCLUDE)
+    string(APPEND HARMONID_IGNORE_TEXT "src:${HARMONID_CLN_INCLUDE}/cln/*\n")
+  endif()
   file(WRITE "${HARMONID_SANITIZER_IGNORE}" "${HARMONID_IGNORE_TEXT}")
   add_compile_options(-fsanitize-ignorelist=${HARMONID_SANITIZER_IGNORE})
 endif()
@@ -167,6 +176,15 @@ function(harmonid_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
   if(HARMONID_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+# What no fuzz target links (the command's layer and program, the test suite) is compiled
+# without the fuzzers' coverage instrumentation: the fuzz targets only need it in the layers
+# they run.
+function(harmonid_no_coverage target)
+  if(HARMONID_FUZZ)
+    target_compile_options(${target} PRIVATE -fno-sanitize=fuzzer-no-link)
   endif()
 endfunction()
 

@@ -50,9 +50,7 @@ else()
 endif()
 # A fuzzing build instruments the libraries for the fuzzers' coverage; the test files need
 # none of it.
-if(HARMONID_FUZZ)
-  target_compile_options(harmonid_tests PRIVATE -fno-sanitize=fuzzer-no-link)
-endif()
+harmonid_no_coverage(harmonid_tests)
 catch_discover_tests(harmonid_tests)
 
 # The benchmark inputs: the generated scaling family analyzes with every numeric check
