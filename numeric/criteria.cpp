@@ -126,12 +126,26 @@ void without_rounding_into(const Criterion& c, const Eigen::MatrixXd& m, Eigen::
 
 // log det of the symmetric m (its lower triangle) by a Cholesky factorization in w, false when
 // a pivot is not positive or, `checked`, not above 1e-13 of its diagonal entry (the
-// singularity test of solve_interest). The exchange searches call it for every trial, on
-// matrices of a few dozen rows at most, where Eigen's general factorization spends most of its
-// time on its block expressions; the pivots' product is kept as a mantissa and a power of two,
-// so that one logarithm serves.
+// singularity test of solve_interest). The exchange searches call it for every trial; on
+// matrices of up to 16 rows Eigen's general factorization spends most of its time on its
+// block expressions, so these are factorized by plain loops here, the pivots' product kept as a
+// mantissa and a power of two, so that one logarithm serves.
 bool cholesky_log_det(const Eigen::MatrixXd& m, std::vector<double>& w, bool checked, double& ld) {
   const Eigen::Index n = m.rows();
+  if (n > 16) {
+    // Larger matrices: Eigen's vectorized inner products are faster (the strapdown block's
+    // 27 coordinates: half the time of the loops below).
+    thread_local Eigen::LLT<Eigen::MatrixXd> llt;
+    llt.compute(m);
+    if (llt.info() != Eigen::Success) return false;
+    ld = 0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double d = llt.matrixLLT()(i, i);
+      if (!(d > 0) || (checked && d * d <= 1e-13 * m(i, i))) return false;
+      ld += 2 * std::log(d);
+    }
+    return true;
+  }
   w.resize(static_cast<std::size_t>(n * n));
   double* l = w.data();  // row-major, lower triangle
   for (Eigen::Index i = 0; i < n; ++i)
