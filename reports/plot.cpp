@@ -61,8 +61,12 @@ double label_width(const std::string& tex) {
 }
 
 void panel(std::string& s, const PlotPanel& p, double ox, double oy, double w, double h) {
-  const auto px = [&](double v) { return ox + (v - p.x.min) / (p.x.max - p.x.min) * w; };
-  const auto py = [&](double v) { return oy + (v - p.y.min) / (p.y.max - p.y.min) * h; };
+  // An empty or undefined range draws its values in the middle of the box.
+  const auto place = [](double v, double lo, double hi, double o, double len) {
+    return hi > lo && std::isfinite(hi - lo) ? o + (v - lo) / (hi - lo) * len : o + len / 2;
+  };
+  const auto px = [&](double v) { return place(v, p.x.min, p.x.max, ox, w); };
+  const auto py = [&](double v) { return place(v, p.y.min, p.y.max, oy, h); };
   const double tick = 0.1;
   if (p.y_grid)
     for (double t : p.y.ticks) s += "\\draw[black!15, very thin] " + at(ox, py(t)) + " -- " + at(ox + w, py(t)) + ";\n";
@@ -99,13 +103,17 @@ void panel(std::string& s, const PlotPanel& p, double ox, double oy, double w, d
          p.title + "};\n";
   const double scale = std::pow(10.0, p.y.exponent);
   for (const PlotSeries& r : p.series) {
-    if (r.points.empty()) continue;
+    // A point without a finite value has no place in the box: left out (TeX would stop at it).
+    std::vector<std::pair<double, double>> shown;
+    for (const auto& [x, y] : r.points)
+      if (std::isfinite(x) && std::isfinite(y * scale)) shown.push_back({x, y * scale});
+    if (shown.empty()) continue;
     std::string coords;
-    for (const auto& [x, y] : r.points) coords += at(px(x), py(y * scale));
+    for (const auto& [x, y] : shown) coords += at(px(x), py(y));
     const std::string style = r.color + (r.dash.empty() ? "" : ", " + r.dash);
     if (r.comb) {
       std::string bars;
-      for (const auto& [x, y] : r.points) bars += " " + at(px(x), py(0)) + " -- " + at(px(x), py(y * scale));
+      for (const auto& [x, y] : shown) bars += " " + at(px(x), py(0)) + " -- " + at(px(x), py(y));
       s += "\\draw[thick, " + style + "]" + bars + ";\n";
       s += "\\draw[" + r.color + "] plot[only marks, mark=" + mark_name(r.mark) + ", mark size=1.6pt] coordinates {" +
            coords + "};\n";

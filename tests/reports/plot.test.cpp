@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <set>
 #include <string>
@@ -122,6 +123,22 @@ TEST_CASE("plot: a panel's marks and labels are where its data are", "[reports][
   CHECK(t.find("{$1{,}5$}") != std::string::npos);
   CHECK(t.find("{$\\omega_0$}") != std::string::npos);
   CHECK(t.rfind("\\begin{tikzpicture}", 0) == 0);
+}
+
+TEST_CASE("plot: points without a finite value and empty ranges give a picture TeX can draw", "[reports][plot]") {
+  reports::PlotPanel p;
+  p.x.min = 1, p.x.max = 1;  // an empty range
+  reports::nice_ticks(p.y, -3, 3, 6, Lang::En, true);
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  p.series.push_back({{{1, 0.5}, {2, nan}, {3, inf}, {nan, 1}}, "blue", "", reports::PlotMark::Circle, true});
+  p.series.push_back({{{1, nan}}, "red", "dashed", reports::PlotMark::Square, false});
+  reports::PlotGrid g;
+  g.panels = {p};
+  const std::string t = reports::tikz_plot(g);
+  CHECK(t.find("nan") == std::string::npos);
+  CHECK(t.find("inf") == std::string::npos);
+  CHECK(t.find("coordinates {(2.000,1.750)}") != std::string::npos);  // the one finite point, mid-box in x
+  CHECK(t.find("red") == std::string::npos);                           // a series with no finite point
 }
 
 }  // namespace HARMONID_TEST_UNIT
