@@ -71,17 +71,25 @@ bool general_interest(const Criterion& c, const Eigen::MatrixXd& m, Eigen::Matri
   return check.info() == Eigen::Success;
 }
 
-double log_det_spd(const Eigen::MatrixXd& m, bool& ok) {
-  ok = true;
-  if (m.rows() == 0) return 0;
-  const Eigen::LLT<Eigen::MatrixXd> llt(m);
-  ok = llt.info() == Eigen::Success;
-  double ld = 0;
-  for (Eigen::Index i = 0; ok && i < m.rows(); ++i) {
+// log det of m from Eigen's Cholesky factorization `llt` of it (llt.compute(m) inside): false
+// when a pivot is not positive or, `checked`, not above 1e-13 of its diagonal entry.
+bool llt_log_det(const Eigen::MatrixXd& m, Eigen::LLT<Eigen::MatrixXd>& llt, bool checked, double& ld) {
+  ld = 0;
+  if (m.rows() == 0) return true;
+  llt.compute(m);
+  if (llt.info() != Eigen::Success) return false;
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
     const double d = llt.matrixLLT()(i, i);
-    if (!(d > 0)) ok = false;
-    else ld += 2 * std::log(d);
+    if (!(d > 0) || (checked && d * d <= 1e-13 * m(i, i))) return false;
+    ld += 2 * std::log(d);
   }
+  return true;
+}
+
+double log_det_spd(const Eigen::MatrixXd& m, bool& ok) {
+  Eigen::LLT<Eigen::MatrixXd> llt;
+  double ld = 0;
+  ok = llt_log_det(m, llt, false, ld);
   return ld;
 }
 
@@ -136,15 +144,7 @@ bool cholesky_log_det(const Eigen::MatrixXd& m, std::vector<double>& w, bool che
     // Larger matrices: Eigen's vectorized inner products are faster (the strapdown block's
     // 27 coordinates: half the time of the loops below).
     thread_local Eigen::LLT<Eigen::MatrixXd> llt;
-    llt.compute(m);
-    if (llt.info() != Eigen::Success) return false;
-    ld = 0;
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const double d = llt.matrixLLT()(i, i);
-      if (!(d > 0) || (checked && d * d <= 1e-13 * m(i, i))) return false;
-      ld += 2 * std::log(d);
-    }
-    return true;
+    return llt_log_det(m, llt, checked, ld);
   }
   w.resize(static_cast<std::size_t>(n * n));
   double* l = w.data();  // row-major, lower triangle

@@ -419,11 +419,15 @@ class ProgramsWriter {
     std::string s;
     for (std::size_t f = 0; f < grids.size(); ++f) {
       s += "\\begin{figure}[htbp]\\centering\n" + tikz_plot(grids[f]);
-      // The legend, below the plots; an entry never breaks across lines.
-      s += "\n\\medskip\n{\\small \\mbox{\\textcolor{blue}{$\\bullet$ ---} " + tr(L_, "prog.optimal_grids") +
-           "}\\quad \\mbox{\\textcolor{red}{$\\blacksquare$ -\\,-} " + tr(L_, "prog.best_frees") +
-           "}\\quad \\mbox{\\textcolor{black!60}{$\\blacktriangle$ $\\cdots$} " + tr(L_, "prog.equal_grids") +
-           "}\\quad \\mbox{\\textcolor{teal}{$\\blacklozenge$ -$\\cdot$-} " + tr(L_, "prog.equal_halves") + "}}\n";
+      // The legend, below the plots, in the plots' styles (plot_style); an entry never breaks
+      // across lines.
+      static const char* lines[] = {"---", "-\\,-", "$\\cdots$", "-$\\cdot$-"};
+      static const char* names[] = {"prog.optimal_grids", "prog.best_frees", "prog.equal_grids", "prog.equal_halves"};
+      s += "\n\\medskip\n{\\small ";
+      for (std::size_t k = 0; k < 4; ++k)
+        s += std::string(k ? "\\quad " : "") + "\\mbox{\\textcolor{" + plot_style(k).color + "}{$" + plot_style(k).symbol +
+             "$ " + lines[k] + "} " + tr(L_, names[k]) + "}";
+      s += "}\n";
       s += "\\caption{" +
            (f == 0 ? say(L_, "prog.figure", criterion_tex(s_.criterion.kind)) : tr(L_, "prog.figure_continued")) +
            "}\n\\end{figure}\n";
@@ -458,24 +462,20 @@ class ProgramsWriter {
     std::vector<double> ns;
     for (const auto& r : rows) ns.push_back(static_cast<double>(r.positions));
     const auto [xlo, xhi] = padded_range(ns, 0.08);
-    static const struct {
-      const ExactDesign numeric::ComparisonRow::*which;
-      const char* color;
-      const char* dash;
-      PlotMark mark;
-    } kinds[] = {{&numeric::ComparisonRow::grid, "blue", "", PlotMark::Circle},
-                 {&numeric::ComparisonRow::free, "red", "dashed", PlotMark::Square},
-                 {&numeric::ComparisonRow::equal, "black!60", "dotted", PlotMark::Triangle},
-                 {&numeric::ComparisonRow::equal_half, "teal", "dashdotted", PlotMark::Diamond}};
+    // The kinds of program in the order of plot_style and of the legend.
+    static const ExactDesign numeric::ComparisonRow::*const kinds[] = {
+        &numeric::ComparisonRow::grid, &numeric::ComparisonRow::free, &numeric::ComparisonRow::equal,
+        &numeric::ComparisonRow::equal_half};
     for (std::size_t i = from; i < to; ++i) {
       PlotPanel p;
       p.title = param(s_.interest_parameters[i]);
       std::vector<double> values;
-      for (const auto& k : kinds) {
+      for (std::size_t k = 0; k < 4; ++k) {
+        const PlotStyle& st = plot_style(k);
         PlotSeries r;
-        r.color = k.color, r.dash = k.dash, r.mark = k.mark;
+        r.color = st.color, r.dash = st.dash, r.mark = st.mark;
         for (const auto& row : rows) {
-          const ExactDesign& e = row.*(k.which);
+          const ExactDesign& e = row.*(kinds[k]);
           if (!e.estimable || !e.std[i] || !std::isfinite(*e.std[i])) continue;
           r.points.push_back({static_cast<double>(row.positions), *e.std[i]});
           values.push_back(*e.std[i]);

@@ -190,23 +190,16 @@ class Worked {
     nice_ticks(p.x, 0.5, static_cast<double>(n) + 0.5, 10, L_, true);
     p.x.label = "$i$";
     p.y.label = "$e_i/\\sigma$";
-    static const struct {
-      const char* color;
-      PlotMark mark;
-      const char* symbol;
-    } styles[] = {{"blue", PlotMark::Circle, "\\bullet"},
-                  {"red", PlotMark::Square, "\\blacksquare"},
-                  {"black!60", PlotMark::Triangle, "\\blacktriangle"},
-                  {"teal", PlotMark::Diamond, "\\blacklozenge"}};
     std::string legend;
     for (std::size_t c = 0; c < nc; ++c) {
+      const PlotStyle& st = plot_style(c);
       PlotSeries r;
-      r.color = styles[c % 4].color, r.mark = styles[c % 4].mark, r.comb = true;
+      r.color = st.color, r.mark = st.mark, r.comb = true;  // bars: solid in every style
       for (std::size_t i = 0; i < n; ++i)
         r.points.push_back({static_cast<double>(i + 1), est.residuals[i].residuals[c] / est.estimator.noise[c]});
       p.series.push_back(std::move(r));
-      legend += std::string(legend.empty() ? "" : "\\quad ") + "\\mbox{\\textcolor{" + styles[c % 4].color + "}{$" +
-                styles[c % 4].symbol + "$} $" + tex_channel(c) + "$}";
+      legend += std::string(legend.empty() ? "" : "\\quad ") + "\\mbox{\\textcolor{" + st.color + "}{$" + st.symbol +
+                "$} $" + tex_channel(c) + "$}";
     }
     PlotGrid g;
     g.panels.push_back(std::move(p));

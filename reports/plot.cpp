@@ -126,6 +126,14 @@ void panel(std::string& s, const PlotPanel& p, double ox, double oy, double w, d
 
 }  // namespace
 
+const PlotStyle& plot_style(std::size_t k) {
+  static const PlotStyle styles[] = {{"blue", "", PlotMark::Circle, "\\bullet"},
+                                     {"red", "dashed", PlotMark::Square, "\\blacksquare"},
+                                     {"black!60", "dotted", PlotMark::Triangle, "\\blacktriangle"},
+                                     {"teal", "dashdotted", PlotMark::Diamond, "\\blacklozenge"}};
+  return styles[k % 4];
+}
+
 int scale_exponent(const std::vector<double>& values) {
   double bottom = 0;
   for (double v : values)

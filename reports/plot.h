@@ -19,6 +19,16 @@ namespace harmonid::reports {
 /// A mark at each point: a filled circle, square, triangle or diamond.
 enum class PlotMark { Circle, Square, Triangle, Diamond };
 
+/// The reports' series styles, in order: the same colour, line and mark for the k-th kind of
+/// program or the k-th channel in every plot, and the TeX symbol of its mark for legends.
+struct PlotStyle {
+  const char* color;
+  const char* dash;    // a TikZ dash style, empty: solid
+  PlotMark mark;
+  const char* symbol;  // math mode: \bullet, \blacksquare, ...
+};
+const PlotStyle& plot_style(std::size_t k);
+
 /// One data series of a panel: points in data units, drawn as a polyline with marks, or as
 /// vertical bars from y = 0 ending in marks (comb).
 struct PlotSeries {
