@@ -36,7 +36,7 @@ void setup_design(CLI::App& app, DesignOptions& o) {
   cmd->add_option("--seed", o.seed, "Seed of the random starts and exchanges");
   cmd->add_option("--starts", o.starts, "Random starts of the exchange algorithm (default 8)");
   cmd->add_option("--resolution", o.resolution,
-                  "Free programs: refine the positions off the candidates and round their angles to multiples "
+                  "Refine the positions (a grid's values) off the candidates and round their angles to multiples "
                   "of DEG degrees, what the stand can set (default 0.01; 0: the candidate program)")
       ->each([&o](const std::string&) { o.resolution_given = true; });
   cmd->add_flag("--compare", o.compare, "The comparative study of grid, free and equally spaced "
@@ -69,9 +69,6 @@ int run_design(const DesignOptions& o, std::ostream& out) {
   if (resolution) {
     const std::string at = fmt::format("--resolution {}", o.resolution);
     numeric::check_resolution(o.resolution, at);
-    if (!free)
-      throw InputError(Place{"", at, 0, 0}, "--resolution refines free programs (--positions); grids and the study "
-                                            "stay on the candidates");
   }
   const std::vector<std::size_t> counts =
       grid ? numeric::grid_counts(model, parse_assignments(o.grid, "--grid"), o.compare, "--grid")
@@ -86,7 +83,8 @@ int run_design(const DesignOptions& o, std::ostream& out) {
 
   if (o.compare) {
     const auto grids = numeric::comparison_grids(a, counts);
-    const numeric::Comparison c = numeric::compare_designs(setup, grids, eo);
+    const numeric::Comparison c = numeric::compare_designs(
+        setup, grids, eo, resolution ? o.resolution : numeric::DesignRequest{}.resolution_deg);
     if (!o.json.empty()) reports::write_output(o.json, reports::comparison_json(setup, c).dump(2) + "\n");
     if (o.json != "-") out << reports::comparison_text(setup, c, o.timing);
     return kOk;

@@ -27,6 +27,9 @@ void setup_report(CLI::App& app, ReportOptions& o) {
   cmd->add_option("--compare", o.compare, "Criterion of the comparative study (default Ds)");
   cmd->add_option("--step", o.step, "Angular step of the candidate positions, degrees (default 2, coarser when the candidates would be too many)");
   cmd->add_option("--starts", o.starts, "Random starts of the exchange algorithms (default 8)");
+  cmd->add_option("--resolution", o.resolution,
+                  "Refine the programs off the candidates and round their angles to multiples of DEG degrees "
+                  "(default 0.01; 0: the programs on the candidates)");
   cmd->add_flag("!--no-programs", o.programs, "Leave out the optimal-programs section");
   cmd->add_flag("--exercises", o.exercises, "Add an appendix of exercises with their answers");
 }
@@ -35,6 +38,7 @@ void setup_report(CLI::App& app, ReportOptions& o) {
 int run_report(const ReportOptions& o, std::ostream& out) {
   const reports::Lang lang = reports::parse_lang(o.lang);
   reports::check_report_path(o.output);
+  numeric::check_resolution(o.resolution, fmt::format("--resolution {}", o.resolution));
   const std::string model_file = resolve_model(o.model);
   const symbolic::Model model = load_model(model_file);
   symbolic::AnalysisOptions ao;
@@ -51,6 +55,7 @@ int run_report(const ReportOptions& o, std::ostream& out) {
   so.step_deg = o.step;
   so.starts = o.starts;
   so.seed = o.seed;
+  so.resolution_deg = o.resolution;
   so.programs = o.programs;
   so.truth_file = numeric::truth_file_beside(model_file);
   const numeric::ReportStudy study = numeric::report_study(model, a, ao.fix, set, so);

@@ -31,6 +31,9 @@ struct ReportOptions {
   /// default is 1), to keep the report quick.
   double step = 0;
   int starts = 8;
+  /// The programs refined off the candidates and rounded to this many degrees; 0: as found
+  /// on the candidates.
+  double resolution = 0.01;
   bool programs = true;
   /// The appendix of exercises with their answers, computed from the model.
   bool exercises = false;

@@ -6,12 +6,14 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace harmonid::numeric {
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
@@ -402,10 +404,245 @@ Criterion loose_criterion(Criterion c) {
   return c;
 }
 
+// One continuous angle of a group of positions that share its value and move it together:
+// one position's angle (free programs), or one value of one angle at every position of a
+// grid that has it (grid programs, which stay grids).
+struct Variable {
+  std::size_t angle;
+  std::vector<std::size_t> positions;
+};
+
+struct Ascent {
+  double utility = 0;
+  int iterations = 0;
+  std::string note;
+  /// The positions after each step taken, the last one first (wrapped only when rounded).
+  std::vector<std::vector<std::vector<double>>> path;
+};
+
+// The local ascent of u(M/N) over the variables, in place: quasi-Newton (BFGS on the inverse
+// Hessian, all variables at once, so that positions that move together are moved together)
+// along the exact gradient du/dx_v = (2/N) sum over the variable's positions of
+// <dz_j, z G> (G the supergradient at M/N, z and dz from the harmonic form), with a
+// backtracking line search that takes a step only where u rises enough (Armijo). An angle
+// with a limited range is held at its end while the gradient points out of the range.
+Ascent ascend(const DesignSetup& s, const RowField& f, std::vector<std::vector<double>>& pos,
+              const std::vector<Variable>& vars) {
+  Ascent out;
+  const symbolic::Model& m = s.model();
+  const auto& program = s.analysis->problem.program;
+  const std::size_t n = pos.size(), nv = vars.size();
+  const Eigen::Index ch = static_cast<Eigen::Index>(f.channels()), r = f.dimension();
+  const Criterion crit = loose_criterion(s.criterion);
+  Criterion strict = s.criterion;
+  strict.strict = true;
+  const double nn = static_cast<double>(n);
+  std::vector<Eigen::MatrixXd> z(n);
+  Eigen::MatrixXd dz;
+  auto information = [&](const std::vector<std::vector<double>>& p, std::vector<Eigen::MatrixXd>& rows) {
+    Eigen::MatrixXd mi = Eigen::MatrixXd::Zero(r, r);
+    for (std::size_t i = 0; i < n; ++i) {
+      f.rows(p[i], rows[i]);
+      mi += rows[i].transpose() * rows[i];
+    }
+    return mi;
+  };
+  auto u_of = [&](const Eigen::MatrixXd& mm) { return utility(crit, (mm + mm.transpose()) / (2 * nn)); };
+  Eigen::MatrixXd mi = information(pos, z);
+  double u = u_of(mi);
+  out.utility = u;
+  if (nv == 0) return out;
+  // Where the program leaves nuisance parameters undetermined (M singular, the interest
+  // estimable), the ascent direction is the supergradient at M + a small ridge; the steps
+  // are still judged by u(M) itself.
+  const Eigen::MatrixXd ridge = 1e-9 * std::max(mi.trace(), 1e-300) / nn / static_cast<double>(r) *
+                                Eigen::MatrixXd::Identity(r, r);
+  std::vector<std::vector<std::size_t>> of_position(n);
+  for (std::size_t v = 0; v < nv; ++v)
+    for (std::size_t i : vars[v].positions) of_position[i].push_back(v);
+  // The gradient in radians; empty where there is no ascent direction.
+  auto gradient = [&](const Eigen::MatrixXd& mm, const std::vector<std::vector<double>>& p) -> Eigen::VectorXd {
+    const Eigen::MatrixXd a = (mm + mm.transpose()) / (2 * nn);
+    Eigen::MatrixXd g;
+    if (utility(strict, a) > 0) g = bound_matrix(strict, a);
+    else if (utility(strict, a + ridge) > 0) g = bound_matrix(strict, a + ridge);
+    else return Eigen::VectorXd();
+    Eigen::VectorXd grad = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(nv));
+    Eigen::MatrixXd zi, zg;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (of_position[i].empty()) continue;
+      f.rows(p[i], zi, &dz);
+      zg = zi * g;
+      for (std::size_t v : of_position[i])
+        grad[static_cast<Eigen::Index>(v)] +=
+            2 / nn * dz.middleRows(static_cast<Eigen::Index>(vars[v].angle) * ch, ch).cwiseProduct(zg).sum();
+    }
+    return grad;
+  };
+  const Eigen::Index dim = static_cast<Eigen::Index>(nv);
+  Eigen::VectorXd x(dim);
+  std::vector<const symbolic::Angle*> angle(nv);
+  for (std::size_t v = 0; v < nv; ++v) {
+    angle[v] = &m.angles[program[vars[v].angle]];
+    x[static_cast<Eigen::Index>(v)] = radians(pos[vars[v].positions.front()][vars[v].angle]);
+  }
+  auto place = [&](const Eigen::VectorXd& y, std::vector<std::vector<double>>& p) {
+    for (std::size_t v = 0; v < nv; ++v)
+      for (std::size_t i : vars[v].positions) p[i][vars[v].angle] = y[static_cast<Eigen::Index>(v)] * 180 / kPi;
+  };
+  // Within a limited range (radians); a full circle is periodic.
+  auto project = [&](Eigen::VectorXd& y) {
+    for (std::size_t v = 0; v < nv; ++v)
+      if (!full_circle(*angle[v]))
+        y[static_cast<Eigen::Index>(v)] =
+            std::clamp(y[static_cast<Eigen::Index>(v)], radians(angle[v]->min_deg), radians(angle[v]->max_deg));
+  };
+  Eigen::VectorXd g = gradient(mi, pos);
+  if (g.size() == 0) {
+    out.note = "no ascent direction: the information matrix is singular beyond the nuisance parameters";
+    return out;
+  }
+  // The first step's largest angle change: the candidate step.
+  const double trust = std::max(radians(s.step_deg), 1e-3);
+  Eigen::MatrixXd h;  // the inverse Hessian of -u, approximated; empty: not yet scaled
+  std::vector<std::vector<double>> trial_pos = pos;
+  std::vector<Eigen::MatrixXd> trial_z(n);
+  int flat = 0;
+  for (int it = 0; it < 1000; ++it) {
+    ++out.iterations;
+    // Held at a range's end while the gradient points out of it.
+    std::vector<bool> held(nv, false);
+    for (std::size_t v = 0; v < nv; ++v) {
+      if (full_circle(*angle[v])) continue;
+      const Eigen::Index e = static_cast<Eigen::Index>(v);
+      held[v] = (x[e] <= radians(angle[v]->min_deg) && g[e] < 0) || (x[e] >= radians(angle[v]->max_deg) && g[e] > 0);
+    }
+    Eigen::VectorXd gf = g;
+    for (std::size_t v = 0; v < nv; ++v)
+      if (held[v]) gf[static_cast<Eigen::Index>(v)] = 0;
+    const double gmax = gf.cwiseAbs().maxCoeff();
+    if (!(gmax > 0)) break;
+    Eigen::VectorXd d = h.size() ? Eigen::VectorXd(h * gf) : Eigen::VectorXd(gf * (trust / gmax));
+    for (std::size_t v = 0; v < nv; ++v)
+      if (held[v]) d[static_cast<Eigen::Index>(v)] = 0;
+    if (!(gf.dot(d) > 0)) {  // not an ascent direction: start the curvature again
+      h.resize(0, 0);
+      d = gf * (trust / gmax);
+    }
+    // No step longer than the candidate step.
+    const double longest = d.cwiseAbs().maxCoeff();
+    if (longest > trust) d *= trust / longest;
+    double t = 1;
+    bool taken = false;
+    Eigen::VectorXd xt;
+    Eigen::MatrixXd mt;
+    double ut = u;
+    for (int tries = 0; tries < 40; ++tries, t /= 2) {
+      xt = x + t * d;
+      project(xt);
+      place(xt, trial_pos);
+      mt = information(trial_pos, trial_z);
+      ut = u_of(mt);
+      if (ut > u && ut >= u + 1e-4 * gf.dot(xt - x)) {
+        taken = true;
+        break;
+      }
+    }
+    if (!taken) {
+      if (h.size() == 0) break;  // not even along the gradient: a local maximum, to rounding
+      h.resize(0, 0);
+      continue;
+    }
+    const Eigen::VectorXd gt = gradient(mt, trial_pos);
+    const bool small = ut - u <= 1e-15 * std::fabs(u);
+    const Eigen::VectorXd step = xt - x;
+    x = xt;
+    out.path.push_back(trial_pos);
+    std::swap(pos, trial_pos);
+    std::swap(z, trial_z);
+    mi = mt;
+    u = ut;
+    if (gt.size() == 0) {
+      out.note = "no ascent direction: the information matrix is singular beyond the nuisance parameters";
+      break;
+    }
+    // BFGS on -u: y = grad(-u) change = g - gt.
+    const Eigen::VectorXd y = g - gt;
+    g = gt;
+    const double sy = step.dot(y);
+    if (sy > 1e-12 * step.norm() * y.norm()) {
+      if (h.size() == 0) h = Eigen::MatrixXd::Identity(dim, dim) * (sy / y.squaredNorm());
+      const Eigen::VectorXd hy = h * y;
+      const double rho = 1 / sy;
+      h += rho * ((1 + rho * y.dot(hy)) * step * step.transpose() - hy * step.transpose() - step * hy.transpose());
+    }
+    flat = small ? flat + 1 : 0;
+    if (flat >= 3) break;
+  }
+  // The angles in degrees within their ranges (a full circle wrapped to [min, min + 360)).
+  for (std::size_t v = 0; v < nv; ++v) {
+    double deg = x[static_cast<Eigen::Index>(v)] * 180 / kPi;
+    if (full_circle(*angle[v])) {
+      deg = std::fmod(deg - angle[v]->min_deg, 360.0);
+      if (deg < 0) deg += 360;
+      deg += angle[v]->min_deg;
+    } else {
+      deg = std::clamp(deg, angle[v]->min_deg, angle[v]->max_deg);
+    }
+    for (std::size_t i : vars[v].positions) pos[i][vars[v].angle] = deg;
+  }
+  // M from the rows of the final positions, against the drift of the updates.
+  out.utility = u_of(information(pos, z));
+  std::reverse(out.path.begin(), out.path.end());
+  return out;
+}
+
+// u(M/N) of positions, from the field's rows.
+double field_utility(const DesignSetup& s, const RowField& f, const std::vector<std::vector<double>>& pos) {
+  Eigen::MatrixXd mi = Eigen::MatrixXd::Zero(f.dimension(), f.dimension()), z;
+  for (const auto& p : pos) {
+    f.rows(p, z);
+    mi += z.transpose() * z;
+  }
+  const double nn = static_cast<double>(pos.size());
+  return utility(loose_criterion(s.criterion), (mi + mi.transpose()) / (2 * nn));
+}
+
+// The program rounded from the ascent: its end, rounded by `round` (empty where that leaves
+// no program), or where rounding the end loses against `floor`, the best rounded iterate of
+// its path (rounding near a boundary of the criterion, such as positions where the nuisance
+// regressors vanish, can cost more than the ascent gained).
+template <class Round>
+std::optional<std::vector<std::vector<double>>> rounded_program(const DesignSetup& s, const RowField& f,
+                                                                const std::vector<std::vector<double>>& end,
+                                                                const Ascent& a, double floor, Round round) {
+  auto best = round(end);
+  if (best && field_utility(s, f, *best) >= floor) return best;
+  double best_u = best ? field_utility(s, f, *best) : -kInfinity;
+  for (const auto& p : a.path) {
+    auto q = round(p);
+    if (!q) continue;
+    const double u = field_utility(s, f, *q);
+    if (u > best_u) best_u = u, best = std::move(q);
+  }
+  return best;
+}
+
+// The program angles that a local ascent moves: continuous ones that some regressor depends on.
+std::vector<std::size_t> movable_angles(const DesignSetup& s, const RowField& f) {
+  const symbolic::Model& m = s.model();
+  const auto& program = s.analysis->problem.program;
+  std::vector<std::size_t> movable;
+  for (std::size_t j = 0; j < program.size(); ++j)
+    if (!m.angles[program[j]].discrete() && f.degrees()[j] > 0) movable.push_back(j);
+  return movable;
+}
+
 }  // namespace
 
 ExactDesign refine_design(const DesignSetup& s, const ExactDesign& e, const ApproximateDesign& approx,
                           double resolution_deg, Refinement* info) {
+  if (!e.grid_deg.empty()) return refine_grid(s, e, approx, resolution_deg, info);
   Refinement local;
   Refinement& r = info ? *info : local;
   r = Refinement{};
@@ -416,98 +653,21 @@ ExactDesign refine_design(const DesignSetup& s, const ExactDesign& e, const Appr
   const symbolic::Model& m = s.model();
   const auto& program = s.analysis->problem.program;
   const std::size_t k = program.size(), n = e.positions_deg.size();
-  const Eigen::Index ch = static_cast<Eigen::Index>(f.channels());
-  const Criterion crit = loose_criterion(s.criterion);
-  Criterion strict = s.criterion;
-  strict.strict = true;
+  std::vector<Variable> vars;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j : movable_angles(s, f)) vars.push_back({j, {i}});
   std::vector<std::vector<double>> pos = e.positions_deg;
-  std::vector<Eigen::MatrixXd> z(n);
-  Eigen::MatrixXd dz;
-  Eigen::MatrixXd mi = Eigen::MatrixXd::Zero(f.dimension(), f.dimension());
-  for (std::size_t i = 0; i < n; ++i) {
-    f.rows(pos[i], z[i]);
-    mi += z[i].transpose() * z[i];
-  }
-  const double nn = static_cast<double>(n);
-  auto u_of = [&](const Eigen::MatrixXd& mm) { return utility(crit, (mm + mm.transpose()) / (2 * nn)); };
-  double u = u_of(mi);
-  r.utility_continuous = u;
-  // Where the program leaves nuisance parameters undetermined (M singular, the interest
-  // estimable), the ascent direction is the supergradient at M + a small ridge; the steps
-  // are still judged by u(M) itself.
-  const Eigen::MatrixXd ridge =
-      1e-9 * std::max(mi.trace(), 1e-300) / nn / static_cast<double>(f.dimension()) *
-      Eigen::MatrixXd::Identity(f.dimension(), f.dimension());
-  auto ascent = [&](const Eigen::MatrixXd& mm) -> Eigen::MatrixXd {
-    const Eigen::MatrixXd a = (mm + mm.transpose()) / (2 * nn);
-    if (utility(strict, a) > 0) return bound_matrix(strict, a);
-    if (utility(strict, a + ridge) > 0) return bound_matrix(strict, a + ridge);
-    return Eigen::MatrixXd();
-  };
-  std::vector<std::size_t> movable;
-  for (std::size_t j = 0; j < k; ++j)
-    if (!m.angles[program[j]].discrete() && f.degrees()[j] > 0) movable.push_back(j);
-  // Trust radius per position, radians: starts at the candidate step.
-  std::vector<double> radius(n, std::max(radians(s.step_deg), 1e-3));
-  Eigen::MatrixXd trial_z, trial_m;
-  for (int sweep = 0; sweep < 200 && !movable.empty(); ++sweep) {
-    ++r.sweeps;
-    const double u_start = u;
-    for (std::size_t i = 0; i < n; ++i) {
-      const Eigen::MatrixXd g = ascent(mi);
-      if (g.size() == 0) {
-        r.note = "no ascent direction: the information matrix is singular beyond the nuisance parameters";
-        break;
-      }
-      f.rows(pos[i], z[i], &dz);
-      const Eigen::MatrixXd zg = z[i] * g;
-      std::vector<double> grad(k, 0.0);
-      double norm = 0;
-      for (std::size_t j : movable) {
-        grad[j] = 2 * dz.middleRows(static_cast<Eigen::Index>(j) * ch, ch).cwiseProduct(zg).sum();
-        norm = std::max(norm, std::fabs(grad[j]));
-      }
-      if (!(norm > 0)) continue;
-      // Backtracking along the gradient: the step's largest angle change is the radius.
-      for (int tries = 0; tries < 30 && radius[i] > 1e-9; ++tries) {
-        std::vector<double> trial = pos[i];
-        for (std::size_t j : movable) {
-          const symbolic::Angle& an = m.angles[program[j]];
-          double v = trial[j] + radius[i] * grad[j] / norm * 180 / kPi;
-          if (full_circle(an)) {
-            v = std::fmod(v - an.min_deg, 360.0);
-            if (v < 0) v += 360;
-            v += an.min_deg;
-          } else {
-            v = std::clamp(v, an.min_deg, an.max_deg);
-          }
-          trial[j] = v;
-        }
-        f.rows(trial, trial_z);
-        trial_m = mi - z[i].transpose() * z[i] + trial_z.transpose() * trial_z;
-        const double ut = u_of(trial_m);
-        if (ut > u) {
-          u = ut;
-          mi = trial_m;
-          pos[i] = trial;
-          z[i] = trial_z;
-          radius[i] *= 2;
-          break;
-        }
-        radius[i] /= 4;
-      }
-    }
-    // Recompute M from the rows now and then, against the drift of the updates.
-    mi.setZero();
-    for (std::size_t i = 0; i < n; ++i) mi += z[i].transpose() * z[i];
-    u = u_of(mi);
-    if (!(u > u_start * (1 + 1e-13))) break;
-  }
-  r.utility_continuous = u;
+  const Ascent a = ascend(s, f, pos, vars);
+  r.sweeps = a.iterations;
+  r.note = a.note;
+  r.utility_continuous = a.utility;
   // Rounded to what the stand can set.
-  std::vector<std::vector<double>> rounded = pos;
-  for (auto& p : rounded)
-    for (std::size_t j = 0; j < k; ++j) p[j] = round_to_resolution(m.angles[program[j]], p[j], resolution_deg);
+  const auto round = [&](std::vector<std::vector<double>> p) -> std::optional<std::vector<std::vector<double>>> {
+    for (auto& q : p)
+      for (std::size_t j = 0; j < k; ++j) q[j] = round_to_resolution(m.angles[program[j]], q[j], resolution_deg);
+    return p;
+  };
+  const std::vector<std::vector<double>> rounded = *rounded_program(s, f, pos, a, e.utility, round);
   ExactDesign out = evaluate_design(s, rounded, approx);
   r.utility_rounded = out.utility;
   if (!(out.utility >= e.utility)) {
@@ -519,6 +679,88 @@ ExactDesign refine_design(const DesignSetup& s, const ExactDesign& e, const Appr
   r.refined = true;
   std::sort(out.positions_deg.begin(), out.positions_deg.end());
   return evaluate_design(s, out.positions_deg, approx);
+}
+
+ExactDesign refine_grid(const DesignSetup& s, const ExactDesign& e, const ApproximateDesign& approx,
+                        double resolution_deg, Refinement* info) {
+  Refinement local;
+  Refinement& r = info ? *info : local;
+  r = Refinement{};
+  r.resolution_deg = resolution_deg;
+  r.utility_candidates = e.utility;
+  if (!(resolution_deg > 0) || e.positions_deg.empty() || e.grid_deg.empty()) return e;
+  const RowField f(s);
+  const symbolic::Model& m = s.model();
+  const auto& program = s.analysis->problem.program;
+  const std::size_t k = program.size();
+  // The grid's positions in grid order, and a group per value of each movable angle.
+  std::vector<std::vector<double>> pos = grid_positions(e.grid_deg);
+  std::vector<Variable> vars;
+  for (std::size_t j : movable_angles(s, f))
+    for (double v : e.grid_deg[j]) {
+      Variable x{j, {}};
+      for (std::size_t i = 0; i < pos.size(); ++i)
+        if (pos[i][j] == v) x.positions.push_back(i);
+      vars.push_back(std::move(x));
+    }
+  const Ascent a = ascend(s, f, pos, vars);
+  r.sweeps = a.iterations;
+  r.note = a.note;
+  r.utility_continuous = a.utility;
+  // The values, read back per variable, rounded to what the stand can set; they must stay
+  // distinct for the program to remain a grid of these counts. Where the ascent merges two
+  // values (the criterion would rather have fewer), they are set one resolution apart.
+  const std::vector<std::size_t> movable = movable_angles(s, f);
+  std::string why;
+  const auto grid_values = [&](const std::vector<std::vector<double>>& p) {
+    std::vector<std::vector<double>> values = e.grid_deg;
+    std::size_t vi = 0;
+    for (std::size_t j : movable)
+      for (double& v : values[j])
+        v = round_to_resolution(m.angles[program[j]], p[vars[vi++].positions.front()][j], resolution_deg);
+    for (std::size_t j = 0; j < k; ++j) {
+      auto& vj = values[j];
+      std::sort(vj.begin(), vj.end());
+      const symbolic::Angle& an = m.angles[program[j]];
+      for (std::size_t q = 1; q < vj.size(); ++q)
+        if (vj[q] <= vj[q - 1] + 1e-9) vj[q] = clean_degrees(vj[q - 1] + resolution_deg);
+      const bool fits =
+          vj.empty() || (full_circle(an) ? vj.back() < vj.front() + 360 - 1e-9 : vj.back() <= an.max_deg + 1e-9);
+      if (!fits) {
+        why = fmt::format("the values of {} do not stay distinct at {:g} deg", an.name, resolution_deg);
+        return std::optional<std::vector<std::vector<double>>>();
+      }
+    }
+    return std::optional<std::vector<std::vector<double>>>(values);
+  };
+  const auto round = [&](const std::vector<std::vector<double>>& p) {
+    const auto values = grid_values(p);
+    return values ? std::optional<std::vector<std::vector<double>>>(grid_positions(*values)) : std::nullopt;
+  };
+  const auto rounded = rounded_program(s, f, pos, a, e.utility, round);
+  if (!rounded) {
+    r.note = why;
+    return e;
+  }
+  // The values of the program chosen: every combination, the last angle's fastest.
+  std::vector<std::vector<double>> values(k);
+  for (std::size_t j = 0; j < k; ++j) {
+    for (const auto& q : *rounded)
+      if (std::find(values[j].begin(), values[j].end(), q[j]) == values[j].end()) values[j].push_back(q[j]);
+    std::sort(values[j].begin(), values[j].end());
+  }
+  ExactDesign out = evaluate_design(s, grid_positions(values), approx);
+  out.grid_deg = values;
+  r.utility_rounded = out.utility;
+  if (!(out.utility >= e.utility)) {
+    r.note = fmt::format("rounding to {:g} deg made the program worse than the candidate program", resolution_deg);
+    return e;
+  }
+  for (std::size_t j = 0; j < k; ++j)
+    for (double v : values[j])
+      if (std::find(e.grid_deg[j].begin(), e.grid_deg[j].end(), v) == e.grid_deg[j].end()) ++r.moved;
+  r.refined = true;
+  return out;
 }
 
 }  // namespace harmonid::numeric

@@ -80,8 +80,16 @@ ContinuumBound continuum_max_sensitivity(const DesignSetup& s, const Eigen::Matr
 /// exact, from the harmonic form; a step is taken only where it raises u), then the angles
 /// rounded to multiples of `resolution_deg` (within the angles' ranges). The rounded program
 /// is returned when its utility is no less than e's, else e itself; `info` says which.
+/// A grid design (e.grid_deg not empty) is refined as a grid (refine_grid).
 ExactDesign refine_design(const DesignSetup& s, const ExactDesign& e, const ApproximateDesign& approx,
                           double resolution_deg, Refinement* info = nullptr);
+
+/// The same for a grid program, which stays a grid of the same counts: each value of each
+/// continuous angle moves, at every position of the grid that has it, along the gradient
+/// summed over those positions. The refined grid is kept only when its rounded values stay
+/// distinct and its utility is no less than e's; `info->moved` counts the values that moved.
+ExactDesign refine_grid(const DesignSetup& s, const ExactDesign& e, const ApproximateDesign& approx,
+                        double resolution_deg, Refinement* info = nullptr);
 
 /// An angle value rounded to a multiple of the resolution, within the angle's range (the
 /// full circle wrapped to [min, min + 360)).

@@ -793,21 +793,6 @@ class GridSearch {
   }
 };
 
-std::vector<std::vector<double>> grid_positions(const std::vector<std::vector<double>>& values) {
-  std::vector<std::vector<double>> out = {{}};
-  for (const auto& vals : values) {
-    std::vector<std::vector<double>> next;
-    for (const auto& p : out)
-      for (double v : vals) {
-        auto q = p;
-        q.push_back(v);
-        next.push_back(q);
-      }
-    out = std::move(next);
-  }
-  return out;
-}
-
 
 // Why n positions cannot make a design: each position measures every channel, so it
 // gives as many rows as the model has channels; D needs every identifiable coordinate
@@ -870,6 +855,49 @@ std::size_t candidate_at(const Candidates& c, const std::vector<double>& pos) {
 
 }  // namespace
 
+std::vector<std::vector<double>> grid_positions(const std::vector<std::vector<double>>& values) {
+  std::vector<std::vector<double>> out = {{}};
+  for (const auto& vals : values) {
+    std::vector<std::vector<double>> next;
+    for (const auto& p : out)
+      for (double v : vals) {
+        auto q = p;
+        q.push_back(v);
+        next.push_back(q);
+      }
+    out = std::move(next);
+  }
+  return out;
+}
+
+std::vector<std::vector<double>> close_values(const std::vector<double>& v, bool circle, double within) {
+  std::vector<std::vector<double>> runs;
+  if (v.size() < 2) return runs;
+  const std::size_t n = v.size();
+  auto near = [&](std::size_t a, std::size_t b) {  // b follows a
+    const double d = b == 0 ? v[0] + 360 - v[n - 1] : v[b] - v[a];
+    return d <= within + 1e-9;
+  };
+  // On a circle, start after a gap so that a run across 360 stays whole.
+  std::size_t start = 0;
+  if (circle) {
+    while (start < n && near((start + n - 1) % n, start)) ++start;
+    if (start == n) return {v};  // every value near the next: one run
+  }
+  std::vector<double> run = {v[start]};
+  for (std::size_t k = 1; k < n; ++k) {
+    const std::size_t i = (start + k) % n, prev = (start + k - 1) % n;
+    if (!circle && i < prev) break;
+    if (near(prev, i)) {
+      run.push_back(v[i]);
+    } else {
+      if (run.size() >= 2) runs.push_back(run);
+      run = {v[i]};
+    }
+  }
+  if (run.size() >= 2) runs.push_back(run);
+  return runs;
+}
 
 ApproximateDesign approximate_optimum(const DesignSetup& s, std::uint64_t seed, bool block_line_search,
                                       double tolerance) {
@@ -1050,20 +1078,19 @@ DesignResult run_design(const DesignSetup& s, const DesignRequest& r) {
   out.approximate = approximate_optimum(s, r.exchange.seed);
   out.seconds_approximate = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
+  if (!r.grid.empty()) out.design = grid_design(s, r.grid, out.approximate, r.exchange);
+  else out.design = free_design(s, r.positions, out.approximate, r.exchange);
+  if (r.resolution_deg > 0) {
+    ExactDesign refined = refine_design(s, out.design, out.approximate, r.resolution_deg, &out.refinement);
+    if (out.refinement.refined) {
+      out.candidate_design = std::move(out.design);
+      out.design = std::move(refined);
+    }
+  }
   if (!r.grid.empty()) {
-    out.design = grid_design(s, r.grid, out.approximate, r.exchange);
     out.equally_spaced = equally_spaced_grid(s, r.grid, out.approximate);
     if (out.equally_spaced->estimable)
       out.equally_spaced_vs_best = out.equally_spaced->utility / out.design.utility;
-  } else {
-    out.design = free_design(s, r.positions, out.approximate, r.exchange);
-    if (r.resolution_deg > 0) {
-      ExactDesign refined = refine_design(s, out.design, out.approximate, r.resolution_deg, &out.refinement);
-      if (out.refinement.refined) {
-        out.candidate_design = std::move(out.design);
-        out.design = std::move(refined);
-      }
-    }
   }
   out.seconds_exact = seconds_since(t0);
   out.measurements = out.design.positions_deg.size();

@@ -30,9 +30,9 @@
 // D a rigorous bound on max_x tr(G H(x)^T H(x)) over the continuum of positions
 // (continuum.h), a lower bound on the efficiency against every design of N measurements at
 // any angles, grids included (a grid cannot beat the free optimum, so its bound also says
-// how much the grid structure costs). Free programs are then refined off the candidates
-// (continuum.h: local ascent in every position's angles, rounded to the stand's resolution,
-// kept only where no worse).
+// how much the grid structure costs). The programs are then refined off the candidates
+// (continuum.h: local ascent in every position's angles, or a grid's values, rounded to the
+// stand's resolution, kept only where no worse).
 #pragma once
 
 #include <Eigen/Dense>
@@ -155,6 +155,16 @@ struct ExactDesign {
 /// the fixed angles' values.
 Program design_program(const DesignSetup& s, const ExactDesign& e);
 
+/// The positions of a grid, every combination of the values per program angle (the last
+/// angle's varying fastest).
+std::vector<std::vector<double>> grid_positions(const std::vector<std::vector<double>>& values);
+
+/// The runs of a grid angle's sorted values that lie within `within_deg` of their neighbours
+/// (on a full circle, across 360 too), those of two values or more: where the criterion
+/// would rather measure fewer distinct values, the refinement brings values together.
+std::vector<std::vector<double>> close_values(const std::vector<double>& sorted_deg, bool full_circle,
+                                              double within_deg);
+
 /// The figures of a given program.
 ExactDesign evaluate_design(const DesignSetup& s, const std::vector<std::vector<double>>& positions_deg,
                             const ApproximateDesign& approx);
@@ -168,7 +178,7 @@ struct ExchangeOptions {
 /// random starts a design or a comparative study takes.
 void check_starts(int starts, const std::string& where);
 
-/// Throws InputError (place: `where`) unless `degrees` is a resolution of free programs
+/// Throws InputError (place: `where`) unless `degrees` is a resolution of programs
 /// (DesignRequest::resolution_deg): 0, or above 0 and below 360.
 void check_resolution(double degrees, const std::string& where);
 
@@ -210,14 +220,15 @@ inline constexpr double kApproximateTolerancePerChannels = 1e-5;
 /// The criterion value of the approximate design scaled to n measurements.
 double approximate_value(const DesignSetup& s, const ApproximateDesign& a, std::size_t n);
 
-/// What the refinement of a free program's positions off the candidates did (refine_design).
+/// What the refinement of a program's positions (a grid's values) off the candidates did
+/// (refine_design, refine_grid).
 struct Refinement {
   double resolution_deg = 0;     ///< 0: not refined (candidates only)
   bool refined = false;          ///< the rounded refined program replaced the candidate one
   double utility_candidates = 0; ///< u(M/N) of the candidate program
   double utility_continuous = 0; ///< after the local ascent, before rounding
   double utility_rounded = 0;    ///< after rounding to the resolution
-  std::size_t moved = 0;         ///< positions that left the candidate program
+  std::size_t moved = 0;         ///< positions (grids: values) that left the candidate program
   int sweeps = 0;
   std::string note;              ///< why the candidate program was kept
 };
@@ -226,7 +237,7 @@ struct DesignRequest {
   std::vector<std::size_t> grid;  ///< counts per program angle; empty for a free program
   std::size_t positions = 0;      ///< free programs
   ExchangeOptions exchange;
-  /// Free programs: refine the positions off the candidates and round their angles to
+  /// Refine the positions (a grid's values) off the candidates and round their angles to
   /// multiples of this many degrees (refine_design); 0: the candidate program as found.
   double resolution_deg = 0.01;
 };
@@ -237,8 +248,8 @@ struct DesignResult {
   ExactDesign design;
   ApproximateDesign approximate;
   double approximate_value = 0;               ///< n * M(xi)
-  /// Free programs: the refinement (resolution 0 when not asked for) and, where it replaced
-  /// it, the candidate program the exchange found.
+  /// The refinement (resolution 0 when not asked for) and, where it replaced it, the
+  /// candidate program the exchange found.
   Refinement refinement;
   std::optional<ExactDesign> candidate_design;
   std::optional<ExactDesign> equally_spaced;  ///< grid requests
@@ -261,17 +272,24 @@ struct ComparisonRow {
   ExactDesign equal_half;         ///< the equally spaced grid from half a step
   double equal_half_vs_free = 0;  ///< 0 when it is singular
   double equal_half_vs_grid = 0;
+  /// The refinements off the candidates of the grid and of the free program (resolution 0:
+  /// none asked for).
+  Refinement grid_refinement, free_refinement;
 };
 
 struct Comparison {
   std::vector<ComparisonRow> rows;
   ApproximateDesign approximate;
   ExchangeOptions exchange;
+  double resolution_deg = 0;  ///< the refinement asked for; 0: the programs on the candidates
   double seconds = 0;
 };
 
+/// The comparative study over the grids' sizes. With `resolution_deg` > 0 the optimal grids
+/// and the free programs are refined off the candidates (refine_design); a free program is
+/// then also refined from its row's refined grid, so that it stays no worse than the grid.
 Comparison compare_designs(const DesignSetup& s, const std::vector<std::vector<std::size_t>>& grids,
-                           const ExchangeOptions& o = {});
+                           const ExchangeOptions& o = {}, double resolution_deg = 0);
 
 /// The grids of the comparative study: every program angle but the last at its count in the
 /// minimal grid of fewest positions (symbolic::GridConditions::minimal, else the per-angle
@@ -315,6 +333,8 @@ struct StudyRequest {
   double step_deg = 1;  ///< 0: modest_step(a, 2, 300000), 2 degrees for the seed
   std::vector<std::size_t> counts;  ///< as for comparison_grids
   ExchangeOptions exchange;
+  /// Refine the programs off the candidates (compare_designs, refine_design); 0: none.
+  double resolution_deg = 0;
 };
 
 /// `a` has every fixed angle given a value and must outlive the study; `constants` as for

@@ -12,6 +12,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "numeric/continuum.h"
 #include "numeric/parallel.h"
 #include "numeric/rank.h"
 #include "symbolic/errors.h"
@@ -21,16 +22,37 @@ namespace harmonid::numeric {
 
 namespace {
 
+// A grid and the free program of its size refined off the candidates (nothing where
+// `resolution` is 0). The free program is also refined from the refined grid, which can
+// leave it behind: a free program is never worse than the grid of its size.
+void refine_pair(const DesignSetup& s, const ApproximateDesign& approximate, double resolution, ExactDesign& grid,
+                 ExactDesign& free, Refinement& grid_info, Refinement& free_info) {
+  if (!(resolution > 0)) return;
+  grid = refine_design(s, grid, approximate, resolution, &grid_info);
+  free = refine_design(s, free, approximate, resolution, &free_info);
+  if (!(grid.utility > free.utility)) return;
+  ExactDesign from = grid;
+  from.grid_deg.clear();
+  Refinement f;
+  ExactDesign e = refine_design(s, from, approximate, resolution, &f);
+  if (!(e.utility > free.utility)) return;
+  free = std::move(e);
+  f.utility_candidates = free_info.utility_candidates;
+  f.refined = true;
+  free_info = f;
+}
+
 // One row of the comparison: the optimal grid, the free program from it, the equally
 // spaced grids. Numeric work only, on its own generators: the rows run side by side.
 ComparisonRow comparison_row(const DesignSetup& s, const std::vector<std::size_t>& counts,
-                             const ApproximateDesign& approximate, const ExchangeOptions& o) {
+                             const ApproximateDesign& approximate, const ExchangeOptions& o, double resolution) {
   ComparisonRow row;
   row.counts = counts;
   row.grid = grid_design(s, counts, approximate, o);
   row.positions = row.grid.positions_deg.size();
   // The grid is a program of that size: the free search starts from it too.
   row.free = free_design(s, row.positions, approximate, o, {row.grid.positions_deg});
+  refine_pair(s, approximate, resolution, row.grid, row.free, row.grid_refinement, row.free_refinement);
   row.equal = equally_spaced_grid(s, counts, approximate);
   row.grid_vs_free = row.grid.utility / row.free.utility;
   row.equal_vs_free = row.equal.utility / row.free.utility;
@@ -44,13 +66,15 @@ ComparisonRow comparison_row(const DesignSetup& s, const std::vector<std::size_t
 }  // namespace
 
 Comparison compare_designs(const DesignSetup& s, const std::vector<std::vector<std::size_t>>& grids,
-                           const ExchangeOptions& o) {
+                           const ExchangeOptions& o, double resolution_deg) {
   const auto t0 = std::chrono::steady_clock::now();
   Comparison out;
   out.exchange = o;
+  out.resolution_deg = resolution_deg;
   out.approximate = approximate_optimum(s, o.seed);
   out.rows.resize(grids.size());
-  parallel_for(grids.size(), [&](std::size_t k) { out.rows[k] = comparison_row(s, grids[k], out.approximate, o); });
+  parallel_for(grids.size(),
+               [&](std::size_t k) { out.rows[k] = comparison_row(s, grids[k], out.approximate, o, resolution_deg); });
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }
@@ -173,6 +197,7 @@ ProgramStudy program_study(const symbolic::Analysis& a, const std::map<std::stri
   }
   Comparison& cmp = out.comparison;
   cmp.exchange = r.exchange;
+  cmp.resolution_deg = r.resolution_deg;
   std::vector<double> seconds(r.criteria.size(), 0.0);
   parallel_for(1 + others.size(), [&](std::size_t k) {
     const auto t1 = std::chrono::steady_clock::now();
@@ -187,7 +212,7 @@ ProgramStudy program_study(const symbolic::Analysis& a, const std::map<std::stri
   cmp.rows.resize(grids.size());
   parallel_for(grids.size() + others.size(), [&](std::size_t k) {
     if (k < grids.size()) {
-      cmp.rows[k] = comparison_row(out.compare_setup, grids[k], cmp.approximate, r.exchange);
+      cmp.rows[k] = comparison_row(out.compare_setup, grids[k], cmp.approximate, r.exchange, r.resolution_deg);
       return;
     }
     const auto t1 = std::chrono::steady_clock::now();
@@ -195,6 +220,8 @@ ProgramStudy program_study(const symbolic::Analysis& a, const std::map<std::stri
     CriterionPrograms& p = programs[i];
     p.grid = grid_design(p.setup, p.counts, p.approximate, r.exchange);
     p.free = free_design(p.setup, p.grid.positions_deg.size(), p.approximate, r.exchange, {p.grid.positions_deg});
+    Refinement grid_info, free_info;
+    refine_pair(p.setup, p.approximate, r.resolution_deg, p.grid, p.free, grid_info, free_info);
     seconds[i] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   });
   cmp.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -35,6 +35,7 @@ ReportStudy report_study(const symbolic::Model& model, const symbolic::Analysis&
   request.step_deg = o.step_deg;
   request.exchange.starts = o.starts;
   request.exchange.seed = o.seed;
+  request.resolution_deg = o.resolution_deg;
   std::vector<std::string> by_invariance;
   if (out.checks && !a.problem.program.empty()) {
     try {

@@ -30,6 +30,9 @@ struct ReportStudyOptions {
   double step_deg = 0;  ///< candidates' step, degrees; 0: chosen (StudyRequest::step_deg)
   int starts = 8;       ///< random starts of the exchange algorithms, 0 to 1000
   unsigned seed = 1;
+  /// The programs refined off the candidates and rounded to this many degrees
+  /// (StudyRequest::resolution_deg); 0: as found on the candidates.
+  double resolution_deg = 0.01;
   bool programs = true;  ///< the optimal programs and the study
   /// The model's true values (numeric/truth.h) for the worked calibration; empty: none.
   std::string truth_file;

@@ -109,7 +109,7 @@ std::string verify_json(const symbolic::Model& m, const std::string& program, bo
 
 // `harmonid design --json` of a grid (a count per program angle) or of `positions` free
 // positions; `step` NaN chooses the step as the command does; `resolution` as --resolution
-// where `resolution_given`.
+// where `resolution_given` (the command's default, 0.01 deg, where not).
 std::string design_json(const symbolic::Model& m, const Values& fix, const Values& set, const std::string& criterion,
                         long positions, const Values& grid, double step, unsigned seed, int starts,
                         bool resolution_given, double resolution) {
@@ -125,8 +125,6 @@ std::string design_json(const symbolic::Model& m, const Values& fix, const Value
   if (resolution_given) {
     const std::string at = fmt::format("resolution={}", resolution);
     numeric::check_resolution(resolution, at);
-    if (!free)
-      throw InputError(Place{"", at, 0, 0}, "resolution refines free programs (positions=N); grids stay on the candidates");
   }
   const std::vector<std::size_t> counts =
       free ? std::vector<std::size_t>{} : numeric::grid_counts(m, grid, false, "--grid");
@@ -143,13 +141,16 @@ std::string design_json(const symbolic::Model& m, const Values& fix, const Value
 }
 
 // `harmonid design --compare --json`: the study of grid, free and equally spaced programs
-// over the sizes of numeric::comparison_grids, from the counts given in `grid` (any angles).
+// over the sizes of numeric::comparison_grids, from the counts given in `grid` (any angles);
+// `resolution` as design_json's.
 std::string compare_json(const symbolic::Model& m, const Values& fix, const Values& set, const std::string& criterion,
-                         const Values& grid, double step, unsigned seed, int starts) {
+                         const Values& grid, double step, unsigned seed, int starts, bool resolution_given,
+                         double resolution) {
   Call call;
   m.check_overrides(set);
   const numeric::CriterionKind kind = numeric::parse_criterion(criterion);
   numeric::check_starts(starts, fmt::format("starts={}", starts));
+  if (resolution_given) numeric::check_resolution(resolution, fmt::format("resolution={}", resolution));
   const std::vector<std::size_t> counts =
       grid.empty() ? std::vector<std::size_t>{} : numeric::grid_counts(m, grid, true, "--grid");
   const numeric::FixedAngleAnalysis f = numeric::analysis_with_fixed_angles(m, fix);
@@ -157,7 +158,9 @@ std::string compare_json(const symbolic::Model& m, const Values& fix, const Valu
   numeric::ExchangeOptions eo;
   eo.seed = seed;
   eo.starts = starts;
-  const numeric::Comparison c = numeric::compare_designs(setup, numeric::comparison_grids(f.analysis, counts), eo);
+  const numeric::Comparison c =
+      numeric::compare_designs(setup, numeric::comparison_grids(f.analysis, counts), eo,
+                               resolution_given ? resolution : numeric::DesignRequest{}.resolution_deg);
   return reports::comparison_json(setup, c).dump(2);
 }
 
@@ -206,10 +209,12 @@ std::string estimate_json(const symbolic::Model& m, const std::string& data, boo
 // `harmonid report -o PATH`; false when a numeric check failed (the command's exit status 3).
 bool report(const symbolic::Model& m, const std::string& path, const Values& fix, const Values& set, unsigned seed,
             const std::string& lang, bool explain, const std::vector<std::string>& criteria,
-            const std::string& compare, double step, int starts, bool programs, bool exercises) {
+            const std::string& compare, double step, int starts, double resolution, bool programs,
+            bool exercises) {
   Call call;
   const reports::Lang l = reports::parse_lang(lang);
   reports::check_report_path(path);
+  numeric::check_resolution(resolution, fmt::format("resolution={}", resolution));
   m.check_overrides(set);
   symbolic::AnalysisOptions ao;
   ao.fix = fix;
@@ -223,6 +228,7 @@ bool report(const symbolic::Model& m, const std::string& path, const Values& fix
   o.step_deg = step;
   o.starts = starts;
   o.seed = seed;
+  o.resolution_deg = resolution;
   o.programs = programs;
   o.truth_file = numeric::truth_file_beside(m.file);
   const numeric::ReportStudy study = numeric::report_study(m, a, fix, set, o);
@@ -300,7 +306,8 @@ PYBIND11_MODULE(_harmonid, mod) {
           py::arg("positions"), py::arg("grid"), py::arg("step"), py::arg("seed"), py::arg("starts"),
           py::arg("resolution_given"), py::arg("resolution"));
   mod.def("compare_json", &compare_json, py::arg("model"), py::arg("fix"), py::arg("set"), py::arg("criterion"),
-          py::arg("grid"), py::arg("step"), py::arg("seed"), py::arg("starts"));
+          py::arg("grid"), py::arg("step"), py::arg("seed"), py::arg("starts"), py::arg("resolution_given"),
+          py::arg("resolution"));
   mod.def("simulate_json", &simulate_json, py::arg("model"), py::arg("program"), py::arg("program_is_path"),
           py::arg("truth"), py::arg("truth_is_path"), py::arg("fix"), py::arg("set"), py::arg("omit"),
           py::arg("trials"), py::arg("seed"), py::arg("write_data"));
@@ -308,5 +315,5 @@ PYBIND11_MODULE(_harmonid, mod) {
           py::arg("set"), py::arg("omit"));
   mod.def("report", &report, py::arg("model"), py::arg("path"), py::arg("fix"), py::arg("set"), py::arg("seed"),
           py::arg("lang"), py::arg("explain"), py::arg("criteria"), py::arg("compare"), py::arg("step"),
-          py::arg("starts"), py::arg("programs"), py::arg("exercises"));
+          py::arg("starts"), py::arg("resolution"), py::arg("programs"), py::arg("exercises"));
 }

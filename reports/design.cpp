@@ -1,6 +1,7 @@
 #include "reports/design.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cmath>
 
@@ -16,6 +17,9 @@ using numeric::DesignSetup;
 using numeric::ExactDesign;
 
 namespace {
+
+// Grid values nearer than this to a neighbour are named in the output.
+constexpr double kCloseValuesDeg = 1;
 
 Json number_or_null(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
 
@@ -211,6 +215,18 @@ std::string grid_values_text(const DesignSetup& s, const std::vector<std::vector
   return o;
 }
 
+// Grid values within a degree of each other, per angle (numeric::close_values).
+std::vector<std::pair<std::string, std::vector<double>>> close_grid_values(const DesignSetup& s,
+                                                                           const std::vector<std::vector<double>>& values) {
+  std::vector<std::pair<std::string, std::vector<double>>> out;
+  for (std::size_t j = 0; j < values.size(); ++j) {
+    const symbolic::Angle& a = s.model().angles[s.analysis->problem.program[j]];
+    for (auto& run : numeric::close_values(values[j], numeric::full_circle(a), kCloseValuesDeg))
+      out.emplace_back(s.candidates.angles[j], std::move(run));
+  }
+  return out;
+}
+
 std::string counts_text(const std::vector<std::size_t>& counts) {
   std::string o;
   for (std::size_t k : counts) o += (o.empty() ? "" : "x") + std::to_string(k);
@@ -289,20 +305,27 @@ std::string certificate_text(const numeric::ApproximateDesign& a, double bound, 
 }
 
 std::string refinement_text(const numeric::DesignResult& r) {
-  if (!r.request.grid.empty()) return "";
   const auto& f = r.refinement;
+  const bool grid = !r.request.grid.empty();
   if (!(f.resolution_deg > 0)) return "Positions: on the candidates (--resolution 0)\n";
-  if (!f.refined)
-    return fmt::format("Positions: kept on the candidates ({}; refined off them to {:g} deg, u {:.6g} against "
-                       "{:.6g})\n",
-                       f.note, f.resolution_deg, f.utility_rounded, f.utility_candidates);
+  if (!f.refined) {
+    std::string o = "Positions: kept on the candidates (" + f.note;
+    if (f.utility_rounded > 0)
+      o += fmt::format("; refined off them to {:g} deg, u {:.6g} against {:.6g}", f.resolution_deg,
+                       f.utility_rounded, f.utility_candidates);
+    return o + ")\n";
+  }
   if (f.moved == 0)
-    return fmt::format("Positions: the candidate program; the local ascent off the candidates (to {:g} deg) did not "
+    return fmt::format("Positions: the candidate {}; the local ascent off the candidates (to {:g} deg) did not "
                        "improve it\n",
-                       f.resolution_deg);
+                       grid ? "grid" : "program", f.resolution_deg);
+  std::size_t values = 0;
+  for (const auto& v : r.design.grid_deg) values += v.size();
+  const std::string of = grid ? count_en(values, "grid value", "grid values") : std::to_string(r.measurements);
   return fmt::format("Positions: refined off the candidates and rounded to {:g} deg ({} of {} moved; u(M/N) {:.6g}, "
-                     "the candidate program's {:.6g})\n",
-                     f.resolution_deg, f.moved, r.measurements, f.utility_rounded, f.utility_candidates);
+                     "the candidate {}'s {:.6g})\n",
+                     f.resolution_deg, f.moved, of, f.utility_rounded, grid ? "grid" : "program",
+                     f.utility_candidates);
 }
 
 }  // namespace
@@ -317,7 +340,19 @@ std::string design_text(const DesignSetup& s, const numeric::DesignResult& r, bo
     o += fmt::format("Design space: free programs of {} (repeats allowed)\n",
                      count_en(r.measurements, "position", "positions"));
   o += "\n";
-  if (!e.grid_deg.empty()) o += "Grid values: " + grid_values_text(s, e.grid_deg) + "\n";
+  if (!e.grid_deg.empty()) {
+    o += "Grid values: " + grid_values_text(s, e.grid_deg) + "\n";
+    std::vector<std::string> close;
+    for (const auto& [angle, run] : close_grid_values(s, e.grid_deg)) {
+      std::vector<std::string> v;
+      for (double d : run) v.push_back(degrees_text(d));
+      close.push_back(angle + " " + list_text(v));
+    }
+    if (!close.empty())
+      o += fmt::format("  Values within {:g} deg of each other ({}): the criterion would rather measure fewer "
+                       "distinct values, each more often\n",
+                       kCloseValuesDeg, fmt::join(close, "; "));
+  }
   o += fmt::format("Program ({})\n", count_en(r.measurements, "measurement", "measurements"));
   o += program_table(s, e);
   o += "\n";
@@ -378,9 +413,7 @@ Json design_json(const DesignSetup& s, const numeric::DesignResult& r) {
     rf["utility_candidates"] = f.utility_candidates;
     rf["utility_continuous"] = f.utility_continuous;
     rf["utility_rounded"] = f.utility_rounded;
-    rf["note"] = !r.request.grid.empty() ? Json("grid programs stay on the candidates")
-                 : f.note.empty()        ? Json(nullptr)
-                                         : Json(f.note);
+    rf["note"] = f.note.empty() ? Json(nullptr) : Json(f.note);
     if (r.candidate_design) {
       rf["candidate_value"] = number_or_null(r.candidate_design->value);
       rf["candidate_efficiency_bound"] = r.candidate_design->efficiency_bound;
@@ -398,6 +431,9 @@ Json design_json(const DesignSetup& s, const numeric::DesignResult& r) {
     for (std::size_t k = 0; k < r.request.grid.size(); ++k) counts[s.candidates.angles[k]] = r.request.grid[k];
     space["counts"] = counts;
     space["values"] = grid_values_json(s, r.design.grid_deg);
+    Json close = Json::array();
+    for (const auto& [angle, run] : close_grid_values(s, r.design.grid_deg)) close.push_back({{"angle", angle}, {"values", run}});
+    space["close_values"] = close;
   } else {
     space["kind"] = "free";
     space["positions"] = r.request.positions;
@@ -450,6 +486,15 @@ std::string comparison_text(const DesignSetup& s, const numeric::Comparison& c, 
   o += "\nGrid values of the optimal grids\n";
   for (const auto& row : c.rows)
     o += fmt::format("  {:>4}  {}\n", row.positions, grid_values_text(s, row.grid.grid_deg));
+  if (c.resolution_deg > 0) {
+    std::size_t grids = 0, frees = 0;
+    for (const auto& row : c.rows) grids += row.grid_refinement.refined, frees += row.free_refinement.refined;
+    o += fmt::format("Positions refined off the candidates and rounded to {:g} deg: {} of {} optimal grids, {} of {} "
+                     "free programs (the others as found on the candidates)\n",
+                     c.resolution_deg, grids, c.rows.size(), frees, c.rows.size());
+  } else {
+    o += "Positions on the candidates (--resolution 0)\n";
+  }
   o += fmt::format("\nApproximate optimum: certified efficiency {:.8f} {}, {}\n", c.approximate.efficiency_bound,
                    c.approximate.continuum.obtained
                        ? fmt::format("over the continuum ({:.8f} on the candidates)",
@@ -485,9 +530,12 @@ Json comparison_json(const DesignSetup& s, const numeric::Comparison& c) {
     r["equally_spaced_half"] = summary_json(s, row.equal_half);
     r["equal_half_vs_free"] = row.equal_half_vs_free;
     r["equal_half_vs_grid"] = row.equal_half_vs_grid;
+    r["grid_refined"] = row.grid_refinement.refined;
+    r["free_refined"] = row.free_refinement.refined;
     rows.push_back(r);
   }
   j["rows"] = rows;
+  j["resolution_deg"] = c.resolution_deg;
   j["approximate"] = approximate_json(s, c.approximate, 1);
   setup_json(s, j);
   return j;

@@ -557,6 +557,15 @@ const Table& table() {
         "измерений, сеточной или свободной, при любых углах стенда: наибольшее значение функции "
         "дисперсии на всём континууме положений, а не только на кандидатах, оценено сверху "
         "неравенством Бернштейна для тригонометрических многочленов."}},
+      {"prog.refined",
+       {"The programs found were then refined off the candidates, every position's angles (a "
+        "grid's values) climbing the criterion along its exact gradient, and rounded to "
+        "${}^\\circ$, what the stand sets; a refined program replaces the one on the candidates "
+        "only where it is no worse.",
+        "Затем найденные программы уточнены вне кандидатов: углы каждого положения (для "
+        "сетки~--- её значения) смещены в сторону роста критерия по его точному градиенту и "
+        "округлены до ${}^\\circ$, с точностью установки стенда; уточнённая программа заменяет "
+        "найденную на кандидатах, только если она не хуже."}},
       {"prog.criteria", {"The criteria:", "Критерии:"}},
       {"prog.criterion", {"Criterion", "Критерий"}},
       {"prog.goal", {"Goal", "Цель"}},

@@ -258,7 +258,11 @@ class ProgramsWriter {
              st_.comparison.exchange.starts, noun(L_, "random start.gen", st_.comparison.exchange.starts),
              st_.comparison.exchange.seed,
              count(L_, "random start.gen", st_.comparison.exchange.starts, true)) +
-         (st_.step_chosen ? " " + tr(L_, "prog.step_chosen") : std::string()) + "\n\n";
+         (st_.step_chosen ? " " + tr(L_, "prog.step_chosen") : std::string()) +
+         (st_.comparison.resolution_deg > 0
+              ? " " + say(L_, "prog.refined", decimal_comma(L_, fmt::format("{:g}", st_.comparison.resolution_deg)))
+              : std::string()) +
+         "\n\n";
     if (!s_.special_values.empty()) {
       std::vector<std::string> sv;
       for (const auto& [a, deg] : s_.special_values) sv.push_back("$" + tex_.at(a) + " = " + degrees(deg) + "^\\circ$");

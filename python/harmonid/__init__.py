@@ -238,8 +238,8 @@ class Model:
         """`harmonid design --json` of `positions` free positions or of a grid
         ({angle: count}); the result's positions is an array (one row per position, columns
         program_angles, degrees) and repeat its repeats; the JSON's list is in .json.
-        `resolution` is --resolution (free programs: degrees the refined angles are rounded
-        to, 0.01 when None; 0 keeps the candidate program)."""
+        `resolution` is --resolution (the degrees the refined angles, or a grid's values,
+        are rounded to, 0.01 when None; 0 keeps the candidate program)."""
         if positions is not None and (isinstance(positions, bool) or int(positions) != positions
                                       or positions < 0):
             raise InputError(f"positions={positions}: expected a number of positions")
@@ -249,15 +249,17 @@ class Model:
                                      resolution is not None, _math.nan if resolution is None else float(resolution))
         return Design(_json.loads(text), self.program_angles)
 
-    def compare(self, grid=None, criterion="Ds", step=None, fix=None, set=None, seed=1, starts=8):
+    def compare(self, grid=None, criterion="Ds", step=None, fix=None, set=None, seed=1, starts=8,
+                resolution=None):
         """`harmonid design --compare --json`: the study of the best grid, the best free
         program of as many positions and the equally spaced grid over a range of sizes.
         `grid` ({angle: count}, any of the program angles) sets the counts as --grid does:
         every angle but the last at its given or minimal count, the last from its minimum up
-        to its count (its minimum + 3 when not given)."""
+        to its count (its minimum + 3 when not given). `resolution` as design's."""
         text = _harmonid.compare_json(self._m, _values(fix, "--fix"), _values(set, "--set"), str(criterion),
                                       _values(grid, "--grid"), _math.nan if step is None else float(step),
-                                      _seed(seed), int(starts))
+                                      _seed(seed), int(starts), resolution is not None,
+                                      _math.nan if resolution is None else float(resolution))
         return Result(_json.loads(text))
 
     def simulate(self, program, truth, trials=1000, seed=1, fix=None, set=None, omit=None, repeat=None,
@@ -298,12 +300,13 @@ class Model:
         return Estimate(_json.loads(out), self.data_channels)
 
     def report(self, path, fix=None, set=None, lang="en", explain=False, criteria=("D", "Ds"), compare="Ds",
-               step=0, starts=8, programs=True, seed=1, exercises=False):
+               step=0, starts=8, programs=True, seed=1, exercises=False, resolution=0.01):
         """`harmonid report -o PATH`: a .pdf (through TeX) or a .tex file. Returns whether
-        every numeric check passed."""
+        every numeric check passed. `resolution` is --resolution (0: the programs on the
+        candidates)."""
         return _harmonid.report(self._m, _os.fspath(path), _values(fix, "--fix"), _values(set, "--set"),
                                 int(seed), str(lang), bool(explain), [str(c) for c in criteria], str(compare),
-                                float(step), int(starts), bool(programs), bool(exercises))
+                                float(step), int(starts), float(resolution), bool(programs), bool(exercises))
 
 
 class Design(Result):

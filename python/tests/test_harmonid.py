@@ -400,6 +400,14 @@ def test_compare_is_the_commands():
     # alpha1 at its minimum, 3; alpha2 from its minimum, 3, up to the 5 given.
     assert [r.counts.json for r in c.rows] == [{"alpha1": 3, "alpha2": n} for n in (3, 4, 5)]
     assert all(r.grid_vs_free <= 1 + 1e-12 for r in c.rows)
+    assert c.json["resolution_deg"] == 0.01
+    # On the candidates, as the command's --resolution 0.
+    cli0 = run_json("design", SEED, "--compare", "--grid", "alpha2=4", "--step", "10", "--starts", "1",
+                    "--resolution", "0")
+    c0 = m.compare(grid={"alpha2": 4}, step=10, starts=1, resolution=0)
+    assert c0.json == cli0
+    assert c0.json["resolution_deg"] == 0
+    assert not any(r.json["grid_refined"] or r.json["free_refined"] for r in c0.rows)
 
 
 def test_compare_a_three_channel_model():
@@ -496,5 +504,5 @@ def test_every_command_checks_its_input_as_the_command_does(tmp_path):
     assert what(str(e.value)) == what(cli_message("design", SEED, "--positions", "6", "--fix", "A=90",
                                                    "--resolution", "360"))
     with pytest.raises(harmonid.InputError) as e:
-        m.design(grid={"alpha1": 3, "alpha2": 6}, fix={"A": 90}, resolution=1)
-    assert "refines free programs" in str(e.value)
+        m.compare(resolution=-1)
+    assert what(str(e.value)) == what(cli_message("design", SEED, "--compare", "--resolution", "-1"))

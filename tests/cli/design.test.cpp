@@ -185,7 +185,8 @@ TEST_CASE("design: bad input is exit status 2 with a one-line message", "[cli][d
       {"--positions 18 --resolution nan", "--resolution nan"},
       {"--positions 18 --resolution inf", "--resolution inf"},
       {"--positions 18 --resolution x", "--resolution"},
-      {"--grid alpha1=3,alpha2=6 --resolution 0.1", "refines free programs"},
+      {"--grid alpha1=3,alpha2=6 --resolution -0.1", "--resolution -0.1: the resolution must be 0"},
+      {"--compare --resolution 400", "--resolution 400: the resolution must be 0"},
   };
   for (const auto& [args, message] : cases) {
     const Run r = run_harmonid(base + args);
@@ -298,9 +299,10 @@ TEST_CASE("design: a Ds program may leave the nuisance parameters undetermined",
   CHECK(g["design_space"]["values"]["alpha2"] == json::array({145.75, 325.75}));
 
   // The program of the invariance argument: alpha1 = 0, 120, 240 at both values (a 120 deg
-  // step leaves the search no other choice). w0 is exactly the mean of the six measurements;
-  // the Ds design beats it on the criterion.
+  // step leaves the search no other choice, and the values stay on the candidates). w0 is
+  // exactly the mean of the six measurements; the Ds design beats it on the criterion.
   o.step = 120;
+  o.resolution = 0;
   REQUIRE(cli::run_design(o, text) == cli::kOk);
   const json hand = json::parse(read_file(o.json));
   CHECK(hand["design_space"]["values"]["alpha1"] == json::array({0, 120, 240}));
@@ -369,6 +371,76 @@ TEST_CASE("design: the certificate over the continuum and the refined positions"
     }
   CHECK(k["value"].get<double>() <= j["value"].get<double>());
   CHECK(has(text0.str(), "on the candidates (--resolution 0)"));
+}
+
+TEST_CASE("design: grids and the study refined off the candidates", "[cli][design][continuum]") {
+  TempDir dir;
+  cli::DesignOptions o = seed_options();
+  o.grid = {"alpha1=3", "alpha2=4"};
+  o.criterion = "Ds";
+  o.step = 15;
+  o.json = dir.file("g.json");
+  o.out = dir.file("g.csv");
+  std::ostringstream text;
+  REQUIRE(cli::run_design(o, text) == cli::kOk);
+  INFO(text.str());
+  const json j = json::parse(read_file(o.json));
+  CHECK(j["refinement"]["resolution_deg"] == 0.01);
+  CHECK(j["refinement"]["refined"] == true);
+  CHECK(j["refinement"]["note"].is_null());
+  CHECK(j["refinement"]["utility_rounded"].get<double>() >= j["refinement"]["utility_candidates"].get<double>());
+  CHECK(j["refinement"]["candidate_value"].get<double>() <= j["value"].get<double>());
+  // Still a 3 x 4 grid, of values off the 15 deg candidates, in 0.01 deg.
+  const auto& values = j["design_space"]["values"];
+  REQUIRE(values["alpha1"].size() == 3);
+  REQUIRE(values["alpha2"].size() == 4);
+  int off = 0;
+  for (const char* a : {"alpha1", "alpha2"})
+    for (const auto& v : values[a]) {
+      CHECK(std::fabs(v.get<double>() * 100 - std::round(v.get<double>() * 100)) < 1e-6);
+      off += std::fabs(v.get<double>() / 15 - std::round(v.get<double>() / 15)) > 1e-9;
+    }
+  CHECK(off > 0);
+  CHECK(j["positions"].size() == 12);
+  CHECK(has(text.str(), "of 7 grid values moved"));
+  // The Ds optimum would rather measure alpha2 at 145.75 and 325.75 only (where the stand
+  // errors drop out): the four values come in pairs, and the output says so.
+  REQUIRE(j["design_space"]["close_values"].size() == 2);
+  for (const auto& run : j["design_space"]["close_values"]) {
+    CHECK(run["angle"] == "alpha2");
+    CHECK(run["values"].size() == 2);
+  }
+  CHECK(has(text.str(), "Values within 1 deg of each other (alpha2 "));
+  // The program written verifies as the design says.
+  const Run v = run_harmonid("verify " + o.model + " --program " + o.out + " --json -");
+  INFO(v.err);
+  CHECK(json::parse(v.out)["rank"] == 8);
+
+  // The study: refined unless --resolution 0, each row's free program no worse than its grid.
+  o.grid = {"alpha2=4"};
+  o.compare = true;
+  o.out.clear();
+  o.json = dir.file("c.json");
+  std::ostringstream study;
+  REQUIRE(cli::run_design(o, study) == cli::kOk);
+  const json c = json::parse(read_file(o.json));
+  CHECK(c["resolution_deg"] == 0.01);
+  CHECK(has(study.str(), "Positions refined off the candidates and rounded to 0.01 deg"));
+  o.resolution = 0;
+  std::ostringstream study0;
+  REQUIRE(cli::run_design(o, study0) == cli::kOk);
+  const json c0 = json::parse(read_file(o.json));
+  CHECK(c0["resolution_deg"] == 0);
+  CHECK(has(study0.str(), "Positions on the candidates (--resolution 0)"));
+  REQUIRE(c["rows"].size() == c0["rows"].size());
+  for (std::size_t i = 0; i < c["rows"].size(); ++i) {
+    const auto &r = c["rows"][i], &r0 = c0["rows"][i];
+    CHECK(r["grid_vs_free"].get<double>() <= 1 + 1e-12);
+    CHECK(r0["grid_refined"] == false);
+    CHECK(r0["free_refined"] == false);
+    CHECK(r["grid"]["value"].get<double>() >= r0["grid"]["value"].get<double>());
+    CHECK(r["free"]["value"].get<double>() >= r0["free"]["value"].get<double>());
+  }
 }
 
 }  // namespace HARMONID_TEST_UNIT

@@ -50,6 +50,17 @@ TEST_CASE("report: the seed's LaTeX with the aliasing rules and the optimal prog
   CHECK(has(tex, "the invariance value found above"));
   // The programs section comes before the numeric verification.
   CHECK(tex.find("\\section{Optimal programs}") < tex.find("\\section{Numeric verification}"));
+  // The programs refined off the 10 deg candidates, as design refines them; said.
+  CHECK(has(tex, "refined off the candidates"));
+  CHECK(has(tex, "rounded to $0.01^\\circ$"));
+  cli::ReportOptions candidates = o;
+  candidates.resolution = 0;
+  candidates.output = dir.file("candidates.tex");
+  REQUIRE(cli::run_report(candidates, out) == cli::kOk);
+  const std::string on = read_file(candidates.output);
+  CHECK(has(on, "\\section{Optimal programs}"));
+  CHECK_FALSE(has(on, "refined off the candidates"));
+  CHECK(on != tex);
   cli::ReportOptions none = o;
   none.programs = false;
   none.output = dir.file("none.tex");
@@ -104,7 +115,8 @@ TEST_CASE("report: both halves of the invariance and the position table, en and 
 TEST_CASE("report: bad options are exit status 2 and write nothing", "[cli][report]") {
   TempDir dir;
   const std::string out = dir.file("r.tex");
-  for (const std::string args : {"--criteria X", "--compare Q", "--step 400", "--step -2", "--starts -1", "--lang de"}) {
+  for (const std::string args : {"--criteria X", "--compare Q", "--step 400", "--step -2", "--starts -1", "--lang de",
+                                 "--resolution -1", "--resolution 360"}) {
     INFO(args);
     harmonid::testing::expect_bad_input(
         harmonid::testing::run_harmonid("report dtg-horizontal-stand " + args + " -o " + out), "");

@@ -225,6 +225,85 @@ TEST_CASE("refined programs are never worse than the candidate programs, and rou
   CHECK_FALSE(info.refined);
 }
 
+TEST_CASE("refined grids stay grids of the same counts, never worse, at a local optimum",
+          "[numeric][design][continuum]") {
+  struct Case {
+    std::string name;
+    symbolic::Model model;
+    CriterionKind kind;
+    double step;
+    std::map<std::string, double> fix;
+    std::vector<std::size_t> counts;
+    double resolution;
+  };
+  const std::vector<Case> cases = {
+      {"seed D", testing::seed_model(), CriterionKind::D, 10.0, {{"A", 90}}, {3, 6}, 0.01},
+      {"seed Ds", testing::seed_model(), CriterionKind::Ds, 10.0, {{"A", 90}}, {3, 4}, 0.01},
+      {"seed A", testing::seed_model(), CriterionKind::A, 15.0, {{"A", 90}}, {3, 5}, 0.25},
+      {"accelerometer D", shipped("accelerometer-triad-six-position"), CriterionKind::D, 15.0, {}, {2, 5}, 0.01},
+      {"mountings Ds", shipped("gyro-triad-single-axis-mountings"), CriterionKind::Ds, 15.0, {}, {4, 2}, 0.01},
+      {"three-axis D", shipped("gyro-triad-three-axis"), CriterionKind::D, 30.0, {}, {1, 2, 4}, 0.5},
+      {"limited range D", symbolic::load_model_text(kLimited, "limited.yaml"), CriterionKind::D, 10.0, {}, {4, 3},
+       0.01},
+  };
+  int improved = 0;
+  for (const auto& c : cases) {
+    INFO(c.name);
+    const auto s = design_fixture(c.model, c.kind, c.step, c.fix);
+    const auto a = numeric::approximate_optimum(s->design, 1);
+    const auto e = numeric::grid_design(s->design, c.counts, a, {1, 2});
+    REQUIRE(e.estimable);
+    numeric::Refinement info;
+    const auto r = numeric::refine_design(s->design, e, a, c.resolution, &info);
+    CHECK(r.utility >= e.utility);
+    CHECK(info.utility_candidates == e.utility);
+    CHECK(info.utility_continuous >= e.utility * (1 - 1e-12));
+    // A grid of the same counts: distinct, sorted values, every combination once.
+    REQUIRE(r.grid_deg.size() == c.counts.size());
+    for (std::size_t j = 0; j < c.counts.size(); ++j) {
+      CHECK(r.grid_deg[j].size() == c.counts[j]);
+      CHECK(std::adjacent_find(r.grid_deg[j].begin(), r.grid_deg[j].end(),
+                               [](double x, double y) { return !(x < y); }) == r.grid_deg[j].end());
+    }
+    CHECK(r.positions_deg == numeric::grid_positions(r.grid_deg));
+    if (!info.refined) {
+      CHECK(r.positions_deg == e.positions_deg);
+      continue;
+    }
+    ++improved;
+    CHECK(r.utility == Approx(info.utility_rounded).epsilon(1e-12));
+    const auto& program = s->analysis.problem.program;
+    for (std::size_t j = 0; j < program.size(); ++j) {
+      const auto& an = s->model.angles[program[j]];
+      for (double v : r.grid_deg[j]) {
+        if (an.discrete()) {
+          CHECK(std::find(e.grid_deg[j].begin(), e.grid_deg[j].end(), v) != e.grid_deg[j].end());
+          continue;
+        }
+        CHECK(v >= an.min_deg - 1e-9);
+        CHECK(v <= an.max_deg + 1e-9);
+        const double q = v / c.resolution;
+        CHECK(std::fabs(q - std::round(q)) < 1e-6);
+      }
+    }
+    // A local optimum of the grid's values: moving any one value by 2 deg either way, at
+    // every position that has it, does not raise u by more than the rounding can explain
+    // (a wrong sign or a missing position in the gradient would leave such a gain).
+    for (std::size_t j = 0; j < program.size(); ++j) {
+      const auto& an = s->model.angles[program[j]];
+      if (an.discrete()) continue;
+      for (std::size_t v = 0; v < r.grid_deg[j].size(); ++v)
+        for (double d : {-2.0, 2.0}) {
+          auto values = r.grid_deg;
+          values[j][v] = std::clamp(values[j][v] + d, an.min_deg, an.max_deg);
+          const auto moved = numeric::evaluate_design(s->design, numeric::grid_positions(values), a);
+          CHECK(moved.utility <= r.utility + 1e-6 * std::fabs(r.utility));
+        }
+    }
+  }
+  CHECK(improved >= 5);
+}
+
 TEST_CASE("angles round to the resolution within their range", "[numeric][design][continuum]") {
   symbolic::Angle circle;
   circle.name = "a";

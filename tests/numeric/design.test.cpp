@@ -322,6 +322,47 @@ TEST_CASE("the comparative study of the seed: sizes, grids against free programs
   CHECK(c.rows[1].equal_half_vs_free > 0);
 }
 
+TEST_CASE("grid values close to each other are found, across 360 on a circle", "[numeric][design]") {
+  using V = std::vector<std::vector<double>>;
+  CHECK(numeric::close_values({45, 135, 225, 315}, true, 1).empty());
+  CHECK(numeric::close_values({145.74, 145.75, 145.76, 325.74, 325.76}, true, 1) ==
+        V{{145.74, 145.75, 145.76}, {325.74, 325.76}});
+  // Across 360: 359.5 and 0.2 are 0.7 deg apart on the circle, not on a limited range.
+  CHECK(numeric::close_values({0.2, 90, 359.5}, true, 1) == V{{359.5, 0.2}});
+  CHECK(numeric::close_values({0.2, 90, 359.5}, false, 1).empty());
+  CHECK(numeric::close_values({0, 0.5, 1, 1.5}, true, 1) == V{{0, 0.5, 1, 1.5}});
+  CHECK(numeric::close_values({10}, true, 1).empty());
+  CHECK(numeric::close_values({10, 10.5, 30}, false, 1) == V{{10, 10.5}});
+}
+
+TEST_CASE("the comparative study refined off the candidates: no worse, free no worse than grid",
+          "[numeric][design][seed][continuum]") {
+  const auto s = seed(CriterionKind::Ds, 10.0);
+  const auto grids = numeric::comparison_grids(s->analysis);
+  const auto on = numeric::compare_designs(s->design, grids, {1, 1});
+  const auto off = numeric::compare_designs(s->design, grids, {1, 1}, 0.01);
+  CHECK(on.resolution_deg == 0);
+  CHECK(off.resolution_deg == 0.01);
+  REQUIRE(on.rows.size() == off.rows.size());
+  int refined = 0;
+  for (std::size_t i = 0; i < on.rows.size(); ++i) {
+    const auto &c = on.rows[i], &r = off.rows[i];
+    INFO("row " << i);
+    CHECK_FALSE(c.grid_refinement.refined);
+    CHECK(r.grid.utility >= c.grid.utility);
+    CHECK(r.free.utility >= c.free.utility);
+    CHECK(r.free.utility >= r.grid.utility * (1 - 1e-12));
+    CHECK(r.grid.grid_deg.size() == 2);
+    CHECK(r.grid.positions_deg.size() == c.positions);
+    CHECK(r.free.positions_deg.size() == c.positions);
+    // The equally spaced grids are what they are.
+    CHECK(r.equal.positions_deg == c.equal.positions_deg);
+    refined += r.grid_refinement.refined + r.free_refinement.refined;
+  }
+  // A 10 deg step is coarse: the refinement finds better positions.
+  CHECK(refined >= 4);
+}
+
 TEST_CASE("the program study reuses the comparison for its criterion", "[numeric][design][seed]") {
   const auto s = seed(CriterionKind::Ds, 10.0);
   numeric::StudyRequest r;
