@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Runs the libFuzzer targets (clang, -fsanitize=fuzzer,address,undefined) for SECONDS each
-# (default 60), on corpora seeded from models/ and fuzz/corpus/, with a fixed seed (-seed=1),
-# so that a run is repeatable on the same machine. They live in build-sanitize, the
+# (default 60), on corpora seeded from models/ and fuzz/corpus/, with a fixed seed (-seed=1).
+# Runs are alike, not identical: the coverage that steers the mutations varies by a few
+# percent from run to run, so a finding is kept as its input. They live in build-sanitize, the
 # sanitizer build of scripts/sanitize.sh; this script configures and builds only them if
 # that build is not there yet.
 #   bash scripts/fuzz.sh [SECONDS] [TARGET...]      TARGET: model program analyze
 #   bash scripts/fuzz.sh ci                         CI's bounded run: a fixed number of
-#     executions per target (about a minute each on one core), -seed=1, so that it repeats
-#     exactly on a clean checkout
+#     executions per target (about a minute each on one core), -seed=1, from the shipped
+#     seeds alone on a clean checkout
 # The targets run side by side, one per core, the longest first.
 # New inputs stay in build-sanitize/corpus/TARGET; a crash is written to
 # build-sanitize/crashes/ and ends the script with status 1 (turn it into a test in
@@ -57,15 +58,19 @@ fuzz_one() {
 }
 
 # The targets run side by side, as many at once as there are cores: each is one process with
-# its own corpus, seed and bound, so a run repeats exactly whatever runs beside it.
+# its own corpus, seed and bound, so what runs beside it does not change its inputs.
+# A target starts as soon as any running one ends (wait -n), not the one started first.
 jobs=$(nproc 2>/dev/null || echo 2)
-pids=()
+running=0
 for ((i = 0; i < ${#targets[@]}; ++i)); do
   t=${targets[i]}
   if [[ $seconds == ci ]]; then echo "== $t: ${ci_runs[$t]} executions"; else echo "== $t: ${seconds} s"; fi
-  if ((i >= jobs)); then wait "${pids[i - jobs]}" || true; fi
+  if ((running >= jobs)); then
+    wait -n || true
+    running=$((running - 1))
+  fi
   fuzz_one "$t" &
-  pids+=($!)
+  running=$((running + 1))
 done
 wait || true
 status=0

@@ -2,7 +2,13 @@
 # common build directory, build-sanitize, is made.
 # CLN keeps a few bytes of its start-up allocations to the end of the process; those, and
 # only those, are suppressed (scripts/lsan.supp).
-export ASAN_OPTIONS="abort_on_error=1:detect_leaks=1:strict_string_checks=1:check_initialization_order=1"
+# AddressSanitizer records the call stack of every allocation and release, for the "allocated
+# by" and "freed by" parts of a report; with GiNaC's and CLN's many small allocations that
+# recording was a third of the sanitized suite's time. Two frames (the allocator and its
+# caller) keep the place in a report and save that time; every access is checked as before,
+# and a report's own stack is whole. To see the full allocation stacks of a finding, run it
+# again with ASAN_OPTIONS=...:malloc_context_size=30 (the default).
+export ASAN_OPTIONS="abort_on_error=1:detect_leaks=1:strict_string_checks=1:check_initialization_order=1:malloc_context_size=2"
 export UBSAN_OPTIONS="abort_on_error=1:print_stacktrace=1"
 export LSAN_OPTIONS="suppressions=$(pwd)/scripts/lsan.supp:print_suppressions=0"
 
