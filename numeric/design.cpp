@@ -22,6 +22,10 @@ namespace harmonid::numeric {
 
 namespace {
 
+// Starts of the free exchange drawn from the approximate optimum by its weights, besides the
+// uniform random ones: each costs about a full exchange pass, and two found the best
+// program where eight uniform ones had not (the seed's 6-position Ds program).
+constexpr int kDrawnStarts = 2;
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -964,7 +968,12 @@ ExactDesign free_design(const DesignSetup& s, std::size_t n, const ApproximateDe
   std::vector<std::size_t> best_pts;
   const int random_starts = std::max(0, o.starts);
   const int given = static_cast<int>(also_from.size());
-  for (int k = 0; k < 1 + given + random_starts; ++k) {
+  // The cumulative weights of the approximate optimum's support, for the starts drawn from it
+  // (as many as the random starts, at most kDrawnStarts).
+  std::vector<double> cumulative;
+  for (double w : approx.weights) cumulative.push_back((cumulative.empty() ? 0.0 : cumulative.back()) + w);
+  const int drawn = std::min(random_starts, kDrawnStarts);
+  for (int k = 0; k < 1 + given + random_starts + drawn; ++k) {
     std::vector<std::size_t> start;
     if (k == 0) {
       start = efficient_rounding(approx.support, approx.weights, n);
@@ -972,8 +981,18 @@ ExactDesign free_design(const DesignSetup& s, std::size_t n, const ApproximateDe
       const auto& program = also_from[static_cast<std::size_t>(k - 1)];
       if (program.size() != n) throw std::logic_error("free_design: a start of another size");
       for (const auto& pos : program) start.push_back(candidate_at(c, pos));
-    } else {
+    } else if (k <= given + random_starts || cumulative.empty() || !(cumulative.back() > 0)) {
       for (std::size_t i = 0; i < n; ++i) start.push_back(rng.below(c.size()));
+    } else {
+      // n positions drawn from the approximate optimum by its weights: near-optimal starts
+      // with random multiplicities, which the rounding's one start does not vary (on the
+      // seed's 6-position Ds program, the split of the positions between the two values
+      // where the stand errors drop out).
+      for (std::size_t i = 0; i < n; ++i) {
+        const double u = rng.uniform() * cumulative.back();
+        const auto at = std::upper_bound(cumulative.begin(), cumulative.end(), u) - cumulative.begin();
+        start.push_back(approx.support[std::min<std::size_t>(static_cast<std::size_t>(at), approx.support.size() - 1)]);
+      }
     }
     const double lu = search.run(start);
     if (lu > best) best = lu, best_pts = search.points();

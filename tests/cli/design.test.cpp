@@ -310,6 +310,29 @@ TEST_CASE("design: a Ds program may leave the nuisance parameters undetermined",
   CHECK(value > hand["value"].get<double>());
 }
 
+// At the command's defaults (1 deg, 8 starts, seed 1) the exchange from the rounding and
+// from random programs had ended at four positions on one value where the stand errors drop
+// out and two on the other (w0 6 % above sigma/sqrt(6)); the starts drawn from the
+// approximate optimum find three and three.
+TEST_CASE("design: the seed's 6-position Ds program at the defaults splits three and three", "[cli][design]") {
+  const Run r = run_harmonid("design " + testing::shipped_model_path("dtg-horizontal-stand") +
+                             " --fix A=90 --positions 6 --json -");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const json j = json::parse(r.out);
+  int at145 = 0, at325 = 0;
+  for (const auto& p : j["positions"]) {
+    const double a2 = p["alpha2"].get<double>();
+    (a2 == 145.75 ? at145 : at325) += p["repeat"].get<int>();
+    CHECK((a2 == 145.75 || a2 == 325.75));
+  }
+  CHECK(at145 == 3);
+  CHECK(at325 == 3);
+  const double floor = 0.01 / std::sqrt(6.0);
+  CHECK(j["parameters"][0]["std"].get<double>() <= 1.0105 * floor);
+  CHECK(j["parameters"][0]["std"].get<double>() >= floor * (1 - 1e-9));
+}
+
 // A three-axis stand has a cube of candidates: the default step is chosen by a budget.
 TEST_CASE("design: a three-axis stand at the default step", "[cli][design]") {
   const Run r = run_harmonid("design " + testing::shipped_model_path("gyro-triad-three-axis") +
