@@ -508,6 +508,7 @@ Ascent ascend(const DesignSetup& s, const RowField& f, std::vector<std::vector<d
   std::vector<std::vector<double>> trial_pos = pos;
   std::vector<Eigen::MatrixXd> trial_z(n);
   int flat = 0;
+  std::vector<double> history;  // u after each step
   for (int it = 0; it < 1000; ++it) {
     ++out.iterations;
     // Held at a range's end while the gradient points out of it.
@@ -578,6 +579,10 @@ Ascent ascend(const DesignSetup& s, const RowField& f, std::vector<std::vector<d
     }
     flat = small ? flat + 1 : 0;
     if (flat >= 3) break;
+    // A crawl: the last 25 steps together gained less than 1e-9 of u (a fraction the
+    // rounding to the stand's resolution does not keep).
+    history.push_back(u);
+    if (history.size() > 25 && u - history[history.size() - 26] <= 1e-9 * std::fabs(u)) break;
   }
   // The angles in degrees within their ranges (a full circle wrapped to [min, min + 360)).
   for (std::size_t v = 0; v < nv; ++v) {

@@ -968,8 +968,8 @@ ExactDesign free_design(const DesignSetup& s, std::size_t n, const ApproximateDe
   std::vector<std::size_t> best_pts;
   const int random_starts = std::max(0, o.starts);
   const int given = static_cast<int>(also_from.size());
-  // The cumulative weights of the approximate optimum's support, for the starts drawn from it
-  // (as many as the random starts, at most kDrawnStarts).
+  // The total weight of the approximate optimum's support, for the starts drawn from it (as
+  // many as the random starts, at most kDrawnStarts).
   std::vector<double> cumulative;
   for (double w : approx.weights) cumulative.push_back((cumulative.empty() ? 0.0 : cumulative.back()) + w);
   const int drawn = std::min(random_starts, kDrawnStarts);
@@ -988,10 +988,19 @@ ExactDesign free_design(const DesignSetup& s, std::size_t n, const ApproximateDe
       // with random multiplicities, which the rounding's one start does not vary (on the
       // seed's 6-position Ds program, the split of the positions between the two values
       // where the stand errors drop out).
+      // Distinct points while the support has enough (a start with repeated positions may
+      // leave M singular, from where the exchange climbs long).
+      std::vector<double> weights = approx.weights;
+      const bool distinct = approx.support.size() >= n;
       for (std::size_t i = 0; i < n; ++i) {
-        const double u = rng.uniform() * cumulative.back();
-        const auto at = std::upper_bound(cumulative.begin(), cumulative.end(), u) - cumulative.begin();
-        start.push_back(approx.support[std::min<std::size_t>(static_cast<std::size_t>(at), approx.support.size() - 1)]);
+        double total = 0;
+        for (double w : weights) total += w;
+        if (!(total > 0)) weights = approx.weights, total = cumulative.back();
+        double u = rng.uniform() * total;
+        std::size_t at = 0;
+        while (at + 1 < weights.size() && u >= weights[at]) u -= weights[at++];
+        start.push_back(approx.support[at]);
+        if (distinct) weights[at] = 0;
       }
     }
     const double lu = search.run(start);
