@@ -59,6 +59,29 @@ if(HARMONID_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   file(WRITE "${HARMONID_SANITIZER_IGNORE}" "${HARMONID_IGNORE_TEXT}")
   add_compile_options(-fsanitize-ignorelist=${HARMONID_SANITIZER_IGNORE})
 endif()
+# In the sanitizer builds Eigen's own assertions are on (its index and size checks, which
+# NDEBUG turns off elsewhere): they catch the bad index inside Eigen's inline code that
+# UndefinedBehaviorSanitizer no longer sees there (a row() of an empty matrix). A header
+# forced into every file defines eigen_assert before Eigen reads it; a failed assertion
+# prints itself and aborts, as a sanitizer's report does.
+if(HARMONID_SANITIZE)
+  set(HARMONID_EIGEN_ASSERT "${CMAKE_BINARY_DIR}/eigen-assert.h")
+  file(WRITE "${HARMONID_EIGEN_ASSERT}" [=[
+// Written by CMake for the sanitizer builds: Eigen's assertions on, whatever NDEBUG says.
+#pragma once
+#include <cstdio>
+#include <cstdlib>
+#define HARMONID_EIGEN_ASSERTIONS 1
+#define eigen_assert(x)                                                                        \
+  do {                                                                                         \
+    if (!static_cast<bool>(x)) {                                                               \
+      std::fprintf(stderr, "%s:%d: Eigen assertion failed: %s\n", __FILE__, __LINE__, #x);    \
+      std::abort();                                                                            \
+    }                                                                                          \
+  } while (false)
+]=])
+  add_compile_options(-include ${HARMONID_EIGEN_ASSERT})
+endif()
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)

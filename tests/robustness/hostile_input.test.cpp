@@ -6,6 +6,7 @@
 #include <string>
 
 #include "fixtures/command.h"
+#include "fixtures/models.h"
 
 namespace HARMONID_TEST_UNIT {
 
@@ -345,6 +346,17 @@ TEST_CASE("awkward programs: repeated positions and a program of one row", "[rob
   CHECK(j["positions"] == 1);
   CHECK(j["rank"] == 1);
   CHECK(j["interest_identifiable"] == false);
+}
+
+// The sanitizer builds turn Eigen's own index and size checks on (CMakeLists.txt forces a
+// header that defines eigen_assert into every file): there a bad index inside Eigen's inline
+// code aborts, which UndefinedBehaviorSanitizer, kept out of that code, would not report.
+TEST_CASE("sanitizer builds check Eigen's own assertions", "[robustness]") {
+#ifndef HARMONID_EIGEN_ASSERTIONS
+  CHECK_FALSE(kSanitized);
+#else
+  SUCCEED("Eigen's assertions are on");
+#endif
 }
 
 }  // namespace HARMONID_TEST_UNIT
