@@ -404,6 +404,16 @@ Criterion loose_criterion(Criterion c) {
   return c;
 }
 
+// M = sum of z^T z over the positions, from the field's rows (noise-weighted coordinates).
+Eigen::MatrixXd field_information(const RowField& f, const std::vector<std::vector<double>>& pos) {
+  Eigen::MatrixXd mi = Eigen::MatrixXd::Zero(f.dimension(), f.dimension()), z;
+  for (const auto& p : pos) {
+    f.rows(p, z);
+    mi += z.transpose() * z;
+  }
+  return mi;
+}
+
 // One continuous angle of a group of positions that share its value and move it together:
 // one position's angle (free programs), or one value of one angle at every position of a
 // grid that has it (grid programs, which stay grids).
@@ -437,18 +447,9 @@ Ascent ascend(const DesignSetup& s, const RowField& f, std::vector<std::vector<d
   Criterion strict = s.criterion;
   strict.strict = true;
   const double nn = static_cast<double>(n);
-  std::vector<Eigen::MatrixXd> z(n);
   Eigen::MatrixXd dz;
-  auto information = [&](const std::vector<std::vector<double>>& p, std::vector<Eigen::MatrixXd>& rows) {
-    Eigen::MatrixXd mi = Eigen::MatrixXd::Zero(r, r);
-    for (std::size_t i = 0; i < n; ++i) {
-      f.rows(p[i], rows[i]);
-      mi += rows[i].transpose() * rows[i];
-    }
-    return mi;
-  };
   auto u_of = [&](const Eigen::MatrixXd& mm) { return utility(crit, (mm + mm.transpose()) / (2 * nn)); };
-  Eigen::MatrixXd mi = information(pos, z);
+  Eigen::MatrixXd mi = field_information(f, pos);
   double u = u_of(mi);
   out.utility = u;
   if (nv == 0) return out;
@@ -506,7 +507,6 @@ Ascent ascend(const DesignSetup& s, const RowField& f, std::vector<std::vector<d
   const double trust = std::max(radians(s.step_deg), 1e-3);
   Eigen::MatrixXd h;  // the inverse Hessian of -u, approximated; empty: not yet scaled
   std::vector<std::vector<double>> trial_pos = pos;
-  std::vector<Eigen::MatrixXd> trial_z(n);
   int flat = 0;
   std::vector<double> history;  // u after each step
   for (int it = 0; it < 1000; ++it) {
@@ -542,7 +542,7 @@ Ascent ascend(const DesignSetup& s, const RowField& f, std::vector<std::vector<d
       xt = x + t * d;
       project(xt);
       place(xt, trial_pos);
-      mt = information(trial_pos, trial_z);
+      mt = field_information(f, trial_pos);
       ut = u_of(mt);
       if (ut > u && ut >= u + 1e-4 * gf.dot(xt - x)) {
         taken = true;
@@ -560,7 +560,6 @@ Ascent ascend(const DesignSetup& s, const RowField& f, std::vector<std::vector<d
     x = xt;
     out.path.push_back(trial_pos);
     std::swap(pos, trial_pos);
-    std::swap(z, trial_z);
     mi = mt;
     u = ut;
     if (gt.size() == 0) {
@@ -596,19 +595,15 @@ Ascent ascend(const DesignSetup& s, const RowField& f, std::vector<std::vector<d
     }
     for (std::size_t i : vars[v].positions) pos[i][vars[v].angle] = deg;
   }
-  // M from the rows of the final positions, against the drift of the updates.
-  out.utility = u_of(information(pos, z));
+  // u from the final positions' rows, in their wrapped angles.
+  out.utility = u_of(field_information(f, pos));
   std::reverse(out.path.begin(), out.path.end());
   return out;
 }
 
 // u(M/N) of positions, from the field's rows.
 double field_utility(const DesignSetup& s, const RowField& f, const std::vector<std::vector<double>>& pos) {
-  Eigen::MatrixXd mi = Eigen::MatrixXd::Zero(f.dimension(), f.dimension()), z;
-  for (const auto& p : pos) {
-    f.rows(p, z);
-    mi += z.transpose() * z;
-  }
+  const Eigen::MatrixXd mi = field_information(f, pos);
   const double nn = static_cast<double>(pos.size());
   return utility(loose_criterion(s.criterion), (mi + mi.transpose()) / (2 * nn));
 }
@@ -622,8 +617,8 @@ std::optional<std::vector<std::vector<double>>> rounded_program(const DesignSetu
                                                                 const std::vector<std::vector<double>>& end,
                                                                 const Ascent& a, double floor, Round round) {
   auto best = round(end);
-  if (best && field_utility(s, f, *best) >= floor) return best;
   double best_u = best ? field_utility(s, f, *best) : -kInfinity;
+  if (best_u >= floor) return best;
   for (const auto& p : a.path) {
     auto q = round(p);
     if (!q) continue;
@@ -643,6 +638,24 @@ std::vector<std::size_t> movable_angles(const DesignSetup& s, const RowField& f)
   return movable;
 }
 
+// The refinement's record, reset for a refinement of `e` to `resolution_deg`; false where
+// there is nothing to refine (resolution 0 or no positions).
+bool start_refinement(Refinement& r, const ExactDesign& e, double resolution_deg) {
+  r = Refinement{};
+  r.resolution_deg = resolution_deg;
+  r.utility_candidates = e.utility;
+  return resolution_deg > 0 && !e.positions_deg.empty();
+}
+
+// Whether the rounded program `out` keeps the candidate program `e`'s utility; its
+// utility recorded, and if not, why the candidate program is kept.
+bool no_worse(Refinement& r, const ExactDesign& out, const ExactDesign& e) {
+  r.utility_rounded = out.utility;
+  if (out.utility >= e.utility) return true;
+  r.note = fmt::format("rounding to {:g} deg made the program worse than the candidate program", r.resolution_deg);
+  return false;
+}
+
 }  // namespace
 
 ExactDesign refine_design(const DesignSetup& s, const ExactDesign& e, const ApproximateDesign& approx,
@@ -650,17 +663,15 @@ ExactDesign refine_design(const DesignSetup& s, const ExactDesign& e, const Appr
   if (!e.grid_deg.empty()) return refine_grid(s, e, approx, resolution_deg, info);
   Refinement local;
   Refinement& r = info ? *info : local;
-  r = Refinement{};
-  r.resolution_deg = resolution_deg;
-  r.utility_candidates = e.utility;
-  if (!(resolution_deg > 0) || e.positions_deg.empty()) return e;
+  if (!start_refinement(r, e, resolution_deg)) return e;
   const RowField f(s);
   const symbolic::Model& m = s.model();
   const auto& program = s.analysis->problem.program;
   const std::size_t k = program.size(), n = e.positions_deg.size();
+  const std::vector<std::size_t> movable = movable_angles(s, f);
   std::vector<Variable> vars;
   for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j : movable_angles(s, f)) vars.push_back({j, {i}});
+    for (std::size_t j : movable) vars.push_back({j, {i}});
   std::vector<std::vector<double>> pos = e.positions_deg;
   const Ascent a = ascend(s, f, pos, vars);
   r.sweeps = a.iterations;
@@ -674,11 +685,7 @@ ExactDesign refine_design(const DesignSetup& s, const ExactDesign& e, const Appr
   };
   const std::vector<std::vector<double>> rounded = *rounded_program(s, f, pos, a, e.utility, round);
   ExactDesign out = evaluate_design(s, rounded, approx);
-  r.utility_rounded = out.utility;
-  if (!(out.utility >= e.utility)) {
-    r.note = fmt::format("rounding to {:g} deg made the program worse than the candidate program", resolution_deg);
-    return e;
-  }
+  if (!no_worse(r, out, e)) return e;
   for (std::size_t i = 0; i < n; ++i)
     if (rounded[i] != e.positions_deg[i]) ++r.moved;
   r.refined = true;
@@ -690,18 +697,16 @@ ExactDesign refine_grid(const DesignSetup& s, const ExactDesign& e, const Approx
                         double resolution_deg, Refinement* info) {
   Refinement local;
   Refinement& r = info ? *info : local;
-  r = Refinement{};
-  r.resolution_deg = resolution_deg;
-  r.utility_candidates = e.utility;
-  if (!(resolution_deg > 0) || e.positions_deg.empty() || e.grid_deg.empty()) return e;
+  if (!start_refinement(r, e, resolution_deg) || e.grid_deg.empty()) return e;
   const RowField f(s);
   const symbolic::Model& m = s.model();
   const auto& program = s.analysis->problem.program;
   const std::size_t k = program.size();
-  // The grid's positions in grid order, and a group per value of each movable angle.
+  // The grid's positions in grid order, and a variable per value of each movable angle.
+  const std::vector<std::size_t> movable = movable_angles(s, f);
   std::vector<std::vector<double>> pos = grid_positions(e.grid_deg);
   std::vector<Variable> vars;
-  for (std::size_t j : movable_angles(s, f))
+  for (std::size_t j : movable)
     for (double v : e.grid_deg[j]) {
       Variable x{j, {}};
       for (std::size_t i = 0; i < pos.size(); ++i)
@@ -715,7 +720,6 @@ ExactDesign refine_grid(const DesignSetup& s, const ExactDesign& e, const Approx
   // The values, read back per variable, rounded to what the stand can set; they must stay
   // distinct for the program to remain a grid of these counts. Where the ascent merges two
   // values (the criterion would rather have fewer), they are set one resolution apart.
-  const std::vector<std::size_t> movable = movable_angles(s, f);
   std::string why;
   const auto grid_values = [&](const std::vector<std::vector<double>>& p) {
     std::vector<std::vector<double>> values = e.grid_deg;
@@ -756,11 +760,7 @@ ExactDesign refine_grid(const DesignSetup& s, const ExactDesign& e, const Approx
   }
   ExactDesign out = evaluate_design(s, grid_positions(values), approx);
   out.grid_deg = values;
-  r.utility_rounded = out.utility;
-  if (!(out.utility >= e.utility)) {
-    r.note = fmt::format("rounding to {:g} deg made the program worse than the candidate program", resolution_deg);
-    return e;
-  }
+  if (!no_worse(r, out, e)) return e;
   for (std::size_t j = 0; j < k; ++j)
     for (double v : values[j])
       if (std::find(e.grid_deg[j].begin(), e.grid_deg[j].end(), v) == e.grid_deg[j].end()) ++r.moved;

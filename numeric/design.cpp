@@ -968,10 +968,10 @@ ExactDesign free_design(const DesignSetup& s, std::size_t n, const ApproximateDe
   std::vector<std::size_t> best_pts;
   const int random_starts = std::max(0, o.starts);
   const int given = static_cast<int>(also_from.size());
-  // The total weight of the approximate optimum's support, for the starts drawn from it (as
-  // many as the random starts, at most kDrawnStarts).
-  std::vector<double> cumulative;
-  for (double w : approx.weights) cumulative.push_back((cumulative.empty() ? 0.0 : cumulative.back()) + w);
+  // The starts drawn from the approximate optimum (as many as the random starts, at most
+  // kDrawnStarts), where it has weight.
+  double weight = 0;
+  for (double w : approx.weights) weight += w;
   const int drawn = std::min(random_starts, kDrawnStarts);
   for (int k = 0; k < 1 + given + random_starts + drawn; ++k) {
     std::vector<std::size_t> start;
@@ -981,7 +981,7 @@ ExactDesign free_design(const DesignSetup& s, std::size_t n, const ApproximateDe
       const auto& program = also_from[static_cast<std::size_t>(k - 1)];
       if (program.size() != n) throw std::logic_error("free_design: a start of another size");
       for (const auto& pos : program) start.push_back(candidate_at(c, pos));
-    } else if (k <= given + random_starts || cumulative.empty() || !(cumulative.back() > 0)) {
+    } else if (k <= given + random_starts || !(weight > 0)) {
       for (std::size_t i = 0; i < n; ++i) start.push_back(rng.below(c.size()));
     } else {
       // n positions drawn from the approximate optimum by its weights: near-optimal starts
@@ -995,7 +995,7 @@ ExactDesign free_design(const DesignSetup& s, std::size_t n, const ApproximateDe
       for (std::size_t i = 0; i < n; ++i) {
         double total = 0;
         for (double w : weights) total += w;
-        if (!(total > 0)) weights = approx.weights, total = cumulative.back();
+        if (!(total > 0)) weights = approx.weights, total = weight;
         double u = rng.uniform() * total;
         std::size_t at = 0;
         while (at + 1 < weights.size() && u >= weights[at]) u -= weights[at++];
